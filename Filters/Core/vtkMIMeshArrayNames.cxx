@@ -1,0 +1,5 @@
+#include "vtkMIMeshArrayNames.h"
+
+#include "vtkObjectFactory.h"
+
+vtkStandardNewMacro(vtkMIMeshArrayNames);

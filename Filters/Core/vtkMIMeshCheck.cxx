@@ -1,0 +1,498 @@
+#include "vtkMIMeshCheck.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkMIMeshCheck);
+
+namespace
+{
+struct UnionFind
+{
+  std::vector<vtkIdType> Parent;
+  explicit UnionFind(vtkIdType n)
+    : Parent(n)
+  {
+    std::iota(this->Parent.begin(), this->Parent.end(), vtkIdType(0));
+  }
+  vtkIdType Find(vtkIdType x)
+  {
+    while (this->Parent[x] != x)
+    {
+      this->Parent[x] = this->Parent[this->Parent[x]];
+      x = this->Parent[x];
+    }
+    return x;
+  }
+  void Union(vtkIdType a, vtkIdType b) { this->Parent[this->Find(a)] = this->Find(b); }
+};
+
+// One side of an undirected edge: the face, and whether it runs the edge from low to high id.
+struct EdgeUse
+{
+  vtkIdType Low, High, Face;
+  bool Forward;
+};
+
+std::string EdgeName(vtkIdType a, vtkIdType b)
+{
+  return "edge " + std::to_string(a) + "-" + std::to_string(b);
+}
+
+std::string Plural(vtkIdType n, const char* one, const char* many)
+{
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string BaseName(const std::string& path)
+{
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMIMeshCheck::vtkMIMeshCheck()
+  : RequireMorphable(1)
+  , MeshName(nullptr)
+{
+}
+
+vtkMIMeshCheck::~vtkMIMeshCheck()
+{
+  this->SetMeshName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeometry)
+{
+  Result r;
+  r.Points = mesh->GetNumberOfPoints();
+  std::vector<std::array<vtkIdType, 3>> faces;
+  vtkCellArray* polys = mesh->GetPolys();
+  faces.reserve(polys->GetNumberOfCells());
+  {
+    auto it = vtk::TakeSmartPointer(polys->NewIterator());
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      it->GetCurrentCell(npts, pts);
+      if (npts != 3)
+      {
+        ++r.NonTriangles;
+        continue;
+      }
+      faces.push_back({ pts[0], pts[1], pts[2] });
+    }
+  }
+  r.Faces = static_cast<vtkIdType>(faces.size());
+  const vtkIdType nf = r.Faces;
+
+  // Degenerate faces.
+  vtkPoints* points = mesh->GetPoints();
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    const auto& t = faces[f];
+    bool degenerate = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
+    if (!degenerate && checkGeometry && points)
+    {
+      double p[3][3];
+      for (int i = 0; i < 3; ++i)
+      {
+        points->GetPoint(t[i], p[i]);
+      }
+      double e[3][3], lmax2 = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        double l2 = 0.0;
+        for (int c = 0; c < 3; ++c)
+        {
+          e[i][c] = p[(i + 1) % 3][c] - p[i][c];
+          l2 += e[i][c] * e[i][c];
+        }
+        lmax2 = std::max(lmax2, l2);
+      }
+      const double cx = e[0][1] * e[2][2] - e[0][2] * e[2][1];
+      const double cy = e[0][2] * e[2][0] - e[0][0] * e[2][2];
+      const double cz = e[0][0] * e[2][1] - e[0][1] * e[2][0];
+      degenerate = std::sqrt(cx * cx + cy * cy + cz * cz) <= 1e-10 * lmax2;
+    }
+    if (degenerate && r.DegenerateFaces++ == 0)
+    {
+      r.FirstDegenerateFace = "face " + std::to_string(f);
+    }
+  }
+
+  // Edges: sort the 3F edge uses so that the uses of one undirected edge are adjacent.
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * nf);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = faces[f][i], b = faces[f][(i + 1) % 3];
+      if (a == b)
+      {
+        continue;
+      }
+      uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
+    }
+  }
+  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
+    return x.Low != y.Low ? x.Low < y.Low : (x.High != y.High ? x.High < y.High : x.Face < y.Face);
+  });
+
+  // Corners (face, vertex) joined across shared edges form the fans around each vertex.
+  auto corner = [&faces](vtkIdType f, vtkIdType v) {
+    const auto& t = faces[f];
+    return 3 * f + (t[0] == v ? 0 : (t[1] == v ? 1 : 2));
+  };
+  UnionFind fans(3 * nf);
+  UnionFind components(r.Points);
+  UnionFind boundary(r.Points);
+  std::vector<char> onBoundary(r.Points, 0);
+  for (size_t i = 0; i < uses.size();)
+  {
+    size_t j = i;
+    int forward = 0;
+    while (j < uses.size() && uses[j].Low == uses[i].Low && uses[j].High == uses[i].High)
+    {
+      forward += uses[j].Forward ? 1 : 0;
+      ++j;
+    }
+    const vtkIdType count = static_cast<vtkIdType>(j - i);
+    const vtkIdType a = uses[i].Low, b = uses[i].High;
+    ++r.Edges;
+    components.Union(a, b);
+    if (count == 1)
+    {
+      if (r.BoundaryEdges++ == 0)
+      {
+        r.FirstBoundaryEdge = EdgeName(a, b);
+      }
+      boundary.Union(a, b);
+      onBoundary[a] = onBoundary[b] = 1;
+    }
+    else if (count > 2)
+    {
+      if (r.NonManifoldEdges++ == 0)
+      {
+        r.FirstNonManifoldEdge = EdgeName(a, b) + " in " + std::to_string(count) + " faces";
+      }
+    }
+    else if (forward != 1 && r.MisorientedEdges++ == 0)
+    {
+      r.FirstMisorientedEdge = EdgeName(a, b);
+    }
+    for (size_t k = i + 1; k < j; ++k)
+    {
+      fans.Union(corner(uses[i].Face, a), corner(uses[k].Face, a));
+      fans.Union(corner(uses[i].Face, b), corner(uses[k].Face, b));
+    }
+    i = j;
+  }
+
+  // Per vertex: used or not, number of fans.
+  std::vector<vtkIdType> firstFan(r.Points, -1);
+  std::vector<vtkIdType> fanCount(r.Points, 0);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType v = faces[f][i];
+      const vtkIdType root = fans.Find(3 * f + i);
+      if (firstFan[v] == -1)
+      {
+        firstFan[v] = root;
+        fanCount[v] = 1;
+      }
+      else if (firstFan[v] != root)
+      {
+        // Count distinct roots: mark by re-pointing firstFan only for the count's sake is
+        // not enough with >2 fans, so collect below for the rare non-manifold vertex.
+        fanCount[v] = -1;
+      }
+    }
+  }
+  vtkIdType usedPoints = 0;
+  std::vector<std::vector<vtkIdType>> rootsAt; // only for non-manifold vertices
+  for (vtkIdType v = 0; v < r.Points; ++v)
+  {
+    if (firstFan[v] == -1)
+    {
+      if (r.UnusedPoints++ == 0)
+      {
+        r.FirstUnusedPoint = "vertex " + std::to_string(v);
+      }
+      continue;
+    }
+    ++usedPoints;
+  }
+  if (std::any_of(fanCount.begin(), fanCount.end(), [](vtkIdType c) { return c < 0; }))
+  {
+    std::vector<std::vector<vtkIdType>> roots(r.Points);
+    for (vtkIdType f = 0; f < nf; ++f)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        if (fanCount[faces[f][i]] < 0)
+        {
+          roots[faces[f][i]].push_back(fans.Find(3 * f + i));
+        }
+      }
+    }
+    for (vtkIdType v = 0; v < r.Points; ++v)
+    {
+      if (fanCount[v] >= 0)
+      {
+        continue;
+      }
+      auto& rv = roots[v];
+      std::sort(rv.begin(), rv.end());
+      const auto n = std::unique(rv.begin(), rv.end()) - rv.begin();
+      if (r.NonManifoldVertices++ == 0)
+      {
+        r.FirstNonManifoldVertex =
+          "vertex " + std::to_string(v) + ", where " + std::to_string(n) + " fans of faces meet";
+      }
+    }
+  }
+
+  // Components, boundary loops, Euler characteristic, genus.
+  for (vtkIdType v = 0; v < r.Points; ++v)
+  {
+    if (firstFan[v] != -1 && components.Find(v) == v)
+    {
+      ++r.Components;
+    }
+    if (onBoundary[v] && boundary.Find(v) == v)
+    {
+      ++r.BoundaryLoops;
+    }
+  }
+  r.EulerCharacteristic = usedPoints - r.Edges + nf;
+  if (r.NonManifoldEdges == 0 && r.NonManifoldVertices == 0 && nf > 0)
+  {
+    r.Genus = (2 * r.Components - r.EulerCharacteristic - r.BoundaryLoops) / 2;
+  }
+
+  // Duplicate points: identical coordinates.
+  if (checkGeometry && points && r.Points > 1)
+  {
+    std::vector<vtkIdType> order(r.Points);
+    std::iota(order.begin(), order.end(), vtkIdType(0));
+    std::vector<std::array<double, 3>> xyz(r.Points);
+    for (vtkIdType v = 0; v < r.Points; ++v)
+    {
+      points->GetPoint(v, xyz[v].data());
+    }
+    std::sort(order.begin(), order.end(), [&xyz](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b]; });
+    for (vtkIdType i = 1; i < r.Points; ++i)
+    {
+      r.DuplicatePoints += xyz[order[i]] == xyz[order[i - 1]] ? 1 : 0;
+    }
+  }
+  return r;
+}
+
+//------------------------------------------------------------------------------
+bool vtkMIMeshCheck::Result::IsMorphable() const
+{
+  return this->Defects().empty();
+}
+
+std::string vtkMIMeshCheck::Result::Defects() const
+{
+  std::vector<std::string> d;
+  if (this->Faces == 0)
+  {
+    d.push_back("no triangles, the method needs a triangle mesh");
+  }
+  if (this->NonManifoldEdges > 0)
+  {
+    d.push_back(Plural(this->NonManifoldEdges, "non-manifold edge", "non-manifold edges") +
+      " (first: " + this->FirstNonManifoldEdge + "), the method needs a manifold surface");
+  }
+  if (this->NonManifoldVertices > 0)
+  {
+    d.push_back(Plural(this->NonManifoldVertices, "non-manifold vertex", "non-manifold vertices") +
+      " (first: " + this->FirstNonManifoldVertex + "), the method needs a manifold surface");
+  }
+  if (this->BoundaryEdges > 0)
+  {
+    d.push_back(Plural(this->BoundaryEdges, "boundary edge", "boundary edges") + " in " +
+      Plural(this->BoundaryLoops, "loop", "loops") + " (first: " + this->FirstBoundaryEdge +
+      "), the method needs a closed surface");
+  }
+  if (this->Components > 1)
+  {
+    d.push_back(Plural(this->Components, "connected component", "connected components") +
+      ", the method needs one connected surface");
+  }
+  if (this->Genus > 0)
+  {
+    d.push_back("genus " + std::to_string(this->Genus) + ", the method needs genus 0");
+  }
+  if (this->MisorientedEdges > 0)
+  {
+    d.push_back(Plural(this->MisorientedEdges, "edge whose", "edges whose") +
+      " two faces are oriented inconsistently (first: " + this->FirstMisorientedEdge +
+      "), the method needs a consistently oriented surface");
+  }
+  if (this->DegenerateFaces > 0)
+  {
+    d.push_back(Plural(this->DegenerateFaces, "degenerate face", "degenerate faces") +
+      " (first: " + this->FirstDegenerateFace +
+      ", zero area), the method needs non-degenerate triangles");
+  }
+  std::string out;
+  for (const auto& s : d)
+  {
+    out += (out.empty() ? "" : "; ") + s;
+  }
+  return out;
+}
+
+std::string vtkMIMeshCheck::Result::Warnings() const
+{
+  std::vector<std::string> w;
+  if (this->NonTriangles > 0)
+  {
+    w.push_back(Plural(this->NonTriangles, "face was not a triangle", "faces were not triangles") +
+      " and got triangulated");
+  }
+  if (this->DuplicatePoints > 0)
+  {
+    w.push_back(Plural(this->DuplicatePoints, "duplicate vertex", "duplicate vertices") +
+      " (same coordinates as another)");
+  }
+  if (this->UnusedPoints > 0)
+  {
+    w.push_back(Plural(this->UnusedPoints, "vertex", "vertices") + " in no face (first: " +
+      this->FirstUnusedPoint + ")");
+  }
+  std::string out;
+  for (const auto& s : w)
+  {
+    out += (out.empty() ? "" : "; ") + s;
+  }
+  return out;
+}
+
+std::string vtkMIMeshCheck::Result::Summary() const
+{
+  std::ostringstream s;
+  s << Plural(this->Points, "vertex", "vertices") << ", "
+    << Plural(this->Faces, "triangle", "triangles") << ", "
+    << (this->BoundaryEdges == 0 ? "closed" : "open") << ", "
+    << (this->NonManifoldEdges + this->NonManifoldVertices == 0 ? "manifold" : "non-manifold")
+    << ", " << Plural(this->Components, "component", "components");
+  if (this->Genus >= 0)
+  {
+    s << ", genus " << this->Genus;
+  }
+  return s.str();
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshCheck::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input)
+  {
+    vtkErrorMacro("No input mesh.");
+    return 0;
+  }
+
+  std::string name = this->MeshName ? this->MeshName : "";
+  if (name.empty())
+  {
+    auto* source =
+      vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    name = source && source->GetNumberOfValues() > 0 ? BaseName(source->GetValue(0)) : "mesh";
+  }
+
+  // Non-triangles (polygons, strips) are triangulated; verts and lines are dropped.
+  vtkIdType nonTriangles = 0;
+  {
+    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      it->GetCurrentCell(npts, pts);
+      nonTriangles += npts != 3 ? 1 : 0;
+    }
+  }
+  nonTriangles += input->GetNumberOfStrips();
+  if (nonTriangles > 0 || input->GetNumberOfVerts() > 0 || input->GetNumberOfLines() > 0)
+  {
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    output->ShallowCopy(triangulate->GetOutput());
+  }
+  else
+  {
+    output->ShallowCopy(input);
+  }
+
+  this->LastResult = Analyze(output, true);
+  this->LastResult.NonTriangles = nonTriangles;
+  const std::string defects = this->LastResult.Defects();
+  const std::string warnings = this->LastResult.Warnings();
+  if (defects.empty())
+  {
+    this->LastReport = name + ": ok: " + this->LastResult.Summary();
+    if (!warnings.empty())
+    {
+      this->LastReport += "; warning: " + warnings;
+    }
+  }
+  else
+  {
+    this->LastReport = name + ": " + defects;
+  }
+  if (!warnings.empty())
+  {
+    vtkWarningMacro(<< name << ": " << warnings);
+  }
+  if (!defects.empty() && this->RequireMorphable)
+  {
+    vtkErrorMacro(<< this->LastReport);
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMIMeshCheck::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RequireMorphable: " << this->RequireMorphable << "\n";
+  os << indent << "MeshName: " << (this->MeshName ? this->MeshName : "(none)") << "\n";
+  os << indent << "Report: " << this->LastReport << "\n";
+}

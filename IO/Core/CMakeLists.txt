@@ -1,0 +1,10 @@
+set(classes
+  vtkMIMeshAtomicFile
+  vtkMIMeshOFFReader
+  vtkMIMeshReader
+  vtkMIMeshBaseMeshReader
+  vtkMIMeshBaseMeshWriter
+  vtkMIMeshPNGWriter)
+vtk_module_add_module(MIMesh::IOCore CLASSES ${classes})
+# JSON stays private to this module.
+vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json)

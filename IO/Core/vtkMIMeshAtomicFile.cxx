@@ -1,0 +1,39 @@
+#include "vtkMIMeshAtomicFile.h"
+
+#include "vtkObjectFactory.h"
+
+#include <atomic>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <unistd.h>
+
+vtkStandardNewMacro(vtkMIMeshAtomicFile);
+
+std::string vtkMIMeshAtomicFile::TemporaryName(const std::string& path)
+{
+  static std::atomic<unsigned> counter{ 0 };
+  return path + ".tmp." + std::to_string(static_cast<long>(::getpid())) + "." +
+    std::to_string(counter++);
+}
+
+bool vtkMIMeshAtomicFile::Commit(
+  const std::string& temporary, const std::string& path, std::string* error)
+{
+  if (std::rename(temporary.c_str(), path.c_str()) == 0)
+  {
+    return true;
+  }
+  const int code = errno;
+  Discard(temporary);
+  if (error)
+  {
+    *error = path + ": cannot write the file (" + std::strerror(code) + ")";
+  }
+  return false;
+}
+
+void vtkMIMeshAtomicFile::Discard(const std::string& temporary)
+{
+  std::remove(temporary.c_str());
+}

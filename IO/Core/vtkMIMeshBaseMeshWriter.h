@@ -1,0 +1,61 @@
+/**
+ * @class   vtkMIMeshBaseMeshWriter
+ * @brief   writes a base interpolation mesh in the JSON format of vtkMIMeshBaseMeshReader
+ *
+ * The input is a vtkPolyData as vtkMIMeshBaseMeshReader makes it (triangles, point array
+ * CorrespondingVertex, optional VertexName, field arrays InputFiles and EdgeMidPoints).
+ * Input paths are written relative to the new file's directory. The file is laid out for
+ * people: one vertex, triangle or mid-point entry per line. Reading the written file gives
+ * back the same base mesh (a round trip loses nothing). The file appears only when it is
+ * complete (vtkMIMeshAtomicFile); a malformed input fails with an error naming the array.
+ */
+#ifndef vtkMIMeshBaseMeshWriter_h
+#define vtkMIMeshBaseMeshWriter_h
+
+#include "MIMeshIOCoreModule.h" // for export macro
+#include "vtkWriter.h"
+
+#include <string> // for std::string
+
+class vtkPolyData;
+
+class MIMESHIOCORE_EXPORT vtkMIMeshBaseMeshWriter : public vtkWriter
+{
+public:
+  /// No file name.
+  static vtkMIMeshBaseMeshWriter* New();
+  vtkTypeMacro(vtkMIMeshBaseMeshWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to write.
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /// Writes the file; returns 1 on success, 0 on failure (see GetLastError).
+  int Write() override;
+
+  /// The message of the last failed write, or empty.
+  std::string GetLastError() const { return this->LastError; }
+
+  /// The file's text for `base`, with input paths relative to `directory`; empty and
+  /// `error` set when `base` lacks what a base mesh needs.
+  static std::string Format(vtkPolyData* base, const std::string& directory, std::string* error);
+
+protected:
+  vtkMIMeshBaseMeshWriter();
+  ~vtkMIMeshBaseMeshWriter() override;
+
+  void WriteData() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  char* FileName;
+  std::string LastError;
+
+private:
+  vtkMIMeshBaseMeshWriter(const vtkMIMeshBaseMeshWriter&) = delete;
+  void operator=(const vtkMIMeshBaseMeshWriter&) = delete;
+};
+
+#endif

@@ -1,0 +1,306 @@
+#include "vtkMIMeshOFFReader.h"
+
+#include "vtkCellArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkMIMeshOFFReader);
+
+namespace
+{
+// Splits the file into lines of tokens, comments removed, and remembers line numbers.
+class OFFTokens
+{
+public:
+  explicit OFFTokens(std::string text)
+    : Text(std::move(text))
+  {
+  }
+
+  // Next non-empty line as tokens; false at end of file.
+  bool NextLine(std::vector<std::string>& tokens)
+  {
+    tokens.clear();
+    while (tokens.empty() && this->Pos < this->Text.size())
+    {
+      const size_t end = this->Text.find('\n', this->Pos);
+      const size_t stop = end == std::string::npos ? this->Text.size() : end;
+      ++this->Line;
+      size_t i = this->Pos;
+      while (i < stop && this->Text[i] != '#')
+      {
+        while (i < stop && std::isspace(static_cast<unsigned char>(this->Text[i])))
+        {
+          ++i;
+        }
+        const size_t start = i;
+        while (i < stop && this->Text[i] != '#' &&
+          !std::isspace(static_cast<unsigned char>(this->Text[i])))
+        {
+          ++i;
+        }
+        if (i > start)
+        {
+          tokens.emplace_back(this->Text, start, i - start);
+        }
+      }
+      this->Pos = stop + 1;
+    }
+    return !tokens.empty();
+  }
+
+  size_t LineNumber() const { return this->Line; }
+  size_t Size() const { return this->Text.size(); }
+
+private:
+  std::string Text;
+  size_t Pos = 0;
+  size_t Line = 0;
+};
+
+struct OFFError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+bool ParseInt(const std::string& s, long long& value)
+{
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtoll(s.c_str(), &end, 10);
+  return errno == 0 && end && *end == '\0' && !s.empty();
+}
+
+bool ParseDouble(const std::string& s, double& value)
+{
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' && !s.empty() && errno != ERANGE;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMIMeshOFFReader::vtkMIMeshOFFReader()
+  : FileName(nullptr)
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+vtkMIMeshOFFReader::~vtkMIMeshOFFReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No file name given.");
+    return 0;
+  }
+  const std::string fileName = this->FileName;
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    vtkErrorMacro(<< fileName << ": cannot open the file");
+    return 0;
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  OFFTokens tokens(buffer.str());
+
+  try
+  {
+    auto fail = [&](const std::string& what) {
+      throw OFFError(fileName + ": line " + std::to_string(tokens.LineNumber()) + ": " + what);
+    };
+    std::vector<std::string> t;
+    if (!tokens.NextLine(t))
+    {
+      throw OFFError(fileName + ": empty file, expected an OFF header");
+    }
+    // Keyword: [ST][C][N][4][n]OFF; the counts may follow on the same line.
+    std::string key = t[0];
+    bool hasTex = false, hasColor = false, hasNormal = false;
+    if (key.size() < 3 || key.compare(key.size() - 3, 3, "OFF") != 0)
+    {
+      fail("expected the keyword OFF (or COFF, NOFF, STOFF), found '" + key + "'");
+    }
+    std::string flags = key.substr(0, key.size() - 3);
+    if (flags.compare(0, 2, "ST") == 0)
+    {
+      hasTex = true;
+      flags.erase(0, 2);
+    }
+    if (!flags.empty() && flags[0] == 'C')
+    {
+      hasColor = true;
+      flags.erase(0, 1);
+    }
+    if (!flags.empty() && flags[0] == 'N')
+    {
+      hasNormal = true;
+      flags.erase(0, 1);
+    }
+    if (!flags.empty())
+    {
+      fail("the OFF variant '" + key + "' is not supported (4OFF and nOFF are not 3D surfaces)");
+    }
+    t.erase(t.begin());
+    if (!t.empty() && t[0] == "BINARY")
+    {
+      fail("binary OFF is not supported");
+    }
+    if (t.empty() && !tokens.NextLine(t))
+    {
+      fail("the file ends before the vertex and face counts");
+    }
+    long long nv = 0, nf = 0;
+    if (t.size() < 2 || !ParseInt(t[0], nv) || !ParseInt(t[1], nf))
+    {
+      fail("expected the counts 'vertices faces edges'");
+    }
+    // Each vertex takes at least 6 characters ("0 0 0\n"), each face at least 8: counts
+    // beyond that cannot be in the file, and nothing is allocated from them.
+    if (nv < 0 || nf < 0 || static_cast<unsigned long long>(nv) > tokens.Size() / 6 ||
+      static_cast<unsigned long long>(nf) > tokens.Size() / 8)
+    {
+      fail("counts of " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+        " faces are impossible for a file of " + std::to_string(tokens.Size()) + " bytes");
+    }
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(nv);
+    vtkNew<vtkUnsignedCharArray> colors;
+    colors->SetName("Colors");
+    colors->SetNumberOfComponents(4);
+    if (hasColor)
+    {
+      colors->SetNumberOfTuples(nv);
+    }
+    const size_t skip = hasNormal ? 3 : 0;
+    for (long long v = 0; v < nv; ++v)
+    {
+      if (!tokens.NextLine(t))
+      {
+        throw OFFError(fileName + ": the file ends after " + std::to_string(v) + " of " +
+          std::to_string(nv) + " vertices");
+      }
+      double x[3];
+      for (int c = 0; c < 3; ++c)
+      {
+        if (t.size() < 3 || !ParseDouble(t[c], x[c]) || !std::isfinite(x[c]))
+        {
+          fail("vertex " + std::to_string(v) + " needs three finite coordinates");
+        }
+      }
+      points->SetPoint(v, x);
+      if (hasColor)
+      {
+        // Colours come as 3 or 4 integers 0..255 or floats 0..1, after the normal.
+        const size_t first = 3 + skip;
+        const size_t last = t.size() - (hasTex ? 2 : 0);
+        unsigned char rgba[4] = { 255, 255, 255, 255 };
+        if (last < first + 3 || last > first + 4)
+        {
+          fail("vertex " + std::to_string(v) + " needs a colour of 3 or 4 values");
+        }
+        bool isFloat = false;
+        double c[4] = { 0, 0, 0, 1 };
+        for (size_t i = first; i < last; ++i)
+        {
+          if (!ParseDouble(t[i], c[i - first]))
+          {
+            fail("vertex " + std::to_string(v) + " has a colour value that is not a number");
+          }
+          isFloat = isFloat || t[i].find_first_of(".eE") != std::string::npos;
+        }
+        if (last == first + 3)
+        {
+          c[3] = isFloat ? 1.0 : 255.0;
+        }
+        for (int i = 0; i < 4; ++i)
+        {
+          const double scaled = isFloat ? c[i] * 255.0 : c[i];
+          rgba[i] = static_cast<unsigned char>(std::min(255.0, std::max(0.0, std::round(scaled))));
+        }
+        colors->SetTypedTuple(v, rgba);
+      }
+    }
+
+    vtkNew<vtkCellArray> polys;
+    polys->AllocateEstimate(nf, 3);
+    std::vector<vtkIdType> ids;
+    for (long long f = 0; f < nf; ++f)
+    {
+      if (!tokens.NextLine(t))
+      {
+        throw OFFError(fileName + ": the file ends after " + std::to_string(f) + " of " +
+          std::to_string(nf) + " faces");
+      }
+      long long n = 0;
+      if (!ParseInt(t[0], n) || n < 3 || static_cast<size_t>(n) + 1 > t.size())
+      {
+        fail("face " + std::to_string(f) + " needs a vertex count of at least 3 and that many ids");
+      }
+      ids.resize(static_cast<size_t>(n));
+      for (long long i = 0; i < n; ++i)
+      {
+        long long id = 0;
+        if (!ParseInt(t[1 + i], id))
+        {
+          fail("face " + std::to_string(f) + " has a vertex id that is not an integer: '" +
+            t[1 + i] + "'");
+        }
+        if (id < 0 || id >= nv)
+        {
+          fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
+            ", but the file has " + std::to_string(nv) + " vertices");
+        }
+        ids[i] = static_cast<vtkIdType>(id);
+      }
+      polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+    }
+
+    output->SetPoints(points);
+    output->SetPolys(polys);
+    if (hasColor)
+    {
+      output->GetPointData()->SetScalars(colors);
+    }
+  }
+  catch (const OFFError& e)
+  {
+    vtkErrorMacro(<< e.what());
+    output->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMIMeshOFFReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

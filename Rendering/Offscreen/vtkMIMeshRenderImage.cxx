@@ -1,0 +1,178 @@
+#include "vtkMIMeshRenderImage.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMIMeshOffscreenRenderWindow.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+vtkStandardNewMacro(vtkMIMeshRenderImage);
+
+//------------------------------------------------------------------------------
+vtkMIMeshRenderImage::vtkMIMeshRenderImage()
+  : Width(800)
+  , Height(600)
+  , Azimuth(30.0)
+  , Elevation(15.0)
+  , Color{ 0.82, 0.72, 0.58 }
+  , Background{ 1.0, 1.0, 1.0 }
+  , LineWidth(3.0)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkMIMeshRenderImage::~vtkMIMeshRenderImage() = default;
+
+int vtkMIMeshRenderImage::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  return 1;
+}
+
+vtkMIMeshOffscreenRenderWindow* vtkMIMeshRenderImage::GetRenderWindow()
+{
+  if (!this->Window)
+  {
+    this->Window = vtkSmartPointer<vtkMIMeshOffscreenRenderWindow>::New();
+  }
+  return this->Window;
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshRenderImage::RequestInformation(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->Width - 1, 0, this->Height - 1, 0, 0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_UNSIGNED_CHAR, 3);
+  return 1;
+}
+
+int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->LastError.clear();
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  const int n = inputVector[0]->GetNumberOfInformationObjects();
+  if (n == 0)
+  {
+    this->LastError = "No input to render.";
+    vtkErrorMacro(<< this->LastError);
+    return 0;
+  }
+
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(this->Background);
+  for (int i = 0; i < n; ++i)
+  {
+    vtkPolyData* input = vtkPolyData::GetData(inputVector[0], i);
+    if (!input || input->GetNumberOfPoints() == 0)
+    {
+      continue;
+    }
+    vtkNew<vtkPolyData> copy; // the mapper must not hold on to the pipeline's data
+    copy->ShallowCopy(input);
+    if (copy->GetNumberOfPolys() > 0 && !copy->GetPointData()->GetNormals())
+    {
+      // Smooth shading; no splitting, so points stay as they are.
+      vtkNew<vtkPolyDataNormals> normals;
+      normals->SetInputData(copy);
+      normals->SplittingOff();
+      normals->ConsistencyOff();
+      normals->Update();
+      copy->ShallowCopy(normals->GetOutput());
+    }
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(copy);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    auto* pointColors = vtkUnsignedCharArray::SafeDownCast(copy->GetPointData()->GetArray("Colors"));
+    auto* cellColors = vtkUnsignedCharArray::SafeDownCast(copy->GetCellData()->GetArray("Colors"));
+    if (pointColors || cellColors)
+    {
+      mapper->ScalarVisibilityOn();
+      mapper->SetColorModeToDirectScalars();
+      mapper->SetScalarModeToUsePointFieldData();
+      if (!pointColors)
+      {
+        mapper->SetScalarModeToUseCellFieldData();
+      }
+      mapper->SelectColorArray("Colors");
+    }
+    else
+    {
+      mapper->ScalarVisibilityOff();
+    }
+    const bool linesOnly = copy->GetNumberOfPolys() + copy->GetNumberOfStrips() == 0;
+    vtkProperty* property = actor->GetProperty();
+    if (linesOnly)
+    {
+      property->SetColor(0.1, 0.1, 0.1);
+      property->SetLineWidth(this->LineWidth);
+      property->LightingOff();
+    }
+    else
+    {
+      property->SetColor(this->Color);
+      property->SetSpecular(0.2);
+      property->SetSpecularPower(20.0);
+    }
+    renderer->AddActor(actor);
+  }
+
+  vtkCamera* camera = renderer->GetActiveCamera();
+  renderer->ResetCamera();
+  camera->Azimuth(this->Azimuth);
+  camera->Elevation(this->Elevation);
+  camera->OrthogonalizeViewUp();
+  renderer->ResetCamera();
+  camera->Zoom(1.3); // ResetCamera frames the bounding sphere, which leaves wide margins
+  renderer->ResetCameraClippingRange();
+
+  vtkMIMeshOffscreenRenderWindow* window = this->GetRenderWindow();
+  window->GetRenderers()->RemoveAllItems();
+  window->AddRenderer(renderer);
+  window->SetSize(this->Width, this->Height);
+  window->Render();
+  if (window->GetRenderFailed())
+  {
+    this->LastError = window->GetLastError();
+    vtkErrorMacro(<< this->LastError);
+    window->RemoveRenderer(renderer);
+    return 0;
+  }
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  output->ShallowCopy(grab->GetOutput());
+  window->RemoveRenderer(renderer);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMIMeshRenderImage::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
+  os << indent << "Azimuth, Elevation: " << this->Azimuth << ", " << this->Elevation << "\n";
+}

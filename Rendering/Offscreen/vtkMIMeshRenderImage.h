@@ -1,0 +1,95 @@
+/**
+ * @class   vtkMIMeshRenderImage
+ * @brief   renders surfaces offscreen into an image, as a pipeline stage
+ *
+ * Input port 0 takes one or more vtkPolyData (repeatable). Each becomes an actor: faces
+ * are shaded (with the RGB(A) point or cell scalars "Colors" when present, else Color),
+ * lines are drawn as dark tubes-width lines (LineWidth). The camera looks at the bounds of
+ * all inputs from the direction given by Azimuth and Elevation (degrees, from VTK's
+ * default view down -z with y up). The output is a Width x Height RGB vtkImageData,
+ * rendered through vtkMIMeshOffscreenRenderWindow (OSMesa, no X display needed); the window
+ * is kept between executions, so re-rendering with a new camera is cheap.
+ *
+ * If rendering is impossible (see vtkMIMeshOffscreenRenderWindow) the execution fails
+ * with that window's one error.
+ */
+#ifndef vtkMIMeshRenderImage_h
+#define vtkMIMeshRenderImage_h
+
+#include "vtkImageAlgorithm.h"
+#include "MIMeshRenderingOffscreenModule.h" // for export macro
+#include "vtkSmartPointer.h"                  // for the cached window
+
+#include <string> // for std::string
+
+class vtkMIMeshOffscreenRenderWindow;
+
+class MIMESHRENDERINGOFFSCREEN_EXPORT vtkMIMeshRenderImage : public vtkImageAlgorithm
+{
+public:
+  /// 800 x 600, azimuth 30, elevation 15, colour (0.82, 0.72, 0.58), white background,
+  /// line width 3.
+  static vtkMIMeshRenderImage* New();
+  vtkTypeMacro(vtkMIMeshRenderImage, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Image size in pixels (1 to 8192).
+  vtkSetClampMacro(Width, int, 1, 8192);
+  vtkGetMacro(Width, int);
+  vtkSetClampMacro(Height, int, 1, 8192);
+  vtkGetMacro(Height, int);
+  ///@}
+
+  ///@{
+  /// View direction, in degrees, applied to VTK's default camera (see the class doc).
+  vtkSetMacro(Azimuth, double);
+  vtkGetMacro(Azimuth, double);
+  vtkSetClampMacro(Elevation, double, -89.0, 89.0);
+  vtkGetMacro(Elevation, double);
+  ///@}
+
+  ///@{
+  /// Surface colour where an input has no "Colors" array, and the background colour.
+  vtkSetVector3Macro(Color, double);
+  vtkGetVector3Macro(Color, double);
+  vtkSetVector3Macro(Background, double);
+  vtkGetVector3Macro(Background, double);
+  ///@}
+
+  ///@{
+  /// Width of lines (curves) in pixels.
+  vtkSetClampMacro(LineWidth, double, 0.5, 20.0);
+  vtkGetMacro(LineWidth, double);
+  ///@}
+
+  /// The message of the last failed execution, or empty.
+  std::string GetLastError() const { return this->LastError; }
+
+  /// The window used (created on first execution), for its renderer string.
+  vtkMIMeshOffscreenRenderWindow* GetRenderWindow();
+
+protected:
+  vtkMIMeshRenderImage();
+  ~vtkMIMeshRenderImage() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Width;
+  int Height;
+  double Azimuth;
+  double Elevation;
+  double Color[3];
+  double Background[3];
+  double LineWidth;
+  std::string LastError;
+  vtkSmartPointer<vtkMIMeshOffscreenRenderWindow> Window;
+
+private:
+  vtkMIMeshRenderImage(const vtkMIMeshRenderImage&) = delete;
+  void operator=(const vtkMIMeshRenderImage&) = delete;
+};
+
+#endif
