@@ -6,6 +6,7 @@
 #include "vtkMIMeshRenderImage.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -79,6 +80,8 @@ int RunCheck(const CheckOptions& options)
     check->RequireMorphableOff(); // report every mesh; the exit status says which failed
     check->SetMeshName(file.c_str());
     check->SetInputConnection(reader->GetOutputPort());
+    vtkNew<vtkCallbackCommand> quiet; // the report line below carries the warnings
+    check->AddObserver(vtkCommand::WarningEvent, quiet);
     check->Update();
     nlohmann::json entry = { { "file", file } };
     if (!reader->GetLastError().empty())

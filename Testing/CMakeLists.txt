@@ -1,1 +1,56 @@
+# Every test is registered in ctest here (not in the modules' own Testing/ folders, which
+# vtk_module_build could skip silently). C++: GoogleTest, one ctest entry per test case.
+# Python: pytest, one ctest entry per test file, run with DISPLAY unset.
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(MIMESH_TEST_OUTPUT "${CMAKE_BINARY_DIR}/Testing/Output")
+file(MAKE_DIRECTORY "${MIMESH_TEST_OUTPUT}")
+
+add_library(mimesh_test_support STATIC Cxx/TestSupport.cxx Cxx/TestMain.cxx)
+target_include_directories(mimesh_test_support PUBLIC Cxx)
+target_link_libraries(mimesh_test_support PUBLIC GTest::gtest VTK::CommonCore VTK::CommonDataModel
+  PRIVATE mimesh_warnings)
+target_compile_definitions(mimesh_test_support PUBLIC
+  MIMESH_MESH_DIR="${MIMESH_MESH_DIR}"
+  MIMESH_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/Data"
+  MIMESH_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline"
+  MIMESH_TEST_OUTPUT="${MIMESH_TEST_OUTPUT}")
+
+function(mimesh_add_gtest name)
+  cmake_parse_arguments(arg "OFFSCREEN" "" "SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  if(arg_OFFSCREEN)
+    mimesh_link_offscreen(${name})
+  endif()
+  target_link_libraries(${name} PRIVATE mimesh_test_support ${arg_LIBRARIES} mimesh_warnings)
+  if(arg_OFFSCREEN)
+    vtk_module_autoinit(TARGETS ${name} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST TEST_PREFIX "cxx." PROPERTIES LABELS cxx)
+endfunction()
+
+mimesh_add_gtest(TestMeshReaders SOURCES Cxx/TestMeshReaders.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+mimesh_add_gtest(TestMeshCheck SOURCES Cxx/TestMeshCheck.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::IOImage)
+
+# Python suites: one ctest entry per file; pytest's own summary appears in the log.
+file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+foreach(t IN LISTS mimesh_python_tests)
+  get_filename_component(n "${t}" NAME_WE)
+  add_test(NAME python.${n}
+    COMMAND env -u DISPLAY
+      "PYTHONPATH=${MIMESH_PYTHONPATH}"
+      "MIMESH_BUILD_DIR=${CMAKE_BINARY_DIR}"
+      "MIMESH_MESH_DIR=${MIMESH_MESH_DIR}"
+      "MIMESH_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/Data"
+      "MIMESH_TEST_OUTPUT=${MIMESH_TEST_OUTPUT}"
+      /usr/bin/python3 -m pytest -q -p no:cacheprovider "${t}")
+  set_tests_properties(python.${n} PROPERTIES LABELS python)
+endforeach()

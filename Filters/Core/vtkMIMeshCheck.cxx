@@ -226,14 +226,11 @@ vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeom
       }
       else if (firstFan[v] != root)
       {
-        // Count distinct roots: mark by re-pointing firstFan only for the count's sake is
-        // not enough with >2 fans, so collect below for the rare non-manifold vertex.
-        fanCount[v] = -1;
+        fanCount[v] = -1; // more than one fan: counted exactly below (rare)
       }
     }
   }
   vtkIdType usedPoints = 0;
-  std::vector<std::vector<vtkIdType>> rootsAt; // only for non-manifold vertices
   for (vtkIdType v = 0; v < r.Points; ++v)
   {
     if (firstFan[v] == -1)
@@ -307,7 +304,11 @@ vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeom
     std::sort(order.begin(), order.end(), [&xyz](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b]; });
     for (vtkIdType i = 1; i < r.Points; ++i)
     {
-      r.DuplicatePoints += xyz[order[i]] == xyz[order[i - 1]] ? 1 : 0;
+      if (xyz[order[i]] == xyz[order[i - 1]] && r.DuplicatePoints++ == 0)
+      {
+        r.FirstDuplicatePoint = "vertices " + std::to_string(std::min(order[i], order[i - 1])) +
+          " and " + std::to_string(std::max(order[i], order[i - 1]));
+      }
     }
   }
   return r;
@@ -382,7 +383,7 @@ std::string vtkMIMeshCheck::Result::Warnings() const
   if (this->DuplicatePoints > 0)
   {
     w.push_back(Plural(this->DuplicatePoints, "duplicate vertex", "duplicate vertices") +
-      " (same coordinates as another)");
+      " (first: " + this->FirstDuplicatePoint + " at the same position)");
   }
   if (this->UnusedPoints > 0)
   {

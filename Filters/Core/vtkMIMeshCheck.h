@@ -78,7 +78,7 @@ public:
     vtkIdType UnusedPoints = 0;
     /// One example of each defect, for messages ("edge 3-7 in 3 faces").
     std::string FirstNonManifoldEdge, FirstNonManifoldVertex, FirstBoundaryEdge;
-    std::string FirstMisorientedEdge, FirstDegenerateFace, FirstUnusedPoint;
+    std::string FirstMisorientedEdge, FirstDegenerateFace, FirstUnusedPoint, FirstDuplicatePoint;
 
     /// True when the method can take the mesh (see RequireMorphable).
     bool IsMorphable() const;

@@ -1,0 +1,221 @@
+// Readers on real meshes (counts pinned) and every OFF parse error (message checked).
+#include "TestSupport.h"
+
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshOFFReader.h"
+#include "vtkMIMeshReader.h"
+
+#include "vtkCellArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSTLWriter.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace mimesh_test;
+
+namespace
+{
+struct Counts
+{
+  const char* Name;
+  vtkIdType Points;
+  vtkIdType Faces;
+};
+
+// Vertex and face counts as the files' headers give them (shared/notes/data.md).
+const Counts RealMeshes[] = { { "cow", 2904, 5804 }, { "bull", 6200, 12396 },
+  { "triceratops", 2832, 5660 }, { "homer", 4930, 9856 }, { "hand", 1197, 2390 },
+  { "cactus", 620, 1236 }, { "elephant", 2775, 5558 }, { "elk", 1645, 3290 },
+  { "mushroom", 2337, 4608 }, { "pig", 468, 891 } };
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& file, std::string* error = nullptr)
+{
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(file.c_str());
+  MessageCollector messages(reader);
+  reader->Update();
+  if (error)
+  {
+    *error = reader->GetLastError();
+    EXPECT_EQ(messages.Errors.size(), error->empty() ? 0u : 1u) << "one error per failure";
+  }
+  return reader->GetOutput();
+}
+} // namespace
+
+TEST(MeshReaders, OFFCountsOnEveryRealMesh)
+{
+  for (const auto& m : RealMeshes)
+  {
+    std::string error;
+    auto mesh = Read(Mesh(m.Name), &error);
+    EXPECT_EQ(error, "") << m.Name;
+    EXPECT_EQ(mesh->GetNumberOfPoints(), m.Points) << m.Name;
+    EXPECT_EQ(mesh->GetNumberOfPolys(), m.Faces) << m.Name;
+    auto* source = vtkStringArray::SafeDownCast(
+      mesh->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    ASSERT_NE(source, nullptr) << m.Name;
+    EXPECT_EQ(source->GetValue(0), Mesh(m.Name));
+  }
+}
+
+TEST(MeshReaders, COFFColours)
+{
+  auto mesh = Read(Mesh("cactus"));
+  auto* colors = vtkUnsignedCharArray::SafeDownCast(mesh->GetPointData()->GetScalars());
+  ASSERT_NE(colors, nullptr);
+  EXPECT_STREQ(colors->GetName(), "Colors");
+  EXPECT_EQ(colors->GetNumberOfComponents(), 4);
+  EXPECT_EQ(colors->GetNumberOfTuples(), 620);
+  unsigned char rgba[4];
+  colors->GetTypedTuple(0, rgba);
+  EXPECT_EQ(rgba[0], 192);
+  EXPECT_EQ(rgba[3], 255);
+}
+
+TEST(MeshReaders, OFFCoordinatesAndLastFace)
+{
+  auto mesh = Read(Mesh("cow"));
+  double p[3];
+  mesh->GetPoint(0, p);
+  EXPECT_DOUBLE_EQ(p[0], 0.281526);
+  EXPECT_DOUBLE_EQ(p[1], 0.266379);
+  EXPECT_DOUBLE_EQ(p[2], -1.55991e-008);
+  vtkIdType n;
+  const vtkIdType* ids;
+  mesh->GetPolys()->GetCellAtId(5803, n, ids); // the file's last line: "3  961 970 966"
+  ASSERT_EQ(n, 3);
+  EXPECT_EQ(ids[0], 961);
+  EXPECT_EQ(ids[1], 970);
+  EXPECT_EQ(ids[2], 966);
+}
+
+TEST(MeshReaders, EveryFormatByExtension)
+{
+  const std::string dir = ScratchDirectory();
+  auto cow = Read(Mesh("cow"));
+  {
+    vtkNew<vtkOBJWriter> w;
+    w->SetInputData(cow);
+    w->SetFileName((dir + "/cow.obj").c_str());
+    ASSERT_EQ(w->Write(), 1);
+  }
+  {
+    vtkNew<vtkPLYWriter> w;
+    w->SetInputData(cow);
+    w->SetFileName((dir + "/cow.ply").c_str());
+    ASSERT_EQ(w->Write(), 1);
+    // Extensions are case-insensitive.
+    std::filesystem::rename(dir + "/cow.ply", dir + "/cow.PLY");
+  }
+  {
+    vtkNew<vtkSTLWriter> w;
+    w->SetInputData(cow);
+    w->SetFileName((dir + "/cow.stl").c_str());
+    ASSERT_EQ(w->Write(), 1);
+  }
+  {
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetInputData(cow);
+    w->SetFileName((dir + "/cow.vtp").c_str());
+    ASSERT_EQ(w->Write(), 1);
+  }
+  for (const char* ext : { "obj", "PLY", "vtp" })
+  {
+    std::string error;
+    auto mesh = Read(dir + "/cow." + ext, &error);
+    EXPECT_EQ(error, "") << ext;
+    ASSERT_EQ(mesh->GetNumberOfPoints(), 2904) << ext;
+    EXPECT_EQ(mesh->GetNumberOfPolys(), 5804) << ext;
+    double p[3];
+    mesh->GetPoint(961, p);
+    double q[3];
+    cow->GetPoint(961, q);
+    EXPECT_NEAR(p[0], q[0], 1e-6) << ext << ": vertex ids are kept";
+  }
+  // STL stores triangles only; its points are merged, so cow's one duplicate vertex
+  // (44 and 2903 at the same position) becomes one.
+  std::string error;
+  auto stl = Read(dir + "/cow.stl", &error);
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(stl->GetNumberOfPoints(), 2903);
+  EXPECT_EQ(stl->GetNumberOfPolys(), 5804);
+}
+
+TEST(MeshReaders, RefusesUnknownExtensionAndMissingFile)
+{
+  std::string error;
+  auto mesh = Read("/nonexistent/dir/cow.off", &error);
+  EXPECT_EQ(error, "/nonexistent/dir/cow.off: cannot open the file");
+  EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
+  Read(TestData("Meshes/README.md"), &error);
+  EXPECT_EQ(error,
+    TestData("Meshes/README.md") + ": unknown mesh format 'md', expected .off, .obj, .ply, .stl or .vtp");
+}
+
+TEST(MeshReaders, OFFErrorsNameFileLineAndElement)
+{
+  const std::string dir = ScratchDirectory();
+  struct Case
+  {
+    const char* Text;
+    const char* Message; // after "<file>: "
+  };
+  const Case cases[] = {
+    { "", "empty file, expected an OFF header" },
+    { "PLY\n3 1 0\n", "line 1: expected the keyword OFF (or COFF, NOFF, STOFF), found 'PLY'" },
+    { "4OFF\n", "line 1: the OFF variant '4OFF' is not supported (4OFF and nOFF are not 3D surfaces)" },
+    { "OFF BINARY\n", "line 1: binary OFF is not supported" },
+    { "OFF\n", "line 1: the file ends before the vertex and face counts" },
+    { "OFF\nthree 1 0\n", "line 2: expected the counts 'vertices faces edges'" },
+    { "OFF\n-3 1 0\n", "line 2: counts of -3 vertices and 1 faces are impossible for a file of 11 bytes" },
+    { "OFF\n999999999 1 0\n0 0 0\n",
+      "line 2: counts of 999999999 vertices and 1 faces are impossible for a file of 24 bytes" },
+    { "OFF\n3 1 0\n0 0 0\n1 0 0\n", "the file ends after 2 of 3 vertices" },
+    { "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1 needs three finite coordinates" },
+    { "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1 needs three finite coordinates" },
+    { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n", "the file ends after 0 of 1 faces" },
+    { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+      "line 6: face 0 needs a vertex count of at least 3 and that many ids" },
+    { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+      "line 6: face 0 refers to vertex 7, but the file has 3 vertices" },
+    { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 x\n",
+      "line 6: face 0 has a vertex id that is not an integer: 'x'" },
+    { "COFF\n3 1 0\n0 0 0 255\n1 0 0 1 2 3\n0 1 0 1 2 3\n3 0 1 2\n",
+      "line 3: vertex 0 needs a colour of 3 or 4 values" },
+  };
+  int i = 0;
+  for (const auto& c : cases)
+  {
+    const std::string file = dir + "/bad" + std::to_string(i++) + ".off";
+    WriteText(file, c.Text);
+    std::string error;
+    auto mesh = Read(file, &error);
+    EXPECT_EQ(error, file + ": " + c.Message) << "input:\n" << c.Text;
+    EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
+  }
+}
+
+TEST(MeshReaders, OFFAcceptsCommentsCountsOnHeaderLineAndPolygons)
+{
+  const std::string dir = ScratchDirectory();
+  const std::string file = dir + "/square.off";
+  WriteText(file, "# a comment before the header\nOFF 4 1 4 # counts on the header line\n"
+                  "0 0 0\n1 0 0 # a comment\n\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  std::string error;
+  auto mesh = Read(file, &error);
+  EXPECT_EQ(error, "");
+  EXPECT_EQ(mesh->GetNumberOfPoints(), 4);
+  ASSERT_EQ(mesh->GetNumberOfPolys(), 1);
+  EXPECT_EQ(mesh->GetPolys()->GetCellSize(0), 4);
+}

@@ -1,0 +1,192 @@
+// Offscreen rendering through OSMesa with no DISPLAY (TestMain unsets it), the image
+// regression helper, and the atomic PNG writer.
+#include "TestSupport.h"
+
+#include "vtkMIMeshImageCompare.h"
+#include "vtkMIMeshOffscreenRenderWindow.h"
+#include "vtkMIMeshPNGWriter.h"
+#include "vtkMIMeshReader.h"
+#include "vtkMIMeshRenderImage.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+using namespace mimesh_test;
+
+namespace
+{
+// Counts what reaches the output window: nothing should, in a successful render.
+class CountingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CountingOutputWindow* New();
+  vtkTypeMacro(CountingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char* text) override { this->Texts.emplace_back(text ? text : ""); }
+  std::vector<std::string> Texts;
+};
+vtkStandardNewMacro(CountingOutputWindow);
+
+vtkSmartPointer<vtkImageData> RenderCow(vtkMIMeshRenderImage* render, int w = 400, int h = 300)
+{
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(Mesh("cow").c_str());
+  render->SetInputConnection(reader->GetOutputPort());
+  render->SetWidth(w);
+  render->SetHeight(h);
+  render->Update();
+  vtkNew<vtkImageData> copy;
+  copy->DeepCopy(render->GetOutput());
+  return vtkSmartPointer<vtkImageData>(copy);
+}
+
+double NonBackgroundFraction(vtkImageData* image)
+{
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  vtkIdType n = 0;
+  for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+  {
+    n += (pixels->GetTypedComponent(i, 0) < 250 || pixels->GetTypedComponent(i, 2) < 250) ? 1 : 0;
+  }
+  return double(n) / double(pixels->GetNumberOfTuples());
+}
+} // namespace
+
+TEST(Rendering, CowMatchesBaselineWithoutDisplay)
+{
+  ASSERT_EQ(std::getenv("DISPLAY"), nullptr);
+  vtkNew<CountingOutputWindow> output;
+  vtkOutputWindow::SetInstance(output);
+  vtkNew<vtkMIMeshRenderImage> render;
+  auto image = RenderCow(render);
+  vtkOutputWindow::SetInstance(nullptr);
+  EXPECT_EQ(render->GetLastError(), "");
+  EXPECT_TRUE(output->Texts.empty()) << "no GLEW/GLX message reaches the user: " << output->Texts[0];
+  EXPECT_NE(render->GetRenderWindow()->GetRendererString().find("llvmpipe"), std::string::npos)
+    << render->GetRenderWindow()->GetRendererString();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 400);
+  EXPECT_EQ(dims[1], 300);
+  // A cow, not a blank image: between 10% and 60% of the pixels are not background.
+  const double covered = NonBackgroundFraction(image);
+  EXPECT_GT(covered, 0.10);
+  EXPECT_LT(covered, 0.60);
+
+  vtkNew<vtkMIMeshImageCompare> compare;
+  compare->SetBaselineDirectory(MIMESH_BASELINE_DIR);
+  compare->SetOutputDirectory(ScratchDirectory().c_str());
+  EXPECT_EQ(compare->Compare(image, "cow"), 1) << compare->GetMessage();
+  std::cout << compare->GetMessage() << "\n";
+}
+
+TEST(Rendering, ReRenderingAtAnotherSize)
+{
+  vtkNew<vtkMIMeshRenderImage> render;
+  RenderCow(render, 200, 100);
+  auto image = RenderCow(render, 320, 240);
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 320);
+  EXPECT_EQ(dims[1], 240);
+  EXPECT_GT(NonBackgroundFraction(image), 0.10);
+}
+
+TEST(Rendering, ImageCompareFindsChangesAndWritesTheDifference)
+{
+  vtkNew<vtkMIMeshRenderImage> render;
+  auto image = RenderCow(render);
+  const std::string dir = ScratchDirectory();
+  vtkNew<vtkMIMeshImageCompare> compare;
+  compare->SetBaselineDirectory(MIMESH_BASELINE_DIR);
+  compare->SetOutputDirectory(dir.c_str());
+
+  // One changed pixel passes (it is under the threshold) but is measured.
+  vtkNew<vtkImageData> one;
+  one->DeepCopy(image);
+  auto* p = vtkUnsignedCharArray::SafeDownCast(one->GetPointData()->GetScalars());
+  p->SetTypedComponent(1000, 0, static_cast<unsigned char>(255 - p->GetTypedComponent(1000, 0)));
+  p->SetTypedComponent(1000, 1, static_cast<unsigned char>(255 - p->GetTypedComponent(1000, 1)));
+  EXPECT_EQ(compare->Compare(one, "cow"), 1) << compare->GetMessage();
+
+  // A black band over 5% of the image fails, and both images are written.
+  vtkNew<vtkImageData> band;
+  band->DeepCopy(image);
+  auto* q = vtkUnsignedCharArray::SafeDownCast(band->GetPointData()->GetScalars());
+  for (vtkIdType i = 0; i < q->GetNumberOfTuples() / 20; ++i)
+  {
+    const vtkIdType at = q->GetNumberOfTuples() / 2 + i;
+    for (int c = 0; c < 3; ++c)
+    {
+      q->SetTypedComponent(at, c, 0);
+    }
+  }
+  EXPECT_EQ(compare->Compare(band, "cow"), 0);
+  EXPECT_GT(compare->GetDifferingFraction(), 0.01);
+  EXPECT_EQ(compare->GetMaximumDifference(), 255);
+  EXPECT_NE(compare->GetMessage().find("FAIL; rendered image " + dir + "/cow.png, difference image " + dir +
+              "/cow.diff.png"),
+    std::string::npos)
+    << compare->GetMessage();
+  EXPECT_TRUE(Exists(dir + "/cow.png"));
+  EXPECT_TRUE(Exists(dir + "/cow.diff.png"));
+
+  // Another size fails with both sizes named; a missing baseline says how to make one.
+  auto small = RenderCow(render, 200, 150);
+  EXPECT_EQ(compare->Compare(small, "cow"), 0);
+  EXPECT_NE(compare->GetMessage().find("the rendering is 200x150, the baseline"), std::string::npos)
+    << compare->GetMessage();
+  EXPECT_EQ(compare->Compare(image, "no_such_baseline"), 0);
+  EXPECT_NE(compare->GetMessage().find("MIMESH_UPDATE_BASELINES=1"), std::string::npos);
+}
+
+TEST(Rendering, PNGWriterWritesWholeFilesOrNothing)
+{
+  vtkNew<vtkMIMeshRenderImage> render;
+  auto image = RenderCow(render, 64, 48);
+  const std::string dir = ScratchDirectory();
+  vtkNew<vtkMIMeshPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName((dir + "/cow.png").c_str());
+  ASSERT_EQ(writer->Write(), 1) << writer->GetLastError();
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName((dir + "/cow.png").c_str());
+  reader->Update();
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 64);
+  EXPECT_EQ(dims[1], 48);
+
+  writer->SetFileName((dir + "/no/such/dir/cow.png").c_str());
+  MessageCollector messages(writer);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_EQ(writer->GetLastError(), dir + "/no/such/dir/cow.png: cannot write the file");
+  EXPECT_EQ(messages.Errors.size(), 1u);
+}
+
+TEST(Rendering, FailsCleanlyWithoutInputMesh)
+{
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName("/nonexistent/cow.off");
+  vtkNew<vtkMIMeshRenderImage> render;
+  render->SetInputConnection(reader->GetOutputPort());
+  const std::string dir = ScratchDirectory();
+  vtkNew<vtkMIMeshPNGWriter> writer;
+  writer->SetInputConnection(render->GetOutputPort());
+  writer->SetFileName((dir + "/cow.png").c_str());
+  MessageCollector readerMessages(reader);
+  MessageCollector renderMessages(render);
+  MessageCollector writerMessages(writer);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_FALSE(Exists(dir + "/cow.png"));
+  ASSERT_EQ(readerMessages.Errors.size(), 1u);
+  EXPECT_EQ(readerMessages.Errors[0], "/nonexistent/cow.off: cannot open the file");
+}

@@ -1,0 +1,111 @@
+#include "TestSupport.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkExecutive.h"
+#include "vtkSmartPointer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace mimesh_test
+{
+std::string Mesh(const std::string& name)
+{
+  return std::string(MIMESH_MESH_DIR) + "/" + name + ".off";
+}
+
+std::string TestData(const std::string& relative)
+{
+  return std::string(MIMESH_TEST_DATA) + "/" + relative;
+}
+
+std::string ScratchDirectory()
+{
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(MIMESH_TEST_OUTPUT) /
+    (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir.string();
+}
+
+void WriteText(const std::string& path, const std::string& text)
+{
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+bool Exists(const std::string& path)
+{
+  return fs::exists(path);
+}
+}
+
+namespace mimesh_test
+{
+struct MessageCollector::Listener
+{
+  vtkSmartPointer<vtkObject> Object;
+  unsigned long ErrorTag = 0, WarningTag = 0;
+  vtkSmartPointer<vtkCallbackCommand> Command;
+};
+
+namespace
+{
+void Collect(vtkObject* caller, unsigned long event, void* clientData, void* callData)
+{
+  auto* collector = static_cast<MessageCollector*>(clientData);
+  const bool fromExecutive = vtkExecutive::SafeDownCast(caller) != nullptr;
+  std::string text = callData ? static_cast<const char*>(callData) : "";
+  const auto colon = text.find("): ");
+  if (colon != std::string::npos)
+  {
+    text = text.substr(colon + 3);
+  }
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  if (fromExecutive)
+  {
+    collector->Pipeline.push_back(text);
+    return;
+  }
+  (event == vtkCommand::ErrorEvent ? collector->Errors : collector->Warnings).push_back(text);
+}
+}
+
+MessageCollector::MessageCollector(vtkObject* object)
+{
+  std::vector<vtkObject*> objects{ object };
+  if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+  {
+    objects.push_back(algorithm->GetExecutive());
+  }
+  for (vtkObject* o : objects)
+  {
+    auto* l = new Listener;
+    l->Object = o;
+    l->Command = vtkSmartPointer<vtkCallbackCommand>::New();
+    l->Command->SetCallback(Collect);
+    l->Command->SetClientData(this);
+    l->ErrorTag = o->AddObserver(vtkCommand::ErrorEvent, l->Command);
+    l->WarningTag = o->AddObserver(vtkCommand::WarningEvent, l->Command);
+    this->Listeners.push_back(l);
+  }
+}
+
+MessageCollector::~MessageCollector()
+{
+  for (Listener* l : this->Listeners)
+  {
+    l->Object->RemoveObserver(l->ErrorTag);
+    l->Object->RemoveObserver(l->WarningTag);
+    delete l;
+  }
+}
+}

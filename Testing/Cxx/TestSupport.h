@@ -1,0 +1,40 @@
+// Shared helpers of the C++ test suites: paths to the data and small file utilities.
+#ifndef TestSupport_h
+#define TestSupport_h
+
+#include <string>
+#include <vector>
+
+class vtkObject;
+
+namespace mimesh_test
+{
+/// A mesh extracted from libcgal-demo at configure time: Mesh("cow") -> .../cow.off.
+std::string Mesh(const std::string& name);
+/// A file under Testing/Data.
+std::string TestData(const std::string& relative);
+/// A fresh, empty directory under the test output directory, named after the running test.
+std::string ScratchDirectory();
+/// Writes `text` to `path`, replacing it.
+void WriteText(const std::string& path, const std::string& text);
+/// True when `path` exists.
+bool Exists(const std::string& path);
+
+/// Collects the error and warning messages an object raises, instead of printing them.
+class MessageCollector
+{
+public:
+  /// Listens to `object` (and its executive, if an algorithm) until destroyed.
+  explicit MessageCollector(vtkObject* object);
+  ~MessageCollector();
+  std::vector<std::string> Errors;   ///< the object's own
+  std::vector<std::string> Warnings; ///< the object's own
+  std::vector<std::string> Pipeline; ///< its executive's ("returned failure for request")
+
+private:
+  struct Listener;
+  std::vector<Listener*> Listeners;
+};
+}
+
+#endif

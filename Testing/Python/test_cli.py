@@ -1,0 +1,128 @@
+"""The mimesh command line: exit statuses, messages, and files written whole or not at all."""
+import json
+import os
+import struct
+import subprocess
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def mimesh(build_dir):
+    exe = build_dir / "bin" / "mimesh"
+    assert exe.exists()
+
+    def run(*args):
+        return subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True, timeout=300)
+
+    return run
+
+
+def png_size(path):
+    with open(path, "rb") as f:
+        head = f.read(24)
+    assert head[:8] == b"\x89PNG\r\n\x1a\n"
+    return struct.unpack(">II", head[16:24])
+
+
+GOOD = ["cow", "bull", "triceratops", "homer", "hand", "cactus"]
+REFUSED = {
+    "elephant": "elephant.off: genus 3, the method needs genus 0",
+    "elk": "elk.off: genus 1, the method needs genus 0",
+    "mushroom": "mushroom.off: 64 boundary edges in 1 loop (first: edge 137-2048), the method needs a closed surface",
+    "pig": "pig.off: 55 boundary edges in 7 loops (first: edge 0-2), the method needs a closed surface",
+}
+
+
+def test_check_good_meshes(mimesh, mesh_dir):
+    r = mimesh("check", *[mesh_dir / f"{m}.off" for m in GOOD])
+    assert r.returncode == 0, r.stdout + r.stderr
+    lines = r.stdout.splitlines()
+    assert len(lines) == len(GOOD)
+    for m, line in zip(GOOD, lines):
+        assert line.startswith(f"{mesh_dir / m}.off: ok: ")
+        assert line.endswith("genus 0") or "warning" in line
+    assert r.stderr == ""
+
+
+@pytest.mark.parametrize("name", sorted(REFUSED))
+def test_check_refuses(mimesh, mesh_dir, name):
+    r = mimesh("check", mesh_dir / f"{name}.off")
+    assert r.returncode == 1
+    assert r.stdout == f"{mesh_dir}/{REFUSED[name]}\n"
+
+
+def test_check_one_bad_mesh_fails_the_whole_call(mimesh, mesh_dir, test_data):
+    r = mimesh("check", mesh_dir / "cow.off", test_data / "Meshes" / "bowtie_vertex.off")
+    assert r.returncode == 1
+    assert len(r.stdout.splitlines()) == 2
+    assert "non-manifold vertex (first: vertex 0, where 2 fans of faces meet)" in r.stdout
+
+
+def test_check_json(mimesh, mesh_dir):
+    r = mimesh("check", "--json", mesh_dir / "elk.off", mesh_dir / "hand.off")
+    assert r.returncode == 1
+    data = json.loads(r.stdout)
+    assert [d["ok"] for d in data] == [False, True]
+    assert data[0]["genus"] == 1 and data[0]["euler_characteristic"] == 0
+    assert data[1]["vertices"] == 1197 and data[1]["triangles"] == 2390
+
+
+def test_check_missing_and_unknown_files(mimesh, scratch):
+    r = mimesh("check", scratch / "none.off", scratch / "x.xyz")
+    assert r.returncode == 1
+    assert r.stderr.splitlines() == [
+        f"mimesh: error: {scratch}/none.off: cannot open the file",
+        f"mimesh: error: {scratch}/x.xyz: unknown mesh format 'xyz', expected .off, .obj, .ply, .stl or .vtp",
+    ]
+
+
+def test_render_cow_without_display(mimesh, mesh_dir, scratch):
+    assert "DISPLAY" not in os.environ
+    out = scratch / "cow.png"
+    r = mimesh("render", mesh_dir / "cow.off", "-o", out, "--size", "320x200")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith(f"wrote {out} (320x200, llvmpipe")
+    assert r.stderr == "", "no GLEW or GLX message"
+    assert png_size(out) == (320, 200)
+    assert not list(scratch.glob("*.tmp.*"))
+
+
+def test_render_json(mimesh, mesh_dir, scratch):
+    r = mimesh("render", mesh_dir / "hand.off", "-o", scratch / "hand.png", "--json")
+    assert r.returncode == 0
+    data = json.loads(r.stdout)
+    assert data["width"] == 800 and data["height"] == 600
+    assert "llvmpipe" in data["renderer"]
+
+
+@pytest.mark.parametrize("size", ["10", "0x10", "800x", "99999x10", "axb"])
+def test_render_refuses_bad_sizes(mimesh, mesh_dir, scratch, size):
+    out = scratch / "x.png"
+    r = mimesh("render", mesh_dir / "cow.off", "-o", out, "--size", size)
+    assert r.returncode == 2
+    assert f"--size '{size}' must be WIDTHxHEIGHT" in r.stderr
+    assert not out.exists()
+
+
+def test_render_missing_mesh_writes_nothing(mimesh, scratch):
+    out = scratch / "x.png"
+    r = mimesh("render", scratch / "none.off", "-o", out)
+    assert r.returncode == 1
+    assert r.stderr.splitlines()[0] == f"mimesh: error: {scratch}/none.off: cannot open the file"
+    assert not out.exists()
+    assert not list(scratch.glob("*"))
+
+
+def test_render_into_missing_directory(mimesh, mesh_dir, scratch):
+    out = scratch / "no" / "dir" / "x.png"
+    r = mimesh("render", mesh_dir / "cow.off", "-o", out)
+    assert r.returncode == 1
+    assert f"mimesh: error: {out}: cannot write the file" in r.stderr
+
+
+def test_usage_errors(mimesh):
+    assert mimesh().returncode != 0
+    assert mimesh("frobnicate").returncode != 0
+    r = mimesh("--version")
+    assert r.returncode == 0 and "mimesh" in r.stdout
