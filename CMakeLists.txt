@@ -40,6 +40,8 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED) # tests and benchmarks: exact geodesics and parameterizations as oracles
 
 # Warnings apply to this project's own targets only (never pushed onto consumers).
 add_library(mimesh_warnings INTERFACE)

@@ -36,6 +36,36 @@ public:
   static const char* PositionInput() { return "mimesh.PositionInput"; }
   ///@}
 
+  ///@{
+  /// Patch partition of input S^k (paper section 3.2), as vtkMIMeshPatchPartition writes it.
+  /// The cut mesh keeps S^k's vertices first, with their ids; vertices made where a curve
+  /// crosses an edge or face come after them.
+  /// Cell data, vtkIdTypeArray: the patch of each triangle = the id of its base face.
+  static const char* PatchId() { return "mimesh.PatchId"; }
+  /// Point data, vtkIdTypeArray: the base vertex a point is the corner of, or -1.
+  static const char* CornerId() { return "mimesh.CornerId"; }
+  /// Point data, vtkIdTypeArray: the base edge (vtkMIMeshBaseTopology numbering) whose curve
+  /// passes through a point that is not a corner, or -1.
+  static const char* CurveId() { return "mimesh.CurveId"; }
+  /// Cell data of the curves output (polylines), vtkIdTypeArray: the base edge of a curve.
+  static const char* BaseEdgeId() { return "mimesh.BaseEdgeId"; }
+  /// Field data, vtkIntArray (1 value): which input k (0-based) a partition belongs to.
+  static const char* InputIndex() { return "mimesh.InputIndex"; }
+  ///@}
+
+  ///@{
+  /// Parameterization (paper eq. (1)), as vtkMIMeshParameterize writes it: every point of
+  /// the cut mesh is mapped to a point of the base mesh M^0, given as a base face and
+  /// barycentric coordinates (u, v) on it: p = (1 - u - v) c0 + u c1 + v c2 for the face's
+  /// corners (c0, c1, c2) in the base mesh's order. Points on a curve lie on the base edge
+  /// (weight 0 on the third corner) and corners on the corner, so the same point is
+  /// expressed exactly in every base face around it.
+  /// Point data, vtkIdTypeArray: the base face.
+  static const char* BaseFace() { return "mimesh.BaseFace"; }
+  /// Point data, vtkDoubleArray with 2 components: (u, v) on that base face.
+  static const char* BaseCoordinates() { return "mimesh.BaseCoordinates"; }
+  ///@}
+
 protected:
   vtkMIMeshArrayNames() = default;
   ~vtkMIMeshArrayNames() override = default;

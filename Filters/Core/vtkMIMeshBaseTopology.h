@@ -1,0 +1,70 @@
+/**
+ * @class   vtkMIMeshBaseTopology
+ * @brief   the combinatorics of a base interpolation mesh that every stage agrees on
+ *
+ * Base edges are numbered by sorting their (smaller, larger) vertex pairs: edge e joins
+ * Edge(e) = (a, b) with a < b. Each base face lists its corners in the file's order and its
+ * three edges, edge i joining corner i and corner (i + 1) % 3. Around each base vertex the
+ * neighbours are listed in counter-clockwise order as seen from outside (the order the
+ * consistently oriented triangles imply), the order the partition's curves must keep at a
+ * corner. Build() expects a valid base mesh (vtkMIMeshBaseMeshReader checked it).
+ */
+#ifndef vtkMIMeshBaseTopology_h
+#define vtkMIMeshBaseTopology_h
+
+#include "MIMeshFiltersCoreModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <array>   // for std::array
+#include <string>  // for std::string
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
+
+class vtkPolyData;
+
+class MIMESHFILTERSCORE_EXPORT vtkMIMeshBaseTopology : public vtkObject
+{
+public:
+  static vtkMIMeshBaseTopology* New();
+  vtkTypeMacro(vtkMIMeshBaseTopology, vtkObject);
+
+  /// Reads the triangles of `base`; false (and GetLastError) when it is not a closed,
+  /// consistently oriented manifold triangle mesh.
+  bool Build(vtkPolyData* base);
+  std::string GetLastError() const { return this->LastError; }
+
+  vtkIdType GetNumberOfVertices() const { return this->NumberOfVertices; }
+  vtkIdType GetNumberOfEdges() const { return static_cast<vtkIdType>(this->EdgeList.size()); }
+  vtkIdType GetNumberOfFaces() const { return static_cast<vtkIdType>(this->Faces.size()); }
+
+  /// The two vertices of edge e, smaller first.
+  std::pair<vtkIdType, vtkIdType> Edge(vtkIdType e) const { return this->EdgeList[e]; }
+  /// The edge joining a and b, or -1.
+  vtkIdType FindEdge(vtkIdType a, vtkIdType b) const;
+  /// Corners of face f in the mesh's order.
+  const std::array<vtkIdType, 3>& Face(vtkIdType f) const { return this->Faces[f]; }
+  /// Edge i of face f joins Face(f)[i] and Face(f)[(i + 1) % 3].
+  const std::array<vtkIdType, 3>& FaceEdges(vtkIdType f) const { return this->FaceEdgeList[f]; }
+  /// The two faces of edge e: the one running it from smaller to larger vertex first.
+  std::pair<vtkIdType, vtkIdType> EdgeFaces(vtkIdType e) const { return this->EdgeFaceList[e]; }
+  /// Neighbours of v, counter-clockwise seen from outside.
+  const std::vector<vtkIdType>& Ring(vtkIdType v) const { return this->Rings[v]; }
+
+protected:
+  vtkMIMeshBaseTopology() = default;
+  ~vtkMIMeshBaseTopology() override = default;
+
+  vtkIdType NumberOfVertices = 0;
+  std::vector<std::pair<vtkIdType, vtkIdType>> EdgeList;
+  std::vector<std::array<vtkIdType, 3>> Faces;
+  std::vector<std::array<vtkIdType, 3>> FaceEdgeList;
+  std::vector<std::pair<vtkIdType, vtkIdType>> EdgeFaceList;
+  std::vector<std::vector<vtkIdType>> Rings;
+  std::string LastError;
+
+private:
+  vtkMIMeshBaseTopology(const vtkMIMeshBaseTopology&) = delete;
+  void operator=(const vtkMIMeshBaseTopology&) = delete;
+};
+
+#endif
