@@ -1,0 +1,135 @@
+/**
+ * @class   vtkMIMeshPatchPartition
+ * @brief   cuts one input surface S^k into patches, one per base face (paper section 3.2)
+ *
+ * Input port 0: the input mesh S^k (a closed, manifold, genus-0 triangle mesh).
+ * Input port 1: the base interpolation mesh, as vtkMIMeshBaseMeshReader makes it (its
+ * CorrespondingVertex array names each base vertex's vertex on every input; EdgeMidPoints
+ * its optional mid-points). InputIndex selects k, the component of those arrays to use.
+ *
+ * Steps:
+ * 1. Order the base edges: a minimum spanning tree of the base mesh first (by straight-line
+ *    length between the corners on S^k), then the other edges, shortest first. Tracing the
+ *    tree first leaves one disk-shaped region; each later curve splits a region in two.
+ * 2. Trace each curve between its corners (through its mid-points, if any) with the
+ *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]): Dijkstra on
+ *    the vertex graph, then twice on a graph refined with Steiner points on the edges of a
+ *    corridor around the previous path, so that curves cross faces and come within a fraction
+ *    of a percent of the exact geodesic. While tracing, curves already traced, other corners
+ *    and other curves' mid-points are blocked, and at each corner the curve must leave in the
+ *    sector between the curves that neighbour it in the base mesh's cyclic order (as Praun et
+ *    al. 2001 do): curves can neither cross nor touch, and they keep the cyclic order.
+ * 3. Cut: where a curve crosses an edge a vertex is inserted, and the faces are split so that
+ *    every curve runs along mesh edges.
+ * 4. Repair: a curve that cannot be traced is retried after the others (its region may be
+ *    reachable then); every such retry is listed in the repair report.
+ * 5. Gather the patches (faces connected across non-curve edges), give each the id of its base
+ *    face, and validate everything (see Validate): two curves crossing, sharing an edge or a
+ *    vertex other than a common endpoint, a wrong cyclic order at a corner, a patch that is not
+ *    a disk bounded by exactly its base face's three curves. Any of these fails the execution
+ *    with a report that names the base edge or vertex and the input k; an invalid partition is
+ *    never output.
+ *
+ * Output 0: the cut mesh: S^k's vertices first (same ids), then the inserted ones; cell data
+ * PatchId; point data CornerId and CurveId (names in vtkMIMeshArrayNames); field data
+ * InputIndex. Output 1: the curves as polylines from the smaller to the larger base vertex,
+ * with cell data BaseEdgeId and "mimesh.CurveLength".
+ *
+ * ConstructValidity off traces plain independent shortest paths (no blocking, no sectors, no
+ * ordering, no repairs); the validation still runs. It exists to show what the construction
+ * prevents, and for tests of the validation.
+ */
+#ifndef vtkMIMeshPatchPartition_h
+#define vtkMIMeshPatchPartition_h
+
+#include "MIMeshFiltersCoreModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class MIMESHFILTERSCORE_EXPORT vtkMIMeshPatchPartition : public vtkPolyDataAlgorithm
+{
+public:
+  /// InputIndex 0, ConstructValidity on, 3 then 6 Steiner points per edge, corridor of 2 rings.
+  static vtkMIMeshPatchPartition* New();
+  vtkTypeMacro(vtkMIMeshPatchPartition, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The base mesh on port 1.
+  void SetBaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /// Which input k (0-based) this partition is for.
+  vtkSetClampMacro(InputIndex, int, 0, VTK_INT_MAX);
+  vtkGetMacro(InputIndex, int);
+  ///@}
+
+  ///@{
+  /// Build a valid partition (blocking, sectors, order, repairs). Default on.
+  vtkSetMacro(ConstructValidity, vtkTypeBool);
+  vtkGetMacro(ConstructValidity, vtkTypeBool);
+  vtkBooleanMacro(ConstructValidity, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Steiner points per edge in the first and second refinement (Kanai-Suzuki). 0 keeps the
+  /// curves on mesh edges (plain Dijkstra).
+  vtkSetClampMacro(CoarseSteinerPoints, int, 0, 32);
+  vtkGetMacro(CoarseSteinerPoints, int);
+  vtkSetClampMacro(FineSteinerPoints, int, 0, 64);
+  vtkGetMacro(FineSteinerPoints, int);
+  ///@}
+
+  ///@{
+  /// Rings of faces around the previous path that the refined search may use.
+  vtkSetClampMacro(CorridorRings, int, 1, 10);
+  vtkGetMacro(CorridorRings, int);
+  ///@}
+
+  ///@{
+  /// Results of the last execution.
+  std::string GetLastError() const { return this->LastError; }
+  /// One line per repair ("base edge 12 (3-17) on input 1: retried after the others").
+  std::string GetRepairReport() const;
+  int GetNumberOfRepairs() const { return static_cast<int>(this->Repairs.size()); }
+  /// Problems found by the validation, one per line (empty when valid).
+  std::string GetValidationReport() const;
+  int GetNumberOfProblems() const { return static_cast<int>(this->Problems.size()); }
+  vtkIdType GetNumberOfPatches() const { return this->NumberOfPatches; }
+  vtkIdType GetNumberOfCurves() const { return static_cast<vtkIdType>(this->CurveLengths.size()); }
+  /// Length of the curve of base edge e on the cut mesh.
+  double GetCurveLength(vtkIdType e) const { return this->CurveLengths[e]; }
+  /// Seconds spent tracing all curves, and cutting and gathering.
+  double GetTraceTime() const { return this->TraceTime; }
+  double GetCutTime() const { return this->CutTime; }
+  ///@}
+
+protected:
+  vtkMIMeshPatchPartition();
+  ~vtkMIMeshPatchPartition() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int InputIndex;
+  vtkTypeBool ConstructValidity;
+  int CoarseSteinerPoints;
+  int FineSteinerPoints;
+  int CorridorRings;
+
+  std::string LastError;
+  std::vector<std::string> Repairs;
+  std::vector<std::string> Problems;
+  std::vector<double> CurveLengths;
+  vtkIdType NumberOfPatches = 0;
+  double TraceTime = 0.0;
+  double CutTime = 0.0;
+  int StepsOfLastPath = 0; // Steiner points of the pass that gave the last path
+
+private:
+  vtkMIMeshPatchPartition(const vtkMIMeshPatchPartition&) = delete;
+  void operator=(const vtkMIMeshPatchPartition&) = delete;
+};
+
+#endif
