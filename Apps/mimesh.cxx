@@ -1,6 +1,10 @@
 // mimesh: the command line of MIMesh for VTK. It parses, builds a pipeline from the
 // modules, and reports; the algorithms live in Filters/, IO/ and Rendering/.
+#include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPolyDataWriter.h"
+#include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshRenderImage.h"
@@ -15,6 +19,8 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <regex>
 #include <string>
@@ -127,7 +133,7 @@ int RunCheck(const CheckOptions& options)
 
 struct RenderOptions
 {
-  std::string mesh;
+  std::vector<std::string> meshes;
   std::string output;
   std::string size = "800x600";
   double azimuth = 30.0;
@@ -146,10 +152,15 @@ int RunRender(const RenderOptions& options)
               << "' must be WIDTHxHEIGHT, each 1 to 8192, for example 800x600\n";
     return 2;
   }
-  vtkNew<vtkMIMeshReader> reader;
-  reader->SetFileName(options.mesh.c_str());
   vtkNew<vtkMIMeshRenderImage> render;
-  render->SetInputConnection(reader->GetOutputPort());
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const auto& mesh : options.meshes)
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(mesh.c_str());
+    render->AddInputConnection(reader->GetOutputPort());
+    readers.push_back(reader);
+  }
   render->SetWidth(std::stoi(m[1]));
   render->SetHeight(std::stoi(m[2]));
   render->SetAzimuth(options.azimuth);
@@ -177,6 +188,164 @@ int RunRender(const RenderOptions& options)
   }
   return 0;
 }
+struct BaseOptions
+{
+  std::vector<std::string> meshes;
+  std::string output;
+  int vertices = 40;
+  std::vector<std::string> rotations;
+  bool json = false;
+};
+
+// Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
+int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::json& out,
+  const std::string& directory = "")
+{
+  int status = 0;
+  out["inputs"] = nlohmann::json::array();
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = pipeline->UpdateInput(k);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
+    const std::string file = pipeline->GetInputReader(k)->GetFileName();
+    nlohmann::json entry = { { "input", k }, { "file", file }, { "ok", ok } };
+    if (!ok)
+    {
+      status = 1;
+      entry["error"] = pipeline->GetLastError();
+    }
+    else
+    {
+      entry["patches"] = p->GetNumberOfPatches();
+      entry["curves"] = p->GetNumberOfCurves();
+      entry["repairs"] = p->GetNumberOfRepairs();
+      entry["repair_report"] = p->GetRepairReport();
+      entry["cut_mesh_vertices"] = p->GetOutput()->GetNumberOfPoints();
+      entry["cut_mesh_triangles"] = p->GetOutput()->GetNumberOfPolys();
+      entry["seconds"] = { { "trace", p->GetTraceTime() }, { "cut_and_gather", p->GetCutTime() },
+        { "total", seconds } };
+      if (!directory.empty())
+      {
+        const std::string stem = std::filesystem::path(file).stem().string();
+        const std::string cut = directory + "/" + stem + ".cut.vtp";
+        const std::string curves = directory + "/" + stem + ".curves.vtp";
+        for (const auto& [port, path] : { std::make_pair(0, cut), std::make_pair(1, curves) })
+        {
+          vtkNew<vtkMIMeshPolyDataWriter> writer;
+          writer->SetInputConnection(p->GetOutputPort(port));
+          writer->SetFileName(path.c_str());
+          if (!writer->Write())
+          {
+            return 1;
+          }
+        }
+        entry["files"] = { cut, curves };
+      }
+    }
+    if (!json)
+    {
+      if (ok)
+      {
+        std::cout << file << ": " << p->GetNumberOfPatches() << " patches, " << p->GetNumberOfCurves()
+                  << " curves, " << p->GetNumberOfRepairs() << " repairs; trace " << 1000.0 * p->GetTraceTime()
+                  << " ms, cut and gather " << 1000.0 * p->GetCutTime() << " ms\n"
+                  << p->GetRepairReport();
+      }
+      else
+      {
+        std::cout << file << ": " << pipeline->GetLastError() << "\n";
+      }
+    }
+    out["inputs"].push_back(entry);
+  }
+  return status;
+}
+
+int RunBase(const BaseOptions& options)
+{
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  propose->SetTargetVertices(options.vertices);
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const auto& file : options.meshes)
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(file.c_str());
+    propose->AddInputConnection(reader->GetOutputPort());
+    readers.push_back(reader);
+  }
+  static const std::regex rotation("([0-9]+):(-?[0-9.]+):(-?[0-9.]+):(-?[0-9.]+)");
+  for (const auto& r : options.rotations)
+  {
+    std::smatch m;
+    if (!std::regex_match(r, m, rotation))
+    {
+      std::cerr << "mimesh: error: --rotate '" << r << "' must be INPUT:X:Y:Z (degrees), for example 1:0:180:0\n";
+      return 2;
+    }
+    propose->SetRotation(std::stoi(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]));
+  }
+  vtkNew<vtkMIMeshBaseMeshWriter> writer;
+  writer->SetInputConnection(propose->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  if (!options.json)
+  {
+    std::cout << "wrote " << options.output << " (" << propose->GetOutput()->GetNumberOfPoints()
+              << " base vertices, " << propose->GetOutput()->GetNumberOfPolys()
+              << " triangles); checking its partition of each input:\n";
+  }
+  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  pipeline->SetBaseFileName(options.output);
+  nlohmann::json out = { { "file", options.output } };
+  int status = 0;
+  if (!pipeline->Update() && pipeline->GetNumberOfInputs() == 0)
+  {
+    return 1; // the base reader has printed its one error
+  }
+  status = ReportPartitions(pipeline, options.json, out);
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  return status;
+}
+
+struct PartitionOptions
+{
+  std::string base;
+  std::string output;
+  bool json = false;
+};
+
+int RunPartition(const PartitionOptions& options)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(options.output, ec);
+  if (ec)
+  {
+    std::cerr << "mimesh: error: " << options.output << ": cannot create the directory (" << ec.message() << ")\n";
+    return 1;
+  }
+  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  pipeline->SetBaseFileName(options.base);
+  nlohmann::json out = { { "file", options.base } };
+  pipeline->Update();
+  if (pipeline->GetNumberOfInputs() == 0)
+  {
+    return 1; // the base reader has printed its one error
+  }
+  const int status = ReportPartitions(pipeline, options.json, out, options.output);
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  return status;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -198,8 +367,9 @@ int main(int argc, char** argv)
   checkCommand->add_flag("--json", check.json, "Machine-readable output");
 
   RenderOptions render;
-  auto* renderCommand = app.add_subcommand("render", "Render a mesh offscreen to a PNG");
-  renderCommand->add_option("mesh", render.mesh, "Mesh file")->required();
+  auto* renderCommand = app.add_subcommand("render",
+    "Render meshes offscreen to a PNG (several: drawn together, e.g. a cut mesh and its curves)");
+  renderCommand->add_option("meshes", render.meshes, "Mesh files")->required();
   renderCommand->add_option("-o,--output", render.output, "PNG file to write")->required();
   renderCommand->add_option("--size", render.size, "Image size WIDTHxHEIGHT")
     ->capture_default_str();
@@ -209,10 +379,36 @@ int main(int argc, char** argv)
     ->capture_default_str();
   renderCommand->add_flag("--json", render.json, "Machine-readable output");
 
+  BaseOptions base;
+  auto* baseCommand = app.add_subcommand("base",
+    "Propose a base interpolation mesh for K inputs (simplify the first, match the others by "
+    "normalised position), write it, and check its partition of every input");
+  baseCommand->add_option("meshes", base.meshes, "K >= 2 mesh files")->required()->expected(2, 1000);
+  baseCommand->add_option("-o,--output", base.output, "Base-mesh file to write (.json)")->required();
+  baseCommand->add_option("--vertices", base.vertices, "Base vertices wanted")->capture_default_str();
+  baseCommand->add_option("--rotate", base.rotations,
+    "INPUT:X:Y:Z, degrees about x, y, z applied to that input before matching (repeatable)");
+  baseCommand->add_flag("--json", base.json, "Machine-readable output");
+
+  PartitionOptions partition;
+  auto* partitionCommand = app.add_subcommand("partition",
+    "Cut every input of a base-mesh file into patches; write DIR/NAME.cut.vtp and NAME.curves.vtp");
+  partitionCommand->add_option("base", partition.base, "Base-mesh file (.json)")->required();
+  partitionCommand->add_option("-o,--output", partition.output, "Output directory")->required();
+  partitionCommand->add_flag("--json", partition.json, "Machine-readable output");
+
   CLI11_PARSE(app, argc, argv);
   if (checkCommand->parsed())
   {
     return RunCheck(check);
+  }
+  if (baseCommand->parsed())
+  {
+    return RunBase(base);
+  }
+  if (partitionCommand->parsed())
+  {
+    return RunPartition(partition);
   }
   return RunRender(render);
 }

@@ -40,6 +40,10 @@ mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
   LIBRARIES MIMesh::IOCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::IOImage)
 
+mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx Cxx/GeodesicOracle.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore CGAL::CGAL)
+target_compile_options(TestPatchPartition PRIVATE -frounding-math)
+
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
 foreach(t IN LISTS mimesh_python_tests)

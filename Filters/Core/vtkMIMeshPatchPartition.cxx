@@ -263,7 +263,7 @@ public:
           return false;
         }
         return this->Mesh.Corner[x.A] >= 0 || !this->Mesh.VertexCurves[x.A].empty() ||
-          (r.Reserved && (*r.Reserved)[x.A]);
+          (r.Reserved && x.A < static_cast<vtkIdType>(r.Reserved->size()) && (*r.Reserved)[x.A]);
       }
       return this->Mesh.IsCurveEdge(x.A, x.B);
     };
@@ -410,8 +410,8 @@ vtkMIMeshPatchPartition::vtkMIMeshPatchPartition()
   : InputIndex(0)
   , ConstructValidity(1)
   , CoarseSteinerPoints(3)
-  , FineSteinerPoints(6)
-  , CorridorRings(2)
+  , FineSteinerPoints(10)
+  , CorridorRings(3)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -705,8 +705,11 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       sectorFaces(e, base->Edge(e).second, targetFaces);
       r.TargetFaces = &targetFaces;
     }
-    // Kanai-Suzuki selective refinement: vertex graph, then Steiner points in a corridor.
-    r.Steiner = 0;
+    // Kanai-Suzuki selective refinement: a coarse graph over the whole mesh (one Steiner point
+    // per edge, so that a curve can still leave a corner whose neighbours are all on curves),
+    // then finer graphs in corridors around the previous path.
+    r.Steiner = this->CoarseSteinerPoints > 0 ? 1 : 0;
+    this->StepsOfLastPath = r.Steiner;
     path = tracer.Search(r);
     if (path.empty())
     {
@@ -824,7 +827,6 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       for (size_t i = 0; i + 1 < w.size() && ok; ++i)
       {
         std::vector<Node> path;
-        this->StepsOfLastPath = 0;
         ok = traceSegment(e, w[i], w[i + 1], i == 0, i + 2 == w.size(), path);
         if (!ok)
         {
@@ -889,6 +891,17 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     return fail(name + onInput + ": no valid curve for " + s +
       ": the region where it must run is closed off by other curves (add mid-points to this edge "
       "or move its corners)");
+  }
+
+  // Curve lengths, known before validation (so that they can be measured in any mode).
+  this->CurveLengths.assign(ne, 0.0);
+  for (vtkIdType e = 0; e < ne; ++e)
+  {
+    const auto& seq = mesh.Curves[e];
+    for (size_t i = 1; i < seq.size(); ++i)
+    {
+      this->CurveLengths[e] += Distance(mesh.P[seq[i - 1]], mesh.P[seq[i]]);
+    }
   }
 
   // 5. Validate and gather.
@@ -1173,7 +1186,6 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   edgeIds->SetName(vtkMIMeshArrayNames::BaseEdgeId());
   vtkNew<vtkDoubleArray> lengths;
   lengths->SetName("mimesh.CurveLength");
-  this->CurveLengths.assign(ne, 0.0);
   for (vtkIdType e = 0; e < ne; ++e)
   {
     const auto& seq = mesh.Curves[e];
@@ -1181,10 +1193,6 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     for (size_t i = 0; i < seq.size(); ++i)
     {
       lines->InsertCellPoint(curvePoints->InsertNextPoint(mesh.P[seq[i]].data()));
-      if (i > 0)
-      {
-        this->CurveLengths[e] += Distance(mesh.P[seq[i - 1]], mesh.P[seq[i]]);
-      }
     }
     edgeIds->InsertNextValue(e);
     lengths->InsertNextValue(this->CurveLengths[e]);

@@ -51,7 +51,7 @@
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshPatchPartition : public vtkPolyDataAlgorithm
 {
 public:
-  /// InputIndex 0, ConstructValidity on, 3 then 6 Steiner points per edge, corridor of 2 rings.
+  /// InputIndex 0, ConstructValidity on, 3 then 10 Steiner points per edge, corridor of 3 rings.
   static vtkMIMeshPatchPartition* New();
   vtkTypeMacro(vtkMIMeshPatchPartition, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -98,7 +98,7 @@ public:
   int GetNumberOfProblems() const { return static_cast<int>(this->Problems.size()); }
   vtkIdType GetNumberOfPatches() const { return this->NumberOfPatches; }
   vtkIdType GetNumberOfCurves() const { return static_cast<vtkIdType>(this->CurveLengths.size()); }
-  /// Length of the curve of base edge e on the cut mesh.
+  /// Length of the curve of base edge e on the cut mesh (also after a failed validation).
   double GetCurveLength(vtkIdType e) const { return this->CurveLengths[e]; }
   /// Seconds spent tracing all curves, and cutting and gathering.
   double GetTraceTime() const { return this->TraceTime; }

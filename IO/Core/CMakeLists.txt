@@ -4,7 +4,9 @@ set(classes
   vtkMIMeshReader
   vtkMIMeshBaseMeshReader
   vtkMIMeshBaseMeshWriter
-  vtkMIMeshPNGWriter)
+  vtkMIMeshPNGWriter
+  vtkMIMeshPartitionPipeline
+  vtkMIMeshPolyDataWriter)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes})
 # JSON stays private to this module.
 vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json)

@@ -93,8 +93,9 @@ std::string vtkMIMeshBaseMeshWriter::Format(
   const fs::path dir = fs::absolute(fs::path(directory.empty() ? "." : directory)).lexically_normal();
   for (vtkIdType k = 0; k < K; ++k)
   {
-    const fs::path p = fs::path(std::string(files->GetValue(k)));
-    fs::path rel = p.is_absolute() ? p.lexically_normal().lexically_relative(dir) : p;
+    // Relative names (as a reader was given them) are relative to the working directory.
+    const fs::path p = fs::absolute(fs::path(std::string(files->GetValue(k)))).lexically_normal();
+    fs::path rel = p.lexically_relative(dir);
     if (rel.empty())
     {
       rel = p;

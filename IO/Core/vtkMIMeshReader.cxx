@@ -153,7 +153,7 @@ int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
     return fail(innerError.rfind(fileName, 0) == 0 ? innerError : fileName + ": " + innerError);
   }
   vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
-  if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+  if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() + mesh->GetNumberOfLines() == 0)
   {
     return fail(fileName + ": the file holds no faces");
   }

@@ -3,7 +3,9 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkMIMeshArrayNames.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
@@ -20,7 +22,35 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <cmath>
+
 vtkStandardNewMacro(vtkMIMeshRenderImage);
+
+namespace
+{
+// One colour per patch: hues a golden angle apart, so that neighbouring ids differ.
+vtkSmartPointer<vtkUnsignedCharArray> PatchColors(vtkIdTypeArray* patches)
+{
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(patches->GetNumberOfTuples());
+  for (vtkIdType c = 0; c < patches->GetNumberOfTuples(); ++c)
+  {
+    const double h = std::fmod(0.618033988749895 * double(patches->GetValue(c)), 1.0) * 6.0;
+    const double s = 0.55, v = 0.95;
+    const int i = static_cast<int>(h) % 6;
+    const double f = h - std::floor(h);
+    const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+    const double rgb[6][3] = { { v, t, p }, { q, v, p }, { p, v, t }, { p, q, v }, { t, p, v }, { v, p, q } };
+    for (int k = 0; k < 3; ++k)
+    {
+      colors->SetTypedComponent(c, k, static_cast<unsigned char>(255.0 * rgb[i][k]));
+    }
+  }
+  return colors;
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkMIMeshRenderImage::vtkMIMeshRenderImage()
@@ -103,6 +133,13 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
     mapper->SetInputData(copy);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
+    if (!copy->GetCellData()->GetArray("Colors"))
+    {
+      if (auto* patches = vtkIdTypeArray::SafeDownCast(copy->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId())))
+      {
+        copy->GetCellData()->AddArray(PatchColors(patches));
+      }
+    }
     auto* pointColors = vtkUnsignedCharArray::SafeDownCast(copy->GetPointData()->GetArray("Colors"));
     auto* cellColors = vtkUnsignedCharArray::SafeDownCast(copy->GetCellData()->GetArray("Colors"));
     if (pointColors || cellColors)

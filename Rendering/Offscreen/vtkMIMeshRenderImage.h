@@ -3,7 +3,8 @@
  * @brief   renders surfaces offscreen into an image, as a pipeline stage
  *
  * Input port 0 takes one or more vtkPolyData (repeatable). Each becomes an actor: faces
- * are shaded (with the RGB(A) point or cell scalars "Colors" when present, else Color),
+ * are shaded (with the RGB(A) point or cell scalars "Colors" when present, else one colour
+ * per patch when the cells carry vtkMIMeshArrayNames::PatchId(), else Color),
  * lines are drawn as dark tubes-width lines (LineWidth). The camera looks at the bounds of
  * all inputs from the direction given by Azimuth and Elevation (degrees, from VTK's
  * default view down -z with y up). The output is a Width x Height RGB vtkImageData,

@@ -1,0 +1,453 @@
+#include "vtkMIMeshProposeBaseMesh.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <set>
+#include <vector>
+
+vtkStandardNewMacro(vtkMIMeshProposeBaseMesh);
+
+namespace
+{
+using Vec = std::array<double, 3>;
+Vec Sub(const Vec& a, const Vec& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+Vec Cross(const Vec& a, const Vec& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+double Dot(const Vec& a, const Vec& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Symmetric 4x4 quadric, upper triangle (Garland-Heckbert).
+struct Quadric
+{
+  double Q[10] = { 0 };
+  void AddPlane(const Vec& n, double d, double w)
+  {
+    const double p[4] = { n[0], n[1], n[2], d };
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i; j < 4; ++j)
+      {
+        this->Q[k++] += w * p[i] * p[j];
+      }
+    }
+  }
+  void Add(const Quadric& o)
+  {
+    for (int i = 0; i < 10; ++i)
+    {
+      this->Q[i] += o.Q[i];
+    }
+  }
+  double Error(const Vec& x) const
+  {
+    const double p[4] = { x[0], x[1], x[2], 1.0 };
+    double e = 0.0;
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i; j < 4; ++j)
+      {
+        e += (i == j ? 1.0 : 2.0) * this->Q[k++] * p[i] * p[j];
+      }
+    }
+    return e;
+  }
+};
+
+class Simplifier
+{
+public:
+  std::vector<Vec> P;
+  std::vector<std::array<vtkIdType, 3>> T;
+  std::vector<char> FaceAlive, VertexAlive;
+  std::vector<std::set<vtkIdType>> VF;
+  std::vector<Quadric> Q;
+  std::vector<unsigned> Stamp;
+
+  std::set<vtkIdType> Neighbours(vtkIdType v) const
+  {
+    std::set<vtkIdType> n;
+    for (vtkIdType f : this->VF[v])
+    {
+      for (vtkIdType w : this->T[f])
+      {
+        if (w != v)
+        {
+          n.insert(w);
+        }
+      }
+    }
+    return n;
+  }
+
+  // Can u collapse into v (u disappears)?
+  bool Allowed(vtkIdType u, vtkIdType v) const
+  {
+    const auto nu = this->Neighbours(u), nv = this->Neighbours(v);
+    if (!nu.count(v))
+    {
+      return false;
+    }
+    int common = 0;
+    for (vtkIdType w : nu)
+    {
+      common += nv.count(w) ? 1 : 0;
+    }
+    if (common != 2 || nu.size() + nv.size() - 2 - 2 < 3 + 0)
+    {
+      return false; // link condition; the merged vertex keeps at least 3 neighbours
+    }
+    for (vtkIdType w : nu)
+    {
+      if (nv.count(w) && this->Neighbours(w).size() <= 3)
+      {
+        return false; // a common neighbour would drop below 3 neighbours
+      }
+    }
+    for (vtkIdType f : this->VF[u])
+    {
+      const auto& t = this->T[f];
+      if (t[0] == v || t[1] == v || t[2] == v)
+      {
+        continue; // dies
+      }
+      Vec a = this->P[t[0]], b = this->P[t[1]], c = this->P[t[2]];
+      const Vec before = Cross(Sub(b, a), Sub(c, a));
+      (t[0] == u ? a : (t[1] == u ? b : c)) = this->P[v];
+      const Vec after = Cross(Sub(b, a), Sub(c, a));
+      if (Dot(before, after) <= 0.0 || Dot(after, after) <= 1e-24 * Dot(before, before))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void Collapse(vtkIdType u, vtkIdType v)
+  {
+    const std::set<vtkIdType> faces = this->VF[u];
+    for (vtkIdType f : faces)
+    {
+      auto& t = this->T[f];
+      if (t[0] == v || t[1] == v || t[2] == v)
+      {
+        this->FaceAlive[f] = 0;
+        for (vtkIdType w : t)
+        {
+          this->VF[w].erase(f);
+        }
+        continue;
+      }
+      for (auto& w : t)
+      {
+        w = w == u ? v : w;
+      }
+      this->VF[v].insert(f);
+    }
+    this->VF[u].clear();
+    this->VertexAlive[u] = 0;
+    this->Q[v].Add(this->Q[u]);
+    ++this->Stamp[v];
+    for (vtkIdType w : this->Neighbours(v))
+    {
+      ++this->Stamp[w];
+    }
+  }
+};
+} // namespace
+
+vtkMIMeshProposeBaseMesh::vtkMIMeshProposeBaseMesh()
+  : TargetVertices(40)
+{
+  this->SetNumberOfInputPorts(1);
+}
+
+vtkMIMeshProposeBaseMesh::~vtkMIMeshProposeBaseMesh() = default;
+
+int vtkMIMeshProposeBaseMesh::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  return 1;
+}
+
+void vtkMIMeshProposeBaseMesh::SetRotation(int k, double x, double y, double z)
+{
+  if (k < 0)
+  {
+    return;
+  }
+  if (static_cast<int>(this->Rotations.size()) <= k)
+  {
+    this->Rotations.resize(k + 1, { 0.0, 0.0, 0.0 });
+  }
+  this->Rotations[k] = { x, y, z };
+  this->Modified();
+}
+
+int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->LastError.clear();
+  auto fail = [&](const std::string& m) {
+    this->LastError = m;
+    vtkErrorMacro(<< m);
+    output->Initialize();
+    return 0;
+  };
+  const int K = inputVector[0]->GetNumberOfInformationObjects();
+  if (K < 2)
+  {
+    return fail("a base mesh needs at least 2 inputs, got " + std::to_string(K));
+  }
+  std::vector<vtkPolyData*> inputs(K);
+  for (int k = 0; k < K; ++k)
+  {
+    inputs[k] = vtkPolyData::GetData(inputVector[0], k);
+    if (!inputs[k] || inputs[k]->GetNumberOfPolys() == 0)
+    {
+      return fail("input " + std::to_string(k) + " has no faces");
+    }
+  }
+
+  // 1. Simplify S^1 by half-edge collapses.
+  Simplifier s;
+  vtkPolyData* first = inputs[0];
+  const vtkIdType n = first->GetNumberOfPoints();
+  s.P.resize(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    first->GetPoint(v, s.P[v].data());
+  }
+  {
+    auto it = vtk::TakeSmartPointer(first->GetPolys()->NewIterator());
+    vtkIdType npts;
+    const vtkIdType* pts;
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      it->GetCurrentCell(npts, pts);
+      if (npts != 3)
+      {
+        return fail("input 0 is not triangulated");
+      }
+      s.T.push_back({ pts[0], pts[1], pts[2] });
+    }
+  }
+  s.FaceAlive.assign(s.T.size(), 1);
+  s.VertexAlive.assign(n, 1);
+  s.VF.assign(n, {});
+  s.Q.assign(n, {});
+  s.Stamp.assign(n, 0);
+  for (vtkIdType f = 0; f < static_cast<vtkIdType>(s.T.size()); ++f)
+  {
+    const auto& t = s.T[f];
+    const Vec nrm = Cross(Sub(s.P[t[1]], s.P[t[0]]), Sub(s.P[t[2]], s.P[t[0]]));
+    const double len = std::sqrt(Dot(nrm, nrm));
+    if (len > 0)
+    {
+      const Vec u = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
+      for (vtkIdType v : t)
+      {
+        s.Q[v].AddPlane(u, -Dot(u, s.P[t[0]]), 0.5 * len);
+      }
+    }
+    for (vtkIdType v : t)
+    {
+      s.VF[v].insert(f);
+    }
+  }
+  struct Candidate
+  {
+    double Cost;
+    vtkIdType U, V;
+    unsigned SU, SV;
+    bool operator>(const Candidate& o) const
+    {
+      return this->Cost != o.Cost ? this->Cost > o.Cost : (this->U != o.U ? this->U > o.U : this->V > o.V);
+    }
+  };
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+  auto push = [&](vtkIdType u, vtkIdType v) {
+    Quadric q = s.Q[u];
+    q.Add(s.Q[v]);
+    queue.push({ q.Error(s.P[v]), u, v, s.Stamp[u], s.Stamp[v] });
+  };
+  for (vtkIdType u = 0; u < n; ++u)
+  {
+    for (vtkIdType v : s.Neighbours(u))
+    {
+      push(u, v);
+    }
+  }
+  vtkIdType alive = n;
+  while (alive > this->TargetVertices && !queue.empty())
+  {
+    const Candidate c = queue.top();
+    queue.pop();
+    if (!s.VertexAlive[c.U] || !s.VertexAlive[c.V] || c.SU != s.Stamp[c.U] || c.SV != s.Stamp[c.V])
+    {
+      continue;
+    }
+    if (!s.Allowed(c.U, c.V))
+    {
+      continue;
+    }
+    s.Collapse(c.U, c.V);
+    --alive;
+    for (vtkIdType w : s.Neighbours(c.V))
+    {
+      push(w, c.V);
+      push(c.V, w);
+      for (vtkIdType x : s.Neighbours(w))
+      {
+        if (x != c.V)
+        {
+          push(w, x);
+        }
+      }
+    }
+  }
+  if (alive > this->TargetVertices)
+  {
+    return fail("input 0 could not be simplified below " + std::to_string(alive) + " vertices");
+  }
+
+  // Base vertices in S^1 id order.
+  std::vector<vtkIdType> kept, baseIndex(n, -1);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    if (s.VertexAlive[v] && !s.VF[v].empty())
+    {
+      baseIndex[v] = static_cast<vtkIdType>(kept.size());
+      kept.push_back(v);
+    }
+  }
+  const vtkIdType nb = static_cast<vtkIdType>(kept.size());
+
+  // 2. Correspondence by nearest vertex in normalised space.
+  auto normalised = [&](int k) {
+    vtkPolyData* mesh = inputs[k];
+    const std::array<double, 3> rot = k < static_cast<int>(this->Rotations.size()) ? this->Rotations[k]
+                                                                                 : std::array<double, 3>{ 0, 0, 0 };
+    std::vector<Vec> out(mesh->GetNumberOfPoints());
+    Vec lo = { 1e300, 1e300, 1e300 }, hi = { -1e300, -1e300, -1e300 };
+    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+    {
+      Vec p;
+      mesh->GetPoint(v, p.data());
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        const double a = rot[axis] * M_PI / 180.0, c = std::cos(a), sn = std::sin(a);
+        const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+        const double pi = p[i], pj = p[j];
+        p[i] = c * pi - sn * pj;
+        p[j] = sn * pi + c * pj;
+      }
+      out[v] = p;
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+    }
+    for (auto& p : out)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        p[c] = hi[c] > lo[c] ? 2.0 * (p[c] - lo[c]) / (hi[c] - lo[c]) - 1.0 : 0.0;
+      }
+    }
+    return out;
+  };
+  vtkNew<vtkIdTypeArray> corresponding;
+  corresponding->SetName(vtkMIMeshArrayNames::CorrespondingVertex());
+  corresponding->SetNumberOfComponents(K);
+  corresponding->SetNumberOfTuples(nb);
+  for (vtkIdType b = 0; b < nb; ++b)
+  {
+    corresponding->SetTypedComponent(b, 0, kept[b]);
+  }
+  const std::vector<Vec> reference = normalised(0);
+  for (int k = 1; k < K; ++k)
+  {
+    const std::vector<Vec> target = normalised(k);
+    std::vector<char> taken(target.size(), 0);
+    for (vtkIdType b = 0; b < nb; ++b)
+    {
+      const Vec& p = reference[kept[b]];
+      vtkIdType best = -1;
+      double bestD = 1e300;
+      for (vtkIdType v = 0; v < static_cast<vtkIdType>(target.size()); ++v)
+      {
+        const Vec d = Sub(target[v], p);
+        const double dd = Dot(d, d);
+        if (!taken[v] && dd < bestD)
+        {
+          bestD = dd;
+          best = v;
+        }
+      }
+      taken[best] = 1;
+      corresponding->SetTypedComponent(b, k, best);
+    }
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType v : kept)
+  {
+    points->InsertNextPoint(s.P[v].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType f = 0; f < static_cast<vtkIdType>(s.T.size()); ++f)
+  {
+    if (s.FaceAlive[f])
+    {
+      const auto& t = s.T[f];
+      polys->InsertNextCell({ baseIndex[t[0]], baseIndex[t[1]], baseIndex[t[2]] });
+    }
+  }
+  vtkNew<vtkStringArray> names;
+  names->SetName(vtkMIMeshArrayNames::VertexName());
+  names->SetNumberOfValues(nb);
+  vtkNew<vtkStringArray> files;
+  files->SetName(vtkMIMeshArrayNames::InputFiles());
+  for (int k = 0; k < K; ++k)
+  {
+    auto* source = vtkStringArray::SafeDownCast(
+      inputs[k]->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    files->InsertNextValue(source ? source->GetValue(0) : "input" + std::to_string(k) + ".off");
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  output->GetPointData()->AddArray(corresponding);
+  output->GetPointData()->AddArray(names);
+  output->GetFieldData()->AddArray(files);
+  return 1;
+}

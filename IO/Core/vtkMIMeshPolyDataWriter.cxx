@@ -1,0 +1,140 @@
+#include "vtkMIMeshPolyDataWriter.h"
+
+#include "vtkAlgorithmOutput.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkMIMeshAtomicFile.h"
+#include "vtkNew.h"
+#include "vtkOBJWriter.h"
+#include "vtkObjectFactory.h"
+#include "vtkPLYWriter.h"
+#include "vtkPolyData.h"
+#include "vtkSTLWriter.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iomanip>
+
+vtkStandardNewMacro(vtkMIMeshPolyDataWriter);
+
+namespace
+{
+bool WriteOFF(vtkPolyData* mesh, const std::string& path)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
+  out << std::setprecision(17);
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    mesh->GetPoint(v, p);
+    out << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(n, ids);
+    out << n;
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      out << " " << ids[i];
+    }
+    out << "\n";
+  }
+  out.close();
+  return static_cast<bool>(out);
+}
+} // namespace
+
+vtkMIMeshPolyDataWriter::vtkMIMeshPolyDataWriter()
+  : FileName(nullptr)
+{
+  this->SetNumberOfOutputPorts(0);
+}
+
+vtkMIMeshPolyDataWriter::~vtkMIMeshPolyDataWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkMIMeshPolyDataWriter::FillOutputPortInformation(int, vtkInformation*)
+{
+  return 1;
+}
+
+int vtkMIMeshPolyDataWriter::Write()
+{
+  this->LastError.clear();
+  auto fail = [this](const std::string& m) {
+    this->LastError = m;
+    vtkErrorMacro(<< m);
+    return 0;
+  };
+  if (!this->FileName || !*this->FileName)
+  {
+    return fail("No file name given.");
+  }
+  const std::string path = this->FileName;
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    return fail(path + ": no mesh to write");
+  }
+  this->GetInputAlgorithm(0, 0)->Update(this->GetInputConnection(0, 0)->GetIndex());
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!mesh || mesh->GetNumberOfPoints() == 0)
+  {
+    return fail(path + ": no mesh to write (the pipeline above failed)");
+  }
+  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  // The temporary keeps the extension: some VTK writers append theirs otherwise.
+  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path) + "." + ext;
+  bool ok = false;
+  vtkNew<vtkCallbackCommand> quiet;
+  auto run = [&](auto writer) {
+    writer->SetInputData(mesh);
+    writer->SetFileName(temporary.c_str());
+    writer->AddObserver(vtkCommand::ErrorEvent, quiet);
+    ok = writer->Write() == 1 && writer->GetErrorCode() == 0;
+  };
+  if (ext == "vtp")
+  {
+    run(vtkSmartPointer<vtkXMLPolyDataWriter>::New());
+  }
+  else if (ext == "obj")
+  {
+    run(vtkSmartPointer<vtkOBJWriter>::New());
+  }
+  else if (ext == "ply")
+  {
+    run(vtkSmartPointer<vtkPLYWriter>::New());
+  }
+  else if (ext == "stl")
+  {
+    run(vtkSmartPointer<vtkSTLWriter>::New());
+  }
+  else if (ext == "off")
+  {
+    ok = WriteOFF(mesh, temporary);
+  }
+  else
+  {
+    return fail(path + ": unknown mesh format '" + ext + "', expected .vtp, .obj, .ply, .stl or .off");
+  }
+  if (!ok)
+  {
+    vtkMIMeshAtomicFile::Discard(temporary);
+    return fail(path + ": cannot write the file");
+  }
+  std::string error;
+  if (!vtkMIMeshAtomicFile::Commit(temporary, path, &error))
+  {
+    return fail(error);
+  }
+  return 1;
+}
