@@ -32,3 +32,11 @@ if(_missing)
   file(REMOVE_RECURSE "${_tmp}")
   message(STATUS "Extracted ${_missing} into ${MIMESH_MESH_DIR}")
 endif()
+
+# Base-mesh files authored here name their inputs as meshes/NAME.off, relative to the file:
+# copies beside the extracted meshes make them usable as they are.
+file(GLOB MIMESH_BASE_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/*.json")
+foreach(f IN LISTS MIMESH_BASE_FILES)
+  get_filename_component(_name "${f}" NAME)
+  configure_file("${f}" "${CMAKE_BINARY_DIR}/Data/${_name}" COPYONLY)
+endforeach()
