@@ -36,6 +36,7 @@ mimesh_add_gtest(TestMeshCheck SOURCES Cxx/TestMeshCheck.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestParameterize SOURCES Cxx/TestParameterize.cxx LIBRARIES MIMesh::FiltersCore)
 mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
   LIBRARIES MIMesh::IOCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::IOImage)

@@ -1,7 +1,8 @@
 set(classes
   vtkMIMeshArrayNames
   vtkMIMeshBaseTopology
-  vtkMIMeshCheck)
+  vtkMIMeshCheck
+  vtkMIMeshParameterize)
 vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes})
 # Eigen stays private to this module.
 vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen)
