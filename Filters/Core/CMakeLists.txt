@@ -2,6 +2,7 @@ set(classes
   vtkMIMeshArrayNames
   vtkMIMeshBaseTopology
   vtkMIMeshCheck
+  vtkMIMeshParameterize
   vtkMIMeshPatchPartition
   vtkMIMeshProposeBaseMesh)
 vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes})
