@@ -41,7 +41,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(CGAL REQUIRED) # tests and benchmarks: exact geodesics and parameterizations as oracles
+# CGAL's package declares option(BUILD_TESTING ... OFF), which would switch the tests off in
+# a fresh build directory: CTest declares it first (ON).
+include(CTest)
+find_package(CGAL REQUIRED) # remeshing (FiltersSynthetic); tests and benchmarks: oracles
 
 # Warnings apply to this project's own targets only (never pushed onto consumers).
 add_library(mimesh_warnings INTERFACE)
@@ -55,7 +58,8 @@ add_subdirectory(Rendering/Offscreen/GLShim)
 vtk_module_find_modules(mimesh_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${mimesh_module_files}
-  REQUEST_MODULES MIMesh::FiltersCore MIMesh::IOCore MIMesh::RenderingOffscreen
+  REQUEST_MODULES MIMesh::FiltersCore MIMesh::FiltersSynthetic MIMesh::IOCore
+    MIMesh::RenderingOffscreen
   PROVIDES_MODULES mimesh_modules
   WANT_BY_DEFAULT ON
   ENABLE_TESTS OFF)
@@ -89,7 +93,10 @@ include(Data/ExtractMeshes.cmake)
 
 add_subdirectory(Apps)
 
-include(CTest)
+# Synthetic ground-truth pairs, made at build time by a small tool (Data/Synthetic.md).
+add_subdirectory(Filters/Synthetic/Tools)
+include(Data/SyntheticMeshes.cmake)
+
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()

@@ -36,6 +36,8 @@ mimesh_add_gtest(TestMeshCheck SOURCES Cxx/TestMeshCheck.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestSyntheticPair SOURCES Cxx/TestSyntheticPair.cxx
+  LIBRARIES MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore nlohmann_json::nlohmann_json)
 mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
   LIBRARIES MIMesh::IOCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::IOImage)

@@ -66,6 +66,13 @@ public:
   static const char* BaseCoordinates() { return "mimesh.BaseCoordinates"; }
   ///@}
 
+  ///@{
+  /// Synthetic ground truth, as vtkMIMeshSyntheticPair writes it on S^2 (a remeshed,
+  /// deformed copy of S^1). Point data, vtkDoubleArray with 3 components: each vertex's
+  /// position before the deformation, a point on S^1.
+  static const char* TruePreimage() { return "mimesh.TruePreimage"; }
+  ///@}
+
 protected:
   vtkMIMeshArrayNames() = default;
   ~vtkMIMeshArrayNames() override = default;

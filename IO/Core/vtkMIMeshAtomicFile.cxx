@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <unistd.h>
 
 vtkStandardNewMacro(vtkMIMeshAtomicFile);
@@ -31,6 +32,27 @@ bool vtkMIMeshAtomicFile::Commit(
     *error = path + ": cannot write the file (" + std::strerror(code) + ")";
   }
   return false;
+}
+
+bool vtkMIMeshAtomicFile::WriteText(
+  const std::string& path, const std::string& text, std::string* error)
+{
+  const std::string temporary = TemporaryName(path);
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out)
+    {
+      Discard(temporary);
+      if (error)
+      {
+        *error = path + ": cannot write the file";
+      }
+      return false;
+    }
+  }
+  return Commit(temporary, path, error);
 }
 
 void vtkMIMeshAtomicFile::Discard(const std::string& temporary)

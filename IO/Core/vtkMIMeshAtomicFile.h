@@ -28,6 +28,10 @@ public:
   /// given) to a message naming `path` and the reason, and returns false.
   static bool Commit(const std::string& temporary, const std::string& path, std::string* error);
 
+  /// Writes `text` under a temporary name beside `path` and commits it. On failure nothing
+  /// is left behind, `error` (when given) gets a message naming `path`, and it returns false.
+  static bool WriteText(const std::string& path, const std::string& text, std::string* error);
+
   /// Removes `temporary` if it exists.
   static void Discard(const std::string& temporary);
 

@@ -16,7 +16,6 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -200,20 +199,7 @@ void vtkMIMeshBaseMeshWriter::WriteData()
     vtkErrorMacro(<< this->LastError);
     return;
   }
-  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path);
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    out.close();
-    if (!out)
-    {
-      vtkMIMeshAtomicFile::Discard(temporary);
-      this->LastError = path + ": cannot write the file";
-      vtkErrorMacro(<< this->LastError);
-      return;
-    }
-  }
-  if (!vtkMIMeshAtomicFile::Commit(temporary, path, &error))
+  if (!vtkMIMeshAtomicFile::WriteText(path, text, &error))
   {
     this->LastError = error;
     vtkErrorMacro(<< this->LastError);

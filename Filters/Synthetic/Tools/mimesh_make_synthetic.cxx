@@ -1,0 +1,193 @@
+// mimesh_make_synthetic: makes one synthetic ground-truth pair (Data/Synthetic.md).
+//
+//   mimesh_make_synthetic INPUT OUTPUT.off --deformation bend|twist|scale --amount A
+//     [--edge-length-factor F] [--iterations N] [--sidecar OUTPUT.json]
+//
+// Reads S^1 (any format vtkMIMeshReader knows), runs vtkMIMeshSyntheticPair, and writes S^2
+// as OFF (coordinates with 17 significant digits, so that they read back exactly) and a JSON
+// sidecar with everything needed to apply D again: the parameters, the reference box, the
+// axes and the CGAL version. Both files are written under temporary names and renamed into
+// place. The build runs it for the cases in Data/SyntheticMeshes.cmake.
+#include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshReader.h"
+#include "vtkMIMeshSyntheticPair.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+std::string ToOFF(vtkPolyData* mesh)
+{
+  std::ostringstream out;
+  out.precision(17);
+  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    double x[3];
+    mesh->GetPoint(v, x);
+    out << x[0] << " " << x[1] << " " << x[2] << "\n";
+  }
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, pts);
+    out << npts;
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      out << " " << pts[i];
+    }
+    out << "\n";
+  }
+  return out.str();
+}
+
+bool Write(const std::string& path, const std::string& text)
+{
+  std::string error;
+  if (!vtkMIMeshAtomicFile::WriteText(path, text, &error))
+  {
+    std::cerr << "mimesh_make_synthetic: " << error << "\n";
+    return false;
+  }
+  return true;
+}
+
+// Prints the error of an algorithm as one line ("...SyntheticPair (0x..): torus.off: genus 1,
+// ..." -> "mimesh_make_synthetic: torus.off: genus 1, ..."); the pipeline's echo of it
+// ("returned failure for request") is dropped.
+void PrintError(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  if (!clientData)
+  {
+    return;
+  }
+  std::string text = callData ? static_cast<const char*>(callData) : "";
+  const auto object = text.find("): ");
+  text = object == std::string::npos ? text : text.substr(object + 3);
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+  {
+    text.pop_back();
+  }
+  std::cerr << "mimesh_make_synthetic: " << text << "\n";
+}
+
+void ReportErrors(vtkAlgorithm* algorithm)
+{
+  vtkNew<vtkCallbackCommand> print, drop;
+  print->SetCallback(PrintError);
+  print->SetClientData(algorithm);
+  drop->SetCallback(PrintError);
+  algorithm->AddObserver(vtkCommand::ErrorEvent, print);
+  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, drop);
+}
+
+const char* Formula(int deformation)
+{
+  switch (deformation)
+  {
+    case vtkMIMeshSyntheticPair::BEND:
+      return "D(x) = R_s(theta(x)) x, theta(x) = amount * pi / 180 * (x_a - c_a) / L_a: rotation "
+             "about the line through c parallel to the shortest axis s";
+    case vtkMIMeshSyntheticPair::TWIST:
+      return "D(x) = R_a(theta(x)) x, theta(x) = amount * pi / 180 * (x_a - c_a) / L_a: rotation "
+             "about the line through c parallel to the longest axis a";
+    default:
+      return "D(x)_a = c_a + (1 + amount / 100) (x_a - c_a), D(x)_k = c_k + (1 - amount / 200) "
+             "(x_k - c_k) for k != a";
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  CLI::App app{ "Makes a synthetic ground-truth pair: S^2 = a remeshed, smoothly deformed copy "
+                "of S^1 (see Data/Synthetic.md)." };
+  std::string input, output, sidecar, deformationName;
+  double amount = 0.0, edgeLengthFactor = 1.3;
+  int iterations = 3;
+  app.add_option("input", input, "S^1: a closed genus-0 triangle mesh")->required();
+  app.add_option("output", output, "S^2, written as OFF")->required();
+  app.add_option("--deformation", deformationName, "the deformation D")
+    ->required()
+    ->check(CLI::IsMember({ "bend", "twist", "scale" }));
+  app.add_option("--amount", amount, "degrees (bend, twist) or percent (scale)")->required();
+  app
+    .add_option("--edge-length-factor", edgeLengthFactor,
+      "target edge length of the remeshing / S^1's mean edge length")
+    ->capture_default_str();
+  app.add_option("--iterations", iterations, "iterations of the remeshing")->capture_default_str();
+  app.add_option("--sidecar", sidecar, "the JSON sidecar (default: OUTPUT with .json)");
+  CLI11_PARSE(app, argc, argv);
+  if (sidecar.empty())
+  {
+    sidecar = std::filesystem::path(output).replace_extension(".json").string();
+  }
+
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(input.c_str());
+  vtkNew<vtkMIMeshSyntheticPair> pair;
+  pair->SetInputConnection(reader->GetOutputPort());
+  const int deformation = vtkMIMeshSyntheticPair::GetDeformationFromName(deformationName.c_str());
+  pair->SetDeformation(deformation);
+  pair->SetAmount(amount);
+  pair->SetEdgeLengthFactor(edgeLengthFactor);
+  pair->SetNumberOfIterations(iterations);
+  ReportErrors(reader);
+  ReportErrors(pair);
+  if (pair->GetExecutive()->Update() != 1 || !pair->GetHasReferenceFrame())
+  {
+    return 1;
+  }
+  vtkPolyData* s2 = pair->GetOutput();
+
+  double bounds[6];
+  pair->GetReferenceBounds(bounds);
+  int axes[3];
+  vtkMIMeshSyntheticPair::SortAxesByExtent(bounds, axes);
+  const nlohmann::ordered_json record = {
+    { "format", "mimesh-synthetic" },
+    { "version", 1 },
+    { "source", std::filesystem::path(input).filename().string() },
+    { "mesh", std::filesystem::path(output).filename().string() },
+    { "tool", "mimesh_make_synthetic (Filters/Synthetic/Tools), vtkMIMeshSyntheticPair" },
+    { "cgal_version", vtkMIMeshSyntheticPair::GetCGALVersion() },
+    { "deformation", deformationName },
+    { "amount", pair->GetExecutedAmount() },
+    { "amount_unit", deformation == vtkMIMeshSyntheticPair::SCALE ? "percent" : "degrees" },
+    { "formula", Formula(deformation) },
+    { "reference_bounds", { bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5] } },
+    { "axes", { { "longest", axes[0] }, { "middle", axes[1] }, { "shortest", axes[2] } } },
+    { "edge_length_factor", pair->GetEdgeLengthFactor() },
+    { "iterations", pair->GetNumberOfIterations() },
+    { "input_mean_edge_length", pair->GetInputMeanEdgeLength() },
+    { "target_edge_length", pair->GetTargetEdgeLength() },
+    { "input_vertices", reader->GetOutput()->GetNumberOfPoints() },
+    { "input_triangles", reader->GetOutput()->GetNumberOfPolys() },
+    { "output_vertices", s2->GetNumberOfPoints() },
+    { "output_triangles", s2->GetNumberOfPolys() },
+  };
+  if (!Write(output, ToOFF(s2)) || !Write(sidecar, record.dump(2) + "\n"))
+  {
+    return 1;
+  }
+  std::cout << output << ": " << s2->GetNumberOfPoints() << " vertices, " << s2->GetNumberOfPolys()
+            << " triangles (" << input << ", " << deformationName << " " << amount << ")\n";
+  return 0;
+}
