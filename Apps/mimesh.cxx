@@ -209,6 +209,7 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
     const bool ok = pipeline->UpdateInput(k);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
+    vtkMIMeshParameterize* param = pipeline->GetParameterization(k);
     const std::string file = pipeline->GetInputReader(k)->GetFileName();
     nlohmann::json entry = { { "input", k }, { "file", file }, { "ok", ok } };
     if (!ok)
@@ -224,8 +225,10 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
       entry["repair_report"] = p->GetRepairReport();
       entry["cut_mesh_vertices"] = p->GetOutput()->GetNumberOfPoints();
       entry["cut_mesh_triangles"] = p->GetOutput()->GetNumberOfPolys();
+      entry["flipped_parameter_triangles"] = param->GetNumberOfFlippedTriangles();
+      entry["bijective"] = param->GetIsBijective();
       entry["seconds"] = { { "trace", p->GetTraceTime() }, { "cut_and_gather", p->GetCutTime() },
-        { "total", seconds } };
+        { "parameterize", param->GetSolveTime() }, { "total", seconds } };
       if (!directory.empty())
       {
         const std::string stem = std::filesystem::path(file).stem().string();
@@ -234,7 +237,7 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
         for (const auto& [port, path] : { std::make_pair(0, cut), std::make_pair(1, curves) })
         {
           vtkNew<vtkMIMeshPolyDataWriter> writer;
-          writer->SetInputConnection(p->GetOutputPort(port));
+          writer->SetInputConnection(port == 0 ? pipeline->GetOutputPort(k) : p->GetOutputPort(1));
           writer->SetFileName(path.c_str());
           if (!writer->Write())
           {
@@ -249,8 +252,11 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
       if (ok)
       {
         std::cout << file << ": " << p->GetNumberOfPatches() << " patches, " << p->GetNumberOfCurves()
-                  << " curves, " << p->GetNumberOfRepairs() << " repairs; trace " << 1000.0 * p->GetTraceTime()
-                  << " ms, cut and gather " << 1000.0 * p->GetCutTime() << " ms\n"
+                  << " curves, " << p->GetNumberOfRepairs() << " repairs, "
+                  << param->GetNumberOfFlippedTriangles() << " flipped parameter triangles"
+                  << (param->GetIsBijective() ? "" : " (not bijective)") << "; trace "
+                  << 1000.0 * p->GetTraceTime() << " ms, cut and gather " << 1000.0 * p->GetCutTime()
+                  << " ms, parameterize " << 1000.0 * param->GetSolveTime() << " ms\n"
                   << p->GetRepairReport();
       }
       else

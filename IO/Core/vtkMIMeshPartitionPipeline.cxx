@@ -3,6 +3,7 @@
 #include "vtkFieldData.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseMeshReader.h"
+#include "vtkMIMeshParameterize.h"
 #include "vtkMIMeshPatchPartition.h"
 #include "vtkMIMeshReader.h"
 #include "vtkObjectFactory.h"
@@ -25,6 +26,7 @@ void vtkMIMeshPartitionPipeline::SetBaseFileName(const std::string& name)
     this->BaseFileName = name;
     this->Base->SetFileName(name.c_str());
     this->Partitions.clear();
+    this->Parameterizations.clear();
     this->Readers.clear();
     this->Modified();
   }
@@ -48,6 +50,7 @@ bool vtkMIMeshPartitionPipeline::Build()
   }
   this->Readers.clear();
   this->Partitions.clear();
+  this->Parameterizations.clear();
   for (int k = 0; k < K; ++k)
   {
     auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
@@ -56,8 +59,12 @@ bool vtkMIMeshPartitionPipeline::Build()
     partition->SetInputConnection(0, reader->GetOutputPort());
     partition->SetInputConnection(1, this->Base->GetOutputPort());
     partition->SetInputIndex(k);
+    auto parameterize = vtkSmartPointer<vtkMIMeshParameterize>::New();
+    parameterize->SetInputConnection(0, partition->GetOutputPort(0));
+    parameterize->SetBaseConnection(this->Base->GetOutputPort());
     this->Readers.push_back(reader);
     this->Partitions.push_back(partition);
+    this->Parameterizations.push_back(parameterize);
   }
   return true;
 }
@@ -73,11 +80,15 @@ bool vtkMIMeshPartitionPipeline::UpdateInput(int k)
     this->LastError = "input " + std::to_string(k) + " does not exist";
     return false;
   }
-  this->Partitions[k]->Update();
-  if (!this->Partitions[k]->GetLastError().empty())
+  this->Parameterizations[k]->Update();
+  for (const std::string& error :
+    { this->Readers[k]->GetLastError(), this->Partitions[k]->GetLastError(), this->Parameterizations[k]->GetLastError() })
   {
-    this->LastError = this->Partitions[k]->GetLastError();
-    return false;
+    if (!error.empty())
+    {
+      this->LastError = error;
+      return false;
+    }
   }
   return true;
 }
@@ -100,5 +111,5 @@ bool vtkMIMeshPartitionPipeline::Update()
 
 vtkAlgorithmOutput* vtkMIMeshPartitionPipeline::GetOutputPort(int k)
 {
-  return this->Partitions[k]->GetOutputPort(0);
+  return this->Parameterizations[k]->GetOutputPort(0);
 }

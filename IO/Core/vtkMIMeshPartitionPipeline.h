@@ -3,9 +3,10 @@
  * @brief   the one wiring of the partition stages, used by the command line, tests and Python
  *
  * From a base-mesh file it builds, for each input k:
- * vtkMIMeshReader(S^k) -> vtkMIMeshPatchPartition(k) <- vtkMIMeshBaseMeshReader, as a
- * demand-driven pipeline: Update() runs what is out of date, and each stage stays reachable
- * (GetPartition(k)) for its parameters and results.
+ * vtkMIMeshReader(S^k) -> vtkMIMeshPatchPartition(k) -> vtkMIMeshParameterize, both also fed
+ * by vtkMIMeshBaseMeshReader, as a demand-driven pipeline: Update() runs what is out of date,
+ * and each stage stays reachable (GetPartition(k), GetParameterization(k)) for its parameters
+ * and results.
  */
 #ifndef vtkMIMeshPartitionPipeline_h
 #define vtkMIMeshPartitionPipeline_h
@@ -18,6 +19,7 @@
 #include <vector> // for std::vector
 
 #include "vtkMIMeshBaseMeshReader.h" // for the stages
+#include "vtkMIMeshParameterize.h"   // for the stages
 #include "vtkMIMeshPatchPartition.h" // for the stages
 #include "vtkMIMeshReader.h"         // for the stages
 
@@ -45,7 +47,8 @@ public:
   vtkMIMeshBaseMeshReader* GetBaseReader() { return this->Base; }
   vtkMIMeshReader* GetInputReader(int k) { return this->Readers[k]; }
   vtkMIMeshPatchPartition* GetPartition(int k) { return this->Partitions[k]; }
-  /// The end of branch k: the cut mesh (port 0 of the partition).
+  vtkMIMeshParameterize* GetParameterization(int k) { return this->Parameterizations[k]; }
+  /// The end of branch k: the parameterized cut mesh.
   vtkAlgorithmOutput* GetOutputPort(int k);
   std::string GetLastError() const { return this->LastError; }
 
@@ -59,6 +62,7 @@ protected:
   vtkSmartPointer<vtkMIMeshBaseMeshReader> Base;
   std::vector<vtkSmartPointer<vtkMIMeshReader>> Readers;
   std::vector<vtkSmartPointer<vtkMIMeshPatchPartition>> Partitions;
+  std::vector<vtkSmartPointer<vtkMIMeshParameterize>> Parameterizations;
 
 private:
   vtkMIMeshPartitionPipeline(const vtkMIMeshPartitionPipeline&) = delete;

@@ -9,6 +9,8 @@
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshParameterize.h"
+#include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshPatchPartition.h"
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
@@ -278,4 +280,37 @@ TEST(PatchPartition, RefusesBadInput)
   EXPECT_EQ(p.Status, 0);
   EXPECT_EQ(p.Filter->GetLastError(), Mesh("elk") + ": genus 1, the method needs genus 0");
   ASSERT_EQ(p.Errors.size(), 1u);
+}
+
+TEST(PatchPartition, ParameterizationOfEveryRealPatchHasNoFlipsAndIsBijective)
+{
+  // The whole chain through vtkMIMeshPartitionPipeline, the wiring the command line uses.
+  for (int weights : { vtkMIMeshParameterize::FLOATER_SHAPE_PRESERVING, vtkMIMeshParameterize::MEAN_VALUE,
+         vtkMIMeshParameterize::UNIFORM })
+  {
+    vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+    pipeline->SetBaseFileName(QuadrupedBase());
+    ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
+    ASSERT_EQ(pipeline->GetNumberOfInputs(), 3);
+    for (int k = 0; k < 3; ++k)
+    {
+      vtkMIMeshParameterize* param = pipeline->GetParameterization(k);
+      param->SetWeights(weights);
+      ASSERT_TRUE(pipeline->UpdateInput(k)) << pipeline->GetLastError();
+      EXPECT_EQ(param->GetNumberOfPatches(), 76);
+      EXPECT_EQ(param->GetNumberOfFlippedTriangles(), 0) << "input " << k << ", weights " << weights;
+      EXPECT_TRUE(param->GetIsBijective()) << "input " << k << ", weights " << weights;
+      for (vtkIdType f = 0; f < 76; ++f)
+      {
+        EXPECT_EQ(param->GetPatchFlippedTriangles(f), 0) << "input " << k << " patch " << f;
+        EXPECT_TRUE(param->GetPatchIsBijective(f)) << "input " << k << " patch " << f;
+      }
+      // Every point of the cut mesh is mapped onto the base mesh.
+      vtkPolyData* out = param->GetOutput();
+      auto* face = vtkIdTypeArray::SafeDownCast(out->GetPointData()->GetArray(vtkMIMeshArrayNames::BaseFace()));
+      ASSERT_NE(face, nullptr);
+      EXPECT_EQ(face->GetNumberOfTuples(), out->GetNumberOfPoints());
+      EXPECT_GE(*std::min_element(face->Begin(), face->End()), 0);
+    }
+  }
 }
