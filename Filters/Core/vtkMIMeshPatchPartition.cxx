@@ -757,24 +757,47 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         }
       }
     };
-    const int steps[2] = { this->CoarseSteinerPoints, this->FineSteinerPoints };
-    const int rings[2] = { this->CorridorRings, 1 };
-    for (int pass = 0; pass < 2; ++pass)
+    // Then corridors around the previous path: once with the coarse graph and a wide
+    // corridor, then with the fine graph and a narrow one, repeated while the corridor
+    // walks towards the geodesic (each pass can only move the path a few rings).
+    struct Pass
     {
-      if (steps[pass] <= 0)
+      int Steiner, Rings;
+    };
+    std::vector<Pass> passes;
+    if (this->CoarseSteinerPoints > 0)
+    {
+      passes.push_back({ this->CoarseSteinerPoints, this->CorridorRings });
+    }
+    if (this->FineSteinerPoints > 0)
+    {
+      passes.push_back({ this->FineSteinerPoints, 2 });
+    }
+    double length = tracer.Length(path, this->StepsOfLastPath);
+    for (size_t pass = 0; pass < passes.size() + 6; ++pass)
+    {
+      const Pass& p = passes[std::min(pass, passes.size() - 1)];
+      if (pass >= passes.size() && passes.back().Steiner != this->FineSteinerPoints)
       {
-        continue;
+        break;
       }
-      corridorAround(path, rings[pass]);
+      corridorAround(path, p.Rings);
       r.Corridor = &corridor;
-      r.Steiner = steps[pass];
+      r.Steiner = p.Steiner;
       std::vector<Node> refined = tracer.Search(r);
       if (refined.empty())
       {
-        break; // keep the coarser path; it is valid
+        break; // keep the previous path; it is valid
       }
+      const double refinedLength = tracer.Length(refined, p.Steiner);
+      const bool converged = pass + 1 >= passes.size() && refinedLength > length * (1.0 - 1e-4);
       path.swap(refined);
-      this->StepsOfLastPath = steps[pass];
+      this->StepsOfLastPath = p.Steiner;
+      length = refinedLength;
+      if (converged)
+      {
+        break;
+      }
     }
     return true;
   };

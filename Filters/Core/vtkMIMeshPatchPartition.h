@@ -12,10 +12,11 @@
  *    length between the corners on S^k), then the other edges, shortest first. Tracing the
  *    tree first leaves one disk-shaped region; each later curve splits a region in two.
  * 2. Trace each curve between its corners (through its mid-points, if any) with the
- *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]): Dijkstra on
- *    the vertex graph, then twice on a graph refined with Steiner points on the edges of a
- *    corridor around the previous path, so that curves cross faces and come within a fraction
- *    of a percent of the exact geodesic. While tracing, curves already traced, other corners
+ *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]): A* on the
+ *    whole mesh with one Steiner point per edge, then on graphs refined with more Steiner
+ *    points (CoarseSteinerPoints, then FineSteinerPoints) in corridors around the previous
+ *    path, the fine pass repeated while the corridor walks towards a shorter path, so that
+ *    curves cross faces (median 0.2-0.3% above the exact geodesic on the real meshes). While tracing, curves already traced, other corners
  *    and other curves' mid-points are blocked, and at each corner the curve must leave in the
  *    sector between the curves that neighbour it in the base mesh's cyclic order (as Praun et
  *    al. 2001 do): curves can neither cross nor touch, and they keep the cyclic order.

@@ -81,6 +81,7 @@ Partitioned Partition(const std::string& baseFile, const std::string& mesh, int 
   p.Filter->SetBaseConnection(p.Base->GetOutputPort());
   p.Filter->SetInputIndex(k);
   p.Filter->SetConstructValidity(construct);
+
   MessageCollector messages(p.Filter);
   p.Status = p.Filter->GetExecutive()->Update();
   p.Errors = messages.Errors;
@@ -224,6 +225,11 @@ TEST(PatchPartition, ShortestPathsAgainstTheExactGeodesic)
     {
       EXPECT_GE(ratios[e], 1.0 - 1e-9) << meshes[k] << " edge " << e << ": shorter than the geodesic";
       EXPECT_LE(ratios[e], 1.05) << meshes[k] << " edge " << e;
+      if (ratios[e] > 1.01)
+      {
+        std::cout << meshes[k] << ": the curve of base edge " << e << " is " << 100.0 * (ratios[e] - 1.0)
+                  << "% longer than the geodesic\n";
+      }
     }
     PrintStatistics((std::string(meshes[k]) + ", each curve alone").c_str(), ratios);
     std::sort(ratios.begin(), ratios.end());
