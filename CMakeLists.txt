@@ -31,7 +31,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
-  FiltersCore FiltersGeneral FiltersSources FiltersModeling
+  FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersExtraction
   IOCore IOGeometry IOPLY IOXML IOImage IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle ImagingCore
   Python WrappingPythonCore)

@@ -40,8 +40,8 @@ mimesh_add_gtest(TestParameterize SOURCES Cxx/TestParameterize.cxx LIBRARIES MIM
 mimesh_add_gtest(TestSyntheticPair SOURCES Cxx/TestSyntheticPair.cxx
   LIBRARIES MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore nlohmann_json::nlohmann_json)
 mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2 VTK::InteractionStyle
-  VTK::IOImage)
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2
+  VTK::InteractionStyle VTK::IOImage VTK::FiltersCore VTK::FiltersExtraction)
 
 mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx Cxx/GeodesicOracle.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore CGAL::CGAL)

@@ -1,7 +1,8 @@
 set(classes
   vtkMIMeshOffscreenRenderWindow
   vtkMIMeshRenderImage
-  vtkMIMeshImageCompare)
+  vtkMIMeshImageCompare
+  vtkMIMeshParameterCheckerboard)
 vtk_module_add_module(MIMesh::RenderingOffscreen CLASSES ${classes})
 # OSMesa stays private to this module; the shim (GLShim/) comes first so that its
 # glXGetProcAddress* and OSMesa's gl* win symbol resolution over GLVND's stubs.

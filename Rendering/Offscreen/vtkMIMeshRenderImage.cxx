@@ -19,6 +19,8 @@
 #include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTexture.h"
+#include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -170,6 +172,32 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
       property->SetColor(this->Color);
       property->SetSpecular(0.2);
       property->SetSpecularPower(20.0);
+    }
+    if (copy->GetPointData()->GetTCoords() && !linesOnly)
+    {
+      // A checkerboard, one square per unit of texture coordinate (see
+      // vtkMIMeshParameterCheckerboard).
+      vtkNew<vtkImageData> checker;
+      checker->SetDimensions(2, 2, 1);
+      checker->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+      auto* px = static_cast<unsigned char*>(checker->GetScalarPointer());
+      const unsigned char dark = 30, light = 240;
+      const unsigned char values[4] = { dark, light, light, dark };
+      for (int i = 0; i < 4; ++i)
+      {
+        px[3 * i] = px[3 * i + 1] = px[3 * i + 2] = values[i];
+      }
+      vtkNew<vtkTexture> texture;
+      texture->SetInputData(checker);
+      texture->InterpolateOff();
+      texture->RepeatOn();
+      actor->SetTexture(texture);
+      property->SetColor(1.0, 1.0, 1.0);
+      // Texture coordinates scaled so that one texel spans one unit: the 2x2 image repeats
+      // every 2 units, each texel one square.
+      vtkNew<vtkTransform> scale;
+      scale->Scale(0.5, 0.5, 1.0);
+      texture->SetTransform(scale);
     }
     renderer->AddActor(actor);
   }

@@ -4,7 +4,8 @@
  *
  * Input port 0 takes one or more vtkPolyData (repeatable). Each becomes an actor: faces
  * are shaded (with the RGB(A) point or cell scalars "Colors" when present, else one colour
- * per patch when the cells carry vtkMIMeshArrayNames::PatchId(), else Color),
+ * per patch when the cells carry vtkMIMeshArrayNames::PatchId(), else Color; with a
+ * checkerboard texture, one square per unit, when the points carry texture coordinates),
  * lines are drawn as dark tubes-width lines (LineWidth). The camera looks at the bounds of
  * all inputs from the direction given by Azimuth and Elevation (degrees, from VTK's
  * default view down -z with y up). The output is a Width x Height RGB vtkImageData,

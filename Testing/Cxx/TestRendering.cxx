@@ -2,12 +2,16 @@
 // regression helper, and the atomic PNG writer.
 #include "TestSupport.h"
 
+#include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshImageCompare.h"
+#include "vtkMIMeshParameterCheckerboard.h"
+#include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshRenderImage.h"
 
+#include "vtkExtractEdges.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -21,6 +25,11 @@
 #include <cstdlib>
 
 using namespace mimesh_test;
+
+// A patch on the cow's visible flank in the default view.
+#ifndef MIMESH_CHECKER_PATCH
+#define MIMESH_CHECKER_PATCH 57
+#endif
 
 namespace
 {
@@ -189,4 +198,80 @@ TEST(Rendering, FailsCleanlyWithoutInputMesh)
   EXPECT_FALSE(Exists(dir + "/cow.png"));
   ASSERT_EQ(readerMessages.Errors.size(), 1u);
   EXPECT_EQ(readerMessages.Errors[0], "/nonexistent/cow.off: cannot open the file");
+}
+
+namespace
+{
+// The pictures of the partition (issue 3), rendered from the committed quadruped base mesh.
+std::string QuadrupedBaseFile()
+{
+  return std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json";
+}
+
+void ExpectMatchesBaseline(vtkMIMeshRenderImage* render, const char* name)
+{
+  render->SetWidth(480);
+  render->SetHeight(360);
+  render->Update();
+  ASSERT_EQ(render->GetLastError(), "");
+  EXPECT_GT(NonBackgroundFraction(render->GetOutput()), 0.10) << name;
+  vtkNew<vtkMIMeshImageCompare> compare;
+  compare->SetBaselineDirectory(MIMESH_BASELINE_DIR);
+  compare->SetOutputDirectory(ScratchDirectory().c_str());
+  EXPECT_EQ(compare->Compare(render->GetOutput(), name), 1) << compare->GetMessage();
+  std::cout << compare->GetMessage() << "\n";
+}
+} // namespace
+
+TEST(Rendering, CowColouredByPatchWithCurves)
+{
+  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  pipeline->SetBaseFileName(QuadrupedBaseFile());
+  ASSERT_TRUE(pipeline->UpdateInput(0)) << pipeline->GetLastError();
+  vtkNew<vtkMIMeshRenderImage> render;
+  render->AddInputConnection(pipeline->GetOutputPort(0));
+  render->AddInputConnection(pipeline->GetPartition(0)->GetOutputPort(1));
+  ExpectMatchesBaseline(render, "cow_partition");
+}
+
+TEST(Rendering, OnePatchParameterizationThroughACheckerboard)
+{
+  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  pipeline->SetBaseFileName(QuadrupedBaseFile());
+  ASSERT_TRUE(pipeline->UpdateInput(0)) << pipeline->GetLastError();
+  vtkNew<vtkMIMeshParameterCheckerboard> checker;
+  checker->SetInputConnection(pipeline->GetOutputPort(0));
+  checker->SetBaseConnection(pipeline->GetBaseReader()->GetOutputPort());
+  checker->SetPatch(MIMESH_CHECKER_PATCH);
+  checker->SetSquares(10);
+  vtkNew<vtkMIMeshRenderImage> render;
+  render->AddInputConnection(checker->GetOutputPort(0));
+  render->AddInputConnection(checker->GetOutputPort(1));
+  render->AddInputConnection(pipeline->GetPartition(0)->GetOutputPort(1));
+  ExpectMatchesBaseline(render, "cow_checkerboard");
+}
+
+TEST(Rendering, BaseMeshOverEachInput)
+{
+  const char* names[] = { "cow_base", "bull_base", "triceratops_base" };
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkNew<vtkMIMeshBaseMeshReader> base;
+    base->SetFileName(QuadrupedBaseFile().c_str());
+    base->SetPositionInput(k); // the base vertices where they sit on input k
+    vtkNew<vtkExtractEdges> edges;
+    edges->SetInputConnection(base->GetOutputPort());
+    vtkNew<vtkMIMeshReader> input;
+    vtkNew<vtkMIMeshPartitionPipeline> files; // only for the input's file name
+    files->SetBaseFileName(QuadrupedBaseFile());
+    ASSERT_TRUE(files->UpdateInput(k)) << files->GetLastError();
+    vtkNew<vtkMIMeshRenderImage> render;
+    render->AddInputConnection(files->GetInputReader(k)->GetOutputPort());
+    render->AddInputConnection(edges->GetOutputPort());
+    if (k == 1)
+    {
+      render->SetAzimuth(210); // the bull faces -x
+    }
+    ExpectMatchesBaseline(render, names[k]);
+  }
 }
