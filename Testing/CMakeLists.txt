@@ -61,3 +61,5 @@ foreach(t IN LISTS mimesh_python_tests)
       /usr/bin/python3 -m pytest -q -p no:cacheprovider "${t}")
   set_tests_properties(python.${n} PROPERTIES LABELS python)
 endforeach()
+
+add_subdirectory(Benchmarks)

@@ -1,0 +1,241 @@
+// Benchmark of the patch partition and the parameterization (issue 3), with CGAL doing the
+// same jobs in the same run as the peer: exact geodesic curves (Surface_mesh_shortest_path)
+// and CGAL's mean-value parameterizer (Floater 2003, circular border: CGAL has no triangle
+// border) on the same patches. One thread (vtkSMPTools::Initialize(1)); medians of N runs.
+//
+//   build/bin/mimesh_benchmark_partition [MESH.off] [RUNS]
+//
+// Default mesh: homer.off subdivided once (4-to-1, 39,424 triangles), base mesh of 27 vertices
+// (50 faces) proposed by vtkMIMeshProposeBaseMesh on the same mesh.
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshParameterize.h"
+#include "vtkMIMeshPatchPartition.h"
+#include "vtkMIMeshProposeBaseMesh.h"
+#include "vtkMIMeshReader.h"
+
+#include "vtkCellData.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkLinearSubdivisionFilter.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
+#include <CGAL/Surface_mesh_parameterization/parameterize.h>
+#include <CGAL/Surface_mesh_shortest_path.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace SMP = CGAL::Surface_mesh_parameterization;
+
+double Seconds(const std::function<void()>& f)
+{
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// The given cells as a CGAL mesh; with allPoints, every point is added first, in id order,
+// so that CGAL's vertex i is point i.
+Mesh ToCGAL(vtkPolyData* poly, const std::vector<vtkIdType>& cells, bool allPoints = false)
+{
+  Mesh m;
+  std::map<vtkIdType, Mesh::Vertex_index> map;
+  for (vtkIdType v = 0; allPoints && v < poly->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    poly->GetPoint(v, p);
+    map.emplace(v, m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
+  }
+  for (vtkIdType c : cells)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    poly->GetCellPoints(c, n, ids);
+    Mesh::Vertex_index v[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      auto it = map.find(ids[i]);
+      if (it == map.end())
+      {
+        double p[3];
+        poly->GetPoint(ids[i], p);
+        it = map.emplace(ids[i], m.add_vertex(Kernel::Point_3(p[0], p[1], p[2]))).first;
+      }
+      v[i] = it->second;
+    }
+    m.add_face(v[0], v[1], v[2]);
+  }
+  return m;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string file = argc > 1 ? argv[1] : std::string(MIMESH_MESH_DIR) + "/homer.off";
+  const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
+  vtkSMPTools::Initialize(1);
+
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(file.c_str());
+  vtkNew<vtkLinearSubdivisionFilter> subdivide;
+  subdivide->SetInputConnection(reader->GetOutputPort());
+  subdivide->SetNumberOfSubdivisions(1);
+  subdivide->Update();
+  vtkNew<vtkPolyData> mesh;
+  mesh->ShallowCopy(subdivide->GetOutput());
+  mesh->GetPointData()->Initialize();
+  mesh->GetCellData()->Initialize();
+
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  propose->SetTargetVertices(27);
+  propose->AddInputData(mesh);
+  propose->AddInputData(mesh);
+  propose->Update();
+  vtkPolyData* base = propose->GetOutput();
+  std::printf("mesh: %s subdivided once: %lld vertices, %lld triangles; base mesh: %lld vertices, %lld faces\n",
+    file.c_str(), (long long)mesh->GetNumberOfPoints(), (long long)mesh->GetNumberOfPolys(),
+    (long long)base->GetNumberOfPoints(), (long long)base->GetNumberOfPolys());
+
+  std::vector<double> trace, cut, param, paramUpdate;
+  vtkNew<vtkMIMeshPatchPartition> partition;
+  if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "coarse,fine" to compare settings
+  {
+    int coarse = 3, fine = 10;
+    std::sscanf(steiner, "%d,%d", &coarse, &fine);
+    partition->SetCoarseSteinerPoints(coarse);
+    partition->SetFineSteinerPoints(fine);
+  }
+  partition->SetInputData(0, mesh);
+  partition->SetInputData(1, base);
+  vtkNew<vtkMIMeshParameterize> parameterize;
+  parameterize->SetInputConnection(partition->GetOutputPort(0));
+  parameterize->SetInputData(1, base);
+  for (int r = 0; r < runs; ++r)
+  {
+    partition->Modified();
+    partition->Update();
+    if (!partition->GetLastError().empty())
+    {
+      std::fprintf(stderr, "partition failed: %s\n", partition->GetLastError().c_str());
+      return 1;
+    }
+    trace.push_back(partition->GetTraceTime());
+    cut.push_back(partition->GetCutTime());
+    paramUpdate.push_back(Seconds([&] { parameterize->Update(); }));
+    param.push_back(parameterize->GetSolveTime());
+  }
+  vtkPolyData* cutMesh = partition->GetOutput(0);
+
+  // CGAL: exact geodesic curves, one sequence tree per base vertex with a larger neighbour.
+  vtkNew<vtkMIMeshBaseTopology> topo;
+  topo->Build(base);
+  auto* ids = vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+  std::vector<vtkIdType> all(mesh->GetNumberOfCells());
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    all[c] = c;
+  }
+  Mesh whole = ToCGAL(mesh, all, /*allPoints=*/true);
+  using Traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
+  double exactLength = 0.0, ourLength = 0.0;
+  const double cgalGeodesic = Seconds([&] {
+    for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
+    {
+      std::vector<vtkIdType> larger;
+      for (vtkIdType b : topo->Ring(a))
+      {
+        if (b > a)
+        {
+          larger.push_back(b);
+        }
+      }
+      if (larger.empty())
+      {
+        continue;
+      }
+      CGAL::Surface_mesh_shortest_path<Traits> sp(whole);
+      sp.add_source_point(Mesh::Vertex_index(static_cast<Mesh::size_type>(ids->GetTypedComponent(a, 0))));
+      for (vtkIdType b : larger)
+      {
+        std::vector<Kernel::Point_3> points;
+        sp.shortest_path_points_to_source_points(
+          Mesh::Vertex_index(static_cast<Mesh::size_type>(ids->GetTypedComponent(b, 0))), std::back_inserter(points));
+        for (size_t i = 1; i < points.size(); ++i)
+        {
+          exactLength += std::sqrt(CGAL::squared_distance(points[i - 1], points[i]));
+        }
+        ourLength += partition->GetCurveLength(topo->FindEdge(a, b));
+      }
+    }
+  });
+
+  // CGAL: mean-value parameterization of each patch of our cut mesh (circular border).
+  auto* patchIds = vtkIdTypeArray::SafeDownCast(cutMesh->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
+  std::vector<std::vector<vtkIdType>> patchCells(topo->GetNumberOfFaces());
+  for (vtkIdType c = 0; c < cutMesh->GetNumberOfCells(); ++c)
+  {
+    patchCells[patchIds->GetValue(c)].push_back(c);
+  }
+  std::vector<Mesh> patches;
+  for (const auto& cells : patchCells)
+  {
+    patches.push_back(ToCGAL(cutMesh, cells));
+  }
+  std::vector<double> cgalParam;
+  for (int r = 0; r < std::min(runs, 3); ++r)
+  {
+    cgalParam.push_back(Seconds([&] {
+      for (Mesh& m : patches)
+      {
+        using Halfedge = boost::graph_traits<Mesh>::halfedge_descriptor;
+        const Halfedge border = CGAL::Polygon_mesh_processing::longest_border(m).first;
+        auto uv = m.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+        using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
+        using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border>;
+        SMP::parameterize(m, Parameterizer(), border, uv);
+        m.remove_property_map(uv);
+      }
+    }));
+  }
+
+  std::printf("\n| stage (one thread, median of %d) | MIMesh | CGAL peer | ratio |\n|---|---|---|---|\n", runs);
+  std::printf("| all %lld curves traced | %.1f ms | %.1f ms (exact geodesics) | %.0fx faster |\n",
+    (long long)topo->GetNumberOfEdges(), 1000.0 * Median(trace), 1000.0 * cgalGeodesic, cgalGeodesic / Median(trace));
+  std::printf("| cutting and gathering patches | %.1f ms | - | - |\n", 1000.0 * Median(cut));
+  std::printf("| all %lld patches parameterized (solve) | %.1f ms | %.1f ms (mean value, circle) | %.1fx |\n",
+    (long long)topo->GetNumberOfFaces(), 1000.0 * Median(param), 1000.0 * Median(cgalParam),
+    Median(cgalParam) / Median(param));
+  std::printf("| parameterize filter, whole Update() | %.1f ms | | |\n", 1000.0 * Median(paramUpdate));
+  std::printf("\ncurve length, all curves: %.6f (ours) vs %.6f (exact): +%.3f%%\n", ourLength, exactLength,
+    100.0 * (ourLength / exactLength - 1.0));
+  std::printf("cut mesh: %lld vertices, %lld triangles; flipped parameter triangles: %lld\n",
+    (long long)cutMesh->GetNumberOfPoints(), (long long)cutMesh->GetNumberOfPolys(),
+    (long long)parameterize->GetNumberOfFlippedTriangles());
+  return 0;
+}
