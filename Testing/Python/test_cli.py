@@ -126,3 +126,35 @@ def test_usage_errors(mimesh):
     assert mimesh("frobnicate").returncode != 0
     r = mimesh("--version")
     assert r.returncode == 0 and "mimesh" in r.stdout
+
+
+def test_base_then_partition(mimesh, mesh_dir, scratch):
+    base = scratch / "quadrupeds.json"
+    r = mimesh("base", mesh_dir / "cow.off", mesh_dir / "bull.off", mesh_dir / "triceratops.off",
+               "-o", base, "--vertices", "30", "--rotate", "1:0:180:0")
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.startswith(f"wrote {base} (30 base vertices, 56 triangles)")
+    assert r.stdout.count(" 56 patches, 84 curves, ") == 3
+    out = scratch / "partition"
+    r = mimesh("partition", base, "-o", out, "--json")
+    assert r.returncode == 0, r.stderr
+    data = json.loads(r.stdout)
+    assert [d["patches"] for d in data["inputs"]] == [56, 56, 56]
+    assert [d["flipped_parameter_triangles"] for d in data["inputs"]] == [0, 0, 0]
+    assert all(d["bijective"] for d in data["inputs"])
+    for name in ("cow", "bull", "triceratops"):
+        assert (out / f"{name}.cut.vtp").stat().st_size > 0
+        assert (out / f"{name}.curves.vtp").stat().st_size > 0
+    assert not list(out.glob("*.tmp.*"))
+
+
+def test_base_refuses_bad_rotation_and_partition_bad_base(mimesh, mesh_dir, scratch):
+    r = mimesh("base", mesh_dir / "cow.off", mesh_dir / "bull.off", "-o", scratch / "b.json", "--rotate", "1:y:180")
+    assert r.returncode == 2
+    assert "--rotate '1:y:180' must be INPUT:X:Y:Z (degrees)" in r.stderr
+    assert not (scratch / "b.json").exists()
+    bad = scratch / "bad.json"
+    bad.write_text('{"format": "mimesh-base", "version": 1, "inputs": ["cow.off"]}')
+    r = mimesh("partition", bad, "-o", scratch / "out")
+    assert r.returncode == 1
+    assert r.stderr.strip() == f"mimesh: error: {bad}: 'inputs' must list at least 2 mesh files (the method morphs K >= 2)"
