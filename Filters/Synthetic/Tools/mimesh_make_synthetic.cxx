@@ -9,6 +9,7 @@
 // axes and the CGAL version. Both files are written under temporary names and renamed into
 // place. The build runs it for the cases in Data/SyntheticMeshes.cmake.
 #include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshSyntheticPair.h"
 
@@ -31,33 +32,6 @@
 
 namespace
 {
-std::string ToOFF(vtkPolyData* mesh)
-{
-  std::ostringstream out;
-  out.precision(17);
-  out << "OFF\n" << mesh->GetNumberOfPoints() << " " << mesh->GetNumberOfPolys() << " 0\n";
-  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-  {
-    double x[3];
-    mesh->GetPoint(v, x);
-    out << x[0] << " " << x[1] << " " << x[2] << "\n";
-  }
-  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  vtkIdType npts;
-  const vtkIdType* pts;
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    it->GetCurrentCell(npts, pts);
-    out << npts;
-    for (vtkIdType i = 0; i < npts; ++i)
-    {
-      out << " " << pts[i];
-    }
-    out << "\n";
-  }
-  return out.str();
-}
-
 bool Write(const std::string& path, const std::string& text)
 {
   std::string error;
@@ -183,7 +157,11 @@ int main(int argc, char* argv[])
     { "output_vertices", s2->GetNumberOfPoints() },
     { "output_triangles", s2->GetNumberOfPolys() },
   };
-  if (!Write(output, ToOFF(s2)) || !Write(sidecar, record.dump(2) + "\n"))
+  vtkNew<vtkMIMeshPolyDataWriter> writer; // OFF by extension, 17 digits, whole or not at all
+  writer->SetInputData(s2);
+  writer->SetFileName(output.c_str());
+  ReportErrors(writer);
+  if (!writer->Write() || !Write(sidecar, record.dump(2) + "\n"))
   {
     return 1;
   }
