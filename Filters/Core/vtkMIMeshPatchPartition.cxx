@@ -162,6 +162,73 @@ public:
     return v;
   }
 
+  // Makes the straight segment u-w (inside the flat region of one original face) a chain of
+  // edges, splitting the edges it crosses; returns the vertices strictly between u and w.
+  // Needed where an earlier split of the same face left u and w without a common edge.
+  std::vector<vtkIdType> InsertSegment(vtkIdType u, vtkIdType w)
+  {
+    std::vector<vtkIdType> inside;
+    auto sub = [](const Point& a, const Point& b) { return Point{ a[0] - b[0], a[1] - b[1], a[2] - b[2] }; };
+    auto cross = [](const Point& a, const Point& b) {
+      return Point{ a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+    };
+    auto dot = [](const Point& a, const Point& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+    vtkIdType at = u;
+    for (int guard = 0; guard < 10000 && this->FacesOfEdge(at, w).empty(); ++guard)
+    {
+      vtkIdType next = -1;
+      const std::vector<vtkIdType> around = this->VF[at]; // SplitEdge appends to VF
+      for (vtkIdType f : around)
+      {
+        if (next >= 0)
+        {
+          break;
+        }
+        if (!this->Alive[f])
+        {
+          continue;
+        }
+        auto t = this->T[f];
+        while (t[0] != at)
+        {
+          std::rotate(t.begin(), t.begin() + 1, t.end());
+        }
+        const Point pu = this->P[at], pa = this->P[t[1]], pb = this->P[t[2]], pw = this->P[w];
+        const Point n = cross(sub(pa, pu), sub(pb, pu));
+        const Point d = sub(pw, pu);
+        if (dot(cross(sub(pa, pu), d), n) < 0 || dot(cross(d, sub(pb, pu)), n) < 0)
+        {
+          continue; // w is not in this face's sector at `at`
+        }
+        const double den = dot(cross(d, sub(pb, pa)), n);
+        if (std::abs(den) < 1e-300)
+        {
+          continue;
+        }
+        const double s = -dot(cross(d, sub(pa, pu)), n) / den;
+        if (s <= 1e-9)
+        {
+          next = t[1]; // the segment runs through vertex a
+        }
+        else if (s >= 1.0 - 1e-9)
+        {
+          next = t[2];
+        }
+        else
+        {
+          next = this->SplitEdge(t[1], t[2], s);
+        }
+      }
+      if (next < 0 || next == w)
+      {
+        break;
+      }
+      inside.push_back(next);
+      at = next;
+    }
+    return inside;
+  }
+
   // The faces around v in counter-clockwise order (seen from outside), as (face, from, to)
   // with the face being (v, from, to); starts after the edge (v, start) when given.
   std::vector<std::array<vtkIdType, 3>> Ring(vtkIdType v, vtkIdType start = -1) const
@@ -456,6 +523,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   this->CurveLengths.clear();
   this->NumberOfPatches = 0;
   this->TraceTime = this->CutTime = 0.0;
+  this->CutFailures = 0;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* baseMesh = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -835,7 +903,27 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       on.push_back({ t, v });
       verts.push_back(v);
     }
-    return verts;
+    // Each segment must be an edge now; where a face was split twice it may not be yet.
+    std::vector<vtkIdType> chained;
+    for (size_t j = 0; j < verts.size(); ++j)
+    {
+      if (j > 0 && mesh.FacesOfEdge(chained.back(), verts[j]).empty())
+      {
+        for (vtkIdType v : mesh.InsertSegment(chained.back(), verts[j]))
+        {
+          chained.push_back(v);
+        }
+      }
+      chained.push_back(verts[j]);
+    }
+    for (size_t j = 1; j < chained.size(); ++j)
+    {
+      if (mesh.FacesOfEdge(chained[j - 1], chained[j]).empty())
+      {
+        this->CutFailures++;
+      }
+    }
+    return chained;
   };
 
   std::vector<vtkIdType> pending = order;
@@ -904,6 +992,11 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     pending.swap(failed);
   }
   this->TraceTime = std::chrono::duration<double>(Clock::now() - traceStart).count() - cutSeconds;
+  if (this->CutFailures > 0)
+  {
+    return fail(name + onInput + ": " + std::to_string(this->CutFailures) +
+      " curve segments could not be cut into the mesh (an internal error; please report it)");
+  }
   if (!pending.empty())
   {
     std::string s;

@@ -127,6 +127,7 @@ protected:
   double TraceTime = 0.0;
   double CutTime = 0.0;
   int StepsOfLastPath = 0; // Steiner points of the pass that gave the last path
+  int CutFailures = 0;     // segments that did not become edges (never, if all is well)
 
 private:
   vtkMIMeshPatchPartition(const vtkMIMeshPatchPartition&) = delete;
