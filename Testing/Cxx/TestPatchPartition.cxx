@@ -21,6 +21,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <gtest/gtest.h>
 
@@ -319,4 +320,72 @@ TEST(PatchPartition, ParameterizationOfEveryRealPatchHasNoFlipsAndIsBijective)
       EXPECT_GE(*std::min_element(face->Begin(), face->End()), 0);
     }
   }
+}
+
+namespace
+{
+// The cow twice, with base vertices 0 and 1 trading places on input 1: a correspondence whose
+// independent shortest paths tangle.
+std::string SwappedBase()
+{
+  vtkNew<vtkMIMeshBaseMeshReader> quadrupeds;
+  quadrupeds->SetFileName(QuadrupedBase().c_str());
+  quadrupeds->Update();
+  vtkNew<vtkPolyData> base;
+  base->DeepCopy(quadrupeds->GetOutput());
+  auto* ids = vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+  vtkNew<vtkIdTypeArray> two;
+  two->SetName(vtkMIMeshArrayNames::CorrespondingVertex());
+  two->SetNumberOfComponents(2);
+  two->SetNumberOfTuples(ids->GetNumberOfTuples());
+  for (vtkIdType v = 0; v < ids->GetNumberOfTuples(); ++v)
+  {
+    const vtkIdType swapped = v == 0 ? 1 : (v == 1 ? 0 : v);
+    two->SetTypedComponent(v, 0, ids->GetTypedComponent(v, 0));
+    two->SetTypedComponent(v, 1, ids->GetTypedComponent(swapped, 0));
+  }
+  base->GetPointData()->AddArray(two);
+  auto* files = vtkStringArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  files->SetNumberOfValues(2);
+  files->SetValue(0, Mesh("cow"));
+  files->SetValue(1, Mesh("cow"));
+  const std::string file = ScratchDirectory() + "/swapped.json";
+  vtkNew<vtkMIMeshBaseMeshWriter> writer;
+  writer->SetInputData(base);
+  writer->SetFileName(file.c_str());
+  EXPECT_EQ(writer->Write(), 1) << writer->GetLastError();
+  return file;
+}
+} // namespace
+
+TEST(PatchPartition, EveryKindOfInvalidityIsReported)
+{
+  // Independent shortest paths (construction off) for the tangled correspondence: the
+  // validation finds every kind of problem, each naming base edges or vertices and input 1.
+  const std::string base = SwappedBase();
+  Partitioned p = Partition(base, "cow", 1, /*construct=*/false);
+  EXPECT_EQ(p.Status, 0);
+  const std::string report = p.Filter->GetValidationReport();
+  for (const char* kind : {
+         " on input 1 cross at vertex ",                 // two curves crossing
+         " on input 1 touch at vertex ",                 // sharing a vertex that is no endpoint
+         " on input 1 share a mesh edge at vertex ",     // sharing an edge
+         " on input 1 passes through the corner of base vertex ",
+         " on input 1 the curves leave towards base vertices ", // wrong cyclic order at a corner
+         " is bounded by base edges (",                  // a patch not bounded by its three curves
+         ": it must be one patch",                        // a region spanning several base faces
+         " on input 1 has no patch" })
+  {
+    EXPECT_NE(report.find(kind), std::string::npos) << "no '" << kind << "' in the report";
+  }
+  EXPECT_NE(report.find("counter-clockwise, but the base mesh has ("), std::string::npos);
+  ASSERT_EQ(p.Errors.size(), 1u);
+  EXPECT_EQ(p.Errors[0].rfind(Mesh("cow") + ": the partition is not valid: base edge ", 0), 0u) << p.Errors[0];
+  EXPECT_EQ(p.Filter->GetOutput(0)->GetNumberOfPoints(), 0);
+
+  // The same correspondence with the construction on: a valid partition.
+  Partitioned q = Partition(base, "cow", 1);
+  EXPECT_EQ(q.Status, 1) << q.Filter->GetLastError();
+  EXPECT_EQ(q.Filter->GetNumberOfPatches(), 76);
+  EXPECT_EQ(q.Filter->GetNumberOfProblems(), 0);
 }
