@@ -1,7 +1,10 @@
 // mimesh: the command line of MIMesh for VTK. It parses, builds a pipeline from the
 // modules, and reports; the algorithms live in Filters/, IO/ and Rendering/.
 #include "vtkMIMeshBaseMeshWriter.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshProposeBaseMesh.h"
@@ -11,6 +14,9 @@
 #include "vtkMIMeshOffscreenRenderWindow.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkPointData.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -19,10 +25,14 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -197,9 +207,63 @@ struct BaseOptions
   bool json = false;
 };
 
+// Curve length / exact geodesic (CGAL) for every base edge of input k without mid-points.
+nlohmann::json GeodesicStatistics(vtkMIMeshPartitionPipeline* pipeline, int k)
+{
+  vtkPolyData* base = pipeline->GetBaseReader()->GetOutput();
+  vtkNew<vtkMIMeshBaseTopology> topo;
+  topo->Build(base);
+  auto* ids = vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+  std::set<vtkIdType> withMidPoints;
+  if (auto* mid = vtkIdTypeArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::EdgeMidPoints())))
+  {
+    for (vtkIdType i = 0; i < mid->GetNumberOfTuples(); ++i)
+    {
+      if (mid->GetTypedComponent(i, 2) == k)
+      {
+        withMidPoints.insert(topo->FindEdge(mid->GetTypedComponent(i, 0), mid->GetTypedComponent(i, 1)));
+      }
+    }
+  }
+  vtkNew<vtkMIMeshExactGeodesic> exact;
+  exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
+  std::vector<double> ratios;
+  for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
+  {
+    std::vector<vtkIdType> targets, edges;
+    for (vtkIdType b : topo->Ring(a))
+    {
+      const vtkIdType e = topo->FindEdge(a, b);
+      if (b > a && !withMidPoints.count(e))
+      {
+        targets.push_back(ids->GetTypedComponent(b, k));
+        edges.push_back(e);
+      }
+    }
+    if (targets.empty())
+    {
+      continue;
+    }
+    const auto d = exact->Distances(ids->GetTypedComponent(a, k), targets);
+    for (size_t i = 0; i < edges.size(); ++i)
+    {
+      ratios.push_back(pipeline->GetPartition(k)->GetCurveLength(edges[i]) / d[i]);
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  if (ratios.empty())
+  {
+    return { { "curves", 0 } };
+  }
+  return { { "curves", ratios.size() }, { "skipped_with_mid_points", withMidPoints.size() },
+    { "min", ratios.front() }, { "median", ratios[ratios.size() / 2] },
+    { "p90", ratios[ratios.size() * 9 / 10] }, { "max", ratios.back() },
+    { "over_1_percent", std::count_if(ratios.begin(), ratios.end(), [](double r) { return r > 1.01; }) } };
+}
+
 // Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
 int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::json& out,
-  const std::string& directory = "")
+  const std::string& directory = "", bool checkGeodesic = false)
 {
   int status = 0;
   out["inputs"] = nlohmann::json::array();
@@ -225,6 +289,13 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
       entry["repair_report"] = p->GetRepairReport();
       entry["cut_mesh_vertices"] = p->GetOutput()->GetNumberOfPoints();
       entry["cut_mesh_triangles"] = p->GetOutput()->GetNumberOfPolys();
+      if (checkGeodesic)
+      {
+        const auto start = std::chrono::steady_clock::now();
+        entry["curve_length_over_exact_geodesic"] = GeodesicStatistics(pipeline, k);
+        entry["seconds_exact_geodesic"] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
       entry["flipped_parameter_triangles"] = param->GetNumberOfFlippedTriangles();
       entry["bijective"] = param->GetIsBijective();
       entry["seconds"] = { { "trace", p->GetTraceTime() }, { "cut_and_gather", p->GetCutTime() },
@@ -258,6 +329,20 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
                   << 1000.0 * p->GetTraceTime() << " ms, cut and gather " << 1000.0 * p->GetCutTime()
                   << " ms, parameterize " << 1000.0 * param->GetSolveTime() << " ms\n"
                   << p->GetRepairReport();
+        if (checkGeodesic)
+        {
+          const auto& g = entry["curve_length_over_exact_geodesic"];
+          if (g["curves"].get<size_t>() > 0)
+          {
+            std::ostringstream line;
+            line << std::fixed << std::setprecision(4) << "  curve length / exact geodesic over " << g["curves"]
+                 << " curves: min " << g["min"].get<double>() << ", median " << g["median"].get<double>()
+                 << ", 90th percentile " << g["p90"].get<double>() << ", max " << g["max"].get<double>() << "; "
+                 << g["over_1_percent"] << " over 1% (CGAL, " << std::setprecision(1)
+                 << entry["seconds_exact_geodesic"].get<double>() << " s)\n";
+            std::cout << line.str();
+          }
+        }
       }
       else
       {
@@ -326,6 +411,7 @@ struct PartitionOptions
   std::string base;
   std::string output;
   bool json = false;
+  bool checkGeodesic = false;
 };
 
 int RunPartition(const PartitionOptions& options)
@@ -345,7 +431,7 @@ int RunPartition(const PartitionOptions& options)
   {
     return 1; // the base reader has printed its one error
   }
-  const int status = ReportPartitions(pipeline, options.json, out, options.output);
+  const int status = ReportPartitions(pipeline, options.json, out, options.output, options.checkGeodesic);
   if (options.json)
   {
     std::cout << out.dump(2) << "\n";
@@ -402,6 +488,9 @@ int main(int argc, char** argv)
   partitionCommand->add_option("base", partition.base, "Base-mesh file (.json)")->required();
   partitionCommand->add_option("-o,--output", partition.output, "Output directory")->required();
   partitionCommand->add_flag("--json", partition.json, "Machine-readable output");
+  partitionCommand->add_flag("--check-geodesic", partition.checkGeodesic,
+    "Compare each curve with the exact geodesic between its corners (CGAL; slow: about 0.1-1.5 s "
+    "per base vertex)");
 
   CLI11_PARSE(app, argc, argv);
   if (checkCommand->parsed())

@@ -43,9 +43,8 @@ mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2
   VTK::InteractionStyle VTK::IOImage VTK::FiltersCore VTK::FiltersExtraction)
 
-mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx Cxx/GeodesicOracle.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore CGAL::CGAL)
-target_compile_options(TestPatchPartition PRIVATE -frounding-math)
+mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")

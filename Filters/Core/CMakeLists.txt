@@ -2,9 +2,11 @@ set(classes
   vtkMIMeshArrayNames
   vtkMIMeshBaseTopology
   vtkMIMeshCheck
+  vtkMIMeshExactGeodesic
   vtkMIMeshParameterize
   vtkMIMeshPatchPartition
   vtkMIMeshProposeBaseMesh)
 vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes})
-# Eigen stays private to this module.
-vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen)
+# Eigen and CGAL stay private to this module; CGAL's exact predicates need -frounding-math.
+vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen CGAL::CGAL)
+set_source_files_properties(vtkMIMeshExactGeodesic.cxx PROPERTIES COMPILE_OPTIONS -frounding-math)

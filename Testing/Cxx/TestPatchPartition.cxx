@@ -1,7 +1,6 @@
 // The patch partition on real meshes: valid patches by construction, curves within 1% of the
 // exact geodesic (CGAL as the oracle), and every kind of invalidity reported when the
 // construction is switched off or the input is bad.
-#include "GeodesicOracle.h"
 #include "TestSupport.h"
 
 #include "vtkMIMeshArrayNames.h"
@@ -9,6 +8,7 @@
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshParameterize.h"
 #include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshPatchPartition.h"
@@ -173,11 +173,12 @@ std::vector<double> GeodesicRatios(const Partitioned& p, int k)
   EXPECT_TRUE(topo->Build(p.Base->GetOutput()));
   auto* ids = vtkIdTypeArray::SafeDownCast(
     p.Base->GetOutput()->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
-  GeodesicOracle oracle(p.Reader->GetOutput());
+  vtkNew<vtkMIMeshExactGeodesic> oracle;
+  oracle->SetMesh(p.Reader->GetOutput());
   std::vector<double> ratios(topo->GetNumberOfEdges(), 0.0);
   for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
   {
-    std::vector<long long> targets;
+    std::vector<vtkIdType> targets;
     std::vector<vtkIdType> edges;
     for (vtkIdType b : topo->Ring(a))
     {
@@ -189,7 +190,7 @@ std::vector<double> GeodesicRatios(const Partitioned& p, int k)
     }
     if (!targets.empty())
     {
-      const auto exact = oracle.Distances(ids->GetTypedComponent(a, k), targets);
+      const auto exact = oracle->Distances(ids->GetTypedComponent(a, k), targets);
       for (size_t i = 0; i < edges.size(); ++i)
       {
         ratios[edges[i]] = p.Filter->GetCurveLength(edges[i]) / exact[i];

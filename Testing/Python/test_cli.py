@@ -158,3 +158,22 @@ def test_base_refuses_bad_rotation_and_partition_bad_base(mimesh, mesh_dir, scra
     r = mimesh("partition", bad, "-o", scratch / "out")
     assert r.returncode == 1
     assert r.stderr.strip() == f"mimesh: error: {bad}: 'inputs' must list at least 2 mesh files (the method morphs K >= 2)"
+
+
+def test_partition_check_geodesic(mimesh, mesh_dir, scratch):
+    base = scratch / "hands.json"
+    base.write_text(
+        '{"format": "mimesh-base", "version": 1,\n'
+        f' "inputs": ["{mesh_dir / "hand.off"}", "{mesh_dir / "hand_bent.off"}"],\n'
+        ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
+        ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
+    )
+    r = mimesh("partition", base, "-o", scratch / "out", "--check-geodesic", "--json")
+    assert r.returncode == 0, r.stderr
+    for entry in json.loads(r.stdout)["inputs"]:
+        g = entry["curve_length_over_exact_geodesic"]
+        assert g["curves"] == 6
+        assert 1.0 - 1e-9 <= g["min"] <= g["median"] <= g["max"]
+    r = mimesh("partition", base, "-o", scratch / "out2", "--check-geodesic")
+    assert r.returncode == 0
+    assert r.stdout.count("curve length / exact geodesic over 6 curves: min 1.0") == 2

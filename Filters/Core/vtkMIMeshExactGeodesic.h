@@ -1,0 +1,48 @@
+/**
+ * @class   vtkMIMeshExactGeodesic
+ * @brief   exact geodesic distances between vertices of a triangle mesh (CGAL), as an oracle
+ *
+ * Wraps CGAL's Surface_mesh_shortest_path (the Chen-Han / Xin-Wang algorithm): one sequence
+ * tree per source vertex, then any number of distances from it. It costs about 0.1-1.5 s per
+ * source on meshes of 5k-50k faces here, so the partition never uses it to trace; it measures
+ * the partition's curves (`mimesh partition --check-geodesic`, the tests, the benchmark).
+ */
+#ifndef vtkMIMeshExactGeodesic_h
+#define vtkMIMeshExactGeodesic_h
+
+#include "MIMeshFiltersCoreModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <memory> // for std::unique_ptr
+#include <vector> // for std::vector
+
+class vtkPolyData;
+
+class MIMESHFILTERSCORE_EXPORT vtkMIMeshExactGeodesic : public vtkObject
+{
+public:
+  static vtkMIMeshExactGeodesic* New();
+  vtkTypeMacro(vtkMIMeshExactGeodesic, vtkObject);
+
+  /// The triangle mesh (copied; later changes to it are not seen).
+  void SetMesh(vtkPolyData* mesh);
+
+  /// Exact geodesic distance between vertices a and b (one sequence tree from a).
+  double Distance(vtkIdType a, vtkIdType b);
+
+  /// Exact geodesic distances from `source` to each of `targets` (one sequence tree).
+  std::vector<double> Distances(vtkIdType source, const std::vector<vtkIdType>& targets);
+
+protected:
+  vtkMIMeshExactGeodesic();
+  ~vtkMIMeshExactGeodesic() override;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+
+private:
+  vtkMIMeshExactGeodesic(const vtkMIMeshExactGeodesic&) = delete;
+  void operator=(const vtkMIMeshExactGeodesic&) = delete;
+};
+
+#endif
