@@ -1,10 +1,9 @@
 // mimesh: the command line of MIMesh for VTK. It parses, builds a pipeline from the
 // modules, and reports; the algorithms live in Filters/, IO/ and Rendering/.
 #include "vtkMIMeshBaseMeshWriter.h"
-#include "vtkMIMeshArrayNames.h"
-#include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExactGeodesic.h"
+#include "vtkMIMeshMessage.h"
 #include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshProposeBaseMesh.h"
@@ -14,9 +13,6 @@
 #include "vtkMIMeshOffscreenRenderWindow.h"
 
 #include "vtkCallbackCommand.h"
-#include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
-#include "vtkPointData.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -27,12 +23,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <regex>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -55,28 +51,31 @@ public:
 private:
   static void Print(const char* kind, const char* text)
   {
-    std::string message = text ? text : "";
+    const std::string message = vtkMIMeshMessage::Text(text);
     if (message.find("returned failure for request") != std::string::npos)
     {
       return;
-    }
-    // "ERROR: In file.cxx, line 12\nvtkClass (0x1234): message\n\n" -> "message"
-    const auto objectEnd = message.find("): ");
-    if (message.compare(0, 3, "ERR") == 0 || message.compare(0, 3, "War") == 0)
-    {
-      if (objectEnd != std::string::npos)
-      {
-        message = message.substr(objectEnd + 3);
-      }
-    }
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
-    {
-      message.pop_back();
     }
     std::cerr << "mimesh: " << kind << ": " << message << "\n";
   }
 };
 vtkStandardNewMacro(CommandLineOutputWindow);
+
+// One reader per file, each connected to `consumer`'s port 0; the readers live as long as
+// the returned vector.
+std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
+  vtkAlgorithm* consumer, const std::vector<std::string>& files)
+{
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const auto& file : files)
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(file.c_str());
+    consumer->AddInputConnection(reader->GetOutputPort());
+    readers.push_back(reader);
+  }
+  return readers;
+}
 
 struct CheckOptions
 {
@@ -163,14 +162,7 @@ int RunRender(const RenderOptions& options)
     return 2;
   }
   vtkNew<vtkMIMeshRenderImage> render;
-  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
-  for (const auto& mesh : options.meshes)
-  {
-    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
-    reader->SetFileName(mesh.c_str());
-    render->AddInputConnection(reader->GetOutputPort());
-    readers.push_back(reader);
-  }
+  const auto readers = ConnectReaders(render, options.meshes);
   render->SetWidth(std::stoi(m[1]));
   render->SetHeight(std::stoi(m[2]));
   render->SetAzimuth(options.azimuth);
@@ -210,44 +202,19 @@ struct BaseOptions
 // Curve length / exact geodesic (CGAL) for every base edge of input k without mid-points.
 nlohmann::json GeodesicStatistics(vtkMIMeshPartitionPipeline* pipeline, int k)
 {
-  vtkPolyData* base = pipeline->GetBaseReader()->GetOutput();
-  vtkNew<vtkMIMeshBaseTopology> topo;
-  topo->Build(base);
-  auto* ids = vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
-  std::set<vtkIdType> withMidPoints;
-  if (auto* mid = vtkIdTypeArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::EdgeMidPoints())))
-  {
-    for (vtkIdType i = 0; i < mid->GetNumberOfTuples(); ++i)
-    {
-      if (mid->GetTypedComponent(i, 2) == k)
-      {
-        withMidPoints.insert(topo->FindEdge(mid->GetTypedComponent(i, 0), mid->GetTypedComponent(i, 1)));
-      }
-    }
-  }
   vtkNew<vtkMIMeshExactGeodesic> exact;
   exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
   std::vector<double> ratios;
-  for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
+  size_t skipped = 0;
+  for (double r : exact->CurveRatios(pipeline->GetBaseReader()->GetOutput(), k, pipeline->GetPartition(k)))
   {
-    std::vector<vtkIdType> targets, edges;
-    for (vtkIdType b : topo->Ring(a))
+    if (std::isnan(r))
     {
-      const vtkIdType e = topo->FindEdge(a, b);
-      if (b > a && !withMidPoints.count(e))
-      {
-        targets.push_back(ids->GetTypedComponent(b, k));
-        edges.push_back(e);
-      }
+      ++skipped; // an edge with mid-points
     }
-    if (targets.empty())
+    else
     {
-      continue;
-    }
-    const auto d = exact->Distances(ids->GetTypedComponent(a, k), targets);
-    for (size_t i = 0; i < edges.size(); ++i)
-    {
-      ratios.push_back(pipeline->GetPartition(k)->GetCurveLength(edges[i]) / d[i]);
+      ratios.push_back(r);
     }
   }
   std::sort(ratios.begin(), ratios.end());
@@ -255,7 +222,7 @@ nlohmann::json GeodesicStatistics(vtkMIMeshPartitionPipeline* pipeline, int k)
   {
     return { { "curves", 0 } };
   }
-  return { { "curves", ratios.size() }, { "skipped_with_mid_points", withMidPoints.size() },
+  return { { "curves", ratios.size() }, { "skipped_with_mid_points", skipped },
     { "min", ratios.front() }, { "median", ratios[ratios.size() / 2] },
     { "p90", ratios[ratios.size() * 9 / 10] }, { "max", ratios.back() },
     { "over_1_percent", std::count_if(ratios.begin(), ratios.end(), [](double r) { return r > 1.01; }) } };
@@ -358,14 +325,7 @@ int RunBase(const BaseOptions& options)
 {
   vtkNew<vtkMIMeshProposeBaseMesh> propose;
   propose->SetTargetVertices(options.vertices);
-  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
-  for (const auto& file : options.meshes)
-  {
-    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
-    reader->SetFileName(file.c_str());
-    propose->AddInputConnection(reader->GetOutputPort());
-    readers.push_back(reader);
-  }
+  const auto readers = ConnectReaders(propose, options.meshes);
   static const std::regex rotation("([0-9]+):(-?[0-9.]+):(-?[0-9.]+):(-?[0-9.]+)");
   for (const auto& r : options.rotations)
   {

@@ -10,6 +10,7 @@ file(MAKE_DIRECTORY "${MIMESH_TEST_OUTPUT}")
 add_library(mimesh_test_support STATIC Cxx/TestSupport.cxx Cxx/TestMain.cxx)
 target_include_directories(mimesh_test_support PUBLIC Cxx)
 target_link_libraries(mimesh_test_support PUBLIC GTest::gtest VTK::CommonCore VTK::CommonDataModel
+  MIMesh::FiltersCore
   PRIVATE mimesh_warnings)
 target_compile_definitions(mimesh_test_support PUBLIC
   MIMESH_MESH_DIR="${MIMESH_MESH_DIR}"

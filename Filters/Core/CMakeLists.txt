@@ -3,6 +3,7 @@ set(classes
   vtkMIMeshBaseTopology
   vtkMIMeshCheck
   vtkMIMeshExactGeodesic
+  vtkMIMeshMessage
   vtkMIMeshParameterize
   vtkMIMeshPatchPartition
   vtkMIMeshProposeBaseMesh)

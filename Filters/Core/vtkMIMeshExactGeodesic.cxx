@@ -2,13 +2,22 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshPatchPartition.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_shortest_path.h>
+
+#include <limits>
 
 vtkStandardNewMacro(vtkMIMeshExactGeodesic);
 
@@ -76,6 +85,58 @@ std::vector<double> vtkMIMeshExactGeodesic::Distances(vtkIdType source, const st
     out.push_back(t >= 0 && t < n ? sp.shortest_distance_to_source_points(this->Impl->V[t]).first : -1.0);
   }
   return out;
+}
+
+std::vector<double> vtkMIMeshExactGeodesic::CurveRatios(
+  vtkPolyData* base, int k, vtkMIMeshPatchPartition* partition)
+{
+  vtkNew<vtkMIMeshBaseTopology> topo;
+  auto* ids = base ? vtkIdTypeArray::SafeDownCast(
+                       base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()))
+                   : nullptr;
+  if (!ids || !partition || !topo->Build(base) || k < 0 || k >= ids->GetNumberOfComponents() ||
+    partition->GetNumberOfCurves() != topo->GetNumberOfEdges())
+  {
+    vtkErrorMacro("CurveRatios needs a base mesh with input " << k << " and its partition.");
+    return {};
+  }
+  std::vector<char> withMidPoints(topo->GetNumberOfEdges(), 0);
+  if (auto* mid = vtkIdTypeArray::SafeDownCast(
+        base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::EdgeMidPoints())))
+  {
+    for (vtkIdType i = 0; i < mid->GetNumberOfTuples(); ++i)
+    {
+      const vtkIdType e = topo->FindEdge(mid->GetTypedComponent(i, 0), mid->GetTypedComponent(i, 1));
+      if (mid->GetTypedComponent(i, 2) == k && e >= 0)
+      {
+        withMidPoints[e] = 1;
+      }
+    }
+  }
+  std::vector<double> ratios(topo->GetNumberOfEdges(), std::numeric_limits<double>::quiet_NaN());
+  for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
+  {
+    std::vector<vtkIdType> targets, edges;
+    for (vtkIdType b : topo->Ring(a))
+    {
+      const vtkIdType e = topo->FindEdge(a, b);
+      if (b > a && !withMidPoints[e]) // each edge once, from its smaller vertex
+      {
+        targets.push_back(ids->GetTypedComponent(b, k));
+        edges.push_back(e);
+      }
+    }
+    if (targets.empty())
+    {
+      continue;
+    }
+    const auto exact = this->Distances(ids->GetTypedComponent(a, k), targets);
+    for (size_t i = 0; i < edges.size(); ++i)
+    {
+      ratios[edges[i]] = partition->GetCurveLength(edges[i]) / exact[i];
+    }
+  }
+  return ratios;
 }
 
 double vtkMIMeshExactGeodesic::Distance(vtkIdType a, vtkIdType b)

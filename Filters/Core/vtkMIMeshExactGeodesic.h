@@ -16,6 +16,7 @@
 #include <memory> // for std::unique_ptr
 #include <vector> // for std::vector
 
+class vtkMIMeshPatchPartition;
 class vtkPolyData;
 
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshExactGeodesic : public vtkObject
@@ -32,6 +33,14 @@ public:
 
   /// Exact geodesic distances from `source` to each of `targets` (one sequence tree).
   std::vector<double> Distances(vtkIdType source, const std::vector<vtkIdType>& targets);
+
+  /**
+   * Curve length / exact geodesic between its corners, for every base edge (numbered as in
+   * vtkMIMeshBaseTopology) of the partition of input k, the mesh set here being S^k: lengths
+   * from the partition's last execution, corners from `base`'s CorrespondingVertex. Edges
+   * with mid-points on input k are not measured (NaN). One sequence tree per base vertex.
+   */
+  std::vector<double> CurveRatios(vtkPolyData* base, int k, vtkMIMeshPatchPartition* partition);
 
 protected:
   vtkMIMeshExactGeodesic();

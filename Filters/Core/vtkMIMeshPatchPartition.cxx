@@ -294,7 +294,6 @@ public:
   {
     this->Nodes.clear();
     this->EdgeBase.clear();
-    const vtkIdType nv = static_cast<vtkIdType>(this->Mesh.P.size());
     // Vertex nodes are allocated lazily too, through a map, so the cost follows the region.
     std::unordered_map<vtkIdType, int> vertexNode;
     auto nodeOfVertex = [&](vtkIdType v) {
@@ -334,7 +333,6 @@ public:
       }
       return this->Mesh.IsCurveEdge(x.A, x.B);
     };
-    (void)nv;
     const Point target = this->Mesh.P[r.Target];
     std::vector<double> dist;
     std::vector<int> parent;
@@ -1159,13 +1157,11 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     std::set<std::uint64_t> edges;
     std::set<vtkIdType> vertices;
     vtkIdType faces = 0;
-    std::vector<vtkIdType> members;
     while (!stack.empty())
     {
       const vtkIdType c = stack.back();
       stack.pop_back();
       ++faces;
-      members.push_back(c);
       const auto& t = mesh.T[alive[c]];
       for (int i = 0; i < 3; ++i)
       {
@@ -1236,7 +1232,6 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       faceComponent[patch] = id;
     }
     patchOf.push_back(patch);
-    (void)members;
   }
   for (vtkIdType f = 0; f < nf; ++f)
   {

@@ -5,6 +5,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshMessage.h"
 #include "vtkMIMeshOFFReader.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
@@ -44,17 +45,7 @@ std::string Extension(const std::string& fileName)
 void CollectMessage(vtkObject*, unsigned long, void* clientData, void* callData)
 {
   auto* messages = static_cast<std::string*>(clientData);
-  std::string text = callData ? static_cast<const char*>(callData) : "";
-  // VTK's text is "ERROR: In file, line N\nclass (ptr): message\n\n": keep the message.
-  const auto colon = text.find("): ");
-  if (colon != std::string::npos)
-  {
-    text = text.substr(colon + 3);
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-  {
-    text.pop_back();
-  }
+  const std::string text = vtkMIMeshMessage::Text(static_cast<const char*>(callData));
   if (!text.empty() && messages->empty())
   {
     *messages = text;

@@ -9,6 +9,7 @@
 // (50 faces) proposed by vtkMIMeshProposeBaseMesh on the same mesh.
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshParameterize.h"
 #include "vtkMIMeshPatchPartition.h"
 #include "vtkMIMeshProposeBaseMesh.h"
@@ -29,7 +30,6 @@
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
-#include <CGAL/Surface_mesh_shortest_path.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
@@ -60,18 +60,11 @@ double Median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
-// The given cells as a CGAL mesh; with allPoints, every point is added first, in id order,
-// so that CGAL's vertex i is point i.
-Mesh ToCGAL(vtkPolyData* poly, const std::vector<vtkIdType>& cells, bool allPoints = false)
+// The given cells (one patch) as a CGAL mesh.
+Mesh ToCGAL(vtkPolyData* poly, const std::vector<vtkIdType>& cells)
 {
   Mesh m;
   std::map<vtkIdType, Mesh::Vertex_index> map;
-  for (vtkIdType v = 0; allPoints && v < poly->GetNumberOfPoints(); ++v)
-  {
-    double p[3];
-    poly->GetPoint(v, p);
-    map.emplace(v, m.add_vertex(Kernel::Point_3(p[0], p[1], p[2])));
-  }
   for (vtkIdType c : cells)
   {
     vtkIdType n;
@@ -152,48 +145,20 @@ int main(int argc, char** argv)
   }
   vtkPolyData* cutMesh = partition->GetOutput(0);
 
-  // CGAL: exact geodesic curves, one sequence tree per base vertex with a larger neighbour.
+  // CGAL: exact geodesics between the corners of every curve, one sequence tree per base
+  // vertex with a larger neighbour (vtkMIMeshExactGeodesic, the oracle the tests use).
   vtkNew<vtkMIMeshBaseTopology> topo;
   topo->Build(base);
-  auto* ids = vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
-  std::vector<vtkIdType> all(mesh->GetNumberOfCells());
-  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
-  {
-    all[c] = c;
-  }
-  Mesh whole = ToCGAL(mesh, all, /*allPoints=*/true);
-  using Traits = CGAL::Surface_mesh_shortest_path_traits<Kernel, Mesh>;
+  vtkNew<vtkMIMeshExactGeodesic> exact;
+  exact->SetMesh(mesh);
+  std::vector<double> ratios;
+  const double cgalGeodesic = Seconds([&] { ratios = exact->CurveRatios(base, 0, partition); });
   double exactLength = 0.0, ourLength = 0.0;
-  const double cgalGeodesic = Seconds([&] {
-    for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
-    {
-      std::vector<vtkIdType> larger;
-      for (vtkIdType b : topo->Ring(a))
-      {
-        if (b > a)
-        {
-          larger.push_back(b);
-        }
-      }
-      if (larger.empty())
-      {
-        continue;
-      }
-      CGAL::Surface_mesh_shortest_path<Traits> sp(whole);
-      sp.add_source_point(Mesh::Vertex_index(static_cast<Mesh::size_type>(ids->GetTypedComponent(a, 0))));
-      for (vtkIdType b : larger)
-      {
-        std::vector<Kernel::Point_3> points;
-        sp.shortest_path_points_to_source_points(
-          Mesh::Vertex_index(static_cast<Mesh::size_type>(ids->GetTypedComponent(b, 0))), std::back_inserter(points));
-        for (size_t i = 1; i < points.size(); ++i)
-        {
-          exactLength += std::sqrt(CGAL::squared_distance(points[i - 1], points[i]));
-        }
-        ourLength += partition->GetCurveLength(topo->FindEdge(a, b));
-      }
-    }
-  });
+  for (vtkIdType e = 0; e < static_cast<vtkIdType>(ratios.size()); ++e)
+  {
+    ourLength += partition->GetCurveLength(e);
+    exactLength += partition->GetCurveLength(e) / ratios[e];
+  }
 
   // CGAL: mean-value parameterization of each patch of our cut mesh (circular border).
   auto* patchIds = vtkIdTypeArray::SafeDownCast(cutMesh->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));

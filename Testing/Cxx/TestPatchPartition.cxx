@@ -169,34 +169,10 @@ namespace
 // Curve length / exact geodesic length for every base edge of input k.
 std::vector<double> GeodesicRatios(const Partitioned& p, int k)
 {
-  vtkNew<vtkMIMeshBaseTopology> topo;
-  EXPECT_TRUE(topo->Build(p.Base->GetOutput()));
-  auto* ids = vtkIdTypeArray::SafeDownCast(
-    p.Base->GetOutput()->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
   vtkNew<vtkMIMeshExactGeodesic> oracle;
   oracle->SetMesh(p.Reader->GetOutput());
-  std::vector<double> ratios(topo->GetNumberOfEdges(), 0.0);
-  for (vtkIdType a = 0; a < topo->GetNumberOfVertices(); ++a)
-  {
-    std::vector<vtkIdType> targets;
-    std::vector<vtkIdType> edges;
-    for (vtkIdType b : topo->Ring(a))
-    {
-      if (b > a) // one exact source per edge: its smaller vertex
-      {
-        targets.push_back(ids->GetTypedComponent(b, k));
-        edges.push_back(topo->FindEdge(a, b));
-      }
-    }
-    if (!targets.empty())
-    {
-      const auto exact = oracle->Distances(ids->GetTypedComponent(a, k), targets);
-      for (size_t i = 0; i < edges.size(); ++i)
-      {
-        ratios[edges[i]] = p.Filter->GetCurveLength(edges[i]) / exact[i];
-      }
-    }
-  }
+  const auto ratios = oracle->CurveRatios(p.Base->GetOutput(), k, p.Filter);
+  EXPECT_EQ(ratios.size(), 114u);
   return ratios;
 }
 

@@ -3,6 +3,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkExecutive.h"
+#include "vtkMIMeshMessage.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
@@ -60,16 +61,7 @@ void Collect(vtkObject* caller, unsigned long event, void* clientData, void* cal
 {
   auto* collector = static_cast<MessageCollector*>(clientData);
   const bool fromExecutive = vtkExecutive::SafeDownCast(caller) != nullptr;
-  std::string text = callData ? static_cast<const char*>(callData) : "";
-  const auto colon = text.find("): ");
-  if (colon != std::string::npos)
-  {
-    text = text.substr(colon + 3);
-  }
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-  {
-    text.pop_back();
-  }
+  const std::string text = vtkMIMeshMessage::Text(static_cast<const char*>(callData));
   if (fromExecutive)
   {
     collector->Pipeline.push_back(text);

@@ -9,6 +9,7 @@
 // axes and the CGAL version. Both files are written under temporary names and renamed into
 // place. The build runs it for the cases in Data/SyntheticMeshes.cmake.
 #include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshMessage.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshSyntheticPair.h"
@@ -52,13 +53,7 @@ void PrintError(vtkObject*, unsigned long, void* clientData, void* callData)
   {
     return;
   }
-  std::string text = callData ? static_cast<const char*>(callData) : "";
-  const auto object = text.find("): ");
-  text = object == std::string::npos ? text : text.substr(object + 3);
-  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-  {
-    text.pop_back();
-  }
+  const std::string text = vtkMIMeshMessage::Text(static_cast<const char*>(callData));
   std::cerr << "mimesh_make_synthetic: " << text << "\n";
 }
 
