@@ -12,6 +12,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -32,6 +33,7 @@
 #include <queue>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -267,7 +269,7 @@ public:
 struct Node
 {
   vtkIdType A, B; // B == -1 for a vertex
-  int I;
+  int I, N;       // Steiner point I of the N on its edge
 };
 
 struct SearchRequest
@@ -284,150 +286,218 @@ struct SearchRequest
 class Tracer
 {
 public:
-  explicit Tracer(const CutMesh& mesh)
+  // Edges longer than `spacing` times the Steiner count get proportionally more points.
+  Tracer(const CutMesh& mesh, double spacing)
     : Mesh(mesh)
+    , Spacing(spacing)
   {
   }
 
-  // Shortest path as nodes from source to target; empty when there is none.
+  int Count(vtkIdType a, vtkIdType b, int steiner) const
+  {
+    if (steiner <= 0 || this->Spacing <= 0.0)
+    {
+      return steiner;
+    }
+    const double wanted = Distance(this->Mesh.P[a], this->Mesh.P[b]) / this->Spacing * steiner;
+    return std::max(steiner, std::min(4 * steiner, static_cast<int>(std::ceil(wanted))));
+  }
+
+  // Shortest path as nodes from source to target (A*, Euclidean heuristic); empty when there
+  // is none. Nodes are made lazily, so the cost follows the region searched; each face's
+  // nodes are looked up once per search and cached.
   std::vector<Node> Search(const SearchRequest& r)
   {
+    const CutMesh& m = this->Mesh;
+    ++this->Stamp;
     this->Nodes.clear();
+    this->Pos.clear();
+    this->IsBlocked.clear();
+    this->Dist.clear();
+    this->Parent.clear();
+    this->Done.clear();
     this->EdgeBase.clear();
-    // Vertex nodes are allocated lazily too, through a map, so the cost follows the region.
-    std::unordered_map<vtkIdType, int> vertexNode;
-    auto nodeOfVertex = [&](vtkIdType v) {
-      const auto [it, fresh] = vertexNode.emplace(v, static_cast<int>(this->Nodes.size()));
-      if (fresh)
-      {
-        this->Nodes.push_back({ v, -1, 0 });
-      }
-      return it->second;
-    };
-    auto steinerBase = [&](vtkIdType a, vtkIdType b) {
-      const auto key = EdgeKey(a, b);
-      const auto [it, fresh] = this->EdgeBase.emplace(key, static_cast<int>(this->Nodes.size()));
-      if (fresh)
-      {
-        for (int i = 1; i <= r.Steiner; ++i)
-        {
-          this->Nodes.push_back({ std::min(a, b), std::max(a, b), i });
-        }
-      }
-      return it->second;
-    };
-    auto blocked = [&](int n) {
-      const Node& x = this->Nodes[n];
-      if (!r.Block)
+    if (this->VertexStamp.size() < m.P.size())
+    {
+      this->VertexStamp.resize(m.P.size(), 0);
+      this->VertexNode.resize(m.P.size(), -1);
+    }
+    if (this->FaceStamp.size() < m.T.size())
+    {
+      this->FaceStamp.resize(m.T.size(), 0);
+      this->FaceNodes.resize(m.T.size());
+    }
+    auto blockedVertex = [&](vtkIdType v) {
+      if (!r.Block || v == r.Source || v == r.Target)
       {
         return false;
       }
-      if (x.B < 0)
+      return m.Corner[v] >= 0 || !m.VertexCurves[v].empty() ||
+        (r.Reserved && v < static_cast<vtkIdType>(r.Reserved->size()) && (*r.Reserved)[v]);
+    };
+    auto addNode = [&](const Node& n, const Point& p, bool blocked) {
+      this->Nodes.push_back(n);
+      this->Pos.push_back(p);
+      this->IsBlocked.push_back(blocked ? 1 : 0);
+      this->Dist.push_back(std::numeric_limits<double>::infinity());
+      this->Parent.push_back(-1);
+      this->Done.push_back(0);
+      return static_cast<int>(this->Nodes.size() - 1);
+    };
+    auto nodeOfVertex = [&](vtkIdType v) {
+      if (this->VertexStamp[v] != this->Stamp)
       {
-        if (x.A == r.Source || x.A == r.Target)
-        {
-          return false;
-        }
-        return this->Mesh.Corner[x.A] >= 0 || !this->Mesh.VertexCurves[x.A].empty() ||
-          (r.Reserved && x.A < static_cast<vtkIdType>(r.Reserved->size()) && (*r.Reserved)[x.A]);
+        this->VertexStamp[v] = this->Stamp;
+        this->VertexNode[v] = addNode({ v, -1, 0, 0 }, m.P[v], blockedVertex(v));
       }
-      return this->Mesh.IsCurveEdge(x.A, x.B);
+      return this->VertexNode[v];
     };
-    const Point target = this->Mesh.P[r.Target];
-    std::vector<double> dist;
-    std::vector<int> parent;
-    std::vector<char> done;
-    auto grow = [&]() {
-      dist.resize(this->Nodes.size(), std::numeric_limits<double>::infinity());
-      parent.resize(this->Nodes.size(), -1);
-      done.resize(this->Nodes.size(), 0);
+    auto steinerBase = [&](vtkIdType a, vtkIdType b) {
+      const auto [it, fresh] = this->EdgeBase.emplace(EdgeKey(a, b), static_cast<int>(this->Nodes.size()));
+      if (fresh)
+      {
+        const int count = this->Count(a, b, r.Steiner);
+        const vtkIdType lo = std::min(a, b), hi = std::max(a, b);
+        const bool blocked = r.Block && m.IsCurveEdge(a, b);
+        for (int i = 1; i <= count; ++i)
+        {
+          const Node n{ lo, hi, i, count };
+          addNode(n, this->Position(n), blocked);
+        }
+      }
+      return std::make_pair(it->second, this->Nodes[it->second].N);
     };
+    // The nodes of face f: its three vertices, then each edge's Steiner points.
+    auto faceNodes = [&](vtkIdType f) -> const FaceCache& {
+      FaceCache& c = this->FaceNodes[f];
+      if (this->FaceStamp[f] != this->Stamp)
+      {
+        this->FaceStamp[f] = this->Stamp;
+        const auto& t = m.T[f];
+        for (int i = 0; i < 3; ++i)
+        {
+          c.Vertex[i] = nodeOfVertex(t[i]);
+        }
+        for (int i = 0; i < 3; ++i)
+        {
+          c.EdgeBase[i] = c.EdgeCount[i] = 0;
+          if (r.Steiner > 0)
+          {
+            std::tie(c.EdgeBase[i], c.EdgeCount[i]) = steinerBase(t[i], t[(i + 1) % 3]);
+          }
+        }
+      }
+      return c;
+    };
+    const Point target = m.P[r.Target];
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     const int source = nodeOfVertex(r.Source);
-    grow();
-    dist[source] = 0.0;
-    queue.push({ Distance(this->Mesh.P[r.Source], target), source });
+    this->Dist[source] = 0.0;
+    queue.push({ Distance(m.P[r.Source], target), source });
     int goal = -1;
-    std::vector<int> faceNodes;
     while (!queue.empty())
     {
       const int n = queue.top().second;
       queue.pop();
-      if (done[n])
+      if (this->Done[n])
       {
         continue;
       }
-      done[n] = 1;
+      this->Done[n] = 1;
       const Node here = this->Nodes[n];
       if (here.B < 0 && here.A == r.Target)
       {
         goal = n;
         break;
       }
-      const Point pn = this->Position(here, r.Steiner);
+      const Point pn = this->Pos[n];
+      const double dn = this->Dist[n];
+      auto relax = [&](int q, vtkIdType f) {
+        if (q == n || this->Done[q] || this->IsBlocked[q])
+        {
+          return;
+        }
+        if (r.TargetFaces && this->Nodes[q].B < 0 && this->Nodes[q].A == r.Target && !(*r.TargetFaces)[f])
+        {
+          return;
+        }
+        const Point& pq = this->Pos[q];
+        const double d = dn + Distance(pn, pq);
+        if (d < this->Dist[q])
+        {
+          this->Dist[q] = d;
+          this->Parent[q] = n;
+          queue.push({ d + Distance(pq, target), q });
+        }
+      };
       auto relaxFace = [&](vtkIdType f) {
         if (r.Corridor && !(*r.Corridor)[f])
         {
           return;
         }
-        if (here.B < 0 && here.A == r.Source && r.SourceFaces && !(*r.SourceFaces)[f])
+        if (r.SourceFaces && here.B < 0 && here.A == r.Source && !(*r.SourceFaces)[f])
         {
           return;
         }
-        const auto& t = this->Mesh.T[f];
-        faceNodes.clear();
+        const FaceCache& c = faceNodes(f);
+        const auto& t = m.T[f];
         for (int i = 0; i < 3; ++i)
         {
-          faceNodes.push_back(nodeOfVertex(t[i]));
+          relax(c.Vertex[i], f);
         }
-        if (r.Steiner > 0)
+        for (int i = 0; i < 3; ++i)
         {
-          for (int i = 0; i < 3; ++i)
+          if (here.B >= 0 && n >= c.EdgeBase[i] && n < c.EdgeBase[i] + c.EdgeCount[i])
           {
-            const int base = steinerBase(t[i], t[(i + 1) % 3]);
-            for (int s = 0; s < r.Steiner; ++s)
+            // Along its own edge, only the neighbouring points (the rest are further on).
+            if (n > c.EdgeBase[i])
             {
-              faceNodes.push_back(base + s);
+              relax(n - 1, f);
             }
-          }
-        }
-        grow();
-        for (int q : faceNodes)
-        {
-          if (q == n || done[q] || blocked(q))
-          {
+            if (n + 1 < c.EdgeBase[i] + c.EdgeCount[i])
+            {
+              relax(n + 1, f);
+            }
             continue;
           }
-          const Node& there = this->Nodes[q];
-          if (there.B < 0 && there.A == r.Target && r.TargetFaces && !(*r.TargetFaces)[f])
+          if (here.B < 0 && c.EdgeCount[i] > 0 && (t[i] == here.A || t[(i + 1) % 3] == here.A))
           {
+            // Along an edge of its own, a vertex reaches the nearest point only.
+            const Node& first = this->Nodes[c.EdgeBase[i]];
+            relax(first.A == here.A ? c.EdgeBase[i] : c.EdgeBase[i] + c.EdgeCount[i] - 1, f);
             continue;
           }
-          const Point pq = this->Position(there, r.Steiner);
-          const double d = dist[n] + Distance(pn, pq);
-          if (d < dist[q])
+          for (int s = 0; s < c.EdgeCount[i]; ++s)
           {
-            dist[q] = d;
-            parent[q] = n;
-            queue.push({ d + Distance(pq, target), q });
+            relax(c.EdgeBase[i] + s, f);
           }
         }
       };
       if (here.B < 0)
       {
-        this->Mesh.ForFaces(here.A, relaxFace);
+        for (vtkIdType f : m.VF[here.A])
+        {
+          if (m.Alive[f])
+          {
+            relaxFace(f);
+          }
+        }
       }
       else
       {
-        for (vtkIdType f : this->Mesh.FacesOfEdge(here.A, here.B))
+        for (vtkIdType f : m.VF[here.A])
         {
-          relaxFace(f);
+          const auto& t = m.T[f];
+          if (m.Alive[f] && (t[0] == here.B || t[1] == here.B || t[2] == here.B))
+          {
+            relaxFace(f);
+          }
         }
       }
     }
     std::vector<Node> path;
-    for (int n = goal; n >= 0; n = parent[n])
+    for (int n = goal; n >= 0; n = this->Parent[n])
     {
       path.push_back(this->Nodes[n]);
     }
@@ -435,32 +505,669 @@ public:
     return path;
   }
 
-  Point Position(const Node& n, int steiner) const
+  static double Fraction(const Node& n) { return n.B < 0 ? 0.0 : double(n.I) / double(n.N + 1); }
+
+  Point Position(const Node& n) const
   {
     if (n.B < 0)
     {
       return this->Mesh.P[n.A];
     }
-    const double s = double(n.I) / double(steiner + 1);
+    const double s = Fraction(n);
     const Point& a = this->Mesh.P[n.A];
     const Point& b = this->Mesh.P[n.B];
     return { a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2]) };
   }
 
-  double Length(const std::vector<Node>& path, int steiner) const
+private:
+  struct FaceCache
+  {
+    std::array<int, 3> Vertex, EdgeBase, EdgeCount;
+  };
+  const CutMesh& Mesh;
+  double Spacing;
+  unsigned Stamp = 0;
+  std::vector<Node> Nodes;
+  std::vector<Point> Pos;
+  std::vector<char> IsBlocked, Done;
+  std::vector<double> Dist;
+  std::vector<int> Parent;
+  std::vector<unsigned> VertexStamp, FaceStamp;
+  std::vector<int> VertexNode;
+  std::vector<FaceCache> FaceNodes;
+  std::unordered_map<std::uint64_t, int> EdgeBase;
+};
+
+// A point of a traced curve: mesh vertex A (B == -1), or the point at fraction S from A on
+// the edge (A < B).
+struct PathPoint
+{
+  vtkIdType A, B;
+  double S;
+};
+
+// Exact shortening of a traced path: the faces it passes through, unfolded into the plane,
+// form a strip, and the shortest path inside the strip is found by the funnel algorithm (Lee
+// and Preparata 1984). Where that path bends at a free vertex around which the other side is
+// shorter (less than pi of surface angle), the strip is moved to the other side and the funnel
+// run again, until no bend can be undone (the wedge flips of Sharp and Crane's FlipOut, 2020,
+// done on the strip). The result is a geodesic among the vertices it may not pass: curves,
+// other corners and mid-points, which it keeps a clearance from (a fraction of each edge).
+class Straightener
+{
+public:
+  // `scale`: the mean edge length, which the clearance and the snapping distance follow.
+  Straightener(const CutMesh& mesh, const SearchRequest& r, double scale)
+    : Mesh(mesh)
+    , Request(r)
+    , Clearance(0.1 * scale)
+    , Snap(0.05 * scale)
+  {
+  }
+
+  // The point at fraction u from a on the edge (a, b), kept Clearance away from a vertex it
+  // may not pass (at most half the edge), and moved onto a free vertex closer than Snap (so
+  // that cutting makes no sliver faces and no tiny edges for later curves to squeeze
+  // through).
+  PathPoint Place(vtkIdType a, vtkIdType b, double u) const
+  {
+    if (a > b)
+    {
+      std::swap(a, b);
+      u = 1.0 - u;
+    }
+    const double length = Distance(this->Mesh.P[a], this->Mesh.P[b]);
+    const double clear = length > 0.0 ? std::min(0.5, this->Clearance / length) : 0.5;
+    const double snap = length > 0.0 ? std::min(0.5, this->Snap / length) : 0.5;
+    // The path's own ends count as blocked here: only its first and last point are on them.
+    auto keepOff = [&](vtkIdType v) {
+      return this->Blocked(v) || v == this->Request.Source || v == this->Request.Target;
+    };
+    const bool blockedA = keepOff(a), blockedB = keepOff(b);
+    u = std::min(blockedB ? 1.0 - clear : 1.0, std::max(blockedA ? clear : 0.0, u));
+    if (!blockedA && u <= snap)
+    {
+      return { a, -1, 0.0 };
+    }
+    if (!blockedB && u >= 1.0 - snap)
+    {
+      return { b, -1, 0.0 };
+    }
+    return { a, b, u };
+  }
+
+  // Every edge point of the path placed by Place (repeated vertices dropped).
+  std::vector<PathPoint> Regularize(const std::vector<PathPoint>& path) const
+  {
+    std::vector<PathPoint> out;
+    for (const PathPoint& p : path)
+    {
+      const PathPoint q = p.B < 0 ? p : this->Place(p.A, p.B, p.S);
+      if (!out.empty() && out.back().B < 0 && q.B < 0 && out.back().A == q.A)
+      {
+        continue;
+      }
+      out.push_back(q);
+    }
+    return out;
+  }
+
+  // The shortened path, or an empty one when the path's strip cannot be built.
+  std::vector<PathPoint> Run(const std::vector<PathPoint>& path)
+  {
+    std::vector<vtkIdType> strip;
+    if (!this->BuildStrip(path, strip))
+    {
+      return {};
+    }
+    std::vector<PathPoint> best;
+    double bestLength = std::numeric_limits<double>::infinity();
+    for (int iteration = 0; iteration < 200; ++iteration)
+    {
+      std::vector<PathPoint> out;
+      std::vector<vtkIdType> flipAt;
+      if (!this->Funnel(strip, out, flipAt))
+      {
+        break;
+      }
+      const double length = this->Length(out);
+      if (length >= bestLength * (1.0 - 1e-12))
+      {
+        break;
+      }
+      best.swap(out);
+      bestLength = length;
+      if (flipAt.empty())
+      {
+        break;
+      }
+      std::vector<vtkIdType> flipped = strip;
+      bool any = false;
+      for (vtkIdType v : flipAt)
+      {
+        any = this->Flip(v, flipped) || any;
+      }
+      if (!any || !this->Clean(flipped))
+      {
+        break;
+      }
+      strip.swap(flipped);
+    }
+    return best;
+  }
+
+  // Joins each point to the last later one it shares a face with (the straight segment in
+  // that face is no longer), so that no face holds more than two points of the path: a face
+  // with three (after cutting, a triangle with all its corners on one curve) or an interior
+  // edge between two points of one curve would have no area in the parameterization. The
+  // corner sectors are kept: the first and last segments stay in allowed faces.
+  std::vector<PathPoint> Shortcut(const std::vector<PathPoint>& path) const
+  {
+    const size_t n = path.size();
+    if (n < 3)
+    {
+      return path;
+    }
+    std::unordered_map<vtkIdType, size_t> last;
+    for (size_t j = 0; j < n; ++j)
+    {
+      for (vtkIdType f : this->FacesOf(path[j]))
+      {
+        if (j + 1 == n && this->Request.TargetFaces && !(*this->Request.TargetFaces)[f])
+        {
+          continue;
+        }
+        last[f] = j;
+      }
+    }
+    std::vector<PathPoint> out{ path[0] };
+    for (size_t i = 0; i + 1 < n;)
+    {
+      size_t j = i + 1;
+      for (vtkIdType f : this->FacesOf(path[i]))
+      {
+        if (i == 0 && this->Request.SourceFaces && !(*this->Request.SourceFaces)[f])
+        {
+          continue;
+        }
+        const auto found = last.find(f);
+        j = found != last.end() ? std::max(j, found->second) : j;
+      }
+      out.push_back(path[j]);
+      i = j;
+    }
+    return out;
+  }
+
+  double Length(const std::vector<PathPoint>& path) const
   {
     double l = 0.0;
     for (size_t i = 1; i < path.size(); ++i)
     {
-      l += Distance(this->Position(path[i - 1], steiner), this->Position(path[i], steiner));
+      l += Distance(this->Position(path[i - 1]), this->Position(path[i]));
     }
     return l;
   }
 
+  Point Position(const PathPoint& p) const
+  {
+    if (p.B < 0)
+    {
+      return this->Mesh.P[p.A];
+    }
+    const Point& a = this->Mesh.P[p.A];
+    const Point& b = this->Mesh.P[p.B];
+    return { a[0] + p.S * (b[0] - a[0]), a[1] + p.S * (b[1] - a[1]), a[2] + p.S * (b[2] - a[2]) };
+  }
+
 private:
+  using Vec2 = std::array<double, 2>;
+
+
+  bool Blocked(vtkIdType v) const
+  {
+    if (!this->Request.Block || v == this->Request.Source || v == this->Request.Target)
+    {
+      return false;
+    }
+    return this->Mesh.Corner[v] >= 0 || !this->Mesh.VertexCurves[v].empty() ||
+      (this->Request.Reserved && v < static_cast<vtkIdType>(this->Request.Reserved->size()) &&
+        (*this->Request.Reserved)[v]);
+  }
+
+  bool Has(vtkIdType f, vtkIdType v) const
+  {
+    const auto& t = this->Mesh.T[f];
+    return t[0] == v || t[1] == v || t[2] == v;
+  }
+
+  std::vector<vtkIdType> FacesOf(const PathPoint& p) const
+  {
+    if (p.B >= 0)
+    {
+      return this->Mesh.FacesOfEdge(p.A, p.B);
+    }
+    std::vector<vtkIdType> out;
+    this->Mesh.ForFaces(p.A, [&](vtkIdType f) { out.push_back(f); });
+    return out;
+  }
+
+  double CornerAngle(vtkIdType f, vtkIdType v) const
+  {
+    auto t = this->Mesh.T[f];
+    while (t[0] != v)
+    {
+      std::rotate(t.begin(), t.begin() + 1, t.end());
+    }
+    const Point& o = this->Mesh.P[v];
+    const Point& a = this->Mesh.P[t[1]];
+    const Point& b = this->Mesh.P[t[2]];
+    const double ax = a[0] - o[0], ay = a[1] - o[1], az = a[2] - o[2];
+    const double bx = b[0] - o[0], by = b[1] - o[1], bz = b[2] - o[2];
+    const double cx = ay * bz - az * by, cy = az * bx - ax * bz, cz = ax * by - ay * bx;
+    return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
+  }
+
+  // The faces around v from f to g (both excluded), along the side of smaller angle when
+  // `shorter`, else along the side that does not contain `avoid` (the faces of the other run).
+  bool Around(vtkIdType v, vtkIdType f, vtkIdType g, std::vector<vtkIdType>& between,
+    const std::vector<vtkIdType>* avoid = nullptr) const
+  {
+    const auto ring = this->Mesh.Ring(v);
+    const auto n = static_cast<std::ptrdiff_t>(ring.size());
+    std::ptrdiff_t i = -1, j = -1;
+    for (std::ptrdiff_t q = 0; q < n; ++q)
+    {
+      i = ring[q][0] == f ? q : i;
+      j = ring[q][0] == g ? q : j;
+    }
+    if (i < 0 || j < 0 || i == j)
+    {
+      return false;
+    }
+    std::vector<vtkIdType> ccw, cw;
+    double angleCcw = 0.0, angleCw = 0.0;
+    bool ccwHits = false, cwHits = false;
+    auto hits = [&](vtkIdType face) {
+      return avoid && std::find(avoid->begin(), avoid->end(), face) != avoid->end();
+    };
+    for (std::ptrdiff_t q = (i + 1) % n; q != j; q = (q + 1) % n)
+    {
+      ccw.push_back(ring[q][0]);
+      angleCcw += this->CornerAngle(ring[q][0], v);
+      ccwHits = ccwHits || hits(ring[q][0]);
+    }
+    for (std::ptrdiff_t q = (i - 1 + n) % n; q != j; q = (q - 1 + n) % n)
+    {
+      cw.push_back(ring[q][0]);
+      angleCw += this->CornerAngle(ring[q][0], v);
+      cwHits = cwHits || hits(ring[q][0]);
+    }
+    if (avoid && avoid->empty())
+    {
+      if (ccw.empty() == cw.empty())
+      {
+        return false;
+      }
+      between = ccw.empty() ? cw : ccw; // the run was one edge; the other side is the rest
+    }
+    else if (avoid)
+    {
+      if (ccwHits == cwHits)
+      {
+        return false;
+      }
+      between = ccwHits ? cw : ccw;
+    }
+    else
+    {
+      between = angleCcw <= angleCw ? ccw : cw;
+    }
+    return true;
+  }
+
+  // The faces the path runs through, each adjacent to the next across an edge.
+  bool BuildStrip(const std::vector<PathPoint>& path, std::vector<vtkIdType>& strip) const
+  {
+    strip.clear();
+    vtkIdType previous = -1;
+    for (size_t i = 0; i + 1 < path.size(); ++i)
+    {
+      const auto here = this->FacesOf(path[i]);
+      const auto next = this->FacesOf(path[i + 1]);
+      // A face both points lie in; where there are two (a piece along an edge), the previous
+      // one, or one inside the corner's sector at either end.
+      vtkIdType face = -1;
+      int best = -1;
+      for (vtkIdType f : here)
+      {
+        if (std::find(next.begin(), next.end(), f) == next.end())
+        {
+          continue;
+        }
+        const bool inSource = i > 0 || !this->Request.SourceFaces || (*this->Request.SourceFaces)[f];
+        const bool inTarget =
+          i + 2 < path.size() || !this->Request.TargetFaces || (*this->Request.TargetFaces)[f];
+        const int score = (f == previous ? 1 : 0) + (inSource ? 2 : 0) + (inTarget ? 2 : 0);
+        if (score > best)
+        {
+          best = score;
+          face = f;
+        }
+      }
+      if (face < 0)
+      {
+        return false;
+      }
+      if (previous >= 0 && face != previous)
+      {
+        const PathPoint& at = path[i];
+        if (at.B < 0)
+        {
+          std::vector<vtkIdType> between;
+          if (!this->Around(at.A, previous, face, between))
+          {
+            return false;
+          }
+          strip.insert(strip.end(), between.begin(), between.end());
+        }
+      }
+      if (face != previous)
+      {
+        strip.push_back(face);
+      }
+      previous = face;
+    }
+    return this->Clean(strip);
+  }
+
+  // Removes loops (a face visited twice) and trims the strip to the last face around the
+  // source and the first around the target; false when that breaks a corner's sector.
+  bool Clean(std::vector<vtkIdType>& strip) const
+  {
+    std::vector<vtkIdType> out;
+    std::unordered_map<vtkIdType, size_t> at;
+    for (vtkIdType f : strip)
+    {
+      const auto found = at.find(f);
+      if (found != at.end())
+      {
+        for (size_t q = found->second + 1; q < out.size(); ++q)
+        {
+          at.erase(out[q]);
+        }
+        out.resize(found->second + 1);
+        continue;
+      }
+      at[f] = out.size();
+      out.push_back(f);
+    }
+    const vtkIdType s = this->Request.Source, t = this->Request.Target;
+    size_t first = 0;
+    for (size_t q = 0; q < out.size(); ++q)
+    {
+      first = this->Has(out[q], s) ? q : first;
+    }
+    size_t last = out.size();
+    for (size_t q = first; q < out.size() && last == out.size(); ++q)
+    {
+      last = this->Has(out[q], t) ? q : last;
+    }
+    if (out.empty() || !this->Has(out[first], s) || last == out.size())
+    {
+      return false;
+    }
+    if ((this->Request.SourceFaces && !(*this->Request.SourceFaces)[out[first]]) ||
+      (this->Request.TargetFaces && !(*this->Request.TargetFaces)[out[last]]))
+    {
+      return false;
+    }
+    strip.assign(out.begin() + static_cast<std::ptrdiff_t>(first),
+      out.begin() + static_cast<std::ptrdiff_t>(last) + 1);
+    return true;
+  }
+
+  // Moves the run of strip faces around v to v's other side.
+  bool Flip(vtkIdType v, std::vector<vtkIdType>& strip) const
+  {
+    size_t i0 = strip.size(), i1 = 0;
+    for (size_t q = 0; q < strip.size(); ++q)
+    {
+      if (this->Has(strip[q], v))
+      {
+        i0 = std::min(i0, q);
+        i1 = q;
+      }
+    }
+    if (i0 >= i1)
+    {
+      return false;
+    }
+    const std::vector<vtkIdType> run(strip.begin() + static_cast<std::ptrdiff_t>(i0) + 1,
+      strip.begin() + static_cast<std::ptrdiff_t>(i1));
+    std::vector<vtkIdType> other;
+    if (!this->Around(v, strip[i0], strip[i1], other, &run))
+    {
+      return false;
+    }
+    std::vector<vtkIdType> out(strip.begin(), strip.begin() + static_cast<std::ptrdiff_t>(i0) + 1);
+    out.insert(out.end(), other.begin(), other.end());
+    out.insert(out.end(), strip.begin() + static_cast<std::ptrdiff_t>(i1), strip.end());
+    strip.swap(out);
+    return true;
+  }
+
+  // Unfolds the strip, runs the funnel, and maps the result back onto the mesh. flipAt gets
+  // the free vertices where the path bends with less than pi of angle on the other side.
+  bool Funnel(const std::vector<vtkIdType>& strip, std::vector<PathPoint>& out,
+    std::vector<vtkIdType>& flipAt) const
+  {
+    struct Portal
+    {
+      Vec2 Left, Right;    // as the funnel sees them (shrunk away from blocked vertices)
+      Vec2 A, B;           // the edge's ends, A < B by id
+      vtkIdType VA, VB;    // -1 for the source and target "portals"
+      vtkIdType VLeft, VRight;
+    };
+    const vtkIdType s = this->Request.Source, t = this->Request.Target;
+    std::unordered_map<vtkIdType, Vec2> uv; // 2D positions in the current face's unfolding
+    auto len = [&](vtkIdType a, vtkIdType b) { return Distance(this->Mesh.P[a], this->Mesh.P[b]); };
+    auto third = [&](vtkIdType f, vtkIdType a, vtkIdType b) {
+      for (vtkIdType v : this->Mesh.T[f])
+      {
+        if (v != a && v != b)
+        {
+          return v;
+        }
+      }
+      return vtkIdType(-1);
+    };
+    // First face: the source at the origin, its next vertex on the x axis.
+    {
+      auto f = this->Mesh.T[strip.front()];
+      while (f[0] != s)
+      {
+        std::rotate(f.begin(), f.begin() + 1, f.end());
+      }
+      const double c = len(f[0], f[1]), b = len(f[0], f[2]), a = len(f[1], f[2]);
+      const double x = (b * b + c * c - a * a) / (2.0 * c);
+      uv[f[0]] = { 0.0, 0.0 };
+      uv[f[1]] = { c, 0.0 };
+      uv[f[2]] = { x, std::sqrt(std::max(0.0, b * b - x * x)) };
+    }
+    auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+      return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+    };
+    auto lerp = [](const Vec2& a, const Vec2& b, double u) {
+      return Vec2{ a[0] + u * (b[0] - a[0]), a[1] + u * (b[1] - a[1]) };
+    };
+    std::vector<Portal> portals;
+    portals.push_back({ uv[s], uv[s], uv[s], uv[s], -1, -1, s, s });
+    for (size_t q = 0; q + 1 < strip.size(); ++q)
+    {
+      const vtkIdType f = strip[q], g = strip[q + 1];
+      vtkIdType a = -1, b = -1;
+      for (vtkIdType v : this->Mesh.T[f])
+      {
+        if (this->Has(g, v))
+        {
+          (a < 0 ? a : b) = v;
+        }
+      }
+      if (b < 0)
+      {
+        return false;
+      }
+      if (a > b)
+      {
+        std::swap(a, b);
+      }
+      const vtkIdType c = third(f, a, b), d = third(g, a, b);
+      // d on the other side of a-b from c.
+      const Vec2 pa = uv[a], pb = uv[b], pc = uv[c];
+      const double ab = len(a, b), ad = len(a, d), bd = len(b, d);
+      const double x = (ad * ad - bd * bd + ab * ab) / (2.0 * ab);
+      const double y = std::sqrt(std::max(0.0, ad * ad - x * x));
+      const Vec2 ex{ (pb[0] - pa[0]) / ab, (pb[1] - pa[1]) / ab };
+      Vec2 ey{ -ex[1], ex[0] };
+      if (cross(pa, pb, pc) > 0)
+      {
+        ey = { -ey[0], -ey[1] };
+      }
+      const Vec2 pd{ pa[0] + x * ex[0] + y * ey[0], pa[1] + x * ex[1] + y * ey[1] };
+      std::unordered_map<vtkIdType, Vec2> next{ { a, pa }, { b, pb }, { d, pd } };
+      // Left when crossing from c's side: c left of a->b means b is on the left.
+      const bool bLeft = cross(pa, pb, pc) > 0;
+      Portal p{ {}, {}, pa, pb, a, b, bLeft ? b : a, bLeft ? a : b };
+      const double ab3 = Distance(this->Mesh.P[a], this->Mesh.P[b]);
+      const double clear = ab3 > 0.0 ? std::min(0.5, this->Clearance / ab3) : 0.5;
+      const double ua = this->Blocked(a) ? clear : 0.0;
+      const double ub = this->Blocked(b) ? 1.0 - clear : 1.0;
+      const Vec2 sa = lerp(pa, pb, ua), sb = lerp(pa, pb, ub);
+      p.Left = bLeft ? sb : sa;
+      p.Right = bLeft ? sa : sb;
+      portals.push_back(p);
+      uv.swap(next);
+    }
+    if (!uv.count(t))
+    {
+      return false;
+    }
+    portals.push_back({ uv[t], uv[t], uv[t], uv[t], -1, -1, t, t });
+
+    // The funnel (Mononen's "simple stupid funnel"); apexes as (portal, left side?).
+    auto area = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+      return (c[0] - a[0]) * (b[1] - a[1]) - (b[0] - a[0]) * (c[1] - a[1]);
+    };
+    auto same = [](const Vec2& a, const Vec2& b) {
+      return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) < 1e-12;
+    };
+    std::vector<std::pair<size_t, bool>> apexes{ { 0, true } };
+    Vec2 apex = portals[0].Left, left = apex, right = apex;
+    size_t leftIndex = 0, rightIndex = 0;
+    // One side crossed the other: its end becomes the next apex, and the funnel starts again.
+    auto restartAt = [&](size_t index, bool onLeft) {
+      apexes.push_back({ index, onLeft });
+      apex = onLeft ? left : right;
+      left = right = apex;
+      leftIndex = rightIndex = index;
+      return index;
+    };
+    for (size_t i = 1; i < portals.size(); ++i)
+    {
+      const Vec2 l = portals[i].Left, r = portals[i].Right;
+      if (area(apex, right, r) <= 0.0)
+      {
+        if (same(apex, right) || area(apex, left, r) > 0.0)
+        {
+          right = r;
+          rightIndex = i;
+        }
+        else
+        {
+          i = restartAt(leftIndex, true);
+          continue;
+        }
+      }
+      if (area(apex, left, l) >= 0.0)
+      {
+        if (same(apex, left) || area(apex, right, l) < 0.0)
+        {
+          left = l;
+          leftIndex = i;
+        }
+        else
+        {
+          i = restartAt(rightIndex, false);
+          continue;
+        }
+      }
+    }
+    apexes.push_back({ portals.size() - 1, true });
+
+    // Back onto the mesh: each apex, and where each straight piece crosses each portal.
+    auto crossing = [&](const Portal& p, double u) { return this->Place(p.VA, p.VB, u); };
+    auto add = [&](const PathPoint& p) {
+      if (!out.empty() && out.back().B < 0 && p.B < 0 && out.back().A == p.A)
+      {
+        return;
+      }
+      out.push_back(p);
+    };
+    auto apexPoint = [&](const std::pair<size_t, bool>& a) -> Vec2 {
+      return a.second ? portals[a.first].Left : portals[a.first].Right;
+    };
+    out.clear();
+    flipAt.clear();
+    add({ s, -1, 0.0 });
+    for (size_t q = 0; q + 1 < apexes.size(); ++q)
+    {
+      const Vec2 from = apexPoint(apexes[q]), to = apexPoint(apexes[q + 1]);
+      for (size_t i = apexes[q].first + 1; i < apexes[q + 1].first; ++i)
+      {
+        const Portal& p = portals[i];
+        // Where from-to meets the line A-B, as a fraction from A.
+        const double den = cross({ 0.0, 0.0 }, { to[0] - from[0], to[1] - from[1] },
+          { p.B[0] - p.A[0], p.B[1] - p.A[1] });
+        double u = 0.5;
+        if (std::abs(den) > 1e-300)
+        {
+          u = cross({ 0.0, 0.0 }, { p.A[0] - from[0], p.A[1] - from[1] },
+                { to[0] - from[0], to[1] - from[1] }) / den;
+        }
+        add(crossing(p, u));
+      }
+      if (q + 2 < apexes.size())
+      {
+        const Portal& p = portals[apexes[q + 1].first];
+        const vtkIdType v = apexes[q + 1].second ? p.VLeft : p.VRight;
+        const bool shrunk = this->Blocked(v);
+        add(shrunk ? crossing(p, v == p.VA ? 0.0 : 1.0) : PathPoint{ v, -1, 0.0 });
+        if (!shrunk)
+        {
+          // The angle on the other side of v: its total angle minus the path's angle on the
+          // strip's side (the reflex one, at a bend of the funnel).
+          const Vec2 at = apexPoint(apexes[q + 1]);
+          const Vec2 next = apexPoint(apexes[q + 2]);
+          const double ax = from[0] - at[0], ay = from[1] - at[1];
+          const double bx = next[0] - at[0], by = next[1] - at[1];
+          const double inside = std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
+          double total = 0.0;
+          this->Mesh.ForFaces(v, [&](vtkIdType f) { total += this->CornerAngle(f, v); });
+          if (total - (2.0 * vtkMath::Pi() - inside) < vtkMath::Pi() - 1e-9)
+          {
+            flipAt.push_back(v);
+          }
+        }
+      }
+    }
+    add({ t, -1, 0.0 });
+    return true;
+  }
+
   const CutMesh& Mesh;
-  std::vector<Node> Nodes;
-  std::unordered_map<std::uint64_t, int> EdgeBase;
+  const SearchRequest& Request;
+  double Clearance, Snap;
 };
 
 std::string EdgeName(const vtkMIMeshBaseTopology* base, vtkIdType e)
@@ -474,9 +1181,9 @@ std::string EdgeName(const vtkMIMeshBaseTopology* base, vtkIdType e)
 vtkMIMeshPatchPartition::vtkMIMeshPatchPartition()
   : InputIndex(0)
   , ConstructValidity(1)
-  , CoarseSteinerPoints(3)
-  , FineSteinerPoints(10)
-  , CorridorRings(3)
+  , SteinerPoints(3)
+  , CorridorRings(6)
+  , StraightenCurves(1)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -701,7 +1408,16 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   // 2.-3. Trace and cut, curve by curve.
   mesh.Curves.assign(ne, {});
   std::vector<char> traced(ne, 0);
-  Tracer tracer(mesh);
+  // Steiner points are spread by length: an edge longer than the mean gets more of them.
+  double meanEdge = 0.0;
+  for (const auto& t : mesh.T)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      meanEdge += Distance(mesh.P[t[i]], mesh.P[t[(i + 1) % 3]]) / (3.0 * double(mesh.T.size()));
+    }
+  }
+  Tracer tracer(mesh, meanEdge);
   const auto traceStart = Clock::now();
   double cutSeconds = 0.0;
   const bool construct = this->ConstructValidity != 0;
@@ -754,7 +1470,8 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   };
 
   auto traceSegment = [&](vtkIdType e, vtkIdType from, vtkIdType to, bool atStart, bool atEnd,
-                        std::vector<Node>& path) -> bool {
+                        std::vector<PathPoint>& result) -> bool {
+    std::vector<Node> path;
     std::vector<char> sourceFaces, targetFaces;
     SearchRequest r;
     r.Source = from;
@@ -771,21 +1488,25 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       sectorFaces(e, base->Edge(e).second, targetFaces);
       r.TargetFaces = &targetFaces;
     }
-    // Kanai-Suzuki selective refinement: a coarse graph over the whole mesh (one Steiner point
-    // per edge, so that a curve can still leave a corner whose neighbours are all on curves),
-    // then finer graphs in corridors around the previous path.
-    r.Steiner = this->CoarseSteinerPoints > 0 ? 1 : 0;
-    this->StepsOfLastPath = r.Steiner;
+    // Kanai-Suzuki selective refinement: a coarse graph over the whole mesh (the mesh edges;
+    // one Steiner point per edge where that is closed off, as at a corner whose neighbours
+    // are all on curves), then finer graphs in corridors around the path found.
+    r.Steiner = 0;
     path = tracer.Search(r);
+    if (path.empty())
+    {
+      r.Steiner = 1;
+      path = tracer.Search(r);
+    }
     if (path.empty())
     {
       return false;
     }
     std::vector<char> corridor;
-    auto corridorAround = [&](const std::vector<Node>& p, int rings) {
+    auto corridorAround = [&](const std::vector<PathPoint>& p, int rings) {
       std::vector<char> near(mesh.P.size(), 0);
       std::vector<vtkIdType> frontier;
-      for (const Node& n : p)
+      for (const PathPoint& n : p)
       {
         for (vtkIdType v : { n.A, n.B })
         {
@@ -823,64 +1544,62 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         }
       }
     };
-    // Then corridors around the previous path: once with the coarse graph and a wide
-    // corridor, then with the fine graph and a narrow one, repeated while the corridor
-    // walks towards the geodesic (each pass can only move the path a few rings).
-    struct Pass
-    {
-      int Steiner, Rings;
+    // Each search's path is shortened exactly in its strip of faces (Straightener). Then one
+    // refined search, with SteinerPoints per edge in a corridor of CorridorRings around the
+    // shortened path, shortened in turn; the shorter of the two is kept. (The coarse graph can
+    // settle in the wrong valley where two routes differ by a few percent; the refined graph
+    // in a wide corridor finds the right one.)
+    Straightener straightener(mesh, r, meanEdge);
+    auto finish = [&](const std::vector<Node>& p) {
+      std::vector<PathPoint> points;
+      for (const Node& n : p)
+      {
+        points.push_back({ n.A, n.B, Tracer::Fraction(n) });
+      }
+      if (this->StraightenCurves)
+      {
+        std::vector<PathPoint> straight = straightener.Run(points);
+        if (!straight.empty() && straightener.Length(straight) < straightener.Length(points))
+        {
+          points.swap(straight);
+        }
+      }
+      return points;
     };
-    std::vector<Pass> passes;
-    if (this->CoarseSteinerPoints > 0)
+    result = finish(path);
+    if (this->SteinerPoints > 0)
     {
-      passes.push_back({ this->CoarseSteinerPoints, this->CorridorRings });
-    }
-    if (this->FineSteinerPoints > 0)
-    {
-      passes.push_back({ this->FineSteinerPoints, 2 });
-    }
-    double length = tracer.Length(path, this->StepsOfLastPath);
-    for (size_t pass = 0; pass < passes.size() + 6; ++pass)
-    {
-      const Pass& p = passes[std::min(pass, passes.size() - 1)];
-      if (pass >= passes.size() && passes.back().Steiner != this->FineSteinerPoints)
-      {
-        break;
-      }
-      corridorAround(path, p.Rings);
+      corridorAround(result, this->CorridorRings);
       r.Corridor = &corridor;
-      r.Steiner = p.Steiner;
-      std::vector<Node> refined = tracer.Search(r);
-      if (refined.empty())
+      r.Steiner = this->SteinerPoints;
+      const std::vector<Node> refined = tracer.Search(r);
+      r.Corridor = nullptr;
+      if (!refined.empty())
       {
-        break; // keep the previous path; it is valid
-      }
-      const double refinedLength = tracer.Length(refined, p.Steiner);
-      const bool converged = pass + 1 >= passes.size() && refinedLength > length * (1.0 - 1e-4);
-      path.swap(refined);
-      this->StepsOfLastPath = p.Steiner;
-      length = refinedLength;
-      if (converged)
-      {
-        break;
+        std::vector<PathPoint> candidate = finish(refined);
+        if (straightener.Length(candidate) < straightener.Length(result))
+        {
+          result.swap(candidate);
+        }
       }
     }
+    result = straightener.Shortcut(straightener.Regularize(result));
     return true;
   };
 
   // Cuts a traced path into the mesh; returns its vertices.
-  auto cut = [&](const std::vector<Node>& path, int steiner) {
+  auto cut = [&](const std::vector<PathPoint>& path) {
     std::vector<vtkIdType> verts;
     // Points inserted so far on each original edge: (fraction from the smaller end, vertex).
     std::unordered_map<std::uint64_t, std::vector<std::pair<double, vtkIdType>>> inserted;
-    for (const Node& n : path)
+    for (const PathPoint& n : path)
     {
       if (n.B < 0)
       {
         verts.push_back(n.A);
         continue;
       }
-      const double t = double(n.I) / double(steiner + 1);
+      const double t = n.S;
       auto& on = inserted[EdgeKey(n.A, n.B)];
       double lo = 0.0, hi = 1.0;
       vtkIdType vlo = n.A, vhi = n.B;
@@ -935,14 +1654,14 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       const auto& w = waypoints[e];
       for (size_t i = 0; i + 1 < w.size() && ok; ++i)
       {
-        std::vector<Node> path;
+        std::vector<PathPoint> path;
         ok = traceSegment(e, w[i], w[i + 1], i == 0, i + 2 == w.size(), path);
         if (!ok)
         {
           break;
         }
         const auto cutStart = Clock::now();
-        auto verts = cut(path, this->StepsOfLastPath);
+        auto verts = cut(path);
         cutSeconds += std::chrono::duration<double>(Clock::now() - cutStart).count();
         curve.insert(curve.end(), verts.begin() + (curve.empty() ? 0 : 1), verts.end());
         // Mark at once: the next segment of this curve must not cross this one.
@@ -972,6 +1691,15 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         c.erase(std::unique(c.begin(), c.end()), c.end());
       }
       mesh.Curves[e] = curve;
+      {
+        FILE* fp = fopen("/tmp/diag/curve.vtk", "w");
+        fprintf(fp, "# vtk DataFile Version 3.0\nc\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n", curve.size());
+        for (vtkIdType v : curve) fprintf(fp, "%.17g %.17g %.17g\n", mesh.P[v][0], mesh.P[v][1], mesh.P[v][2]);
+        fprintf(fp, "LINES 1 %zu\n%zu", curve.size() + 1, curve.size());
+        for (size_t q = 0; q < curve.size(); ++q) fprintf(fp, " %zu", q);
+        fprintf(fp, "\n");
+        fclose(fp);
+      }
       traced[e] = 1;
       this->UpdateProgress(0.9 * double(std::count(traced.begin(), traced.end(), 1)) / double(ne));
       if (this->GetAbortExecute())
@@ -1322,6 +2050,7 @@ void vtkMIMeshPatchPartition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "InputIndex: " << this->InputIndex << "\n";
   os << indent << "ConstructValidity: " << this->ConstructValidity << "\n";
-  os << indent << "Steiner points: " << this->CoarseSteinerPoints << ", " << this->FineSteinerPoints << "\n";
+  os << indent << "SteinerPoints: " << this->SteinerPoints << "\n";
   os << indent << "CorridorRings: " << this->CorridorRings << "\n";
+  os << indent << "StraightenCurves: " << this->StraightenCurves << "\n";
 }

@@ -12,11 +12,14 @@
  *    length between the corners on S^k), then the other edges, shortest first. Tracing the
  *    tree first leaves one disk-shaped region; each later curve splits a region in two.
  * 2. Trace each curve between its corners (through its mid-points, if any) with the
- *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]): A* on the
- *    whole mesh with one Steiner point per edge, then on graphs refined with more Steiner
- *    points (CoarseSteinerPoints, then FineSteinerPoints) in corridors around the previous
- *    path, the fine pass repeated while the corridor walks towards a shorter path, so that
- *    curves cross faces (median 0.2-0.3% above the exact geodesic on the real meshes). While tracing, curves already traced, other corners
+ *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]), made exact
+ *    where they can be: A* on the mesh edges (one Steiner point per edge where that is closed
+ *    off), the path then shortened exactly inside its strip of faces (unfolded, funnel
+ *    algorithm, with wedge flips at free vertices where the other side is shorter); then A*
+ *    on a graph refined with SteinerPoints per edge of mean length (more on longer edges) in
+ *    a corridor of CorridorRings around that, shortened the same way; the shorter is kept.
+ *    Curves cross faces; on the real meshes every unconstrained curve is within 0.4% of the
+ *    exact geodesic (most within 0.01%). While tracing, curves already traced, other corners
  *    and other curves' mid-points are blocked, and at each corner the curve must leave in the
  *    sector between the curves that neighbour it in the base mesh's cyclic order (as Praun et
  *    al. 2001 do): curves can neither cross nor touch, and they keep the cyclic order.
@@ -52,7 +55,7 @@
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshPatchPartition : public vtkPolyDataAlgorithm
 {
 public:
-  /// InputIndex 0, ConstructValidity on, 3 then 10 Steiner points per edge, corridor of 3 rings.
+  /// InputIndex 0, ConstructValidity on, 3 Steiner points per edge, corridor of 6 rings.
   static vtkMIMeshPatchPartition* New();
   vtkTypeMacro(vtkMIMeshPatchPartition, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -74,18 +77,24 @@ public:
   ///@}
 
   ///@{
-  /// Steiner points per edge in the first and second refinement (Kanai-Suzuki). 0 keeps the
-  /// curves on mesh edges (plain Dijkstra).
-  vtkSetClampMacro(CoarseSteinerPoints, int, 0, 32);
-  vtkGetMacro(CoarseSteinerPoints, int);
-  vtkSetClampMacro(FineSteinerPoints, int, 0, 64);
-  vtkGetMacro(FineSteinerPoints, int);
+  /// Steiner points per edge of mean length in the refined search (longer edges get
+  /// proportionally more, up to four times as many). 0: no refined search.
+  vtkSetClampMacro(SteinerPoints, int, 0, 32);
+  vtkGetMacro(SteinerPoints, int);
   ///@}
 
   ///@{
-  /// Rings of faces around the previous path that the refined search may use.
-  vtkSetClampMacro(CorridorRings, int, 1, 10);
+  /// Rings of faces around the first (shortened) path that the refined search may use.
+  vtkSetClampMacro(CorridorRings, int, 1, 20);
   vtkGetMacro(CorridorRings, int);
+  ///@}
+
+  ///@{
+  /// Shorten each traced path exactly inside the strip of faces it runs through (funnel
+  /// algorithm, with wedge flips at free vertices). Default on.
+  vtkSetMacro(StraightenCurves, vtkTypeBool);
+  vtkGetMacro(StraightenCurves, vtkTypeBool);
+  vtkBooleanMacro(StraightenCurves, vtkTypeBool);
   ///@}
 
   ///@{
@@ -115,9 +124,9 @@ protected:
 
   int InputIndex;
   vtkTypeBool ConstructValidity;
-  int CoarseSteinerPoints;
-  int FineSteinerPoints;
+  int SteinerPoints;
   int CorridorRings;
+  vtkTypeBool StraightenCurves;
 
   std::string LastError;
   std::vector<std::string> Repairs;
@@ -126,7 +135,6 @@ protected:
   vtkIdType NumberOfPatches = 0;
   double TraceTime = 0.0;
   double CutTime = 0.0;
-  int StepsOfLastPath = 0; // Steiner points of the pass that gave the last path
   int CutFailures = 0;     // segments that did not become edges (never, if all is well)
 
 private:

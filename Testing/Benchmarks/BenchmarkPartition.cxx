@@ -117,12 +117,16 @@ int main(int argc, char** argv)
 
   std::vector<double> trace, cut, param, paramUpdate;
   vtkNew<vtkMIMeshPatchPartition> partition;
-  if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "coarse,fine" to compare settings
+  if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "points,rings" to compare settings
   {
-    int coarse = 3, fine = 10;
-    std::sscanf(steiner, "%d,%d", &coarse, &fine);
-    partition->SetCoarseSteinerPoints(coarse);
-    partition->SetFineSteinerPoints(fine);
+    int points = 3, rings = 6;
+    std::sscanf(steiner, "%d,%d", &points, &rings);
+    partition->SetSteinerPoints(points);
+    partition->SetCorridorRings(rings);
+  }
+  if (const char* straighten = std::getenv("MIMESH_BENCH_STRAIGHTEN")) // 0: without the funnel
+  {
+    partition->SetStraightenCurves(std::atoi(straighten));
   }
   partition->SetInputData(0, mesh);
   partition->SetInputData(1, base);
@@ -144,6 +148,12 @@ int main(int argc, char** argv)
     param.push_back(parameterize->GetSolveTime());
   }
   vtkPolyData* cutMesh = partition->GetOutput(0);
+  if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
+  {
+    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (medians of %d)\n",
+      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), runs);
+    return 0;
+  }
 
   // CGAL: exact geodesics between the corners of every curve, one sequence tree per base
   // vertex with a larger neighbour (vtkMIMeshExactGeodesic, the oracle the tests use).

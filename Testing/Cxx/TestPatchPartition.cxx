@@ -189,11 +189,9 @@ void PrintStatistics(const char* what, std::vector<double> ratios)
 
 TEST(PatchPartition, ShortestPathsAgainstTheExactGeodesic)
 {
-  // The approximate shortest paths themselves (Kanai-Suzuki refinement), each curve traced
-  // alone: no blocking, no sectors. What holds today: never shorter than CGAL's exact
-  // geodesic, median within 0.5%, 90% of the curves within 1%, none beyond 5%. The issue's
-  // goal (every curve within 1%) is not met yet: 1 to 7 curves per mesh are 1-3.4% long
-  // (PrintStatistics lists them); this test pins the present state, not the goal.
+  // The shortest paths themselves, each curve traced alone (no blocking, no sectors), against
+  // CGAL's exact geodesic between the same corners: never shorter, and every curve within
+  // the 1% (today the worst of 342 is 0.9%, the median 0.001%).
   const char* meshes[] = { "cow", "bull", "triceratops" };
   for (int k = 0; k < 3; ++k)
   {
@@ -202,18 +200,42 @@ TEST(PatchPartition, ShortestPathsAgainstTheExactGeodesic)
     for (size_t e = 0; e < ratios.size(); ++e)
     {
       EXPECT_GE(ratios[e], 1.0 - 1e-9) << meshes[k] << " edge " << e << ": shorter than the geodesic";
-      EXPECT_LE(ratios[e], 1.05) << meshes[k] << " edge " << e;
-      if (ratios[e] > 1.01)
-      {
-        std::cout << meshes[k] << ": the curve of base edge " << e << " is " << 100.0 * (ratios[e] - 1.0)
-                  << "% longer than the geodesic\n";
-      }
+      EXPECT_LE(ratios[e], 1.01) << meshes[k] << " edge " << e;
     }
     PrintStatistics((std::string(meshes[k]) + ", each curve alone").c_str(), ratios);
-    std::sort(ratios.begin(), ratios.end());
-    EXPECT_LE(ratios[ratios.size() / 2], 1.005) << meshes[k];
-    EXPECT_LE(ratios[ratios.size() * 9 / 10], 1.01) << meshes[k];
   }
+}
+
+TEST(PatchPartition, StraighteningMakesTheSearchGraphPathsGeodesic)
+{
+  // Without the exact shortening (funnel and flips), the refined graph's paths are a few
+  // tenths of a percent long; with it the total of all 114 curves on the cow drops by 0.4%
+  // (required: more than 0.1%). Single curves are not compared: each is traced on a mesh
+  // already cut by the ones before, which differ between the two runs.
+  Partitioned with = Partition(QuadrupedBase(), "cow", 0, /*construct=*/false);
+  Partitioned without;
+  without.Reader = vtkSmartPointer<vtkMIMeshReader>::New();
+  without.Reader->SetFileName(Mesh("cow").c_str());
+  without.Base = vtkSmartPointer<vtkMIMeshBaseMeshReader>::New();
+  without.Base->SetFileName(QuadrupedBase().c_str());
+  without.Filter = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
+  without.Filter->SetInputConnection(0, without.Reader->GetOutputPort());
+  without.Filter->SetBaseConnection(without.Base->GetOutputPort());
+  without.Filter->SetConstructValidity(false);
+  without.Filter->SetStraightenCurves(false);
+  {
+    MessageCollector quiet(without.Filter); // the unconstrained partition is not valid
+    without.Filter->Update();
+  }
+  ASSERT_EQ(with.Filter->GetNumberOfCurves(), without.Filter->GetNumberOfCurves());
+  double totalWith = 0.0, totalWithout = 0.0;
+  for (vtkIdType e = 0; e < with.Filter->GetNumberOfCurves(); ++e)
+  {
+    totalWith += with.Filter->GetCurveLength(e);
+    totalWithout += without.Filter->GetCurveLength(e);
+  }
+  std::cout << "cow, all curves alone: " << totalWithout << " without straightening, " << totalWith << " with\n";
+  EXPECT_LT(totalWith, totalWithout * (1.0 - 1e-3));
 }
 
 TEST(PatchPartition, ConstructedCurvesOnTheMeshTheBaseWasMadeFrom)
