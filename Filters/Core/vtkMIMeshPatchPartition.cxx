@@ -1726,13 +1726,16 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   if (!pending.empty())
   {
     std::string s;
+    bool throughMidPoints = false;
     for (vtkIdType e : pending)
     {
       s += (s.empty() ? "" : "; ") + EdgeName(base, e);
+      throughMidPoints = throughMidPoints || waypoints[e].size() > 2;
     }
     return fail(name + onInput + ": no valid curve for " + s +
-      ": the region where it must run is closed off by other curves (add mid-points to this edge "
-      "or move its corners)");
+      ": the region where it must run is closed off by other curves" +
+      (throughMidPoints ? " (check that its mid-points lie between the patches on either side of it)"
+                        : " (add mid-points to this edge or move its corners)"));
   }
 
   // Curve lengths, known before validation (so that they can be measured in any mode).

@@ -26,6 +26,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <iostream>
 #include <map>
 #include <set>
@@ -387,4 +389,123 @@ TEST(PatchPartition, EveryKindOfInvalidityIsReported)
   EXPECT_EQ(q.Status, 1) << q.Filter->GetLastError();
   EXPECT_EQ(q.Filter->GetNumberOfPatches(), 76);
   EXPECT_EQ(q.Filter->GetNumberOfProblems(), 0);
+}
+
+namespace
+{
+// The quadruped base mesh with its input paths made absolute and `extra` JSON members added.
+std::string QuadrupedBaseWith(const std::string& extra)
+{
+  std::ifstream in(QuadrupedBase());
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (size_t at; (at = text.find("\"../../Data/meshes/")) != std::string::npos;)
+  {
+    text.replace(at, std::string("\"../../Data/meshes/").size(), "\"" + std::string(MIMESH_MESH_DIR) + "/");
+  }
+  const size_t end = text.rfind('}');
+  text.insert(end, ",\n  " + extra + "\n");
+  const std::string file = ScratchDirectory() + "/base.json";
+  WriteText(file, text);
+  return file;
+}
+} // namespace
+
+TEST(PatchPartition, ACurveThatCannotBeMadeValidIsRefused)
+{
+  // A mid-point of base edge 0 put deep inside a patch that edge 0 does not border: the
+  // curve would have to enter that patch's region, which its own three curves close. The
+  // partition retries it after the others (one repair), then fails with one error that names
+  // the edge and the input, and outputs nothing.
+  Partitioned valid = Partition(QuadrupedBase(), "cow", 0);
+  ASSERT_EQ(valid.Status, 1);
+  vtkNew<vtkMIMeshBaseTopology> topo;
+  topo->Build(valid.Base->GetOutput());
+  const auto edge = topo->Edge(0);
+  vtkPolyData* cut = valid.Filter->GetOutput(0);
+  auto* patch = vtkIdTypeArray::SafeDownCast(cut->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
+  ASSERT_NE(patch, nullptr);
+  // A patch away from both ends of edge 0, and an original vertex whose two rings are in it.
+  vtkIdType far = -1;
+  for (vtkIdType f = 0; f < topo->GetNumberOfFaces() && far < 0; ++f)
+  {
+    const auto& t = topo->Face(f);
+    if (std::find(t.begin(), t.end(), edge.first) == t.end() && std::find(t.begin(), t.end(), edge.second) == t.end())
+    {
+      far = f;
+    }
+  }
+  ASSERT_GE(far, 0);
+  cut->BuildLinks();
+  const vtkIdType n0 = valid.Reader->GetOutput()->GetNumberOfPoints();
+  auto inside = [&](vtkIdType v) {
+    vtkIdType n;
+    vtkIdType* cells;
+    cut->GetPointCells(v, n, cells);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      if (patch->GetValue(cells[i]) != far)
+      {
+        return false;
+      }
+    }
+    return n > 0;
+  };
+  vtkIdType deep = -1;
+  for (vtkIdType v = 0; v < n0 && deep < 0; ++v)
+  {
+    if (!inside(v))
+    {
+      continue;
+    }
+    bool ringInside = true;
+    vtkIdType n;
+    vtkIdType* cells;
+    cut->GetPointCells(v, n, cells);
+    for (vtkIdType i = 0; i < n && ringInside; ++i)
+    {
+      const vtkIdType* pts;
+      vtkIdType np;
+      cut->GetCellPoints(cells[i], np, pts);
+      for (vtkIdType j = 0; j < np; ++j)
+      {
+        ringInside = ringInside && inside(pts[j]);
+      }
+    }
+    deep = ringInside ? v : -1;
+  }
+  ASSERT_GE(deep, 0);
+  const std::string file = QuadrupedBaseWith("\"midpoints\": [{\"edge\": [" + std::to_string(edge.first) + ", " +
+    std::to_string(edge.second) + "], \"input\": 0, \"vertices\": [" + std::to_string(deep) + "]}]");
+  Partitioned p = Partition(file, "cow", 0);
+  EXPECT_EQ(p.Status, 0);
+  ASSERT_EQ(p.Errors.size(), 1u);
+  const std::string name = "base edge 0 (" + std::to_string(edge.first) + "-" + std::to_string(edge.second) + ")";
+  EXPECT_EQ(p.Filter->GetLastError(), Mesh("cow") + " on input 0: no valid curve for " + name +
+      ": the region where it must run is closed off by other curves (check that its mid-points lie "
+      "between the patches on either side of it)");
+  EXPECT_EQ(p.Filter->GetRepairReport(), name + " on input 0: no valid curve while the others were missing; retried after them\n");
+  EXPECT_EQ(p.Filter->GetOutput(0)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(p.Filter->GetOutput(1)->GetNumberOfPoints(), 0);
+}
+
+TEST(PatchPartition, RefusesTwoBaseVerticesOnOneInputVertex)
+{
+  // The base reader refuses this already; a base mesh made in memory reaches the partition,
+  // which refuses it too, naming both base vertices, the mesh vertex and the input.
+  Partitioned valid = Partition(QuadrupedBase(), "bull", 1);
+  vtkNew<vtkPolyData> base;
+  base->DeepCopy(valid.Base->GetOutput());
+  auto* ids = vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+  ASSERT_NE(ids, nullptr);
+  ids->SetComponent(5, 1, ids->GetComponent(2, 1));
+  vtkNew<vtkMIMeshPatchPartition> partition;
+  partition->SetInputConnection(0, valid.Reader->GetOutputPort());
+  partition->SetInputData(1, base);
+  partition->SetInputIndex(1);
+  MessageCollector messages(partition);
+  EXPECT_EQ(partition->GetExecutive()->Update(), 0);
+  ASSERT_EQ(messages.Errors.size(), 1u);
+  EXPECT_EQ(partition->GetLastError(), "base vertices 2 and 5 both sit on vertex " +
+      std::to_string(static_cast<vtkIdType>(ids->GetComponent(2, 1))) + " on input 1");
+  EXPECT_EQ(partition->GetOutput(0)->GetNumberOfPoints(), 0);
 }
