@@ -11,6 +11,8 @@
 #include "MIMeshFiltersCoreModule.h" // for export macro
 #include "vtkObject.h"
 
+#include <string> // for std::string
+
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshArrayNames : public vtkObject
 {
 public:
@@ -64,6 +66,24 @@ public:
   static const char* BaseFace() { return "mimesh.BaseFace"; }
   /// Point data, vtkDoubleArray with 2 components: (u, v) on that base face.
   static const char* BaseCoordinates() { return "mimesh.BaseCoordinates"; }
+  ///@}
+
+  ///@{
+  /// A level of the MIMesh (paper section 3.3), as vtkMIMeshExtractLevel writes it, and the
+  /// blend of its positions (eq. (6)), as vtkMIMeshBlend writes it. The points are one
+  /// input's positions (field data PositionInput names which); BaseFace and BaseCoordinates
+  /// (above) give each vertex's place on M^0, cell data PatchId each face's base face.
+  /// Point data, vtkDoubleArray with 3 components, one array per input k = 0..K-1: the
+  /// vertex's position on S^k, named Position(k) = "mimesh.Position0", "mimesh.Position1"...
+  static const char* PositionPrefix() { return "mimesh.Position"; }
+  static std::string Position(int k) { return PositionPrefix() + std::to_string(k); }
+  /// Point data, vtkIdTypeArray: the vertex's id in the MIMesh hierarchy (the same id at
+  /// every level it is part of).
+  static const char* HierarchyVertex() { return "mimesh.HierarchyVertex"; }
+  /// Field data, vtkIntArray (1 value): the subdivision level of the extracted mesh.
+  static const char* Level() { return "mimesh.Level"; }
+  /// Field data, vtkDoubleArray with K values: the weights t_1..t_K of a blend (eq. (6)).
+  static const char* BlendWeights() { return "mimesh.BlendWeights"; }
   ///@}
 
   ///@{

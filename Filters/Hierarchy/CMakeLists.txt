@@ -1,0 +1,3 @@
+set(classes
+  vtkMIMeshHierarchy)
+vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes})

@@ -1,0 +1,513 @@
+#include "vtkMIMeshHierarchy.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_map>
+
+vtkStandardNewMacro(vtkMIMeshHierarchy);
+
+struct vtkMIMeshHierarchy::Storage
+{
+  int NumberOfInputs = 0;
+  vtkSmartPointer<vtkMIMeshBaseTopology> Base;
+
+  // Faces (quad-tree nodes).
+  std::vector<std::array<vtkIdType, 3>> FaceVertices;
+  std::vector<vtkIdType> FaceParent;
+  std::vector<vtkIdType> FaceFirstChild;
+  std::vector<vtkIdType> FaceBase;
+  std::vector<unsigned char> FaceLevel;
+  std::vector<unsigned char> FaceChildren;
+
+  // Vertices.
+  std::vector<vtkIdType> VertexFace;
+  std::vector<std::array<double, 2>> VertexUV;
+  std::vector<std::array<vtkIdType, 2>> VertexParents;
+  std::vector<unsigned char> VertexLevel;
+  std::vector<unsigned char> VertexKind;
+  std::vector<vtkIdType> VertexElement;
+  std::vector<vtkSmartPointer<vtkDoubleArray>> Positions;
+
+  // Edge (smaller vertex, larger vertex) -> its midpoint.
+  std::unordered_map<std::uint64_t, vtkIdType> Midpoints;
+
+  static std::uint64_t Key(vtkIdType a, vtkIdType b)
+  {
+    const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+    const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+    return (hi << 32) | lo;
+  }
+
+  // The weights of vertex v on the corners of base face f; false when v is not on f.
+  bool WeightsIn(vtkIdType v, vtkIdType f, double w[3]) const
+  {
+    const vtkIdType g = this->VertexFace[v];
+    const auto& uv = this->VertexUV[v];
+    // (1 - u) - v in this order: exactly 0 for a point on the edge u + v = 1 (dyadic u, v).
+    const double wg[3] = { (1.0 - uv[0]) - uv[1], uv[0], uv[1] };
+    if (g == f)
+    {
+      std::copy(wg, wg + 3, w);
+      return true;
+    }
+    const auto& from = this->Base->Face(g);
+    const auto& to = this->Base->Face(f);
+    double mapped = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const auto at = std::find(from.begin(), from.end(), to[i]);
+      w[i] = at == from.end() ? 0.0 : wg[at - from.begin()];
+      mapped += w[i];
+    }
+    return mapped == 1.0;
+  }
+
+  vtkIdType AddVertex(
+    vtkIdType face, const double w[3], const std::array<vtkIdType, 2>& parents, int level)
+  {
+    const auto& corners = this->Base->Face(face);
+    const auto& edges = this->Base->FaceEdges(face);
+    int zeros = 0, zero = -1, one = -1;
+    for (int i = 0; i < 3; ++i)
+    {
+      zeros += w[i] == 0.0 ? 1 : 0;
+      zero = w[i] == 0.0 ? i : zero;
+      one = w[i] == 1.0 ? i : one;
+    }
+    unsigned char kind = IN_BASE_FACE;
+    vtkIdType element = face, keep = face;
+    if (zeros == 2)
+    {
+      kind = ON_BASE_VERTEX;
+      element = corners[one];
+      keep = this->SmallestFaceAround(element);
+    }
+    else if (zeros == 1)
+    {
+      // Edge i joins corners i and i + 1: the one without corner `zero` is edge zero + 1.
+      kind = ON_BASE_EDGE;
+      element = edges[(zero + 1) % 3];
+      const auto [f1, f2] = this->Base->EdgeFaces(element);
+      keep = std::min(f1, f2);
+    }
+    const vtkIdType id = static_cast<vtkIdType>(this->VertexFace.size());
+    std::array<double, 2> uv = { w[1], w[2] };
+    if (keep != face)
+    {
+      const auto& to = this->Base->Face(keep);
+      double wk[3] = { 0.0, 0.0, 0.0 };
+      for (int i = 0; i < 3; ++i)
+      {
+        const auto at = std::find(corners.begin(), corners.end(), to[i]);
+        wk[i] = at == corners.end() ? 0.0 : w[at - corners.begin()];
+      }
+      uv = { wk[1], wk[2] };
+    }
+    this->VertexFace.push_back(keep);
+    this->VertexUV.push_back(uv);
+    this->VertexParents.push_back(parents);
+    this->VertexLevel.push_back(static_cast<unsigned char>(level));
+    this->VertexKind.push_back(kind);
+    this->VertexElement.push_back(element);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (auto& positions : this->Positions)
+    {
+      positions->InsertNextTuple3(nan, nan, nan);
+    }
+    return id;
+  }
+
+  vtkIdType SmallestFaceAround(vtkIdType baseVertex) const
+  {
+    for (vtkIdType f = 0; f < this->Base->GetNumberOfFaces(); ++f)
+    {
+      const auto& c = this->Base->Face(f);
+      if (std::find(c.begin(), c.end(), baseVertex) != c.end())
+      {
+        return f;
+      }
+    }
+    return -1;
+  }
+};
+
+vtkMIMeshHierarchy::vtkMIMeshHierarchy()
+  : Data(std::make_shared<Storage>())
+{
+}
+
+vtkMIMeshHierarchy::~vtkMIMeshHierarchy() = default;
+
+vtkMIMeshHierarchy* vtkMIMeshHierarchy::GetData(vtkInformation* info)
+{
+  return info ? vtkMIMeshHierarchy::SafeDownCast(info->Get(DATA_OBJECT())) : nullptr;
+}
+
+vtkMIMeshHierarchy* vtkMIMeshHierarchy::GetData(vtkInformationVector* v, int i)
+{
+  return vtkMIMeshHierarchy::GetData(v->GetInformationObject(i));
+}
+
+void vtkMIMeshHierarchy::Initialize()
+{
+  this->Superclass::Initialize();
+  this->Data = std::make_shared<Storage>();
+  this->LastError.clear();
+}
+
+void vtkMIMeshHierarchy::ShallowCopy(vtkDataObject* source)
+{
+  if (auto* other = vtkMIMeshHierarchy::SafeDownCast(source))
+  {
+    this->Data = other->Data;
+  }
+  this->Superclass::ShallowCopy(source);
+}
+
+void vtkMIMeshHierarchy::DeepCopy(vtkDataObject* source)
+{
+  if (auto* other = vtkMIMeshHierarchy::SafeDownCast(source))
+  {
+    auto copy = std::make_shared<Storage>(*other->Data);
+    for (auto& positions : copy->Positions)
+    {
+      auto deep = vtkSmartPointer<vtkDoubleArray>::New();
+      deep->DeepCopy(positions);
+      positions = deep;
+    }
+    // The base topology is not changed after InitializeBase: sharing it is a copy.
+    this->Data = copy;
+  }
+  this->Superclass::DeepCopy(source);
+}
+
+unsigned long vtkMIMeshHierarchy::GetActualMemorySize()
+{
+  const Storage& s = *this->Data;
+  std::size_t bytes =
+    s.FaceVertices.size() * (sizeof(s.FaceVertices[0]) + 3 * sizeof(vtkIdType) + 2);
+  bytes += s.VertexFace.size() * (sizeof(vtkIdType) * 4 + sizeof(double) * 2 + 2);
+  bytes += s.Midpoints.size() * (sizeof(std::uint64_t) + sizeof(vtkIdType) + 2 * sizeof(void*));
+  unsigned long kib =
+    this->Superclass::GetActualMemorySize() + static_cast<unsigned long>(bytes / 1024);
+  for (const auto& positions : s.Positions)
+  {
+    kib += positions->GetActualMemorySize();
+  }
+  return kib;
+}
+
+bool vtkMIMeshHierarchy::InitializeBase(vtkPolyData* base, int numberOfInputs)
+{
+  this->Initialize();
+  if (numberOfInputs < 1)
+  {
+    this->LastError =
+      "a MIMesh needs at least one input, " + std::to_string(numberOfInputs) + " were given";
+    return false;
+  }
+  auto topology = vtkSmartPointer<vtkMIMeshBaseTopology>::New();
+  if (!topology->Build(base))
+  {
+    this->LastError = "the base mesh: " + topology->GetLastError();
+    return false;
+  }
+  Storage& s = *this->Data;
+  s.Base = topology;
+  s.NumberOfInputs = numberOfInputs;
+  for (int k = 0; k < numberOfInputs; ++k)
+  {
+    auto positions = vtkSmartPointer<vtkDoubleArray>::New();
+    positions->SetNumberOfComponents(3);
+    s.Positions.push_back(positions);
+  }
+  for (vtkIdType v = 0; v < topology->GetNumberOfVertices(); ++v)
+  {
+    const vtkIdType f = s.SmallestFaceAround(v);
+    if (f < 0)
+    {
+      this->Initialize();
+      this->LastError = "base vertex " + std::to_string(v) + " is in no face";
+      return false;
+    }
+    const auto& c = topology->Face(f);
+    double w[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      w[i] = c[i] == v ? 1.0 : 0.0;
+    }
+    s.AddVertex(f, w, { -1, -1 }, 0);
+  }
+  for (vtkIdType f = 0; f < topology->GetNumberOfFaces(); ++f)
+  {
+    const auto& c = topology->Face(f);
+    s.FaceVertices.push_back({ c[0], c[1], c[2] });
+    s.FaceParent.push_back(-1);
+    s.FaceFirstChild.push_back(-1);
+    s.FaceBase.push_back(f);
+    s.FaceLevel.push_back(0);
+    s.FaceChildren.push_back(0);
+  }
+  this->Modified();
+  return true;
+}
+
+vtkIdType vtkMIMeshHierarchy::Subdivide(vtkIdType face)
+{
+  Storage& s = *this->Data;
+  if (face < 0 || face >= this->GetNumberOfFaces() || s.FaceChildren[face] != 0)
+  {
+    return -1;
+  }
+  if (s.FaceLevel[face] == std::numeric_limits<unsigned char>::max())
+  {
+    return -1;
+  }
+  const auto v = s.FaceVertices[face];
+  const vtkIdType f = s.FaceBase[face];
+  const int level = s.FaceLevel[face] + 1;
+  vtkIdType m[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const vtkIdType a = v[i], b = v[(i + 1) % 3];
+    const auto found = s.Midpoints.find(Storage::Key(a, b));
+    if (found != s.Midpoints.end())
+    {
+      m[i] = found->second;
+      continue;
+    }
+    double wa[3], wb[3], w[3];
+    s.WeightsIn(a, f, wa);
+    s.WeightsIn(b, f, wb);
+    for (int j = 0; j < 3; ++j)
+    {
+      w[j] = 0.5 * (wa[j] + wb[j]); // section 3.3: the midpoint of the edge's two parameters
+    }
+    m[i] = s.AddVertex(f, w, { a, b }, level);
+    s.Midpoints.emplace(Storage::Key(a, b), m[i]);
+  }
+  const vtkIdType first = this->GetNumberOfFaces();
+  const std::array<vtkIdType, 3> children[4] = { { v[0], m[0], m[2] }, { m[0], v[1], m[1] },
+    { m[2], m[1], v[2] }, { m[0], m[1], m[2] } };
+  for (const auto& c : children)
+  {
+    s.FaceVertices.push_back(c);
+    s.FaceParent.push_back(face);
+    s.FaceFirstChild.push_back(-1);
+    s.FaceBase.push_back(f);
+    s.FaceLevel.push_back(static_cast<unsigned char>(level));
+    s.FaceChildren.push_back(0);
+  }
+  s.FaceFirstChild[face] = first;
+  s.FaceChildren[face] = 4;
+  this->Modified();
+  return first;
+}
+
+int vtkMIMeshHierarchy::GetNumberOfInputs() const
+{
+  return this->Data->NumberOfInputs;
+}
+
+vtkIdType vtkMIMeshHierarchy::GetNumberOfVertices() const
+{
+  return static_cast<vtkIdType>(this->Data->VertexFace.size());
+}
+
+vtkIdType vtkMIMeshHierarchy::GetNumberOfFaces() const
+{
+  return static_cast<vtkIdType>(this->Data->FaceVertices.size());
+}
+
+vtkIdType vtkMIMeshHierarchy::GetNumberOfBaseVertices() const
+{
+  return this->Data->Base ? this->Data->Base->GetNumberOfVertices() : 0;
+}
+
+vtkIdType vtkMIMeshHierarchy::GetNumberOfBaseFaces() const
+{
+  return this->Data->Base ? this->Data->Base->GetNumberOfFaces() : 0;
+}
+
+int vtkMIMeshHierarchy::GetMaxLevel() const
+{
+  int level = -1;
+  for (vtkIdType f = 0; f < this->GetNumberOfFaces(); ++f)
+  {
+    level = std::max(level, static_cast<int>(this->Data->FaceLevel[f]));
+  }
+  return level;
+}
+
+int vtkMIMeshHierarchy::GetCompleteLevel() const
+{
+  const Storage& s = *this->Data;
+  int level = this->GetNumberOfFaces() > 0 ? std::numeric_limits<int>::max() : -1;
+  for (vtkIdType f = 0; f < this->GetNumberOfFaces(); ++f)
+  {
+    if (s.FaceChildren[f] == 0)
+    {
+      level = std::min(level, static_cast<int>(s.FaceLevel[f]));
+    }
+  }
+  return level;
+}
+
+vtkMIMeshBaseTopology* vtkMIMeshHierarchy::GetBaseTopology() const
+{
+  return this->Data->Base;
+}
+
+void vtkMIMeshHierarchy::GetFaceVertices(vtkIdType face, vtkIdType vertices[3]) const
+{
+  std::copy_n(this->Data->FaceVertices[face].begin(), 3, vertices);
+}
+
+int vtkMIMeshHierarchy::GetFaceLevel(vtkIdType face) const
+{
+  return this->Data->FaceLevel[face];
+}
+
+vtkIdType vtkMIMeshHierarchy::GetFaceParent(vtkIdType face) const
+{
+  return this->Data->FaceParent[face];
+}
+
+vtkIdType vtkMIMeshHierarchy::GetFaceBaseFace(vtkIdType face) const
+{
+  return this->Data->FaceBase[face];
+}
+
+int vtkMIMeshHierarchy::GetFaceNumberOfChildren(vtkIdType face) const
+{
+  return this->Data->FaceChildren[face];
+}
+
+vtkIdType vtkMIMeshHierarchy::GetFaceChild(vtkIdType face, int i) const
+{
+  const Storage& s = *this->Data;
+  return i >= 0 && i < s.FaceChildren[face] ? s.FaceFirstChild[face] + i : -1;
+}
+
+std::vector<vtkIdType> vtkMIMeshHierarchy::GetLevelFaces(int level) const
+{
+  const Storage& s = *this->Data;
+  std::vector<vtkIdType> faces, stack;
+  for (vtkIdType root = 0; root < this->GetNumberOfBaseFaces(); ++root)
+  {
+    stack.push_back(root);
+    while (!stack.empty())
+    {
+      const vtkIdType f = stack.back();
+      stack.pop_back();
+      if (s.FaceLevel[f] == level || s.FaceChildren[f] == 0)
+      {
+        faces.push_back(f);
+        continue;
+      }
+      // Pushed in reverse so that child 0 comes out first.
+      for (int i = s.FaceChildren[f] - 1; i >= 0; --i)
+      {
+        stack.push_back(s.FaceFirstChild[f] + i);
+      }
+    }
+  }
+  return faces;
+}
+
+void vtkMIMeshHierarchy::GetLevelFaces(int level, vtkIdList* faces) const
+{
+  const std::vector<vtkIdType> list = this->GetLevelFaces(level);
+  faces->SetNumberOfIds(static_cast<vtkIdType>(list.size()));
+  std::copy(list.begin(), list.end(), faces->GetPointer(0));
+}
+
+int vtkMIMeshHierarchy::GetVertexLevel(vtkIdType vertex) const
+{
+  return this->Data->VertexLevel[vertex];
+}
+
+void vtkMIMeshHierarchy::GetVertexParents(vtkIdType vertex, vtkIdType parents[2]) const
+{
+  parents[0] = this->Data->VertexParents[vertex][0];
+  parents[1] = this->Data->VertexParents[vertex][1];
+}
+
+vtkIdType vtkMIMeshHierarchy::GetVertexBaseFace(vtkIdType vertex) const
+{
+  return this->Data->VertexFace[vertex];
+}
+
+void vtkMIMeshHierarchy::GetVertexParameter(vtkIdType vertex, double uv[2]) const
+{
+  uv[0] = this->Data->VertexUV[vertex][0];
+  uv[1] = this->Data->VertexUV[vertex][1];
+}
+
+bool vtkMIMeshHierarchy::GetVertexParameterInFace(
+  vtkIdType vertex, vtkIdType face, double uv[2]) const
+{
+  double w[3];
+  if (face < 0 || face >= this->GetNumberOfBaseFaces() || !this->Data->WeightsIn(vertex, face, w))
+  {
+    return false;
+  }
+  uv[0] = w[1];
+  uv[1] = w[2];
+  return true;
+}
+
+int vtkMIMeshHierarchy::GetVertexBaseKind(vtkIdType vertex) const
+{
+  return this->Data->VertexKind[vertex];
+}
+
+vtkIdType vtkMIMeshHierarchy::GetVertexBaseElement(vtkIdType vertex) const
+{
+  return this->Data->VertexElement[vertex];
+}
+
+vtkIdType vtkMIMeshHierarchy::FindMidpoint(vtkIdType a, vtkIdType b) const
+{
+  const auto found = this->Data->Midpoints.find(Storage::Key(a, b));
+  return found == this->Data->Midpoints.end() ? -1 : found->second;
+}
+
+vtkDoubleArray* vtkMIMeshHierarchy::GetPositions(int k) const
+{
+  return k >= 0 && k < this->Data->NumberOfInputs ? this->Data->Positions[k].Get() : nullptr;
+}
+
+void vtkMIMeshHierarchy::GetPosition(int k, vtkIdType vertex, double p[3]) const
+{
+  this->Data->Positions[k]->GetTypedTuple(vertex, p);
+}
+
+void vtkMIMeshHierarchy::SetPosition(int k, vtkIdType vertex, const double p[3])
+{
+  this->Data->Positions[k]->SetTypedTuple(vertex, p);
+}
+
+void vtkMIMeshHierarchy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfInputs: " << this->GetNumberOfInputs() << "\n";
+  os << indent << "BaseVertices: " << this->GetNumberOfBaseVertices() << "\n";
+  os << indent << "BaseFaces: " << this->GetNumberOfBaseFaces() << "\n";
+  os << indent << "Vertices: " << this->GetNumberOfVertices() << "\n";
+  os << indent << "Faces: " << this->GetNumberOfFaces() << "\n";
+  os << indent << "MaxLevel: " << this->GetMaxLevel() << "\n";
+  os << indent << "CompleteLevel: " << this->GetCompleteLevel() << "\n";
+}

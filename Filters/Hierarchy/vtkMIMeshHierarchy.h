@@ -1,0 +1,173 @@
+/**
+ * @class   vtkMIMeshHierarchy
+ * @brief   the multiresolution interpolation mesh (MIMesh): quad-trees of faces over M^0
+ *
+ * The data structure of paper section 3.3, with no pipeline code in it: vtkMIMeshFit builds
+ * it, vtkMIMeshExtractLevel reads it (and so will the .mimesh reader and writer).
+ *
+ * Faces. Every face of the base interpolation mesh M^0 is the root of a quad-tree: faces
+ * 0..F0-1 are the base faces (level 0) with their corners in the base mesh's order.
+ * Subdivide(f) splits a leaf by the 4-to-1 split of Fig. 4 and appends its children as four
+ * consecutive faces, all oriented like their parent:
+ *
+ *     child 0 = (v0, m01, m20)   child 1 = (m01, v1, m12)
+ *     child 2 = (m20, m12, v2)   child 3 = (m01, m12, m20)   (the middle one)
+ *
+ * where m_ij is the midpoint of edge (v_i, v_j). A face knows its parent, level, base face and
+ * its children (GetFaceNumberOfChildren: 0 for a leaf, 4 after a split). Leaves may sit at
+ * different levels, so the local fitting of section 3.3 adds splits where it wants them;
+ * the red-green closure it needs (Fig. 6) is meant to add faces with 2 children (a
+ * bisection), which GetFaceNumberOfChildren already allows for.
+ *
+ * Vertices are shared across levels and across faces: vertices 0..V0-1 are the base
+ * vertices, and a midpoint is made once per edge (FindMidpoint), whichever face splits that
+ * edge first, so that neighbouring faces, also across a base edge, use the same vertex. Each
+ * vertex keeps:
+ * - its place on M^0: a base face and barycentric (u, v) on it,
+ *   p = (1 - u - v) c0 + u c1 + v c2 for the face's corners, the parameter of section 3.3.
+ *   A vertex on a base edge is kept in the smaller of the edge's two faces, a base vertex
+ *   in the smallest face around it (the convention of vtkMIMeshParameterize);
+ *   GetVertexParameterInFace gives it in any face it lies on. Parameters are midpoints of
+ *   midpoints, dyadic numbers, so they are exact;
+ * - what it lies on (GetVertexBaseKind): a base vertex, a base edge (numbered as in
+ *   vtkMIMeshBaseTopology) or the inside of a base face;
+ * - its level (the level of the faces it was made for; 0 for base vertices) and the two
+ *   vertices whose edge it is the midpoint of (eq. (5));
+ * - K positions, one on each input S^k (GetPositions(k), NaN until a fit places them).
+ *
+ * ShallowCopy shares the storage (as VTK's arrays are shared): a later Subdivide on either
+ * object changes both. DeepCopy copies it.
+ */
+#ifndef vtkMIMeshHierarchy_h
+#define vtkMIMeshHierarchy_h
+
+#include "MIMeshFiltersHierarchyModule.h" // for export macro
+#include "vtkDataObject.h"
+#include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
+
+#include <memory> // for std::shared_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkDoubleArray;
+class vtkIdList;
+class vtkInformation;
+class vtkInformationVector;
+class vtkMIMeshBaseTopology;
+class vtkPolyData;
+
+class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshHierarchy : public vtkDataObject
+{
+public:
+  /// An empty hierarchy (no base mesh, no inputs).
+  static vtkMIMeshHierarchy* New();
+  vtkTypeMacro(vtkMIMeshHierarchy, vtkDataObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// vtkDataObject's interface.
+  void Initialize() override;
+  void ShallowCopy(vtkDataObject* source) override;
+  void DeepCopy(vtkDataObject* source) override;
+  unsigned long GetActualMemorySize() override;
+  static vtkMIMeshHierarchy* GetData(vtkInformation* info);
+  static vtkMIMeshHierarchy* GetData(vtkInformationVector* v, int i = 0);
+  ///@}
+
+  /// What a vertex lies on in M^0 (GetVertexBaseKind).
+  enum BaseKind
+  {
+    ON_BASE_VERTEX = 0,
+    ON_BASE_EDGE = 1,
+    IN_BASE_FACE = 2
+  };
+
+  ///@{
+  /**
+   * Starts the hierarchy over `base` (the base mesh M^0) for `numberOfInputs` inputs: level
+   * 0, its vertices and faces. False, with GetLastError, when `base` is not a closed,
+   * consistently oriented manifold triangle mesh or numberOfInputs < 1.
+   */
+  bool InitializeBase(vtkPolyData* base, int numberOfInputs);
+  /**
+   * The 4-to-1 split of leaf `face`: makes the midpoints its edges do not have yet (with
+   * NaN positions) and its four children. Returns the first child's id (the others follow),
+   * or -1 when `face` does not exist or is not a leaf.
+   */
+  vtkIdType Subdivide(vtkIdType face);
+  std::string GetLastError() const { return this->LastError; }
+  ///@}
+
+  ///@{
+  /// Sizes.
+  int GetNumberOfInputs() const;
+  vtkIdType GetNumberOfVertices() const;
+  /// Faces of every level (every node of the quad-trees).
+  vtkIdType GetNumberOfFaces() const;
+  vtkIdType GetNumberOfBaseVertices() const;
+  vtkIdType GetNumberOfBaseFaces() const;
+  /// The level of the deepest leaf; -1 when empty.
+  int GetMaxLevel() const;
+  /// The deepest level L at which every quad-tree is complete (every leaf at level >= L), so
+  /// that GetLevelFaces(L) is a conforming mesh; -1 when empty.
+  int GetCompleteLevel() const;
+  /// The base mesh's combinatorics (edge numbering, faces); null when empty.
+  vtkMIMeshBaseTopology* GetBaseTopology() const;
+  ///@}
+
+  ///@{
+  /// Faces.
+  void GetFaceVertices(vtkIdType face, vtkIdType vertices[3]) const;
+  int GetFaceLevel(vtkIdType face) const;
+  /// -1 for a base face.
+  vtkIdType GetFaceParent(vtkIdType face) const;
+  vtkIdType GetFaceBaseFace(vtkIdType face) const;
+  /// 0 for a leaf, 4 after a 4-to-1 split.
+  int GetFaceNumberOfChildren(vtkIdType face) const;
+  /// Child i (see the class doc for their order), or -1.
+  vtkIdType GetFaceChild(vtkIdType face, int i) const;
+  /**
+   * The faces of level `level`: every face at that level, and every leaf above it, quad-tree
+   * by quad-tree in base-face order (depth first), so each patch's faces are consecutive.
+   */
+  void GetLevelFaces(int level, vtkIdList* faces) const;
+  VTK_WRAPEXCLUDE std::vector<vtkIdType> GetLevelFaces(int level) const;
+  ///@}
+
+  ///@{
+  /// Vertices.
+  int GetVertexLevel(vtkIdType vertex) const;
+  /// The ends of the edge the vertex is the midpoint of; -1, -1 for a base vertex.
+  void GetVertexParents(vtkIdType vertex, vtkIdType parents[2]) const;
+  /// The base face the vertex's parameter is kept in (see the class doc).
+  vtkIdType GetVertexBaseFace(vtkIdType vertex) const;
+  /// (u, v) on GetVertexBaseFace(vertex).
+  void GetVertexParameter(vtkIdType vertex, double uv[2]) const;
+  /// (u, v) on base face `face`; false when the vertex does not lie on that face.
+  bool GetVertexParameterInFace(vtkIdType vertex, vtkIdType face, double uv[2]) const;
+  /// ON_BASE_VERTEX, ON_BASE_EDGE or IN_BASE_FACE.
+  int GetVertexBaseKind(vtkIdType vertex) const;
+  /// The base vertex, base edge or base face of GetVertexBaseKind.
+  vtkIdType GetVertexBaseElement(vtkIdType vertex) const;
+  /// The midpoint of edge (a, b) if some face has split it, else -1.
+  vtkIdType FindMidpoint(vtkIdType a, vtkIdType b) const;
+  /// Positions on input k: one 3-component tuple per vertex.
+  vtkDoubleArray* GetPositions(int k) const;
+  void GetPosition(int k, vtkIdType vertex, double p[3]) const;
+  void SetPosition(int k, vtkIdType vertex, const double p[3]);
+  ///@}
+
+protected:
+  vtkMIMeshHierarchy();
+  ~vtkMIMeshHierarchy() override;
+
+  struct Storage;
+  std::shared_ptr<Storage> Data;
+  std::string LastError;
+
+private:
+  vtkMIMeshHierarchy(const vtkMIMeshHierarchy&) = delete;
+  void operator=(const vtkMIMeshHierarchy&) = delete;
+};
+
+#endif
