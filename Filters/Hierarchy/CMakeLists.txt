@@ -1,3 +1,4 @@
 set(classes
+  vtkMIMeshFit
   vtkMIMeshHierarchy)
 vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes})

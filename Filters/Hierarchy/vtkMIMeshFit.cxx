@@ -1,0 +1,649 @@
+#include "vtkMIMeshFit.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+vtkStandardNewMacro(vtkMIMeshFit);
+
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+std::string Id(vtkIdType i)
+{
+  return std::to_string(i);
+}
+
+// The weight of base vertex `corner` in the barycentric (u, v) of base face `face`, or NaN
+// when it is not a corner of that face.
+double CornerWeight(
+  const vtkMIMeshBaseTopology& base, vtkIdType face, const double uv[2], vtkIdType corner)
+{
+  const auto& c = base.Face(face);
+  const double w[3] = { (1.0 - uv[0]) - uv[1], uv[0], uv[1] };
+  for (int i = 0; i < 3; ++i)
+  {
+    if (c[i] == corner)
+    {
+      return w[i];
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The triangles of one patch in its base face's parameter domain, binned in a uniform grid
+// over [0, 1]^2 (the domain u, v >= 0, u + v <= 1 fills half of it).
+struct PatchLocator
+{
+  std::vector<std::array<vtkIdType, 3>> Triangles; // cut-mesh point ids
+  std::vector<std::array<double, 6>> Uv;           // (u, v) of the three corners
+  int Grid = 1;
+  std::vector<vtkIdType> CellStart;
+  std::vector<vtkIdType> CellTriangles;
+
+  int Cell(double x) const
+  {
+    return std::min(this->Grid - 1, std::max(0, static_cast<int>(std::floor(x * this->Grid))));
+  }
+
+  void Build()
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->Triangles.size());
+    this->Grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
+    const int g = this->Grid;
+    std::vector<std::array<int, 4>> range(n);
+    this->CellStart.assign(static_cast<size_t>(g) * g + 1, 0);
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      const auto& p = this->Uv[t];
+      range[t] = { this->Cell(std::min({ p[0], p[2], p[4] })),
+        this->Cell(std::max({ p[0], p[2], p[4] })), this->Cell(std::min({ p[1], p[3], p[5] })),
+        this->Cell(std::max({ p[1], p[3], p[5] })) };
+      for (int y = range[t][2]; y <= range[t][3]; ++y)
+      {
+        for (int x = range[t][0]; x <= range[t][1]; ++x)
+        {
+          ++this->CellStart[static_cast<size_t>(y) * g + x + 1];
+        }
+      }
+    }
+    for (size_t c = 1; c < this->CellStart.size(); ++c)
+    {
+      this->CellStart[c] += this->CellStart[c - 1];
+    }
+    this->CellTriangles.resize(this->CellStart.back());
+    std::vector<vtkIdType> fill(this->CellStart.begin(), this->CellStart.end() - 1);
+    for (vtkIdType t = 0; t < n; ++t)
+    {
+      for (int y = range[t][2]; y <= range[t][3]; ++y)
+      {
+        for (int x = range[t][0]; x <= range[t][1]; ++x)
+        {
+          this->CellTriangles[fill[static_cast<size_t>(y) * g + x]++] = t;
+        }
+      }
+    }
+  }
+
+  // Barycentric coordinates of (u, v) in triangle t; false when it is flat.
+  bool Barycentric(vtkIdType t, double u, double v, double b[3]) const
+  {
+    const auto& p = this->Uv[t];
+    const double x1 = p[2] - p[0], y1 = p[3] - p[1], x2 = p[4] - p[0], y2 = p[5] - p[1];
+    const double d = x1 * y2 - x2 * y1;
+    if (!(std::abs(d) > 1e-300))
+    {
+      return false;
+    }
+    const double du = u - p[0], dv = v - p[1];
+    b[1] = (du * y2 - x2 * dv) / d;
+    b[2] = (x1 * dv - du * y1) / d;
+    b[0] = 1.0 - b[1] - b[2];
+    return true;
+  }
+
+  // The triangle that holds (u, v) and the barycentric coordinates there (eq. (2)); when no
+  // triangle holds it, the nearest one of the 3 x 3 cells around (every triangle if those
+  // are empty) with clamped coordinates, and `fallback` set.
+  vtkIdType Locate(double u, double v, double b[3], bool& fallback) const
+  {
+    constexpr double inside = -1e-12;
+    const int cx = this->Cell(u), cy = this->Cell(v);
+    vtkIdType best = -1;
+    double bestMin = -std::numeric_limits<double>::infinity();
+    double trial[3];
+    auto consider = [&](vtkIdType t)
+    {
+      if (this->Barycentric(t, u, v, trial))
+      {
+        const double m = std::min({ trial[0], trial[1], trial[2] });
+        if (m > bestMin)
+        {
+          bestMin = m;
+          best = t;
+          std::copy(trial, trial + 3, b);
+        }
+      }
+    };
+    const size_t c = static_cast<size_t>(cy) * this->Grid + cx;
+    for (vtkIdType i = this->CellStart[c]; i < this->CellStart[c + 1]; ++i)
+    {
+      consider(this->CellTriangles[i]);
+      if (bestMin >= inside)
+      {
+        fallback = false;
+        return best;
+      }
+    }
+    for (int y = std::max(0, cy - 1); y <= std::min(this->Grid - 1, cy + 1); ++y)
+    {
+      for (int x = std::max(0, cx - 1); x <= std::min(this->Grid - 1, cx + 1); ++x)
+      {
+        const size_t n = static_cast<size_t>(y) * this->Grid + x;
+        for (vtkIdType i = this->CellStart[n]; i < this->CellStart[n + 1]; ++i)
+        {
+          consider(this->CellTriangles[i]);
+        }
+      }
+    }
+    if (best < 0)
+    {
+      for (vtkIdType t = 0; t < static_cast<vtkIdType>(this->Triangles.size()); ++t)
+      {
+        consider(t);
+      }
+    }
+    fallback = bestMin < inside;
+    if (fallback && best >= 0)
+    {
+      double sum = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        b[i] = std::max(0.0, b[i]);
+        sum += b[i];
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        b[i] /= sum;
+      }
+    }
+    return best;
+  }
+};
+
+// A base edge's curve on one input: its points in order of t (0 at the smaller base vertex).
+struct CurveSamples
+{
+  std::vector<double> T;
+  std::vector<vtkIdType> Points;
+};
+
+// What one input needs to place vertices.
+struct InputLocator
+{
+  std::vector<Vec3> Points;
+  std::vector<vtkIdType> Corner;
+  std::vector<PatchLocator> Patches;
+  std::vector<CurveSamples> Curves;
+
+  void PlaceOnCurve(vtkIdType e, double t, double p[3]) const
+  {
+    const CurveSamples& c = this->Curves[e];
+    const size_t n = c.T.size();
+    size_t i = std::upper_bound(c.T.begin(), c.T.end(), t) - c.T.begin();
+    i = std::min(n - 2, i == 0 ? 0 : i - 1);
+    const double span = c.T[i + 1] - c.T[i];
+    const double a = span > 0.0 ? std::min(1.0, std::max(0.0, (t - c.T[i]) / span)) : 0.0;
+    const Vec3& p0 = this->Points[c.Points[i]];
+    const Vec3& p1 = this->Points[c.Points[i + 1]];
+    for (int j = 0; j < 3; ++j)
+    {
+      p[j] = (1.0 - a) * p0[j] + a * p1[j];
+    }
+  }
+
+  // eq. (2) in the patch of base face f; true when a fallback was needed.
+  bool PlaceInPatch(vtkIdType f, const double uv[2], double p[3]) const
+  {
+    const PatchLocator& patch = this->Patches[f];
+    double b[3];
+    bool fallback = false;
+    const vtkIdType t = patch.Locate(uv[0], uv[1], b, fallback);
+    const auto& tri = patch.Triangles[t];
+    for (int j = 0; j < 3; ++j)
+    {
+      p[j] = b[0] * this->Points[tri[0]][j] + b[1] * this->Points[tri[1]][j] +
+             b[2] * this->Points[tri[2]][j];
+    }
+    return fallback;
+  }
+};
+
+vtkIdTypeArray* IdArray(vtkFieldData* data, const char* name)
+{
+  auto* a = vtkIdTypeArray::SafeDownCast(data->GetAbstractArray(name));
+  return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
+}
+
+// Gathers input k's points, corners, curves and patch triangles (serial); the grids are
+// built afterwards, in parallel. Returns an error message, or empty.
+std::string GatherInput(
+  vtkPolyData* mesh, int k, const vtkMIMeshBaseTopology& base, InputLocator& in)
+{
+  const std::string input = "input " + std::to_string(k);
+  if (!mesh)
+  {
+    return input + " is not a vtkPolyData";
+  }
+  auto* faceIds = IdArray(mesh->GetPointData(), vtkMIMeshArrayNames::BaseFace());
+  auto* coordinates = vtkDoubleArray::SafeDownCast(
+    mesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::BaseCoordinates()));
+  auto* cornerIds = IdArray(mesh->GetPointData(), vtkMIMeshArrayNames::CornerId());
+  auto* curveIds = IdArray(mesh->GetPointData(), vtkMIMeshArrayNames::CurveId());
+  auto* patchIds = IdArray(mesh->GetCellData(), vtkMIMeshArrayNames::PatchId());
+  if (!faceIds || !coordinates || coordinates->GetNumberOfComponents() != 2 || !cornerIds ||
+      !curveIds || !patchIds)
+  {
+    return input + " is not parameterized: it needs the point arrays " +
+           vtkMIMeshArrayNames::BaseFace() + ", " + vtkMIMeshArrayNames::BaseCoordinates() + ", " +
+           vtkMIMeshArrayNames::CornerId() + ", " + vtkMIMeshArrayNames::CurveId() +
+           " and the cell array " + vtkMIMeshArrayNames::PatchId() +
+           " (as vtkMIMeshParameterize writes them)";
+  }
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  const vtkIdType numFaces = base.GetNumberOfFaces();
+  in.Points.resize(numPoints);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    mesh->GetPoint(i, in.Points[i].data());
+  }
+  in.Corner.assign(base.GetNumberOfVertices(), -1);
+  in.Curves.assign(base.GetNumberOfEdges(), {});
+  in.Patches.assign(numFaces, {});
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    const vtkIdType face = faceIds->GetValue(i), corner = cornerIds->GetValue(i),
+                    curve = curveIds->GetValue(i);
+    if (face < -1 || face >= numFaces || corner < -1 || corner >= base.GetNumberOfVertices() ||
+        curve < -1 || curve >= base.GetNumberOfEdges())
+    {
+      return input + ": point " + Id(i) + " has BaseFace " + Id(face) + ", CornerId " + Id(corner) +
+             ", CurveId " + Id(curve) + ", out of the base mesh's range";
+    }
+    if (corner >= 0 && in.Corner[corner] < 0)
+    {
+      in.Corner[corner] = i;
+    }
+    else if (corner < 0 && curve >= 0)
+    {
+      double uv[2];
+      coordinates->GetTypedTuple(i, uv);
+      const double t = face < 0 ? std::numeric_limits<double>::quiet_NaN()
+                                : CornerWeight(base, face, uv, base.Edge(curve).second);
+      if (!std::isfinite(t))
+      {
+        return input + ": point " + Id(i) + " on the curve of base edge " + Id(curve) +
+               " has its parameter in base face " + Id(face) + ", which does not have that edge";
+      }
+      in.Curves[curve].T.push_back(t);
+      in.Curves[curve].Points.push_back(i);
+    }
+  }
+  for (vtkIdType v = 0; v < base.GetNumberOfVertices(); ++v)
+  {
+    if (in.Corner[v] < 0)
+    {
+      return input + " has no corner point for base vertex " + Id(v);
+    }
+  }
+  for (vtkIdType e = 0; e < base.GetNumberOfEdges(); ++e)
+  {
+    CurveSamples& c = in.Curves[e];
+    std::vector<size_t> order(c.T.size());
+    for (size_t j = 0; j < order.size(); ++j)
+    {
+      order[j] = j;
+    }
+    std::sort(order.begin(), order.end(), [&c](size_t a, size_t b) { return c.T[a] < c.T[b]; });
+    CurveSamples sorted;
+    sorted.T.push_back(0.0);
+    sorted.Points.push_back(in.Corner[base.Edge(e).first]);
+    for (size_t j : order)
+    {
+      sorted.T.push_back(c.T[j]);
+      sorted.Points.push_back(c.Points[j]);
+    }
+    sorted.T.push_back(1.0);
+    sorted.Points.push_back(in.Corner[base.Edge(e).second]);
+    c = std::move(sorted);
+  }
+
+  // Triangles, each corner's (u, v) in the triangle's own patch: a point kept in another face
+  // (a corner or curve point) has the same barycentric weights on the shared base vertices.
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  if (mesh->GetNumberOfPolys() != mesh->GetNumberOfCells() ||
+      patchIds->GetNumberOfValues() != mesh->GetNumberOfCells())
+  {
+    return input + " has cells that are not triangles or a PatchId array of the wrong size";
+  }
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, pts);
+    const vtkIdType c = it->GetCurrentCellId();
+    const vtkIdType f = patchIds->GetValue(c);
+    if (npts != 3 || f < 0 || f >= numFaces)
+    {
+      return input + ": cell " + Id(c) +
+             (npts != 3 ? " is not a triangle" : " has PatchId " + Id(f) + ", out of range");
+    }
+    std::array<double, 6> uv;
+    for (int j = 0; j < 3; ++j)
+    {
+      const vtkIdType g = faceIds->GetValue(pts[j]);
+      double from[2];
+      coordinates->GetTypedTuple(pts[j], from);
+      if (g == f)
+      {
+        uv[2 * j] = from[0];
+        uv[2 * j + 1] = from[1];
+        continue;
+      }
+      const auto& corners = base.Face(f);
+      double w[3], mapped = 0.0;
+      for (int i = 0; i < 3; ++i)
+      {
+        w[i] = g < 0 ? 0.0 : CornerWeight(base, g, from, corners[i]);
+        w[i] = std::isfinite(w[i]) ? w[i] : 0.0;
+        mapped += w[i];
+      }
+      if (std::abs(mapped - 1.0) > 1e-9)
+      {
+        return input + ": point " + Id(pts[j]) + " of a triangle of patch " + Id(f) +
+               " has its parameter in base face " + Id(g) + ", not on that patch's base face";
+      }
+      uv[2 * j] = w[1];
+      uv[2 * j + 1] = w[2];
+    }
+    in.Patches[f].Triangles.push_back({ pts[0], pts[1], pts[2] });
+    in.Patches[f].Uv.push_back(uv);
+  }
+  for (vtkIdType f = 0; f < numFaces; ++f)
+  {
+    if (in.Patches[f].Triangles.empty())
+    {
+      return input + " has no patch for base face " + Id(f);
+    }
+  }
+  return {};
+}
+
+// Step 3: places vertices [first, last) of the hierarchy on every input.
+struct PlaceVertices
+{
+  vtkMIMeshHierarchy* Hierarchy;
+  const std::vector<InputLocator>& Inputs;
+  std::vector<double*> Positions;
+  std::atomic<vtkIdType>& Fallbacks;
+
+  void operator()(vtkIdType first, vtkIdType last) const
+  {
+    const vtkMIMeshBaseTopology& base = *this->Hierarchy->GetBaseTopology();
+    vtkIdType fallbacks = 0;
+    for (vtkIdType v = first; v < last; ++v)
+    {
+      const int kind = this->Hierarchy->GetVertexBaseKind(v);
+      const vtkIdType element = this->Hierarchy->GetVertexBaseElement(v);
+      double uv[2];
+      this->Hierarchy->GetVertexParameter(v, uv);
+      const double t =
+        kind == vtkMIMeshHierarchy::ON_BASE_EDGE
+          ? CornerWeight(base, this->Hierarchy->GetVertexBaseFace(v), uv, base.Edge(element).second)
+          : 0.0;
+      for (size_t k = 0; k < this->Inputs.size(); ++k)
+      {
+        const InputLocator& in = this->Inputs[k];
+        double* p = this->Positions[k] + 3 * v;
+        if (kind == vtkMIMeshHierarchy::ON_BASE_VERTEX)
+        {
+          std::copy_n(in.Points[in.Corner[element]].begin(), 3, p);
+        }
+        else if (kind == vtkMIMeshHierarchy::ON_BASE_EDGE)
+        {
+          in.PlaceOnCurve(element, t, p);
+        }
+        else
+        {
+          fallbacks += in.PlaceInPatch(element, uv, p) ? 1 : 0;
+        }
+      }
+    }
+    this->Fallbacks += fallbacks;
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMIMeshFit::vtkMIMeshFit()
+  : Level(3)
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(1);
+}
+
+vtkMIMeshFit::~vtkMIMeshFit() = default;
+
+vtkMIMeshHierarchy* vtkMIMeshFit::GetOutput()
+{
+  return vtkMIMeshHierarchy::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+double vtkMIMeshFit::GetLevelTime(int level) const
+{
+  return level >= 0 && level < static_cast<int>(this->LevelTimes.size()) ? this->LevelTimes[level]
+                                                                         : 0.0;
+}
+
+int vtkMIMeshFit::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+    // Optional for the executive, so that no input is refused here, with this filter's words.
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkMIMeshFit::FillOutputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkMIMeshHierarchy");
+  return 1;
+}
+
+int vtkMIMeshFit::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  if (!vtkMIMeshHierarchy::GetData(info))
+  {
+    vtkNew<vtkMIMeshHierarchy> output;
+    info->Set(vtkDataObject::DATA_OBJECT(), output);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* baseMesh = vtkPolyData::GetData(inputVector[0], 0);
+  vtkMIMeshHierarchy* output = vtkMIMeshHierarchy::GetData(outputVector, 0);
+  this->LastError.clear();
+  this->LocateFallbacks = 0;
+  this->LocatorTime = 0.0;
+  this->LevelTimes.assign(this->Level + 1, 0.0);
+  auto refuse = [this, output](const std::string& message)
+  {
+    this->LastError = message;
+    this->LocateFallbacks = 0;
+    this->LevelTimes.assign(this->Level + 1, 0.0);
+    vtkErrorMacro(<< message);
+    output->Initialize();
+    return 0;
+  };
+  auto abort = [this, output]()
+  {
+    output->Initialize();
+    return 1;
+  };
+  if (!baseMesh)
+  {
+    return refuse("no base mesh on input port 0");
+  }
+  const int K = inputVector[1]->GetNumberOfInformationObjects();
+  if (K < 1)
+  {
+    return refuse("no parameterized input on port 1");
+  }
+
+  // 1. Inputs.
+  if (auto* corresponding = vtkIdTypeArray::SafeDownCast(
+        baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex())))
+  {
+    if (corresponding->GetNumberOfComponents() != K)
+    {
+      return refuse("the base mesh has correspondences for " +
+                    std::to_string(corresponding->GetNumberOfComponents()) + " inputs, " +
+                    std::to_string(K) + " parameterized inputs are connected");
+    }
+  }
+  std::vector<vtkPolyData*> meshes(K);
+  for (int k = 0; k < K; ++k)
+  {
+    meshes[k] = vtkPolyData::GetData(inputVector[1], k);
+    auto* index = meshes[k] ? vtkIntArray::SafeDownCast(meshes[k]->GetFieldData()->GetAbstractArray(
+                                vtkMIMeshArrayNames::InputIndex()))
+                            : nullptr;
+    if (index && index->GetNumberOfValues() == 1 && index->GetValue(0) != k)
+    {
+      return refuse("connection " + std::to_string(k) + " on port 1 is input " +
+                    std::to_string(index->GetValue(0)) + " (its " +
+                    vtkMIMeshArrayNames::InputIndex() + "): connect the inputs in order");
+    }
+  }
+  if (!output->InitializeBase(baseMesh, K))
+  {
+    return refuse(output->GetLastError());
+  }
+  const vtkMIMeshBaseTopology& base = *output->GetBaseTopology();
+
+  // 2. Location structures.
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<InputLocator> inputs(K);
+  for (int k = 0; k < K; ++k)
+  {
+    const std::string error = GatherInput(meshes[k], k, base, inputs[k]);
+    if (!error.empty())
+    {
+      return refuse(error);
+    }
+  }
+  const vtkIdType numFaces = base.GetNumberOfFaces();
+  vtkSMPTools::For(0, K * numFaces,
+    [&inputs, numFaces](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        inputs[i / numFaces].Patches[i % numFaces].Build();
+      }
+    });
+  this->LocatorTime =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  this->UpdateProgress(0.1);
+  if (this->GetAbortExecute())
+  {
+    return abort();
+  }
+
+  // 3. Level 0, then each level: split every face of the level above, place the new vertices.
+  std::atomic<vtkIdType> fallbacks(0);
+  auto place = [&](vtkIdType first, vtkIdType last)
+  {
+    std::vector<double*> positions(K);
+    for (int k = 0; k < K; ++k)
+    {
+      positions[k] = output->GetPositions(k)->GetPointer(0);
+    }
+    vtkSMPTools::For(first, last, PlaceVertices{ output, inputs, positions, fallbacks });
+  };
+  place(0, output->GetNumberOfVertices());
+  double work = 0.0, done = 0.0;
+  for (int l = 1; l <= this->Level; ++l)
+  {
+    work += std::pow(4.0, l);
+  }
+  vtkIdType levelFirst = 0, levelLast = output->GetNumberOfFaces();
+  for (int l = 1; l <= this->Level; ++l)
+  {
+    const auto levelStart = std::chrono::steady_clock::now();
+    const vtkIdType firstVertex = output->GetNumberOfVertices();
+    for (vtkIdType f = levelFirst; f < levelLast; ++f)
+    {
+      output->Subdivide(f);
+    }
+    levelFirst = levelLast;
+    levelLast = output->GetNumberOfFaces();
+    place(firstVertex, output->GetNumberOfVertices());
+    this->LevelTimes[l] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
+    done += std::pow(4.0, l);
+    this->UpdateProgress(0.1 + 0.9 * done / work);
+    if (this->GetAbortExecute())
+    {
+      return abort();
+    }
+  }
+  this->LocateFallbacks = fallbacks;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMIMeshFit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "LocateFallbacks: " << this->LocateFallbacks << "\n";
+  os << indent << "LocatorTime: " << this->LocatorTime << " s\n";
+  for (size_t l = 1; l < this->LevelTimes.size(); ++l)
+  {
+    os << indent << "LevelTime(" << l << "): " << this->LevelTimes[l] << " s\n";
+  }
+  os << indent << "LastError: " << this->LastError << "\n";
+}

@@ -1,0 +1,112 @@
+/**
+ * @class   vtkMIMeshFit
+ * @brief   uniform subdivision fitting: builds the MIMesh from M^0 and K parameterized inputs
+ *
+ * Paper section 3.3 (Fig. 4, eq. (2)). Input port 0 is the base interpolation mesh M^0;
+ * input port 1 (repeatable) takes the K parameterized cut meshes, connection k being input
+ * S^k as vtkMIMeshParameterize writes it: point data BaseFace and BaseCoordinates (the
+ * point's place on M^0), CornerId and CurveId, cell data PatchId (vtkMIMeshArrayNames).
+ * The output is a vtkMIMeshHierarchy.
+ *
+ * The filter:
+ *
+ * 1. checks the inputs: M^0 a closed oriented triangle mesh, K >= 1 connections (K equal to
+ *    the base mesh's number of CorrespondingVertex components when it has that array, and
+ *    connection k carrying InputIndex k when it has that field), the arrays of every input,
+ *    a corner point for every base vertex, a patch for every base face;
+ * 2. builds, per input and in parallel (vtkSMPTools), the point location structures of the
+ *    parameter domain:
+ *    - per patch, its triangles with their corners' (u, v) in the patch's base face (a point
+ *      kept in another face, a corner or curve point, is converted exactly), binned in a
+ *      uniform grid over the parameter triangle with about one triangle per cell: locating
+ *      a parameter is O(1) expected (the paper asks O(log n));
+ *    - per base edge, its curve: the corners at t = 0 and 1 and the curve points in order of
+ *      their t (the weight of the edge's larger base vertex), found by binary search;
+ * 3. starts the hierarchy (level 0 = M^0, each base vertex at its corner point on each input)
+ *    and, for each level 1..Level: splits every face 4-to-1, each new vertex's parameter the
+ *    midpoint of its edge's, and places each new vertex on every input in parallel:
+ *    - inside a base face: the parameter triangle (p_i, p_j, p_k) that holds it, and
+ *      p = alpha p_i + beta p_j + gamma p_k with its barycentric coordinates, eq. (2);
+ *    - on a base edge: along that edge's curve, between the two curve points whose t
+ *      bracket its t, linearly: eq. (2) on the boundary triangle that has that curve segment
+ *      as an edge. The vertex is one vertex of both patches, placed once: no cracks;
+ *    - on a base vertex: the corner point.
+ *    A parameter that no triangle holds (only possible by rounding at the patch boundary, or
+ *    where the parameterization folds) takes the nearest triangle of its grid cell and
+ *    its neighbours, with clamped coordinates; GetNumberOfLocateFallbacks counts them.
+ *
+ * Progress is reported per stage and level and GetAbortExecute honoured (an aborted
+ * execution leaves an empty output, no error). Every refusal is one error message (also
+ * GetLastError) and an empty output.
+ */
+#ifndef vtkMIMeshFit_h
+#define vtkMIMeshFit_h
+
+#include "MIMeshFiltersHierarchyModule.h" // for export macro
+#include "vtkDataObjectAlgorithm.h"
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkMIMeshHierarchy;
+
+class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshFit : public vtkDataObjectAlgorithm
+{
+public:
+  /// Level 3.
+  static vtkMIMeshFit* New();
+  vtkTypeMacro(vtkMIMeshFit, vtkDataObjectAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The subdivision level n of the uniform fitting: M^1..M^n are built. Default 3; 0..8
+  /// (76 base faces give 4.98 million faces at level 8).
+  vtkSetClampMacro(Level, int, 0, 8);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /// The base mesh M^0 on port 0; the parameterized inputs on port 1, in the order k.
+  void SetBaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void AddParameterizationConnection(vtkAlgorithmOutput* output)
+  {
+    this->AddInputConnection(1, output);
+  }
+  ///@}
+
+  /// The output, the MIMesh.
+  vtkMIMeshHierarchy* GetOutput();
+
+  ///@{
+  /// The results of the last execution (zeros after a refusal).
+  /// Vertices placed by the nearest triangle rather than the one holding them (see step 3).
+  vtkIdType GetNumberOfLocateFallbacks() const { return this->LocateFallbacks; }
+  /// Seconds to build the location structures of all inputs (step 2).
+  double GetLocatorTime() const { return this->LocatorTime; }
+  /// Seconds to split and place level l (1..Level); 0 for other l.
+  double GetLevelTime(int level) const;
+  /// The message of the last refusal, or empty.
+  std::string GetLastError() const { return this->LastError; }
+  ///@}
+
+protected:
+  vtkMIMeshFit();
+  ~vtkMIMeshFit() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Level;
+  vtkIdType LocateFallbacks = 0;
+  double LocatorTime = 0.0;
+  std::vector<double> LevelTimes;
+  std::string LastError;
+
+private:
+  vtkMIMeshFit(const vtkMIMeshFit&) = delete;
+  void operator=(const vtkMIMeshFit&) = delete;
+};
+
+#endif
