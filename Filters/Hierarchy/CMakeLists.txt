@@ -1,4 +1,5 @@
 set(classes
+  vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy)
 vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes})

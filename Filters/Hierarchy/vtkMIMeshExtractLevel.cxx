@@ -1,0 +1,189 @@
+#include "vtkMIMeshExtractLevel.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <vector>
+
+vtkStandardNewMacro(vtkMIMeshExtractLevel);
+
+namespace
+{
+vtkSmartPointer<vtkIntArray> OneValue(const char* name, int value)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  a->InsertNextValue(value);
+  return a;
+}
+}
+
+vtkMIMeshExtractLevel::vtkMIMeshExtractLevel()
+  : Level(0)
+  , Target(0)
+{
+}
+
+int vtkMIMeshExtractLevel::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMIMeshHierarchy");
+  return 1;
+}
+
+int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMIMeshHierarchy* input = vtkMIMeshHierarchy::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->LastError.clear();
+  auto refuse = [this, output](const std::string& message)
+  {
+    this->LastError = message;
+    vtkErrorMacro(<< message);
+    output->Initialize();
+    return 0;
+  };
+  if (!input || input->GetNumberOfFaces() == 0)
+  {
+    return refuse("the input has no MIMesh (an empty hierarchy: did the fit fail?)");
+  }
+  const int built = input->GetCompleteLevel();
+  if (this->Level > built)
+  {
+    return refuse("level " + std::to_string(this->Level) +
+                  " was not built: the MIMesh has levels 0.." + std::to_string(built));
+  }
+  const int K = input->GetNumberOfInputs();
+  if (this->Target >= K)
+  {
+    return refuse("target " + std::to_string(this->Target) + " does not exist: the MIMesh has " +
+                  std::to_string(K) + (K == 1 ? " input" : " inputs"));
+  }
+
+  // The level's faces and the vertices they use, in hierarchy order.
+  const std::vector<vtkIdType> faces = input->GetLevelFaces(this->Level);
+  const vtkIdType numVertices = input->GetNumberOfVertices();
+  std::vector<vtkIdType> newId(numVertices, -1);
+  for (vtkIdType f : faces)
+  {
+    vtkIdType v[3];
+    input->GetFaceVertices(f, v);
+    for (vtkIdType id : v)
+    {
+      newId[id] = 0;
+    }
+  }
+  std::vector<vtkIdType> oldId;
+  for (vtkIdType v = 0; v < numVertices; ++v)
+  {
+    if (newId[v] == 0)
+    {
+      newId[v] = static_cast<vtkIdType>(oldId.size());
+      oldId.push_back(v);
+    }
+  }
+  const vtkIdType n = static_cast<vtkIdType>(oldId.size());
+
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(faces.size()) + 1);
+  vtkNew<vtkIdTypeArray> patch;
+  patch->SetName(vtkMIMeshArrayNames::PatchId());
+  patch->SetNumberOfValues(static_cast<vtkIdType>(faces.size()));
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    vtkIdType v[3];
+    input->GetFaceVertices(faces[i], v);
+    for (int j = 0; j < 3; ++j)
+    {
+      connectivity->SetValue(3 * i + j, newId[v[j]]);
+    }
+    offsets->SetValue(i, 3 * i);
+    patch->SetValue(i, input->GetFaceBaseFace(faces[i]));
+  }
+  offsets->SetValue(faces.size(), 3 * faces.size());
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+
+  std::vector<vtkSmartPointer<vtkDoubleArray>> positions(K);
+  std::vector<double*> to(K);
+  std::vector<const double*> from(K);
+  for (int k = 0; k < K; ++k)
+  {
+    positions[k] = vtkSmartPointer<vtkDoubleArray>::New();
+    positions[k]->SetName(vtkMIMeshArrayNames::Position(k).c_str());
+    positions[k]->SetNumberOfComponents(3);
+    positions[k]->SetNumberOfTuples(n);
+    to[k] = positions[k]->GetPointer(0);
+    from[k] = input->GetPositions(k)->GetPointer(0);
+  }
+  vtkNew<vtkIdTypeArray> hierarchyVertex;
+  hierarchyVertex->SetName(vtkMIMeshArrayNames::HierarchyVertex());
+  hierarchyVertex->SetNumberOfValues(n);
+  vtkNew<vtkIdTypeArray> baseFace;
+  baseFace->SetName(vtkMIMeshArrayNames::BaseFace());
+  baseFace->SetNumberOfValues(n);
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetName(vtkMIMeshArrayNames::BaseCoordinates());
+  coordinates->SetNumberOfComponents(2);
+  coordinates->SetNumberOfTuples(n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const vtkIdType v = oldId[i];
+        for (int k = 0; k < K; ++k)
+        {
+          for (int j = 0; j < 3; ++j)
+          {
+            to[k][3 * i + j] = from[k][3 * v + j];
+          }
+        }
+        hierarchyVertex->SetValue(i, v);
+        baseFace->SetValue(i, input->GetVertexBaseFace(v));
+        double uv[2];
+        input->GetVertexParameter(v, uv);
+        coordinates->SetTypedTuple(i, uv);
+      }
+    });
+
+  vtkNew<vtkPoints> points;
+  points->SetData(positions[this->Target]);
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  for (int k = 0; k < K; ++k)
+  {
+    output->GetPointData()->AddArray(positions[k]);
+  }
+  output->GetPointData()->AddArray(hierarchyVertex);
+  output->GetPointData()->AddArray(baseFace);
+  output->GetPointData()->AddArray(coordinates);
+  output->GetCellData()->AddArray(patch);
+  output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::Level(), this->Level));
+  output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::PositionInput(), this->Target));
+  return 1;
+}
+
+void vtkMIMeshExtractLevel::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Level: " << this->Level << "\n";
+  os << indent << "Target: " << this->Target << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}
