@@ -1,4 +1,5 @@
 set(classes
+  vtkMIMeshBlend
   vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy)

@@ -1,0 +1,94 @@
+/**
+ * @class   vtkMIMeshBlend
+ * @brief   multi-target morphing: blends the K positions of a MIMesh level (paper eq. (6))
+ *
+ * Input: a level of a MIMesh as vtkMIMeshExtractLevel writes it, whose point data has the
+ * arrays Position(0)..Position(K-1) (vtkMIMeshArrayNames; vtkDoubleArray, 3 components).
+ * Output: the same mesh (cells and every array passed) with the points
+ *
+ *     v(t_1, ..., t_K) = sum_i t_i v^i,   sum_i t_i = 1,   0 <= t_i <= 1        eq. (6)
+ *
+ * and, unless ComputeNormals is off, point normals (float, the active normals, named
+ * "Normals"): at each vertex, the sum of its faces' area-weighted normals, normalized.
+ * Field data BlendWeights holds the weights; PositionInput is dropped.
+ *
+ * Weights are checked at every execution: exactly K of them (one per position array), each
+ * finite and >= 0, summing to 1 within 1e-9. AllowExtrapolation lifts the sign condition
+ * (t_i < 0 or > 1 extrapolates along the morph) but keeps the sum, without which the result
+ * would depend on where the origin is. A refusal is one error naming the defect (also
+ * GetLastError) and an empty output.
+ *
+ * Changing weights re-executes this filter only: the fit and the extraction upstream are not
+ * touched. The vertex-to-face adjacency for the normals is kept between executions and
+ * rebuilt only when the input's cells change. The loops are plain loops over the raw arrays,
+ * threaded with vtkSMPTools.
+ */
+#ifndef vtkMIMeshBlend_h
+#define vtkMIMeshBlend_h
+
+#include "MIMeshFiltersHierarchyModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkWrappingHints.h" // for VTK_SIZEHINT
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshBlend : public vtkPolyDataAlgorithm
+{
+public:
+  /// No weights (set them: K are needed), AllowExtrapolation off, ComputeNormals on.
+  static vtkMIMeshBlend* New();
+  vtkTypeMacro(vtkMIMeshBlend, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The weights t_1..t_K of eq. (6), t_i for input i - 1.
+  void SetWeights(int n, const double* weights) VTK_SIZEHINT(weights, n);
+  void SetNumberOfWeights(int n);
+  int GetNumberOfWeights() const { return static_cast<int>(this->Weights.size()); }
+  /// Sets t for input i, growing the list with zeros when i is beyond it.
+  void SetWeight(int i, double t);
+  double GetWeight(int i) const;
+  ///@}
+
+  ///@{
+  /// Accept negative weights and weights above 1 (their sum must still be 1). Default off.
+  vtkSetMacro(AllowExtrapolation, vtkTypeBool);
+  vtkGetMacro(AllowExtrapolation, vtkTypeBool);
+  vtkBooleanMacro(AllowExtrapolation, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Compute point normals of the blended mesh. Default on.
+  vtkSetMacro(ComputeNormals, vtkTypeBool);
+  vtkGetMacro(ComputeNormals, vtkTypeBool);
+  vtkBooleanMacro(ComputeNormals, vtkTypeBool);
+  ///@}
+
+  /// The message of the last refusal, or empty.
+  std::string GetLastError() const { return this->LastError; }
+
+protected:
+  vtkMIMeshBlend();
+  ~vtkMIMeshBlend() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  std::vector<double> Weights;
+  vtkTypeBool AllowExtrapolation;
+  vtkTypeBool ComputeNormals;
+  std::string LastError;
+
+  // The faces around each vertex (CSR), for the normals, and what they were built from.
+  std::vector<vtkIdType> VertexFaceStart;
+  std::vector<vtkIdType> VertexFaces;
+  std::vector<double> FaceNormals;
+  vtkMTimeType AdjacencyCellsTime = 0;
+  void* AdjacencyCells = nullptr;
+
+private:
+  vtkMIMeshBlend(const vtkMIMeshBlend&) = delete;
+  void operator=(const vtkMIMeshBlend&) = delete;
+};
+
+#endif
