@@ -1,0 +1,855 @@
+// The MIMesh (paper section 3.3) and its uses (section 4.3): the hierarchy's data structure on
+// an octahedron, then the uniform fit of cow, bull and triceratops through the committed
+// quadruped base mesh: exact counts at every level, a closed manifold oriented like the
+// inputs, every vertex on its input, curve vertices on the curves, error decreasing with the
+// level; the blend of eq. (6) and its refusals, and which stages a change re-executes.
+#include "TestSupport.h"
+
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseMeshReader.h"
+#include "vtkMIMeshBaseMeshWriter.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshBlend.h"
+#include "vtkMIMeshExtractLevel.h"
+#include "vtkMIMeshFit.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPolyDataWriter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkGenericCell.h"
+#include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkStringArray.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <set>
+
+using namespace mimesh_test;
+using Names = vtkMIMeshArrayNames;
+
+namespace
+{
+const char* Inputs[] = { "cow", "bull", "triceratops" };
+
+std::string QuadrupedBaseFile()
+{
+  return std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json";
+}
+
+// The quadruped base mesh with the cow as all three inputs: the same 76 patches three times
+// at a third of the cost of the real set, for the tests about the pipeline rather than shapes.
+std::string CowThreeTimesBaseFile()
+{
+  const std::string file = ScratchDirectory() + "/cow3.json";
+  vtkNew<vtkMIMeshBaseMeshReader> reader;
+  reader->SetFileName(QuadrupedBaseFile().c_str());
+  reader->Update();
+  EXPECT_EQ(reader->GetLastError(), "");
+  vtkNew<vtkPolyData> base;
+  base->DeepCopy(reader->GetOutput());
+  auto* ids = vtkIdTypeArray::SafeDownCast(
+    base->GetPointData()->GetAbstractArray(Names::CorrespondingVertex()));
+  auto* files =
+    vtkStringArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(Names::InputFiles()));
+  for (vtkIdType v = 0; v < ids->GetNumberOfTuples(); ++v)
+  {
+    ids->SetComponent(v, 1, ids->GetComponent(v, 0));
+    ids->SetComponent(v, 2, ids->GetComponent(v, 0));
+  }
+  files->SetValue(1, files->GetValue(0));
+  files->SetValue(2, files->GetValue(0));
+  vtkNew<vtkMIMeshBaseMeshWriter> writer;
+  writer->SetInputData(base);
+  writer->SetFileName(file.c_str());
+  EXPECT_EQ(writer->Write(), 1) << writer->GetLastError();
+  return file;
+}
+
+struct Fitted
+{
+  vtkSmartPointer<vtkMIMeshPartitionPipeline> Pipeline;
+  vtkSmartPointer<vtkMIMeshFit> Fit;
+};
+
+// Partition, parameterize and fit every input of `baseFile` to `level`.
+Fitted Fit(const std::string& baseFile, int level)
+{
+  Fitted f;
+  f.Pipeline = vtkSmartPointer<vtkMIMeshPartitionPipeline>::New();
+  f.Pipeline->SetBaseFileName(baseFile);
+  EXPECT_TRUE(f.Pipeline->Update()) << f.Pipeline->GetLastError();
+  f.Fit = vtkSmartPointer<vtkMIMeshFit>::New();
+  f.Fit->SetBaseConnection(f.Pipeline->GetBaseReader()->GetOutputPort());
+  for (int k = 0; k < f.Pipeline->GetNumberOfInputs(); ++k)
+  {
+    f.Fit->AddParameterizationConnection(f.Pipeline->GetOutputPort(k));
+  }
+  f.Fit->SetLevel(level);
+  const auto start = std::chrono::steady_clock::now();
+  f.Fit->Update();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(f.Fit->GetLastError(), "");
+  std::cout << "fit to level " << level << ": " << seconds * 1e3 << " ms (locators "
+            << f.Fit->GetLocatorTime() * 1e3 << " ms";
+  for (int l = 1; l <= level; ++l)
+  {
+    std::cout << ", level " << l << " " << f.Fit->GetLevelTime(l) * 1e3 << " ms";
+  }
+  std::cout << ")\n";
+  return f;
+}
+
+double Diagonal(vtkPolyData* mesh)
+{
+  double b[6];
+  mesh->GetBounds(b);
+  return std::sqrt(
+    (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
+{
+  std::vector<std::array<vtkIdType, 3>> t;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  vtkIdType n;
+  const vtkIdType* p;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(n, p);
+    EXPECT_EQ(n, 3);
+    t.push_back({ p[0], p[1], p[2] });
+  }
+  return t;
+}
+
+// Six times the signed volume enclosed: > 0 for outward-oriented closed meshes.
+double SignedVolume(vtkPolyData* mesh)
+{
+  double volume = 0.0;
+  for (const auto& t : Triangles(mesh))
+  {
+    double a[3], b[3], c[3];
+    mesh->GetPoint(t[0], a);
+    mesh->GetPoint(t[1], b);
+    mesh->GetPoint(t[2], c);
+    volume += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+              a[2] * (b[0] * c[1] - b[1] * c[0]);
+  }
+  return volume;
+}
+
+struct Topology
+{
+  vtkIdType Edges = 0;
+  vtkIdType EdgesNotInTwoFaces = 0;
+  vtkIdType DirectedEdgesTwice = 0; // a directed edge run by two faces: orientation flips there
+};
+
+Topology EdgeCheck(vtkPolyData* mesh)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> undirected, directed;
+  for (const auto& t : Triangles(mesh))
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = t[i], b = t[(i + 1) % 3];
+      ++undirected[{ std::min(a, b), std::max(a, b) }];
+      ++directed[{ a, b }];
+    }
+  }
+  Topology topo;
+  topo.Edges = static_cast<vtkIdType>(undirected.size());
+  for (const auto& [e, n] : undirected)
+  {
+    topo.EdgesNotInTwoFaces += n != 2 ? 1 : 0;
+  }
+  for (const auto& [e, n] : directed)
+  {
+    topo.DirectedEdgesTwice += n != 1 ? 1 : 0;
+  }
+  return topo;
+}
+
+// Counts the RequestData executions of an algorithm (its executive fires StartEvent there).
+struct ExecutionCounter
+{
+  int Count = 0;
+  vtkNew<vtkCallbackCommand> Command;
+  explicit ExecutionCounter(vtkAlgorithm* algorithm)
+  {
+    this->Command->SetClientData(this);
+    this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+      { ++static_cast<ExecutionCounter*>(self)->Count; });
+    algorithm->AddObserver(vtkCommand::StartEvent, this->Command);
+  }
+};
+
+// The octahedron, outward (faces as in TestParameterize's fixture).
+vtkSmartPointer<vtkPolyData> Octahedron()
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  const double v[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+    { 0, 0, -1 } };
+  for (const auto& p : v)
+  {
+    points->InsertNextPoint(p);
+  }
+  vtkNew<vtkCellArray> faces;
+  for (int k = 0; k < 8; ++k)
+  {
+    const vtkIdType x = k & 1 ? 1 : 0, y = k & 2 ? 3 : 2, z = k & 4 ? 5 : 4;
+    const bool even = ((k & 1) + ((k >> 1) & 1) + ((k >> 2) & 1)) % 2 == 0;
+    const vtkIdType face[3] = { x, even ? y : z, even ? z : y };
+    faces->InsertNextCell(3, face);
+  }
+  mesh->SetPoints(points);
+  mesh->SetPolys(faces);
+  return mesh;
+}
+} // namespace
+
+TEST(Hierarchy, QuadTreesSharedVerticesAndLeavesAtDifferentLevels)
+{
+  vtkNew<vtkMIMeshHierarchy> h;
+  EXPECT_EQ(h->GetCompleteLevel(), -1);
+  EXPECT_FALSE(h->InitializeBase(Octahedron(), 0));
+  EXPECT_EQ(h->GetLastError(), "a MIMesh needs at least one input, 0 were given");
+  ASSERT_TRUE(h->InitializeBase(Octahedron(), 2)) << h->GetLastError();
+  EXPECT_EQ(h->GetNumberOfVertices(), 6);
+  EXPECT_EQ(h->GetNumberOfFaces(), 8);
+  EXPECT_EQ(h->GetCompleteLevel(), 0);
+  EXPECT_EQ(h->GetPositions(1)->GetNumberOfTuples(), 6);
+  EXPECT_EQ(h->GetPositions(2), nullptr);
+  vtkMIMeshBaseTopology* base = h->GetBaseTopology();
+  for (vtkIdType v = 0; v < 6; ++v)
+  {
+    EXPECT_EQ(h->GetVertexBaseKind(v), vtkMIMeshHierarchy::ON_BASE_VERTEX);
+    EXPECT_EQ(h->GetVertexBaseElement(v), v);
+  }
+
+  // One face split (leaves at levels 0 and 1): three edge midpoints, four children.
+  const vtkIdType first = h->Subdivide(0);
+  EXPECT_EQ(first, 8);
+  EXPECT_EQ(h->Subdivide(0), -1) << "a face that is not a leaf";
+  EXPECT_EQ(h->GetNumberOfVertices(), 9);
+  EXPECT_EQ(h->GetNumberOfFaces(), 12);
+  EXPECT_EQ(h->GetFaceNumberOfChildren(0), 4);
+  EXPECT_EQ(h->GetMaxLevel(), 1);
+  EXPECT_EQ(h->GetCompleteLevel(), 0);
+  vtkIdType v0[3];
+  h->GetFaceVertices(0, v0);
+  for (int i = 0; i < 3; ++i)
+  {
+    const vtkIdType m = h->FindMidpoint(v0[i], v0[(i + 1) % 3]);
+    ASSERT_GE(m, 6);
+    EXPECT_EQ(h->GetVertexLevel(m), 1);
+    EXPECT_EQ(h->GetVertexBaseKind(m), vtkMIMeshHierarchy::ON_BASE_EDGE);
+    const vtkIdType e = base->FindEdge(v0[i], v0[(i + 1) % 3]);
+    EXPECT_EQ(h->GetVertexBaseElement(m), e);
+    // Kept in the smaller face of its edge, at exactly 1/2 on both faces.
+    const auto [f1, f2] = base->EdgeFaces(e);
+    EXPECT_EQ(h->GetVertexBaseFace(m), std::min(f1, f2));
+    for (vtkIdType f : { f1, f2 })
+    {
+      double uv[2];
+      ASSERT_TRUE(h->GetVertexParameterInFace(m, f, uv));
+      const double w[3] = { 1.0 - uv[0] - uv[1], uv[0], uv[1] };
+      const auto& c = base->Face(f);
+      for (int j = 0; j < 3; ++j)
+      {
+        const bool end = c[j] == v0[i] || c[j] == v0[(i + 1) % 3];
+        EXPECT_EQ(w[j], end ? 0.5 : 0.0);
+      }
+    }
+    vtkIdType parents[2];
+    h->GetVertexParents(m, parents);
+    EXPECT_EQ(std::min(parents[0], parents[1]), std::min(v0[i], v0[(i + 1) % 3]));
+  }
+  // Children in the documented order, oriented like the parent.
+  vtkIdType c[3];
+  h->GetFaceVertices(h->GetFaceChild(0, 3), c);
+  EXPECT_EQ(c[0], h->FindMidpoint(v0[0], v0[1]));
+  EXPECT_EQ(c[1], h->FindMidpoint(v0[1], v0[2]));
+  EXPECT_EQ(c[2], h->FindMidpoint(v0[2], v0[0]));
+  h->GetFaceVertices(h->GetFaceChild(0, 1), c);
+  EXPECT_EQ(c[1], v0[1]);
+  EXPECT_EQ(h->GetFaceParent(h->GetFaceChild(0, 2)), 0);
+  EXPECT_EQ(h->GetFaceChild(0, 4), -1);
+  // The faces of level 1 with leaves above it: 4 + 7.
+  vtkNew<vtkIdList> faces;
+  h->GetLevelFaces(1, faces);
+  EXPECT_EQ(faces->GetNumberOfIds(), 11);
+
+  // A neighbour across a split edge reuses its midpoint: 2 new vertices, not 3.
+  const vtkIdType e01 = base->FindEdge(v0[0], v0[1]);
+  const auto [g1, g2] = base->EdgeFaces(e01);
+  const vtkIdType neighbour = g1 == 0 ? g2 : g1;
+  h->Subdivide(neighbour);
+  EXPECT_EQ(h->GetNumberOfVertices(), 11);
+  // A level-2 midpoint inside face 0 (of the middle child's edge).
+  h->Subdivide(h->GetFaceChild(0, 3));
+  const vtkIdType inner =
+    h->FindMidpoint(h->FindMidpoint(v0[0], v0[1]), h->FindMidpoint(v0[1], v0[2]));
+  ASSERT_GE(inner, 0);
+  EXPECT_EQ(h->GetVertexBaseKind(inner), vtkMIMeshHierarchy::IN_BASE_FACE);
+  EXPECT_EQ(h->GetVertexLevel(inner), 2);
+
+  // ShallowCopy shares, DeepCopy does not.
+  vtkNew<vtkMIMeshHierarchy> shallow, deep;
+  shallow->ShallowCopy(h);
+  deep->DeepCopy(h);
+  const double p[3] = { 1, 2, 3 };
+  h->SetPosition(1, 0, p);
+  double q[3];
+  shallow->GetPosition(1, 0, q);
+  EXPECT_EQ(q[2], 3.0);
+  deep->GetPosition(1, 0, q);
+  EXPECT_TRUE(std::isnan(q[2]));
+  EXPECT_EQ(deep->GetNumberOfFaces(), h->GetNumberOfFaces());
+}
+
+TEST(Hierarchy, QuadrupedsFitIsAClosedManifoldOrientedLikeTheInputsAtEveryLevel)
+{
+  constexpr int n = 4;
+  Fitted f = Fit(QuadrupedBaseFile(), n);
+  vtkMIMeshHierarchy* h = f.Fit->GetOutput();
+  ASSERT_EQ(h->GetNumberOfInputs(), 3);
+  vtkMIMeshBaseTopology* base = h->GetBaseTopology();
+  const vtkIdType V0 = base->GetNumberOfVertices(), E0 = base->GetNumberOfEdges(),
+                  F0 = base->GetNumberOfFaces();
+  ASSERT_EQ(V0, 40);
+  ASSERT_EQ(E0, 114);
+  ASSERT_EQ(F0, 76);
+  EXPECT_EQ(h->GetCompleteLevel(), n);
+  EXPECT_EQ(h->GetMaxLevel(), n);
+  EXPECT_EQ(f.Fit->GetNumberOfLocateFallbacks(), 0);
+
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  vtkIdType nodes = 0;
+  for (int L = 0; L <= n; ++L)
+  {
+    const vtkIdType s = vtkIdType(1) << L; // 2^L
+    const vtkIdType faces = F0 * s * s;
+    const vtkIdType vertices = V0 + E0 * (s - 1) + F0 * (s - 1) * (s - 2) / 2;
+    nodes += faces;
+    for (int k = 0; k < 3; ++k)
+    {
+      extract->SetLevel(L);
+      extract->SetTarget(k);
+      extract->Update();
+      ASSERT_EQ(extract->GetLastError(), "");
+      vtkPolyData* m = extract->GetOutput();
+      EXPECT_EQ(m->GetNumberOfPolys(), faces) << "level " << L;
+      EXPECT_EQ(m->GetNumberOfPoints(), vertices) << "level " << L;
+      const Topology topo = EdgeCheck(m);
+      EXPECT_EQ(topo.Edges, 3 * faces / 2);
+      EXPECT_EQ(m->GetNumberOfPoints() - topo.Edges + m->GetNumberOfPolys(), 2) << "Euler";
+      EXPECT_EQ(topo.EdgesNotInTwoFaces, 0) << "level " << L << " on " << Inputs[k];
+      EXPECT_EQ(topo.DirectedEdgesTwice, 0) << "level " << L << " on " << Inputs[k];
+      const double volume = SignedVolume(m);
+      EXPECT_GT(volume, 0.0) << "level " << L << " on " << Inputs[k] << " is not outward";
+      for (int j = 0; j < 3; ++j)
+      {
+        ASSERT_NE(m->GetPointData()->GetArray(Names::Position(j).c_str()), nullptr);
+      }
+      EXPECT_EQ(m->GetPoints()->GetData(), m->GetPointData()->GetArray(Names::Position(k).c_str()));
+      if (L == n)
+      {
+        // The input is outward too, and the fit's volume is close to the input's.
+        vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
+        const double inputVolume = SignedVolume(input);
+        EXPECT_GT(inputVolume, 0.0);
+        // Bounds from the measured 0.987 (cow), 0.969 (bull), 0.937 (triceratops, whose legs
+        // the base mesh leaves to few samples, see Data/README.md).
+        EXPECT_NEAR(volume / inputVolume, 1.0, 0.08) << Inputs[k];
+        std::cout << Inputs[k] << ": volume of M^" << n
+                  << " / volume of the input = " << volume / inputVolume << "\n";
+      }
+    }
+  }
+  EXPECT_EQ(h->GetNumberOfFaces(), nodes);
+  EXPECT_EQ(h->GetNumberOfVertices(), V0 + E0 * 15 + F0 * 15 * 14 / 2); // level 4: 9730
+  EXPECT_EQ(h->GetNumberOfVertices(), 9730);
+}
+
+TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
+{
+  constexpr int n = 4;
+  Fitted f = Fit(QuadrupedBaseFile(), n);
+  vtkMIMeshHierarchy* h = f.Fit->GetOutput();
+  vtkMIMeshBaseTopology* base = h->GetBaseTopology();
+  const std::string dir = ScratchDirectory();
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  vtkNew<vtkGenericCell> cell;
+  for (int k = 0; k < 3; ++k)
+  {
+    vtkPolyData* surface = f.Pipeline->GetInputReader(k)->GetOutput();
+    const double diagonal = Diagonal(surface);
+    vtkNew<vtkStaticCellLocator> onSurface;
+    onSurface->SetDataSet(surface);
+    onSurface->BuildLocator();
+
+    // Every vertex of M^n on S^k.
+    extract->SetLevel(n);
+    extract->SetTarget(k);
+    extract->Update();
+    vtkPolyData* m = extract->GetOutput();
+    double worst = 0.0;
+    for (vtkIdType v = 0; v < m->GetNumberOfPoints(); ++v)
+    {
+      double p[3], closest[3], d2;
+      vtkIdType c;
+      int sub;
+      m->GetPoint(v, p);
+      onSurface->FindClosestPoint(p, closest, cell, c, sub, d2);
+      worst = std::max(worst, std::sqrt(d2) / diagonal);
+    }
+    EXPECT_LT(worst, 1e-6) << Inputs[k];
+    std::cout << Inputs[k] << ": farthest vertex of M^" << n << " from the input: " << worst
+              << " of the bounding box diagonal\n";
+
+    // Inside the patches, eq. (2) as a linear scan would place them: the triangle of the patch
+    // (in the parameterization's own coordinates) that holds the vertex's parameter.
+    vtkPolyData* cut = f.Pipeline->GetParameterization(k)->GetOutput();
+    auto* cutPatch = vtkIdTypeArray::SafeDownCast(cut->GetCellData()->GetArray(Names::PatchId()));
+    ASSERT_NE(cutPatch, nullptr);
+    const auto cutTriangles = Triangles(cut);
+    std::vector<std::vector<vtkIdType>> trianglesOf(base->GetNumberOfFaces());
+    for (size_t t = 0; t < cutTriangles.size(); ++t)
+    {
+      trianglesOf[cutPatch->GetValue(t)].push_back(static_cast<vtkIdType>(t));
+    }
+    vtkIdType checked = 0, outside = 0;
+    double worstScan = 0.0;
+    for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
+    {
+      if (h->GetVertexLevel(v) > 3 || h->GetVertexBaseKind(v) != vtkMIMeshHierarchy::IN_BASE_FACE)
+      {
+        continue;
+      }
+      const vtkIdType face = h->GetVertexBaseFace(v);
+      double uv[2];
+      h->GetVertexParameter(v, uv);
+      double best = -1.0, scan[3] = { 0, 0, 0 };
+      for (vtkIdType t : trianglesOf[face])
+      {
+        double q[3][2];
+        for (int j = 0; j < 3; ++j)
+        {
+          ASSERT_TRUE(f.Pipeline->GetParameterization(k)->GetPatchCoordinates(
+            face, cutTriangles[t][j], q[j]));
+        }
+        const double d =
+          (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[2][0] - q[0][0]) * (q[1][1] - q[0][1]);
+        const double b1 =
+          ((uv[0] - q[0][0]) * (q[2][1] - q[0][1]) - (q[2][0] - q[0][0]) * (uv[1] - q[0][1])) / d;
+        const double b2 =
+          ((q[1][0] - q[0][0]) * (uv[1] - q[0][1]) - (uv[0] - q[0][0]) * (q[1][1] - q[0][1])) / d;
+        const double b[3] = { 1.0 - b1 - b2, b1, b2 };
+        const double m = std::min({ b[0], b[1], b[2] });
+        if (m >= -1e-12 && m > best)
+        {
+          best = m;
+          for (int i = 0; i < 3; ++i)
+          {
+            double pi[3];
+            cut->GetPoint(cutTriangles[t][i], pi);
+            for (int j = 0; j < 3; ++j)
+            {
+              scan[j] = (i == 0 ? 0.0 : scan[j]) + b[i] * pi[j];
+            }
+          }
+        }
+      }
+      ++checked;
+      if (best < -1e-12)
+      {
+        ++outside;
+        continue;
+      }
+      double p[3];
+      h->GetPosition(k, v, p);
+      worstScan =
+        std::max(worstScan, std::sqrt(vtkMath::Distance2BetweenPoints(p, scan)) / diagonal);
+    }
+    EXPECT_EQ(checked, 76 * 7 * 6 / 2) << "the inner vertices of levels 1..3";
+    EXPECT_EQ(outside, 0) << Inputs[k];
+    EXPECT_LT(worstScan, 1e-12) << Inputs[k];
+    std::cout << Inputs[k] << ": " << checked
+              << " inner vertices of M^3 against a linear scan: " << outside
+              << " in no triangle, farthest " << worstScan << " of the diagonal\n";
+
+    // Vertices on a base edge lie on that edge's curve on S^k, 2^n - 1 per edge, and are one
+    // vertex of the faces of both patches beside it.
+    vtkPolyData* curves = f.Pipeline->GetPartition(k)->GetOutput(1);
+    auto* curveEdge =
+      vtkIdTypeArray::SafeDownCast(curves->GetCellData()->GetArray(Names::BaseEdgeId()));
+    ASSERT_NE(curveEdge, nullptr);
+    std::map<vtkIdType, vtkSmartPointer<vtkPolyData>> curveOf;
+    for (vtkIdType c = 0; c < curves->GetNumberOfCells(); ++c)
+    {
+      vtkNew<vtkIdList> pts;
+      curves->GetCellPoints(c, pts);
+      auto line = vtkSmartPointer<vtkPolyData>::New();
+      line->SetPoints(curves->GetPoints());
+      vtkNew<vtkCellArray> lines;
+      lines->InsertNextCell(pts);
+      line->SetLines(lines);
+      curveOf[curveEdge->GetValue(c)] = line;
+    }
+    ASSERT_EQ(static_cast<vtkIdType>(curveOf.size()), base->GetNumberOfEdges());
+    auto* hv = vtkIdTypeArray::SafeDownCast(m->GetPointData()->GetArray(Names::HierarchyVertex()));
+    auto* patch = vtkIdTypeArray::SafeDownCast(m->GetCellData()->GetArray(Names::PatchId()));
+    ASSERT_TRUE(hv && patch);
+    std::map<vtkIdType, std::set<vtkIdType>> patchesAt;
+    const auto triangles = Triangles(m);
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      for (vtkIdType v : triangles[t])
+      {
+        patchesAt[v].insert(patch->GetValue(t));
+      }
+    }
+    std::map<vtkIdType, int> perEdge;
+    std::map<vtkIdType, vtkSmartPointer<vtkStaticCellLocator>> curveLocator;
+    double worstOnCurve = 0.0;
+    for (vtkIdType v = 0; v < m->GetNumberOfPoints(); ++v)
+    {
+      const vtkIdType id = hv->GetValue(v);
+      if (h->GetVertexBaseKind(id) != vtkMIMeshHierarchy::ON_BASE_EDGE)
+      {
+        if (h->GetVertexBaseKind(id) == vtkMIMeshHierarchy::IN_BASE_FACE)
+        {
+          EXPECT_EQ(patchesAt[v].size(), 1u);
+        }
+        continue;
+      }
+      const vtkIdType e = h->GetVertexBaseElement(id);
+      ++perEdge[e];
+      const auto [f1, f2] = base->EdgeFaces(e);
+      EXPECT_EQ(patchesAt[v], (std::set<vtkIdType>{ f1, f2 })) << "vertex " << v;
+      auto& onCurve = curveLocator[e];
+      if (!onCurve)
+      {
+        onCurve = vtkSmartPointer<vtkStaticCellLocator>::New();
+        onCurve->SetDataSet(curveOf[e]);
+        onCurve->BuildLocator();
+      }
+      double p[3], closest[3], d2;
+      vtkIdType c;
+      int sub;
+      m->GetPoint(v, p);
+      onCurve->FindClosestPoint(p, closest, cell, c, sub, d2);
+      worstOnCurve = std::max(worstOnCurve, std::sqrt(d2) / diagonal);
+    }
+    EXPECT_EQ(static_cast<vtkIdType>(perEdge.size()), base->GetNumberOfEdges());
+    for (const auto& [e, count] : perEdge)
+    {
+      EXPECT_EQ(count, (1 << n) - 1) << "base edge " << e;
+    }
+    EXPECT_LT(worstOnCurve, 1e-9) << Inputs[k];
+
+    // RMS distance from S^k's vertices to M^L, in % of the diagonal (the paper's Table 1).
+    double previous = std::numeric_limits<double>::infinity();
+    std::cout << Inputs[k] << ": RMS distance from the input to M^L, % of the diagonal:";
+    for (int L = 0; L <= n; ++L)
+    {
+      extract->SetLevel(L);
+      extract->Update();
+      vtkNew<vtkStaticCellLocator> onLevel;
+      onLevel->SetDataSet(extract->GetOutput());
+      onLevel->BuildLocator();
+      double sum = 0.0;
+      for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+      {
+        double p[3], closest[3], d2;
+        vtkIdType c;
+        int sub;
+        surface->GetPoint(v, p);
+        onLevel->FindClosestPoint(p, closest, cell, c, sub, d2);
+        sum += d2;
+      }
+      const double rms = 100.0 * std::sqrt(sum / surface->GetNumberOfPoints()) / diagonal;
+      std::cout << " L" << L << " " << rms;
+      EXPECT_LT(rms, previous) << Inputs[k] << " level " << L;
+      previous = rms;
+    }
+    std::cout << "\n";
+    // Measured at level 4: 0.89 (cow), 2.57 (bull), 1.76 (triceratops). The bull's and the
+    // triceratops' legs fall between samples: the proposed base mesh has no vertex on their
+    // feet (Data/README.md), so their patches squeeze the legs into slivers of parameter space.
+    const double bound[] = { 1.0, 3.0, 2.0 };
+    EXPECT_LT(previous, bound[k]) << Inputs[k] << ": M^" << n;
+
+    // For looking at: M^n on each input.
+    extract->SetLevel(n);
+    extract->Update();
+    vtkNew<vtkMIMeshPolyDataWriter> writer;
+    writer->SetInputConnection(extract->GetOutputPort());
+    writer->SetFileName((dir + "/level" + std::to_string(n) + "_" + Inputs[k] + ".vtp").c_str());
+    EXPECT_EQ(writer->Write(), 1);
+  }
+
+  // The centroid blend (eq. (6), t = 1/3 each) is the mean of the three positions.
+  vtkNew<vtkMIMeshBlend> blend;
+  blend->SetInputConnection(extract->GetOutputPort());
+  const double third[3] = { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
+  blend->SetWeights(3, third);
+  blend->Update();
+  ASSERT_EQ(blend->GetLastError(), "");
+  vtkPolyData* b = blend->GetOutput();
+  vtkPolyData* m = extract->GetOutput();
+  ASSERT_EQ(b->GetNumberOfPoints(), m->GetNumberOfPoints());
+  EXPECT_EQ(b->GetNumberOfPolys(), m->GetNumberOfPolys());
+  double worstBlend = 0.0;
+  for (vtkIdType v = 0; v < b->GetNumberOfPoints(); ++v)
+  {
+    double p[3], mean[3] = { 0, 0, 0 };
+    b->GetPoint(v, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      double q[3];
+      m->GetPointData()->GetArray(Names::Position(k).c_str())->GetTuple(v, q);
+      for (int j = 0; j < 3; ++j)
+      {
+        mean[j] += q[j] / 3.0;
+      }
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      worstBlend = std::max(worstBlend, std::abs(p[j] - mean[j]));
+    }
+  }
+  EXPECT_LT(worstBlend, 1e-12);
+  auto* normals = b->GetPointData()->GetNormals();
+  ASSERT_NE(normals, nullptr);
+  double outward = 0.0;
+  double centre[3];
+  b->GetCenter(centre);
+  for (vtkIdType v = 0; v < b->GetNumberOfPoints(); ++v)
+  {
+    double nv[3], p[3];
+    normals->GetTuple(v, nv);
+    b->GetPoint(v, p);
+    EXPECT_NEAR(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2], 1.0, 1e-6);
+    outward += nv[0] * (p[0] - centre[0]) + nv[1] * (p[1] - centre[1]) + nv[2] * (p[2] - centre[2]);
+  }
+  EXPECT_GT(outward, 0.0) << "normals point outward on the whole";
+  EXPECT_GT(SignedVolume(b), 0.0);
+  EXPECT_EQ(EdgeCheck(b).DirectedEdgesTwice, 0);
+  vtkNew<vtkMIMeshPolyDataWriter> writer;
+  writer->SetInputConnection(blend->GetOutputPort());
+  writer->SetFileName((dir + "/level" + std::to_string(n) + "_centroid.vtp").c_str());
+  EXPECT_EQ(writer->Write(), 1);
+  std::cout << "wrote the levels and the centroid blend to " << dir << "\n";
+}
+
+TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
+{
+  Fitted f = Fit(CowThreeTimesBaseFile(), 2);
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  extract->SetLevel(2);
+  vtkNew<vtkMIMeshBlend> blend;
+  blend->SetInputConnection(extract->GetOutputPort());
+  ExecutionCounter parameterize(f.Pipeline->GetParameterization(0)), fit(f.Fit), ex(extract),
+    bl(blend);
+  auto counts = [&]() {
+    return std::array<int, 4>{ parameterize.Count, fit.Count, ex.Count, bl.Count };
+  };
+
+  const double w1[3] = { 1.0, 0.0, 0.0 };
+  blend->SetWeights(3, w1);
+  blend->Update();
+  ASSERT_EQ(blend->GetLastError(), "");
+  EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 1, 1 }));
+  // t = (1, 0, 0) gives input 0's positions exactly.
+  vtkPolyData* m = extract->GetOutput();
+  for (vtkIdType v = 0; v < m->GetNumberOfPoints(); v += 7)
+  {
+    double p[3], q[3];
+    blend->GetOutput()->GetPoint(v, p);
+    m->GetPoint(v, q);
+    EXPECT_EQ(p[0], q[0]);
+    EXPECT_EQ(p[2], q[2]);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    const double w[3] = { 0.2 + 0.1 * i, 0.3, 0.5 - 0.1 * i };
+    blend->SetWeights(3, w);
+    blend->Update();
+  }
+  EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 1, 4 }));
+  blend->SetWeight(0, 0.4); // unchanged: (0.4, 0.3, 0.3) was the last
+  blend->Update();
+  EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 1, 4 }));
+  extract->SetTarget(2);
+  blend->Update();
+  EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 2, 5 }));
+  extract->SetLevel(1);
+  blend->Update();
+  EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 3, 6 }));
+  EXPECT_EQ(blend->GetOutput()->GetNumberOfPolys(), 76 * 4);
+  f.Fit->SetLevel(3);
+  blend->Update();
+  EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 1, 4, 7 }));
+  EXPECT_EQ(f.Fit->GetOutput()->GetCompleteLevel(), 3);
+}
+
+TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
+{
+  Fitted f = Fit(CowThreeTimesBaseFile(), 1);
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  extract->SetLevel(1);
+  vtkNew<vtkMIMeshBlend> blend;
+  blend->SetInputConnection(extract->GetOutputPort());
+  auto run = [&](std::vector<double> w) -> std::vector<std::string>
+  {
+    blend->SetWeights(static_cast<int>(w.size()), w.data());
+    MessageCollector messages(blend);
+    const int status = blend->GetExecutive()->Update();
+    EXPECT_EQ(status == 1, messages.Errors.empty());
+    if (status != 1)
+    {
+      EXPECT_EQ(blend->GetOutput()->GetNumberOfPoints(), 0) << "a refusal leaves an empty output";
+      EXPECT_EQ(messages.Errors.size(), 1u);
+      EXPECT_EQ(blend->GetLastError(), messages.Errors.empty() ? "" : messages.Errors[0]);
+    }
+    return messages.Errors;
+  };
+  using Errors = std::vector<std::string>;
+  EXPECT_EQ(run({}), Errors{ "3 weights are needed (one per input), 0 were given" });
+  EXPECT_EQ(run({ 0.5, 0.5 }), Errors{ "3 weights are needed (one per input), 2 were given" });
+  EXPECT_EQ(run({ 0.25, 0.25, 0.25, 0.25 }),
+    Errors{ "3 weights are needed (one per input), 4 were given" });
+  EXPECT_EQ(run({ 0.75, -0.25, 0.5 }),
+    Errors{ "weight 1 is negative (-0.25): eq. (6) blends with weights >= 0; "
+            "AllowExtrapolation accepts it" });
+  EXPECT_EQ(run({ 0.5, 0.5, 0.1 }),
+    Errors{ "the weights sum to 1.1, not 1 (eq. (6) needs a sum of 1 within 1e-9)" });
+  EXPECT_EQ(run({ 0.5, 0.5, 2e-9 }),
+    Errors{ "the weights sum to 1.000000002, not 1 (eq. (6) needs a sum of 1 within 1e-9)" });
+  EXPECT_EQ(run({ 0.5, 0.5, std::nan("") }), Errors{ "weight 2 is not a finite number (nan)" });
+  EXPECT_EQ(run({ 0.5, 0.5, 5e-10 }), Errors{}) << "within 1e-9 of 1";
+  EXPECT_EQ(run({ 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 }), Errors{});
+  EXPECT_GT(blend->GetOutput()->GetNumberOfPoints(), 0);
+
+  // Extrapolation lifts the sign condition only.
+  blend->AllowExtrapolationOn();
+  EXPECT_EQ(run({ 1.5, -0.25, -0.25 }), Errors{});
+  EXPECT_EQ(run({ 1.5, -0.25, 0.25 }),
+    Errors{ "the weights sum to 1.5, not 1 (eq. (6) needs a sum of 1 within 1e-9)" });
+  EXPECT_EQ(run({ 1.0, 0.0 }), Errors{ "3 weights are needed (one per input), 2 were given" });
+
+  // An input without position arrays.
+  vtkNew<vtkMIMeshBlend> other;
+  other->SetInputConnection(f.Pipeline->GetOutputPort(0));
+  MessageCollector messages(other);
+  EXPECT_EQ(other->GetExecutive()->Update(), 0);
+  EXPECT_EQ(messages.Errors,
+    Errors{ "the input has no position arrays (mimesh.Position0, ...): blend a level extracted "
+            "by vtkMIMeshExtractLevel" });
+}
+
+TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)
+{
+  Fitted f = Fit(CowThreeTimesBaseFile(), 2);
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  auto run = [&](int level, int target)
+  {
+    extract->SetLevel(level);
+    extract->SetTarget(target);
+    MessageCollector messages(extract);
+    const int status = extract->GetExecutive()->Update();
+    EXPECT_EQ(status == 1, messages.Errors.empty());
+    if (status != 1)
+    {
+      EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 0);
+    }
+    return messages.Errors;
+  };
+  using Errors = std::vector<std::string>;
+  EXPECT_EQ(run(2, 2), Errors{});
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 76 * 16);
+  EXPECT_EQ(run(3, 0), Errors{ "level 3 was not built: the MIMesh has levels 0..2" });
+  EXPECT_EQ(run(2, 3), Errors{ "target 3 does not exist: the MIMesh has 3 inputs" });
+  EXPECT_EQ(run(0, 0), Errors{});
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 76);
+}
+
+TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
+{
+  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  pipeline->SetBaseFileName(CowThreeTimesBaseFile());
+  ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
+  using Errors = std::vector<std::string>;
+  auto run = [&](std::vector<vtkAlgorithmOutput*> inputs)
+  {
+    vtkNew<vtkMIMeshFit> fit;
+    fit->SetBaseConnection(pipeline->GetBaseReader()->GetOutputPort());
+    for (auto* in : inputs)
+    {
+      fit->AddParameterizationConnection(in);
+    }
+    fit->SetLevel(1);
+    MessageCollector messages(fit);
+    const int status = fit->GetExecutive()->Update();
+    EXPECT_EQ(status == 1, messages.Errors.empty());
+    if (status != 1)
+    {
+      EXPECT_EQ(fit->GetOutput()->GetNumberOfFaces(), 0) << "a refusal leaves an empty MIMesh";
+      EXPECT_EQ(fit->GetLastError(), messages.Errors.empty() ? "" : messages.Errors[0]);
+      // and what is downstream refuses it in turn.
+      vtkNew<vtkMIMeshExtractLevel> extract;
+      extract->SetInputData(fit->GetOutput());
+      MessageCollector downstream(extract);
+      EXPECT_EQ(extract->GetExecutive()->Update(), 0);
+      EXPECT_EQ(downstream.Errors,
+        Errors{ "the input has no MIMesh (an empty hierarchy: did the fit fail?)" });
+    }
+    return messages.Errors;
+  };
+  auto* p0 = pipeline->GetOutputPort(0);
+  auto* p1 = pipeline->GetOutputPort(1);
+  auto* p2 = pipeline->GetOutputPort(2);
+  EXPECT_EQ(run({ p0, p1, p2 }), Errors{});
+  EXPECT_EQ(run({ p0, p1 }),
+    Errors{
+      "the base mesh has correspondences for 3 inputs, 2 parameterized inputs are connected" });
+  EXPECT_EQ(run({ p0, p2, p1 }),
+    Errors{
+      "connection 1 on port 1 is input 2 (its mimesh.InputIndex): connect the inputs in order" });
+  EXPECT_EQ(run({ p0, pipeline->GetPartition(1)->GetOutputPort(0), p2 }),
+    Errors{ "input 1 is not parameterized: it needs the point arrays mimesh.BaseFace, "
+            "mimesh.BaseCoordinates, mimesh.CornerId, mimesh.CurveId and the cell array "
+            "mimesh.PatchId (as vtkMIMeshParameterize writes them)" });
+  EXPECT_EQ(run({}), Errors{ "no parameterized input on port 1" });
+}

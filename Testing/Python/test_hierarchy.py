@@ -1,0 +1,107 @@
+"""The MIMesh from Python: fit, extract a level, blend (paper section 3.3 and eq. (6))."""
+import math
+
+import mimesh  # noqa: F401  (first: it makes OSMesa answer VTK's GL calls)
+from mimesh import (
+    vtkMIMeshArrayNames,
+    vtkMIMeshBlend,
+    vtkMIMeshExtractLevel,
+    vtkMIMeshFit,
+    vtkMIMeshHierarchy,
+    vtkMIMeshPartitionPipeline,
+)
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkIdList
+
+
+def hand_pair(mesh_dir, scratch):
+    """A tetrahedron base mesh over the hand and its synthetic bent copy (K = 2)."""
+    base = scratch / "pair.json"
+    base.write_text(
+        '{"format": "mimesh-base", "version": 1,\n'
+        f' "inputs": ["{mesh_dir / "hand.off"}", "{mesh_dir / "hand_bent.off"}"],\n'
+        ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
+        ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
+    )
+    pipeline = vtkMIMeshPartitionPipeline()
+    pipeline.SetBaseFileName(str(base))
+    assert pipeline.Update(), pipeline.GetLastError()
+    return pipeline
+
+
+def test_fit_extract_blend(mesh_dir, scratch):
+    pipeline = hand_pair(mesh_dir, scratch)
+    fit = vtkMIMeshFit()
+    fit.SetBaseConnection(pipeline.GetBaseReader().GetOutputPort())
+    for k in range(pipeline.GetNumberOfInputs()):
+        fit.AddParameterizationConnection(pipeline.GetOutputPort(k))
+    fit.SetLevel(3)
+    fit.Update()
+    assert fit.GetLastError() == ""
+    h = fit.GetOutput()
+    assert isinstance(h, vtkMIMeshHierarchy)
+    # 4 base faces: V_3 = V0 + E0 (2^3 - 1) + F0 (2^3 - 1)(2^3 - 2) / 2 = 4 + 42 + 84.
+    assert h.GetNumberOfVertices() == 130
+    assert h.GetNumberOfFaces() == 4 * (1 + 4 + 16 + 64)
+    assert h.GetCompleteLevel() == 3
+    faces = vtkIdList()
+    h.GetLevelFaces(3, faces)
+    assert faces.GetNumberOfIds() == 256
+    assert h.GetPositions(1).GetNumberOfTuples() == 130
+    uv = [0.0, 0.0]
+    h.GetVertexParameter(129, uv)
+    assert 0.0 <= uv[0] <= 1.0 and 0.0 <= uv[1] <= 1.0
+
+    extract = vtkMIMeshExtractLevel()
+    extract.SetInputConnection(fit.GetOutputPort())
+    extract.SetLevel(2)
+    extract.SetTarget(1)
+    blend = vtkMIMeshBlend()
+    blend.SetInputConnection(extract.GetOutputPort())
+    blend.SetWeights(2, [0.25, 0.75])
+    blend.Update()
+    assert blend.GetLastError() == ""
+    out = blend.GetOutput()
+    assert out.GetNumberOfPolys() == 64
+    level = extract.GetOutput()
+    p0 = level.GetPointData().GetArray(vtkMIMeshArrayNames.Position(0))
+    p1 = level.GetPointData().GetArray(vtkMIMeshArrayNames.Position(1))
+    for v in range(0, out.GetNumberOfPoints(), 5):
+        expected = [0.25 * a + 0.75 * b for a, b in zip(p0.GetTuple3(v), p1.GetTuple3(v))]
+        assert all(math.isclose(x, y, abs_tol=1e-12) for x, y in zip(out.GetPoint(v), expected))
+    assert out.GetPointData().GetNormals().GetNumberOfTuples() == out.GetNumberOfPoints()
+
+
+def test_refusals_reach_python_observers(mesh_dir, scratch):
+    pipeline = hand_pair(mesh_dir, scratch)
+    fit = vtkMIMeshFit()
+    fit.SetBaseConnection(pipeline.GetBaseReader().GetOutputPort())
+    for k in range(2):
+        fit.AddParameterizationConnection(pipeline.GetOutputPort(k))
+    fit.SetLevel(1)
+    extract = vtkMIMeshExtractLevel()
+    extract.SetInputConnection(fit.GetOutputPort())
+    extract.SetLevel(2)
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def collect(obj, event, text):
+        messages.append(text)
+
+    extract.AddObserver(vtkCommand.ErrorEvent, collect)
+    extract.Update()
+    assert extract.GetLastError() == "level 2 was not built: the MIMesh has levels 0..1"
+    assert extract.GetOutput().GetNumberOfPoints() == 0
+    assert len(messages) == 1
+
+    extract.SetLevel(1)
+    blend = vtkMIMeshBlend()
+    blend.SetInputConnection(extract.GetOutputPort())
+    blend.AddObserver(vtkCommand.ErrorEvent, collect)
+    blend.SetWeights(2, [0.5, 0.6])
+    blend.Update()
+    assert blend.GetLastError() == "the weights sum to 1.1, not 1 (eq. (6) needs a sum of 1 within 1e-9)"
+    blend.SetAllowExtrapolation(True)
+    blend.SetWeights(2, [1.5, -0.5])
+    blend.Update()
+    assert blend.GetLastError() == ""
