@@ -82,6 +82,9 @@ public:
   static const char* HierarchyVertex() { return "mimesh.HierarchyVertex"; }
   /// Field data, vtkIntArray (1 value): the subdivision level of the extracted mesh.
   static const char* Level() { return "mimesh.Level"; }
+  /// Field data, vtkDoubleArray with 16 components, one tuple per input: the row-major 4 x 4
+  /// transform that took input k's positions into the target's frame (vtkMIMeshExtractLevel).
+  static const char* Alignment() { return "mimesh.Alignment"; }
   /// Field data, vtkDoubleArray with K values: the weights t_1..t_K of a blend (eq. (6)).
   static const char* BlendWeights() { return "mimesh.BlendWeights"; }
   ///@}

@@ -17,6 +17,9 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <Eigen/Geometry>
+
+#include <array>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIMeshExtractLevel);
@@ -35,6 +38,7 @@ vtkSmartPointer<vtkIntArray> OneValue(const char* name, int value)
 vtkMIMeshExtractLevel::vtkMIMeshExtractLevel()
   : Level(0)
   , Target(0)
+  , Alignment(ALIGN_NONE)
 {
 }
 
@@ -132,6 +136,32 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
     to[k] = positions[k]->GetPointer(0);
     from[k] = input->GetPositions(k)->GetPointer(0);
   }
+  // The maps of every input into the target's frame, from all the hierarchy's vertices.
+  std::vector<Eigen::Matrix4d> transform(K, Eigen::Matrix4d::Identity());
+  if (this->Alignment != ALIGN_NONE)
+  {
+    using Points = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>>;
+    const Points target(from[this->Target], 3, numVertices);
+    for (int k = 0; k < K; ++k)
+    {
+      if (k != this->Target)
+      {
+        transform[k] = Eigen::umeyama(
+          Points(from[k], 3, numVertices), target, this->Alignment == ALIGN_SIMILARITY);
+      }
+    }
+  }
+  std::vector<std::array<double, 12>> affine(K);
+  for (int k = 0; k < K; ++k)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        affine[k][4 * r + c] = transform[k](r, c);
+      }
+    }
+  }
   vtkNew<vtkIdTypeArray> hierarchyVertex;
   hierarchyVertex->SetName(vtkMIMeshArrayNames::HierarchyVertex());
   hierarchyVertex->SetNumberOfValues(n);
@@ -150,9 +180,17 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
         const vtkIdType v = oldId[i];
         for (int k = 0; k < K; ++k)
         {
+          const double* p = from[k] + 3 * v;
+          if (k == this->Target || this->Alignment == ALIGN_NONE)
+          {
+            std::copy(p, p + 3, to[k] + 3 * i);
+            continue;
+          }
+          const double* m = affine[k].data();
           for (int j = 0; j < 3; ++j)
           {
-            to[k][3 * i + j] = from[k][3 * v + j];
+            to[k][3 * i + j] =
+              m[4 * j] * p[0] + m[4 * j + 1] * p[1] + m[4 * j + 2] * p[2] + m[4 * j + 3];
           }
         }
         hierarchyVertex->SetValue(i, v);
@@ -175,6 +213,19 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   output->GetPointData()->AddArray(baseFace);
   output->GetPointData()->AddArray(coordinates);
   output->GetCellData()->AddArray(patch);
+  vtkNew<vtkDoubleArray> alignment;
+  alignment->SetName(vtkMIMeshArrayNames::Alignment());
+  alignment->SetNumberOfComponents(16);
+  for (int k = 0; k < K; ++k)
+  {
+    double m[16];
+    for (int j = 0; j < 16; ++j)
+    {
+      m[j] = transform[k](j / 4, j % 4);
+    }
+    alignment->InsertNextTypedTuple(m);
+  }
+  output->GetFieldData()->AddArray(alignment);
   output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::Level(), this->Level));
   output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::PositionInput(), this->Target));
   return 1;
@@ -185,5 +236,7 @@ void vtkMIMeshExtractLevel::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "Target: " << this->Target << "\n";
+  const char* alignments[] = { "None", "Rigid", "Similarity" };
+  os << indent << "Alignment: " << alignments[this->Alignment] << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

@@ -11,12 +11,21 @@
  *
  * - points: the positions on input Target;
  * - point data Position(k), k = 0..K-1 (vtkDoubleArray, 3 components): the positions on
- *   every input, what vtkMIMeshBlend blends (eq. (6)). Position(Target) is the points' own
- *   array;
+ *   every input (mapped into the target's frame when Alignment asks for it, see below), what
+ *   vtkMIMeshBlend blends (eq. (6)). Position(Target) is the points' own array;
  * - point data BaseFace and BaseCoordinates: each vertex's place on M^0 (the parameter);
  *   HierarchyVertex: its id in the hierarchy;
  * - cell data PatchId: the base face each face lies in;
- * - field data Level and PositionInput (= Target).
+ * - field data Level, PositionInput (= Target) and Alignment.
+ *
+ * Alignment. The inputs are used where they are: a cow 17 times smaller than a triceratops,
+ * or facing the other way, makes the blend of eq. (6) a shape dominated by one input or folded
+ * through itself. Alignment ALIGN_RIGID or ALIGN_SIMILARITY maps every input's positions into
+ * the target's frame first, by the rotation and translation (and uniform scale) that best
+ * map all the hierarchy's vertices on input k onto the same vertices on the target, in the
+ * least-squares sense (Umeyama 1991). The transforms depend on the hierarchy only, not on
+ * the level, so that switching levels does not move the shape; field data Alignment holds
+ * them (16 components, row-major 4 x 4, one tuple per input; the identity for the target).
  *
  * Nothing is recomputed to change the level or target: the positions are the fit's.
  * A level beyond the hierarchy's complete level, or a target that is not one of its
@@ -33,7 +42,7 @@
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshExtractLevel : public vtkPolyDataAlgorithm
 {
 public:
-  /// Level 0, Target 0.
+  /// Level 0, Target 0, Alignment ALIGN_NONE.
   static vtkMIMeshExtractLevel* New();
   vtkTypeMacro(vtkMIMeshExtractLevel, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -50,6 +59,22 @@ public:
   vtkGetMacro(Target, int);
   ///@}
 
+  enum AlignmentType
+  {
+    ALIGN_NONE = 0,      ///< every input where it is (eq. (6) on the inputs as given)
+    ALIGN_RIGID = 1,     ///< rotation and translation onto the target
+    ALIGN_SIMILARITY = 2 ///< rotation, translation and uniform scale onto the target
+  };
+
+  ///@{
+  /// How the inputs' positions are mapped into the target's frame. Default ALIGN_NONE.
+  vtkSetClampMacro(Alignment, int, ALIGN_NONE, ALIGN_SIMILARITY);
+  vtkGetMacro(Alignment, int);
+  void SetAlignmentToNone() { this->SetAlignment(ALIGN_NONE); }
+  void SetAlignmentToRigid() { this->SetAlignment(ALIGN_RIGID); }
+  void SetAlignmentToSimilarity() { this->SetAlignment(ALIGN_SIMILARITY); }
+  ///@}
+
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -62,6 +87,7 @@ protected:
 
   int Level;
   int Target;
+  int Alignment;
   std::string LastError;
 
 private:

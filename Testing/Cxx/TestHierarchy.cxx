@@ -332,7 +332,7 @@ TEST(Hierarchy, QuadTreesSharedVerticesAndLeavesAtDifferentLevels)
   EXPECT_EQ(deep->GetNumberOfFaces(), h->GetNumberOfFaces());
 }
 
-TEST(Hierarchy, QuadrupedsFitIsAClosedManifoldOrientedLikeTheInputsAtEveryLevel)
+TEST(Hierarchy, QuadrupedsFitIsAClosedOrientedManifoldAtEveryLevelAndAlignsOntoATarget)
 {
   constexpr int n = 4;
   Fitted f = Fit(QuadrupedBaseFile(), n);
@@ -395,6 +395,89 @@ TEST(Hierarchy, QuadrupedsFitIsAClosedManifoldOrientedLikeTheInputsAtEveryLevel)
   EXPECT_EQ(h->GetNumberOfFaces(), nodes);
   EXPECT_EQ(h->GetNumberOfVertices(), V0 + E0 * 15 + F0 * 15 * 14 / 2); // level 4: 9730
   EXPECT_EQ(h->GetNumberOfVertices(), 9730);
+
+  // Aligned onto the cow: the bull faces the other way (its rotation is about 180 degrees
+  // about y), the triceratops is 17 times larger; the same transforms at every level.
+  auto transform = [](vtkPolyData* m, int k)
+  {
+    auto* a = vtkDoubleArray::SafeDownCast(m->GetFieldData()->GetArray(Names::Alignment()));
+    EXPECT_NE(a, nullptr);
+    std::array<double, 16> t{};
+    if (a)
+    {
+      a->GetTypedTuple(k, t.data());
+    }
+    return t;
+  };
+  extract->SetTarget(0);
+  extract->SetLevel(2);
+  extract->SetAlignmentToSimilarity();
+  extract->Update();
+  ASSERT_EQ(extract->GetLastError(), "");
+  vtkNew<vtkPolyData> level2;
+  level2->ShallowCopy(extract->GetOutput());
+  extract->SetLevel(n);
+  extract->Update();
+  vtkPolyData* m = extract->GetOutput();
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(transform(m, k), transform(level2, k)) << Inputs[k];
+  }
+  const std::array<double, 16> identity = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  EXPECT_EQ(transform(m, 0), identity);
+  const auto bull = transform(m, 1), triceratops = transform(m, 2);
+  EXPECT_LT(bull[0], -0.8);
+  EXPECT_GT(bull[5], 0.8);
+  EXPECT_LT(bull[10], -0.8);
+  auto scale = [](const std::array<double, 16>& t)
+  {
+    return std::cbrt(t[0] * (t[5] * t[10] - t[6] * t[9]) - t[1] * (t[4] * t[10] - t[6] * t[8]) +
+                     t[2] * (t[4] * t[9] - t[5] * t[8]));
+  };
+  const double diagonalRatio = Diagonal(f.Pipeline->GetInputReader(0)->GetOutput()) /
+                               Diagonal(f.Pipeline->GetInputReader(2)->GetOutput());
+  EXPECT_NEAR(scale(triceratops) / diagonalRatio, 1.0, 0.2);
+  std::cout << "similarity onto the cow: bull scale " << scale(bull) << ", triceratops scale "
+            << scale(triceratops) << " (diagonal ratio " << diagonalRatio << ")\n";
+  // Position(k) is the transform applied to the fit's positions; the cow's are its own.
+  auto* hv = vtkIdTypeArray::SafeDownCast(m->GetPointData()->GetArray(Names::HierarchyVertex()));
+  double rmsAligned = 0.0, rmsRaw = 0.0;
+  for (vtkIdType v = 0; v < m->GetNumberOfPoints(); ++v)
+  {
+    double raw[3], aligned[3], cow[3];
+    h->GetPosition(1, hv->GetValue(v), raw);
+    m->GetPointData()->GetArray(Names::Position(1).c_str())->GetTuple(v, aligned);
+    m->GetPoint(v, cow);
+    for (int i = 0; i < 3; ++i)
+    {
+      const double expected = bull[4 * i] * raw[0] + bull[4 * i + 1] * raw[1] +
+                              bull[4 * i + 2] * raw[2] + bull[4 * i + 3];
+      EXPECT_NEAR(aligned[i], expected, 1e-12);
+    }
+    h->GetPosition(0, hv->GetValue(v), raw);
+    EXPECT_EQ(cow[0], raw[0]);
+    rmsAligned += vtkMath::Distance2BetweenPoints(aligned, cow);
+    h->GetPosition(1, hv->GetValue(v), raw);
+    rmsRaw += vtkMath::Distance2BetweenPoints(raw, cow);
+  }
+  EXPECT_LT(rmsAligned, 0.25 * rmsRaw) << "the bull aligned is much nearer the cow";
+  // Rigid: a rotation, no scale.
+  extract->SetAlignmentToRigid();
+  extract->Update();
+  EXPECT_NEAR(scale(transform(extract->GetOutput(), 2)), 1.0, 1e-9);
+
+  // For looking at: the centroid morph, aligned.
+  extract->SetAlignmentToSimilarity();
+  vtkNew<vtkMIMeshBlend> blend;
+  blend->SetInputConnection(extract->GetOutputPort());
+  const double third[3] = { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 };
+  blend->SetWeights(3, third);
+  vtkNew<vtkMIMeshPolyDataWriter> writer;
+  writer->SetInputConnection(blend->GetOutputPort());
+  const std::string file = ScratchDirectory() + "/level4_centroid_aligned.vtp";
+  writer->SetFileName(file.c_str());
+  EXPECT_EQ(writer->Write(), 1) << writer->GetLastError();
+  std::cout << "wrote " << file << "\n";
 }
 
 TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
