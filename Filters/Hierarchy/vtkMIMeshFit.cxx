@@ -26,6 +26,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 vtkStandardNewMacro(vtkMIMeshFit);
 
@@ -70,42 +71,72 @@ struct PatchLocator
     return std::min(this->Grid - 1, std::max(0, static_cast<int>(std::floor(x * this->Grid))));
   }
 
+  // Bins every triangle into the cells it overlaps, row by row: in each row of cells, the
+  // x-extent of the triangle clipped to the row's slab. Not merely the cells of its bounding
+  // box: a distorted patch has long slivers whose boxes cover much of the domain. Slabs and
+  // extents are grown by a rounding margin, so that a point on a triangle's edge finds it.
   void Build()
   {
+    constexpr double margin = 1e-12;
     const vtkIdType n = static_cast<vtkIdType>(this->Triangles.size());
     this->Grid = std::max(1, static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))));
     const int g = this->Grid;
-    std::vector<std::array<int, 4>> range(n);
-    this->CellStart.assign(static_cast<size_t>(g) * g + 1, 0);
+    std::vector<std::pair<vtkIdType, vtkIdType>> entries; // (cell, triangle)
+    entries.reserve(4 * n);
     for (vtkIdType t = 0; t < n; ++t)
     {
       const auto& p = this->Uv[t];
-      range[t] = { this->Cell(std::min({ p[0], p[2], p[4] })),
-        this->Cell(std::max({ p[0], p[2], p[4] })), this->Cell(std::min({ p[1], p[3], p[5] })),
-        this->Cell(std::max({ p[1], p[3], p[5] })) };
-      for (int y = range[t][2]; y <= range[t][3]; ++y)
+      const int y0 = this->Cell(std::min({ p[1], p[3], p[5] }) - margin);
+      const int y1 = this->Cell(std::max({ p[1], p[3], p[5] }) + margin);
+      for (int y = y0; y <= y1; ++y)
       {
-        for (int x = range[t][0]; x <= range[t][1]; ++x)
+        const double slab[2] = { static_cast<double>(y) / g - margin,
+          static_cast<double>(y + 1) / g + margin };
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (int i = 0; i < 3; ++i)
         {
-          ++this->CellStart[static_cast<size_t>(y) * g + x + 1];
+          const double xi = p[2 * i], yi = p[2 * i + 1];
+          if (yi >= slab[0] && yi <= slab[1])
+          {
+            lo = std::min(lo, xi);
+            hi = std::max(hi, xi);
+          }
+          const int j = (i + 1) % 3;
+          const double xj = p[2 * j], yj = p[2 * j + 1];
+          for (double line : slab)
+          {
+            if ((yi - line) * (yj - line) < 0.0)
+            {
+              const double x = xi + (line - yi) * (xj - xi) / (yj - yi);
+              lo = std::min(lo, x);
+              hi = std::max(hi, x);
+            }
+          }
+        }
+        if (lo > hi)
+        {
+          continue;
+        }
+        for (int x = this->Cell(lo - margin); x <= this->Cell(hi + margin); ++x)
+        {
+          entries.emplace_back(static_cast<vtkIdType>(y) * g + x, t);
         }
       }
+    }
+    this->CellStart.assign(static_cast<size_t>(g) * g + 1, 0);
+    for (const auto& [cell, t] : entries)
+    {
+      ++this->CellStart[cell + 1];
     }
     for (size_t c = 1; c < this->CellStart.size(); ++c)
     {
       this->CellStart[c] += this->CellStart[c - 1];
     }
-    this->CellTriangles.resize(this->CellStart.back());
+    this->CellTriangles.resize(entries.size());
     std::vector<vtkIdType> fill(this->CellStart.begin(), this->CellStart.end() - 1);
-    for (vtkIdType t = 0; t < n; ++t)
+    for (const auto& [cell, t] : entries)
     {
-      for (int y = range[t][2]; y <= range[t][3]; ++y)
-      {
-        for (int x = range[t][0]; x <= range[t][1]; ++x)
-        {
-          this->CellTriangles[fill[static_cast<size_t>(y) * g + x]++] = t;
-        }
-      }
+      this->CellTriangles[fill[cell]++] = t;
     }
   }
 
@@ -563,6 +594,13 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     return refuse(output->GetLastError());
   }
   const vtkMIMeshBaseTopology& base = *output->GetBaseTopology();
+  {
+    // V = V0 + E0 (2^n - 1) + F0 (2^n - 1)(2^n - 2) / 2 at level n; F0 (4^(n+1) - 1) / 3 faces.
+    const vtkIdType s = vtkIdType(1) << this->Level;
+    output->Reserve(base.GetNumberOfVertices() + base.GetNumberOfEdges() * (s - 1) +
+                      base.GetNumberOfFaces() * (s - 1) * (s - 2) / 2,
+      base.GetNumberOfFaces() * (4 * s * s - 1) / 3);
+  }
 
   // 2. Location structures.
   const auto start = std::chrono::steady_clock::now();

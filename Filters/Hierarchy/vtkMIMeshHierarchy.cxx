@@ -316,6 +316,34 @@ vtkIdType vtkMIMeshHierarchy::Subdivide(vtkIdType face)
   return first;
 }
 
+void vtkMIMeshHierarchy::Reserve(vtkIdType numberOfVertices, vtkIdType numberOfFaces)
+{
+  Storage& s = *this->Data;
+  const auto v = static_cast<size_t>(std::max<vtkIdType>(0, numberOfVertices));
+  const auto f = static_cast<size_t>(std::max<vtkIdType>(0, numberOfFaces));
+  s.FaceVertices.reserve(f);
+  s.FaceParent.reserve(f);
+  s.FaceFirstChild.reserve(f);
+  s.FaceBase.reserve(f);
+  s.FaceLevel.reserve(f);
+  s.FaceChildren.reserve(f);
+  s.VertexFace.reserve(v);
+  s.VertexUV.reserve(v);
+  s.VertexParents.reserve(v);
+  s.VertexLevel.reserve(v);
+  s.VertexKind.reserve(v);
+  s.VertexElement.reserve(v);
+  s.Midpoints.reserve(v);
+  for (auto& positions : s.Positions)
+  {
+    // Resize keeps the tuples there are (and the count) when it grows the array.
+    if (numberOfVertices > positions->GetNumberOfTuples())
+    {
+      positions->Resize(numberOfVertices);
+    }
+  }
+}
+
 int vtkMIMeshHierarchy::GetNumberOfInputs() const
 {
   return this->Data->NumberOfInputs;

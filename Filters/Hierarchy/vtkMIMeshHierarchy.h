@@ -95,6 +95,9 @@ public:
    * or -1 when `face` does not exist or is not a leaf.
    */
   vtkIdType Subdivide(vtkIdType face);
+  /// Makes room for this many vertices and faces in all (a builder that knows them saves the
+  /// copies of growing).
+  void Reserve(vtkIdType numberOfVertices, vtkIdType numberOfFaces);
   std::string GetLastError() const { return this->LastError; }
   ///@}
 
