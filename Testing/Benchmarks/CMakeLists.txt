@@ -1,5 +1,6 @@
 # Benchmarks print their numbers (medians, with a peer measured in the same run); they are
-# built with the project but not run by ctest: `build/bin/mimesh_benchmark_partition`.
+# built with the project but not run by ctest: `build/bin/mimesh_benchmark_partition`,
+# `build/bin/mimesh_benchmark_fit`.
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::IOCore MIMesh::FiltersCore
   VTK::FiltersModeling VTK::CommonCore CGAL::CGAL Eigen3::Eigen mimesh_warnings)
@@ -7,3 +8,8 @@ target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::IOCore MIMesh::
 target_compile_definitions(mimesh_benchmark_partition PRIVATE CGAL_EIGEN3_ENABLED)
 target_compile_options(mimesh_benchmark_partition PRIVATE -frounding-math)
 target_compile_definitions(mimesh_benchmark_partition PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+
+add_executable(mimesh_benchmark_fit BenchmarkFit.cxx)
+target_link_libraries(mimesh_benchmark_fit PRIVATE MIMesh::FiltersHierarchy MIMesh::IOCore
+  MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
+target_compile_definitions(mimesh_benchmark_fit PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
