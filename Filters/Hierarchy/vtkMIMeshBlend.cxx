@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -104,12 +105,7 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->LastError.clear();
   auto refuse = [this, output](const std::string& message)
-  {
-    this->LastError = message;
-    vtkErrorMacro(<< message);
-    output->Initialize();
-    return 0;
-  };
+  { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
   if (!input)
   {
     return refuse("no input");

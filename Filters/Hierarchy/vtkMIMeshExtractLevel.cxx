@@ -10,6 +10,7 @@
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -55,12 +56,7 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->LastError.clear();
   auto refuse = [this, output](const std::string& message)
-  {
-    this->LastError = message;
-    vtkErrorMacro(<< message);
-    output->Initialize();
-    return 0;
-  };
+  { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
   if (!input || input->GetNumberOfFaces() == 0)
   {
     return refuse("the input has no MIMesh (an empty hierarchy: did the fit fail?)");

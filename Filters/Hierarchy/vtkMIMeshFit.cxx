@@ -13,6 +13,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -542,12 +543,9 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->LevelTimes.assign(this->Level + 1, 0.0);
   auto refuse = [this, output](const std::string& message)
   {
-    this->LastError = message;
     this->LocateFallbacks = 0;
     this->LevelTimes.assign(this->Level + 1, 0.0);
-    vtkErrorMacro(<< message);
-    output->Initialize();
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message);
   };
   auto abort = [this, output]()
   {

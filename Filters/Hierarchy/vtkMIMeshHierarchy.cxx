@@ -321,18 +321,11 @@ void vtkMIMeshHierarchy::Reserve(vtkIdType numberOfVertices, vtkIdType numberOfF
   Storage& s = *this->Data;
   const auto v = static_cast<size_t>(std::max<vtkIdType>(0, numberOfVertices));
   const auto f = static_cast<size_t>(std::max<vtkIdType>(0, numberOfFaces));
-  s.FaceVertices.reserve(f);
-  s.FaceParent.reserve(f);
-  s.FaceFirstChild.reserve(f);
-  s.FaceBase.reserve(f);
-  s.FaceLevel.reserve(f);
-  s.FaceChildren.reserve(f);
-  s.VertexFace.reserve(v);
-  s.VertexUV.reserve(v);
-  s.VertexParents.reserve(v);
-  s.VertexLevel.reserve(v);
-  s.VertexKind.reserve(v);
-  s.VertexElement.reserve(v);
+  auto reserve = [](size_t n, auto&... vectors) { (vectors.reserve(n), ...); };
+  reserve(
+    f, s.FaceVertices, s.FaceParent, s.FaceFirstChild, s.FaceBase, s.FaceLevel, s.FaceChildren);
+  reserve(
+    v, s.VertexFace, s.VertexUV, s.VertexParents, s.VertexLevel, s.VertexKind, s.VertexElement);
   s.Midpoints.reserve(v);
   for (auto& positions : s.Positions)
   {
