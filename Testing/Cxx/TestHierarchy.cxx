@@ -38,6 +38,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -122,12 +123,41 @@ Fitted Fit(const std::string& baseFile, int level)
   return f;
 }
 
+// fit -> extract (at the fit's level) -> blend, not executed yet beyond the fit.
+struct Morph
+{
+  Fitted Fit;
+  vtkSmartPointer<vtkMIMeshExtractLevel> Extract;
+  vtkSmartPointer<vtkMIMeshBlend> Blend;
+};
+
+Morph MorphChain(const std::string& baseFile, int level)
+{
+  Morph m{ Fit(baseFile, level), vtkSmartPointer<vtkMIMeshExtractLevel>::New(),
+    vtkSmartPointer<vtkMIMeshBlend>::New() };
+  m.Extract->SetInputConnection(m.Fit.Fit->GetOutputPort());
+  m.Extract->SetLevel(level);
+  m.Blend->SetInputConnection(m.Extract->GetOutputPort());
+  return m;
+}
+
 double Diagonal(vtkPolyData* mesh)
 {
   double b[6];
   mesh->GetBounds(b);
   return std::sqrt(
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+// The squared distance from p to the cells of `locator`'s data set.
+double Distance2(vtkStaticCellLocator* locator, const double p[3])
+{
+  static thread_local vtkNew<vtkGenericCell> cell;
+  double closest[3], d2;
+  vtkIdType c;
+  int sub;
+  locator->FindClosestPoint(p, closest, cell, c, sub, d2);
+  return d2;
 }
 
 std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
@@ -489,7 +519,6 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
   const std::string dir = ScratchDirectory();
   vtkNew<vtkMIMeshExtractLevel> extract;
   extract->SetInputConnection(f.Fit->GetOutputPort());
-  vtkNew<vtkGenericCell> cell;
   for (int k = 0; k < 3; ++k)
   {
     vtkPolyData* surface = f.Pipeline->GetInputReader(k)->GetOutput();
@@ -506,12 +535,9 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
     double worst = 0.0;
     for (vtkIdType v = 0; v < m->GetNumberOfPoints(); ++v)
     {
-      double p[3], closest[3], d2;
-      vtkIdType c;
-      int sub;
+      double p[3];
       m->GetPoint(v, p);
-      onSurface->FindClosestPoint(p, closest, cell, c, sub, d2);
-      worst = std::max(worst, std::sqrt(d2) / diagonal);
+      worst = std::max(worst, std::sqrt(Distance2(onSurface, p)) / diagonal);
     }
     EXPECT_LT(worst, 1e-6) << Inputs[k];
     std::cout << Inputs[k] << ": farthest vertex of M^" << n << " from the input: " << worst
@@ -644,12 +670,9 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
         onCurve->SetDataSet(curveOf[e]);
         onCurve->BuildLocator();
       }
-      double p[3], closest[3], d2;
-      vtkIdType c;
-      int sub;
+      double p[3];
       m->GetPoint(v, p);
-      onCurve->FindClosestPoint(p, closest, cell, c, sub, d2);
-      worstOnCurve = std::max(worstOnCurve, std::sqrt(d2) / diagonal);
+      worstOnCurve = std::max(worstOnCurve, std::sqrt(Distance2(onCurve, p)) / diagonal);
     }
     EXPECT_EQ(static_cast<vtkIdType>(perEdge.size()), base->GetNumberOfEdges());
     for (const auto& [e, count] : perEdge)
@@ -671,12 +694,9 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
       double sum = 0.0;
       for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
       {
-        double p[3], closest[3], d2;
-        vtkIdType c;
-        int sub;
+        double p[3];
         surface->GetPoint(v, p);
-        onLevel->FindClosestPoint(p, closest, cell, c, sub, d2);
-        sum += d2;
+        sum += Distance2(onLevel, p);
       }
       const double rms = 100.0 * std::sqrt(sum / surface->GetNumberOfPoints()) / diagonal;
       std::cout << " L" << L << " " << rms;
@@ -755,12 +775,10 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
 
 TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
 {
-  Fitted f = Fit(CowThreeTimesBaseFile(), 2);
-  vtkNew<vtkMIMeshExtractLevel> extract;
-  extract->SetInputConnection(f.Fit->GetOutputPort());
-  extract->SetLevel(2);
-  vtkNew<vtkMIMeshBlend> blend;
-  blend->SetInputConnection(extract->GetOutputPort());
+  Morph chain = MorphChain(CowThreeTimesBaseFile(), 2);
+  Fitted& f = chain.Fit;
+  vtkMIMeshExtractLevel* extract = chain.Extract;
+  vtkMIMeshBlend* blend = chain.Blend;
   ExecutionCounter parameterize(f.Pipeline->GetParameterization(0)), fit(f.Fit), ex(extract),
     bl(blend);
   auto counts = [&]() {
@@ -799,20 +817,48 @@ TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
   blend->Update();
   EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 3, 6 }));
   EXPECT_EQ(blend->GetOutput()->GetNumberOfPolys(), 76 * 4);
+  // The fit reports its progress: after the locators, then after each level.
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&progress);
+  onProgress->SetCallback([](vtkObject*, unsigned long, void* list, void* amount)
+    { static_cast<std::vector<double>*>(list)->push_back(*static_cast<double*>(amount)); });
+  f.Fit->AddObserver(vtkCommand::ProgressEvent, onProgress);
   f.Fit->SetLevel(3);
   blend->Update();
   EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 1, 4, 7 }));
   EXPECT_EQ(f.Fit->GetOutput()->GetCompleteLevel(), 3);
+  ASSERT_GE(progress.size(), 4u);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_EQ(progress.back(), 1.0);
+}
+
+TEST(Hierarchy, AnAbortedFitLeavesAnEmptyMIMeshWithoutAnError)
+{
+  Fitted f = Fit(CowThreeTimesBaseFile(), 1);
+  vtkNew<vtkCallbackCommand> abortAfterTheLocators;
+  abortAfterTheLocators->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void* amount)
+    {
+      if (*static_cast<double*>(amount) > 0.0)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
+  f.Fit->AddObserver(vtkCommand::ProgressEvent, abortAfterTheLocators);
+  f.Fit->SetLevel(3);
+  MessageCollector messages(f.Fit);
+  EXPECT_EQ(f.Fit->GetExecutive()->Update(), 1);
+  EXPECT_TRUE(messages.Errors.empty());
+  EXPECT_EQ(f.Fit->GetOutput()->GetNumberOfFaces(), 0);
+  EXPECT_EQ(f.Fit->GetLastError(), "");
 }
 
 TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
 {
-  Fitted f = Fit(CowThreeTimesBaseFile(), 1);
-  vtkNew<vtkMIMeshExtractLevel> extract;
-  extract->SetInputConnection(f.Fit->GetOutputPort());
-  extract->SetLevel(1);
-  vtkNew<vtkMIMeshBlend> blend;
-  blend->SetInputConnection(extract->GetOutputPort());
+  Morph chain = MorphChain(CowThreeTimesBaseFile(), 1);
+  Fitted& f = chain.Fit;
+  vtkMIMeshBlend* blend = chain.Blend;
   auto run = [&](std::vector<double> w) -> std::vector<std::string>
   {
     blend->SetWeights(static_cast<int>(w.size()), w.data());

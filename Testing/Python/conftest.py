@@ -35,3 +35,16 @@ def scratch(request):
             p.unlink() if p.is_file() else p.rmdir()
     d.mkdir(parents=True, exist_ok=True)
     return d
+
+
+@pytest.fixture
+def hand_pair_base(mesh_dir, scratch):
+    """A tetrahedron base mesh over the hand and its synthetic bent copy (K = 2)."""
+    base = scratch / "pair.json"
+    base.write_text(
+        '{"format": "mimesh-base", "version": 1,\n'
+        f' "inputs": ["{mesh_dir / "hand.off"}", "{mesh_dir / "hand_bent.off"}"],\n'
+        ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
+        ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
+    )
+    return base

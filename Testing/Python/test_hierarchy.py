@@ -14,23 +14,16 @@ from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkIdList
 
 
-def hand_pair(mesh_dir, scratch):
-    """A tetrahedron base mesh over the hand and its synthetic bent copy (K = 2)."""
-    base = scratch / "pair.json"
-    base.write_text(
-        '{"format": "mimesh-base", "version": 1,\n'
-        f' "inputs": ["{mesh_dir / "hand.off"}", "{mesh_dir / "hand_bent.off"}"],\n'
-        ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
-        ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
-    )
+def hand_pair(base):
+    """The partition pipeline over the hand pair (conftest.hand_pair_base)."""
     pipeline = vtkMIMeshPartitionPipeline()
     pipeline.SetBaseFileName(str(base))
     assert pipeline.Update(), pipeline.GetLastError()
     return pipeline
 
 
-def test_fit_extract_blend(mesh_dir, scratch):
-    pipeline = hand_pair(mesh_dir, scratch)
+def test_fit_extract_blend(hand_pair_base):
+    pipeline = hand_pair(hand_pair_base)
     fit = vtkMIMeshFit()
     fit.SetBaseConnection(pipeline.GetBaseReader().GetOutputPort())
     for k in range(pipeline.GetNumberOfInputs()):
@@ -72,8 +65,8 @@ def test_fit_extract_blend(mesh_dir, scratch):
     assert out.GetPointData().GetNormals().GetNumberOfTuples() == out.GetNumberOfPoints()
 
 
-def test_refusals_reach_python_observers(mesh_dir, scratch):
-    pipeline = hand_pair(mesh_dir, scratch)
+def test_refusals_reach_python_observers(hand_pair_base):
+    pipeline = hand_pair(hand_pair_base)
     fit = vtkMIMeshFit()
     fit.SetBaseConnection(pipeline.GetBaseReader().GetOutputPort())
     for k in range(2):

@@ -132,20 +132,13 @@ def test_importing_vtk_rendering_first_gives_a_clear_error(mesh_dir, scratch):
     assert not png.exists()
 
 
-def test_partition_and_parameterize_from_python(mesh_dir, scratch):
+def test_partition_and_parameterize_from_python(hand_pair_base):
     """The same wiring as the command line: base reader, reader, partition, parameterize."""
     from mimesh import vtkMIMeshPartitionPipeline
     from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: F401
 
-    base = scratch / "pair.json"
-    base.write_text(
-        '{"format": "mimesh-base", "version": 1,\n'
-        f' "inputs": ["{mesh_dir / "hand.off"}", "{mesh_dir / "hand_bent.off"}"],\n'
-        ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
-        ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
-    )
     pipeline = vtkMIMeshPartitionPipeline()
-    pipeline.SetBaseFileName(str(base))
+    pipeline.SetBaseFileName(str(hand_pair_base))
     ok = pipeline.UpdateInput(0)
     assert ok, pipeline.GetLastError()
     partition = pipeline.GetPartition(0)
