@@ -123,7 +123,7 @@ int main(int argc, char* argv[])
   {
     blend->SetComputeNormals(normals);
     std::vector<double> times;
-    for (int r = 0; r < 200; ++r)
+    for (int r = 0; r < 2000; ++r)
     {
       // Two weight sets in turn, both unlike the last: every Update executes the blend.
       const double d = r % 2 == 0 ? 1e-12 : -1e-12;
