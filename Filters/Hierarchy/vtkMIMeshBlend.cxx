@@ -116,16 +116,17 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
   std::vector<const double*> positions;
   for (int k = 0;; ++k)
   {
-    auto* a = vtkDoubleArray::SafeDownCast(
-      input->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::Position(k).c_str()));
-    if (!a)
+    vtkAbstractArray* found =
+      input->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::Position(k).c_str());
+    if (!found)
     {
       break;
     }
-    if (a->GetNumberOfComponents() != 3 || a->GetNumberOfTuples() != n)
+    auto* a = vtkDoubleArray::SafeDownCast(found);
+    if (!a || a->GetNumberOfComponents() != 3 || a->GetNumberOfTuples() != n)
     {
-      return refuse(
-        "the array " + vtkMIMeshArrayNames::Position(k) + " is not one 3D position per point");
+      return refuse("the array " + vtkMIMeshArrayNames::Position(k) +
+                    " is not one 3D position per point in a vtkDoubleArray");
     }
     positions.push_back(a->GetPointer(0));
   }

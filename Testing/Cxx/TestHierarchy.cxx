@@ -24,6 +24,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -896,6 +897,20 @@ TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
   EXPECT_EQ(run({ 1.5, -0.25, 0.25 }),
     Errors{ "the weights sum to 1.5, not 1 (eq. (6) needs a sum of 1 within 1e-9)" });
   EXPECT_EQ(run({ 1.0, 0.0 }), Errors{ "3 weights are needed (one per input), 2 were given" });
+
+  // A position array that is not doubles (a filter on the way converted it).
+  vtkNew<vtkPolyData> converted;
+  converted->DeepCopy(chain.Extract->GetOutput());
+  vtkNew<vtkFloatArray> single;
+  single->DeepCopy(converted->GetPointData()->GetArray(Names::Position(1).c_str()));
+  converted->GetPointData()->AddArray(single); // replaces the array of the same name
+  vtkNew<vtkMIMeshBlend> onFloats;
+  onFloats->SetInputData(converted);
+  onFloats->SetWeights(3, std::vector<double>{ 0.2, 0.3, 0.5 }.data());
+  MessageCollector floatMessages(onFloats);
+  EXPECT_EQ(onFloats->GetExecutive()->Update(), 0);
+  EXPECT_EQ(floatMessages.Errors,
+    Errors{ "the array mimesh.Position1 is not one 3D position per point in a vtkDoubleArray" });
 
   // An input without position arrays.
   vtkNew<vtkMIMeshBlend> other;
