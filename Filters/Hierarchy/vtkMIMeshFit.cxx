@@ -66,6 +66,7 @@ struct PatchLocator
   int Grid = 1;
   std::vector<vtkIdType> CellStart;
   std::vector<vtkIdType> CellTriangles;
+  bool Usable = false; // some triangle is not flat, so that Locate always finds one
 
   int Cell(double x) const
   {
@@ -139,6 +140,12 @@ struct PatchLocator
     {
       this->CellTriangles[fill[cell]++] = t;
     }
+    double b[3];
+    this->Usable = false;
+    for (vtkIdType t = 0; t < n && !this->Usable; ++t)
+    {
+      this->Usable = this->Barycentric(t, 0.0, 0.0, b);
+    }
   }
 
   // Barycentric coordinates of (u, v) in triangle t; false when it is flat.
@@ -160,7 +167,8 @@ struct PatchLocator
 
   // The triangle that holds (u, v) and the barycentric coordinates there (eq. (2)); when no
   // triangle holds it, the nearest one of the 3 x 3 cells around (every triangle if those
-  // are empty) with clamped coordinates, and `fallback` set.
+  // are empty) with clamped coordinates, and `fallback` set. Needs a triangle that is not
+  // flat (Usable).
   vtkIdType Locate(double u, double v, double b[3], bool& fallback) const
   {
     constexpr double inside = -1e-12;
@@ -326,14 +334,18 @@ std::string GatherInput(
       return input + ": point " + Id(i) + " has BaseFace " + Id(face) + ", CornerId " + Id(corner) +
              ", CurveId " + Id(curve) + ", out of the base mesh's range";
     }
+    double uv[2];
+    coordinates->GetTypedTuple(i, uv);
+    if (face >= 0 && !(std::isfinite(uv[0]) && std::isfinite(uv[1])))
+    {
+      return input + ": point " + Id(i) + " has a parameter that is not a finite number";
+    }
     if (corner >= 0 && in.Corner[corner] < 0)
     {
       in.Corner[corner] = i;
     }
     else if (corner < 0 && curve >= 0)
     {
-      double uv[2];
-      coordinates->GetTypedTuple(i, uv);
       const double t = face < 0 ? std::numeric_limits<double>::quiet_NaN()
                                 : CornerWeight(base, face, uv, base.Edge(curve).second);
       if (!std::isfinite(t))
@@ -620,6 +632,18 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
         inputs[i / numFaces].Patches[i % numFaces].Build();
       }
     });
+  for (int k = 0; k < K; ++k)
+  {
+    for (vtkIdType f = 0; f < numFaces; ++f)
+    {
+      if (!inputs[k].Patches[f].Usable)
+      {
+        return refuse("input " + std::to_string(k) + ": every parameter triangle of patch " +
+                      Id(f) +
+                      " is flat (a degenerate parameterization has no inverse for eq. (2))");
+      }
+    }
+  }
   this->LocatorTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   this->UpdateProgress(0.1);

@@ -996,4 +996,93 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
             "mimesh.BaseCoordinates, mimesh.CornerId, mimesh.CurveId and the cell array "
             "mimesh.PatchId (as vtkMIMeshParameterize writes them)" });
   EXPECT_EQ(run({}), Errors{ "no parameterized input on port 1" });
+
+  // Broken parameterizations: a parameter that is not a number, a curve point off its edge,
+  // a patch of flat triangles only (each one made (c0, c0, c1) of its base face's corners).
+  auto broken = [&](int k, auto&& edit)
+  {
+    vtkNew<vtkPolyData> copy;
+    copy->DeepCopy(pipeline->GetParameterization(k)->GetOutput());
+    edit(copy.Get());
+    vtkNew<vtkMIMeshFit> fit;
+    fit->SetBaseConnection(pipeline->GetBaseReader()->GetOutputPort());
+    for (int j = 0; j < 3; ++j)
+    {
+      if (j == k)
+      {
+        fit->AddInputData(1, copy);
+      }
+      else
+      {
+        fit->AddParameterizationConnection(pipeline->GetOutputPort(j));
+      }
+    }
+    MessageCollector messages(fit);
+    EXPECT_EQ(fit->GetExecutive()->Update(), 0);
+    EXPECT_EQ(fit->GetOutput()->GetNumberOfFaces(), 0);
+    return messages.Errors;
+  };
+  auto* faceOf = vtkIdTypeArray::SafeDownCast(
+    pipeline->GetParameterization(2)->GetOutput()->GetPointData()->GetArray(Names::BaseFace()));
+  vtkIdType inner = -1; // a point inside patch 5, not on its boundary
+  auto* corner = vtkIdTypeArray::SafeDownCast(
+    pipeline->GetParameterization(2)->GetOutput()->GetPointData()->GetArray(Names::CornerId()));
+  auto* curve = vtkIdTypeArray::SafeDownCast(
+    pipeline->GetParameterization(2)->GetOutput()->GetPointData()->GetArray(Names::CurveId()));
+  for (vtkIdType i = 0; i < faceOf->GetNumberOfValues() && inner < 0; ++i)
+  {
+    inner = faceOf->GetValue(i) == 5 && corner->GetValue(i) < 0 && curve->GetValue(i) < 0 ? i : -1;
+  }
+  ASSERT_GE(inner, 0);
+  EXPECT_EQ(
+    broken(2, [inner](vtkPolyData* m)
+      { m->GetPointData()->GetArray(Names::BaseCoordinates())->SetComponent(inner, 1, NAN); }),
+    Errors{
+      "input 2: point " + std::to_string(inner) + " has a parameter that is not a finite number" });
+  // A curve point moved off its base edge (here, with every parameter of patch 5 onto u = v).
+  EXPECT_EQ(broken(1,
+              [](vtkPolyData* m)
+              {
+                auto* uv = m->GetPointData()->GetArray(Names::BaseCoordinates());
+                auto* face = m->GetPointData()->GetArray(Names::BaseFace());
+                for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
+                {
+                  if (face->GetComponent(i, 0) == 5)
+                  {
+                    uv->SetComponent(i, 1, uv->GetComponent(i, 0));
+                  }
+                }
+              }),
+    Errors{ "input 1: point 289 of a triangle of patch 37 has its parameter in base face 5, not "
+            "on that patch's base face" });
+  vtkNew<vtkIdList> face5;
+  pipeline->GetBaseReader()->GetOutput()->GetCellPoints(5, face5);
+  const vtkIdType c0 = face5->GetId(0), c1 = face5->GetId(1);
+  EXPECT_EQ(broken(0,
+              [c0, c1](vtkPolyData* m)
+              {
+                auto* patch = m->GetCellData()->GetArray(Names::PatchId());
+                auto* cornerOf = m->GetPointData()->GetArray(Names::CornerId());
+                std::map<double, vtkIdType> pointOf; // base vertex -> its corner point
+                for (vtkIdType i = 0; i < cornerOf->GetNumberOfTuples(); ++i)
+                {
+                  pointOf.emplace(cornerOf->GetComponent(i, 0), i);
+                }
+                vtkNew<vtkCellArray> polys;
+                vtkNew<vtkIdList> ids;
+                for (vtkIdType c = 0; c < m->GetNumberOfCells(); ++c)
+                {
+                  m->GetCellPoints(c, ids);
+                  if (patch->GetComponent(c, 0) == 5)
+                  {
+                    const vtkIdType flat[3] = { pointOf[c0], pointOf[c0], pointOf[c1] };
+                    polys->InsertNextCell(3, flat);
+                    continue;
+                  }
+                  polys->InsertNextCell(ids);
+                }
+                m->SetPolys(polys);
+              }),
+    Errors{ "input 0: every parameter triangle of patch 5 is flat (a degenerate "
+            "parameterization has no inverse for eq. (2))" });
 }
