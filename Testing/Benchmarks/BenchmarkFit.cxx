@@ -1,7 +1,9 @@
 // Benchmark of the uniform subdivision fitting (section 3.3) and of the blend (eq. (6)): the
 // partition and parameterization run once, then the fit to each level 1..n, the best of RUNS
 // executions: the whole fit, the location structures, and the split-and-place time of each
-// level; then the blend of the deepest level (with and without normals). THREADS 0 keeps
+// level; then the blend of the deepest level (with and without normals), and, as the peer,
+// vtkInterpolateDataSetAttributes blending two inputs' positions (made the active vectors,
+// the only way it blends points) against vtkMIMeshBlend on the same two. THREADS 0 keeps
 // vtkSMPTools' default.
 //
 //   build/bin/mimesh_benchmark_fit [BASE.json] [LEVEL] [RUNS] [THREADS]   ("" for the default base)
@@ -14,7 +16,12 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPartitionPipeline.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkInterpolateDataSetAttributes.h"
+#include "vtkMIMeshArrayNames.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
@@ -45,8 +52,8 @@ double Best(const std::vector<double>& v)
 int main(int argc, char* argv[])
 {
   const std::string base = argc > 1 && argv[1][0] != '\0'
-    ? argv[1]
-    : std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json";
+                             ? argv[1]
+                             : std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json";
   const int maxLevel = argc > 2 ? std::atoi(argv[2]) : 5;
   const int runs = std::max(1, argc > 3 ? std::atoi(argv[3]) : 5);
   const int threads = argc > 4 ? std::atoi(argv[4]) : 0;
@@ -100,8 +107,7 @@ int main(int argc, char* argv[])
     vtkMIMeshHierarchy* h = fit->GetOutput();
     std::printf("%5d %9lld %9lld %11.2f %11.2f ", n,
       static_cast<long long>(h->GetNumberOfBaseFaces()) << (2 * n),
-      static_cast<long long>(h->GetNumberOfVertices()), Best(total) * 1e3,
-      Best(locators) * 1e3);
+      static_cast<long long>(h->GetNumberOfVertices()), Best(total) * 1e3, Best(locators) * 1e3);
     for (int l = 1; l <= n; ++l)
     {
       std::printf(" %.2f", Best(levels[l]) * 1e3);
@@ -136,5 +142,44 @@ int main(int argc, char* argv[])
       static_cast<long long>(blend->GetOutput()->GetNumberOfPoints()), K,
       normals ? " with normals" : ", no normals", Best(times) * 1e6);
   }
+
+  // The peer on two inputs: the level's mesh with input k's positions as points and vectors.
+  vtkPolyData* level = extract->GetOutput();
+  vtkNew<vtkInterpolateDataSetAttributes> peer;
+  for (int k = 0; k < 2; ++k)
+  {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->CopyStructure(level);
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkDoubleArray> positions;
+    positions->DeepCopy(level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()));
+    points->SetData(positions);
+    mesh->SetPoints(points);
+    mesh->GetPointData()->SetVectors(positions);
+    peer->AddInputData(mesh);
+  }
+  vtkNew<vtkPolyData> two;
+  two->CopyStructure(level);
+  for (int k = 0; k < 2; ++k)
+  {
+    two->GetPointData()->AddArray(
+      level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()));
+  }
+  vtkNew<vtkMIMeshBlend> blendTwo;
+  blendTwo->SetInputData(two);
+  blendTwo->SetComputeNormals(false);
+  std::vector<double> peerTimes, ours;
+  for (int r = 0; r < 200; ++r)
+  {
+    const double t = r % 2 == 0 ? 0.5 : 0.5 + 1e-12;
+    peer->SetT(t);
+    peerTimes.push_back(Seconds([&] { peer->Update(); }));
+    const double tw[2] = { 1.0 - t, t };
+    blendTwo->SetWeights(2, tw);
+    ours.push_back(Seconds([&] { blendTwo->Update(); }));
+  }
+  std::printf("two inputs, level %d: vtkInterpolateDataSetAttributes %.1f us, vtkMIMeshBlend "
+              "(no normals) %.1f us: %.1fx\n",
+    maxLevel, Best(peerTimes) * 1e6, Best(ours) * 1e6, Best(peerTimes) / Best(ours));
   return 0;
 }

@@ -11,5 +11,5 @@ target_compile_definitions(mimesh_benchmark_partition PRIVATE MIMESH_MESH_DIR="$
 
 add_executable(mimesh_benchmark_fit BenchmarkFit.cxx)
 target_link_libraries(mimesh_benchmark_fit PRIVATE MIMesh::FiltersHierarchy MIMesh::IOCore
-  MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
+  MIMesh::FiltersCore VTK::CommonCore VTK::FiltersGeneral mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_fit PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
