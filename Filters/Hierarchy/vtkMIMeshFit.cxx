@@ -169,7 +169,7 @@ struct PatchLocator
   // triangle holds it, the nearest one of the 3 x 3 cells around (every triangle if those
   // are empty) with clamped coordinates, and `fallback` set. Needs a triangle that is not
   // flat (Usable).
-  vtkIdType Locate(double u, double v, double b[3], bool& fallback) const
+  vtkIdType Locate(double u, double v, double b[3], bool& fallback, vtkIdType& tested) const
   {
     constexpr double inside = -1e-12;
     const int cx = this->Cell(u), cy = this->Cell(v);
@@ -178,6 +178,7 @@ struct PatchLocator
     double trial[3];
     auto consider = [&](vtkIdType t)
     {
+      ++tested;
       if (this->Barycentric(t, u, v, trial))
       {
         const double m = std::min({ trial[0], trial[1], trial[2] });
@@ -267,12 +268,12 @@ struct InputLocator
   }
 
   // eq. (2) in the patch of base face f; true when a fallback was needed.
-  bool PlaceInPatch(vtkIdType f, const double uv[2], double p[3]) const
+  bool PlaceInPatch(vtkIdType f, const double uv[2], double p[3], vtkIdType& tested) const
   {
     const PatchLocator& patch = this->Patches[f];
     double b[3];
     bool fallback = false;
-    const vtkIdType t = patch.Locate(uv[0], uv[1], b, fallback);
+    const vtkIdType t = patch.Locate(uv[0], uv[1], b, fallback, tested);
     const auto& tri = patch.Triangles[t];
     for (int j = 0; j < 3; ++j)
     {
@@ -454,11 +455,13 @@ struct PlaceVertices
   const std::vector<InputLocator>& Inputs;
   std::vector<double*> Positions;
   std::atomic<vtkIdType>& Fallbacks;
+  std::atomic<vtkIdType>& Locates;
+  std::atomic<vtkIdType>& Tested;
 
   void operator()(vtkIdType first, vtkIdType last) const
   {
     const vtkMIMeshBaseTopology& base = *this->Hierarchy->GetBaseTopology();
-    vtkIdType fallbacks = 0;
+    vtkIdType fallbacks = 0, locates = 0, tested = 0;
     for (vtkIdType v = first; v < last; ++v)
     {
       const int kind = this->Hierarchy->GetVertexBaseKind(v);
@@ -483,11 +486,14 @@ struct PlaceVertices
         }
         else
         {
-          fallbacks += in.PlaceInPatch(element, uv, p) ? 1 : 0;
+          fallbacks += in.PlaceInPatch(element, uv, p, tested) ? 1 : 0;
+          ++locates;
         }
       }
     }
     this->Fallbacks += fallbacks;
+    this->Locates += locates;
+    this->Tested += tested;
   }
 };
 } // namespace
@@ -551,6 +557,8 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   vtkMIMeshHierarchy* output = vtkMIMeshHierarchy::GetData(outputVector, 0);
   this->LastError.clear();
   this->LocateFallbacks = 0;
+  this->Locates = 0;
+  this->TrianglesTested = 0;
   this->LocatorTime = 0.0;
   this->LevelTimes.assign(this->Level + 1, 0.0);
   auto refuse = [this, output](const std::string& message)
@@ -653,7 +661,7 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   // 3. Level 0, then each level: split every face of the level above, place the new vertices.
-  std::atomic<vtkIdType> fallbacks(0);
+  std::atomic<vtkIdType> fallbacks(0), locates(0), tested(0);
   auto place = [&](vtkIdType first, vtkIdType last)
   {
     std::vector<double*> positions(K);
@@ -661,7 +669,8 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     {
       positions[k] = output->GetPositions(k)->GetPointer(0);
     }
-    vtkSMPTools::For(first, last, PlaceVertices{ output, inputs, positions, fallbacks });
+    vtkSMPTools::For(
+      first, last, PlaceVertices{ output, inputs, positions, fallbacks, locates, tested });
   };
   place(0, output->GetNumberOfVertices());
   double work = 0.0, done = 0.0;
@@ -691,6 +700,8 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
   this->LocateFallbacks = fallbacks;
+  this->Locates = locates;
+  this->TrianglesTested = tested;
   return 1;
 }
 
@@ -700,6 +711,7 @@ void vtkMIMeshFit::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Level: " << this->Level << "\n";
   os << indent << "LocateFallbacks: " << this->LocateFallbacks << "\n";
+  os << indent << "MeanTrianglesTested: " << this->GetMeanTrianglesTested() << "\n";
   os << indent << "LocatorTime: " << this->LocatorTime << " s\n";
   for (size_t l = 1; l < this->LevelTimes.size(); ++l)
   {

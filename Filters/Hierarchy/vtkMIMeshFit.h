@@ -17,9 +17,10 @@
  * 2. builds, per input and in parallel (vtkSMPTools), the point location structures of the
  *    parameter domain:
  *    - per patch, its triangles with their corners' (u, v) in the patch's base face (a point
- *      kept in another face, a corner or curve point, is converted exactly), binned in a
- *      uniform grid over the parameter triangle with about one triangle per cell: locating
- *      a parameter is O(1) expected (the paper asks O(log n));
+ *      kept in another face, a corner or curve point, is converted exactly), listed in the
+ *      cells they overlap of a uniform grid with as many cells as the patch has triangles:
+ *      locating a parameter tests the few triangles of its cell (GetMeanTrianglesTested;
+ *      the paper asks O(log n));
  *    - per base edge, its curve: the corners at t = 0 and 1 and the curve points in order of
  *      their t (the weight of the edge's larger base vertex), found by binary search;
  * 3. starts the hierarchy (level 0 = M^0, each base vertex at its corner point on each input)
@@ -81,6 +82,11 @@ public:
   /// The results of the last execution (zeros after a refusal).
   /// Vertices placed by the nearest triangle rather than the one holding them (see step 3).
   vtkIdType GetNumberOfLocateFallbacks() const { return this->LocateFallbacks; }
+  /// Parameter triangles tested per located vertex and input, on average (step 3).
+  double GetMeanTrianglesTested() const
+  {
+    return this->Locates > 0 ? static_cast<double>(this->TrianglesTested) / this->Locates : 0.0;
+  }
   /// Seconds to build the location structures of all inputs (step 2).
   double GetLocatorTime() const { return this->LocatorTime; }
   /// Seconds to split and place level l (1..Level); 0 for other l.
@@ -100,6 +106,8 @@ protected:
 
   int Level;
   vtkIdType LocateFallbacks = 0;
+  vtkIdType Locates = 0;
+  vtkIdType TrianglesTested = 0;
   double LocatorTime = 0.0;
   std::vector<double> LevelTimes;
   std::string LastError;

@@ -112,7 +112,7 @@ int main(int argc, char* argv[])
     {
       std::printf(" %.2f", Best(levels[l]) * 1e3);
     }
-    std::printf("\n");
+    std::printf("  (%.1f triangles tested per vertex and input)\n", fit->GetMeanTrianglesTested());
   }
 
   // The blend of the deepest level: only the blend re-executes when the weights change.

@@ -378,6 +378,10 @@ TEST(Hierarchy, QuadrupedsFitIsAClosedOrientedManifoldAtEveryLevelAndAlignsOntoA
   EXPECT_EQ(h->GetCompleteLevel(), n);
   EXPECT_EQ(h->GetMaxLevel(), n);
   EXPECT_EQ(f.Fit->GetNumberOfLocateFallbacks(), 0);
+  // Point location tests a few triangles, not a patch's (277 on average: a scan tests half).
+  EXPECT_LT(f.Fit->GetMeanTrianglesTested(), 20.0);
+  std::cout << "triangles tested per located vertex and input: "
+            << f.Fit->GetMeanTrianglesTested() << "\n";
 
   vtkNew<vtkMIMeshExtractLevel> extract;
   extract->SetInputConnection(f.Fit->GetOutputPort());
