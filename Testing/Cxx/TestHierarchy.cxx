@@ -151,14 +151,31 @@ double Diagonal(vtkPolyData* mesh)
 }
 
 // The squared distance from p to the cells of `locator`'s data set.
-double Distance2(vtkStaticCellLocator* locator, const double p[3])
+double Distance2(vtkStaticCellLocator* locator, const double p[3], vtkIdType* cellId = nullptr)
 {
   static thread_local vtkNew<vtkGenericCell> cell;
   double closest[3], d2;
   vtkIdType c;
   int sub;
   locator->FindClosestPoint(p, closest, cell, c, sub, d2);
+  if (cellId)
+  {
+    *cellId = c;
+  }
   return d2;
+}
+
+// Twice the area times the unit normal of triangle t of `mesh`.
+std::array<double, 3> AreaNormal(vtkPolyData* mesh, const std::array<vtkIdType, 3>& t)
+{
+  double a[3], b[3], c[3], n[3];
+  mesh->GetPoint(t[0], a);
+  mesh->GetPoint(t[1], b);
+  mesh->GetPoint(t[2], c);
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  vtkMath::Cross(u, v, n);
+  return { n[0], n[1], n[2] };
 }
 
 std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
@@ -380,8 +397,8 @@ TEST(Hierarchy, QuadrupedsFitIsAClosedOrientedManifoldAtEveryLevelAndAlignsOntoA
   EXPECT_EQ(f.Fit->GetNumberOfLocateFallbacks(), 0);
   // Point location tests a few triangles, not a patch's (277 on average: a scan tests half).
   EXPECT_LT(f.Fit->GetMeanTrianglesTested(), 20.0);
-  std::cout << "triangles tested per located vertex and input: "
-            << f.Fit->GetMeanTrianglesTested() << "\n";
+  std::cout << "triangles tested per located vertex and input: " << f.Fit->GetMeanTrianglesTested()
+            << "\n";
 
   vtkNew<vtkMIMeshExtractLevel> extract;
   extract->SetInputConnection(f.Fit->GetOutputPort());
@@ -685,6 +702,38 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
       EXPECT_EQ(count, (1 << n) - 1) << "base edge " << e;
     }
     EXPECT_LT(worstOnCurve, 1e-9) << Inputs[k];
+
+    // Faces of M^n that face against the input where they lie (their centroid's nearest
+    // face of S^k): folds, where uniform samples fall sparsely on a squeezed protrusion.
+    {
+      const auto inputTriangles = Triangles(surface);
+      const auto levelTriangles = Triangles(m);
+      vtkIdType against = 0;
+      for (const auto& t : levelTriangles)
+      {
+        double centroid[3] = { 0, 0, 0 };
+        for (vtkIdType v : t)
+        {
+          double p[3];
+          m->GetPoint(v, p);
+          for (int j = 0; j < 3; ++j)
+          {
+            centroid[j] += p[j] / 3.0;
+          }
+        }
+        vtkIdType nearest = -1;
+        Distance2(onSurface, centroid, &nearest);
+        const auto a = AreaNormal(m, t), b = AreaNormal(surface, inputTriangles[nearest]);
+        against += a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0 ? 1 : 0;
+      }
+      std::cout << Inputs[k] << ": faces of M^" << n << " facing against the input: " << against
+                << " of " << levelTriangles.size() << "\n";
+      if (k == 0)
+      {
+        // The cow, whose legs the base mesh has vertices on: 195 of 19,456 measured.
+        EXPECT_LT(against, static_cast<vtkIdType>(levelTriangles.size() / 50));
+      }
+    }
 
     // RMS distance from S^k's vertices to M^L, in % of the diagonal (the paper's Table 1).
     double previous = std::numeric_limits<double>::infinity();
