@@ -13,7 +13,9 @@
  * 1. checks the inputs: M^0 a closed oriented triangle mesh, K >= 1 connections (K equal to
  *    the base mesh's number of CorrespondingVertex components when it has that array, and
  *    connection k carrying InputIndex k when it has that field), the arrays of every input,
- *    a corner point for every base vertex, a patch for every base face;
+ *    finite parameters, a corner point for every base vertex, a patch for every base face
+ *    with some parameter triangle that is not flat, corner and curve points on their base
+ *    vertex or edge in every patch that uses them;
  * 2. builds, per input and in parallel (vtkSMPTools), the point location structures of the
  *    parameter domain:
  *    - per patch, its triangles with their corners' (u, v) in the patch's base face (a point
