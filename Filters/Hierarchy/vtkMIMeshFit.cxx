@@ -419,14 +419,9 @@ std::string GatherInput(
         uv[2 * j + 1] = from[1];
         continue;
       }
-      const auto& corners = base.Face(f);
-      double w[3], mapped = 0.0;
-      for (int i = 0; i < 3; ++i)
-      {
-        w[i] = g < 0 ? 0.0 : CornerWeight(base, g, from, corners[i]);
-        w[i] = std::isfinite(w[i]) ? w[i] : 0.0;
-        mapped += w[i];
-      }
+      const double wg[3] = { (1.0 - from[0]) - from[1], from[0], from[1] };
+      double w[3];
+      const double mapped = g < 0 ? 0.0 : vtkMIMeshHierarchy::MapWeights(&base, g, wg, f, w);
       if (std::abs(mapped - 1.0) > 1e-9)
       {
         return input + ": point " + Id(pts[j]) + " of a triangle of patch " + Id(f) +

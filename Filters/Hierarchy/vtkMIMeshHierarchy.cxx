@@ -57,21 +57,7 @@ struct vtkMIMeshHierarchy::Storage
     const auto& uv = this->VertexUV[v];
     // (1 - u) - v in this order: exactly 0 for a point on the edge u + v = 1 (dyadic u, v).
     const double wg[3] = { (1.0 - uv[0]) - uv[1], uv[0], uv[1] };
-    if (g == f)
-    {
-      std::copy(wg, wg + 3, w);
-      return true;
-    }
-    const auto& from = this->Base->Face(g);
-    const auto& to = this->Base->Face(f);
-    double mapped = 0.0;
-    for (int i = 0; i < 3; ++i)
-    {
-      const auto at = std::find(from.begin(), from.end(), to[i]);
-      w[i] = at == from.end() ? 0.0 : wg[at - from.begin()];
-      mapped += w[i];
-    }
-    return mapped == 1.0;
+    return vtkMIMeshHierarchy::MapWeights(this->Base, g, wg, f, w) == 1.0;
   }
 
   vtkIdType AddVertex(
@@ -106,13 +92,8 @@ struct vtkMIMeshHierarchy::Storage
     std::array<double, 2> uv = { w[1], w[2] };
     if (keep != face)
     {
-      const auto& to = this->Base->Face(keep);
-      double wk[3] = { 0.0, 0.0, 0.0 };
-      for (int i = 0; i < 3; ++i)
-      {
-        const auto at = std::find(corners.begin(), corners.end(), to[i]);
-        wk[i] = at == corners.end() ? 0.0 : w[at - corners.begin()];
-      }
+      double wk[3];
+      vtkMIMeshHierarchy::MapWeights(this->Base, face, w, keep, wk);
       uv = { wk[1], wk[2] };
     }
     this->VertexFace.push_back(keep);
@@ -142,6 +123,21 @@ struct vtkMIMeshHierarchy::Storage
     return -1;
   }
 };
+
+double vtkMIMeshHierarchy::MapWeights(
+  const vtkMIMeshBaseTopology* base, vtkIdType from, const double w[3], vtkIdType to, double out[3])
+{
+  const auto& source = base->Face(from);
+  const auto& target = base->Face(to);
+  double sum = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const auto at = std::find(source.begin(), source.end(), target[i]);
+    out[i] = at == source.end() ? 0.0 : w[at - source.begin()];
+    sum += out[i];
+  }
+  return sum;
+}
 
 vtkMIMeshHierarchy::vtkMIMeshHierarchy()
   : Data(std::make_shared<Storage>())

@@ -101,6 +101,14 @@ public:
   std::string GetLastError() const { return this->LastError; }
   ///@}
 
+  /**
+   * Barycentric weights `w` on the corners of base face `from`, expressed on the corners of
+   * base face `to` of `base`: the same weight on each corner they share, 0 on the other.
+   * Returns the sum of the weights carried over: 1 when the point lies on `to`.
+   */
+  static double MapWeights(const vtkMIMeshBaseTopology* base, vtkIdType from, const double w[3],
+    vtkIdType to, double out[3]);
+
   ///@{
   /// Sizes.
   int GetNumberOfInputs() const;
