@@ -6,8 +6,6 @@
 #include "TestSupport.h"
 
 #include "vtkMIMeshArrayNames.h"
-#include "vtkMIMeshBaseMeshReader.h"
-#include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshBlend.h"
 #include "vtkMIMeshExtractLevel.h"
@@ -35,7 +33,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
-#include "vtkStringArray.h"
 
 #include <gtest/gtest.h>
 
@@ -60,32 +57,16 @@ std::string QuadrupedBaseFile()
   return std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json";
 }
 
-// The quadruped base mesh with the cow as all three inputs: the same 76 patches three times
-// at a third of the cost of the real set, for the tests about the pipeline rather than shapes.
-std::string CowThreeTimesBaseFile()
+// A tetrahedron over the hand, its synthetic bent copy and the hand again (K = 3, 4 patches):
+// for the tests about the pipeline rather than shapes, at a tenth of the quadrupeds' cost.
+std::string HandTripleBaseFile()
 {
-  const std::string file = ScratchDirectory() + "/cow3.json";
-  vtkNew<vtkMIMeshBaseMeshReader> reader;
-  reader->SetFileName(QuadrupedBaseFile().c_str());
-  reader->Update();
-  EXPECT_EQ(reader->GetLastError(), "");
-  vtkNew<vtkPolyData> base;
-  base->DeepCopy(reader->GetOutput());
-  auto* ids = vtkIdTypeArray::SafeDownCast(
-    base->GetPointData()->GetAbstractArray(Names::CorrespondingVertex()));
-  auto* files =
-    vtkStringArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(Names::InputFiles()));
-  for (vtkIdType v = 0; v < ids->GetNumberOfTuples(); ++v)
-  {
-    ids->SetComponent(v, 1, ids->GetComponent(v, 0));
-    ids->SetComponent(v, 2, ids->GetComponent(v, 0));
-  }
-  files->SetValue(1, files->GetValue(0));
-  files->SetValue(2, files->GetValue(0));
-  vtkNew<vtkMIMeshBaseMeshWriter> writer;
-  writer->SetInputData(base);
-  writer->SetFileName(file.c_str());
-  EXPECT_EQ(writer->Write(), 1) << writer->GetLastError();
+  const std::string file = ScratchDirectory() + "/hands.json";
+  WriteText(
+    file, "{\"format\": \"mimesh-base\", \"version\": 1,\n \"inputs\": [\"" + Mesh("hand") +
+            "\", \"" + Mesh("hand_bent") + "\", \"" + Mesh("hand") +
+            "\"],\n \"vertices\": [[0, 0, 0], [300, 100, 300], [600, 200, 600], [900, 300, 900]],\n"
+            " \"triangles\": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n");
   return file;
 }
 
@@ -829,7 +810,7 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
 
 TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
 {
-  Morph chain = MorphChain(CowThreeTimesBaseFile(), 2);
+  Morph chain = MorphChain(HandTripleBaseFile(), 2);
   Fitted& f = chain.Fit;
   vtkMIMeshExtractLevel* extract = chain.Extract;
   vtkMIMeshBlend* blend = chain.Blend;
@@ -870,7 +851,7 @@ TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
   extract->SetLevel(1);
   blend->Update();
   EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 3, 6 }));
-  EXPECT_EQ(blend->GetOutput()->GetNumberOfPolys(), 76 * 4);
+  EXPECT_EQ(blend->GetOutput()->GetNumberOfPolys(), 4 * 4);
   // The fit reports its progress: after the locators, then after each level.
   std::vector<double> progress;
   vtkNew<vtkCallbackCommand> onProgress;
@@ -889,7 +870,7 @@ TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
 
 TEST(Hierarchy, AnAbortedFitLeavesAnEmptyMIMeshWithoutAnError)
 {
-  Fitted f = Fit(CowThreeTimesBaseFile(), 1);
+  Fitted f = Fit(HandTripleBaseFile(), 1);
   vtkNew<vtkCallbackCommand> abortAfterTheLocators;
   abortAfterTheLocators->SetCallback(
     [](vtkObject* caller, unsigned long, void*, void* amount)
@@ -910,7 +891,7 @@ TEST(Hierarchy, AnAbortedFitLeavesAnEmptyMIMeshWithoutAnError)
 
 TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
 {
-  Morph chain = MorphChain(CowThreeTimesBaseFile(), 1);
+  Morph chain = MorphChain(HandTripleBaseFile(), 1);
   Fitted& f = chain.Fit;
   vtkMIMeshBlend* blend = chain.Blend;
   auto run = [&](std::vector<double> w) -> std::vector<std::string>
@@ -977,7 +958,7 @@ TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
 
 TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)
 {
-  Fitted f = Fit(CowThreeTimesBaseFile(), 2);
+  Fitted f = Fit(HandTripleBaseFile(), 2);
   vtkNew<vtkMIMeshExtractLevel> extract;
   extract->SetInputConnection(f.Fit->GetOutputPort());
   auto run = [&](int level, int target)
@@ -995,17 +976,17 @@ TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)
   };
   using Errors = std::vector<std::string>;
   EXPECT_EQ(run(2, 2), Errors{});
-  EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 76 * 16);
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 4 * 16);
   EXPECT_EQ(run(3, 0), Errors{ "level 3 was not built: the MIMesh has levels 0..2" });
   EXPECT_EQ(run(2, 3), Errors{ "target 3 does not exist: the MIMesh has 3 inputs" });
   EXPECT_EQ(run(0, 0), Errors{});
-  EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 76);
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 4);
 }
 
 TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
 {
   vtkNew<vtkMIMeshPartitionPipeline> pipeline;
-  pipeline->SetBaseFileName(CowThreeTimesBaseFile());
+  pipeline->SetBaseFileName(HandTripleBaseFile());
   ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
   using Errors = std::vector<std::string>;
   auto run = [&](std::vector<vtkAlgorithmOutput*> inputs)
@@ -1077,14 +1058,14 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
   };
   auto* faceOf = vtkIdTypeArray::SafeDownCast(
     pipeline->GetParameterization(2)->GetOutput()->GetPointData()->GetArray(Names::BaseFace()));
-  vtkIdType inner = -1; // a point inside patch 5, not on its boundary
+  vtkIdType inner = -1; // a point inside patch 2, not on its boundary
   auto* corner = vtkIdTypeArray::SafeDownCast(
     pipeline->GetParameterization(2)->GetOutput()->GetPointData()->GetArray(Names::CornerId()));
   auto* curve = vtkIdTypeArray::SafeDownCast(
     pipeline->GetParameterization(2)->GetOutput()->GetPointData()->GetArray(Names::CurveId()));
   for (vtkIdType i = 0; i < faceOf->GetNumberOfValues() && inner < 0; ++i)
   {
-    inner = faceOf->GetValue(i) == 5 && corner->GetValue(i) < 0 && curve->GetValue(i) < 0 ? i : -1;
+    inner = faceOf->GetValue(i) == 2 && corner->GetValue(i) < 0 && curve->GetValue(i) < 0 ? i : -1;
   }
   ASSERT_GE(inner, 0);
   EXPECT_EQ(
@@ -1092,7 +1073,7 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
       { m->GetPointData()->GetArray(Names::BaseCoordinates())->SetComponent(inner, 1, NAN); }),
     Errors{
       "input 2: point " + std::to_string(inner) + " has a parameter that is not a finite number" });
-  // A curve point moved off its base edge (here, with every parameter of patch 5 onto u = v).
+  // A curve point moved off its base edge (here, with every parameter of patch 2 onto u = v).
   EXPECT_EQ(broken(1,
               [](vtkPolyData* m)
               {
@@ -1100,17 +1081,17 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
                 auto* face = m->GetPointData()->GetArray(Names::BaseFace());
                 for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
                 {
-                  if (face->GetComponent(i, 0) == 5)
+                  if (face->GetComponent(i, 0) == 2)
                   {
                     uv->SetComponent(i, 1, uv->GetComponent(i, 0));
                   }
                 }
               }),
-    Errors{ "input 1: point 289 of a triangle of patch 37 has its parameter in base face 5, not "
+    Errors{ "input 1: point 330 of a triangle of patch 3 has its parameter in base face 2, not "
             "on that patch's base face" });
-  vtkNew<vtkIdList> face5;
-  pipeline->GetBaseReader()->GetOutput()->GetCellPoints(5, face5);
-  const vtkIdType c0 = face5->GetId(0), c1 = face5->GetId(1);
+  vtkNew<vtkIdList> face2;
+  pipeline->GetBaseReader()->GetOutput()->GetCellPoints(2, face2);
+  const vtkIdType c0 = face2->GetId(0), c1 = face2->GetId(1);
   EXPECT_EQ(broken(0,
               [c0, c1](vtkPolyData* m)
               {
@@ -1126,7 +1107,7 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
                 for (vtkIdType c = 0; c < m->GetNumberOfCells(); ++c)
                 {
                   m->GetCellPoints(c, ids);
-                  if (patch->GetComponent(c, 0) == 5)
+                  if (patch->GetComponent(c, 0) == 2)
                   {
                     const vtkIdType flat[3] = { pointOf[c0], pointOf[c0], pointOf[c1] };
                     polys->InsertNextCell(3, flat);
@@ -1136,6 +1117,6 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
                 }
                 m->SetPolys(polys);
               }),
-    Errors{ "input 0: every parameter triangle of patch 5 is flat (a degenerate "
+    Errors{ "input 0: every parameter triangle of patch 2 is flat (a degenerate "
             "parameterization has no inverse for eq. (2))" });
 }
