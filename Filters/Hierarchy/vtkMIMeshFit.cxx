@@ -557,11 +557,7 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->LocatorTime = 0.0;
   this->LevelTimes.assign(this->Level + 1, 0.0);
   auto refuse = [this, output](const std::string& message)
-  {
-    this->LocateFallbacks = 0;
-    this->LevelTimes.assign(this->Level + 1, 0.0);
-    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message);
-  };
+  { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
   auto abort = [this, output]()
   {
     output->Initialize();
@@ -697,6 +693,10 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->LocateFallbacks = fallbacks;
   this->Locates = locates;
   this->TrianglesTested = tested;
+  if (this->Level == 0)
+  {
+    this->UpdateProgress(1.0);
+  }
   return 1;
 }
 

@@ -981,6 +981,11 @@ TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)
   EXPECT_EQ(run(2, 3), Errors{ "target 3 does not exist: the MIMesh has 3 inputs" });
   EXPECT_EQ(run(0, 0), Errors{});
   EXPECT_EQ(extract->GetOutput()->GetNumberOfPolys(), 4);
+  // A fit to level 0 is the base mesh with its K positions.
+  f.Fit->SetLevel(0);
+  EXPECT_EQ(run(1, 0), Errors{ "level 1 was not built: the MIMesh has levels 0..0" });
+  EXPECT_EQ(run(0, 1), Errors{});
+  EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 4);
 }
 
 TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
