@@ -48,6 +48,8 @@ mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")

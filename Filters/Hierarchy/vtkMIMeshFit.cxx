@@ -602,6 +602,19 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return refuse(output->GetLastError());
   }
+  // What the base mesh knows of the inputs goes with the MIMesh (and into its file): the
+  // input file names, the mid-points, and each base vertex's vertex on every input.
+  for (const char* name : { vtkMIMeshArrayNames::InputFiles(), vtkMIMeshArrayNames::EdgeMidPoints() })
+  {
+    if (vtkAbstractArray* array = baseMesh->GetFieldData()->GetAbstractArray(name))
+    {
+      output->GetFieldData()->AddArray(array);
+    }
+  }
+  if (vtkAbstractArray* ids = baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex()))
+  {
+    output->GetFieldData()->AddArray(ids);
+  }
   const vtkMIMeshBaseTopology& base = *output->GetBaseTopology();
   {
     // V = V0 + E0 (2^n - 1) + F0 (2^n - 1)(2^n - 2) / 2 at level n; F0 (4^(n+1) - 1) / 3 faces.

@@ -4,9 +4,12 @@ set(classes
   vtkMIMeshReader
   vtkMIMeshBaseMeshReader
   vtkMIMeshBaseMeshWriter
+  vtkMIMeshHierarchyReader
+  vtkMIMeshHierarchyWriter
   vtkMIMeshPNGWriter
   vtkMIMeshPartitionPipeline
   vtkMIMeshPolyDataWriter)
-vtk_module_add_module(MIMesh::IOCore CLASSES ${classes})
+vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
+  PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h)
 # JSON stays private to this module.
 vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json)

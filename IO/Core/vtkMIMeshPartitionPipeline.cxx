@@ -14,7 +14,9 @@ vtkStandardNewMacro(vtkMIMeshPartitionPipeline);
 
 vtkMIMeshPartitionPipeline::vtkMIMeshPartitionPipeline()
   : Base(vtkSmartPointer<vtkMIMeshBaseMeshReader>::New())
+  , Fit(vtkSmartPointer<vtkMIMeshFit>::New())
 {
+  this->Fit->SetBaseConnection(this->Base->GetOutputPort());
 }
 
 vtkMIMeshPartitionPipeline::~vtkMIMeshPartitionPipeline() = default;
@@ -66,7 +68,23 @@ bool vtkMIMeshPartitionPipeline::Build()
     this->Partitions.push_back(partition);
     this->Parameterizations.push_back(parameterize);
   }
+  this->Fit->RemoveAllInputConnections(1);
+  for (const auto& parameterize : this->Parameterizations)
+  {
+    this->Fit->AddParameterizationConnection(parameterize->GetOutputPort(0));
+  }
   return true;
+}
+
+bool vtkMIMeshPartitionPipeline::UpdateFit()
+{
+  if (!this->Update())
+  {
+    return false;
+  }
+  this->Fit->Update();
+  this->LastError = this->Fit->GetLastError();
+  return this->LastError.empty();
 }
 
 bool vtkMIMeshPartitionPipeline::UpdateInput(int k)

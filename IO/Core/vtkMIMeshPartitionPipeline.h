@@ -6,7 +6,8 @@
  * vtkMIMeshReader(S^k) -> vtkMIMeshPatchPartition(k) -> vtkMIMeshParameterize, both also fed
  * by vtkMIMeshBaseMeshReader, as a demand-driven pipeline: Update() runs what is out of date,
  * and each stage stays reachable (GetPartition(k), GetParameterization(k)) for its parameters
- * and results.
+ * and results. Then one vtkMIMeshFit (GetFit(); its Level is the fit's parameter) takes the
+ * base mesh and every branch and makes the MIMesh: UpdateFit() runs the whole chain.
  */
 #ifndef vtkMIMeshPartitionPipeline_h
 #define vtkMIMeshPartitionPipeline_h
@@ -19,6 +20,7 @@
 #include <vector> // for std::vector
 
 #include "vtkMIMeshBaseMeshReader.h" // for the stages
+#include "vtkMIMeshFit.h"            // for the stages
 #include "vtkMIMeshParameterize.h"   // for the stages
 #include "vtkMIMeshPatchPartition.h" // for the stages
 #include "vtkMIMeshReader.h"         // for the stages
@@ -42,12 +44,16 @@ public:
   bool Update();
   /// Updates only the branch of input k.
   bool UpdateInput(int k);
+  /// Update(), then the fit: false with GetLastError() on the first failure.
+  bool UpdateFit();
 
   int GetNumberOfInputs() const { return static_cast<int>(this->Partitions.size()); }
   vtkMIMeshBaseMeshReader* GetBaseReader() { return this->Base; }
   vtkMIMeshReader* GetInputReader(int k) { return this->Readers[k]; }
   vtkMIMeshPatchPartition* GetPartition(int k) { return this->Partitions[k]; }
   vtkMIMeshParameterize* GetParameterization(int k) { return this->Parameterizations[k]; }
+  /// The fit over all branches (wired by Update() or UpdateFit()).
+  vtkMIMeshFit* GetFit() { return this->Fit; }
   /// The end of branch k: the parameterized cut mesh.
   vtkAlgorithmOutput* GetOutputPort(int k);
   std::string GetLastError() const { return this->LastError; }
@@ -63,6 +69,7 @@ protected:
   std::vector<vtkSmartPointer<vtkMIMeshReader>> Readers;
   std::vector<vtkSmartPointer<vtkMIMeshPatchPartition>> Partitions;
   std::vector<vtkSmartPointer<vtkMIMeshParameterize>> Parameterizations;
+  vtkSmartPointer<vtkMIMeshFit> Fit;
 
 private:
   vtkMIMeshPartitionPipeline(const vtkMIMeshPartitionPipeline&) = delete;

@@ -1,0 +1,390 @@
+#include "vtkMIMeshHierarchyWriter.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshHierarchyFormat.h"
+#include "vtkObjectFactory.h"
+#include "vtkStringArray.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+vtkStandardNewMacro(vtkMIMeshHierarchyWriter);
+
+namespace
+{
+namespace fs = std::filesystem;
+namespace format = vtkMIMeshHierarchyFormat;
+
+// What the file holds, gathered from the hierarchy once for both encodings.
+struct Content
+{
+  int K = 0;
+  vtkIdType V0 = 0, F0 = 0, V = 0;
+  std::vector<std::array<vtkIdType, 3>> Triangles;
+  std::vector<vtkIdType> Splits;
+  struct Attribute
+  {
+    std::string Name;
+    std::uint8_t Type;
+    int Components;
+    vtkIdType Tuples;
+    std::vector<double> Doubles;
+    std::vector<std::int64_t> Integers;
+    std::vector<std::string> Strings;
+  };
+  std::vector<Attribute> Attributes;
+};
+
+bool IsIntegral(int type)
+{
+  switch (type)
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SHORT:
+    case VTK_UNSIGNED_SHORT:
+    case VTK_INT:
+    case VTK_UNSIGNED_INT:
+    case VTK_LONG:
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+template <typename T>
+void Put(std::string& out, T value)
+{
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+void PutString(std::string& out, const std::string& s)
+{
+  Put<std::uint32_t>(out, static_cast<std::uint32_t>(s.size()));
+  out += s;
+}
+
+std::string Number(double x, bool full)
+{
+  char buffer[40];
+  std::snprintf(buffer, sizeof(buffer), full ? "%.17g" : "%.9g", x);
+  return buffer;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMIMeshHierarchyWriter::vtkMIMeshHierarchyWriter()
+  : FileName(nullptr)
+  , Encoding(BINARY)
+  , DoublePrecision(0)
+{
+}
+
+vtkMIMeshHierarchyWriter::~vtkMIMeshHierarchyWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+int vtkMIMeshHierarchyWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMIMeshHierarchy");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshHierarchyWriter::Write()
+{
+  this->LastError = "nothing was written (the MIMesh could not be made)";
+  this->Modified(); // a Write() always writes, even when nothing upstream changed
+  this->Superclass::Write();
+  return this->LastError.empty() ? 1 : 0;
+}
+
+void vtkMIMeshHierarchyWriter::WriteData()
+{
+  this->LastError.clear();
+  this->BytesWritten = 0;
+  const std::string file = this->FileName ? this->FileName : "";
+  auto fail = [&](const std::string& message) {
+    this->LastError = file.empty() ? message : file + ": " + message;
+    vtkErrorMacro(<< this->LastError);
+  };
+  auto* h = vtkMIMeshHierarchy::SafeDownCast(this->GetInput());
+  if (file.empty())
+  {
+    return fail("no file name given");
+  }
+  if (!h || h->GetNumberOfBaseFaces() == 0)
+  {
+    return fail("no MIMesh to write (the input is empty)");
+  }
+  const std::uint16_t probe = 1;
+  if (*reinterpret_cast<const unsigned char*>(&probe) != 1)
+  {
+    return fail("this machine is big-endian; the .mimesh binary form is little-endian");
+  }
+
+  Content c;
+  c.K = h->GetNumberOfInputs();
+  c.V0 = h->GetNumberOfBaseVertices();
+  c.F0 = h->GetNumberOfBaseFaces();
+  c.V = h->GetNumberOfVertices();
+  for (vtkIdType f = 0; f < c.F0; ++f)
+  {
+    vtkIdType t[3];
+    h->GetFaceVertices(f, t);
+    c.Triangles.push_back({ t[0], t[1], t[2] });
+  }
+  // The splits in the order their children were made (their first child's id).
+  std::vector<std::pair<vtkIdType, vtkIdType>> splits;
+  for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+  {
+    const int children = h->GetFaceNumberOfChildren(f);
+    if (children == 4)
+    {
+      splits.push_back({ h->GetFaceChild(f, 0), f });
+    }
+    else if (children != 0)
+    {
+      return fail("face " + std::to_string(f) + " has " + std::to_string(children) +
+        " children; format version 1 has only 4-to-1 splits");
+    }
+  }
+  std::sort(splits.begin(), splits.end());
+  for (const auto& s : splits)
+  {
+    c.Splits.push_back(s.second);
+  }
+
+  // Field arrays as attributes; input file names relative to the file's directory.
+  const fs::path dir = fs::absolute(fs::path(file)).parent_path().lexically_normal();
+  vtkFieldData* field = h->GetFieldData();
+  bool haveInputs = false;
+  for (int i = 0; field && i < field->GetNumberOfArrays(); ++i)
+  {
+    vtkAbstractArray* array = field->GetAbstractArray(i);
+    if (!array || !array->GetName() || !*array->GetName())
+    {
+      continue;
+    }
+    Content::Attribute a;
+    a.Name = array->GetName();
+    a.Components = array->GetNumberOfComponents();
+    a.Tuples = array->GetNumberOfTuples();
+    if (auto* strings = vtkStringArray::SafeDownCast(array))
+    {
+      a.Type = format::StringArray;
+      const bool paths = a.Name == vtkMIMeshArrayNames::InputFiles();
+      haveInputs = haveInputs || paths;
+      for (vtkIdType j = 0; j < strings->GetNumberOfValues(); ++j)
+      {
+        std::string value = strings->GetValue(j);
+        if (paths)
+        {
+          const fs::path p = fs::absolute(fs::path(value)).lexically_normal();
+          const fs::path rel = p.lexically_relative(dir);
+          value = rel.empty() ? p.string() : rel.string();
+        }
+        a.Strings.push_back(value);
+      }
+    }
+    else if (auto* numbers = vtkDataArray::SafeDownCast(array))
+    {
+      const bool integral = IsIntegral(numbers->GetDataType());
+      a.Type = integral ? format::IntegerArray : format::DoubleArray;
+      for (vtkIdType t = 0; t < a.Tuples; ++t)
+      {
+        for (int k = 0; k < a.Components; ++k)
+        {
+          const double x = numbers->GetComponent(t, k);
+          if (integral)
+          {
+            a.Integers.push_back(static_cast<std::int64_t>(x));
+          }
+          else
+          {
+            a.Doubles.push_back(x);
+          }
+        }
+      }
+    }
+    else
+    {
+      continue; // neither numbers nor strings: not kept
+    }
+    c.Attributes.push_back(std::move(a));
+  }
+  if (!haveInputs)
+  {
+    return fail(std::string("the MIMesh has no input file names (field array ") +
+      vtkMIMeshArrayNames::InputFiles() + ", which vtkMIMeshFit copies from the base mesh)");
+  }
+
+  const bool full = this->DoublePrecision != 0;
+  std::string bytes;
+  if (this->Encoding == BINARY)
+  {
+    std::string payload;
+    Put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.K));
+    Put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.V0));
+    Put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.F0));
+    Put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.Splits.size()));
+    Put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.V));
+    Put<std::uint32_t>(payload, full ? 8u : 4u);
+    Put<std::uint32_t>(payload, static_cast<std::uint32_t>(c.Attributes.size()));
+    for (const auto& t : c.Triangles)
+    {
+      for (vtkIdType v : t)
+      {
+        Put<std::uint32_t>(payload, static_cast<std::uint32_t>(v));
+      }
+    }
+    for (vtkIdType f : c.Splits)
+    {
+      Put<std::uint32_t>(payload, static_cast<std::uint32_t>(f));
+    }
+    for (int k = 0; k < c.K; ++k)
+    {
+      vtkDoubleArray* p = h->GetPositions(k);
+      for (vtkIdType i = 0; i < 3 * c.V; ++i)
+      {
+        if (full)
+        {
+          Put<double>(payload, p->GetValue(i));
+        }
+        else
+        {
+          Put<float>(payload, static_cast<float>(p->GetValue(i)));
+        }
+      }
+    }
+    for (const auto& a : c.Attributes)
+    {
+      PutString(payload, a.Name);
+      Put<std::uint32_t>(payload, a.Type);
+      Put<std::uint32_t>(payload, static_cast<std::uint32_t>(a.Components));
+      Put<std::uint64_t>(payload, static_cast<std::uint64_t>(a.Tuples));
+      for (double x : a.Doubles)
+      {
+        Put<double>(payload, x);
+      }
+      for (std::int64_t x : a.Integers)
+      {
+        Put<std::int64_t>(payload, x);
+      }
+      for (const auto& s : a.Strings)
+      {
+        PutString(payload, s);
+      }
+    }
+    bytes = format::BinaryHeader;
+    Put<std::uint64_t>(bytes, payload.size());
+    Put<std::uint64_t>(bytes,
+      format::Checksum(reinterpret_cast<const unsigned char*>(payload.data()), payload.size()));
+    bytes += payload;
+  }
+  else
+  {
+    std::ostringstream out;
+    out << format::TextHeader;
+    out << "inputs " << c.K << "\nbase_vertices " << c.V0 << "\nbase_faces " << c.F0
+        << "\nsplits " << c.Splits.size() << "\nvertices " << c.V << "\n";
+    out << "triangles\n";
+    for (const auto& t : c.Triangles)
+    {
+      out << t[0] << " " << t[1] << " " << t[2] << "\n";
+    }
+    out << "split_faces\n";
+    for (size_t i = 0; i < c.Splits.size(); ++i)
+    {
+      out << c.Splits[i] << ((i + 1) % 16 == 0 || i + 1 == c.Splits.size() ? "\n" : " ");
+    }
+    for (int k = 0; k < c.K; ++k)
+    {
+      out << "positions " << k << "\n";
+      vtkDoubleArray* p = h->GetPositions(k);
+      for (vtkIdType v = 0; v < c.V; ++v)
+      {
+        const double x = p->GetValue(3 * v), y = p->GetValue(3 * v + 1), z = p->GetValue(3 * v + 2);
+        out << (full ? Number(x, true) : Number(static_cast<float>(x), false)) << " "
+            << (full ? Number(y, true) : Number(static_cast<float>(y), false)) << " "
+            << (full ? Number(z, true) : Number(static_cast<float>(z), false)) << "\n";
+      }
+    }
+    for (const auto& a : c.Attributes)
+    {
+      out << "attribute " << nlohmann::json(a.Name).dump() << " " << a.Type << " " << a.Components
+          << " " << a.Tuples << "\n";
+      const size_t n = a.Doubles.size() + a.Integers.size() + a.Strings.size();
+      for (size_t i = 0; i < n; ++i)
+      {
+        if (!a.Doubles.empty())
+        {
+          out << Number(a.Doubles[i], true);
+        }
+        else if (!a.Integers.empty())
+        {
+          out << a.Integers[i];
+        }
+        else
+        {
+          out << nlohmann::json(a.Strings[i]).dump();
+        }
+        // Strings one per line; numbers one tuple per line.
+        const bool endOfLine = a.Type == format::StringArray ||
+          (i + 1) % static_cast<size_t>(std::max(1, a.Components)) == 0;
+        out << (endOfLine ? "\n" : " ");
+      }
+    }
+    out << "end\n";
+    bytes = out.str();
+  }
+
+  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(file);
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out)
+    {
+      vtkMIMeshAtomicFile::Discard(temporary);
+      return fail("cannot write the file");
+    }
+  }
+  std::string error;
+  if (!vtkMIMeshAtomicFile::Commit(temporary, file, &error))
+  {
+    this->LastError = error;
+    vtkErrorMacro(<< error);
+    return;
+  }
+  this->BytesWritten = static_cast<vtkTypeInt64>(bytes.size());
+}
+
+void vtkMIMeshHierarchyWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Encoding: " << (this->Encoding == BINARY ? "binary" : "text") << "\n";
+  os << indent << "DoublePrecision: " << this->DoublePrecision << "\n";
+}
