@@ -4,9 +4,12 @@ set(classes
   vtkMIMeshReader
   vtkMIMeshBaseMeshReader
   vtkMIMeshBaseMeshWriter
+  vtkMIMeshLandmarkReader
   vtkMIMeshPNGWriter
   vtkMIMeshPartitionPipeline
   vtkMIMeshPolyDataWriter)
-vtk_module_add_module(MIMesh::IOCore CLASSES ${classes})
+vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
+  PRIVATE_HEADERS vtkMIMeshJSONSupport.h
+  SOURCES vtkMIMeshJSONSupport.cxx)
 # JSON stays private to this module.
 vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json)

@@ -10,6 +10,7 @@
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshJSONSupport.h"
 #include "vtkMIMeshReader.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -18,16 +19,11 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
-#include <stdexcept>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIMeshBaseMeshReader);
@@ -36,49 +32,9 @@ namespace
 {
 using json = nlohmann::json;
 namespace fs = std::filesystem;
-
-struct BaseMeshError : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
-// An integer id from JSON, or a message saying what `what` should have been.
-vtkIdType ToId(const json& value, const std::string& what)
-{
-  if (!value.is_number_integer())
-  {
-    throw BaseMeshError(what + " must be an integer, found " + value.dump());
-  }
-  return value.get<vtkIdType>();
-}
-
-const json& Member(const json& object, const char* key, const std::string& where)
-{
-  const auto it = object.find(key);
-  if (it == object.end())
-  {
-    throw BaseMeshError(where + " has no '" + key + "'");
-  }
-  return *it;
-}
-
-std::string LineAndColumn(const std::string& text, size_t byte)
-{
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i)
-  {
-    if (text[i] == '\n')
-    {
-      ++line;
-      column = 1;
-    }
-    else
-    {
-      ++column;
-    }
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
+using BaseMeshError = vtkMIMeshJSONSupport::Error;
+using vtkMIMeshJSONSupport::Member;
+using vtkMIMeshJSONSupport::ToId;
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -110,44 +66,9 @@ int vtkMIMeshBaseMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
 
   try
   {
-    std::ifstream in(fileName);
-    if (!in)
-    {
-      throw BaseMeshError("cannot open the file");
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    json doc;
-    try
-    {
-      doc = json::parse(text.str(), nullptr, true, /*ignore_comments=*/true);
-    }
-    catch (const json::parse_error& e)
-    {
-      std::string what = e.what();
-      const auto colon = what.rfind(": ");
-      throw BaseMeshError("not valid JSON at " + LineAndColumn(text.str(), e.byte ? e.byte - 1 : 0) +
-        (colon == std::string::npos ? "" : ": " + what.substr(colon + 2)));
-    }
-    if (!doc.is_object())
-    {
-      throw BaseMeshError("expected a JSON object with 'inputs', 'vertices' and 'triangles'");
-    }
-    const auto format = doc.find("format");
-    if (format == doc.end() || *format != "mimesh-base")
-    {
-      throw BaseMeshError("not a base interpolation mesh: 'format' must be \"mimesh-base\"");
-    }
-    const auto version = doc.find("version");
-    if (version == doc.end() || !version->is_number_integer() || version->get<int>() < 1)
-    {
-      throw BaseMeshError("'version' must be a positive integer");
-    }
-    if (version->get<int>() > 1)
-    {
-      throw BaseMeshError("version " + std::to_string(version->get<int>()) +
-        " is newer than this reader, which reads version 1");
-    }
+    const json doc = vtkMIMeshJSONSupport::Parse(fileName);
+    vtkMIMeshJSONSupport::CheckFormat(
+      doc, "mimesh-base", "a base interpolation mesh", "'inputs', 'vertices' and 'triangles'");
 
     // Inputs, relative to the file's directory.
     const json& inputs = Member(doc, "inputs", "the file");
