@@ -3,6 +3,7 @@
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExactGeodesic.h"
+#include "vtkMIMeshLandmarkReader.h"
 #include "vtkMIMeshMessage.h"
 #include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
@@ -196,6 +197,7 @@ struct BaseOptions
   std::string output;
   int vertices = 40;
   std::vector<std::string> rotations;
+  std::string landmarks;
   bool json = false;
 };
 
@@ -325,6 +327,23 @@ int RunBase(const BaseOptions& options)
 {
   vtkNew<vtkMIMeshProposeBaseMesh> propose;
   propose->SetTargetVertices(options.vertices);
+  vtkNew<vtkMIMeshLandmarkReader> landmarks;
+  if (!options.landmarks.empty())
+  {
+    landmarks->SetFileName(options.landmarks.c_str());
+    if (!landmarks->Read())
+    {
+      return 1; // the reader has printed its one error
+    }
+    const std::string mismatch = landmarks->CheckInputs(options.meshes);
+    if (!mismatch.empty())
+    {
+      std::cerr << "mimesh: error: " << mismatch << "\n";
+      return 1;
+    }
+    propose->SetLandmarks(landmarks->GetIds(), landmarks->GetNames());
+    propose->SetLandmarkSource(options.landmarks.c_str());
+  }
   const auto readers = ConnectReaders(propose, options.meshes);
   static const std::regex rotation("([0-9]+):(-?[0-9.]+):(-?[0-9.]+):(-?[0-9.]+)");
   for (const auto& r : options.rotations)
@@ -440,6 +459,9 @@ int main(int argc, char** argv)
   baseCommand->add_option("--vertices", base.vertices, "Base vertices wanted")->capture_default_str();
   baseCommand->add_option("--rotate", base.rotations,
     "INPUT:X:Y:Z, degrees about x, y, z applied to that input before matching (repeatable)");
+  baseCommand->add_option("--landmarks", base.landmarks,
+    "Landmark file (.json): the base vertices are exactly its landmarks, with their ids on every input "
+    "(--vertices and --rotate are then not used)");
   baseCommand->add_flag("--json", base.json, "Machine-readable output");
 
   PartitionOptions partition;

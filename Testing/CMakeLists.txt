@@ -37,6 +37,8 @@ mimesh_add_gtest(TestMeshCheck SOURCES Cxx/TestMeshCheck.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestLandmarks SOURCES Cxx/TestLandmarks.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestParameterize SOURCES Cxx/TestParameterize.cxx LIBRARIES MIMesh::FiltersCore)
 mimesh_add_gtest(TestSyntheticPair SOURCES Cxx/TestSyntheticPair.cxx
   LIBRARIES MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore nlohmann_json::nlohmann_json)

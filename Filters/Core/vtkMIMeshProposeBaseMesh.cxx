@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <set>
 #include <vector>
@@ -84,7 +85,7 @@ class Simplifier
 public:
   std::vector<Vec> P;
   std::vector<std::array<vtkIdType, 3>> T;
-  std::vector<char> FaceAlive, VertexAlive;
+  std::vector<char> FaceAlive, VertexAlive, Kept;
   std::vector<std::set<vtkIdType>> VF;
   std::vector<Quadric> Q;
   std::vector<unsigned> Stamp;
@@ -106,7 +107,7 @@ public:
   }
 
   // Can u collapse into v (u disappears)?
-  bool Allowed(vtkIdType u, vtkIdType v) const
+  bool Allowed(vtkIdType u, vtkIdType v, bool allowFolds = false) const
   {
     const auto nu = this->Neighbours(u), nv = this->Neighbours(v);
     if (!nu.count(v))
@@ -132,9 +133,9 @@ public:
     for (vtkIdType f : this->VF[u])
     {
       const auto& t = this->T[f];
-      if (t[0] == v || t[1] == v || t[2] == v)
+      if (allowFolds || t[0] == v || t[1] == v || t[2] == v)
       {
-        continue; // dies
+        continue; // dies, or folds are allowed
       }
       Vec a = this->P[t[0]], b = this->P[t[1]], c = this->P[t[2]];
       const Vec before = Cross(Sub(b, a), Sub(c, a));
@@ -179,21 +180,92 @@ public:
     }
   }
 };
+
+// For every vertex, the landmark (its vertex on input 0) nearest along the mesh's edges:
+// Dijkstra from all landmarks at once.
+std::vector<vtkIdType> NearestLandmark(const Simplifier& s, const std::vector<std::vector<vtkIdType>>& landmarks)
+{
+  const size_t n = s.P.size();
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  std::vector<vtkIdType> nearest(n, -1);
+  using Item = std::pair<double, vtkIdType>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
+  for (const auto& landmark : landmarks)
+  {
+    distance[landmark[0]] = 0.0;
+    nearest[landmark[0]] = landmark[0];
+    front.push({ 0.0, landmark[0] });
+  }
+  while (!front.empty())
+  {
+    const auto [d, u] = front.top();
+    front.pop();
+    if (d > distance[u])
+    {
+      continue;
+    }
+    for (vtkIdType w : s.Neighbours(u))
+    {
+      const Vec e = Sub(s.P[w], s.P[u]);
+      const double dw = d + std::sqrt(Dot(e, e));
+      if (dw < distance[w])
+      {
+        distance[w] = dw;
+        nearest[w] = nearest[u];
+        front.push({ dw, w });
+      }
+    }
+  }
+  return nearest;
+}
 } // namespace
 
 vtkMIMeshProposeBaseMesh::vtkMIMeshProposeBaseMesh()
   : TargetVertices(40)
+  , LandmarkSource(nullptr)
 {
   this->SetNumberOfInputPorts(1);
 }
 
-vtkMIMeshProposeBaseMesh::~vtkMIMeshProposeBaseMesh() = default;
+vtkMIMeshProposeBaseMesh::~vtkMIMeshProposeBaseMesh()
+{
+  this->SetLandmarkSource(nullptr);
+}
 
 int vtkMIMeshProposeBaseMesh::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
   return 1;
+}
+
+void vtkMIMeshProposeBaseMesh::SetLandmarks(vtkIdTypeArray* ids, vtkStringArray* names)
+{
+  this->Landmarks.clear();
+  this->LandmarkNames.clear();
+  if (ids)
+  {
+    const int K = ids->GetNumberOfComponents();
+    for (vtkIdType l = 0; l < ids->GetNumberOfTuples(); ++l)
+    {
+      std::vector<vtkIdType> tuple(K);
+      for (int k = 0; k < K; ++k)
+      {
+        tuple[k] = ids->GetTypedComponent(l, k);
+      }
+      this->Landmarks.push_back(tuple);
+    }
+    for (vtkIdType l = 0; names && l < names->GetNumberOfValues(); ++l)
+    {
+      this->LandmarkNames.push_back(names->GetValue(l));
+    }
+  }
+  this->Modified();
+}
+
+vtkIdType vtkMIMeshProposeBaseMesh::GetNumberOfLandmarks() const
+{
+  return static_cast<vtkIdType>(this->Landmarks.size());
 }
 
 void vtkMIMeshProposeBaseMesh::SetRotation(int k, double x, double y, double z)
@@ -235,6 +307,57 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
       return fail("input " + std::to_string(k) + " has no faces");
     }
   }
+  auto inputName = [&](int k) {
+    auto* source = vtkStringArray::SafeDownCast(
+      inputs[k]->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    return source && source->GetNumberOfValues() > 0 ? source->GetValue(0) : "input" + std::to_string(k) + ".off";
+  };
+
+  // Landmarks: checked against the inputs before anything is computed.
+  const bool landmarks = !this->Landmarks.empty();
+  const vtkIdType nl = static_cast<vtkIdType>(this->Landmarks.size());
+  auto landmarkName = [&](vtkIdType l) {
+    const bool named = l < static_cast<vtkIdType>(this->LandmarkNames.size()) && !this->LandmarkNames[l].empty();
+    return "landmark " + std::to_string(l) + (named ? " (" + this->LandmarkNames[l] + ")" : std::string());
+  };
+  const std::string source = this->LandmarkSource ? std::string(this->LandmarkSource) + ": " : "";
+  if (landmarks)
+  {
+    if (nl < 4)
+    {
+      return fail(source + "a base mesh needs at least 4 landmarks (a tetrahedron), got " + std::to_string(nl));
+    }
+    if (!this->LandmarkNames.empty() && static_cast<vtkIdType>(this->LandmarkNames.size()) != nl)
+    {
+      return fail(source + std::to_string(this->LandmarkNames.size()) + " landmark names for " + std::to_string(nl) +
+        " landmarks");
+    }
+    for (int k = 0; k < K; ++k)
+    {
+      std::vector<vtkIdType> owner(inputs[k]->GetNumberOfPoints(), -1);
+      for (vtkIdType l = 0; l < nl; ++l)
+      {
+        if (static_cast<int>(this->Landmarks[l].size()) != K)
+        {
+          return fail(source + landmarkName(l) + " has " + std::to_string(this->Landmarks[l].size()) +
+            " ids, but there are " + std::to_string(K) + " inputs");
+        }
+        const vtkIdType id = this->Landmarks[l][k];
+        if (id < 0 || id >= inputs[k]->GetNumberOfPoints())
+        {
+          return fail(source + landmarkName(l) + ": id " + std::to_string(id) + " on input " + std::to_string(k) + " (" +
+            inputName(k) + ") is out of range (" + std::to_string(inputs[k]->GetNumberOfPoints()) +
+            " vertices)");
+        }
+        if (owner[id] >= 0)
+        {
+          return fail(source + landmarkName(owner[id]) + " and " + landmarkName(l) + " are both vertex " +
+            std::to_string(id) + " of input " + std::to_string(k) + " (" + inputName(k) + ")");
+        }
+        owner[id] = l;
+      }
+    }
+  }
 
   // 1. Simplify S^1 by half-edge collapses.
   Simplifier s;
@@ -261,6 +384,11 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   }
   s.FaceAlive.assign(s.T.size(), 1);
   s.VertexAlive.assign(n, 1);
+  s.Kept.assign(n, 0);
+  for (const auto& landmark : this->Landmarks)
+  {
+    s.Kept[landmark[0]] = 1;
+  }
   s.VF.assign(n, {});
   s.Q.assign(n, {});
   s.Stamp.assign(n, 0);
@@ -306,15 +434,43 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
   vtkIdType alive = n;
-  while (alive > this->TargetVertices && !queue.empty())
+  const vtkIdType target = landmarks ? nl : this->TargetVertices;
+  // With landmarks every other vertex must go, in up to three stages. First a vertex only
+  // collapses into a neighbour nearest (along edges) to the same landmark, so that each
+  // landmark's region shrinks onto it and the base edges join landmarks whose regions touch
+  // (the dual of the geodesic Voronoi diagram, as a Delaunay triangulation of the landmarks).
+  // Whatever that leaves (a region that is not a disk) may then collapse across regions, and
+  // last, if each collapse left would turn a face by more than 90 degrees, with that test off
+  // (the partition uses only the connectivity; a folded base face is a poor picture, not an
+  // error).
+  std::vector<vtkIdType> region;
+  if (landmarks)
   {
+    region = NearestLandmark(s, this->Landmarks);
+  }
+  int stage = 0;
+  while (alive > target && (!queue.empty() || (landmarks && stage < 2)))
+  {
+    if (queue.empty())
+    {
+      ++stage;
+      for (vtkIdType u = 0; u < n; ++u)
+      {
+        for (vtkIdType v : s.VertexAlive[u] && !s.Kept[u] ? s.Neighbours(u) : std::set<vtkIdType>())
+        {
+          push(u, v);
+        }
+      }
+      continue;
+    }
     const Candidate c = queue.top();
     queue.pop();
     if (!s.VertexAlive[c.U] || !s.VertexAlive[c.V] || c.SU != s.Stamp[c.U] || c.SV != s.Stamp[c.V])
     {
       continue;
     }
-    if (!s.Allowed(c.U, c.V))
+    if (s.Kept[c.U] || (landmarks && stage == 0 && region[c.U] != region[c.V]) ||
+      !s.Allowed(c.U, c.V, stage == 2))
     {
       continue;
     }
@@ -333,20 +489,38 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
       }
     }
   }
-  if (alive > this->TargetVertices)
+  if (alive > target)
   {
+    if (landmarks)
+    {
+      vtkIdType first = 0;
+      while (!s.VertexAlive[first] || s.Kept[first])
+      {
+        ++first;
+      }
+      return fail(source + "input 0 (" + inputName(0) + ") could not be simplified to its " + std::to_string(nl) +
+        " landmarks: " + std::to_string(alive - nl) + " other vertices remain (the first: " +
+        std::to_string(first) + "); every remaining collapse would break the surface");
+    }
     return fail("input 0 could not be simplified below " + std::to_string(alive) + " vertices");
   }
 
-  // Base vertices in S^1 id order.
+  // Base vertices in landmark order, or else in S^1 id order.
   std::vector<vtkIdType> kept, baseIndex(n, -1);
-  for (vtkIdType v = 0; v < n; ++v)
+  for (vtkIdType v = 0; v < n && !landmarks; ++v)
   {
     if (s.VertexAlive[v] && !s.VF[v].empty())
     {
-      baseIndex[v] = static_cast<vtkIdType>(kept.size());
       kept.push_back(v);
     }
+  }
+  for (const auto& landmark : this->Landmarks)
+  {
+    kept.push_back(landmark[0]);
+  }
+  for (size_t b = 0; b < kept.size(); ++b)
+  {
+    baseIndex[kept[b]] = static_cast<vtkIdType>(b);
   }
   const vtkIdType nb = static_cast<vtkIdType>(kept.size());
 
@@ -393,8 +567,15 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   {
     corresponding->SetTypedComponent(b, 0, kept[b]);
   }
-  const std::vector<Vec> reference = normalised(0);
-  for (int k = 1; k < K; ++k)
+  for (vtkIdType b = 0; b < nb && landmarks; ++b)
+  {
+    for (int k = 1; k < K; ++k)
+    {
+      corresponding->SetTypedComponent(b, k, this->Landmarks[b][k]);
+    }
+  }
+  const std::vector<Vec> reference = landmarks ? std::vector<Vec>() : normalised(0);
+  for (int k = 1; k < K && !landmarks; ++k)
   {
     const std::vector<Vec> target = normalised(k);
     std::vector<char> taken(target.size(), 0);
@@ -436,13 +617,15 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   vtkNew<vtkStringArray> names;
   names->SetName(vtkMIMeshArrayNames::VertexName());
   names->SetNumberOfValues(nb);
+  for (vtkIdType b = 0; b < nb && !this->LandmarkNames.empty(); ++b)
+  {
+    names->SetValue(b, this->LandmarkNames[b]);
+  }
   vtkNew<vtkStringArray> files;
   files->SetName(vtkMIMeshArrayNames::InputFiles());
   for (int k = 0; k < K; ++k)
   {
-    auto* source = vtkStringArray::SafeDownCast(
-      inputs[k]->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
-    files->InsertNextValue(source ? source->GetValue(0) : "input" + std::to_string(k) + ".off");
+    files->InsertNextValue(inputName(k));
   }
   output->SetPoints(points);
   output->SetPolys(polys);

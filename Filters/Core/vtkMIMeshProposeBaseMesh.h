@@ -18,6 +18,21 @@
  *    becomes [-1, 1]^3. Two base vertices never take the same vertex: the later one (in base
  *    vertex order) takes the nearest free vertex.
  *
+ * With landmarks (SetLandmarks: base vertices chosen by hand, one vertex id on every input,
+ * paper section 3.1), step 1 keeps exactly the landmarks' vertices of S^1: every other vertex
+ * is collapsed away, cheapest first as above, and a landmark is never the vertex that
+ * disappears; TargetVertices is then ignored. So that the base edges join landmarks that are
+ * neighbours on the surface, a vertex first only collapses into a neighbour nearest (along
+ * edges) to the same landmark: each landmark's region shrinks onto it, and the base mesh is
+ * the dual of that geodesic Voronoi diagram (a Delaunay-like triangulation of the landmarks).
+ * What that leaves (a region that is not a disk) then collapses across regions, and last, if
+ * needed, with the 90-degree test off (the partition uses only the connectivity). Step 2 is
+ * skipped: each base vertex takes its landmark's ids on every input, and its landmark's name.
+ * The base vertices come in landmark order. Landmarks are
+ * refused (one error naming the landmark, the input and the defect) when there are fewer than
+ * 4, when their number of ids is not K, when an id is out of range, or when two landmarks
+ * share a vertex of one input.
+ *
  * Input port 0 (repeatable): the K inputs, each a closed genus-0 triangle mesh with the
  * SourceFile field array vtkMIMeshReader writes. Output: a base mesh as
  * vtkMIMeshBaseMeshReader makes it (write it with vtkMIMeshBaseMeshWriter).
@@ -32,10 +47,13 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+class vtkIdTypeArray;
+class vtkStringArray;
+
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshProposeBaseMesh : public vtkPolyDataAlgorithm
 {
 public:
-  /// TargetVertices 40, no rotations.
+  /// TargetVertices 40, no rotations, no landmarks.
   static vtkMIMeshProposeBaseMesh* New();
   vtkTypeMacro(vtkMIMeshProposeBaseMesh, vtkPolyDataAlgorithm);
 
@@ -47,6 +65,23 @@ public:
 
   /// Rotation of input k before normalisation, degrees about x, y, z (applied in that order).
   void SetRotation(int k, double x, double y, double z);
+
+  ///@{
+  /**
+   * Landmarks: `ids` has K components, one tuple per landmark (its vertex on each input);
+   * `names` (may be null) one name per landmark. Both are copied. Null `ids` (or
+   * ClearLandmarks()) returns to the proposal without landmarks.
+   */
+  void SetLandmarks(vtkIdTypeArray* ids, vtkStringArray* names);
+  void ClearLandmarks() { this->SetLandmarks(nullptr, nullptr); }
+  vtkIdType GetNumberOfLandmarks() const;
+  ///@}
+
+  ///@{
+  /// Where the landmarks came from (a file name); errors about a landmark begin with it.
+  vtkSetStringMacro(LandmarkSource);
+  vtkGetStringMacro(LandmarkSource);
+  ///@}
 
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
@@ -60,6 +95,9 @@ protected:
 
   int TargetVertices;
   std::vector<std::array<double, 3>> Rotations;
+  std::vector<std::vector<vtkIdType>> Landmarks; // [landmark][input]
+  std::vector<std::string> LandmarkNames;
+  char* LandmarkSource;
   std::string LastError;
 
 private:
