@@ -26,9 +26,9 @@
 
 using namespace mimesh_test;
 
-// A patch on the cow's visible flank in the default view.
+// A patch on the cow's visible flank in the default view (flank_right, shoulder_right, back).
 #ifndef MIMESH_CHECKER_PATCH
-#define MIMESH_CHECKER_PATCH 57
+#define MIMESH_CHECKER_PATCH 65
 #endif
 
 namespace
@@ -202,10 +202,10 @@ TEST(Rendering, FailsCleanlyWithoutInputMesh)
 
 namespace
 {
-// The pictures of the partition (issue 3), rendered from the committed quadruped base mesh.
+// The pictures of the partition (issue 3), rendered from the authored quadruped base mesh.
 std::string QuadrupedBaseFile()
 {
-  return std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json";
+  return std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json";
 }
 
 void ExpectMatchesBaseline(vtkMIMeshRenderImage* render, const char* name)
