@@ -177,3 +177,31 @@ def test_partition_check_geodesic(mimesh, mesh_dir, scratch):
     r = mimesh("partition", base, "-o", scratch / "out2", "--check-geodesic")
     assert r.returncode == 0
     assert r.stdout.count("curve length / exact geodesic over 6 curves: min 1.0") == 2
+
+
+def test_base_from_landmarks(mimesh, mesh_dir, scratch):
+    landmarks = mesh_dir.parent / "quadrupeds-landmarks.json"
+    meshes = [mesh_dir / f"{m}.off" for m in ("cow", "bull", "triceratops")]
+    base = scratch / "quadrupeds.json"
+    r = mimesh("base", *meshes, "--landmarks", landmarks, "-o", base)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.startswith(f"wrote {base} (48 base vertices, 92 triangles)")
+    assert r.stdout.count(" 92 patches, 138 curves, 0 repairs, 0 flipped parameter triangles") == 3
+    names = [v["name"] for v in json.loads(base.read_text())["vertices"]]
+    assert names == [l["name"] for l in json.loads(landmarks.read_text())["landmarks"]]
+    # Meshes in another order than the landmarks' inputs are refused, naming both.
+    r = mimesh("base", meshes[1], meshes[0], meshes[2], "--landmarks", landmarks, "-o", scratch / "b.json")
+    assert r.returncode == 1
+    assert r.stderr.strip() == (f"mimesh: error: {landmarks}: input 0 of the landmarks is meshes/cow.off, "
+                                f"but the mesh given is {meshes[1]}")
+    assert not (scratch / "b.json").exists()
+    # A landmark out of range on one input: the landmark file, the landmark and the input.
+    bad = scratch / "bad.json"
+    data = json.loads(landmarks.read_text())
+    data["landmarks"][5]["ids"][2] = 2832
+    bad.write_text(json.dumps(data))
+    r = mimesh("base", *meshes, "--landmarks", bad, "-o", scratch / "c.json")
+    assert r.returncode == 1
+    assert r.stderr.strip() == (f"mimesh: error: {bad}: landmark 5 (cheek_left): id 2832 on input 2 "
+                                f"({meshes[2]}) is out of range (2832 vertices)")
+    assert not (scratch / "c.json").exists()
