@@ -2,6 +2,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -223,6 +224,7 @@ std::vector<vtkIdType> NearestLandmark(const Simplifier& s, const std::vector<st
 vtkMIMeshProposeBaseMesh::vtkMIMeshProposeBaseMesh()
   : TargetVertices(40)
   , LandmarkSource(nullptr)
+  , PreimageArrayName(nullptr)
 {
   this->SetNumberOfInputPorts(1);
 }
@@ -230,6 +232,7 @@ vtkMIMeshProposeBaseMesh::vtkMIMeshProposeBaseMesh()
 vtkMIMeshProposeBaseMesh::~vtkMIMeshProposeBaseMesh()
 {
   this->SetLandmarkSource(nullptr);
+  this->SetPreimageArrayName(nullptr);
 }
 
 int vtkMIMeshProposeBaseMesh::FillInputPortInformation(int, vtkInformation* info)
@@ -312,6 +315,20 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
       inputs[k]->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
     return source && source->GetNumberOfValues() > 0 ? source->GetValue(0) : "input" + std::to_string(k) + ".off";
   };
+
+  // Preimages: every other input must carry them.
+  const bool byPreimage = this->PreimageArrayName && *this->PreimageArrayName;
+  std::vector<vtkDataArray*> preimages(K, nullptr);
+  for (int k = 1; k < K && byPreimage; ++k)
+  {
+    preimages[k] = inputs[k]->GetPointData()->GetArray(this->PreimageArrayName);
+    if (!preimages[k] || preimages[k]->GetNumberOfComponents() != 3 ||
+      preimages[k]->GetNumberOfTuples() != inputs[k]->GetNumberOfPoints())
+    {
+      return fail("input " + std::to_string(k) + " (" + inputName(k) + ") has no point-data array '" +
+        this->PreimageArrayName + "' of 3 components (PreimageArrayName)");
+    }
+  }
 
   // Landmarks: checked against the inputs before anything is computed.
   const bool landmarks = !this->Landmarks.empty();
@@ -574,10 +591,19 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
       corresponding->SetTypedComponent(b, k, this->Landmarks[b][k]);
     }
   }
-  const std::vector<Vec> reference = landmarks ? std::vector<Vec>() : normalised(0);
+  // Through preimages, S^1's own positions meet the preimages (points of S^1).
+  auto preimagesOf = [&](int k) {
+    std::vector<Vec> out(inputs[k]->GetNumberOfPoints());
+    for (vtkIdType v = 0; v < static_cast<vtkIdType>(out.size()); ++v)
+    {
+      preimages[k]->GetTuple(v, out[v].data());
+    }
+    return out;
+  };
+  const std::vector<Vec> reference = landmarks ? std::vector<Vec>() : (byPreimage ? s.P : normalised(0));
   for (int k = 1; k < K && !landmarks; ++k)
   {
-    const std::vector<Vec> target = normalised(k);
+    const std::vector<Vec> target = byPreimage ? preimagesOf(k) : normalised(k);
     std::vector<char> taken(target.size(), 0);
     for (vtkIdType b = 0; b < nb; ++b)
     {

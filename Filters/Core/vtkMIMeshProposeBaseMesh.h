@@ -16,7 +16,10 @@
  *    both meshes are normalised: rotated by the input's Rotation (degrees about x, then y,
  *    then z; default none), then translated and scaled per axis so that the bounding box
  *    becomes [-1, 1]^3. Two base vertices never take the same vertex: the later one (in base
- *    vertex order) takes the nearest free vertex.
+ *    vertex order) takes the nearest free vertex. With a PreimageArrayName, an input is
+ *    matched through that point-data array instead (3 components per vertex: the point of S^1
+ *    it corresponds to, as vtkMIMeshArrayNames::TruePreimage() of a synthetic pair): each base
+ *    vertex takes the free vertex of S^k whose preimage is nearest its position on S^1.
  *
  * With landmarks (SetLandmarks: base vertices chosen by hand, one vertex id on every input,
  * paper section 3.1), step 1 keeps exactly the landmarks' vertices of S^1: every other vertex
@@ -53,7 +56,7 @@ class vtkStringArray;
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshProposeBaseMesh : public vtkPolyDataAlgorithm
 {
 public:
-  /// TargetVertices 40, no rotations, no landmarks.
+  /// TargetVertices 40, no rotations, no landmarks, no PreimageArrayName.
   static vtkMIMeshProposeBaseMesh* New();
   vtkTypeMacro(vtkMIMeshProposeBaseMesh, vtkPolyDataAlgorithm);
 
@@ -78,6 +81,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The point-data array (3 components, positions on S^1) through which every other input is
+   * matched in step 2, instead of normalised positions; an input without it is refused. Null
+   * (default): normalised positions.
+   */
+  vtkSetStringMacro(PreimageArrayName);
+  vtkGetStringMacro(PreimageArrayName);
+  ///@}
+
+  ///@{
   /// Where the landmarks came from (a file name); errors about a landmark begin with it.
   vtkSetStringMacro(LandmarkSource);
   vtkGetStringMacro(LandmarkSource);
@@ -98,6 +111,7 @@ protected:
   std::vector<std::vector<vtkIdType>> Landmarks; // [landmark][input]
   std::vector<std::string> LandmarkNames;
   char* LandmarkSource;
+  char* PreimageArrayName;
   std::string LastError;
 
 private:
