@@ -2,14 +2,20 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
 #include "vtkExecutive.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshMessage.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -28,8 +34,8 @@ std::string TestData(const std::string& relative)
 std::string ScratchDirectory()
 {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(MIMESH_TEST_OUTPUT) /
-    (std::string(info->test_suite_name()) + "." + info->name());
+  const fs::path dir =
+    fs::path(MIMESH_TEST_OUTPUT) / (std::string(info->test_suite_name()) + "." + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir.string();
@@ -43,6 +49,38 @@ void WriteText(const std::string& path, const std::string& text)
 bool Exists(const std::string& path)
 {
   return fs::exists(path);
+}
+
+std::map<long long, int> PatchEulerCharacteristics(vtkPolyData* cut)
+{
+  auto* patch =
+    vtkIdTypeArray::SafeDownCast(cut->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
+  if (!patch)
+  {
+    return {};
+  }
+  std::map<long long, std::set<vtkIdType>> points;
+  std::map<long long, std::set<std::pair<vtkIdType, vtkIdType>>> edges;
+  std::map<long long, int> faces;
+  for (vtkIdType c = 0; c < cut->GetNumberOfCells(); ++c)
+  {
+    const long long p = patch->GetValue(c);
+    vtkIdType npts;
+    const vtkIdType* pts;
+    cut->GetCellPoints(c, npts, pts);
+    ++faces[p];
+    for (vtkIdType i = 0; i < npts; ++i)
+    {
+      points[p].insert(pts[i]);
+      edges[p].insert(std::minmax(pts[i], pts[(i + 1) % npts]));
+    }
+  }
+  std::map<long long, int> chi;
+  for (const auto& [p, f] : faces)
+  {
+    chi[p] = static_cast<int>(points[p].size()) - static_cast<int>(edges[p].size()) + f;
+  }
+  return chi;
 }
 }
 

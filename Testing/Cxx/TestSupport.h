@@ -2,10 +2,12 @@
 #ifndef TestSupport_h
 #define TestSupport_h
 
+#include <map>
 #include <string>
 #include <vector>
 
 class vtkObject;
+class vtkPolyData;
 
 namespace mimesh_test
 {
@@ -19,6 +21,10 @@ std::string ScratchDirectory();
 void WriteText(const std::string& path, const std::string& text);
 /// True when `path` exists.
 bool Exists(const std::string& path);
+
+/// V - E + F of each patch of a cut mesh (cells grouped by vtkMIMeshArrayNames::PatchId()):
+/// 1 for a disk. Empty when the cut mesh has no patch ids.
+std::map<long long, int> PatchEulerCharacteristics(vtkPolyData* cut);
 
 /// Collects the error and warning messages an object raises, instead of printing them.
 class MessageCollector

@@ -1,11 +1,16 @@
 // Synthetic ground-truth pairs: the three meshes the build makes (Data/SyntheticMeshes.cmake)
 // and vtkMIMeshSyntheticPair itself. S^2 must be a closed genus-0 mesh tessellated unlike
 // S^1, every true preimage must lie on S^1, D must map it onto its S^2 vertex, the sidecar
-// alone must be enough to apply D, and two runs must agree bit for bit.
+// alone must be enough to apply D, and two runs must agree bit for bit. Each pair's base
+// mesh (NAME.base.json) must match its vertices through the truth and partition both inputs.
 #include "TestSupport.h"
 
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshExactGeodesic.h"
+#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshSyntheticPair.h"
 
@@ -28,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <set>
 
 using namespace mimesh_test;
@@ -103,6 +109,11 @@ std::vector<double> Coordinates(vtkDataArray* array)
 vtkDataArray* Preimages(vtkPolyData* s2)
 {
   return s2->GetPointData()->GetArray(vtkMIMeshArrayNames::TruePreimage());
+}
+
+std::string BaseMeshFile(const Case& c)
+{
+  return std::string(MIMESH_MESH_DIR) + "/../" + c.Name + ".base.json";
 }
 
 nlohmann::json Sidecar(const Case& c)
@@ -416,4 +427,131 @@ TEST(SyntheticPair, Refusals)
     EXPECT_FALSE(pair->GetHasReferenceFrame()) << e.Message;
     EXPECT_EQ(pair->GetOutput()->GetNumberOfPoints(), 0) << e.Message;
   }
+}
+
+// The base mesh of each pair: 36 vertices proposed on S^1 (68 faces, 2V - 4), each matched on
+// S^2 through the truth: the free S^2 vertex whose true preimage is nearest (Data/Synthetic.md),
+// so that D of the base vertex lands within an edge or two of its S^2 vertex.
+TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
+{
+  for (const Case& c : Cases)
+  {
+    vtkNew<vtkMIMeshBaseMeshReader> base;
+    base->SetFileName(BaseMeshFile(c).c_str());
+    base->Update();
+    ASSERT_EQ(base->GetLastError(), "") << c.Name;
+    vtkPolyData* b = base->GetOutput();
+    ASSERT_EQ(b->GetNumberOfPoints(), 36) << c.Name;
+    EXPECT_EQ(b->GetNumberOfPolys(), 68) << c.Name;
+    auto* ids = vtkIdTypeArray::SafeDownCast(
+      b->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+    ASSERT_TRUE(ids && ids->GetNumberOfComponents() == 2);
+    const Made m = MakePair(c);
+    vtkDataArray* pre = Preimages(m.S2);
+    const double edge = m.Pair->GetTargetEdgeLength();
+    std::vector<char> taken(m.S2->GetNumberOfPoints(), 0);
+    double worstPreimage = 0.0, worstImage = 0.0;
+    for (vtkIdType v = 0; v < b->GetNumberOfPoints(); ++v)
+    {
+      double p[3], x[3], y[3], q[3];
+      m.S1->GetPoint(ids->GetTypedComponent(v, 0), p);
+      const vtkIdType w = ids->GetTypedComponent(v, 1);
+      pre->GetTuple(w, x);
+      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(p, x));
+      for (vtkIdType u = 0; u < m.S2->GetNumberOfPoints(); ++u)
+      {
+        double z[3];
+        pre->GetTuple(u, z);
+        ASSERT_TRUE(taken[u] || u == w || std::sqrt(vtkMath::Distance2BetweenPoints(p, z)) >= d)
+          << c.Name << ": S^2 vertex " << u << " has a nearer preimage than " << w
+          << " for base vertex " << v;
+      }
+      taken[w] = 1;
+      ASSERT_TRUE(m.Pair->Deform(p, y));
+      m.S2->GetPoint(w, q);
+      worstPreimage = std::max(worstPreimage, d);
+      worstImage = std::max(worstImage, std::sqrt(vtkMath::Distance2BetweenPoints(y, q)));
+    }
+    std::cout << c.Name << ": base vertex to the preimage of its S^2 vertex at most "
+              << worstPreimage / edge
+              << " edge lengths of S^2; D(base vertex) to that vertex at most " << worstImage / edge
+              << "\n";
+    EXPECT_LT(worstPreimage, edge) << c.Name;
+    EXPECT_LT(worstImage, 2.0 * edge) << c.Name;
+  }
+}
+
+// Both inputs of each pair's base mesh partition into 68 disks (one per base face) without
+// repairs or flipped parameter triangles. Curve length / exact geodesic is measured on the two
+// small pairs only (hand, cactus: about 1-2 s each; homer's costs about 25 s): with the true
+// correspondence the medians stay within 0.5%. The maximum on cactus_scaled's S^2 is not
+// bounded: it reaches 4.0 although the correspondence is the truth, so those detours come from
+// the base mesh (the proposal's long slivers along the trunk, which the stretch makes worse)
+// and the tracing, not from the correspondence.
+TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
+{
+  for (const Case& c : Cases)
+  {
+    vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+    pipeline->SetBaseFileName(BaseMeshFile(c));
+    ASSERT_TRUE(pipeline->Update()) << c.Name << ": " << pipeline->GetLastError();
+    ASSERT_EQ(pipeline->GetNumberOfInputs(), 2);
+    for (int k = 0; k < 2; ++k)
+    {
+      const std::string what = std::string(c.Name) + " input " + std::to_string(k);
+      vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
+      EXPECT_EQ(p->GetNumberOfPatches(), 68) << what;
+      EXPECT_EQ(p->GetNumberOfCurves(), 102) << what;
+      EXPECT_EQ(p->GetNumberOfProblems(), 0) << what << ": " << p->GetValidationReport();
+      EXPECT_EQ(p->GetNumberOfRepairs(), 0) << what << ": " << p->GetRepairReport();
+      const auto chi = PatchEulerCharacteristics(p->GetOutput(0));
+      EXPECT_EQ(chi.size(), 68u) << what;
+      for (const auto& [patch, x] : chi)
+      {
+        EXPECT_EQ(x, 1) << what << ": patch " << patch << " is not a disk";
+      }
+      EXPECT_EQ(pipeline->GetParameterization(k)->GetNumberOfFlippedTriangles(), 0) << what;
+      EXPECT_TRUE(pipeline->GetParameterization(k)->GetIsBijective()) << what;
+      if (std::string(c.Name) == "homer_twisted")
+      {
+        continue; // the exact geodesics cost too much here
+      }
+      vtkNew<vtkMIMeshExactGeodesic> exact;
+      exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
+      std::vector<double> r = exact->CurveRatios(pipeline->GetBaseReader()->GetOutput(), k, p);
+      ASSERT_EQ(r.size(), 102u) << what;
+      std::sort(r.begin(), r.end());
+      std::cout << what << ": curve length / exact geodesic min " << r.front() << ", median "
+                << r[r.size() / 2] << ", 90th percentile " << r[r.size() * 9 / 10] << ", max "
+                << r.back() << "\n";
+      EXPECT_GE(r.front(), 1.0 - 1e-9) << what;
+      EXPECT_LT(r[r.size() / 2], 1.005) << what;
+      if (std::string(c.Name) != "cactus_scaled" || k == 0)
+      {
+        EXPECT_LT(r.back(), 1.1) << what;
+      }
+    }
+  }
+}
+
+// S^2 read back from its OFF file has no preimages: matching through them is refused.
+TEST(SyntheticPair, MatchingThroughPreimagesNeedsThem)
+{
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  propose->SetPreimageArrayName(vtkMIMeshArrayNames::TruePreimage());
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const char* name : { "hand", "hand_bent" })
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(Mesh(name).c_str());
+    propose->AddInputConnection(reader->GetOutputPort());
+    readers.push_back(reader);
+  }
+  MessageCollector messages(propose);
+  EXPECT_EQ(propose->GetExecutive()->Update(), 0);
+  ASSERT_EQ(messages.Errors.size(), 1u);
+  EXPECT_EQ(messages.Errors[0],
+    "input 1 (" + Mesh("hand_bent") +
+      ") has no point-data array 'mimesh.TruePreimage' of 3 components (PreimageArrayName)");
+  EXPECT_EQ(propose->GetOutput()->GetNumberOfPoints(), 0);
 }

@@ -2,15 +2,22 @@
 //
 //   mimesh_make_synthetic INPUT OUTPUT.off --deformation bend|twist|scale --amount A
 //     [--edge-length-factor F] [--iterations N] [--sidecar OUTPUT.json]
+//     [--base BASE.json [--base-vertices 36]]
 //
 // Reads S^1 (any format vtkMIMeshReader knows), runs vtkMIMeshSyntheticPair, and writes S^2
 // as OFF (coordinates with 17 significant digits, so that they read back exactly) and a JSON
 // sidecar with everything needed to apply D again: the parameters, the reference box, the
 // axes and the CGAL version. Both files are written under temporary names and renamed into
-// place. The build runs it for the cases in Data/SyntheticMeshes.cmake.
+// place. With --base it also writes a base interpolation mesh for (S^1, S^2): the base
+// vertices proposed on S^1 (vtkMIMeshProposeBaseMesh), each matched on S^2 through the known
+// truth: the S^2 vertex whose true preimage is nearest. The build runs it for the cases in
+// Data/SyntheticMeshes.cmake.
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshMessage.h"
 #include "vtkMIMeshPolyDataWriter.h"
+#include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshSyntheticPair.h"
 
@@ -19,9 +26,11 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -103,6 +112,12 @@ int main(int argc, char* argv[])
     ->capture_default_str();
   app.add_option("--iterations", iterations, "iterations of the remeshing")->capture_default_str();
   app.add_option("--sidecar", sidecar, "the JSON sidecar (default: OUTPUT with .json)");
+  std::string base;
+  int baseVertices = 36;
+  app.add_option("--base", base,
+    "also write a base mesh for (INPUT, OUTPUT): vertices proposed on INPUT, matched on OUTPUT "
+    "through the true preimages");
+  app.add_option("--base-vertices", baseVertices, "base vertices wanted")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   if (sidecar.empty())
   {
@@ -162,5 +177,36 @@ int main(int argc, char* argv[])
   }
   std::cout << output << ": " << s2->GetNumberOfPoints() << " vertices, " << s2->GetNumberOfPolys()
             << " triangles (" << input << ", " << deformationName << " " << amount << ")\n";
+  if (base.empty())
+  {
+    return 0;
+  }
+
+  // S^2 as written: the base mesh names the OFF file as its second input.
+  vtkNew<vtkPolyData> written;
+  written->ShallowCopy(s2);
+  vtkNew<vtkFieldData> fields;
+  vtkNew<vtkStringArray> source;
+  source->SetName(vtkMIMeshArrayNames::SourceFile());
+  source->InsertNextValue(output);
+  fields->AddArray(source);
+  written->SetFieldData(fields);
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  propose->SetTargetVertices(baseVertices);
+  propose->SetPreimageArrayName(vtkMIMeshArrayNames::TruePreimage());
+  propose->AddInputConnection(reader->GetOutputPort());
+  propose->AddInputData(written);
+  ReportErrors(propose);
+  vtkNew<vtkMIMeshBaseMeshWriter> baseWriter;
+  baseWriter->SetInputConnection(propose->GetOutputPort());
+  baseWriter->SetFileName(base.c_str());
+  ReportErrors(baseWriter);
+  if (!baseWriter->Write())
+  {
+    return 1;
+  }
+  std::cout << base << ": " << propose->GetOutput()->GetNumberOfPoints() << " base vertices, "
+            << propose->GetOutput()->GetNumberOfPolys()
+            << " triangles (matched through the true preimages)\n";
   return 0;
 }
