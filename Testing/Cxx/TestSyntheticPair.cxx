@@ -485,9 +485,9 @@ TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
 // repairs or flipped parameter triangles. Curve length / exact geodesic is measured on the two
 // small pairs only (hand, cactus: about 1-2 s each; homer's costs about 25 s): with the true
 // correspondence the medians stay within 0.5%. The maximum on cactus_scaled's S^2 is not
-// bounded: it reaches 4.0 although the correspondence is the truth, so those detours come from
-// the base mesh (the proposal's long slivers along the trunk, which the stretch makes worse)
-// and the tracing, not from the correspondence.
+// bounded: it reaches 4.0 although the correspondence is the truth and D is affine (stretches
+// between 0.85 and 1.3, so consistent curves within about 1.3 / 0.85 = 1.53 times the geodesic
+// exist): the excess is the tracing's, near the junction of the right arm (Data/Synthetic.md).
 TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
 {
   for (const Case& c : Cases)
