@@ -6,10 +6,12 @@ set(classes
   vtkMIMeshBaseMeshWriter
   vtkMIMeshHierarchyReader
   vtkMIMeshHierarchyWriter
+  vtkMIMeshLandmarkReader
   vtkMIMeshPNGWriter
   vtkMIMeshPartitionPipeline
   vtkMIMeshPolyDataWriter)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
-  PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h)
+  PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h vtkMIMeshJSONSupport.h
+  SOURCES vtkMIMeshJSONSupport.cxx)
 # JSON stays private to this module.
 vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json)
