@@ -46,6 +46,9 @@ mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
 
 mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
+  VTK::FiltersSources VTK::CommonTransforms)
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
