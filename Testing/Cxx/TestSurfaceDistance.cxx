@@ -520,3 +520,43 @@ TEST(SurfaceDistance, DegenerateTriangleCoversAllOfItsLongestEdge)
   EXPECT_NEAR(range[1], 0.11, 1e-15);
   EXPECT_NEAR(filter->GetForwardMax(), 0.11, 1e-15);
 }
+
+TEST(SurfaceDistance, ModifiedInputsAreMeasuredAgain)
+{
+  // The trees are kept between executions; moving the points of either input in place must
+  // rebuild that input's tree, and changing only SamplesFactor must not change the geometry.
+  auto s = Square();
+  vtkNew<vtkPolyData> a;
+  a->DeepCopy(s);
+  auto lift = [](vtkPolyData* mesh, double z)
+  {
+    for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      mesh->GetPoint(i, p);
+      mesh->GetPoints()->SetPoint(i, p[0], p[1], z);
+    }
+    mesh->GetPoints()->Modified();
+  };
+  lift(a, 0.05);
+  vtkNew<vtkMIMeshSurfaceDistance> filter;
+  ASSERT_TRUE(Execute(filter, a, s).Succeeded);
+  EXPECT_NEAR(filter->GetMax(), 0.05, 1e-12);
+
+  lift(a, 0.2);
+  filter->Update();
+  EXPECT_NEAR(filter->GetForwardMax(), 0.2, 1e-12);
+  EXPECT_NEAR(filter->GetBackwardRMS(), 0.2, 1e-12);
+
+  lift(s, 0.15);
+  filter->Update();
+  EXPECT_NEAR(filter->GetForwardMax(), 0.05, 1e-12);
+  EXPECT_NEAR(filter->GetBackwardRMS(), 0.05, 1e-12);
+  EXPECT_NEAR(Distances(filter->GetOutput(1))->GetRange()[1], 0.05, 1e-12);
+
+  const vtkIdType before = filter->GetNumberOfAreaSamples();
+  filter->SetSamplesFactor(5);
+  filter->Update();
+  EXPECT_EQ(filter->GetNumberOfAreaSamples(), before / 2);
+  EXPECT_NEAR(filter->GetRMS(), 0.05, 1e-12);
+}
