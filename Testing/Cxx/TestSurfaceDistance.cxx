@@ -560,3 +560,36 @@ TEST(SurfaceDistance, ModifiedInputsAreMeasuredAgain)
   EXPECT_EQ(filter->GetNumberOfAreaSamples(), before / 2);
   EXPECT_NEAR(filter->GetRMS(), 0.05, 1e-12);
 }
+
+TEST(SurfaceDistance, PatchInsideTheReferenceIsZeroForwardOnly)
+{
+  // A = [0.4, 0.6]^2 inside S = [0, 1]^2, both at z = 0: every point of A is on S (forward
+  // 0), while a point of S is sqrt(dx^2 + dy^2) from A, dx = max(0, |x - 0.5| - 0.1): the
+  // backward max is 0.4 sqrt(2) (the corners of S, vertex samples) and the mean of d^2 is
+  // 2 * (2 * 0.4^3 / 3). The directions cannot be swapped unnoticed.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetOrigin(0.4, 0.4, 0);
+  plane->SetPoint1(0.6, 0.4, 0);
+  plane->SetPoint2(0.4, 0.6, 0);
+  plane->SetResolution(4, 4);
+  plane->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(plane->GetOutputPort());
+  triangles->Update();
+  auto s = Square();
+  vtkNew<vtkMIMeshSurfaceDistance> filter;
+  ASSERT_TRUE(Execute(filter, triangles->GetOutput(), s).Succeeded);
+  const double rms = std::sqrt(4 * 0.4 * 0.4 * 0.4 / 3), max = 0.4 * std::sqrt(2.0);
+  std::cout << "patch in square: backward RMS " << filter->GetBackwardRMS() << " (analytic " << rms
+            << "), max " << filter->GetBackwardMax() << " (analytic " << max << ")\n";
+  EXPECT_LE(filter->GetForwardMax(), 1e-12);
+  EXPECT_LE(filter->GetForwardRMS(), 1e-12);
+  EXPECT_NEAR(filter->GetBackwardMax(), max, 1e-12);
+  EXPECT_NEAR(filter->GetBackwardRMS(), rms, 0.005 * rms);
+  EXPECT_NEAR(filter->GetRMS(), rms / std::sqrt(2.0), 0.005 * rms);
+  EXPECT_NEAR(filter->GetMax(), max, 1e-12);
+  EXPECT_LE(Distances(filter->GetOutput(0))->GetRange()[1], 1e-12);
+  EXPECT_NEAR(Distances(filter->GetOutput(1))->GetRange()[1], max, 1e-12);
+  EXPECT_EQ(filter->GetNumberOfAreaSamples(), 10 * s->GetNumberOfCells());
+  ExpectConventions(filter, std::sqrt(2.0));
+}
