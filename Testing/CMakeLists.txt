@@ -52,6 +52,9 @@ mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
+  VTK::FiltersSources VTK::CommonTransforms)
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
