@@ -1,6 +1,14 @@
 // mimesh: the command line of MIMesh for VTK. It parses, builds a pipeline from the
 // modules, and reports; the algorithms live in Filters/, IO/ and Rendering/.
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseMeshWriter.h"
+#include "vtkMIMeshBlend.h"
+#include "vtkMIMeshExtractLevel.h"
+#include "vtkMIMeshFit.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshHierarchyReader.h"
+#include "vtkMIMeshHierarchyWriter.h"
+#include "vtkMIMeshSurfaceDistance.h"
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshLandmarkReader.h"
@@ -14,6 +22,11 @@
 #include "vtkMIMeshOffscreenRenderWindow.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkFieldData.h"
+#include "vtkImageAppend.h"
+#include "vtkPolyData.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkStringArray.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -32,6 +45,8 @@
 #include <regex>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace
 {
@@ -141,6 +156,71 @@ int RunCheck(const CheckOptions& options)
   return status;
 }
 
+
+// ---- The MIMesh: build, info, extract, error -------------------------------------------
+
+// "0.2,0.3,0.5" -> weights; false (with a message) for anything that is not numbers.
+bool ParseWeights(const std::string& text, std::vector<double>& weights, std::string& error)
+{
+  weights.clear();
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    char* end = nullptr;
+    const double w = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(w))
+    {
+      error = "--weights '" + text + "': '" + item + "' is not a number";
+      return false;
+    }
+    weights.push_back(w);
+  }
+  if (weights.empty())
+  {
+    error = "--weights is empty";
+    return false;
+  }
+  return true;
+}
+
+// A chain from a .mimesh file: reader -> extract (level, target, alignment) -> blend.
+struct Morph
+{
+  vtkSmartPointer<vtkMIMeshHierarchyReader> Reader = vtkSmartPointer<vtkMIMeshHierarchyReader>::New();
+  vtkSmartPointer<vtkMIMeshExtractLevel> Extract = vtkSmartPointer<vtkMIMeshExtractLevel>::New();
+  vtkSmartPointer<vtkMIMeshBlend> Blend = vtkSmartPointer<vtkMIMeshBlend>::New();
+  bool Blended = false;
+
+  Morph(const std::string& file, int level, int target, const std::vector<double>& weights, int alignment)
+  {
+    this->Reader->SetFileName(file.c_str());
+    this->Extract->SetInputConnection(this->Reader->GetOutputPort());
+    this->Extract->SetLevel(level);
+    this->Extract->SetTarget(target);
+    this->Extract->SetAlignment(alignment);
+    this->Blend->SetInputConnection(this->Extract->GetOutputPort());
+    this->Blended = !weights.empty();
+    if (this->Blended)
+    {
+      this->Blend->SetWeights(static_cast<int>(weights.size()), weights.data());
+    }
+  }
+  vtkAlgorithmOutput* GetOutputPort()
+  {
+    return this->Blended ? this->Blend->GetOutputPort() : this->Extract->GetOutputPort();
+  }
+  vtkAlgorithm* Last() { return this->Blended ? static_cast<vtkAlgorithm*>(this->Blend) : this->Extract; }
+};
+
+int AlignmentFromName(const std::string& name)
+{
+  return name == "rigid" ? vtkMIMeshExtractLevel::ALIGN_RIGID
+    : name == "similarity" ? vtkMIMeshExtractLevel::ALIGN_SIMILARITY
+                           : vtkMIMeshExtractLevel::ALIGN_NONE;
+}
+
+
 struct RenderOptions
 {
   std::vector<std::string> meshes;
@@ -148,6 +228,10 @@ struct RenderOptions
   std::string size = "800x600";
   double azimuth = 30.0;
   double elevation = 15.0;
+  int level = -1;           // for .mimesh files
+  int target = 0;           // for .mimesh files
+  std::string weights;      // for .mimesh files: "w1,...,wK", several separated by ';'
+  std::string align = "similarity";
   bool json = false;
 };
 
@@ -162,14 +246,63 @@ int RunRender(const RenderOptions& options)
               << "' must be WIDTHxHEIGHT, each 1 to 8192, for example 800x600\n";
     return 2;
   }
-  vtkNew<vtkMIMeshRenderImage> render;
-  const auto readers = ConnectReaders(render, options.meshes);
-  render->SetWidth(std::stoi(m[1]));
-  render->SetHeight(std::stoi(m[2]));
-  render->SetAzimuth(options.azimuth);
-  render->SetElevation(options.elevation);
+  // One picture per weight vector, side by side; a .mimesh file is drawn at --level, as
+  // --target or blended with the vector's weights.
+  std::vector<std::vector<double>> vectors;
+  std::stringstream list(options.weights);
+  for (std::string item; std::getline(list, item, ';');)
+  {
+    std::string error;
+    vectors.emplace_back();
+    if (!ParseWeights(item, vectors.back(), error))
+    {
+      std::cerr << "mimesh: error: " << error << "\n";
+      return 2;
+    }
+  }
+  if (vectors.empty())
+  {
+    vectors.emplace_back(); // no weights: one picture
+  }
+  const bool anyMIMesh = std::any_of(options.meshes.begin(), options.meshes.end(),
+    [](const std::string& f) { return std::filesystem::path(f).extension() == ".mimesh"; });
+  if (anyMIMesh && options.level < 0)
+  {
+    std::cerr << "mimesh: error: a .mimesh file is drawn at a level: give --level\n";
+    return 2;
+  }
+  std::vector<vtkSmartPointer<vtkMIMeshRenderImage>> renders;
+  std::vector<std::unique_ptr<Morph>> morphs;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  vtkNew<vtkImageAppend> strip;
+  strip->SetAppendAxis(0);
+  for (const auto& weights : vectors)
+  {
+    auto render = vtkSmartPointer<vtkMIMeshRenderImage>::New();
+    for (const auto& file : options.meshes)
+    {
+      if (std::filesystem::path(file).extension() == ".mimesh")
+      {
+        morphs.push_back(std::make_unique<Morph>(file, options.level, options.target, weights,
+          weights.empty() ? vtkMIMeshExtractLevel::ALIGN_NONE : AlignmentFromName(options.align)));
+        render->AddInputConnection(morphs.back()->GetOutputPort());
+      }
+      else
+      {
+        auto more = ConnectReaders(render, { file });
+        readers.insert(readers.end(), more.begin(), more.end());
+      }
+    }
+    render->SetWidth(std::stoi(m[1]));
+    render->SetHeight(std::stoi(m[2]));
+    render->SetAzimuth(options.azimuth);
+    render->SetElevation(options.elevation);
+    strip->AddInputConnection(render->GetOutputPort());
+    renders.push_back(render);
+  }
+  vtkMIMeshRenderImage* render = renders.front();
   vtkNew<vtkMIMeshPNGWriter> writer;
-  writer->SetInputConnection(render->GetOutputPort());
+  writer->SetInputConnection(renders.size() == 1 ? render->GetOutputPort() : strip->GetOutputPort());
   writer->SetFileName(options.output.c_str());
   if (!writer->Write())
   {
@@ -177,15 +310,16 @@ int RunRender(const RenderOptions& options)
   }
   if (options.json)
   {
-    std::cout << nlohmann::json{ { "file", options.output }, { "width", render->GetWidth() },
-                   { "height", render->GetHeight() },
+    std::cout << nlohmann::json{ { "file", options.output },
+                   { "width", render->GetWidth() * static_cast<int>(renders.size()) },
+                   { "height", render->GetHeight() }, { "pictures", renders.size() },
                    { "renderer", render->GetRenderWindow()->GetRendererString() } }
                    .dump(2)
               << "\n";
   }
   else
   {
-    std::cout << "wrote " << options.output << " (" << render->GetWidth() << "x"
+    std::cout << "wrote " << options.output << " (" << render->GetWidth() * static_cast<int>(renders.size()) << "x"
               << render->GetHeight() << ", " << render->GetRenderWindow()->GetRendererString()
               << ")\n";
   }
@@ -417,6 +551,301 @@ int RunPartition(const PartitionOptions& options)
   }
   return status;
 }
+struct BuildOptions
+{
+  std::string base;
+  std::string output;
+  int level = 4;
+  bool text = false;
+  bool full = false;
+  bool json = false;
+};
+
+int RunBuild(const BuildOptions& options)
+{
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  pipeline->SetBaseFileName(options.base);
+  pipeline->GetFit()->SetLevel(options.level);
+  nlohmann::json out = { { "file", options.base }, { "level", options.level } };
+  pipeline->Update();
+  if (pipeline->GetNumberOfInputs() == 0)
+  {
+    return 1; // the base reader has printed its one error
+  }
+  if (ReportPartitions(pipeline, options.json, out) != 0)
+  {
+    if (options.json)
+    {
+      std::cout << out.dump(2) << "\n";
+    }
+    return 1;
+  }
+  // Progress: a bar on a terminal, nothing between the plain lines otherwise.
+  vtkNew<vtkCallbackCommand> progress;
+  const bool terminal = !options.json && isatty(STDERR_FILENO);
+  progress->SetCallback([](vtkObject*, unsigned long, void*, void* data) {
+    const double p = *static_cast<double*>(data);
+    const int filled = static_cast<int>(std::lround(30.0 * p));
+    std::cerr << "\rfit [" << std::string(filled, '#') << std::string(30 - filled, ' ') << "] "
+              << std::setw(3) << static_cast<int>(std::lround(100.0 * p)) << "%" << std::flush;
+  });
+  if (terminal)
+  {
+    pipeline->GetFit()->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  const auto fitStart = std::chrono::steady_clock::now();
+  const bool fitted = pipeline->UpdateFit();
+  const double fitSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - fitStart).count();
+  if (terminal)
+  {
+    std::cerr << "\n";
+  }
+  if (!fitted)
+  {
+    return 1; // the fit has printed its one error
+  }
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  vtkNew<vtkMIMeshHierarchyWriter> writer;
+  writer->SetInputConnection(fit->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  writer->SetEncoding(options.text ? vtkMIMeshHierarchyWriter::TEXT : vtkMIMeshHierarchyWriter::BINARY);
+  writer->SetDoublePrecision(options.full);
+  const auto writeStart = std::chrono::steady_clock::now();
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  const double writeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - writeStart).count();
+  auto* h = vtkMIMeshHierarchy::SafeDownCast(fit->GetOutputDataObject(0));
+  const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json levels = nlohmann::json::array();
+  for (int l = 1; l <= options.level; ++l)
+  {
+    levels.push_back(fit->GetLevelTime(l));
+  }
+  out["fit"] = { { "seconds", fitSeconds }, { "locators", fit->GetLocatorTime() }, { "levels", levels },
+    { "vertices", h->GetNumberOfVertices() }, { "faces", h->GetNumberOfFaces() } };
+  out["output"] = { { "file", options.output }, { "bytes", writer->GetNumberOfBytesWritten() },
+    { "seconds", writeSeconds } };
+  out["seconds_total"] = total;
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "fit to level " << options.level << ": " << 1000.0 * fitSeconds << " ms (locators "
+            << 1000.0 * fit->GetLocatorTime() << " ms";
+  for (int l = 1; l <= options.level; ++l)
+  {
+    std::cout << ", level " << l << " " << 1000.0 * fit->GetLevelTime(l) << " ms";
+  }
+  std::cout << "); " << h->GetNumberOfVertices() << " vertices, " << h->GetNumberOfFaces()
+            << " faces in all levels\nwrote " << options.output << " (" << writer->GetNumberOfBytesWritten()
+            << " bytes, " << 1000.0 * writeSeconds << " ms); total " << 1000.0 * total << " ms\n";
+  return 0;
+}
+
+struct FileOptions
+{
+  std::string file;
+  int level = -1;
+  int target = 0;
+  std::string weights;
+  std::string align = "similarity";
+  std::string output;
+  bool json = false;
+};
+
+int RunInfo(const FileOptions& options)
+{
+  vtkNew<vtkMIMeshHierarchyReader> reader;
+  reader->SetFileName(options.file.c_str());
+  reader->CheckInputFilesOff(); // say which are missing instead of refusing
+  reader->Update();
+  if (!reader->GetLastError().empty())
+  {
+    return 1;
+  }
+  vtkMIMeshHierarchy* h = reader->GetOutput();
+  nlohmann::json out = { { "file", options.file }, { "encoding", reader->GetEncoding() },
+    { "bytes", reader->GetFileSize() }, { "inputs", nlohmann::json::array() },
+    { "base", { { "vertices", h->GetNumberOfBaseVertices() }, { "faces", h->GetNumberOfBaseFaces() } } },
+    { "complete_level", h->GetCompleteLevel() }, { "max_level", h->GetMaxLevel() },
+    { "levels", nlohmann::json::array() } };
+  auto* files = vtkStringArray::SafeDownCast(h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  for (vtkIdType k = 0; files && k < files->GetNumberOfValues(); ++k)
+  {
+    out["inputs"].push_back(
+      { { "file", files->GetValue(k) }, { "exists", std::filesystem::exists(std::string(files->GetValue(k))) } });
+  }
+  for (int l = 0; l <= h->GetCompleteLevel(); ++l)
+  {
+    const std::vector<vtkIdType> faces = h->GetLevelFaces(l);
+    std::vector<char> used(h->GetNumberOfVertices(), 0);
+    vtkIdType vertices = 0;
+    for (vtkIdType f : faces)
+    {
+      vtkIdType t[3];
+      h->GetFaceVertices(f, t);
+      for (vtkIdType v : t)
+      {
+        vertices += used[v] ? 0 : 1;
+        used[v] = 1;
+      }
+    }
+    out["levels"].push_back({ { "level", l }, { "faces", faces.size() }, { "vertices", vertices } });
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << options.file << ": " << out["encoding"].get<std::string>() << ", " << reader->GetFileSize()
+            << " bytes; base mesh " << h->GetNumberOfBaseVertices() << " vertices, " << h->GetNumberOfBaseFaces()
+            << " faces; levels 0.." << h->GetCompleteLevel() << "\n";
+  for (const auto& input : out["inputs"])
+  {
+    std::cout << "  input " << input["file"].get<std::string>() << (input["exists"].get<bool>() ? "" : " (missing)")
+              << "\n";
+  }
+  for (const auto& level : out["levels"])
+  {
+    std::cout << "  M" << level["level"] << ": " << level["faces"] << " faces, " << level["vertices"]
+              << " vertices\n";
+  }
+  return 0;
+}
+
+int RunExtract(const FileOptions& options)
+{
+  std::vector<double> weights;
+  std::string error;
+  if (!options.weights.empty() && !ParseWeights(options.weights, weights, error))
+  {
+    std::cerr << "mimesh: error: " << error << "\n";
+    return 2;
+  }
+  Morph morph(options.file, options.level, options.target, weights,
+    weights.empty() ? vtkMIMeshExtractLevel::ALIGN_NONE : AlignmentFromName(options.align));
+  morph.Last()->Update();
+  if (!morph.Reader->GetLastError().empty() || !morph.Extract->GetLastError().empty() ||
+    (morph.Blended && !morph.Blend->GetLastError().empty()))
+  {
+    return 1; // the failing stage has printed its one error; nothing is written
+  }
+  vtkNew<vtkMIMeshPolyDataWriter> writer;
+  writer->SetInputConnection(morph.GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1; // the failing stage has printed its one error
+  }
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(morph.Last()->GetOutputDataObject(0));
+  nlohmann::json out = { { "file", options.output }, { "level", options.level },
+    { "vertices", mesh->GetNumberOfPoints() }, { "faces", mesh->GetNumberOfPolys() } };
+  if (weights.empty())
+  {
+    out["target"] = options.target;
+  }
+  else
+  {
+    out["weights"] = weights;
+    out["alignment"] = options.align;
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  else
+  {
+    std::cout << "wrote " << options.output << ": M" << options.level << ", " << mesh->GetNumberOfPolys()
+              << " faces, " << mesh->GetNumberOfPoints() << " vertices\n";
+  }
+  return 0;
+}
+
+// Metro-style distance between level L's shape on input k and S^k, and between a quadric
+// decimation of S^k to the same face count and S^k (the reference).
+int RunError(const FileOptions& options)
+{
+  vtkNew<vtkMIMeshHierarchyReader> reader;
+  reader->SetFileName(options.file.c_str());
+  reader->Update();
+  if (!reader->GetLastError().empty())
+  {
+    return 1;
+  }
+  vtkMIMeshHierarchy* h = reader->GetOutput();
+  auto* files = vtkStringArray::SafeDownCast(h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  nlohmann::json out = { { "file", options.file }, { "level", options.level },
+    { "convention",
+      "Metro-style: vertices, edges and faces of both surfaces sampled (at least 10 x max(face counts) "
+      "samples per direction), exact closest points; RMS and max (Hausdorff) over both directions, in "
+      "% of the input's bounding-box diagonal" },
+    { "inputs", nlohmann::json::array() } };
+  if (!options.json)
+  {
+    std::cout << out["convention"].get<std::string>() << "\n"
+              << "| input | faces | RMS % | max % | quadric decimation: faces | RMS % | max % |\n"
+              << "|---|---|---|---|---|---|---|\n";
+  }
+  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  {
+    vtkNew<vtkMIMeshReader> input;
+    input->SetFileName(files->GetValue(k).c_str());
+    vtkNew<vtkMIMeshExtractLevel> extract;
+    extract->SetInputConnection(reader->GetOutputPort());
+    extract->SetLevel(options.level);
+    extract->SetTarget(k);
+    vtkNew<vtkMIMeshSurfaceDistance> distance;
+    distance->SetApproximationConnection(extract->GetOutputPort());
+    distance->SetReferenceConnection(input->GetOutputPort());
+    distance->Update();
+    if (!extract->GetLastError().empty() || !distance->GetLastError().empty())
+    {
+      return 1; // printed
+    }
+    const vtkIdType faces = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
+    const vtkIdType inputFaces = input->GetOutput()->GetNumberOfPolys();
+    nlohmann::json entry = { { "input", k }, { "file", files->GetValue(k) }, { "faces", faces },
+      { "rms_percent", distance->GetRMSPercent() }, { "max_percent", distance->GetMaxPercent() } };
+    if (faces < inputFaces)
+    {
+      vtkNew<vtkQuadricDecimation> decimate;
+      decimate->SetInputConnection(input->GetOutputPort());
+      decimate->SetTargetReduction(1.0 - double(faces) / double(inputFaces));
+      vtkNew<vtkMIMeshSurfaceDistance> reference;
+      reference->SetApproximationConnection(decimate->GetOutputPort());
+      reference->SetReferenceConnection(input->GetOutputPort());
+      reference->Update();
+      entry["decimated"] = { { "faces", decimate->GetOutput()->GetNumberOfPolys() },
+        { "rms_percent", reference->GetRMSPercent() }, { "max_percent", reference->GetMaxPercent() } };
+    }
+    if (!options.json)
+    {
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(3) << "| " << std::filesystem::path(std::string(files->GetValue(k))).stem().string()
+           << " | " << faces << " | " << distance->GetRMSPercent() << " | " << distance->GetMaxPercent() << " | ";
+      if (entry.contains("decimated"))
+      {
+        line << entry["decimated"]["faces"] << " | " << entry["decimated"]["rms_percent"].get<double>() << " | "
+             << entry["decimated"]["max_percent"].get<double>() << " |";
+      }
+      else
+      {
+        line << "- | - | - |";
+      }
+      std::cout << line.str() << "\n";
+    }
+    out["inputs"].push_back(entry);
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  return 0;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -448,7 +877,55 @@ int main(int argc, char** argv)
     ->capture_default_str();
   renderCommand->add_option("--elevation", render.elevation, "View elevation in degrees")
     ->capture_default_str();
+  renderCommand->add_option("--level", render.level, "For a .mimesh file: the level to draw");
+  renderCommand->add_option("--target", render.target, "For a .mimesh file: the input whose shape is drawn")
+    ->capture_default_str();
+  renderCommand->add_option("--weights", render.weights,
+    "For a .mimesh file: blend weights w1,...,wK (>= 0, sum 1); several vectors separated by ';' make "
+    "a strip of pictures");
+  renderCommand->add_option("--align", render.align, "With --weights: none, rigid or similarity (onto --target)")
+    ->check(CLI::IsMember({ "none", "rigid", "similarity" }))
+    ->capture_default_str();
   renderCommand->add_flag("--json", render.json, "Machine-readable output");
+
+  BuildOptions build;
+  auto* buildCommand = app.add_subcommand("build",
+    "Partition, parameterize and fit every input of a base-mesh file to a level; write the MIMesh (.mimesh)");
+  buildCommand->add_option("base", build.base, "Base-mesh file (.json)")->required();
+  buildCommand->add_option("--level", build.level, "Subdivision level n (0-8)")
+    ->check(CLI::Range(0, 8))
+    ->capture_default_str();
+  buildCommand->add_option("-o,--output", build.output, ".mimesh file to write")->required();
+  buildCommand->add_flag("--text", build.text, "Write the readable text form (default: compact binary)");
+  buildCommand->add_flag("--double", build.full, "Positions in double precision (default: float)");
+  buildCommand->add_flag("--json", build.json, "Machine-readable output");
+
+  FileOptions info;
+  auto* infoCommand = app.add_subcommand("info", "Levels, face and vertex counts per level, inputs and bytes of a .mimesh file");
+  infoCommand->add_option("file", info.file, ".mimesh file")->required();
+  infoCommand->add_flag("--json", info.json, "Machine-readable output");
+
+  FileOptions extract;
+  auto* extractCommand = app.add_subcommand("extract",
+    "Write one level of a .mimesh file as a mesh: one input's shape (--target) or a blend (--weights)");
+  extractCommand->add_option("file", extract.file, ".mimesh file")->required();
+  extractCommand->add_option("--level", extract.level, "Level")->required();
+  auto* targetOption = extractCommand->add_option("--target", extract.target, "Input whose shape is written");
+  extractCommand->add_option("--weights", extract.weights, "Blend weights w1,...,wK (>= 0, sum 1)")
+    ->excludes(targetOption);
+  extractCommand->add_option("--align", extract.align, "With --weights: none, rigid or similarity (onto input 0)")
+    ->check(CLI::IsMember({ "none", "rigid", "similarity" }))
+    ->capture_default_str();
+  extractCommand->add_option("-o,--output", extract.output, "Mesh to write (.obj .ply .stl .vtp .off)")->required();
+  extractCommand->add_flag("--json", extract.json, "Machine-readable output");
+
+  FileOptions error;
+  auto* errorCommand = app.add_subcommand("error",
+    "Metro-style error of one level against every input (RMS and max, % of the bounding-box diagonal), "
+    "next to a quadric decimation with as many faces");
+  errorCommand->add_option("file", error.file, ".mimesh file")->required();
+  errorCommand->add_option("--level", error.level, "Level")->required();
+  errorCommand->add_flag("--json", error.json, "Machine-readable output");
 
   BaseOptions base;
   auto* baseCommand = app.add_subcommand("base",
@@ -486,6 +963,22 @@ int main(int argc, char** argv)
   if (partitionCommand->parsed())
   {
     return RunPartition(partition);
+  }
+  if (buildCommand->parsed())
+  {
+    return RunBuild(build);
+  }
+  if (infoCommand->parsed())
+  {
+    return RunInfo(info);
+  }
+  if (extractCommand->parsed())
+  {
+    return RunExtract(extract);
+  }
+  if (errorCommand->parsed())
+  {
+    return RunError(error);
   }
   return RunRender(render);
 }

@@ -1,0 +1,135 @@
+"""mimesh build / info / extract / error / render on a .mimesh file, and their refusals."""
+import json
+import struct
+import subprocess
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def mimesh(build_dir):
+    exe = build_dir / "bin" / "mimesh"
+
+    def run(*args):
+        return subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True, timeout=300)
+
+    return run
+
+
+@pytest.fixture(scope="module")
+def built(mimesh, build_dir, tmp_path_factory):
+    """The authored quadruped base mesh (cow, bull, triceratops) built to M3."""
+    out = tmp_path_factory.mktemp("mimesh") / "quadrupeds.mimesh"
+    r = mimesh("build", build_dir / "Data" / "quadrupeds.json", "--level", 3, "-o", out, "--json")
+    assert r.returncode == 0, r.stdout + r.stderr
+    return out, json.loads(r.stdout)
+
+
+def test_build_reports_every_stage(built):
+    out, report = built
+    assert out.exists()
+    assert [i["patches"] for i in report["inputs"]] == [92, 92, 92]
+    assert [i["flipped_parameter_triangles"] for i in report["inputs"]] == [0, 0, 0]
+    assert len(report["fit"]["levels"]) == 3
+    # V = V0 + E0 (2^n - 1) + F0 (2^n - 1)(2^n - 2) / 2 with V0 = 48, E0 = 138, F0 = 92, n = 3.
+    assert report["fit"]["vertices"] == 48 + 138 * 7 + 92 * 7 * 6 // 2
+    assert report["fit"]["faces"] == 92 * (1 + 4 + 16 + 64)
+    assert report["output"]["bytes"] == out.stat().st_size
+
+
+def test_info_counts_every_level(mimesh, built):
+    out, _ = built
+    r = mimesh("info", out, "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert info["encoding"] == "binary"
+    assert info["complete_level"] == 3
+    assert [(l["faces"], l["vertices"]) for l in info["levels"]] == [
+        (92 * 4**n, 48 + 138 * (2**n - 1) + 92 * (2**n - 1) * (2**n - 2) // 2) for n in range(4)
+    ]
+    assert all(i["exists"] for i in info["inputs"])
+    assert info["bytes"] == out.stat().st_size
+
+
+def test_extract_target_and_blend(mimesh, built, scratch):
+    out, _ = built
+    for args, name in ((["--target", 1], "bull3.obj"), (["--weights", "0.2,0.3,0.5"], "blend3.ply")):
+        r = mimesh("extract", out, "--level", 3, *args, "-o", scratch / name, "--json")
+        assert r.returncode == 0, r.stderr
+        assert json.loads(r.stdout)["faces"] == 92 * 64
+        assert (scratch / name).stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    "weights, message",
+    [
+        ("0.5,0.5", "3 weights are needed (one per input), 2 were given"),
+        ("1.2,-0.2,0", "weight 1 is negative (-0.2)"),
+        ("0.5,0.4,0.2", "the weights sum to 1.1, not 1"),
+        ("a,b,c", "--weights 'a,b,c': 'a' is not a number"),
+    ],
+)
+def test_extract_refuses_bad_weights_and_writes_nothing(mimesh, built, scratch, weights, message):
+    out, _ = built
+    target = scratch / "never.obj"
+    r = mimesh("extract", out, "--level", 2, "--weights", weights, "-o", target)
+    assert r.returncode != 0
+    assert message in r.stderr, r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert not target.exists()
+
+
+def test_extract_refuses_a_level_that_was_not_built(mimesh, built, scratch):
+    out, _ = built
+    r = mimesh("extract", out, "--level", 5, "--target", 0, "-o", scratch / "m5.obj")
+    assert r.returncode == 1
+    assert "level 5 was not built: the MIMesh has levels 0..3" in r.stderr, r.stderr
+    assert not (scratch / "m5.obj").exists()
+
+
+def test_error_decreases_with_the_level(mimesh, built):
+    out, _ = built
+    rms = []
+    for level in (0, 2, 3):
+        r = mimesh("error", out, "--level", level, "--json")
+        assert r.returncode == 0, r.stderr
+        table = json.loads(r.stdout)
+        assert "bounding-box diagonal" in table["convention"]
+        rms.append([i["rms_percent"] for i in table["inputs"]])
+    for k in range(3):
+        assert rms[0][k] > rms[1][k] > rms[2][k], rms
+
+
+def test_render_a_strip_of_blends(mimesh, built, scratch):
+    out, _ = built
+    png = scratch / "strip.png"
+    r = mimesh("render", out, "--level", 3, "--weights", "1,0,0;0,1,0;0.25,0.25,0.5", "--size", "200x150", "-o", png)
+    assert r.returncode == 0, r.stderr
+    with open(png, "rb") as f:
+        head = f.read(24)
+    assert struct.unpack(">II", head[16:24]) == (600, 150)
+
+
+def test_corrupt_truncated_and_orphaned_files_are_refused(mimesh, built, scratch):
+    out, _ = built
+    data = out.read_bytes()
+    truncated = scratch / "truncated.mimesh"
+    truncated.write_bytes(data[:-10])
+    r = mimesh("info", truncated)
+    assert r.returncode == 1
+    assert r.stderr.strip() == f"mimesh: error: {truncated}: the payload should have {len(data) - 32} bytes, the file has {len(data) - 42} (truncated)"
+    corrupt = scratch / "corrupt.mimesh"
+    corrupt.write_bytes(data[:1000] + bytes([data[1000] ^ 1]) + data[1001:])
+    r = mimesh("info", corrupt)
+    assert r.returncode == 1
+    assert "the checksum does not match (the file is corrupt)" in r.stderr
+    # Moved away from its inputs (paths are relative to the file): info says so, error refuses.
+    orphan = scratch / "deeper" / "orphan.mimesh"
+    orphan.parent.mkdir()
+    orphan.write_bytes(data)
+    r = mimesh("info", orphan, "--json")
+    assert r.returncode == 0
+    assert not any(i["exists"] for i in json.loads(r.stdout)["inputs"])
+    r = mimesh("error", orphan, "--level", 1)
+    assert r.returncode == 1
+    assert "input 0, " in r.stderr and "is missing" in r.stderr, r.stderr
