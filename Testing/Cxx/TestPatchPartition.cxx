@@ -30,6 +30,7 @@
 #include <iterator>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <set>
 
 using namespace mimesh_test;
@@ -169,12 +170,12 @@ TEST(PatchPartition, EveryPatchIsADiskOnEveryQuadruped)
 namespace
 {
 // Curve length / exact geodesic length for every base edge of input k.
-std::vector<double> GeodesicRatios(const Partitioned& p, int k)
+std::vector<double> GeodesicRatios(const Partitioned& p, int k, size_t curves = 114)
 {
   vtkNew<vtkMIMeshExactGeodesic> oracle;
   oracle->SetMesh(p.Reader->GetOutput());
   const auto ratios = oracle->CurveRatios(p.Base->GetOutput(), k, p.Filter);
-  EXPECT_EQ(ratios.size(), 114u);
+  EXPECT_EQ(ratios.size(), curves);
   return ratios;
 }
 
@@ -508,4 +509,51 @@ TEST(PatchPartition, RefusesTwoBaseVerticesOnOneInputVertex)
   EXPECT_EQ(partition->GetLastError(), "base vertices 2 and 5 both sit on vertex " +
       std::to_string(static_cast<vtkIdType>(ids->GetComponent(2, 1))) + " on input 1");
   EXPECT_EQ(partition->GetOutput(0)->GetNumberOfPoints(), 0);
+}
+
+TEST(PatchPartition, OnTheAuthoredBaseMeshOnlyForcedCurvesDetour)
+{
+  // Data/quadrupeds.json (48 landmarks, 138 base edges). With the construction, a curve can
+  // be more than 1% longer than its exact geodesic only where that geodesic is not allowed:
+  // where, traced alone, it crosses another curve or shares a mesh edge with one. Every such
+  // curve is within 1% when traced alone, and every other curve is within 1% as constructed.
+  const std::string base = std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json";
+  const char* meshes[] = { "cow", "bull", "triceratops" };
+  for (int k = 0; k < 3; ++k)
+  {
+    Partitioned constructed = Partition(base, meshes[k], k);
+    ASSERT_EQ(constructed.Status, 1) << constructed.Filter->GetLastError();
+    EXPECT_EQ(constructed.Filter->GetNumberOfPatches(), 92);
+    Partitioned alone = Partition(base, meshes[k], k, /*construct=*/false);
+    const auto withConstruction = GeodesicRatios(constructed, k, 138);
+    std::vector<double> traceAlone; // the same exact geodesics: d = length / ratio
+    for (size_t e = 0; e < withConstruction.size(); ++e)
+    {
+      const double geodesic = constructed.Filter->GetCurveLength(static_cast<vtkIdType>(e)) / withConstruction[e];
+      traceAlone.push_back(alone.Filter->GetCurveLength(static_cast<vtkIdType>(e)) / geodesic);
+    }
+    const std::string report = alone.Filter->GetValidationReport();
+    int forced = 0;
+    for (size_t e = 0; e < withConstruction.size(); ++e)
+    {
+      EXPECT_LE(traceAlone[e], 1.01) << meshes[k] << " edge " << e;
+      if (withConstruction[e] <= 1.01)
+      {
+        continue;
+      }
+      ++forced;
+      const std::string name = "base edge " + std::to_string(e) + " (";
+      bool conflict = false;
+      std::istringstream lines(report);
+      for (std::string line; std::getline(lines, line);)
+      {
+        conflict = conflict || (line.find(name) != std::string::npos &&
+          (line.find(" cross ") != std::string::npos || line.find(" share a mesh edge") != std::string::npos));
+      }
+      EXPECT_TRUE(conflict) << meshes[k] << ": " << name << "is " << withConstruction[e]
+                            << " times its geodesic, which conflicts with no other curve";
+    }
+    PrintStatistics((std::string(meshes[k]) + ", authored base, constructed").c_str(), withConstruction);
+    std::cout << meshes[k] << ": " << forced << " curves detour (each one's geodesic crosses or overlaps another's)\n";
+  }
 }
