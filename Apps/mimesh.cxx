@@ -26,6 +26,7 @@
 #include "vtkImageAppend.h"
 #include "vtkPolyData.h"
 #include "vtkQuadricDecimation.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
@@ -539,7 +540,7 @@ int RunPartition(const PartitionOptions& options)
   vtkNew<vtkMIMeshPartitionPipeline> pipeline;
   pipeline->SetBaseFileName(options.base);
   nlohmann::json out = { { "file", options.base } };
-  pipeline->Update();
+  pipeline->Build();
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -558,17 +559,22 @@ struct BuildOptions
   int level = 4;
   bool text = false;
   bool full = false;
+  int threads = 0;
   bool json = false;
 };
 
 int RunBuild(const BuildOptions& options)
 {
+  if (options.threads > 0)
+  {
+    vtkSMPTools::Initialize(options.threads);
+  }
   const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkMIMeshPartitionPipeline> pipeline;
   pipeline->SetBaseFileName(options.base);
   pipeline->GetFit()->SetLevel(options.level);
   nlohmann::json out = { { "file", options.base }, { "level", options.level } };
-  pipeline->Update();
+  pipeline->Build();
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -787,8 +793,8 @@ int RunError(const FileOptions& options)
   if (!options.json)
   {
     std::cout << out["convention"].get<std::string>() << "\n"
-              << "| input | faces | RMS % | max % | quadric decimation: faces | RMS % | max % |\n"
-              << "|---|---|---|---|---|---|---|\n";
+              << "| input | faces | RMS % | max % | folded faces | quadric decimation: faces | RMS % | max % |\n"
+              << "|---|---|---|---|---|---|---|---|\n";
   }
   for (int k = 0; k < h->GetNumberOfInputs(); ++k)
   {
@@ -809,7 +815,8 @@ int RunError(const FileOptions& options)
     const vtkIdType faces = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
     const vtkIdType inputFaces = input->GetOutput()->GetNumberOfPolys();
     nlohmann::json entry = { { "input", k }, { "file", files->GetValue(k) }, { "faces", faces },
-      { "rms_percent", distance->GetRMSPercent() }, { "max_percent", distance->GetMaxPercent() } };
+      { "rms_percent", distance->GetRMSPercent() }, { "max_percent", distance->GetMaxPercent() },
+      { "folded_faces", distance->GetNumberOfFoldedFaces() } };
     if (faces < inputFaces)
     {
       vtkNew<vtkQuadricDecimation> decimate;
@@ -826,7 +833,8 @@ int RunError(const FileOptions& options)
     {
       std::ostringstream line;
       line << std::fixed << std::setprecision(3) << "| " << std::filesystem::path(std::string(files->GetValue(k))).stem().string()
-           << " | " << faces << " | " << distance->GetRMSPercent() << " | " << distance->GetMaxPercent() << " | ";
+           << " | " << faces << " | " << distance->GetRMSPercent() << " | " << distance->GetMaxPercent() << " | "
+           << distance->GetNumberOfFoldedFaces() << " | ";
       if (entry.contains("decimated"))
       {
         line << entry["decimated"]["faces"] << " | " << entry["decimated"]["rms_percent"].get<double>() << " | "
@@ -898,6 +906,8 @@ int main(int argc, char** argv)
   buildCommand->add_option("-o,--output", build.output, ".mimesh file to write")->required();
   buildCommand->add_flag("--text", build.text, "Write the readable text form (default: compact binary)");
   buildCommand->add_flag("--double", build.full, "Positions in double precision (default: float)");
+  buildCommand->add_option("--threads", build.threads, "Threads for the parallel stages (default: all)")
+    ->check(CLI::Range(1, 1024));
   buildCommand->add_flag("--json", build.json, "Machine-readable output");
 
   FileOptions info;

@@ -73,6 +73,24 @@ struct Surface
   SegmentTree SliverSearch;
 
   double Area() const { return this->CumulativeArea.back(); }
+  /// The unit normal of the triangle nearest to p (zero when the nearest is a sliver).
+  Vec3 NormalNear(const Vec3& p) const
+  {
+    const Point3 q(p[0], p[1], p[2]);
+    if (this->Triangles3.empty())
+    {
+      return { 0.0, 0.0, 0.0 };
+    }
+    const auto hit = this->TriangleSearch.closest_point_and_primitive(q);
+    if (!this->Slivers.empty() &&
+      this->SliverSearch.squared_distance(q) < CGAL::squared_distance(q, hit.first))
+    {
+      return { 0.0, 0.0, 0.0 };
+    }
+    const auto n = hit.second->supporting_plane().orthogonal_vector();
+    const double length = std::sqrt(n.squared_length());
+    return { n.x() / length, n.y() / length, n.z() / length };
+  }
   double Distance(const Vec3& p) const
   {
     const Point3 q(p[0], p[1], p[2]);
@@ -396,6 +414,7 @@ struct vtkMIMeshSurfaceDistance::Internals
   bool Valid = false;
   Direction Forward, Backward;
   vtkIdType AreaSamples = 0;
+  vtkIdType FoldedFaces = 0;
   double Diagonal = NaN;
 
   double Percent(double value) const { return 100.0 * value / this->Diagonal; }
@@ -473,6 +492,11 @@ vtkIdType vtkMIMeshSurfaceDistance::GetNumberOfSamples() const
   return this->GetForwardNumberOfSamples() + this->GetBackwardNumberOfSamples();
 }
 
+vtkIdType vtkMIMeshSurfaceDistance::GetNumberOfFoldedFaces() const
+{
+  return this->Impl->Valid ? this->Impl->FoldedFaces : 0;
+}
+
 vtkIdType vtkMIMeshSurfaceDistance::GetNumberOfAreaSamples() const
 {
   return this->Impl->Valid ? this->Impl->AreaSamples : 0;
@@ -496,6 +520,7 @@ int vtkMIMeshSurfaceDistance::RequestData(vtkInformation* vtkNotUsed(request),
   r.Forward = Direction();
   r.Backward = Direction();
   r.AreaSamples = 0;
+  r.FoldedFaces = 0;
   r.Diagonal = NaN;
   this->LastError.clear();
   auto stop = [&](const std::string& message)
@@ -551,6 +576,24 @@ int vtkMIMeshSurfaceDistance::RequestData(vtkInformation* vtkNotUsed(request),
     return stop(""); // aborted: no error
   }
   r.Diagonal = s.Diagonal;
+  // Fold-overs: each face of A against S's normal near its centroid.
+  std::vector<char> folded(a.Triangles.size(), 0);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(a.Triangles.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const auto& tri = a.Triangles[t];
+      const Vec3& p0 = a.Points[tri[0]];
+      const Vec3& p1 = a.Points[tri[1]];
+      const Vec3& p2 = a.Points[tri[2]];
+      const Vec3 u{ p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+      const Vec3 v{ p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+      const Vec3 n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
+      const Vec3 c{ (p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0, (p0[2] + p1[2] + p2[2]) / 3.0 };
+      const Vec3 m = s.NormalNear(c);
+      folded[t] = n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0.0 ? 1 : 0;
+    }
+  });
+  r.FoldedFaces = std::count(folded.begin(), folded.end(), 1);
   r.Valid = true;
 
   // 6. The outputs.

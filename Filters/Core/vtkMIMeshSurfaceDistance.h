@@ -128,6 +128,11 @@ public:
   vtkIdType GetNumberOfSamples() const;
   /// The area samples N of each direction (step 3).
   vtkIdType GetNumberOfAreaSamples() const;
+  /**
+   * Faces of A folded over: whose normal is more than 90 degrees from the normal of S's
+   * triangle closest to the face's centroid (both surfaces oriented alike). 0 after a refusal.
+   */
+  vtkIdType GetNumberOfFoldedFaces() const;
   /// Diagonal of the bounding box of S, the unit of the *Percent values; NaN after a refusal.
   double GetReferenceDiagonal() const;
   /// The message of the last refusal, or empty.

@@ -39,8 +39,9 @@ public:
   std::string GetBaseFileName() const { return this->BaseFileName; }
   ///@}
 
-  /// Reads the base mesh, wires one branch per input and updates them all; false with
-  /// GetLastError() on the first failure.
+  /// Reads the base mesh and wires one branch per input, without running them.
+  bool Build();
+  /// Build(), then updates every branch; false with GetLastError() on the first failure.
   bool Update();
   /// Updates only the branch of input k.
   bool UpdateInput(int k);
@@ -61,7 +62,6 @@ public:
 protected:
   vtkMIMeshPartitionPipeline();
   ~vtkMIMeshPartitionPipeline() override;
-  bool Build();
 
   std::string BaseFileName;
   std::string LastError;

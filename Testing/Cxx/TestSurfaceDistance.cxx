@@ -593,3 +593,32 @@ TEST(SurfaceDistance, PatchInsideTheReferenceIsZeroForwardOnly)
   EXPECT_EQ(filter->GetNumberOfAreaSamples(), 10 * s->GetNumberOfCells());
   ExpectConventions(filter, std::sqrt(2.0));
 }
+
+TEST(SurfaceDistance, FoldedFacesAreThoseFacingAgainstTheReference)
+{
+  // The cow against itself: no face folded. Against itself with some faces turned over
+  // (their corners' order reversed): exactly those. Everything reversed: all of them.
+  auto cow = Read("cow");
+  vtkNew<vtkMIMeshSurfaceDistance> filter;
+  filter->SetSamplesFactor(0.1);
+  ASSERT_TRUE(Execute(filter, cow, cow).Succeeded);
+  EXPECT_EQ(filter->GetNumberOfFoldedFaces(), 0);
+  vtkNew<vtkPolyData> turned;
+  turned->DeepCopy(cow);
+  vtkNew<vtkCellArray> polys;
+  vtkIdType turnedOver = 0;
+  for (vtkIdType c = 0; c < cow->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* p;
+    cow->GetCellPoints(c, n, p);
+    const bool turn = c % 7 == 0;
+    const vtkIdType q[3] = { p[0], turn ? p[2] : p[1], turn ? p[1] : p[2] };
+    polys->InsertNextCell(3, q);
+    turnedOver += turn ? 1 : 0;
+  }
+  turned->SetPolys(polys);
+  ASSERT_TRUE(Execute(filter, turned, cow).Succeeded);
+  EXPECT_EQ(filter->GetNumberOfFoldedFaces(), turnedOver);
+  EXPECT_EQ(turnedOver, (cow->GetNumberOfCells() + 6) / 7);
+}
