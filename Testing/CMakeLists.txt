@@ -50,6 +50,9 @@ mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore
+  nlohmann_json::nlohmann_json VTK::CommonMath)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
