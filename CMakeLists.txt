@@ -34,6 +34,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersSources FiltersModeling FiltersExtraction
   IOCore IOGeometry IOPLY IOXML IOImage IOLegacy
   RenderingCore RenderingOpenGL2 InteractionStyle ImagingCore
+  ChartsCore RenderingContext2D RenderingContextOpenGL2 RenderingFreeType
   Python WrappingPythonCore)
 
 find_package(PkgConfig REQUIRED)

@@ -26,6 +26,9 @@ for level in 0 2 4; do
   "$mimesh" error "$out/quadrupeds.mimesh" --level "$level"
 done
 
+echo "== main job: error against face count (VTK charts, offscreen)"
+env -u DISPLAY "$mimesh" plot "$out/quadrupeds.mimesh" -o "$out/error_vs_faces.png"
+
 echo "== main job: in-between shapes at M4 (cow, bull, triceratops, centroid, pairs)"
 third=0.3333333333333333
 env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --size 400x300 \
@@ -39,5 +42,6 @@ echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"
+echo "   error_vs_faces.png               RMS error of M0..M4 against face count, next to quadric decimation"
 echo "   Command line: $build_dir/bin/mimesh --help"
 echo "   Python: PYTHONPATH=$(cd "$build_dir" && pwd)/lib/python3/dist-packages /usr/bin/python3 -c 'import mimesh'"

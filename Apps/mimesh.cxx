@@ -3,6 +3,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshBlend.h"
+#include "vtkMIMeshChartImage.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
@@ -28,6 +29,8 @@
 #include "vtkQuadricDecimation.h"
 #include "vtkSMPTools.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkDoubleArray.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
@@ -854,6 +857,108 @@ int RunError(const FileOptions& options)
   }
   return 0;
 }
+// RMS error against face count for every level and input, and the quadric decimation of
+// each input at the same counts, as a log-log chart.
+int RunPlot(const FileOptions& options)
+{
+  vtkNew<vtkMIMeshHierarchyReader> reader;
+  reader->SetFileName(options.file.c_str());
+  reader->Update();
+  if (!reader->GetLastError().empty())
+  {
+    return 1;
+  }
+  vtkMIMeshHierarchy* h = reader->GetOutput();
+  auto* files = vtkStringArray::SafeDownCast(h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  vtkNew<vtkMIMeshChartImage> chart;
+  chart->SetXColumn("faces");
+  chart->SetTitle("RMS error against face count (Metro-style, % of the bounding-box diagonal)");
+  chart->SetXTitle("faces");
+  chart->SetYTitle("RMS error (%)");
+  chart->LogXOn();
+  chart->LogYOn();
+  chart->SetWidth(900);
+  chart->SetHeight(600);
+  nlohmann::json out = { { "file", options.output }, { "series", nlohmann::json::array() } };
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  {
+    const std::string name = std::filesystem::path(std::string(files->GetValue(k))).stem().string();
+    vtkNew<vtkMIMeshReader> input;
+    input->SetFileName(files->GetValue(k).c_str());
+    input->Update();
+    const vtkIdType inputFaces = input->GetOutput()->GetNumberOfPolys();
+    for (bool decimated : { false, true })
+    {
+      auto table = vtkSmartPointer<vtkTable>::New();
+      vtkNew<vtkDoubleArray> faces, rms;
+      faces->SetName("faces");
+      rms->SetName((decimated ? name + ", quadric decimation" : name + ", MIMesh").c_str());
+      for (int level = 0; level <= h->GetCompleteLevel(); ++level)
+      {
+        vtkNew<vtkMIMeshExtractLevel> extract;
+        extract->SetInputConnection(reader->GetOutputPort());
+        extract->SetLevel(level);
+        extract->SetTarget(k);
+        extract->Update();
+        const vtkIdType f = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
+        if (decimated && f >= inputFaces)
+        {
+          break;
+        }
+        vtkNew<vtkQuadricDecimation> decimate;
+        decimate->SetInputConnection(input->GetOutputPort());
+        decimate->SetTargetReduction(1.0 - double(f) / double(inputFaces));
+        vtkNew<vtkMIMeshSurfaceDistance> distance;
+        if (decimated)
+        {
+          distance->SetApproximationConnection(decimate->GetOutputPort());
+        }
+        else
+        {
+          distance->SetApproximationConnection(extract->GetOutputPort());
+        }
+        distance->SetReferenceConnection(input->GetOutputPort());
+        distance->Update();
+        if (!distance->GetLastError().empty())
+        {
+          return 1; // printed
+        }
+        faces->InsertNextValue(static_cast<double>(f));
+        rms->InsertNextValue(distance->GetRMSPercent());
+      }
+      table->AddColumn(faces);
+      table->AddColumn(rms);
+      nlohmann::json series = { { "name", rms->GetName() }, { "faces", nlohmann::json::array() },
+        { "rms_percent", nlohmann::json::array() } };
+      for (vtkIdType i = 0; i < faces->GetNumberOfValues(); ++i)
+      {
+        series["faces"].push_back(faces->GetValue(i));
+        series["rms_percent"].push_back(rms->GetValue(i));
+      }
+      out["series"].push_back(series);
+      chart->AddInputData(table);
+      tables.push_back(table);
+    }
+  }
+  vtkNew<vtkMIMeshPNGWriter> writer;
+  writer->SetInputConnection(chart->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  else
+  {
+    std::cout << "wrote " << options.output << " (RMS error against face count, " << out["series"].size()
+              << " series)\n";
+  }
+  return 0;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -961,7 +1066,19 @@ int main(int argc, char** argv)
     "Compare each curve with the exact geodesic between its corners (CGAL; slow: about 0.1-1.5 s "
     "per base vertex)");
 
+  FileOptions plot;
+  auto* plotCommand = app.add_subcommand("plot",
+    "Plot the RMS error of every level against its face count, per input, next to quadric decimation "
+    "(log-log, offscreen, PNG)");
+  plotCommand->add_option("file", plot.file, ".mimesh file")->required();
+  plotCommand->add_option("-o,--output", plot.output, "PNG file to write")->required();
+  plotCommand->add_flag("--json", plot.json, "Machine-readable output");
+
   CLI11_PARSE(app, argc, argv);
+  if (plotCommand->parsed())
+  {
+    return RunPlot(plot);
+  }
   if (checkCommand->parsed())
   {
     return RunCheck(check);

@@ -1,4 +1,5 @@
 set(classes
+  vtkMIMeshChartImage
   vtkMIMeshOffscreenRenderWindow
   vtkMIMeshRenderImage
   vtkMIMeshImageCompare

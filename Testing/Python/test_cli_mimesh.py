@@ -133,3 +133,18 @@ def test_corrupt_truncated_and_orphaned_files_are_refused(mimesh, built, scratch
     r = mimesh("error", orphan, "--level", 1)
     assert r.returncode == 1
     assert "input 0, " in r.stderr and "is missing" in r.stderr, r.stderr
+
+
+def test_plot_error_against_faces(mimesh, built, scratch):
+    out, _ = built
+    png = scratch / "error.png"
+    r = mimesh("plot", out, "-o", png, "--json")
+    assert r.returncode == 0, r.stderr
+    series = json.loads(r.stdout)["series"]
+    assert [s["name"] for s in series][:2] == ["cow, MIMesh", "cow, quadric decimation"]
+    mimesh_cow = series[0]
+    assert mimesh_cow["faces"] == [92 * 4**n for n in range(4)]
+    assert all(a > b for a, b in zip(mimesh_cow["rms_percent"], mimesh_cow["rms_percent"][1:]))
+    with open(png, "rb") as f:
+        head = f.read(24)
+    assert struct.unpack(">II", head[16:24]) == (900, 600)
