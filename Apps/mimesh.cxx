@@ -774,24 +774,86 @@ int RunExtract(const FileOptions& options)
   return 0;
 }
 
-// Metro-style distance between level L's shape on input k and S^k, and between a quadric
-// decimation of S^k to the same face count and S^k (the reference).
-int RunError(const FileOptions& options)
+// Level `level` of input k of a MIMesh measured against S^k (Metro-style), or, with
+// `decimated`, a quadric decimation of S^k to that level's face count. False when a stage
+// failed (it has printed its one error).
+struct Measured
 {
-  vtkNew<vtkMIMeshHierarchyReader> reader;
-  reader->SetFileName(options.file.c_str());
+  vtkIdType Faces = 0;
+  double RMS = 0.0, Max = 0.0;
+  vtkIdType Folded = 0;
+};
+
+bool MeasureLevel(vtkMIMeshHierarchyReader* mimesh, int k, int level, vtkMIMeshReader* input, bool decimated,
+  Measured& m)
+{
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(mimesh->GetOutputPort());
+  extract->SetLevel(level);
+  extract->SetTarget(k);
+  extract->Update();
+  input->Update();
+  if (!extract->GetLastError().empty() || !input->GetLastError().empty())
+  {
+    return false;
+  }
+  const vtkIdType faces = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputConnection(input->GetOutputPort());
+  decimate->SetTargetReduction(1.0 - double(faces) / double(input->GetOutput()->GetNumberOfPolys()));
+  vtkNew<vtkMIMeshSurfaceDistance> distance;
+  distance->SetApproximationConnection(decimated ? decimate->GetOutputPort() : extract->GetOutputPort());
+  distance->SetReferenceConnection(input->GetOutputPort());
+  distance->Update();
+  if (!distance->GetLastError().empty())
+  {
+    return false;
+  }
+  m.Faces = decimated ? decimate->GetOutput()->GetNumberOfPolys() : faces;
+  m.RMS = distance->GetRMSPercent();
+  m.Max = distance->GetMaxPercent();
+  m.Folded = distance->GetNumberOfFoldedFaces();
+  return true;
+}
+
+// Reads a .mimesh file and a reader for each of its inputs; false when the file is refused.
+bool OpenMIMesh(const std::string& file, vtkMIMeshHierarchyReader* reader,
+  std::vector<vtkSmartPointer<vtkMIMeshReader>>& inputs, std::vector<std::string>& names)
+{
+  reader->SetFileName(file.c_str());
   reader->Update();
   if (!reader->GetLastError().empty())
   {
+    return false;
+  }
+  auto* files = vtkStringArray::SafeDownCast(
+    reader->GetOutput()->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  for (vtkIdType k = 0; k < files->GetNumberOfValues(); ++k)
+  {
+    auto input = vtkSmartPointer<vtkMIMeshReader>::New();
+    input->SetFileName(files->GetValue(k).c_str());
+    inputs.push_back(input);
+    names.push_back(std::filesystem::path(std::string(files->GetValue(k))).stem().string());
+  }
+  return true;
+}
+
+// The error table of one level (paper Table 1), with the quadric decimation as reference.
+int RunError(const FileOptions& options)
+{
+  vtkNew<vtkMIMeshHierarchyReader> reader;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> inputs;
+  std::vector<std::string> names;
+  if (!OpenMIMesh(options.file, reader, inputs, names))
+  {
     return 1;
   }
-  vtkMIMeshHierarchy* h = reader->GetOutput();
-  auto* files = vtkStringArray::SafeDownCast(h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
   nlohmann::json out = { { "file", options.file }, { "level", options.level },
     { "convention",
       "Metro-style: vertices, edges and faces of both surfaces sampled (at least 10 x max(face counts) "
       "samples per direction), exact closest points; RMS and max (Hausdorff) over both directions, in "
-      "% of the input's bounding-box diagonal" },
+      "% of the input's bounding-box diagonal; folded faces: normal more than 90 degrees from the "
+      "input's nearest triangle's at the face's centroid" },
     { "inputs", nlohmann::json::array() } };
   if (!options.json)
   {
@@ -799,49 +861,32 @@ int RunError(const FileOptions& options)
               << "| input | faces | RMS % | max % | folded faces | quadric decimation: faces | RMS % | max % |\n"
               << "|---|---|---|---|---|---|---|---|\n";
   }
-  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  for (size_t k = 0; k < inputs.size(); ++k)
   {
-    vtkNew<vtkMIMeshReader> input;
-    input->SetFileName(files->GetValue(k).c_str());
-    vtkNew<vtkMIMeshExtractLevel> extract;
-    extract->SetInputConnection(reader->GetOutputPort());
-    extract->SetLevel(options.level);
-    extract->SetTarget(k);
-    vtkNew<vtkMIMeshSurfaceDistance> distance;
-    distance->SetApproximationConnection(extract->GetOutputPort());
-    distance->SetReferenceConnection(input->GetOutputPort());
-    distance->Update();
-    if (!extract->GetLastError().empty() || !distance->GetLastError().empty())
+    Measured m, d;
+    if (!MeasureLevel(reader, static_cast<int>(k), options.level, inputs[k], false, m))
     {
-      return 1; // printed
+      return 1;
     }
-    const vtkIdType faces = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
-    const vtkIdType inputFaces = input->GetOutput()->GetNumberOfPolys();
-    nlohmann::json entry = { { "input", k }, { "file", files->GetValue(k) }, { "faces", faces },
-      { "rms_percent", distance->GetRMSPercent() }, { "max_percent", distance->GetMaxPercent() },
-      { "folded_faces", distance->GetNumberOfFoldedFaces() } };
-    if (faces < inputFaces)
+    nlohmann::json entry = { { "input", k }, { "file", inputs[k]->GetFileName() }, { "faces", m.Faces },
+      { "rms_percent", m.RMS }, { "max_percent", m.Max }, { "folded_faces", m.Folded } };
+    const bool reference = m.Faces < inputs[k]->GetOutput()->GetNumberOfPolys();
+    if (reference)
     {
-      vtkNew<vtkQuadricDecimation> decimate;
-      decimate->SetInputConnection(input->GetOutputPort());
-      decimate->SetTargetReduction(1.0 - double(faces) / double(inputFaces));
-      vtkNew<vtkMIMeshSurfaceDistance> reference;
-      reference->SetApproximationConnection(decimate->GetOutputPort());
-      reference->SetReferenceConnection(input->GetOutputPort());
-      reference->Update();
-      entry["decimated"] = { { "faces", decimate->GetOutput()->GetNumberOfPolys() },
-        { "rms_percent", reference->GetRMSPercent() }, { "max_percent", reference->GetMaxPercent() } };
+      if (!MeasureLevel(reader, static_cast<int>(k), options.level, inputs[k], true, d))
+      {
+        return 1;
+      }
+      entry["decimated"] = { { "faces", d.Faces }, { "rms_percent", d.RMS }, { "max_percent", d.Max } };
     }
     if (!options.json)
     {
       std::ostringstream line;
-      line << std::fixed << std::setprecision(3) << "| " << std::filesystem::path(std::string(files->GetValue(k))).stem().string()
-           << " | " << faces << " | " << distance->GetRMSPercent() << " | " << distance->GetMaxPercent() << " | "
-           << distance->GetNumberOfFoldedFaces() << " | ";
-      if (entry.contains("decimated"))
+      line << std::fixed << std::setprecision(3) << "| " << names[k] << " | " << m.Faces << " | " << m.RMS << " | "
+           << m.Max << " | " << m.Folded << " | ";
+      if (reference)
       {
-        line << entry["decimated"]["faces"] << " | " << entry["decimated"]["rms_percent"].get<double>() << " | "
-             << entry["decimated"]["max_percent"].get<double>() << " |";
+        line << d.Faces << " | " << d.RMS << " | " << d.Max << " |";
       }
       else
       {
@@ -857,19 +902,18 @@ int RunError(const FileOptions& options)
   }
   return 0;
 }
+
 // RMS error against face count for every level and input, and the quadric decimation of
 // each input at the same counts, as a log-log chart.
 int RunPlot(const FileOptions& options)
 {
   vtkNew<vtkMIMeshHierarchyReader> reader;
-  reader->SetFileName(options.file.c_str());
-  reader->Update();
-  if (!reader->GetLastError().empty())
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> inputs;
+  std::vector<std::string> names;
+  if (!OpenMIMesh(options.file, reader, inputs, names))
   {
     return 1;
   }
-  vtkMIMeshHierarchy* h = reader->GetOutput();
-  auto* files = vtkStringArray::SafeDownCast(h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
   vtkNew<vtkMIMeshChartImage> chart;
   chart->SetXColumn("faces");
   chart->SetTitle("RMS error against face count (Metro-style, % of the bounding-box diagonal)");
@@ -881,61 +925,35 @@ int RunPlot(const FileOptions& options)
   chart->SetHeight(600);
   nlohmann::json out = { { "file", options.output }, { "series", nlohmann::json::array() } };
   std::vector<vtkSmartPointer<vtkTable>> tables;
-  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  const int levels = reader->GetOutput()->GetCompleteLevel();
+  for (size_t k = 0; k < inputs.size(); ++k)
   {
-    const std::string name = std::filesystem::path(std::string(files->GetValue(k))).stem().string();
-    vtkNew<vtkMIMeshReader> input;
-    input->SetFileName(files->GetValue(k).c_str());
-    input->Update();
-    const vtkIdType inputFaces = input->GetOutput()->GetNumberOfPolys();
     for (bool decimated : { false, true })
     {
       auto table = vtkSmartPointer<vtkTable>::New();
       vtkNew<vtkDoubleArray> faces, rms;
       faces->SetName("faces");
-      rms->SetName((decimated ? name + ", quadric decimation" : name + ", MIMesh").c_str());
-      for (int level = 0; level <= h->GetCompleteLevel(); ++level)
+      rms->SetName((names[k] + (decimated ? ", quadric decimation" : ", MIMesh")).c_str());
+      nlohmann::json series = { { "name", rms->GetName() }, { "faces", nlohmann::json::array() },
+        { "rms_percent", nlohmann::json::array() } };
+      for (int level = 0; level <= levels; ++level)
       {
-        vtkNew<vtkMIMeshExtractLevel> extract;
-        extract->SetInputConnection(reader->GetOutputPort());
-        extract->SetLevel(level);
-        extract->SetTarget(k);
-        extract->Update();
-        const vtkIdType f = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
-        if (decimated && f >= inputFaces)
+        Measured m;
+        if (!MeasureLevel(reader, static_cast<int>(k), level, inputs[k], decimated, m))
         {
-          break;
+          return 1;
         }
-        vtkNew<vtkQuadricDecimation> decimate;
-        decimate->SetInputConnection(input->GetOutputPort());
-        decimate->SetTargetReduction(1.0 - double(f) / double(inputFaces));
-        vtkNew<vtkMIMeshSurfaceDistance> distance;
-        if (decimated)
+        if (decimated && m.Faces >= inputs[k]->GetOutput()->GetNumberOfPolys())
         {
-          distance->SetApproximationConnection(decimate->GetOutputPort());
+          break; // as many faces as the input: nothing to decimate
         }
-        else
-        {
-          distance->SetApproximationConnection(extract->GetOutputPort());
-        }
-        distance->SetReferenceConnection(input->GetOutputPort());
-        distance->Update();
-        if (!distance->GetLastError().empty())
-        {
-          return 1; // printed
-        }
-        faces->InsertNextValue(static_cast<double>(f));
-        rms->InsertNextValue(distance->GetRMSPercent());
+        faces->InsertNextValue(static_cast<double>(m.Faces));
+        rms->InsertNextValue(m.RMS);
+        series["faces"].push_back(m.Faces);
+        series["rms_percent"].push_back(m.RMS);
       }
       table->AddColumn(faces);
       table->AddColumn(rms);
-      nlohmann::json series = { { "name", rms->GetName() }, { "faces", nlohmann::json::array() },
-        { "rms_percent", nlohmann::json::array() } };
-      for (vtkIdType i = 0; i < faces->GetNumberOfValues(); ++i)
-      {
-        series["faces"].push_back(faces->GetValue(i));
-        series["rms_percent"].push_back(rms->GetValue(i));
-      }
       out["series"].push_back(series);
       chart->AddInputData(table);
       tables.push_back(table);

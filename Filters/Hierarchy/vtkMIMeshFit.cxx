@@ -535,12 +535,7 @@ int vtkMIMeshFit::FillOutputPortInformation(int, vtkInformation* info)
 int vtkMIMeshFit::RequestDataObject(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkInformation* info = outputVector->GetInformationObject(0);
-  if (!vtkMIMeshHierarchy::GetData(info))
-  {
-    vtkNew<vtkMIMeshHierarchy> output;
-    info->Set(vtkDataObject::DATA_OBJECT(), output);
-  }
+  vtkMIMeshHierarchy::MakeOutput(outputVector);
   return 1;
 }
 

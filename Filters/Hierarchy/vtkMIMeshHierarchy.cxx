@@ -1,5 +1,7 @@
 #include "vtkMIMeshHierarchy.h"
 
+#include "vtkNew.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -154,6 +156,16 @@ vtkMIMeshHierarchy* vtkMIMeshHierarchy::GetData(vtkInformation* info)
 vtkMIMeshHierarchy* vtkMIMeshHierarchy::GetData(vtkInformationVector* v, int i)
 {
   return vtkMIMeshHierarchy::GetData(v->GetInformationObject(i));
+}
+
+void vtkMIMeshHierarchy::MakeOutput(vtkInformationVector* outputVector, int port)
+{
+  vtkInformation* info = outputVector->GetInformationObject(port);
+  if (!vtkMIMeshHierarchy::GetData(info))
+  {
+    vtkNew<vtkMIMeshHierarchy> output;
+    info->Set(vtkDataObject::DATA_OBJECT(), output);
+  }
 }
 
 void vtkMIMeshHierarchy::Initialize()

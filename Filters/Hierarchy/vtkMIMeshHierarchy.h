@@ -72,6 +72,9 @@ public:
   unsigned long GetActualMemorySize() override;
   static vtkMIMeshHierarchy* GetData(vtkInformation* info);
   static vtkMIMeshHierarchy* GetData(vtkInformationVector* v, int i = 0);
+  /// For an algorithm's RequestDataObject: puts a new, empty hierarchy on output port
+  /// `port` unless one is there.
+  static void MakeOutput(vtkInformationVector* outputVector, int port = 0);
   ///@}
 
   /// What a vertex lies on in M^0 (GetVertexBaseKind).

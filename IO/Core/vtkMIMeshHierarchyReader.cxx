@@ -504,12 +504,7 @@ int vtkMIMeshHierarchyReader::FillOutputPortInformation(int, vtkInformation* inf
 int vtkMIMeshHierarchyReader::RequestDataObject(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkInformation* info = outputVector->GetInformationObject(0);
-  if (!vtkMIMeshHierarchy::GetData(info))
-  {
-    vtkNew<vtkMIMeshHierarchy> output;
-    info->Set(vtkDataObject::DATA_OBJECT(), output);
-  }
+  vtkMIMeshHierarchy::MakeOutput(outputVector);
   return 1;
 }
 
