@@ -1,5 +1,7 @@
 #include "vtkMIMeshAtomicFile.h"
 
+#include <sys/stat.h>
+
 #include "vtkObjectFactory.h"
 
 #include <atomic>
@@ -21,6 +23,22 @@ std::string vtkMIMeshAtomicFile::TemporaryName(const std::string& path)
 bool vtkMIMeshAtomicFile::Commit(
   const std::string& temporary, const std::string& path, std::string* error)
 {
+  // A device or a pipe (/dev/null, /dev/stdout, a FIFO) is written into, not replaced.
+  struct stat target;
+  if (::stat(path.c_str(), &target) == 0 && !S_ISREG(target.st_mode) && !S_ISDIR(target.st_mode))
+  {
+    std::ifstream in(temporary, std::ios::binary);
+    std::ofstream out(path, std::ios::binary);
+    out << in.rdbuf();
+    out.close();
+    const bool ok = static_cast<bool>(out);
+    Discard(temporary);
+    if (!ok && error)
+    {
+      *error = path + ": cannot write to it";
+    }
+    return ok;
+  }
   if (std::rename(temporary.c_str(), path.c_str()) == 0)
   {
     return true;

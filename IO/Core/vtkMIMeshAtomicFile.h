@@ -5,7 +5,8 @@
  * Every writer in this project goes through here, so that a failed or interrupted write
  * never leaves a half-written file under the name the user asked for: the data goes to a
  * temporary file in the same directory (`NAME.tmp.PID.N`), which is renamed over NAME only
- * when it is complete (rename(2) within one file system is atomic).
+ * when it is complete (rename(2) within one file system is atomic). A NAME that is a device
+ * or a pipe (/dev/null, /dev/stdout, a FIFO) is written into instead of replaced.
  */
 #ifndef vtkMIMeshAtomicFile_h
 #define vtkMIMeshAtomicFile_h

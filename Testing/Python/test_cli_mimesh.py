@@ -148,3 +148,21 @@ def test_plot_error_against_faces(mimesh, built, scratch):
     with open(png, "rb") as f:
         head = f.read(24)
     assert struct.unpack(">II", head[16:24]) == (900, 600)
+
+
+def test_writing_into_a_pipe_keeps_the_pipe(mimesh, built, scratch):
+    """-o onto a FIFO (or /dev/null) writes into it; it is not replaced by a regular file."""
+    import os
+    import threading
+
+    out, _ = built
+    fifo = scratch / "pipe.obj"
+    os.mkfifo(fifo)
+    received = []
+    reader = threading.Thread(target=lambda: received.append(open(fifo, "rb").read()))
+    reader.start()
+    r = mimesh("extract", out, "--level", 1, "--target", 0, "-o", fifo)
+    reader.join(timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert fifo.is_fifo()
+    assert received and received[0].count(b"\nf ") == 92 * 4
