@@ -32,7 +32,7 @@ def scratch(request):
     d = _path("MIMESH_TEST_OUTPUT") / ("python." + request.node.name)
     if d.exists():
         for p in sorted(d.rglob("*"), reverse=True):
-            p.unlink() if p.is_file() else p.rmdir()
+            p.rmdir() if p.is_dir() and not p.is_symlink() else p.unlink()
     d.mkdir(parents=True, exist_ok=True)
     return d
 
