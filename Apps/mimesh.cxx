@@ -855,12 +855,7 @@ int RunError(const FileOptions& options)
       "% of the input's bounding-box diagonal; folded faces: normal more than 90 degrees from the "
       "input's nearest triangle's at the face's centroid" },
     { "inputs", nlohmann::json::array() } };
-  if (!options.json)
-  {
-    std::cout << out["convention"].get<std::string>() << "\n"
-              << "| input | faces | RMS % | max % | folded faces | quadric decimation: faces | RMS % | max % |\n"
-              << "|---|---|---|---|---|---|---|---|\n";
-  }
+  std::vector<std::string> rows; // printed once every input is measured (or nothing, on an error)
   for (size_t k = 0; k < inputs.size(); ++k)
   {
     Measured m, d;
@@ -892,13 +887,21 @@ int RunError(const FileOptions& options)
       {
         line << "- | - | - |";
       }
-      std::cout << line.str() << "\n";
+      rows.push_back(line.str());
     }
     out["inputs"].push_back(entry);
   }
   if (options.json)
   {
     std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << out["convention"].get<std::string>() << "\n"
+            << "| input | faces | RMS % | max % | folded faces | quadric decimation: faces | RMS % | max % |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : rows)
+  {
+    std::cout << row << "\n";
   }
   return 0;
 }

@@ -87,6 +87,14 @@ def test_extract_refuses_a_level_that_was_not_built(mimesh, built, scratch):
     assert not (scratch / "m5.obj").exists()
 
 
+def test_error_refuses_a_level_that_was_not_built(mimesh, built):
+    out, _ = built
+    r = mimesh("error", out, "--level", 7)
+    assert r.returncode == 1
+    assert r.stdout == ""
+    assert r.stderr == "mimesh: error: level 7 was not built: the MIMesh has levels 0..3\n"
+
+
 def test_error_decreases_with_the_level(mimesh, built):
     out, _ = built
     rms = []
