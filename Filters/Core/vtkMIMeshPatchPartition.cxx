@@ -49,6 +49,12 @@ double Distance(const Point& a, const Point& b)
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+// The point at fraction s from a towards b.
+Point PointOnEdge(const Point& a, const Point& b, double s)
+{
+  return { a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2]) };
+}
+
 std::uint64_t EdgeKey(vtkIdType a, vtkIdType b)
 {
   if (a > b)
@@ -122,12 +128,7 @@ public:
   // Inserts a vertex on edge (a, b) at fraction s from a and splits the faces on both sides.
   vtkIdType SplitEdge(vtkIdType a, vtkIdType b, double s)
   {
-    Point p;
-    for (int c = 0; c < 3; ++c)
-    {
-      p[c] = this->P[a][c] + s * (this->P[b][c] - this->P[a][c]);
-    }
-    const vtkIdType v = this->AddVertex(p);
+    const vtkIdType v = this->AddVertex(PointOnEdge(this->P[a], this->P[b], s));
     for (vtkIdType f : this->FacesOfEdge(a, b))
     {
       auto t = this->T[f];
@@ -281,6 +282,18 @@ struct SearchRequest
   const std::vector<char>* TargetFaces = nullptr; // faces it may enter the target through
   bool Block = true;
   const std::vector<char>* Reserved = nullptr; // vertices nobody but their own curve may use
+
+  // Whether the path may not pass through vertex v of `mesh`: another corner, a vertex of a
+  // traced curve, or another curve's mid-point (never its own ends).
+  bool Blocks(const CutMesh& mesh, vtkIdType v) const
+  {
+    if (!this->Block || v == this->Source || v == this->Target)
+    {
+      return false;
+    }
+    return mesh.Corner[v] >= 0 || !mesh.VertexCurves[v].empty() ||
+      (this->Reserved && v < static_cast<vtkIdType>(this->Reserved->size()) && (*this->Reserved)[v]);
+  }
 };
 
 class Tracer
@@ -327,14 +340,6 @@ public:
       this->FaceStamp.resize(m.T.size(), 0);
       this->FaceNodes.resize(m.T.size());
     }
-    auto blockedVertex = [&](vtkIdType v) {
-      if (!r.Block || v == r.Source || v == r.Target)
-      {
-        return false;
-      }
-      return m.Corner[v] >= 0 || !m.VertexCurves[v].empty() ||
-        (r.Reserved && v < static_cast<vtkIdType>(r.Reserved->size()) && (*r.Reserved)[v]);
-    };
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
       this->Pos.push_back(p);
@@ -348,7 +353,7 @@ public:
       if (this->VertexStamp[v] != this->Stamp)
       {
         this->VertexStamp[v] = this->Stamp;
-        this->VertexNode[v] = addNode({ v, -1, 0, 0 }, m.P[v], blockedVertex(v));
+        this->VertexNode[v] = addNode({ v, -1, 0, 0 }, m.P[v], r.Blocks(m, v));
       }
       return this->VertexNode[v];
     };
@@ -513,10 +518,7 @@ public:
     {
       return this->Mesh.P[n.A];
     }
-    const double s = Fraction(n);
-    const Point& a = this->Mesh.P[n.A];
-    const Point& b = this->Mesh.P[n.B];
-    return { a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]), a[2] + s * (b[2] - a[2]) };
+    return PointOnEdge(this->Mesh.P[n.A], this->Mesh.P[n.B], Fraction(n));
   }
 
 private:
@@ -577,7 +579,7 @@ public:
       u = 1.0 - u;
     }
     const double length = Distance(this->Mesh.P[a], this->Mesh.P[b]);
-    const double clear = length > 0.0 ? std::min(0.5, this->Clearance / length) : 0.5;
+    const double clear = this->ClearFraction(a, b);
     const double snap = length > 0.0 ? std::min(0.5, this->Snap / length) : 0.5;
     // The path's own ends count as blocked here: only its first and last point are on them.
     auto keepOff = [&](vtkIdType v) {
@@ -715,24 +717,20 @@ public:
     {
       return this->Mesh.P[p.A];
     }
-    const Point& a = this->Mesh.P[p.A];
-    const Point& b = this->Mesh.P[p.B];
-    return { a[0] + p.S * (b[0] - a[0]), a[1] + p.S * (b[1] - a[1]), a[2] + p.S * (b[2] - a[2]) };
+    return PointOnEdge(this->Mesh.P[p.A], this->Mesh.P[p.B], p.S);
   }
 
 private:
   using Vec2 = std::array<double, 2>;
 
 
-  bool Blocked(vtkIdType v) const
+  bool Blocked(vtkIdType v) const { return this->Request.Blocks(this->Mesh, v); }
+
+  // The clearance as a fraction of edge (a, b), at most half of it.
+  double ClearFraction(vtkIdType a, vtkIdType b) const
   {
-    if (!this->Request.Block || v == this->Request.Source || v == this->Request.Target)
-    {
-      return false;
-    }
-    return this->Mesh.Corner[v] >= 0 || !this->Mesh.VertexCurves[v].empty() ||
-      (this->Request.Reserved && v < static_cast<vtkIdType>(this->Request.Reserved->size()) &&
-        (*this->Request.Reserved)[v]);
+    const double length = Distance(this->Mesh.P[a], this->Mesh.P[b]);
+    return length > 0.0 ? std::min(0.5, this->Clearance / length) : 0.5;
   }
 
   bool Has(vtkIdType f, vtkIdType v) const
@@ -1039,8 +1037,7 @@ private:
       // Left when crossing from c's side: c left of a->b means b is on the left.
       const bool bLeft = cross(pa, pb, pc) > 0;
       Portal p{ {}, {}, pa, pb, a, b, bLeft ? b : a, bLeft ? a : b };
-      const double ab3 = Distance(this->Mesh.P[a], this->Mesh.P[b]);
-      const double clear = ab3 > 0.0 ? std::min(0.5, this->Clearance / ab3) : 0.5;
+      const double clear = this->ClearFraction(a, b);
       const double ua = this->Blocked(a) ? clear : 0.0;
       const double ub = this->Blocked(b) ? 1.0 - clear : 1.0;
       const Vec2 sa = lerp(pa, pb, ua), sb = lerp(pa, pb, ub);
