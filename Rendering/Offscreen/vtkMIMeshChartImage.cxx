@@ -16,11 +16,9 @@
 #include "vtkPlot.h"
 #include "vtkPlotPoints.h"
 #include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTable.h"
 #include "vtkTextProperty.h"
-#include "vtkWindowToImageFilter.h"
 
 // The OpenGL implementation of the 2D context and the text renderer, registered here so that
 // any program or Python session that uses this class gets them (VTK's autoinit otherwise
@@ -130,22 +128,10 @@ int vtkMIMeshChartImage::RequestData(
   {
     this->Window = vtkSmartPointer<vtkMIMeshOffscreenRenderWindow>::New();
   }
-  this->Window->GetRenderers()->RemoveAllItems();
-  this->Window->AddRenderer(renderer);
-  this->Window->SetSize(this->Width, this->Height);
-  this->Window->Render();
-  if (this->Window->GetRenderFailed())
+  if (!this->Window->RenderImage(renderer, this->Width, this->Height, output))
   {
-    this->Window->RemoveRenderer(renderer);
     return fail(this->Window->GetLastError());
   }
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(this->Window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  output->ShallowCopy(grab->GetOutput());
-  this->Window->RemoveRenderer(renderer);
   return 1;
 }
 

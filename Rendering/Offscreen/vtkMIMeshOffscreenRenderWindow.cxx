@@ -7,7 +7,10 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
+#include "vtkImageData.h"
+#include "vtkRenderer.h"
 #include "vtkRendererCollection.h"
+#include "vtkWindowToImageFilter.h"
 
 // vtk_glew.h stands in for GL/gl.h and undefines GLAPI; osmesa.h needs it back.
 #ifndef GLAPI
@@ -221,6 +224,28 @@ void vtkMIMeshOffscreenRenderWindow::Render()
 }
 
 //------------------------------------------------------------------------------
+bool vtkMIMeshOffscreenRenderWindow::RenderImage(
+  vtkRenderer* renderer, int width, int height, vtkImageData* image)
+{
+  this->GetRenderers()->RemoveAllItems();
+  this->AddRenderer(renderer);
+  this->SetSize(width, height);
+  this->Render();
+  if (this->GetRenderFailed())
+  {
+    this->RemoveRenderer(renderer);
+    return false;
+  }
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(this);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  image->ShallowCopy(grab->GetOutput());
+  this->RemoveRenderer(renderer);
+  return true;
+}
+
 void vtkMIMeshOffscreenRenderWindow::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -27,6 +27,9 @@
 
 #include <string> // for std::string
 
+class vtkImageData;
+class vtkRenderer;
+
 class MIMESHRENDERINGOFFSCREEN_EXPORT vtkMIMeshOffscreenRenderWindow
   : public vtkGenericOpenGLRenderWindow
 {
@@ -56,6 +59,10 @@ public:
   std::string GetLastError() const { return this->LastError; }
   /// The GL_RENDERER string of the context ("llvmpipe (LLVM 15.0.6, 256 bits)"), once rendered.
   std::string GetRendererString() const { return this->RendererString; }
+
+  /// Renders `renderer` alone at width x height and copies the RGB pixels into `image`; the
+  /// renderer is removed again. False (GetLastError says why) when rendering failed.
+  bool RenderImage(vtkRenderer* renderer, int width, int height, vtkImageData* image);
 
 protected:
   vtkMIMeshOffscreenRenderWindow();

@@ -17,12 +17,10 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
-#include "vtkRendererCollection.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTexture.h"
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cmath>
 
@@ -212,25 +210,12 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   renderer->ResetCameraClippingRange();
 
   vtkMIMeshOffscreenRenderWindow* window = this->GetRenderWindow();
-  window->GetRenderers()->RemoveAllItems();
-  window->AddRenderer(renderer);
-  window->SetSize(this->Width, this->Height);
-  window->Render();
-  if (window->GetRenderFailed())
+  if (!window->RenderImage(renderer, this->Width, this->Height, output))
   {
     this->LastError = window->GetLastError();
     vtkErrorMacro(<< this->LastError);
-    window->RemoveRenderer(renderer);
     return 0;
   }
-
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  output->ShallowCopy(grab->GetOutput());
-  window->RemoveRenderer(renderer);
   return 1;
 }
 
