@@ -774,9 +774,6 @@ int RunExtract(const FileOptions& options)
   return 0;
 }
 
-// Level `level` of input k of a MIMesh measured against S^k (Metro-style), or, with
-// `decimated`, a quadric decimation of S^k to that level's face count. False when a stage
-// failed (it has printed its one error).
 struct Measured
 {
   vtkIdType Faces = 0;
@@ -784,70 +781,85 @@ struct Measured
   vtkIdType Folded = 0;
 };
 
-bool MeasureLevel(vtkMIMeshHierarchyReader* mimesh, int k, int level, vtkMIMeshReader* input, bool decimated,
-  Measured& m)
+// A .mimesh file with a reader for each of its inputs and one distance filter per input,
+// whose reference S^k stays connected, so that S^k's search tree is built once for every
+// measurement against it.
+struct OpenedMIMesh
 {
-  vtkNew<vtkMIMeshExtractLevel> extract;
-  extract->SetInputConnection(mimesh->GetOutputPort());
-  extract->SetLevel(level);
-  extract->SetTarget(k);
-  extract->Update();
-  input->Update();
-  if (!extract->GetLastError().empty() || !input->GetLastError().empty())
-  {
-    return false;
-  }
-  const vtkIdType faces = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
-  vtkNew<vtkQuadricDecimation> decimate;
-  decimate->SetInputConnection(input->GetOutputPort());
-  decimate->SetTargetReduction(1.0 - double(faces) / double(input->GetOutput()->GetNumberOfPolys()));
-  vtkNew<vtkMIMeshSurfaceDistance> distance;
-  distance->SetApproximationConnection(decimated ? decimate->GetOutputPort() : extract->GetOutputPort());
-  distance->SetReferenceConnection(input->GetOutputPort());
-  distance->Update();
-  if (!distance->GetLastError().empty())
-  {
-    return false;
-  }
-  m.Faces = decimated ? decimate->GetOutput()->GetNumberOfPolys() : faces;
-  m.RMS = distance->GetRMSPercent();
-  m.Max = distance->GetMaxPercent();
-  m.Folded = distance->GetNumberOfFoldedFaces();
-  return true;
-}
+  vtkNew<vtkMIMeshHierarchyReader> Reader;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> Inputs;
+  std::vector<vtkSmartPointer<vtkMIMeshSurfaceDistance>> Distances;
+  std::vector<std::string> Names;
 
-// Reads a .mimesh file and a reader for each of its inputs; false when the file is refused.
-bool OpenMIMesh(const std::string& file, vtkMIMeshHierarchyReader* reader,
-  std::vector<vtkSmartPointer<vtkMIMeshReader>>& inputs, std::vector<std::string>& names)
-{
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  if (!reader->GetLastError().empty())
+  // False when the file is refused (the reader has printed why).
+  bool Open(const std::string& file)
   {
-    return false;
+    this->Reader->SetFileName(file.c_str());
+    this->Reader->Update();
+    if (!this->Reader->GetLastError().empty())
+    {
+      return false;
+    }
+    auto* files = vtkStringArray::SafeDownCast(
+      this->Reader->GetOutput()->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+    for (vtkIdType k = 0; k < files->GetNumberOfValues(); ++k)
+    {
+      auto input = vtkSmartPointer<vtkMIMeshReader>::New();
+      input->SetFileName(files->GetValue(k).c_str());
+      auto distance = vtkSmartPointer<vtkMIMeshSurfaceDistance>::New();
+      distance->SetReferenceConnection(input->GetOutputPort());
+      this->Inputs.push_back(input);
+      this->Distances.push_back(distance);
+      this->Names.push_back(std::filesystem::path(std::string(files->GetValue(k))).stem().string());
+    }
+    return true;
   }
-  auto* files = vtkStringArray::SafeDownCast(
-    reader->GetOutput()->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
-  for (vtkIdType k = 0; k < files->GetNumberOfValues(); ++k)
+
+  // Level `level` of input k measured against S^k (Metro-style), or, with `decimated`, a
+  // quadric decimation of S^k to that level's face count. False when a stage failed (it has
+  // printed its one error).
+  bool Measure(int k, int level, bool decimated, Measured& m)
   {
-    auto input = vtkSmartPointer<vtkMIMeshReader>::New();
-    input->SetFileName(files->GetValue(k).c_str());
-    inputs.push_back(input);
-    names.push_back(std::filesystem::path(std::string(files->GetValue(k))).stem().string());
+    vtkMIMeshReader* input = this->Inputs[k];
+    vtkNew<vtkMIMeshExtractLevel> extract;
+    extract->SetInputConnection(this->Reader->GetOutputPort());
+    extract->SetLevel(level);
+    extract->SetTarget(k);
+    extract->Update();
+    input->Update();
+    if (!extract->GetLastError().empty() || !input->GetLastError().empty())
+    {
+      return false;
+    }
+    const vtkIdType faces = vtkPolyData::SafeDownCast(extract->GetOutputDataObject(0))->GetNumberOfPolys();
+    vtkNew<vtkQuadricDecimation> decimate;
+    decimate->SetInputConnection(input->GetOutputPort());
+    decimate->SetTargetReduction(1.0 - double(faces) / double(input->GetOutput()->GetNumberOfPolys()));
+    vtkMIMeshSurfaceDistance* distance = this->Distances[k];
+    distance->SetApproximationConnection(decimated ? decimate->GetOutputPort() : extract->GetOutputPort());
+    distance->Update();
+    if (!distance->GetLastError().empty())
+    {
+      return false;
+    }
+    m.Faces = decimated ? decimate->GetOutput()->GetNumberOfPolys() : faces;
+    m.RMS = distance->GetRMSPercent();
+    m.Max = distance->GetMaxPercent();
+    m.Folded = distance->GetNumberOfFoldedFaces();
+    return true;
   }
-  return true;
-}
+};
 
 // The error table of one level (paper Table 1), with the quadric decimation as reference.
 int RunError(const FileOptions& options)
 {
-  vtkNew<vtkMIMeshHierarchyReader> reader;
-  std::vector<vtkSmartPointer<vtkMIMeshReader>> inputs;
-  std::vector<std::string> names;
-  if (!OpenMIMesh(options.file, reader, inputs, names))
+  OpenedMIMesh mimesh;
+  if (!mimesh.Open(options.file))
   {
     return 1;
   }
+  const auto& inputs = mimesh.Inputs;
+  const auto& names = mimesh.Names;
   nlohmann::json out = { { "file", options.file }, { "level", options.level },
     { "convention",
       "Metro-style: vertices, edges and faces of both surfaces sampled (at least 10 x max(face counts) "
@@ -859,7 +871,7 @@ int RunError(const FileOptions& options)
   for (size_t k = 0; k < inputs.size(); ++k)
   {
     Measured m, d;
-    if (!MeasureLevel(reader, static_cast<int>(k), options.level, inputs[k], false, m))
+    if (!mimesh.Measure(static_cast<int>(k), options.level, false, m))
     {
       return 1;
     }
@@ -868,7 +880,7 @@ int RunError(const FileOptions& options)
     const bool reference = m.Faces < inputs[k]->GetOutput()->GetNumberOfPolys();
     if (reference)
     {
-      if (!MeasureLevel(reader, static_cast<int>(k), options.level, inputs[k], true, d))
+      if (!mimesh.Measure(static_cast<int>(k), options.level, true, d))
       {
         return 1;
       }
@@ -910,13 +922,13 @@ int RunError(const FileOptions& options)
 // each input at the same counts, as a log-log chart.
 int RunPlot(const FileOptions& options)
 {
-  vtkNew<vtkMIMeshHierarchyReader> reader;
-  std::vector<vtkSmartPointer<vtkMIMeshReader>> inputs;
-  std::vector<std::string> names;
-  if (!OpenMIMesh(options.file, reader, inputs, names))
+  OpenedMIMesh mimesh;
+  if (!mimesh.Open(options.file))
   {
     return 1;
   }
+  const auto& inputs = mimesh.Inputs;
+  const auto& names = mimesh.Names;
   vtkNew<vtkMIMeshChartImage> chart;
   chart->SetXColumn("faces");
   chart->SetTitle("RMS error against face count (Metro-style, % of the bounding-box diagonal)");
@@ -928,7 +940,7 @@ int RunPlot(const FileOptions& options)
   chart->SetHeight(600);
   nlohmann::json out = { { "file", options.output }, { "series", nlohmann::json::array() } };
   std::vector<vtkSmartPointer<vtkTable>> tables;
-  const int levels = reader->GetOutput()->GetCompleteLevel();
+  const int levels = mimesh.Reader->GetOutput()->GetCompleteLevel();
   for (size_t k = 0; k < inputs.size(); ++k)
   {
     for (bool decimated : { false, true })
@@ -942,7 +954,7 @@ int RunPlot(const FileOptions& options)
       for (int level = 0; level <= levels; ++level)
       {
         Measured m;
-        if (!MeasureLevel(reader, static_cast<int>(k), level, inputs[k], decimated, m))
+        if (!mimesh.Measure(static_cast<int>(k), level, decimated, m))
         {
           return 1;
         }
