@@ -1688,15 +1688,6 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         c.erase(std::unique(c.begin(), c.end()), c.end());
       }
       mesh.Curves[e] = curve;
-      {
-        FILE* fp = fopen("/tmp/diag/curve.vtk", "w");
-        fprintf(fp, "# vtk DataFile Version 3.0\nc\nASCII\nDATASET POLYDATA\nPOINTS %zu double\n", curve.size());
-        for (vtkIdType v : curve) fprintf(fp, "%.17g %.17g %.17g\n", mesh.P[v][0], mesh.P[v][1], mesh.P[v][2]);
-        fprintf(fp, "LINES 1 %zu\n%zu", curve.size() + 1, curve.size());
-        for (size_t q = 0; q < curve.size(); ++q) fprintf(fp, " %zu", q);
-        fprintf(fp, "\n");
-        fclose(fp);
-      }
       traced[e] = 1;
       this->UpdateProgress(0.9 * double(std::count(traced.begin(), traced.end(), 1)) / double(ne));
       if (this->GetAbortExecute())
