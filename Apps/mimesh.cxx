@@ -10,6 +10,7 @@
 #include "vtkMIMeshHierarchyReader.h"
 #include "vtkMIMeshHierarchyWriter.h"
 #include "vtkMIMeshSurfaceDistance.h"
+#include "vtkMIMeshUntangleBaseMesh.h"
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshLandmarkReader.h"
@@ -336,6 +337,7 @@ struct BaseOptions
   int vertices = 40;
   std::vector<std::string> rotations;
   std::string landmarks;
+  bool keepConnectivity = false;
   bool json = false;
 };
 
@@ -494,22 +496,49 @@ int RunBase(const BaseOptions& options)
     }
     propose->SetRotation(std::stoi(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]));
   }
+  // Then flip base edges whose curves would detour on some input (unless told not to).
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  untangle->SetBaseConnection(propose->GetOutputPort());
+  for (const auto& reader : readers)
+  {
+    untangle->AddMeshConnection(reader->GetOutputPort());
+  }
+  vtkAlgorithm* last = options.keepConnectivity ? static_cast<vtkAlgorithm*>(propose) : untangle;
   vtkNew<vtkMIMeshBaseMeshWriter> writer;
-  writer->SetInputConnection(propose->GetOutputPort());
+  writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(options.output.c_str());
   if (!writer->Write())
   {
     return 1;
   }
+  nlohmann::json out = { { "file", options.output } };
+  if (!options.keepConnectivity)
+  {
+    out["untangle"] = { { "detours_before", untangle->GetNumberOfDetoursBefore() },
+      { "flips", untangle->GetFlips() }, { "detours_after", untangle->GetDetours() } };
+  }
   if (!options.json)
   {
-    std::cout << "wrote " << options.output << " (" << propose->GetOutput()->GetNumberOfPoints()
-              << " base vertices, " << propose->GetOutput()->GetNumberOfPolys()
-              << " triangles); checking its partition of each input:\n";
+    auto* written = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+    std::cout << "wrote " << options.output << " (" << written->GetNumberOfPoints() << " base vertices, "
+              << written->GetNumberOfPolys() << " triangles)\n";
+    if (!options.keepConnectivity)
+    {
+      std::cout << untangle->GetNumberOfDetoursBefore() << " curves detoured; " << untangle->GetFlips().size()
+                << " base edges flipped, " << untangle->GetDetours().size() << " curves still detour\n";
+      for (const auto& line : untangle->GetFlips())
+      {
+        std::cout << "  " << line << "\n";
+      }
+      for (const auto& line : untangle->GetDetours())
+      {
+        std::cout << "  still: " << line << "\n";
+      }
+    }
+    std::cout << "checking its partition of each input:\n";
   }
   vtkNew<vtkMIMeshPartitionPipeline> pipeline;
   pipeline->SetBaseFileName(options.output);
-  nlohmann::json out = { { "file", options.output } };
   int status = 0;
   if (!pipeline->Update() && pipeline->GetNumberOfInputs() == 0)
   {
@@ -1087,6 +1116,8 @@ int main(int argc, char** argv)
   baseCommand->add_option("--landmarks", base.landmarks,
     "Landmark file (.json): the base vertices are exactly its landmarks, with their ids on every input "
     "(--vertices and --rotate are then not used)");
+  baseCommand->add_flag("--keep-connectivity", base.keepConnectivity,
+    "Do not flip base edges whose curves would detour around each other on some input");
   baseCommand->add_flag("--json", base.json, "Machine-readable output");
 
   PartitionOptions partition;

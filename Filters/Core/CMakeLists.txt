@@ -7,7 +7,8 @@ set(classes
   vtkMIMeshParameterize
   vtkMIMeshPatchPartition
   vtkMIMeshProposeBaseMesh
-  vtkMIMeshSurfaceDistance)
+  vtkMIMeshSurfaceDistance
+  vtkMIMeshUntangleBaseMesh)
 vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes})
 # Eigen and CGAL stay private to this module; CGAL's exact predicates need -frounding-math.
 vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen CGAL::CGAL)

@@ -1179,7 +1179,7 @@ vtkMIMeshPatchPartition::vtkMIMeshPatchPartition()
   : InputIndex(0)
   , ConstructValidity(1)
   , SteinerPoints(3)
-  , CorridorRings(6)
+  , CorridorRings(12)
   , StraightenCurves(1)
 {
   this->SetNumberOfInputPorts(2);
@@ -1222,6 +1222,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   this->Repairs.clear();
   this->Problems.clear();
+  this->Conflicts.clear();
   this->CurveLengths.clear();
   this->NumberOfPatches = 0;
   this->TraceTime = this->CutTime = 0.0;
@@ -1500,8 +1501,9 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       return false;
     }
     std::vector<char> corridor;
+    std::vector<char> near; // ring + 1 of each vertex in the corridor, 0 outside
     auto corridorAround = [&](const std::vector<PathPoint>& p, int rings) {
-      std::vector<char> near(mesh.P.size(), 0);
+      near.assign(mesh.P.size(), 0);
       std::vector<vtkIdType> frontier;
       for (const PathPoint& n : p)
       {
@@ -1524,7 +1526,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
             {
               if (!near[w])
               {
-                near[w] = 1;
+                near[w] = static_cast<char>(ring + 1);
                 grown.push_back(w);
               }
             }
@@ -1563,21 +1565,45 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       }
       return points;
     };
-    result = finish(path);
-    if (this->SteinerPoints > 0)
-    {
-      corridorAround(result, this->CorridorRings);
+    // The refined search around `around`; its shortened path replaces `best` when shorter.
+    // True when the refined path came near the corridor's rim (within two rings), where a
+    // shorter one may lie outside: then the caller searches again around the new path.
+    auto refine = [&](const std::vector<PathPoint>& around, std::vector<PathPoint>& best) {
+      if (this->SteinerPoints <= 0)
+      {
+        return false;
+      }
+      corridorAround(around, this->CorridorRings);
       r.Corridor = &corridor;
       r.Steiner = this->SteinerPoints;
       const std::vector<Node> refined = tracer.Search(r);
       r.Corridor = nullptr;
-      if (!refined.empty())
+      if (refined.empty())
       {
-        std::vector<PathPoint> candidate = finish(refined);
-        if (straightener.Length(candidate) < straightener.Length(result))
-        {
-          result.swap(candidate);
-        }
+        return false;
+      }
+      int rim = 0;
+      for (const Node& n : refined)
+      {
+        rim = std::max<int>(rim, near[n.A]);
+        rim = std::max<int>(rim, n.B >= 0 ? near[n.B] : 0);
+      }
+      std::vector<PathPoint> candidate = finish(refined);
+      if (straightener.Length(candidate) < straightener.Length(best))
+      {
+        best.swap(candidate);
+        return rim >= this->CorridorRings - 1;
+      }
+      return false;
+    };
+    result = finish(path);
+    // Again around the new path while the last one ran near the corridor's rim (the coarse
+    // path can lie several rings off the valley the refined graph finds), at most 4 times.
+    for (int pass = 0; pass < 4; ++pass)
+    {
+      if (!refine(result, result))
+      {
+        break;
       }
     }
     result = straightener.Shortcut(straightener.Regularize(result));
@@ -1760,6 +1786,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         const auto [p1, n1] = neighbours(c[i]);
         const auto [p2, n2] = neighbours(c[j]);
         const std::string both = EdgeName(base, c[i]) + " and " + EdgeName(base, c[j]) + onInput;
+        this->Conflicts.emplace_back(std::min(c[i], c[j]), std::max(c[i], c[j]));
         if (p2 == p1 || p2 == n1 || n2 == p1 || n2 == n1)
         {
           this->Problems.push_back(both + " share a mesh edge at vertex " + std::to_string(v));
@@ -1831,6 +1858,25 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         same = found == expected;
       }
     }
+    if (!same && found.size() == expected.size())
+    {
+      // Curves out of place around b are in each other's way.
+      std::vector<vtkIdType> misplaced;
+      for (size_t i = 0; i < found.size(); ++i)
+      {
+        if (found[i] != expected[i])
+        {
+          misplaced.push_back(base->FindEdge(b, expected[i]));
+        }
+      }
+      for (size_t i = 0; i < misplaced.size(); ++i)
+      {
+        for (size_t j = i + 1; j < misplaced.size(); ++j)
+        {
+          this->Conflicts.emplace_back(std::min(misplaced[i], misplaced[j]), std::max(misplaced[i], misplaced[j]));
+        }
+      }
+    }
     if (!same)
     {
       auto list = [](const std::vector<vtkIdType>& l) {
@@ -1846,6 +1892,9 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         " counter-clockwise, but the base mesh has " + list(expected));
     }
   }
+
+  std::sort(this->Conflicts.begin(), this->Conflicts.end());
+  this->Conflicts.erase(std::unique(this->Conflicts.begin(), this->Conflicts.end()), this->Conflicts.end());
 
   // Patches: faces connected across edges that are no curve.
   std::vector<vtkIdType> alive;

@@ -17,8 +17,10 @@
  *    off), the path then shortened exactly inside its strip of faces (unfolded, funnel
  *    algorithm, with wedge flips at free vertices where the other side is shorter); then A*
  *    on a graph refined with SteinerPoints per edge of mean length (more on longer edges) in
- *    a corridor of CorridorRings around that, shortened the same way; the shorter is kept.
- *    Curves cross faces; on the real meshes every unconstrained curve is within 0.4% of the
+ *    a corridor of CorridorRings around that, shortened the same way; the shorter is kept,
+ *    and while the refined path runs within two rings of the corridor's rim the refined
+ *    search is repeated around it (up to four times).
+ *    Curves cross faces; on the real meshes every unconstrained curve is within 0.9% of the
  *    exact geodesic (most within 0.01%). While tracing, curves already traced, other corners
  *    and other curves' mid-points are blocked, and at each corner the curve must leave in the
  *    sector between the curves that neighbour it in the base mesh's cyclic order (as Praun et
@@ -50,12 +52,13 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <string> // for std::string
-#include <vector> // for std::vector
+#include <utility> // for std::pair
+#include <vector>  // for std::vector
 
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshPatchPartition : public vtkPolyDataAlgorithm
 {
 public:
-  /// InputIndex 0, ConstructValidity on, 3 Steiner points per edge, corridor of 6 rings.
+  /// InputIndex 0, ConstructValidity on, 3 Steiner points per edge, corridor of 12 rings.
   static vtkMIMeshPatchPartition* New();
   vtkTypeMacro(vtkMIMeshPatchPartition, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -106,6 +109,11 @@ public:
   /// Problems found by the validation, one per line (empty when valid).
   std::string GetValidationReport() const;
   int GetNumberOfProblems() const { return static_cast<int>(this->Problems.size()); }
+  /// Pairs of base edges (smaller id first, each pair once) whose curves cross, touch, share
+  /// a mesh edge or leave a common corner out of the base mesh's cyclic order: what the
+  /// validation found, as data (with ConstructValidity off: which shortest paths are in each
+  /// other's way).
+  const std::vector<std::pair<vtkIdType, vtkIdType>>& GetConflicts() const { return this->Conflicts; }
   vtkIdType GetNumberOfPatches() const { return this->NumberOfPatches; }
   vtkIdType GetNumberOfCurves() const { return static_cast<vtkIdType>(this->CurveLengths.size()); }
   /// Length of the curve of base edge e on the cut mesh (also after a failed validation).
@@ -131,6 +139,7 @@ protected:
   std::string LastError;
   std::vector<std::string> Repairs;
   std::vector<std::string> Problems;
+  std::vector<std::pair<vtkIdType, vtkIdType>> Conflicts;
   std::vector<double> CurveLengths;
   vtkIdType NumberOfPatches = 0;
   double TraceTime = 0.0;

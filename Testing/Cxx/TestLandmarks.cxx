@@ -11,6 +11,7 @@
 #include "vtkMIMeshLandmarkReader.h"
 #include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshProposeBaseMesh.h"
+#include "vtkMIMeshUntangleBaseMesh.h"
 #include "vtkMIMeshReader.h"
 
 #include "vtkCellArray.h"
@@ -287,13 +288,26 @@ TEST(Landmarks, QuadrupedBaseMeshIsReproducibleFromItsLandmarks)
     readers.push_back(reader);
   }
   propose->SetLandmarks(landmarks->GetIds(), landmarks->GetNames());
-  propose->Update();
+  // Then, as `mimesh base` does, base edges whose curves detour are flipped.
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  untangle->SetBaseConnection(propose->GetOutputPort());
+  for (const auto& reader : readers)
+  {
+    untangle->AddMeshConnection(reader->GetOutputPort());
+  }
+  untangle->Update();
   ASSERT_EQ(propose->GetLastError(), "");
+  ASSERT_EQ(untangle->GetLastError(), "");
+  // 12 curves detoured on the simplified cow's connectivity (on the bull and the
+  // triceratops); 10 flips leave none.
+  EXPECT_EQ(untangle->GetNumberOfDetoursBefore(), 12);
+  EXPECT_EQ(untangle->GetFlips().size(), 10u);
+  EXPECT_TRUE(untangle->GetDetours().empty());
   vtkNew<vtkMIMeshBaseMeshReader> committed;
   committed->SetFileName(DataFile("quadrupeds.json").c_str());
   committed->Update();
   ASSERT_EQ(committed->GetLastError(), "");
-  vtkPolyData* a = propose->GetOutput();
+  vtkPolyData* a = untangle->GetOutput();
   vtkPolyData* b = committed->GetOutput();
   ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
   ASSERT_EQ(a->GetNumberOfPolys(), b->GetNumberOfPolys());
@@ -347,5 +361,64 @@ TEST(Landmarks, QuadrupedBaseMeshPartitionsEveryInput)
     EXPECT_GE(r.front(), 1.0 - 1e-9) << "no curve is shorter than the geodesic";
     EXPECT_LT(r[r.size() / 2], medianBound[k]) << "input " << k;
     EXPECT_LT(r.back(), maxBound[k]) << "input " << k;
+  }
+}
+
+// vtkMIMeshUntangleBaseMesh refuses what it cannot measure, each time with one error, and
+// leaves a base mesh whose curves do not detour unchanged.
+TEST(Landmarks, UntangleRefusesMismatchesAndKeepsAnUntangledMesh)
+{
+  vtkNew<vtkMIMeshBaseMeshReader> base;
+  base->SetFileName(DataFile("quadrupeds.json").c_str());
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const char* name : { "cow", "bull", "triceratops" })
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(Mesh(name).c_str());
+    readers.push_back(reader);
+  }
+  {
+    vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+    untangle->SetBaseConnection(base->GetOutputPort());
+    untangle->AddMeshConnection(readers[0]->GetOutputPort());
+    untangle->AddMeshConnection(readers[1]->GetOutputPort());
+    MessageCollector messages(untangle);
+    EXPECT_EQ(untangle->GetExecutive()->Update(), 0);
+    ASSERT_EQ(messages.Errors.size(), 1u);
+    EXPECT_EQ(untangle->GetLastError(), "the base mesh names vertices on 3 inputs but 2 inputs are connected");
+    EXPECT_EQ(untangle->GetOutput()->GetNumberOfPolys(), 0);
+  }
+  {
+    // The bull in the cow's place: the cow's ids partition it into nothing valid.
+    vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+    untangle->SetBaseConnection(base->GetOutputPort());
+    untangle->AddMeshConnection(readers[2]->GetOutputPort());
+    untangle->AddMeshConnection(readers[1]->GetOutputPort());
+    untangle->AddMeshConnection(readers[2]->GetOutputPort());
+    MessageCollector messages(untangle);
+    EXPECT_EQ(untangle->GetExecutive()->Update(), 0);
+    ASSERT_EQ(messages.Errors.size(), 1u) << untangle->GetLastError();
+    EXPECT_EQ(untangle->GetLastError().rfind("the base mesh does not partition every input: ", 0), 0u)
+      << untangle->GetLastError();
+  }
+  {
+    // The committed mesh is already untangled: nothing detours, nothing is flipped.
+    vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+    untangle->SetBaseConnection(base->GetOutputPort());
+    for (const auto& reader : readers)
+    {
+      untangle->AddMeshConnection(reader->GetOutputPort());
+    }
+    untangle->Update();
+    ASSERT_EQ(untangle->GetLastError(), "");
+    EXPECT_EQ(untangle->GetNumberOfDetoursBefore(), 0);
+    EXPECT_TRUE(untangle->GetFlips().empty());
+    vtkPolyData* in = base->GetOutput();
+    vtkPolyData* out = untangle->GetOutput();
+    ASSERT_EQ(in->GetNumberOfPolys(), out->GetNumberOfPolys());
+    for (vtkIdType f = 0; f < in->GetNumberOfPolys(); ++f)
+    {
+      EXPECT_EQ(Triangle(in, f), Triangle(out, f)) << "triangle " << f;
+    }
   }
 }

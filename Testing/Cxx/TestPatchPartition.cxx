@@ -511,12 +511,13 @@ TEST(PatchPartition, RefusesTwoBaseVerticesOnOneInputVertex)
   EXPECT_EQ(partition->GetOutput(0)->GetNumberOfPoints(), 0);
 }
 
-TEST(PatchPartition, OnTheAuthoredBaseMeshOnlyForcedCurvesDetour)
+TEST(PatchPartition, OnTheAuthoredBaseMeshEveryCurveIsWithinOnePercent)
 {
-  // Data/quadrupeds.json (48 landmarks, 138 base edges). With the construction, a curve can
-  // be more than 1% longer than its exact geodesic only where that geodesic is not allowed:
-  // where, traced alone, it crosses another curve or shares a mesh edge with one. Every such
-  // curve is within 1% when traced alone, and every other curve is within 1% as constructed.
+  // Data/quadrupeds.json (48 landmarks, 138 base edges), as vtkMIMeshUntangleBaseMesh left it:
+  // every curve is within 1% of the exact geodesic between its corners, both as constructed
+  // (blocking, sectors, order) and traced alone. (On the simplified cow's connectivity 12
+  // curves had to detour, up to 1.32 times the geodesic, because their geodesics cross on the
+  // bull or the triceratops; Data/README.md.)
   const std::string base = std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json";
   const char* meshes[] = { "cow", "bull", "triceratops" };
   for (int k = 0; k < 3; ++k)
@@ -524,6 +525,7 @@ TEST(PatchPartition, OnTheAuthoredBaseMeshOnlyForcedCurvesDetour)
     Partitioned constructed = Partition(base, meshes[k], k);
     ASSERT_EQ(constructed.Status, 1) << constructed.Filter->GetLastError();
     EXPECT_EQ(constructed.Filter->GetNumberOfPatches(), 92);
+    EXPECT_EQ(constructed.Filter->GetNumberOfRepairs(), 0);
     Partitioned alone = Partition(base, meshes[k], k, /*construct=*/false);
     const auto withConstruction = GeodesicRatios(constructed, k, 138);
     std::vector<double> traceAlone; // the same exact geodesics: d = length / ratio
@@ -532,28 +534,12 @@ TEST(PatchPartition, OnTheAuthoredBaseMeshOnlyForcedCurvesDetour)
       const double geodesic = constructed.Filter->GetCurveLength(static_cast<vtkIdType>(e)) / withConstruction[e];
       traceAlone.push_back(alone.Filter->GetCurveLength(static_cast<vtkIdType>(e)) / geodesic);
     }
-    const std::string report = alone.Filter->GetValidationReport();
-    int forced = 0;
     for (size_t e = 0; e < withConstruction.size(); ++e)
     {
-      EXPECT_LE(traceAlone[e], 1.01) << meshes[k] << " edge " << e;
-      if (withConstruction[e] <= 1.01)
-      {
-        continue;
-      }
-      ++forced;
-      const std::string name = "base edge " + std::to_string(e) + " (";
-      bool conflict = false;
-      std::istringstream lines(report);
-      for (std::string line; std::getline(lines, line);)
-      {
-        conflict = conflict || (line.find(name) != std::string::npos &&
-          (line.find(" cross ") != std::string::npos || line.find(" share a mesh edge") != std::string::npos));
-      }
-      EXPECT_TRUE(conflict) << meshes[k] << ": " << name << "is " << withConstruction[e]
-                            << " times its geodesic, which conflicts with no other curve";
+      EXPECT_LE(traceAlone[e], 1.01) << meshes[k] << " edge " << e << ", traced alone";
+      EXPECT_LE(withConstruction[e], 1.01) << meshes[k] << " edge " << e << ", constructed";
     }
     PrintStatistics((std::string(meshes[k]) + ", authored base, constructed").c_str(), withConstruction);
-    std::cout << meshes[k] << ": " << forced << " curves detour (each one's geodesic crosses or overlaps another's)\n";
+    PrintStatistics((std::string(meshes[k]) + ", authored base, each curve alone").c_str(), traceAlone);
   }
 }

@@ -482,12 +482,10 @@ TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
 }
 
 // Both inputs of each pair's base mesh partition into 68 disks (one per base face) without
-// repairs or flipped parameter triangles. Curve length / exact geodesic is measured on the two
-// small pairs only (hand, cactus: about 1-2 s each; homer's costs about 25 s): with the true
-// correspondence the medians stay within 0.5%. The maximum on cactus_scaled's S^2 is not
-// bounded: it reaches 4.0 although the correspondence is the truth and D is affine (stretches
-// between 0.85 and 1.3, so consistent curves within about 1.3 / 0.85 = 1.53 times the geodesic
-// exist): the excess is the tracing's, near the junction of the right arm (Data/Synthetic.md).
+// repairs or flipped parameter triangles, and every curve is within 1% of the exact geodesic
+// between its corners (CGAL: about 10 s for all six inputs). (Before vtkMIMeshUntangleBaseMesh flipped 8 of its edges, cactus_scaled's S^2 had
+// 20 curves detouring around others, up to 4.2 times the geodesic: the anisotropic scale makes
+// geodesics of the proposed connectivity cross.)
 TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
 {
   for (const Case& c : Cases)
@@ -512,10 +510,6 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
       }
       EXPECT_EQ(pipeline->GetParameterization(k)->GetNumberOfFlippedTriangles(), 0) << what;
       EXPECT_TRUE(pipeline->GetParameterization(k)->GetIsBijective()) << what;
-      if (std::string(c.Name) == "homer_twisted")
-      {
-        continue; // the exact geodesics cost too much here
-      }
       vtkNew<vtkMIMeshExactGeodesic> exact;
       exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
       std::vector<double> r = exact->CurveRatios(pipeline->GetBaseReader()->GetOutput(), k, p);
@@ -526,10 +520,7 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
                 << r.back() << "\n";
       EXPECT_GE(r.front(), 1.0 - 1e-9) << what;
       EXPECT_LT(r[r.size() / 2], 1.005) << what;
-      if (std::string(c.Name) != "cactus_scaled" || k == 0)
-      {
-        EXPECT_LT(r.back(), 1.1) << what;
-      }
+      EXPECT_LE(r.back(), 1.01) << what; // every curve: the bar
     }
   }
 }

@@ -131,9 +131,9 @@ def test_usage_errors(mimesh):
 def test_base_then_partition(mimesh, mesh_dir, scratch):
     base = scratch / "quadrupeds.json"
     r = mimesh("base", mesh_dir / "cow.off", mesh_dir / "bull.off", mesh_dir / "triceratops.off",
-               "-o", base, "--vertices", "30", "--rotate", "1:0:180:0")
+               "-o", base, "--vertices", "30", "--rotate", "1:0:180:0", "--keep-connectivity")
     assert r.returncode == 0, r.stdout + r.stderr
-    assert r.stdout.startswith(f"wrote {base} (30 base vertices, 56 triangles)")
+    assert r.stdout.startswith(f"wrote {base} (30 base vertices, 56 triangles)\nchecking its partition")
     assert r.stdout.count(" 56 patches, 84 curves, ") == 3
     out = scratch / "partition"
     r = mimesh("partition", base, "-o", out, "--json")
@@ -185,7 +185,10 @@ def test_base_from_landmarks(mimesh, mesh_dir, scratch):
     base = scratch / "quadrupeds.json"
     r = mimesh("base", *meshes, "--landmarks", landmarks, "-o", base)
     assert r.returncode == 0, r.stdout + r.stderr
-    assert r.stdout.startswith(f"wrote {base} (48 base vertices, 92 triangles)")
+    # The simplified cow's connectivity, then 10 flips of base edges whose curves detoured.
+    assert r.stdout.startswith(f"wrote {base} (48 base vertices, 92 triangles)\n"
+                               "12 curves detoured; 10 base edges flipped, 0 curves still detour\n")
+    assert r.stdout.count("  base edge ") == 10 and "  still: " not in r.stdout
     assert r.stdout.count(" 92 patches, 138 curves, 0 repairs, 0 flipped parameter triangles") == 3
     names = [v["name"] for v in json.loads(base.read_text())["vertices"]]
     assert names == [l["name"] for l in json.loads(landmarks.read_text())["landmarks"]]

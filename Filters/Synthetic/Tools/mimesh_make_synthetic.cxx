@@ -18,6 +18,7 @@
 #include "vtkMIMeshMessage.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshProposeBaseMesh.h"
+#include "vtkMIMeshUntangleBaseMesh.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshSyntheticPair.h"
 
@@ -197,8 +198,14 @@ int main(int argc, char* argv[])
   propose->AddInputConnection(reader->GetOutputPort());
   propose->AddInputData(written);
   ReportErrors(propose);
+  // Then the connectivity is untangled, so that no curve detours on S^2 (as `mimesh base`).
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  untangle->SetBaseConnection(propose->GetOutputPort());
+  untangle->AddMeshConnection(reader->GetOutputPort());
+  untangle->AddInputData(1, written);
+  ReportErrors(untangle);
   vtkNew<vtkMIMeshBaseMeshWriter> baseWriter;
-  baseWriter->SetInputConnection(propose->GetOutputPort());
+  baseWriter->SetInputConnection(untangle->GetOutputPort());
   baseWriter->SetFileName(base.c_str());
   ReportErrors(baseWriter);
   if (!baseWriter->Write())
@@ -207,6 +214,12 @@ int main(int argc, char* argv[])
   }
   std::cout << base << ": " << propose->GetOutput()->GetNumberOfPoints() << " base vertices, "
             << propose->GetOutput()->GetNumberOfPolys()
-            << " triangles (matched through the true preimages)\n";
+            << " triangles (matched through the true preimages); " << untangle->GetNumberOfDetoursBefore()
+            << " curves detoured, " << untangle->GetFlips().size() << " base edges flipped, "
+            << untangle->GetDetours().size() << " curves still detour\n";
+  for (const auto& line : untangle->GetDetours())
+  {
+    std::cout << "  still: " << line << "\n";
+  }
   return 0;
 }

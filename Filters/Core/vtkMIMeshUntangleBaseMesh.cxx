@@ -1,0 +1,437 @@
+#include "vtkMIMeshUntangleBaseMesh.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshPatchPartition.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <utility>
+
+vtkStandardNewMacro(vtkMIMeshUntangleBaseMesh);
+
+namespace
+{
+using Triangle = std::array<vtkIdType, 3>;
+using VertexPair = std::pair<vtkIdType, vtkIdType>; // smaller first
+
+VertexPair Pair(vtkIdType a, vtkIdType b)
+{
+  return { std::min(a, b), std::max(a, b) };
+}
+
+std::string PairName(const VertexPair& p)
+{
+  return std::to_string(p.first) + "-" + std::to_string(p.second);
+}
+
+std::string Ratio(double r)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.4f", r);
+  return text;
+}
+
+// One curve that detours: on input K, base edge Edge is Ratio times its curve traced alone.
+struct Detour
+{
+  int K;
+  VertexPair Edge;
+  double Ratio;
+};
+
+// How a connectivity partitions every input.
+struct Score
+{
+  bool Valid = false;
+  std::string Error;
+  std::vector<Detour> Detours; // worst first
+  double Excess = 0.0;         // sum over the detours of ratio - (1 + tolerance)
+  bool Better(const Score& o) const
+  {
+    return this->Valid &&
+      (this->Detours.size() < o.Detours.size() ||
+        (this->Detours.size() == o.Detours.size() && this->Excess < o.Excess - 1e-9));
+  }
+};
+
+// Flips edge (a, b) of `tris`: (a, b, c) and (b, a, d) become (a, d, c) and (d, b, c).
+// False when that is not allowed (a missing or boundary edge, an edge made twice, a vertex
+// left with fewer than three neighbours).
+bool Flip(std::vector<Triangle>& tris, VertexPair edge)
+{
+  int t1 = -1, t2 = -1, i1 = 0, i2 = 0;
+  std::map<vtkIdType, int> degree;
+  std::set<VertexPair> edges;
+  for (int t = 0; t < static_cast<int>(tris.size()); ++t)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType u = tris[t][i], w = tris[t][(i + 1) % 3];
+      edges.insert(Pair(u, w));
+      if (u == edge.first && w == edge.second)
+      {
+        t1 = t;
+        i1 = i;
+      }
+      if (u == edge.second && w == edge.first)
+      {
+        t2 = t;
+        i2 = i;
+      }
+    }
+  }
+  if (t1 < 0 || t2 < 0)
+  {
+    return false;
+  }
+  for (const VertexPair& e : edges)
+  {
+    degree[e.first]++;
+    degree[e.second]++;
+  }
+  const vtkIdType a = tris[t1][i1], b = tris[t1][(i1 + 1) % 3], c = tris[t1][(i1 + 2) % 3];
+  const vtkIdType d = tris[t2][(i2 + 2) % 3];
+  if (c == d || edges.count(Pair(c, d)) || degree[a] <= 3 || degree[b] <= 3)
+  {
+    return false;
+  }
+  tris[t1] = { a, d, c };
+  tris[t2] = { d, b, c };
+  return true;
+}
+}
+
+vtkMIMeshUntangleBaseMesh::vtkMIMeshUntangleBaseMesh()
+  : Tolerance(0.01)
+  , MaximumFlips(40)
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkMIMeshUntangleBaseMesh::~vtkMIMeshUntangleBaseMesh() = default;
+
+int vtkMIMeshUntangleBaseMesh::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  }
+  return 1;
+}
+
+int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* base = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->Flips.clear();
+  this->Detours.clear();
+  this->DetoursBefore = 0;
+  this->LastError.clear();
+  auto fail = [&](const std::string& m) {
+    this->LastError = m;
+    vtkErrorMacro(<< m);
+    output->Initialize();
+    return 0;
+  };
+  const int K = inputVector[1]->GetNumberOfInformationObjects();
+  auto* corresponding = base ? base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()) : nullptr;
+  if (!base || !corresponding)
+  {
+    return fail("the base mesh has no " + std::string(vtkMIMeshArrayNames::CorrespondingVertex()) + " array");
+  }
+  if (corresponding->GetNumberOfComponents() != K)
+  {
+    return fail("the base mesh names vertices on " + std::to_string(corresponding->GetNumberOfComponents()) +
+      " inputs but " + std::to_string(K) + " inputs are connected");
+  }
+  std::vector<vtkSmartPointer<vtkPolyData>> inputs;
+  std::vector<std::string> names;
+  for (int k = 0; k < K; ++k)
+  {
+    vtkPolyData* in = vtkPolyData::GetData(inputVector[1], k);
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(in);
+    inputs.push_back(copy);
+    auto* source = vtkStringArray::SafeDownCast(in->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    names.push_back(source && source->GetNumberOfValues() > 0 ? source->GetValue(0) : "input " + std::to_string(k));
+  }
+  std::vector<Triangle> tris;
+  {
+    auto it = vtk::TakeSmartPointer(base->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* pts;
+      it->GetCurrentCell(n, pts);
+      if (n != 3)
+      {
+        return fail("base face " + std::to_string(it->GetCurrentCellId()) + " is not a triangle");
+      }
+      tris.push_back({ pts[0], pts[1], pts[2] });
+    }
+  }
+  std::set<VertexPair> fixed; // edges with mid-points
+  if (auto* mid = vtkIdTypeArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::EdgeMidPoints())))
+  {
+    for (vtkIdType i = 0; i < mid->GetNumberOfTuples(); ++i)
+    {
+      fixed.insert(Pair(mid->GetValue(4 * i), mid->GetValue(4 * i + 1)));
+    }
+  }
+
+  auto withTriangles = [&](const std::vector<Triangle>& t) {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->ShallowCopy(base);
+    vtkNew<vtkCellArray> polys;
+    for (const Triangle& tri : t)
+    {
+      polys->InsertNextCell({ tri[0], tri[1], tri[2] });
+    }
+    mesh->SetPolys(polys);
+    return mesh;
+  };
+  // Each edge's curve traced alone on each input, and which of those cross, touch or
+  // overlap: neither depends on the rest of the connectivity, so both are kept as found.
+  std::map<std::pair<int, VertexPair>, double> alone;
+  std::vector<std::set<std::pair<VertexPair, VertexPair>>> conflicts(K);
+  int partitions = 0;
+  auto partition = [&](vtkPolyData* candidate, int k, bool construct, vtkMIMeshBaseTopology* topology) {
+    vtkNew<vtkMIMeshPatchPartition> p;
+    p->SetInputData(0, inputs[k]);
+    p->SetInputData(1, candidate);
+    p->SetInputIndex(k);
+    p->SetConstructValidity(construct);
+    // Its messages become this filter's one message (or are expected: the curves traced
+    // alone cross), so they are not printed.
+    vtkNew<vtkCallbackCommand> quiet;
+    for (vtkObject* o : { static_cast<vtkObject*>(p), static_cast<vtkObject*>(p->GetExecutive()) })
+    {
+      o->AddObserver(vtkCommand::ErrorEvent, quiet);
+      o->AddObserver(vtkCommand::WarningEvent, quiet);
+    }
+    p->GetExecutive()->Update();
+    ++partitions;
+    std::vector<double> lengths;
+    for (vtkIdType e = 0; e < p->GetNumberOfCurves(); ++e)
+    {
+      lengths.push_back(p->GetCurveLength(e));
+    }
+    if (!construct)
+    {
+      for (const auto& [e1, e2] : p->GetConflicts())
+      {
+        const VertexPair a = topology->Edge(e1), b = topology->Edge(e2);
+        conflicts[k].insert({ a, b });
+        conflicts[k].insert({ b, a });
+      }
+    }
+    return std::make_pair(p->GetLastError(), lengths);
+  };
+  // The score of connectivity `t`; with a `bound`, it stops (invalid) as soon as it cannot
+  // be better than that, measuring input `first` first.
+  auto evaluate = [&](const std::vector<Triangle>& t, const Score* bound, int first) {
+    Score s;
+    vtkSmartPointer<vtkPolyData> candidate = withTriangles(t);
+    vtkNew<vtkMIMeshBaseTopology> topology;
+    if (!topology->Build(candidate))
+    {
+      s.Error = topology->GetLastError();
+      return s;
+    }
+    for (int i = 0; i < K; ++i)
+    {
+      const int k = (first + i) % K;
+      const auto [error, lengths] = partition(candidate, k, true, topology);
+      if (!error.empty() || lengths.size() != static_cast<size_t>(topology->GetNumberOfEdges()))
+      {
+        s.Error = error;
+        return s;
+      }
+      bool known = true;
+      for (vtkIdType e = 0; e < topology->GetNumberOfEdges() && known; ++e)
+      {
+        known = alone.count({ k, topology->Edge(e) }) > 0;
+      }
+      if (!known)
+      {
+        const auto free = partition(candidate, k, false, topology);
+        for (vtkIdType e = 0; e < static_cast<vtkIdType>(free.second.size()); ++e)
+        {
+          alone[{ k, topology->Edge(e) }] = free.second[e];
+        }
+      }
+      for (vtkIdType e = 0; e < topology->GetNumberOfEdges(); ++e)
+      {
+        const double reference = alone[{ k, topology->Edge(e) }];
+        const double ratio = reference > 0.0 ? lengths[e] / reference : 1.0;
+        if (ratio > 1.0 + this->Tolerance)
+        {
+          s.Detours.push_back({ k, topology->Edge(e), ratio });
+          s.Excess += ratio - 1.0 - this->Tolerance;
+        }
+      }
+      if (bound && i + 1 < K &&
+        (s.Detours.size() > bound->Detours.size() ||
+          (s.Detours.size() == bound->Detours.size() && s.Excess >= bound->Excess - 1e-9)))
+      {
+        s.Error = "not better";
+        return s;
+      }
+    }
+    std::sort(s.Detours.begin(), s.Detours.end(), [](const Detour& a, const Detour& b) { return a.Ratio > b.Ratio; });
+    s.Valid = true;
+    return s;
+  };
+
+  Score current = evaluate(tris, nullptr, 0);
+  if (!current.Valid)
+  {
+    return fail("the base mesh does not partition every input: " + current.Error);
+  }
+  this->DetoursBefore = static_cast<int>(current.Detours.size());
+  std::set<std::vector<Triangle>> seen{ tris };
+  std::map<VertexPair, size_t> stuckAt;           // detour -> flips made when it got stuck
+  std::vector<std::set<vtkIdType>> flipCorners;   // the corners of each flip's two triangles
+  while (!current.Detours.empty() && static_cast<int>(this->Flips.size()) < this->MaximumFlips)
+  {
+    bool flipped = false;
+    for (const Detour& d : current.Detours)
+    {
+      // A detour none of whose flips helped is tried again only once a later flip has
+      // changed a triangle at one of its corners.
+      const auto stuck = stuckAt.find(d.Edge);
+      if (stuck != stuckAt.end())
+      {
+        bool changed = false;
+        for (size_t f = stuck->second; f < flipCorners.size() && !changed; ++f)
+        {
+          changed = flipCorners[f].count(d.Edge.first) || flipCorners[f].count(d.Edge.second);
+        }
+        if (!changed)
+        {
+          continue;
+        }
+      }
+      std::vector<VertexPair> candidates{ d.Edge };
+      for (const auto& [a, b] : conflicts[d.K])
+      {
+        if (a == d.Edge)
+        {
+          candidates.push_back(b);
+        }
+      }
+      // Last, the other edges of its two triangles.
+      for (const Triangle& t : tris)
+      {
+        if (std::count(t.begin(), t.end(), d.Edge.first) && std::count(t.begin(), t.end(), d.Edge.second))
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            const VertexPair side = Pair(t[i], t[(i + 1) % 3]);
+            if (side != d.Edge && std::find(candidates.begin(), candidates.end(), side) == candidates.end())
+            {
+              candidates.push_back(side);
+            }
+          }
+        }
+      }
+      for (const VertexPair& edge : candidates)
+      {
+        std::vector<Triangle> next = tris;
+        if (fixed.count(edge) || !Flip(next, edge) || !seen.insert(next).second)
+        {
+          continue;
+        }
+        const Score s = evaluate(next, &current, d.K);
+        if (!s.Better(current))
+        {
+          continue;
+        }
+        // The new edge: the two vertices opposite `edge`, found by difference.
+        std::set<VertexPair> before, after;
+        for (const Triangle& t : tris)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            before.insert(Pair(t[i], t[(i + 1) % 3]));
+          }
+        }
+        VertexPair made{ -1, -1 };
+        for (const Triangle& t : next)
+        {
+          for (int i = 0; i < 3; ++i)
+          {
+            if (!before.count(Pair(t[i], t[(i + 1) % 3])))
+            {
+              made = Pair(t[i], t[(i + 1) % 3]);
+            }
+          }
+        }
+        this->Flips.push_back("base edge " + PairName(edge) + " flipped to " + PairName(made) + ": on " +
+          names[d.K] + " the curve of " + PairName(d.Edge) + " was " + Ratio(d.Ratio) +
+          " times its length traced alone; curves detouring " + std::to_string(current.Detours.size()) +
+          " -> " + std::to_string(s.Detours.size()));
+        std::set<vtkIdType> corners;
+        for (size_t t = 0; t < tris.size(); ++t)
+        {
+          if (tris[t] != next[t])
+          {
+            corners.insert(next[t].begin(), next[t].end());
+          }
+        }
+        flipCorners.push_back(corners);
+        tris.swap(next);
+        current = s;
+        flipped = true;
+        break;
+      }
+      if (flipped)
+      {
+        break;
+      }
+      stuckAt[d.Edge] = flipCorners.size();
+    }
+    this->UpdateProgress(std::min(1.0, double(this->Flips.size()) / double(std::max(1, this->MaximumFlips))));
+    if (!flipped || this->GetAbortExecute())
+    {
+      break;
+    }
+  }
+  for (const Detour& d : current.Detours)
+  {
+    this->Detours.push_back(names[d.K] + ": base edge " + PairName(d.Edge) + " is " + Ratio(d.Ratio) +
+      " times its curve traced alone");
+  }
+  vtkDebugMacro(<< partitions << " partitions");
+  output->ShallowCopy(withTriangles(tris));
+  return 1;
+}
+
+void vtkMIMeshUntangleBaseMesh::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
+  os << indent << "MaximumFlips: " << this->MaximumFlips << "\n";
+}
