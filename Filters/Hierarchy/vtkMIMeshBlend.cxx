@@ -17,6 +17,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -36,6 +37,98 @@ void WithConnectivity(vtkCellArray* cells, F&& f)
   {
     f(cells->GetConnectivityArray32()->GetPointer(0));
   }
+}
+
+// For vertex v, the other two vertices (b, c) of each face (v, b, c) around it, in the face's
+// order: ring[2 i], ring[2 i + 1] for start[v] <= i < start[v + 1].
+template <typename Id>
+void BuildRing(const Id* ids, vtkIdType n, vtkIdType numFaces, std::vector<vtkIdType>& start,
+  std::vector<vtkIdType>& ring)
+{
+  start.assign(n + 1, 0);
+  for (vtkIdType j = 0; j < 3 * numFaces; ++j)
+  {
+    ++start[ids[j] + 1];
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  ring.resize(2 * start[n]);
+  std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
+  for (vtkIdType f = 0; f < numFaces; ++f)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      vtkIdType* corner = &ring[2 * fill[ids[3 * f + i]]++];
+      corner[0] = ids[3 * f + (i + 1) % 3];
+      corner[1] = ids[3 * f + (i + 2) % 3];
+    }
+  }
+}
+
+// sum += (b - a) x (c - d)
+inline void AddCross(
+  const double* b, const double* a, const double* c, const double* d, double* sum)
+{
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double e[3] = { c[0] - d[0], c[1] - d[1], c[2] - d[2] };
+  sum[0] += u[1] * e[2] - u[2] * e[1];
+  sum[1] += u[2] * e[0] - u[0] * e[2];
+  sum[2] += u[0] * e[1] - u[1] * e[0];
+}
+
+inline void StoreUnit(const double* s, float* normal)
+{
+  const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  const double scale = length > 0.0 ? 1.0 / length : 0.0;
+  for (int j = 0; j < 3; ++j)
+  {
+    normal[j] = static_cast<float>(s[j] * scale);
+  }
+}
+
+// The vertex normal is the sum over the faces (a, b, c) around a of (b - a) x (c - a), twice
+// the area times the unit normal. With the points of eq. (6), b - a = sum_k t_k (b^k - a^k),
+// so the sum is sum_{k <= l} t_k t_l N^{kl} with, per vertex,
+//   N^{kk} = sum_faces (b^k - a^k) x (c^k - a^k),
+//   N^{kl} = sum_faces (b^k - a^k) x (c^l - a^l) + (b^l - a^l) x (c^k - a^k)   (k < l):
+// the exact normal of the blended surface for any weights, from K (K + 1) / 2 vectors a vertex
+// that a pass over the vertices reads in order, instead of the corners' scattered points.
+// Beyond this many vectors a vertex, they cost more memory than they save time.
+constexpr int MaximumTermsPerVertex = 10;
+
+void BuildNormalTerms(const std::vector<const double*>& positions, const vtkIdType* start,
+  const vtkIdType* ring, vtkIdType n, double* terms)
+{
+  const int K = static_cast<int>(positions.size());
+  const int numTerms = K * (K + 1) / 2;
+  vtkSMPTools::For(0, n,
+    [&positions, start, ring, terms, K, numTerms](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType v = first; v < last; ++v)
+      {
+        double* term = terms + 3 * numTerms * v;
+        std::fill(term, term + 3 * numTerms, 0.0);
+        for (vtkIdType i = start[v]; i < start[v + 1]; ++i)
+        {
+          const vtkIdType b = 3 * ring[2 * i], c = 3 * ring[2 * i + 1], a = 3 * v;
+          for (int k = 0, m = 0; k < K; ++k)
+          {
+            const double* pk = positions[k];
+            for (int l = k; l < K; ++l, ++m)
+            {
+              const double* pl = positions[l];
+              AddCross(pk + b, pk + a, pl + c, pl + a, term + 3 * m);
+              if (l != k)
+              {
+                AddCross(pl + b, pl + a, pk + c, pk + a, term + 3 * m);
+              }
+            }
+          }
+        }
+      }
+    });
 }
 
 std::string Number(double x)
@@ -166,6 +259,41 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
       "the weights sum to " + Number(sum) + ", not 1 (eq. (6) needs a sum of 1 within 1e-9)");
   }
 
+  // For the normals: the corners around each vertex, kept while the cells are the same, and the
+  // terms of the normals (BuildNormalTerms), kept while the input is; the weights enter neither.
+  vtkCellArray* polys = input->GetPolys();
+  const vtkIdType numFaces = polys->GetNumberOfCells();
+  const int numTerms = K * (K + 1) / 2;
+  const bool termsPerVertex = numTerms <= MaximumTermsPerVertex;
+  if (this->ComputeNormals &&
+      (polys != this->AdjacencyCells || polys->GetMTime() != this->AdjacencyCellsTime ||
+        static_cast<vtkIdType>(this->RingStart.size()) != n + 1))
+  {
+    if (numFaces > 0 && polys->IsHomogeneous() != 3)
+    {
+      return refuse("the input's faces are not all triangles");
+    }
+    WithConnectivity(polys,
+      [this, n, numFaces](auto* ids) { BuildRing(ids, n, numFaces, this->RingStart, this->Ring); });
+    this->AdjacencyCells = polys;
+    this->AdjacencyCellsTime = polys->GetMTime();
+    this->TermsInput = nullptr;
+  }
+  if (this->ComputeNormals && termsPerVertex &&
+      (input != this->TermsInput || input->GetMTime() != this->TermsInputTime ||
+        static_cast<vtkIdType>(this->Terms.size()) != 3 * numTerms * n))
+  {
+    this->Terms.resize(3 * numTerms * n);
+    BuildNormalTerms(positions, this->RingStart.data(), this->Ring.data(), n, this->Terms.data());
+    this->TermsInput = input;
+    this->TermsInputTime = input->GetMTime();
+  }
+  else if (!termsPerVertex && !this->Terms.empty())
+  {
+    std::vector<double>().swap(this->Terms);
+    this->TermsInput = nullptr;
+  }
+
   // eq. (6), input by input over contiguous memory: out = sum_k t_k P_k.
   vtkNew<vtkDoubleArray> blended;
   blended->SetNumberOfComponents(3);
@@ -193,6 +321,62 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
       }
     });
 
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(this->ComputeNormals ? n : 0);
+  float* nrm = this->ComputeNormals ? normals->GetPointer(0) : nullptr;
+  if (nrm && termsPerVertex)
+  {
+    // The factor of each term: t_k t_l for the pair k <= l, in the order BuildNormalTerms uses.
+    std::vector<double> factors;
+    for (int k = 0; k < K; ++k)
+    {
+      for (int l = k; l < K; ++l)
+      {
+        factors.push_back(w[k] * w[l]);
+      }
+    }
+    const double* terms = this->Terms.data();
+    const double* factor = factors.data();
+    vtkSMPTools::For(0, n,
+      [nrm, terms, factor, numTerms](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType v = first; v < last; ++v)
+        {
+          const double* term = terms + 3 * numTerms * v;
+          double sum[3] = { 0.0, 0.0, 0.0 };
+          for (int m = 0; m < numTerms; ++m)
+          {
+            sum[0] += factor[m] * term[3 * m];
+            sum[1] += factor[m] * term[3 * m + 1];
+            sum[2] += factor[m] * term[3 * m + 2];
+          }
+          StoreUnit(sum, nrm + 3 * v);
+        }
+      });
+  }
+  else if (nrm)
+  {
+    // Too many inputs to keep their terms: the faces' cross products from the blended points.
+    const vtkIdType* start = this->RingStart.data();
+    const vtkIdType* ring = this->Ring.data();
+    vtkSMPTools::For(0, n,
+      [nrm, start, ring, out](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType v = first; v < last; ++v)
+        {
+          const double* a = out + 3 * v;
+          double sum[3] = { 0.0, 0.0, 0.0 };
+          for (vtkIdType i = start[v]; i < start[v + 1]; ++i)
+          {
+            AddCross(out + 3 * ring[2 * i], a, out + 3 * ring[2 * i + 1], a, sum);
+          }
+          StoreUnit(sum, nrm + 3 * v);
+        }
+      });
+  }
+
   output->CopyStructure(input);
   // The input's normals (of other points) are not passed: ComputeNormals makes new ones.
   output->GetPointData()->CopyNormalsOff();
@@ -212,94 +396,10 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
   vtkNew<vtkPoints> points;
   points->SetData(blended);
   output->SetPoints(points);
-
-  if (!this->ComputeNormals)
+  if (nrm)
   {
-    return 1;
+    output->GetPointData()->SetNormals(normals);
   }
-  // The faces around each vertex, kept while the cells are the same.
-  vtkCellArray* polys = input->GetPolys();
-  const vtkIdType numFaces = polys->GetNumberOfCells();
-  if (polys != this->AdjacencyCells || polys->GetMTime() != this->AdjacencyCellsTime ||
-      static_cast<vtkIdType>(this->VertexFaceStart.size()) != n + 1)
-  {
-    if (numFaces > 0 && polys->IsHomogeneous() != 3)
-    {
-      return refuse("the input's faces are not all triangles");
-    }
-    this->VertexFaceStart.assign(n + 1, 0);
-    auto adjacency = [this, n, numFaces](auto* ids)
-    {
-      for (vtkIdType j = 0; j < 3 * numFaces; ++j)
-      {
-        ++this->VertexFaceStart[ids[j] + 1];
-      }
-      for (vtkIdType v = 0; v < n; ++v)
-      {
-        this->VertexFaceStart[v + 1] += this->VertexFaceStart[v];
-      }
-      this->VertexFaces.resize(this->VertexFaceStart[n]);
-      std::vector<vtkIdType> fill(this->VertexFaceStart.begin(), this->VertexFaceStart.end() - 1);
-      for (vtkIdType j = 0; j < 3 * numFaces; ++j)
-      {
-        this->VertexFaces[fill[ids[j]]++] = j / 3;
-      }
-    };
-    WithConnectivity(polys, adjacency);
-    this->AdjacencyCells = polys;
-    this->AdjacencyCellsTime = polys->GetMTime();
-  }
-  // Per face: the cross product of two edges (twice the area times the unit normal).
-  this->FaceNormals.resize(3 * numFaces);
-  double* faceNormals = this->FaceNormals.data();
-  auto faces = [&](auto* ids)
-  {
-    vtkSMPTools::For(0, numFaces,
-      [faceNormals, out, ids](vtkIdType first, vtkIdType last)
-      {
-        for (vtkIdType f = first; f < last; ++f)
-        {
-          const double* a = out + 3 * ids[3 * f];
-          const double* b = out + 3 * ids[3 * f + 1];
-          const double* c = out + 3 * ids[3 * f + 2];
-          const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-          const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-          faceNormals[3 * f] = u[1] * v[2] - u[2] * v[1];
-          faceNormals[3 * f + 1] = u[2] * v[0] - u[0] * v[2];
-          faceNormals[3 * f + 2] = u[0] * v[1] - u[1] * v[0];
-        }
-      });
-  };
-  WithConnectivity(polys, faces);
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(n);
-  float* nrm = normals->GetPointer(0);
-  const vtkIdType* start = this->VertexFaceStart.data();
-  const vtkIdType* around = this->VertexFaces.data();
-  vtkSMPTools::For(0, n,
-    [nrm, start, around, faceNormals](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType v = first; v < last; ++v)
-      {
-        double s[3] = { 0.0, 0.0, 0.0 };
-        for (vtkIdType i = start[v]; i < start[v + 1]; ++i)
-        {
-          const double* fn = faceNormals + 3 * around[i];
-          s[0] += fn[0];
-          s[1] += fn[1];
-          s[2] += fn[2];
-        }
-        const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-        const double scale = length > 0.0 ? 1.0 / length : 0.0;
-        for (int j = 0; j < 3; ++j)
-        {
-          nrm[3 * v + j] = static_cast<float>(s[j] * scale);
-        }
-      }
-    });
-  output->GetPointData()->SetNormals(normals);
   return 1;
 }
 

@@ -9,7 +9,11 @@
  *     v(t_1, ..., t_K) = sum_i t_i v^i,   sum_i t_i = 1,   0 <= t_i <= 1        eq. (6)
  *
  * and, unless ComputeNormals is off, point normals (float, the active normals, named
- * "Normals"): at each vertex, the sum of its faces' area-weighted normals, normalized.
+ * "Normals") of the blended surface: at each vertex, the sum of its faces' area-weighted
+ * normals, normalized. That sum is quadratic in the weights, sum_{k <= l} t_k t_l N^{kl}, so
+ * for up to 4 inputs the K (K + 1) / 2 vectors N^{kl} of each vertex are computed once per
+ * input and each execution only weights them (memory: 3 K (K + 1) / 2 doubles a vertex); with
+ * more inputs the faces' cross products are taken from the blended points.
  * Field data BlendWeights holds the weights; PositionInput is dropped.
  *
  * Weights are checked at every execution: exactly K of them (one per position array), each
@@ -19,9 +23,14 @@
  * GetLastError) and an empty output.
  *
  * Changing weights re-executes this filter only: the fit and the extraction upstream are not
- * touched. The vertex-to-face adjacency for the normals is kept between executions and
- * rebuilt only when the input's cells change. The loops are plain loops over the raw arrays,
- * threaded with vtkSMPTools.
+ * touched. The faces around each vertex are kept between executions and rebuilt only when
+ * the input's cells change, the vectors N^{kl} only when the input changes. The loops are plain
+ * loops over the raw arrays, threaded with vtkSMPTools, one vertex an iteration (no atomics).
+ *
+ * Speed (mimesh_benchmark_fit, one thread, two inputs, quadrupeds at M5 and M6, medians of 5
+ * runs): the points 0.68 and 0.92 ns per vertex and target, bound by the memory traffic of
+ * reading K double positions and writing one; with the normals 3.3 and 3.9 ns.
+ * vtkInterpolateDataSetAttributes on the same blend of coordinates: 27 and 33 ns.
  */
 #ifndef vtkMIMeshBlend_h
 #define vtkMIMeshBlend_h
@@ -79,12 +88,16 @@ protected:
   vtkTypeBool ComputeNormals;
   std::string LastError;
 
-  // The faces around each vertex (CSR), for the normals, and what they were built from.
-  std::vector<vtkIdType> VertexFaceStart;
-  std::vector<vtkIdType> VertexFaces;
-  std::vector<double> FaceNormals;
+  // The corners around each vertex (CSR), and the cells they were built from.
+  std::vector<vtkIdType> RingStart;
+  std::vector<vtkIdType> Ring;
   vtkMTimeType AdjacencyCellsTime = 0;
   void* AdjacencyCells = nullptr;
+  // The K (K + 1) / 2 vectors a vertex whose sum, weighted by t_k t_l, is its normal, and the
+  // input they were computed from.
+  std::vector<double> Terms;
+  vtkMTimeType TermsInputTime = 0;
+  void* TermsInput = nullptr;
 
 private:
   vtkMIMeshBlend(const vtkMIMeshBlend&) = delete;

@@ -3,8 +3,9 @@
 // executions: the whole fit, the location structures, and the split-and-place time of each
 // level; then the blend of the deepest level (with and without normals), and, as the peer,
 // vtkInterpolateDataSetAttributes blending two inputs' positions (made the active vectors,
-// the only way it blends points) against vtkMIMeshBlend on the same two. THREADS 0 keeps
-// vtkSMPTools' default.
+// the only way it blends points) against vtkMIMeshBlend on the same two. The blends are timed
+// over their RequestData (the median of the executions) and given in ns per vertex and target
+// (input blended). THREADS 0 keeps vtkSMPTools' default; the peer is not threaded.
 //
 //   build/bin/mimesh_benchmark_fit [BASE.json] [LEVEL] [RUNS] [THREADS]   ("" for the default base)
 //
@@ -47,6 +48,36 @@ double Best(const std::vector<double>& v)
 {
   return *std::min_element(v.begin(), v.end());
 }
+
+double Median(std::vector<double> v)
+{
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+// A filter that times its own RequestData: the work of the execution, without the pipeline's
+// requests around it, measured alike for vtkMIMeshBlend and its peer.
+template <class Filter>
+class Timed : public Filter
+{
+public:
+  static Timed* New()
+  {
+    auto* f = new Timed;
+    f->InitializeObjectBase();
+    return f;
+  }
+  std::vector<double> Times;
+
+protected:
+  int RequestData(
+    vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out) override
+  {
+    int status = 0;
+    this->Times.push_back(Seconds([&] { status = Filter::RequestData(request, in, out); }));
+    return status;
+  }
+};
 }
 
 int main(int argc, char* argv[])
@@ -115,37 +146,45 @@ int main(int argc, char* argv[])
     std::printf("  (%.1f triangles tested per vertex and input)\n", fit->GetMeanTrianglesTested());
   }
 
-  // The blend of the deepest level: only the blend re-executes when the weights change.
+  // The blend of the deepest level: only the blend re-executes when the weights change. Every
+  // Update executes it (two weight sets in turn, both unlike the last); the times are those of
+  // its RequestData, the median of the executions.
   vtkNew<vtkMIMeshExtractLevel> extract;
   extract->SetInputConnection(fit->GetOutputPort());
   extract->SetLevel(maxLevel);
-  vtkNew<vtkMIMeshBlend> blend;
-  blend->SetInputConnection(extract->GetOutputPort());
+  extract->Update();
+  vtkPolyData* level = extract->GetOutput();
+  const vtkIdType numPoints = level->GetNumberOfPoints();
   const int K = pipeline->GetNumberOfInputs();
-  std::vector<double> w(K, 1.0 / K);
-  blend->SetWeights(K, w.data());
-  blend->Update();
+  auto perVertexAndTarget = [numPoints](double seconds, int targets)
+  { return seconds * 1e9 / (static_cast<double>(numPoints) * targets); };
+  vtkNew<Timed<vtkMIMeshBlend>> blend;
+  blend->SetInputConnection(extract->GetOutputPort());
   for (int normals = 1; normals >= 0; --normals)
   {
     blend->SetComputeNormals(normals);
-    std::vector<double> times;
+    blend->Times.clear();
+    std::vector<double> w(K, 1.0 / K);
     for (int r = 0; r < 2000; ++r)
     {
-      // Two weight sets in turn, both unlike the last: every Update executes the blend.
       const double d = r % 2 == 0 ? 1e-12 : -1e-12;
       w[0] = 1.0 / K + d;
       w[1] = 1.0 / K - d;
       blend->SetWeights(K, w.data());
-      times.push_back(Seconds([&] { blend->Update(); }));
+      blend->Update();
     }
-    std::printf("blend of level %d (%lld points, %d inputs)%s: %.1f us\n", maxLevel,
-      static_cast<long long>(blend->GetOutput()->GetNumberOfPoints()), K,
-      normals ? " with normals" : ", no normals", Best(times) * 1e6);
+    std::printf("blend of level %d (%lld points, %d inputs)%s: %.1f us, %.2f ns per vertex and "
+                "target\n",
+      maxLevel, static_cast<long long>(numPoints), K, normals ? " with normals" : ", no normals",
+      Median(blend->Times) * 1e6, perVertexAndTarget(Median(blend->Times), K));
   }
 
-  // The peer on two inputs: the level's mesh with input k's positions as points and vectors.
-  vtkPolyData* level = extract->GetOutput();
-  vtkNew<vtkInterpolateDataSetAttributes> peer;
+  // The peer on two inputs: the level's mesh with input k's positions as points and vectors
+  // (vtkInterpolateDataSetAttributes blends coordinates only as the active vectors), against
+  // vtkMIMeshBlend on the same mesh with the same two positions, with and without normals. Each
+  // executes ten times in a row, as under a slider, and the three take turns for 40 rounds, so
+  // that the machine's load falls on all of them alike.
+  vtkNew<Timed<vtkInterpolateDataSetAttributes>> peer;
   for (int k = 0; k < 2; ++k)
   {
     auto mesh = vtkSmartPointer<vtkPolyData>::New();
@@ -165,21 +204,37 @@ int main(int argc, char* argv[])
     two->GetPointData()->AddArray(
       level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()));
   }
-  vtkNew<vtkMIMeshBlend> blendTwo;
-  blendTwo->SetInputData(two);
-  blendTwo->SetComputeNormals(false);
-  std::vector<double> peerTimes, ours;
-  for (int r = 0; r < 200; ++r)
+  vtkNew<Timed<vtkMIMeshBlend>> withNormals, withoutNormals;
+  withoutNormals->SetComputeNormals(false);
+  for (vtkMIMeshBlend* b : { withNormals.Get(), withoutNormals.Get() })
   {
-    const double t = r % 2 == 0 ? 0.5 : 0.5 + 1e-12;
-    peer->SetT(t);
-    peerTimes.push_back(Seconds([&] { peer->Update(); }));
-    const double tw[2] = { 1.0 - t, t };
-    blendTwo->SetWeights(2, tw);
-    ours.push_back(Seconds([&] { blendTwo->Update(); }));
+    b->SetInputData(two);
   }
-  std::printf("two inputs, level %d: vtkInterpolateDataSetAttributes %.1f us, vtkMIMeshBlend "
-              "(no normals) %.1f us: %.1fx\n",
-    maxLevel, Best(peerTimes) * 1e6, Best(ours) * 1e6, Best(peerTimes) / Best(ours));
+  for (int round = 0; round < 40; ++round)
+  {
+    for (int r = 0; r < 10; ++r)
+    {
+      peer->SetT(r % 2 == 0 ? 0.5 : 0.5 + 1e-12);
+      peer->Update();
+    }
+    for (vtkMIMeshBlend* b : { withNormals.Get(), withoutNormals.Get() })
+    {
+      for (int r = 0; r < 10; ++r)
+      {
+        const double t = r % 2 == 0 ? 0.5 : 0.5 + 1e-12;
+        const double tw[2] = { 1.0 - t, t };
+        b->SetWeights(2, tw);
+        b->Update();
+      }
+    }
+  }
+  const double p = Median(peer->Times), with = Median(withNormals->Times),
+               without = Median(withoutNormals->Times);
+  std::printf("two inputs, level %d, ns per vertex and target (RequestData, median of %zu):\n"
+              "  vtkInterpolateDataSetAttributes %.2f\n"
+              "  vtkMIMeshBlend with normals     %.2f  (%.1fx)\n"
+              "  vtkMIMeshBlend no normals       %.2f  (%.1fx)\n",
+    maxLevel, peer->Times.size(), perVertexAndTarget(p, 2), perVertexAndTarget(with, 2), p / with,
+    perVertexAndTarget(without, 2), p / without);
   return 0;
 }

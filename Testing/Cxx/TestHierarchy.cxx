@@ -956,6 +956,102 @@ TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
             "by vtkMIMeshExtractLevel" });
 }
 
+namespace
+{
+// The largest angle (degrees) between the blend's normals and the normalized sums of the
+// faces' (b - a) x (c - a), computed here from its points.
+double WorstNormalAngle(vtkPolyData* blended)
+{
+  const vtkIdType n = blended->GetNumberOfPoints();
+  std::vector<double> sums(3 * n, 0.0);
+  auto faces = vtk::TakeSmartPointer(blended->GetPolys()->NewIterator());
+  for (faces->GoToFirstCell(); !faces->IsDoneWithTraversal(); faces->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    faces->GetCurrentCell(size, ids);
+    double a[3], b[3], c[3], u[3], v[3], cross[3];
+    blended->GetPoint(ids[0], a);
+    blended->GetPoint(ids[1], b);
+    blended->GetPoint(ids[2], c);
+    vtkMath::Subtract(b, a, u);
+    vtkMath::Subtract(c, a, v);
+    vtkMath::Cross(u, v, cross);
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        sums[3 * ids[i] + j] += cross[j];
+      }
+    }
+  }
+  vtkDataArray* normals = blended->GetPointData()->GetNormals();
+  double worst = 0.0;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    double expected[3] = { sums[3 * v], sums[3 * v + 1], sums[3 * v + 2] }, got[3];
+    vtkMath::Normalize(expected);
+    normals->GetTuple(v, got);
+    worst =
+      std::max(worst, vtkMath::DegreesFromRadians(vtkMath::AngleBetweenVectors(expected, got)));
+  }
+  return worst;
+}
+}
+
+TEST(Hierarchy, BlendNormalsAreTheAreaWeightedNormalsOfTheBlendedSurface)
+{
+  Morph chain = MorphChain(HandTripleBaseFile(), 2);
+  vtkMIMeshBlend* blend = chain.Blend;
+  // K = 3: the per-vertex terms, computed at the first execution and weighted at each.
+  for (const auto& w : { std::vector<double>{ 1.0, 0.0, 0.0 }, std::vector<double>{ 0.2, 0.3, 0.5 },
+         std::vector<double>{ 0.0, 0.6, 0.4 } })
+  {
+    blend->SetWeights(3, w.data());
+    blend->Update();
+    ASSERT_EQ(blend->GetLastError(), "");
+    EXPECT_LT(WorstNormalAngle(blend->GetOutput()), 1e-3) << w[0] << " " << w[1] << " " << w[2];
+  }
+  // The terms follow the input: another target's points, the same cells.
+  chain.Extract->SetTarget(1);
+  blend->Update();
+  EXPECT_LT(WorstNormalAngle(blend->GetOutput()), 1e-3) << "after the input changed";
+
+  // K = 5 (two more position arrays, moved copies): extrapolating, and past the terms' limit,
+  // the normals from the blended points.
+  vtkNew<vtkPolyData> five;
+  five->DeepCopy(chain.Extract->GetOutput());
+  for (int k = 3; k < 5; ++k)
+  {
+    vtkNew<vtkDoubleArray> moved;
+    moved->DeepCopy(five->GetPointData()->GetArray(Names::Position(k - 3).c_str()));
+    moved->SetName(Names::Position(k).c_str());
+    for (vtkIdType v = 0; v < moved->GetNumberOfTuples(); ++v)
+    {
+      moved->SetComponent(v, k - 3, 1.5 * moved->GetComponent(v, k - 3) + 0.1 * k);
+    }
+    five->GetPointData()->AddArray(moved);
+  }
+  for (int numInputs : { 4, 5 })
+  {
+    vtkNew<vtkPolyData> input;
+    input->ShallowCopy(five);
+    if (numInputs == 4)
+    {
+      input->GetPointData()->RemoveArray(Names::Position(4).c_str());
+    }
+    vtkNew<vtkMIMeshBlend> many;
+    many->SetInputData(input);
+    many->AllowExtrapolationOn();
+    const std::vector<double> w = numInputs == 4 ? std::vector<double>{ 0.4, 0.3, -0.1, 0.4 }
+                                                 : std::vector<double>{ 0.4, 0.3, -0.1, 0.2, 0.2 };
+    many->SetWeights(numInputs, w.data());
+    many->Update();
+    ASSERT_EQ(many->GetLastError(), "");
+    EXPECT_LT(WorstNormalAngle(many->GetOutput()), 1e-3) << numInputs << " inputs";
+  }
+}
+
 TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)
 {
   Fitted f = Fit(HandTripleBaseFile(), 2);
