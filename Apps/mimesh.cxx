@@ -865,7 +865,7 @@ int RunError(const FileOptions& options)
       "Metro-style: vertices, edges and faces of both surfaces sampled (at least 10 x max(face counts) "
       "samples per direction), exact closest points; RMS and max (Hausdorff) over both directions, in "
       "% of the input's bounding-box diagonal; folded faces: normal more than 90 degrees from the "
-      "input's nearest triangle's at the face's centroid" },
+      "input's nearest triangle's at all three corners, or at the centroid and one corner" },
     { "inputs", nlohmann::json::array() } };
   std::vector<std::string> rows; // printed once every input is measured (or nothing, on an error)
   for (size_t k = 0; k < inputs.size(); ++k)

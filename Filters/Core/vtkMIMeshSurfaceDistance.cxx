@@ -576,23 +576,34 @@ int vtkMIMeshSurfaceDistance::RequestData(vtkInformation* vtkNotUsed(request),
     return stop(""); // aborted: no error
   }
   r.Diagonal = s.Diagonal;
-  // Fold-overs: each face of A against S's normal near its centroid.
+  // Fold-overs: each face of A against S's normal at the closest points of its centroid and
+  // of its three corners (see GetNumberOfFoldedFaces). The corners decide alone when all
+  // three disagree; the centroid's closest point counts only with a corner confirming it,
+  // because a face cutting through a thin part (its corners on the outer side of an ear or
+  // a tail) can have its centroid nearer the part's other side, facing the other way.
   std::vector<char> folded(a.Triangles.size(), 0);
-  vtkSMPTools::For(0, static_cast<vtkIdType>(a.Triangles.size()), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
+  auto against = [](const Vec3& n, const Vec3& m)
+  { return n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0.0; };
+  vtkSMPTools::For(0, static_cast<vtkIdType>(a.Triangles.size()),
+    [&](vtkIdType begin, vtkIdType end)
     {
-      const auto& tri = a.Triangles[t];
-      const Vec3& p0 = a.Points[tri[0]];
-      const Vec3& p1 = a.Points[tri[1]];
-      const Vec3& p2 = a.Points[tri[2]];
-      const Vec3 u{ p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
-      const Vec3 v{ p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
-      const Vec3 n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0] };
-      const Vec3 c{ (p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0, (p0[2] + p1[2] + p2[2]) / 3.0 };
-      const Vec3 m = s.NormalNear(c);
-      folded[t] = n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0.0 ? 1 : 0;
-    }
-  });
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const Vec3& p0 = a.Points[a.Triangles[t][0]];
+        const Vec3& p1 = a.Points[a.Triangles[t][1]];
+        const Vec3& p2 = a.Points[a.Triangles[t][2]];
+        const Vec3 u{ p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+        const Vec3 v{ p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+        const Vec3 n{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+          u[0] * v[1] - u[1] * v[0] };
+        const Vec3 c{ (p0[0] + p1[0] + p2[0]) / 3.0, (p0[1] + p1[1] + p2[1]) / 3.0,
+          (p0[2] + p1[2] + p2[2]) / 3.0 };
+        const int corners = (against(n, s.NormalNear(p0)) ? 1 : 0) +
+                            (against(n, s.NormalNear(p1)) ? 1 : 0) +
+                            (against(n, s.NormalNear(p2)) ? 1 : 0);
+        folded[t] = corners == 3 || (corners > 0 && against(n, s.NormalNear(c))) ? 1 : 0;
+      }
+    });
   r.FoldedFaces = std::count(folded.begin(), folded.end(), 1);
   r.Valid = true;
 

@@ -129,8 +129,13 @@ public:
   /// The area samples N of each direction (step 3).
   vtkIdType GetNumberOfAreaSamples() const;
   /**
-   * Faces of A folded over: whose normal is more than 90 degrees from the normal of S's
-   * triangle closest to the face's centroid (both surfaces oriented alike). 0 after a refusal.
+   * Faces of A folded over (both surfaces oriented alike). With m(x) the normal of S's
+   * triangle closest to x, a face with normal n is folded when n is more than 90 degrees
+   * from m at each of its three corners, or from m at its centroid and at one corner at
+   * least. The centroid alone would not do: where A cuts through a thin part of S (a face
+   * whose corners lie on the outer side of an ear, a tail or a thin shell), the centroid can
+   * be nearer the part's other side, which faces the other way, although the face agrees
+   * with S at every corner. 0 after a refusal.
    */
   vtkIdType GetNumberOfFoldedFaces() const;
   /// Diagonal of the bounding box of S, the unit of the *Percent values; NaN after a refusal.

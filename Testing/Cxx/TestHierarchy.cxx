@@ -13,6 +13,7 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPartitionPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
+#include "vtkMIMeshSurfaceDistance.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -144,19 +145,6 @@ double Distance2(vtkStaticCellLocator* locator, const double p[3], vtkIdType* ce
     *cellId = c;
   }
   return d2;
-}
-
-// Twice the area times the unit normal of triangle t of `mesh`.
-std::array<double, 3> AreaNormal(vtkPolyData* mesh, const std::array<vtkIdType, 3>& t)
-{
-  double a[3], b[3], c[3], n[3];
-  mesh->GetPoint(t[0], a);
-  mesh->GetPoint(t[1], b);
-  mesh->GetPoint(t[2], c);
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-  vtkMath::Cross(u, v, n);
-  return { n[0], n[1], n[2] };
 }
 
 std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
@@ -684,35 +672,22 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
     }
     EXPECT_LT(worstOnCurve, 1e-9) << Inputs[k];
 
-    // Faces of M^n that face against the input where they lie (their centroid's nearest
-    // face of S^k): folds, where uniform samples fall sparsely on a squeezed protrusion.
+    // Faces of M^n folded over, counted as `mimesh error` counts them: where uniform samples
+    // fall sparsely on a squeezed protrusion (QuadrupedsFoldOvers pins the main job's).
     {
-      const auto inputTriangles = Triangles(surface);
-      const auto levelTriangles = Triangles(m);
-      vtkIdType against = 0;
-      for (const auto& t : levelTriangles)
-      {
-        double centroid[3] = { 0, 0, 0 };
-        for (vtkIdType v : t)
-        {
-          double p[3];
-          m->GetPoint(v, p);
-          for (int j = 0; j < 3; ++j)
-          {
-            centroid[j] += p[j] / 3.0;
-          }
-        }
-        vtkIdType nearest = -1;
-        Distance2(onSurface, centroid, &nearest);
-        const auto a = AreaNormal(m, t), b = AreaNormal(surface, inputTriangles[nearest]);
-        against += a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < 0.0 ? 1 : 0;
-      }
-      std::cout << Inputs[k] << ": faces of M^" << n << " facing against the input: " << against
-                << " of " << levelTriangles.size() << "\n";
+      vtkNew<vtkMIMeshSurfaceDistance> distance;
+      distance->SetSamplesFactor(0.01); // the count needs no samples
+      distance->SetApproximationData(m);
+      distance->SetReferenceData(surface);
+      distance->Update();
+      ASSERT_EQ(distance->GetLastError(), "");
+      const vtkIdType folded = distance->GetNumberOfFoldedFaces();
+      std::cout << Inputs[k] << ": folded faces of M^" << n << ": " << folded << " of "
+                << m->GetNumberOfPolys() << "\n";
       if (k == 0)
       {
-        // The cow, whose legs the base mesh has vertices on: 195 of 19,456 measured.
-        EXPECT_LT(against, static_cast<vtkIdType>(levelTriangles.size() / 50));
+        // The cow, whose legs the base mesh has vertices on: 149 of 19,456 measured.
+        EXPECT_LT(folded, m->GetNumberOfPolys() / 50);
       }
     }
 
@@ -806,6 +781,43 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
   writer->SetFileName((dir + "/level" + std::to_string(n) + "_centroid.vtp").c_str());
   EXPECT_EQ(writer->Write(), 1);
   std::cout << "wrote the levels and the centroid blend to " << dir << "\n";
+}
+
+TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
+{
+  // The main job's MIMesh (Data/quadrupeds.json, 92 base faces) and its fold-overs as
+  // `mimesh error` counts them. Not zero: every vertex is at the surface point of its
+  // parameter (eq. (2); QuadrupedsEveryVertexOnItsInput...), and the folded faces are
+  // slivers where the parameterization bends sharply within one face, mostly where the
+  // tail, the legs and the neck meet the body; uniform fitting keeps them, about twice as
+  // many per level (they lie along lines). The bounds are the counts measured, so that a
+  // change that folds more faces fails here.
+  constexpr int n = 4;
+  Fitted f = Fit(std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json", n);
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  vtkNew<vtkMIMeshSurfaceDistance> distance;
+  distance->SetSamplesFactor(0.01); // the count needs no samples
+  distance->SetApproximationConnection(extract->GetOutputPort());
+  // Measured (double positions; the float .mimesh file gives a few more or less):
+  // M^3 cow 64, bull 130, triceratops 54; M^4 118, 261, 90.
+  const vtkIdType bound[2][3] = { { 64, 130, 54 }, { 118, 261, 90 } };
+  for (int k = 0; k < 3; ++k)
+  {
+    extract->SetTarget(k);
+    distance->SetReferenceData(f.Pipeline->GetInputReader(k)->GetOutput());
+    for (int L = 3; L <= n; ++L)
+    {
+      extract->SetLevel(L);
+      distance->Update();
+      ASSERT_EQ(distance->GetLastError(), "");
+      const vtkIdType folded = distance->GetNumberOfFoldedFaces();
+      std::cout << Inputs[k] << ": folded faces of M^" << L << ": " << folded << " of "
+                << extract->GetOutput()->GetNumberOfPolys() << "\n";
+      EXPECT_LE(folded, bound[L - 3][k]) << Inputs[k] << ": M^" << L;
+      EXPECT_GT(folded, 0) << Inputs[k] << ": M^" << L << " (the count ran)";
+    }
+  }
 }
 
 TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)

@@ -622,3 +622,80 @@ TEST(SurfaceDistance, FoldedFacesAreThoseFacingAgainstTheReference)
   EXPECT_EQ(filter->GetNumberOfFoldedFaces(), turnedOver);
   EXPECT_EQ(turnedOver, (cow->GetNumberOfCells() + 6) / 7);
 }
+
+TEST(SurfaceDistance, FaceThroughAThinWallIsNotFoldedButATurnedOneIs)
+{
+  // S: a pipe with a thin wall (radii 1 and 0.9, height 1, 64 sides, closed by two rings,
+  // oriented outward). A: a hexagonal prism on the outer wall, its corners on it (z = 0.2
+  // and 0.8). Each face is a fine, coarse approximation of the outer wall, facing out like
+  // S at its three corners; but its centroid, sqrt(7) / 3 = 0.88 from the axis, is nearer
+  // the inner wall, which faces the axis. The centroid's nearest triangle alone called every
+  // face folded, and missed the two faces turned over here.
+  constexpr int sides = 64;
+  vtkNew<vtkPoints> pipePoints;
+  for (double r : { 1.0, 0.9 })
+  {
+    for (double z : { 0.0, 1.0 })
+    {
+      for (int i = 0; i < sides; ++i)
+      {
+        const double a = 2.0 * vtkMath::Pi() * i / sides;
+        pipePoints->InsertNextPoint(r * std::cos(a), r * std::sin(a), z);
+      }
+    }
+  }
+  // Rings of points: outer bottom, outer top, inner bottom, inner top.
+  auto at = [](int ring, int i) -> vtkIdType { return ring * sides + (i % sides); };
+  vtkNew<vtkCellArray> pipeFaces;
+  auto quad = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType d)
+  {
+    const vtkIdType t0[3] = { a, b, c }, t1[3] = { a, c, d };
+    pipeFaces->InsertNextCell(3, t0);
+    pipeFaces->InsertNextCell(3, t1);
+  };
+  for (int i = 0; i < sides; ++i)
+  {
+    quad(at(0, i), at(0, i + 1), at(1, i + 1), at(1, i)); // outer wall, facing out
+    quad(at(2, i), at(3, i), at(3, i + 1), at(2, i + 1)); // inner wall, facing the axis
+    quad(at(1, i), at(1, i + 1), at(3, i + 1), at(3, i)); // top ring, facing up
+    quad(at(0, i), at(2, i), at(2, i + 1), at(0, i + 1)); // bottom ring, facing down
+  }
+  vtkNew<vtkPolyData> pipe;
+  pipe->SetPoints(pipePoints);
+  pipe->SetPolys(pipeFaces);
+
+  vtkNew<vtkPoints> prismPoints;
+  for (double z : { 0.2, 0.8 })
+  {
+    for (int i = 0; i < 6; ++i)
+    {
+      const double a = vtkMath::Pi() * (i / 3.0 + 0.01);
+      prismPoints->InsertNextPoint(std::cos(a), std::sin(a), z);
+    }
+  }
+  auto prism = [&](const std::vector<int>& turned)
+  {
+    vtkNew<vtkCellArray> faces;
+    for (int i = 0; i < 6; ++i)
+    {
+      const vtkIdType b0 = i, b1 = (i + 1) % 6, t0 = 6 + i, t1 = 6 + (i + 1) % 6;
+      const bool turn = std::find(turned.begin(), turned.end(), i) != turned.end();
+      const vtkIdType f0[3] = { b0, turn ? t1 : b1, turn ? b1 : t1 };
+      const vtkIdType f1[3] = { b0, turn ? t0 : t1, turn ? t1 : t0 };
+      faces->InsertNextCell(3, f0);
+      faces->InsertNextCell(3, f1);
+    }
+    vtkNew<vtkPolyData> mesh;
+    mesh->SetPoints(prismPoints);
+    mesh->SetPolys(faces);
+    return vtkSmartPointer<vtkPolyData>(mesh);
+  };
+  vtkNew<vtkMIMeshSurfaceDistance> filter;
+  filter->SetSamplesFactor(0.1);
+  ASSERT_TRUE(Execute(filter, pipe, pipe).Succeeded);
+  EXPECT_EQ(filter->GetNumberOfFoldedFaces(), 0);
+  ASSERT_TRUE(Execute(filter, prism({}), pipe).Succeeded);
+  EXPECT_EQ(filter->GetNumberOfFoldedFaces(), 0);
+  ASSERT_TRUE(Execute(filter, prism({ 0, 3 }), pipe).Succeeded);
+  EXPECT_EQ(filter->GetNumberOfFoldedFaces(), 4);
+}
