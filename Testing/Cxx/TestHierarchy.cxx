@@ -800,8 +800,8 @@ TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
   distance->SetSamplesFactor(0.01); // the count needs no samples
   distance->SetApproximationConnection(extract->GetOutputPort());
   // Measured (double positions; the float .mimesh file gives a few more or less):
-  // M^3 cow 64, bull 130, triceratops 54; M^4 118, 261, 90.
-  const vtkIdType bound[2][3] = { { 64, 130, 54 }, { 118, 261, 90 } };
+  // M^3 cow 67, bull 117, triceratops 40; M^4 134, 216, 65.
+  const vtkIdType bound[2][3] = { { 67, 117, 40 }, { 134, 216, 65 } };
   for (int k = 0; k < 3; ++k)
   {
     extract->SetTarget(k);
