@@ -1493,8 +1493,16 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     path = tracer.Search(r);
     if (path.empty())
     {
+      // Repair: no path along the mesh edges (its corner's sector, or a gap between curves,
+      // is closed off by vertices of curves already traced): the graph gains a point inside
+      // every edge, so the curve may cross faces there.
       r.Steiner = 1;
       path = tracer.Search(r);
+      if (!path.empty())
+      {
+        this->Repairs.push_back(EdgeName(base, e) + onInput +
+          ": no path along the mesh edges (closed off by other curves), traced across faces");
+      }
     }
     if (path.empty())
     {
@@ -1666,70 +1674,59 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     return chained;
   };
 
-  std::vector<vtkIdType> pending = order;
-  for (int attempt = 0; attempt < 2 && !pending.empty(); ++attempt)
+  // One pass: a curve that finds no valid region is not retried later, since every later
+  // curve only blocks more (and narrows its corners' sectors); all such curves are named.
+  std::vector<vtkIdType> failed;
+  for (vtkIdType e : order)
   {
-    std::vector<vtkIdType> failed;
-    for (vtkIdType e : pending)
+    std::vector<vtkIdType> curve;
+    bool ok = true;
+    const auto& w = waypoints[e];
+    for (size_t i = 0; i + 1 < w.size() && ok; ++i)
     {
-      std::vector<vtkIdType> curve;
-      bool ok = true;
-      const auto& w = waypoints[e];
-      for (size_t i = 0; i + 1 < w.size() && ok; ++i)
-      {
-        std::vector<PathPoint> path;
-        ok = traceSegment(e, w[i], w[i + 1], i == 0, i + 2 == w.size(), path);
-        if (!ok)
-        {
-          break;
-        }
-        const auto cutStart = Clock::now();
-        auto verts = cut(path);
-        cutSeconds += std::chrono::duration<double>(Clock::now() - cutStart).count();
-        curve.insert(curve.end(), verts.begin() + (curve.empty() ? 0 : 1), verts.end());
-        // Mark at once: the next segment of this curve must not cross this one.
-        for (size_t j = 0; j < verts.size(); ++j)
-        {
-          const vtkIdType v = verts[j];
-          if (mesh.Corner[v] < 0)
-          {
-            mesh.VertexCurves[v].push_back(e);
-          }
-          if (j > 0)
-          {
-            mesh.CurveEdges[EdgeKey(verts[j - 1], v)].push_back(e);
-          }
-        }
-      }
+      std::vector<PathPoint> path;
+      ok = traceSegment(e, w[i], w[i + 1], i == 0, i + 2 == w.size(), path);
       if (!ok)
       {
-        failed.push_back(e);
-        continue;
+        break;
       }
-      // A mid-point counts once.
-      for (vtkIdType v : curve)
+      const auto cutStart = Clock::now();
+      auto verts = cut(path);
+      cutSeconds += std::chrono::duration<double>(Clock::now() - cutStart).count();
+      curve.insert(curve.end(), verts.begin() + (curve.empty() ? 0 : 1), verts.end());
+      // Mark at once: the next segment of this curve must not cross this one.
+      for (size_t j = 0; j < verts.size(); ++j)
       {
-        auto& c = mesh.VertexCurves[v];
-        std::sort(c.begin(), c.end());
-        c.erase(std::unique(c.begin(), c.end()), c.end());
-      }
-      mesh.Curves[e] = curve;
-      traced[e] = 1;
-      this->UpdateProgress(0.9 * double(std::count(traced.begin(), traced.end(), 1)) / double(ne));
-      if (this->GetAbortExecute())
-      {
-        return fail("aborted");
+        const vtkIdType v = verts[j];
+        if (mesh.Corner[v] < 0)
+        {
+          mesh.VertexCurves[v].push_back(e);
+        }
+        if (j > 0)
+        {
+          mesh.CurveEdges[EdgeKey(verts[j - 1], v)].push_back(e);
+        }
       }
     }
-    if (!failed.empty() && attempt == 0 && construct)
+    if (!ok)
     {
-      for (vtkIdType e : failed)
-      {
-        this->Repairs.push_back(EdgeName(base, e) + onInput +
-          ": no valid curve while the others were missing; retried after them");
-      }
+      failed.push_back(e);
+      continue;
     }
-    pending.swap(failed);
+    // A mid-point counts once.
+    for (vtkIdType v : curve)
+    {
+      auto& c = mesh.VertexCurves[v];
+      std::sort(c.begin(), c.end());
+      c.erase(std::unique(c.begin(), c.end()), c.end());
+    }
+    mesh.Curves[e] = curve;
+    traced[e] = 1;
+    this->UpdateProgress(0.9 * double(std::count(traced.begin(), traced.end(), 1)) / double(ne));
+    if (this->GetAbortExecute())
+    {
+      return fail("aborted");
+    }
   }
   this->TraceTime = std::chrono::duration<double>(Clock::now() - traceStart).count() - cutSeconds;
   if (this->CutFailures > 0)
@@ -1737,11 +1734,11 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     return fail(name + onInput + ": " + std::to_string(this->CutFailures) +
       " curve segments could not be cut into the mesh (an internal error; please report it)");
   }
-  if (!pending.empty())
+  if (!failed.empty())
   {
     std::string s;
     bool throughMidPoints = false;
-    for (vtkIdType e : pending)
+    for (vtkIdType e : failed)
     {
       s += (s.empty() ? "" : "; ") + EdgeName(base, e);
       throughMidPoints = throughMidPoints || waypoints[e].size() > 2;

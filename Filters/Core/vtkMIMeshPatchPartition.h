@@ -27,8 +27,15 @@
  *    al. 2001 do): curves can neither cross nor touch, and they keep the cyclic order.
  * 3. Cut: where a curve crosses an edge a vertex is inserted, and the faces are split so that
  *    every curve runs along mesh edges.
- * 4. Repair: a curve that cannot be traced is retried after the others (its region may be
- *    reachable then); every such retry is listed in the repair report.
+ * 4. Repair: where a curve finds no path along the mesh edges (a corner's sector or the gap
+ *    between two curves is closed off by curve vertices), its search graph gains one point
+ *    inside every edge and the curve crosses faces there; each such curve is listed in the
+ *    repair report. A curve that finds no path even so is not retried (every later curve
+ *    only blocks more): the execution fails naming it. No mid-points are inserted: with the
+ *    spanning tree first and the corners' cyclic order kept, each later curve runs in one
+ *    face of what is traced (a disk on a sphere) between the right sectors, so a valid
+ *    curve always exists; curves that detour around each other are a matter of the base
+ *    mesh's connectivity (vtkMIMeshUntangleBaseMesh).
  * 5. Gather the patches (faces connected across non-curve edges), give each the id of its base
  *    face, and validate everything (see Validate): two curves crossing, sharing an edge or a
  *    vertex other than a common endpoint, a wrong cyclic order at a corner, a patch that is not
@@ -103,7 +110,7 @@ public:
   ///@{
   /// Results of the last execution.
   std::string GetLastError() const { return this->LastError; }
-  /// One line per repair ("base edge 12 (3-17) on input 1: retried after the others").
+  /// One line per repair ("base edge 12 (3-17) on input 1: no path along the mesh edges ...").
   std::string GetRepairReport() const;
   int GetNumberOfRepairs() const { return static_cast<int>(this->Repairs.size()); }
   /// Problems found by the validation, one per line (empty when valid).

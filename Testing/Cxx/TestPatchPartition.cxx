@@ -484,7 +484,8 @@ TEST(PatchPartition, ACurveThatCannotBeMadeValidIsRefused)
   EXPECT_EQ(p.Filter->GetLastError(), Mesh("cow") + " on input 0: no valid curve for " + name +
       ": the region where it must run is closed off by other curves (check that its mid-points lie "
       "between the patches on either side of it)");
-  EXPECT_EQ(p.Filter->GetRepairReport(), name + " on input 0: no valid curve while the others were missing; retried after them\n");
+  // No repair helps it: it found no path even across faces, and it is not retried.
+  EXPECT_EQ(p.Filter->GetRepairReport().find(name), std::string::npos) << p.Filter->GetRepairReport();
   EXPECT_EQ(p.Filter->GetOutput(0)->GetNumberOfPoints(), 0);
   EXPECT_EQ(p.Filter->GetOutput(1)->GetNumberOfPoints(), 0);
 }
@@ -525,7 +526,6 @@ TEST(PatchPartition, OnTheAuthoredBaseMeshEveryCurveIsWithinOnePercent)
     Partitioned constructed = Partition(base, meshes[k], k);
     ASSERT_EQ(constructed.Status, 1) << constructed.Filter->GetLastError();
     EXPECT_EQ(constructed.Filter->GetNumberOfPatches(), 92);
-    EXPECT_EQ(constructed.Filter->GetNumberOfRepairs(), 0);
     Partitioned alone = Partition(base, meshes[k], k, /*construct=*/false);
     const auto withConstruction = GeodesicRatios(constructed, k, 138);
     std::vector<double> traceAlone; // the same exact geodesics: d = length / ratio
