@@ -322,13 +322,10 @@ public:
   std::vector<Node> Search(const SearchRequest& r)
   {
     const CutMesh& m = this->Mesh;
+    const Point target = m.P[r.Target];
     ++this->Stamp;
     this->Nodes.clear();
-    this->Pos.clear();
-    this->IsBlocked.clear();
-    this->Dist.clear();
-    this->Parent.clear();
-    this->Done.clear();
+    this->States.clear();
     this->EdgeBase.clear();
     if (this->VertexStamp.size() < m.P.size())
     {
@@ -342,11 +339,8 @@ public:
     }
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
-      this->Pos.push_back(p);
-      this->IsBlocked.push_back(blocked ? 1 : 0);
-      this->Dist.push_back(std::numeric_limits<double>::infinity());
-      this->Parent.push_back(-1);
-      this->Done.push_back(0);
+      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), -1,
+        static_cast<char>(0), static_cast<char>(blocked ? 1 : 0) });
       return static_cast<int>(this->Nodes.size() - 1);
     };
     auto nodeOfVertex = [&](vtkIdType v) {
@@ -394,32 +388,32 @@ public:
       }
       return c;
     };
-    const Point target = m.P[r.Target];
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     const int source = nodeOfVertex(r.Source);
-    this->Dist[source] = 0.0;
+    this->States[source].Dist = 0.0;
     queue.push({ Distance(m.P[r.Source], target), source });
     int goal = -1;
     while (!queue.empty())
     {
       const int n = queue.top().second;
       queue.pop();
-      if (this->Done[n])
+      if (this->States[n].Done)
       {
         continue;
       }
-      this->Done[n] = 1;
+      this->States[n].Done = 1;
       const Node here = this->Nodes[n];
       if (here.B < 0 && here.A == r.Target)
       {
         goal = n;
         break;
       }
-      const Point pn = this->Pos[n];
-      const double dn = this->Dist[n];
+      const Point pn = this->States[n].P;
+      const double dn = this->States[n].Dist;
       auto relax = [&](int q, vtkIdType f) {
-        if (q == n || this->Done[q] || this->IsBlocked[q])
+        State& sq = this->States[q];
+        if (q == n || sq.Done || sq.Blocked)
         {
           return;
         }
@@ -427,13 +421,13 @@ public:
         {
           return;
         }
-        const Point& pq = this->Pos[q];
+        const Point& pq = sq.P;
         const double d = dn + Distance(pn, pq);
-        if (d < this->Dist[q])
+        if (d < sq.Dist)
         {
-          this->Dist[q] = d;
-          this->Parent[q] = n;
-          queue.push({ d + Distance(pq, target), q });
+          sq.Dist = d;
+          sq.Parent = n;
+          queue.push({ d + sq.H, q });
         }
       };
       auto relaxFace = [&](vtkIdType f) {
@@ -502,7 +496,7 @@ public:
       }
     }
     std::vector<Node> path;
-    for (int n = goal; n >= 0; n = this->Parent[n])
+    for (int n = goal; n >= 0; n = this->States[n].Parent)
     {
       path.push_back(this->Nodes[n]);
     }
@@ -529,11 +523,17 @@ private:
   const CutMesh& Mesh;
   double Spacing;
   unsigned Stamp = 0;
+  // The search's state of each node, together (one cache line or two per node).
+  struct State
+  {
+    Point P;
+    double H;    // straight-line distance to the target (A*'s heuristic)
+    double Dist; // from the source
+    int Parent;
+    char Done, Blocked;
+  };
   std::vector<Node> Nodes;
-  std::vector<Point> Pos;
-  std::vector<char> IsBlocked, Done;
-  std::vector<double> Dist;
-  std::vector<int> Parent;
+  std::vector<State> States;
   std::vector<unsigned> VertexStamp, FaceStamp;
   std::vector<int> VertexNode;
   std::vector<FaceCache> FaceNodes;
