@@ -233,6 +233,15 @@ bool vtkMIMeshSyntheticPair::ApplyDeformation(
   return true;
 }
 
+void vtkMIMeshSyntheticPair::SetKeptVertices(const std::vector<vtkIdType>& ids)
+{
+  if (ids != this->KeptVertices)
+  {
+    this->KeptVertices = ids;
+    this->Modified();
+  }
+}
+
 bool vtkMIMeshSyntheticPair::Deform(const double in[3], double out[3]) const
 {
   if (!this->Frame.Valid)
@@ -299,13 +308,31 @@ int vtkMIMeshSyntheticPair::RequestData(vtkInformation* vtkNotUsed(request),
   const Mesh reference = mesh;
   const double meanEdge = MeanEdgeLength(reference);
   const double target = this->EdgeLengthFactor * meanEdge;
+  // Kept vertices: Surface_mesh's vertex i is the input's point i (ToSurfaceMesh). The
+  // remeshing never collapses them, but CGAL 5.5's tangential relaxation ignores the vertex
+  // constraints and moves them a little; their positions are put back afterwards.
+  auto kept = mesh.add_property_map<Mesh::Vertex_index, bool>("v:mimesh_kept", false).first;
+  auto keptAt = mesh.add_property_map<Mesh::Vertex_index, Point>("v:mimesh_kept_at").first;
+  for (vtkIdType id : this->KeptVertices)
+  {
+    if (id < 0 || id >= static_cast<vtkIdType>(mesh.number_of_vertices()))
+    {
+      vtkErrorMacro(<< name << ": kept vertex " << id << " is out of range ("
+                    << mesh.number_of_vertices() << " vertices)");
+      return 0;
+    }
+    const Mesh::Vertex_index v(static_cast<Mesh::size_type>(id));
+    kept[v] = true;
+    keptAt[v] = mesh.point(v);
+  }
   this->UpdateProgress(0.1);
   try
   {
     namespace PMP = CGAL::Polygon_mesh_processing;
     PMP::isotropic_remeshing(faces(mesh), target, mesh,
       CGAL::parameters::number_of_iterations(static_cast<unsigned int>(this->NumberOfIterations))
-        .protect_constraints(false));
+        .protect_constraints(false)
+        .vertex_is_constrained_map(kept));
   }
   catch (const std::exception& e)
   {
@@ -313,6 +340,13 @@ int vtkMIMeshSyntheticPair::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
   mesh.collect_garbage();
+  for (Mesh::Vertex_index v : mesh.vertices())
+  {
+    if (kept[v])
+    {
+      mesh.point(v) = keptAt[v];
+    }
+  }
   this->UpdateProgress(0.8);
   if (this->GetAbortExecute())
   {

@@ -10,9 +10,10 @@
  * naming the mesh and the defect. Steps:
  *
  * 1. Isotropic remeshing (CGAL Polygon_mesh_processing::isotropic_remeshing on a
- *    Surface_mesh, NumberOfIterations iterations, no edge or vertex protected) with target
- *    edge length EdgeLengthFactor times the mean edge length of S^1, so that S^2 shares no
- *    tessellation with S^1. Every remeshed vertex is then projected onto S^1 (closest point
+ *    Surface_mesh, NumberOfIterations iterations, no edge protected, only the KeptVertices)
+ *    with target edge length EdgeLengthFactor times the mean edge length of S^1, so that S^2
+ *    shares no tessellation with S^1 but those vertices. Every remeshed vertex is then
+ *    projected onto S^1 (closest point
  *    of a CGAL AABB tree over S^1's triangles), so it lies on S^1 up to rounding.
  *    Deterministic: the same input and parameters give the same output, bit for bit.
  * 2. The deformation D (below) moves every remeshed vertex x to D(x).
@@ -54,6 +55,8 @@
 
 #include "MIMeshFiltersSyntheticModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+
+#include <vector> // for std::vector
 
 #include <string> // for std::string
 
@@ -99,6 +102,17 @@ public:
   /// Default 1.3 (about 40% fewer vertices than the input). Clamped to [0.2, 10].
   vtkSetClampMacro(EdgeLengthFactor, double, 0.2, 10.0);
   vtkGetMacro(EdgeLengthFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Vertices of S^1 (ids) that S^2 keeps exactly: the remeshing neither moves nor removes
+   * them, so each has an S^2 vertex at D of its position, with itself as true preimage. A
+   * base mesh's corners, so that their correspondence is the truth exactly. Default none;
+   * ids out of range fail the execution.
+   */
+  void SetKeptVertices(const std::vector<vtkIdType>& ids);
+  const std::vector<vtkIdType>& GetKeptVertices() const { return this->KeptVertices; }
   ///@}
 
   ///@{
@@ -155,6 +169,7 @@ protected:
   int Deformation;
   double Amount;
   double EdgeLengthFactor;
+  std::vector<vtkIdType> KeptVertices;
   int NumberOfIterations;
 
   /// What Deform() uses: set by each successful execution, cleared by a failed one.

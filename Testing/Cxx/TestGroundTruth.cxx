@@ -47,13 +47,12 @@ double MeanEdgeLength(vtkPolyData* mesh)
 TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
 {
   // The target is every vertex within 0.5% of the bounding-box diagonal. It is not
-  // met (see the printed table): the base corners are input vertices, so a corner can be up
-  // to about an edge length from its true image (several percent on these coarse copies), and
-  // the patch boundaries are geodesics on each input, which a bend, a twist or an
-  // anisotropic scale does not map onto each other. What is checked is what the method
-  // guarantees: the corners are where the base mesh puts them, within one mean edge length
-  // of S^2 from the truth, and refining from M2 to M4 changes the RMS by less than 10% (both
-  // shapes converge to one map, the MIMesh's, which differs from D by what is printed).
+  // met (see the printed table): the corners are exact (S^2 keeps them, mimesh_make_synthetic),
+  // but the patch boundaries are geodesics on each input, which a bend, a twist or an
+  // anisotropic scale does not map onto each other, and Floater's map inside a patch is not D
+  // either. What is checked is what the method guarantees: the corners are where the truth
+  // puts them, and refining from M2 to M4 changes the RMS by less than 10% (both shapes
+  // converge to one map, the MIMesh's, which differs from D by what is printed).
   for (const char* name : { "hand_bent", "cactus_scaled", "homer_twisted" })
   {
     std::ifstream in(std::string(MIMESH_MESH_DIR) + "/" + name + ".json");
@@ -97,7 +96,7 @@ TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
       std::cout << name << ", M" << level << " (" << h->GetNumberOfVertices() << " vertices): |x2 - D(x1)| max "
                 << 100.0 * maxAll / diagonal << "%, RMS " << 100.0 * rms / diagonal << "% of the diagonal; corners max "
                 << 100.0 * maxCorner / diagonal << "% (" << maxCorner / edge << " edge lengths)\n";
-      EXPECT_LE(maxCorner, 1.0 * edge) << name;
+      EXPECT_LE(maxCorner, 1e-9 * diagonal) << name;
       if (previousRMS >= 0.0)
       {
         EXPECT_NEAR(rms, previousRMS, 0.1 * previousRMS) << name;

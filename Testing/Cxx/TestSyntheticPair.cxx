@@ -69,6 +69,10 @@ struct Made
   vtkSmartPointer<vtkMIMeshSyntheticPair> Pair;
 };
 
+nlohmann::json Sidecar(const Case& c);
+
+// The filter as the build ran it: the same parameters and the same kept vertices (the base
+// mesh's corners, chosen on S^1 first; recorded in the sidecar).
 Made MakePair(const Case& c)
 {
   Made m;
@@ -77,6 +81,11 @@ Made MakePair(const Case& c)
   m.Pair->SetInputData(m.S1);
   m.Pair->SetDeformation(c.Deformation);
   m.Pair->SetAmount(c.Amount);
+  const nlohmann::json sidecar = Sidecar(c);
+  if (sidecar.is_object() && sidecar.contains("kept_vertices"))
+  {
+    m.Pair->SetKeptVertices(sidecar["kept_vertices"].get<std::vector<vtkIdType>>());
+  }
   m.Pair->Update();
   m.S2 = m.Pair->GetOutput();
   return m;
@@ -432,8 +441,9 @@ TEST(SyntheticPair, Refusals)
 }
 
 // The base mesh of each pair: 36 vertices proposed on S^1 (68 faces, 2V - 4), each matched on
-// S^2 through the truth: the free S^2 vertex whose true preimage is nearest (Data/Synthetic.md),
-// so that D of the base vertex lands within an edge or two of its S^2 vertex.
+// S^2 through the truth: the free S^2 vertex whose true preimage is nearest (Data/Synthetic.md).
+// S^2 kept those vertices through the remeshing, so the match is exact: the preimage is the
+// base vertex itself and its S^2 vertex is D of it.
 TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
 {
   for (const Case& c : Cases)
@@ -478,8 +488,8 @@ TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
               << worstPreimage / edge
               << " edge lengths of S^2; D(base vertex) to that vertex at most " << worstImage / edge
               << "\n";
-    EXPECT_LT(worstPreimage, edge) << c.Name;
-    EXPECT_LT(worstImage, 2.0 * edge) << c.Name;
+    EXPECT_LE(worstPreimage, 1e-12 * edge) << c.Name;
+    EXPECT_LE(worstImage, 1e-9 * edge) << c.Name;
   }
 }
 
@@ -504,8 +514,8 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
       EXPECT_EQ(p->GetNumberOfCurves(), 102) << what;
       EXPECT_EQ(p->GetNumberOfProblems(), 0) << what << ": " << p->GetValidationReport();
       // Curves whose search along the mesh edges was closed off (traced across faces).
-      const std::map<std::string, std::array<int, 2>> repairs{ { "hand_bent", { 5, 3 } },
-        { "homer_twisted", { 7, 5 } }, { "cactus_scaled", { 10, 11 } } };
+      const std::map<std::string, std::array<int, 2>> repairs{ { "hand_bent", { 4, 3 } },
+        { "homer_twisted", { 7, 6 } }, { "cactus_scaled", { 11, 18 } } };
       EXPECT_EQ(p->GetNumberOfRepairs(), repairs.at(c.Name)[k]) << what << ": " << p->GetRepairReport();
       const auto chi = PatchEulerCharacteristics(p->GetOutput(0));
       EXPECT_EQ(chi.size(), 68u) << what;

@@ -28,7 +28,9 @@
 #include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
@@ -136,6 +138,29 @@ int main(int argc, char* argv[])
   pair->SetNumberOfIterations(iterations);
   ReportErrors(reader);
   ReportErrors(pair);
+  // With a base mesh, its corners are chosen on S^1 first (the proposal's step 1 needs S^1
+  // only; a second copy of S^1 stands in for S^2), and S^2 keeps them exactly: their
+  // correspondence is then the truth itself, not the nearest remeshed vertex.
+  std::vector<vtkIdType> kept;
+  if (!base.empty())
+  {
+    vtkNew<vtkMIMeshProposeBaseMesh> corners;
+    corners->SetTargetVertices(baseVertices);
+    corners->AddInputConnection(reader->GetOutputPort());
+    corners->AddInputConnection(reader->GetOutputPort());
+    ReportErrors(corners);
+    if (corners->GetExecutive()->Update() != 1)
+    {
+      return 1;
+    }
+    auto* ids = vtkIdTypeArray::SafeDownCast(
+      corners->GetOutput()->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+    for (vtkIdType v = 0; ids && v < ids->GetNumberOfTuples(); ++v)
+    {
+      kept.push_back(ids->GetTypedComponent(v, 0));
+    }
+    pair->SetKeptVertices(kept);
+  }
   if (pair->GetExecutive()->Update() != 1 || !pair->GetHasReferenceFrame())
   {
     return 1;
@@ -161,6 +186,7 @@ int main(int argc, char* argv[])
     { "axes", { { "longest", axes[0] }, { "middle", axes[1] }, { "shortest", axes[2] } } },
     { "edge_length_factor", pair->GetEdgeLengthFactor() },
     { "iterations", pair->GetNumberOfIterations() },
+    { "kept_vertices", kept },
     { "input_mean_edge_length", pair->GetInputMeanEdgeLength() },
     { "target_edge_length", pair->GetTargetEdgeLength() },
     { "input_vertices", reader->GetOutput()->GetNumberOfPoints() },
