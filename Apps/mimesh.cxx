@@ -436,8 +436,15 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
                   << param->GetNumberOfFlippedTriangles() << " flipped parameter triangles"
                   << (param->GetIsBijective() ? "" : " (not bijective)") << "; trace "
                   << 1000.0 * p->GetTraceTime() << " ms, cut and gather " << 1000.0 * p->GetCutTime()
-                  << " ms, parameterize " << 1000.0 * param->GetSolveTime() << " ms\n"
-                  << p->GetRepairReport();
+                  << " ms, parameterize " << 1000.0 * param->GetSolveTime() << " ms\n";
+        if (!directory.empty()) // `partition` lists the repairs; `base` and `build` count them
+        {
+          std::istringstream lines(p->GetRepairReport());
+          for (std::string line; std::getline(lines, line);)
+          {
+            std::cout << "  repaired: " << line << "\n";
+          }
+        }
         if (checkGeodesic)
         {
           const auto& g = entry["curve_length_over_exact_geodesic"];
