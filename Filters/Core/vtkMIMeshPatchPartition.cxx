@@ -30,7 +30,6 @@
 #include <limits>
 #include <map>
 #include <numeric>
-#include <queue>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -339,8 +338,8 @@ public:
     }
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
-      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), -1,
-        static_cast<char>(0), static_cast<char>(blocked ? 1 : 0) });
+      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), 0.0,
+        -1, -1, static_cast<char>(0), static_cast<char>(blocked ? 1 : 0) });
       return static_cast<int>(this->Nodes.size() - 1);
     };
     auto nodeOfVertex = [&](vtkIdType v) {
@@ -388,16 +387,14 @@ public:
       }
       return c;
     };
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    this->Heap.clear();
     const int source = nodeOfVertex(r.Source);
     this->States[source].Dist = 0.0;
-    queue.push({ Distance(m.P[r.Source], target), source });
+    this->Lower(source, this->States[source].H);
     int goal = -1;
-    while (!queue.empty())
+    while (!this->Heap.empty())
     {
-      const int n = queue.top().second;
-      queue.pop();
+      const int n = this->PopMin();
       if (this->States[n].Done)
       {
         continue;
@@ -427,7 +424,7 @@ public:
         {
           sq.Dist = d;
           sq.Parent = n;
-          queue.push({ d + sq.H, q });
+          this->Lower(q, d + sq.H);
         }
       };
       auto relaxFace = [&](vtkIdType f) {
@@ -516,6 +513,70 @@ public:
   }
 
 private:
+  // A binary heap of node ids keyed by State::F (A*'s f = distance + heuristic), with each
+  // node's place kept in State::HeapPos, so that a shorter distance lowers the key in place
+  // instead of pushing the node again.
+  void Lower(int q, double f)
+  {
+    State& s = this->States[q];
+    s.F = f;
+    if (s.HeapPos < 0)
+    {
+      s.HeapPos = static_cast<int>(this->Heap.size());
+      this->Heap.push_back(q);
+    }
+    int i = s.HeapPos;
+    while (i > 0)
+    {
+      const int up = (i - 1) / 2;
+      if (this->States[this->Heap[up]].F <= f)
+      {
+        break;
+      }
+      this->Heap[i] = this->Heap[up];
+      this->States[this->Heap[i]].HeapPos = i;
+      i = up;
+    }
+    this->Heap[i] = q;
+    s.HeapPos = i;
+  }
+
+  int PopMin()
+  {
+    const int top = this->Heap.front();
+    this->States[top].HeapPos = -1;
+    const int last = this->Heap.back();
+    this->Heap.pop_back();
+    const int n = static_cast<int>(this->Heap.size());
+    if (n > 0)
+    {
+      const double f = this->States[last].F;
+      int i = 0;
+      for (;;)
+      {
+        int child = 2 * i + 1;
+        if (child >= n)
+        {
+          break;
+        }
+        if (child + 1 < n && this->States[this->Heap[child + 1]].F < this->States[this->Heap[child]].F)
+        {
+          ++child;
+        }
+        if (this->States[this->Heap[child]].F >= f)
+        {
+          break;
+        }
+        this->Heap[i] = this->Heap[child];
+        this->States[this->Heap[i]].HeapPos = i;
+        i = child;
+      }
+      this->Heap[i] = last;
+      this->States[last].HeapPos = i;
+    }
+    return top;
+  }
+
   struct FaceCache
   {
     std::array<int, 3> Vertex, EdgeBase, EdgeCount;
@@ -529,9 +590,12 @@ private:
     Point P;
     double H;    // straight-line distance to the target (A*'s heuristic)
     double Dist; // from the source
+    double F;    // Dist + H while in the heap
     int Parent;
+    int HeapPos; // place in Heap, -1 when not in it
     char Done, Blocked;
   };
+  std::vector<int> Heap;
   std::vector<Node> Nodes;
   std::vector<State> States;
   std::vector<unsigned> VertexStamp, FaceStamp;
