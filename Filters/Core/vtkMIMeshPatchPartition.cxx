@@ -97,7 +97,8 @@ public:
     return f;
   }
 
-  void ForFaces(vtkIdType v, const std::function<void(vtkIdType)>& f) const
+  template <typename F>
+  void ForFaces(vtkIdType v, F&& f) const
   {
     for (vtkIdType face : this->VF[v])
     {
@@ -1588,6 +1589,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
           }
         }
       }
+      std::vector<vtkIdType> all = frontier;
       for (int ring = 1; ring < rings; ++ring)
       {
         std::vector<vtkIdType> grown;
@@ -1604,15 +1606,13 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
             }
           });
         }
+        all.insert(all.end(), grown.begin(), grown.end());
         frontier.swap(grown);
       }
       corridor.assign(mesh.T.size(), 0);
-      for (vtkIdType v = 0; v < static_cast<vtkIdType>(near.size()); ++v)
+      for (vtkIdType v : all)
       {
-        if (near[v])
-        {
-          mesh.ForFaces(v, [&](vtkIdType f) { corridor[f] = 1; });
-        }
+        mesh.ForFaces(v, [&](vtkIdType f) { corridor[f] = 1; });
       }
     };
     // Each search's path is shortened exactly in its strip of faces (Straightener). Then one
