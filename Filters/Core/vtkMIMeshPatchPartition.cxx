@@ -340,7 +340,8 @@ public:
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
       this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), 0.0,
-        -1, -1, static_cast<char>(0), static_cast<char>(blocked ? 1 : 0) });
+        -1, -1, static_cast<char>(0), static_cast<char>(blocked ? 1 : 0),
+        static_cast<char>(n.B < 0 && n.A == r.Target ? 1 : 0) });
       return static_cast<int>(this->Nodes.size() - 1);
     };
     auto nodeOfVertex = [&](vtkIdType v) {
@@ -415,7 +416,7 @@ public:
         {
           return;
         }
-        if (r.TargetFaces && this->Nodes[q].B < 0 && this->Nodes[q].A == r.Target && !(*r.TargetFaces)[f])
+        if (sq.Target && r.TargetFaces && !(*r.TargetFaces)[f])
         {
           return;
         }
@@ -594,7 +595,7 @@ private:
     double F;    // Dist + H while in the heap
     int Parent;
     int HeapPos; // place in Heap, -1 when not in it
-    char Done, Blocked;
+    char Done, Blocked, Target;
   };
   std::vector<int> Heap;
   std::vector<Node> Nodes;
