@@ -12,6 +12,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -1300,11 +1301,8 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   const int k = this->InputIndex;
   const std::string onInput = " on input " + std::to_string(k);
   auto fail = [&](const std::string& message) {
-    this->LastError = message;
-    vtkErrorMacro(<< message);
-    output->Initialize();
     curvesOut->Initialize();
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message);
   };
   if (!input || !baseMesh)
   {

@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -290,12 +291,7 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->LastError.clear();
-  auto fail = [&](const std::string& m) {
-    this->LastError = m;
-    vtkErrorMacro(<< m);
-    output->Initialize();
-    return 0;
-  };
+  auto fail = [&](const std::string& m) { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
   const int K = inputVector[0]->GetNumberOfInformationObjects();
   if (K < 2)
   {

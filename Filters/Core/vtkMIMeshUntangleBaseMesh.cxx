@@ -13,6 +13,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshPatchPartition.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -149,12 +150,7 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   this->Detours.clear();
   this->DetoursBefore = 0;
   this->LastError.clear();
-  auto fail = [&](const std::string& m) {
-    this->LastError = m;
-    vtkErrorMacro(<< m);
-    output->Initialize();
-    return 0;
-  };
+  auto fail = [&](const std::string& m) { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
   const int K = inputVector[1]->GetNumberOfInformationObjects();
   auto* corresponding = base ? base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()) : nullptr;
   if (!base || !corresponding)

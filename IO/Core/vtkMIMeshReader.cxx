@@ -7,6 +7,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshMessage.h"
 #include "vtkMIMeshOFFReader.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
@@ -78,10 +79,7 @@ int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->LastError.clear();
   auto fail = [&](const std::string& message) {
-    this->LastError = message;
-    vtkErrorMacro(<< message);
-    output->Initialize();
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message);
   };
   if (!this->FileName || !*this->FileName)
   {

@@ -11,6 +11,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPlot.h"
@@ -59,12 +60,7 @@ int vtkMIMeshChartImage::RequestData(
   this->LastError.clear();
   vtkImageData* output = vtkImageData::GetData(outputVector, 0);
   auto fail = [&](const std::string& message)
-  {
-    this->LastError = message;
-    vtkErrorMacro(<< message);
-    output->Initialize();
-    return 0;
-  };
+  { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
   const int tables = inputVector[0]->GetNumberOfInformationObjects();
   if (tables == 0)
   {

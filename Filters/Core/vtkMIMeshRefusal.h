@@ -1,5 +1,5 @@
 /**
- * The one rule for refusing, shared by this module's filters (private, not installed): a
+ * The one rule for refusing, shared by MIMesh's filters, readers and image sources: a
  * refusal is one error message, raised on the filter (its ErrorEvent observers and the
  * output window see it) and kept for its GetLastError(), and an empty output.
  * RequestData returns what Refuse returns: 0, a failed execution.
