@@ -76,10 +76,11 @@ struct Score
 };
 
 // Flips edge (a, b) of `tris`: (a, b, c) and (b, a, d) become (a, d, c) and (d, b, c).
-// False when that is not allowed (a missing or boundary edge, an edge made twice, a vertex
-// left with fewer than three neighbours).
-bool Flip(std::vector<Triangle>& tris, VertexPair edge)
+// Returns the new edge (c, d), or (-1, -1) when the flip is not allowed (a missing or
+// boundary edge, an edge made twice, a vertex left with fewer than three neighbours).
+VertexPair Flip(std::vector<Triangle>& tris, VertexPair edge)
 {
+  const VertexPair refused{ -1, -1 };
   int t1 = -1, t2 = -1, i1 = 0, i2 = 0;
   std::map<vtkIdType, int> degree;
   std::set<VertexPair> edges;
@@ -103,7 +104,7 @@ bool Flip(std::vector<Triangle>& tris, VertexPair edge)
   }
   if (t1 < 0 || t2 < 0)
   {
-    return false;
+    return refused;
   }
   for (const VertexPair& e : edges)
   {
@@ -114,11 +115,11 @@ bool Flip(std::vector<Triangle>& tris, VertexPair edge)
   const vtkIdType d = tris[t2][(i2 + 2) % 3];
   if (c == d || edges.count(Pair(c, d)) || degree[a] <= 3 || degree[b] <= 3)
   {
-    return false;
+    return refused;
   }
   tris[t1] = { a, d, c };
   tris[t2] = { d, b, c };
-  return true;
+  return Pair(c, d);
 }
 }
 
@@ -355,8 +356,13 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
       }
       for (const VertexPair& edge : candidates)
       {
+        if (fixed.count(edge))
+        {
+          continue;
+        }
         std::vector<Triangle> next = tris;
-        if (fixed.count(edge) || !Flip(next, edge) || !seen.insert(next).second)
+        const VertexPair made = Flip(next, edge);
+        if (made.first < 0 || !seen.insert(next).second)
         {
           continue;
         }
@@ -365,39 +371,11 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
         {
           continue;
         }
-        // The new edge: the two vertices opposite `edge`, found by difference.
-        std::set<VertexPair> before, after;
-        for (const Triangle& t : tris)
-        {
-          for (int i = 0; i < 3; ++i)
-          {
-            before.insert(Pair(t[i], t[(i + 1) % 3]));
-          }
-        }
-        VertexPair made{ -1, -1 };
-        for (const Triangle& t : next)
-        {
-          for (int i = 0; i < 3; ++i)
-          {
-            if (!before.count(Pair(t[i], t[(i + 1) % 3])))
-            {
-              made = Pair(t[i], t[(i + 1) % 3]);
-            }
-          }
-        }
         this->Flips.push_back("base edge " + PairName(edge) + " flipped to " + PairName(made) + ": on " +
           names[d.K] + " the curve of " + PairName(d.Edge) + " was " + Ratio(d.Ratio) +
           " times its length traced alone; curves detouring " + std::to_string(current.Detours.size()) +
           " -> " + std::to_string(s.Detours.size()));
-        std::set<vtkIdType> corners;
-        for (size_t t = 0; t < tris.size(); ++t)
-        {
-          if (tris[t] != next[t])
-          {
-            corners.insert(next[t].begin(), next[t].end());
-          }
-        }
-        flipCorners.push_back(corners);
+        flipCorners.push_back({ edge.first, edge.second, made.first, made.second });
         tris.swap(next);
         current = s;
         flipped = true;
