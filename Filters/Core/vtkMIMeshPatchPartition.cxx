@@ -340,7 +340,7 @@ public:
     }
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
-      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), 0.0,
+      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(),
         -1, -1, static_cast<char>(0), static_cast<char>(blocked ? 1 : 0),
         static_cast<char>(n.B < 0 && n.A == r.Target ? 1 : 0) });
       return static_cast<int>(this->Nodes.size() - 1);
@@ -393,7 +393,7 @@ public:
     this->Heap.clear();
     const int source = nodeOfVertex(r.Source);
     this->States[source].Dist = 0.0;
-    this->Lower(source, this->States[source].H);
+    this->Lower(source);
     int goal = -1;
     while (!this->Heap.empty())
     {
@@ -427,7 +427,7 @@ public:
         {
           sq.Dist = d;
           sq.Parent = n;
-          this->Lower(q, d + sq.H);
+          this->Lower(q);
         }
       };
       auto relaxFace = [&](vtkIdType f) {
@@ -516,13 +516,15 @@ public:
   }
 
 private:
-  // A binary heap of node ids keyed by State::F (A*'s f = distance + heuristic), with each
-  // node's place kept in State::HeapPos, so that a shorter distance lowers the key in place
-  // instead of pushing the node again.
-  void Lower(int q, double f)
+  // A binary heap of node ids keyed by A*'s f = Dist + H, with each node's place kept in
+  // State::HeapPos, so that a shorter distance lowers the key in place instead of pushing the
+  // node again. Lower(q) inserts q, or moves it up after its Dist fell.
+  double Key(int q) const { return this->States[q].Dist + this->States[q].H; }
+
+  void Lower(int q)
   {
     State& s = this->States[q];
-    s.F = f;
+    const double f = this->Key(q);
     if (s.HeapPos < 0)
     {
       s.HeapPos = static_cast<int>(this->Heap.size());
@@ -532,7 +534,7 @@ private:
     while (i > 0)
     {
       const int up = (i - 1) / 2;
-      if (this->States[this->Heap[up]].F <= f)
+      if (this->Key(this->Heap[up]) <= f)
       {
         break;
       }
@@ -553,7 +555,7 @@ private:
     const int n = static_cast<int>(this->Heap.size());
     if (n > 0)
     {
-      const double f = this->States[last].F;
+      const double f = this->Key(last);
       int i = 0;
       for (;;)
       {
@@ -562,11 +564,11 @@ private:
         {
           break;
         }
-        if (child + 1 < n && this->States[this->Heap[child + 1]].F < this->States[this->Heap[child]].F)
+        if (child + 1 < n && this->Key(this->Heap[child + 1]) < this->Key(this->Heap[child]))
         {
           ++child;
         }
-        if (this->States[this->Heap[child]].F >= f)
+        if (this->Key(this->Heap[child]) >= f)
         {
           break;
         }
@@ -593,7 +595,6 @@ private:
     Point P;
     double H;    // straight-line distance to the target (A*'s heuristic)
     double Dist; // from the source
-    double F;    // Dist + H while in the heap
     int Parent;
     int HeapPos; // place in Heap, -1 when not in it
     char Done, Blocked, Target;
@@ -1636,15 +1637,15 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       }
       return points;
     };
-    // The refined search around `around`; its shortened path replaces `best` when shorter.
+    // The refined search around `best`; its shortened path replaces `best` when shorter.
     // True when the refined path came near the corridor's rim (within two rings), where a
     // shorter one may lie outside: then the caller searches again around the new path.
-    auto refine = [&](const std::vector<PathPoint>& around, std::vector<PathPoint>& best) {
+    auto refine = [&](std::vector<PathPoint>& best) {
       if (this->SteinerPoints <= 0)
       {
         return false;
       }
-      corridorAround(around, this->CorridorRings);
+      corridorAround(best, this->CorridorRings);
       r.Corridor = &corridor;
       r.Steiner = this->SteinerPoints;
       const std::vector<Node> refined = tracer.Search(r);
@@ -1672,7 +1673,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     // path can lie several rings off the valley the refined graph finds), at most 4 times.
     for (int pass = 0; pass < 4; ++pass)
     {
-      if (!refine(result, result))
+      if (!refine(result))
       {
         break;
       }
