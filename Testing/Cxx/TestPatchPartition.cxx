@@ -30,7 +30,6 @@
 #include <iterator>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <set>
 
 using namespace mimesh_test;
