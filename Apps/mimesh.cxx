@@ -370,6 +370,15 @@ nlohmann::json GeodesicStatistics(vtkMIMeshPartitionPipeline* pipeline, int k)
     { "over_1_percent", std::count_if(ratios.begin(), ratios.end(), [](double r) { return r > 1.01; }) } };
 }
 
+// The rounds of stretch reduction of every input's parameterization (after Build()).
+void SetStretchIterations(vtkMIMeshPartitionPipeline* pipeline, int rounds)
+{
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    pipeline->GetParameterization(k)->SetStretchIterations(rounds);
+  }
+}
+
 // Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
 int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::json& out,
   const std::string& directory = "", bool checkGeodesic = false)
@@ -407,6 +416,7 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
       }
       entry["flipped_parameter_triangles"] = param->GetNumberOfFlippedTriangles();
       entry["bijective"] = param->GetIsBijective();
+      entry["stretch_iterations"] = param->GetNumberOfStretchIterations();
       entry["seconds"] = { { "trace", p->GetTraceTime() }, { "cut_and_gather", p->GetCutTime() },
         { "parameterize", param->GetSolveTime() }, { "total", seconds } };
       if (!directory.empty())
@@ -565,6 +575,7 @@ struct PartitionOptions
   std::string output;
   bool json = false;
   bool checkGeodesic = false;
+  int stretchIterations = 3;
 };
 
 int RunPartition(const PartitionOptions& options)
@@ -580,6 +591,7 @@ int RunPartition(const PartitionOptions& options)
   pipeline->SetBaseFileName(options.base);
   nlohmann::json out = { { "file", options.base } };
   pipeline->Build();
+  SetStretchIterations(pipeline, options.stretchIterations);
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -599,6 +611,7 @@ struct BuildOptions
   bool text = false;
   bool full = false;
   int threads = 0;
+  int stretchIterations = 3;
   bool json = false;
 };
 
@@ -614,6 +627,7 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetLevel(options.level);
   nlohmann::json out = { { "file", options.base }, { "level", options.level } };
   pipeline->Build();
+  SetStretchIterations(pipeline, options.stretchIterations);
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -1080,6 +1094,9 @@ int main(int argc, char** argv)
   buildCommand->add_option("-o,--output", build.output, ".mimesh file to write")->required();
   buildCommand->add_flag("--text", build.text, "Write the readable text form (default: compact binary)");
   buildCommand->add_flag("--double", build.full, "Positions in double precision (default: float)");
+  buildCommand->add_option("--stretch-iterations", build.stretchIterations,
+      "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
+      ->capture_default_str();
   buildCommand->add_option("--threads", build.threads, "Threads for the parallel stages (default: all)")
     ->check(CLI::Range(1, 1024));
   buildCommand->add_flag("--json", build.json, "Machine-readable output");
@@ -1132,6 +1149,9 @@ int main(int argc, char** argv)
     "Cut every input of a base-mesh file into patches; write DIR/NAME.cut.vtp and NAME.curves.vtp");
   partitionCommand->add_option("base", partition.base, "Base-mesh file (.json)")->required();
   partitionCommand->add_option("-o,--output", partition.output, "Output directory")->required();
+  partitionCommand->add_option("--stretch-iterations", partition.stretchIterations,
+      "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
+      ->capture_default_str();
   partitionCommand->add_flag("--json", partition.json, "Machine-readable output");
   partitionCommand->add_flag("--check-geodesic", partition.checkGeodesic,
     "Compare each curve with the exact geodesic between its corners (CGAL; slow: about 0.1-1.5 s "

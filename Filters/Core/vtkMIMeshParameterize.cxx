@@ -79,6 +79,7 @@ struct PatchData
   vtkIdType Interior = 0;                      // unknowns of eq. (1)
   vtkIdType Fallbacks = 0;
   bool DirectSolve = false; // SparseLU: asked for, or BiCGSTAB stalled
+  int StretchIterations = 0; // re-solves of ReduceStretch that were kept
   vtkIdType Flipped = 0;
   double AreaError = 0.0;
   double Seconds = 0.0;
@@ -562,9 +563,185 @@ bool RingWeights(const std::vector<Vec3>& e, int type, std::vector<double>& w)
   return type == vtkMIMeshParameterize::UNIFORM;
 }
 
+// eq. (1) with the weights `lambda` (per interior point, in ring order), solved into p.Uv's
+// interior points; `warm` starts the iteration from the current p.Uv. False on a singular
+// system (p.Error says so).
+bool SolveSystem(PatchData& p, const std::vector<double>& lambda, int solver, bool warm)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  const vtkIdType n = p.Interior;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(p.Ring.size() + n);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
+  Eigen::MatrixXd guess(n, 2);
+  for (vtkIdType v = 0, row = 0; v < nv; ++v)
+  {
+    if (p.Unknown[v] < 0)
+    {
+      continue;
+    }
+    guess(row, 0) = p.Uv[v][0];
+    guess(row, 1) = p.Uv[v][1];
+    entries.emplace_back(row, row, 1.0);
+    for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+    {
+      const vtkIdType w = p.Ring[k];
+      if (p.Unknown[w] >= 0)
+      {
+        entries.emplace_back(row, p.Unknown[w], -lambda[k]);
+      }
+      else
+      {
+        rhs(row, 0) += lambda[k] * p.Uv[w][0];
+        rhs(row, 1) += lambda[k] * p.Uv[w][1];
+      }
+    }
+    ++row;
+  }
+  // Jacobi-preconditioned BiCGSTAB needs about a hundred iterations on 2k unknowns and
+  // takes about half the time of SparseLU there; SparseLU takes over where it stalls.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> matrix(n, n);
+  matrix.setFromTriplets(entries.begin(), entries.end());
+  Eigen::MatrixXd x;
+  bool direct = solver == vtkMIMeshParameterize::SOLVER_DIRECT;
+  if (!direct)
+  {
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>> iterative;
+    iterative.setTolerance(SolverTolerance);
+    iterative.compute(matrix);
+    x = warm ? Eigen::MatrixXd(iterative.solveWithGuess(rhs, guess))
+             : Eigen::MatrixXd(iterative.solve(rhs));
+    direct = iterative.info() != Eigen::Success;
+  }
+  if (direct)
+  {
+    p.DirectSolve = true;
+    const Eigen::SparseMatrix<double> columns = matrix;
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(columns);
+    if (lu.info() != Eigen::Success)
+    {
+      p.Error = "patch " + Id(p.Face) + ": the linear system of eq. (1) is singular";
+      return false;
+    }
+    x = lu.solve(rhs);
+  }
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const vtkIdType r = p.Unknown[v];
+    if (r >= 0)
+    {
+      p.Uv[v] = { x(r, 0), x(r, 1) };
+    }
+  }
+  return true;
+}
+
+// Sander et al. 2001: the squared L2 stretch of the map from the parameter triangle (a, b, c)
+// onto the surface triangle (pa, pb, pc), the mean of its squared singular values (up to the
+// patch's scale, which cancels below). Infinite for a flat or flipped parameter triangle.
+double SquaredStretch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec3& pa, const Vec3& pb,
+  const Vec3& pc)
+{
+  const double area2 = SignedArea2(a, b, c);
+  if (!(area2 > 0.0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  Vec3 ds, dt;
+  for (int j = 0; j < 3; ++j)
+  {
+    ds[j] = (pa[j] * (b[1] - c[1]) + pb[j] * (c[1] - a[1]) + pc[j] * (a[1] - b[1])) / area2;
+    dt[j] = (pa[j] * (c[0] - b[0]) + pb[j] * (a[0] - c[0]) + pc[j] * (b[0] - a[0])) / area2;
+  }
+  return 0.5 * (Dot(ds, ds) + Dot(dt, dt));
+}
+
+// Yoshizawa, Belyaev and Seidel 2004 ("A fast and simple stretch-minimizing mesh
+// parameterization"): divide each lambda_ij by the stretch at neighbour j and solve eq. (1)
+// again, so that regions the map shrinks (where the subdivision would sample the surface
+// sparsely) grow, while the weights stay convex (the map stays a bijection). Repeats at most
+// `iterations` times while the patch's stretch, sqrt(sum A sigma^2 / sum A) over its surface
+// triangles, decreases; the last map that lowered it is kept.
+void ReduceStretch(PatchData& p, const CutMesh& mesh, std::vector<double>& lambda, int solver,
+  int iterations)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  std::vector<double> area(p.Local.size());
+  for (size_t t = 0; t < p.Local.size(); ++t)
+  {
+    const auto& tri = p.Local[t];
+    const Vec3& a = mesh.Points[p.Points[tri[0]]];
+    area[t] = 0.5 * CrossNorm(Sub(mesh.Points[p.Points[tri[1]]], a),
+                      Sub(mesh.Points[p.Points[tri[2]]], a));
+  }
+  std::vector<double> stretch(nv), weight(nv);
+  // The patch's stretch, and each point's (area-weighted over its triangles).
+  auto measure = [&]()
+  {
+    std::fill(stretch.begin(), stretch.end(), 0.0);
+    std::fill(weight.begin(), weight.end(), 0.0);
+    double sum = 0.0, total = 0.0;
+    for (size_t t = 0; t < p.Local.size(); ++t)
+    {
+      const auto& tri = p.Local[t];
+      const double s2 = SquaredStretch(p.Uv[tri[0]], p.Uv[tri[1]], p.Uv[tri[2]],
+        mesh.Points[p.Points[tri[0]]], mesh.Points[p.Points[tri[1]]],
+        mesh.Points[p.Points[tri[2]]]);
+      if (!std::isfinite(s2) || !(area[t] > 0.0))
+      {
+        continue;
+      }
+      sum += area[t] * s2;
+      total += area[t];
+      for (vtkIdType v : tri)
+      {
+        stretch[v] += area[t] * s2;
+        weight[v] += area[t];
+      }
+    }
+    for (vtkIdType v = 0; v < nv; ++v)
+    {
+      stretch[v] = weight[v] > 0.0 ? std::sqrt(stretch[v] / weight[v]) : 0.0;
+    }
+    return total > 0.0 ? std::sqrt(sum / total) : 0.0;
+  };
+  double current = measure();
+  std::vector<Vec2> previous;
+  for (int it = 0; it < iterations && current > 0.0; ++it)
+  {
+    for (vtkIdType row = 0; row < p.Interior; ++row)
+    {
+      double sum = 0.0;
+      for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+      {
+        const double s = stretch[p.Ring[k]];
+        lambda[k] /= s > 0.0 ? s : current;
+        sum += lambda[k];
+      }
+      for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+      {
+        lambda[k] /= sum;
+      }
+    }
+    previous = p.Uv;
+    if (!SolveSystem(p, lambda, solver, true))
+    {
+      return;
+    }
+    const double next = measure();
+    if (!(next < current))
+    {
+      p.Uv.swap(previous);
+      return;
+    }
+    current = next;
+    p.StretchIterations = it + 1;
+  }
+}
+
 // Step 4 and 5 for one patch: boundary on the reference triangle, eq. (1), measures.
 void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& base,
-  const std::vector<double>& curveT, int weights, int solver)
+  const std::vector<double>& curveT, int weights, int solver, int stretchIterations)
 {
   const auto clockStart = std::chrono::steady_clock::now();
   const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
@@ -601,77 +778,50 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
   p.Interior = n;
   if (n > 0)
   {
-    std::vector<Eigen::Triplet<double>> entries;
-    entries.reserve(p.Ring.size() + n);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
-    std::vector<Vec3> e;
-    std::vector<double> lambda;
-    vtkIdType row = 0;
+    // lambda_ij of every interior point, in the order of its ring.
+    std::vector<double> lambda(p.Ring.size());
+    {
+      std::vector<Vec3> e;
+      std::vector<double> ring;
+      vtkIdType row = 0;
+      for (vtkIdType v = 0; v < nv; ++v)
+      {
+        if (p.Unknown[v] < 0)
+        {
+          continue;
+        }
+        const Vec3& centre = mesh.Points[p.Points[v]];
+        e.clear();
+        for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+        {
+          e.push_back(Sub(mesh.Points[p.Points[p.Ring[k]]], centre));
+        }
+        p.Fallbacks += RingWeights(e, weights, ring) ? 0 : 1;
+        std::copy(ring.begin(), ring.end(), lambda.begin() + p.RingStart[row]);
+        ++row;
+      }
+    }
+    if (!SolveSystem(p, lambda, solver, false))
+    {
+      return;
+    }
+    if (stretchIterations > 0)
+    {
+      ReduceStretch(p, mesh, lambda, solver, stretchIterations);
+      if (!p.Error.empty())
+      {
+        return;
+      }
+    }
     for (vtkIdType v = 0; v < nv; ++v)
     {
       if (p.Unknown[v] < 0)
       {
         continue;
       }
-      const Vec3& centre = mesh.Points[p.Points[v]];
-      e.clear();
-      for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
-      {
-        e.push_back(Sub(mesh.Points[p.Points[p.Ring[k]]], centre));
-      }
-      p.Fallbacks += RingWeights(e, weights, lambda) ? 0 : 1;
-      entries.emplace_back(row, row, 1.0);
-      for (size_t k = 0; k < lambda.size(); ++k)
-      {
-        const vtkIdType w = p.Ring[p.RingStart[row] + k];
-        if (p.Unknown[w] >= 0)
-        {
-          entries.emplace_back(row, p.Unknown[w], -lambda[k]);
-        }
-        else
-        {
-          rhs(row, 0) += lambda[k] * p.Uv[w][0];
-          rhs(row, 1) += lambda[k] * p.Uv[w][1];
-        }
-      }
-      ++row;
-    }
-    // Jacobi-preconditioned BiCGSTAB needs about a hundred iterations on 2k unknowns and
-    // takes about half the time of SparseLU there; SparseLU takes over where it stalls.
-    Eigen::SparseMatrix<double, Eigen::RowMajor> matrix(n, n);
-    matrix.setFromTriplets(entries.begin(), entries.end());
-    Eigen::MatrixXd x;
-    p.DirectSolve = solver == vtkMIMeshParameterize::SOLVER_DIRECT;
-    if (!p.DirectSolve)
-    {
-      Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>> iterative;
-      iterative.setTolerance(SolverTolerance);
-      iterative.compute(matrix);
-      x = iterative.solve(rhs);
-      p.DirectSolve = iterative.info() != Eigen::Success;
-    }
-    if (p.DirectSolve)
-    {
-      const Eigen::SparseMatrix<double> columns = matrix;
-      Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu(columns);
-      if (lu.info() != Eigen::Success)
-      {
-        p.Error = "patch " + Id(p.Face) + ": the linear system of eq. (1) is singular";
-        return;
-      }
-      x = lu.solve(rhs);
-    }
-    for (vtkIdType v = 0; v < nv; ++v)
-    {
-      const vtkIdType r = p.Unknown[v];
-      if (r < 0)
-      {
-        continue;
-      }
-      p.Uv[v] = { x(r, 0), x(r, 1) };
       // The affine map from the reference triangle to barycentric (u, v).
-      const double bv = x(r, 1) / HalfSqrt3;
-      p.Coordinates[v] = { x(r, 0) - 0.5 * bv, bv };
+      const double bv = p.Uv[v][1] / HalfSqrt3;
+      p.Coordinates[v] = { p.Uv[v][0] - 0.5 * bv, bv };
     }
   }
 
@@ -714,12 +864,13 @@ struct SolvePatches
   const std::vector<double>& CurveT;
   int Weights;
   int Solver;
+  int StretchIterations;
   void operator()(vtkIdType begin, vtkIdType end) const
   {
     for (vtkIdType f = begin; f < end; ++f)
     {
-      SolvePatch(
-        this->Patches[f], this->Mesh, this->Base, this->CurveT, this->Weights, this->Solver);
+      SolvePatch(this->Patches[f], this->Mesh, this->Base, this->CurveT, this->Weights,
+        this->Solver, this->StretchIterations);
     }
   }
 };
@@ -750,6 +901,7 @@ vtkMIMeshParameterize::vtkMIMeshParameterize()
   : Weights(FLOATER_SHAPE_PRESERVING)
   , Solver(SOLVER_ITERATIVE)
   , FailOnFlips(0)
+  , StretchIterations(3)
   , Last(new Results)
 {
   this->SetNumberOfInputPorts(2);
@@ -834,6 +986,16 @@ vtkIdType vtkMIMeshParameterize::GetNumberOfDirectSolves() const
 {
   return std::count_if(this->Last->Patches.begin(), this->Last->Patches.end(),
     [](const PatchData& p) { return p.DirectSolve; });
+}
+
+vtkIdType vtkMIMeshParameterize::GetNumberOfStretchIterations() const
+{
+  vtkIdType n = 0;
+  for (const auto& p : this->Last->Patches)
+  {
+    n += p.StretchIterations;
+  }
+  return n;
 }
 
 double vtkMIMeshParameterize::GetSolveTime() const
@@ -1031,7 +1193,8 @@ int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
   {
     const vtkIdType last = std::min(numFaces, first + batch);
     vtkSMPTools::For(
-      first, last, 1, SolvePatches{ patches, mesh, *base, curveT, this->Weights, this->Solver });
+      first, last, 1, SolvePatches{
+      patches, mesh, *base, curveT, this->Weights, this->Solver, this->StretchIterations });
     this->UpdateProgress(0.15 + 0.8 * static_cast<double>(last) / static_cast<double>(numFaces));
     if (this->GetAbortExecute())
     {
@@ -1105,6 +1268,7 @@ void vtkMIMeshParameterize::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Weights: " << names[this->Weights] << "\n";
   os << indent << "Solver: " << (this->Solver == SOLVER_DIRECT ? "Direct" : "Iterative") << "\n";
   os << indent << "FailOnFlips: " << this->FailOnFlips << "\n";
+  os << indent << "StretchIterations: " << this->StretchIterations << "\n";
   os << indent << "Patches: " << this->GetNumberOfPatches() << "\n";
   os << indent << "FlippedTriangles: " << this->GetNumberOfFlippedTriangles() << "\n";
   os << indent << "WeightFallbacks: " << this->GetNumberOfWeightFallbacks() << "\n";

@@ -27,6 +27,8 @@
  *    2003) or uniform (Tutte) weights; solves the sparse, non-symmetric system with
  *    Eigen's BiCGSTAB (Jacobi preconditioner, relative residual 1e-13), or with SparseLU
  *    where the iteration does not converge or SOLVER_DIRECT asks for it;
+ *    then, beyond the paper, up to StretchIterations rounds that reweight and solve again
+ *    to spread the samples of the fitting more evenly (SetStretchIterations);
  * 5. measures each patch: parameter triangles with signed area <= 0 (flipped; a flat one,
  *    doubled area at most 1e-10 times its longest edge squared, counts too: it has no
  *    inverse), and the relative difference between the sum of their unsigned areas and
@@ -64,7 +66,8 @@
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshParameterize : public vtkPolyDataAlgorithm
 {
 public:
-  /// Weights FLOATER_SHAPE_PRESERVING, Solver SOLVER_ITERATIVE, FailOnFlips off.
+  /// Weights FLOATER_SHAPE_PRESERVING, Solver SOLVER_ITERATIVE, FailOnFlips off,
+  /// StretchIterations 3.
   static vtkMIMeshParameterize* New();
   vtkTypeMacro(vtkMIMeshParameterize, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -101,6 +104,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Beyond the paper: after eq. (1), up to this many rounds of Yoshizawa, Belyaev and Seidel's
+   * stretch reduction (2004): each lambda_ij is divided by the L2 stretch (Sander et al. 2001)
+   * at neighbour j and eq. (1) is solved again, with the same boundary, while the patch's
+   * stretch decreases. Regions that the map shrinks, such as a tail or a leg inside a patch
+   * that also holds body, grow in the base triangle, so that the subdivision fitting samples
+   * them more densely (on Data/quadrupeds.json at M4, `mimesh error`'s RMS for cow, bull and
+   * triceratops: 0.154, 0.223, 0.083% of the diagonal with 0 rounds; 0.090, 0.138, 0.059%
+   * with 3; 0.089, 0.136, 0.059% with 5). The weights stay convex, so the map stays a
+   * bijection. Each round costs about one more solve. Default 3; 0 gives eq. (1) alone.
+   */
+  vtkSetClampMacro(StretchIterations, int, 0, 100);
+  vtkGetMacro(StretchIterations, int);
+  ///@}
+
+  ///@{
   /// Fail the execution (one error naming the patches) when a parameter triangle is flipped.
   /// Default off: a warning, and the output is kept so that it can be inspected.
   vtkSetMacro(FailOnFlips, vtkTypeBool);
@@ -132,6 +151,8 @@ public:
   vtkIdType GetNumberOfWeightFallbacks() const;
   /// Patches whose system SparseLU solved (SOLVER_DIRECT, or BiCGSTAB did not converge).
   vtkIdType GetNumberOfDirectSolves() const;
+  /// Rounds of stretch reduction kept, summed over the patches.
+  vtkIdType GetNumberOfStretchIterations() const;
   /// Wall-clock seconds of step 4 (weights and solves, all patches).
   double GetSolveTime() const;
   /// Seconds one patch's weights and solve took (on its thread).
@@ -156,6 +177,7 @@ protected:
   int Weights;
   int Solver;
   vtkTypeBool FailOnFlips;
+  int StretchIterations;
   std::string LastError;
 
   struct Results;

@@ -799,9 +799,10 @@ TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
   vtkNew<vtkMIMeshSurfaceDistance> distance;
   distance->SetSamplesFactor(0.01); // the count needs no samples
   distance->SetApproximationConnection(extract->GetOutputPort());
-  // Measured (double positions; the float .mimesh file gives a few more or less):
-  // M^3 cow 67, bull 117, triceratops 40; M^4 134, 216, 65.
-  const vtkIdType bound[2][3] = { { 67, 117, 40 }, { 134, 216, 65 } };
+  // Measured (double positions; the float .mimesh file gives a few more or less), with the
+  // parameterization's default 3 rounds of stretch reduction: M^3 cow 63, bull 105,
+  // triceratops 35; M^4 137, 223, 65. (Eq. (1) alone: M^3 67, 117, 40; M^4 134, 216, 65.)
+  const vtkIdType bound[2][3] = { { 63, 105, 35 }, { 137, 223, 65 } };
   for (int k = 0; k < 3; ++k)
   {
     extract->SetTarget(k);
@@ -817,6 +818,50 @@ TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
       EXPECT_LE(folded, bound[L - 3][k]) << Inputs[k] << ": M^" << L;
       EXPECT_GT(folded, 0) << Inputs[k] << ": M^" << L << " (the count ran)";
     }
+  }
+}
+
+TEST(Hierarchy, QuadrupedsErrorAtM4WithAndWithoutStretchReduction)
+{
+  // The main job's Table 1 at M^4 (`mimesh error`'s Metro-style RMS, % of S^k's diagonal):
+  // with the parameterization's default stretch reduction, and again with eq. (1) alone
+  // (StretchIterations 0: only the parameterizations and the fit re-execute). Measured:
+  // 0.090, 0.138, 0.059 with it; 0.154, 0.223, 0.083 without. The 0.10% is met on
+  // the cow and the triceratops; the bull's tail tuft, which three patches meet at one
+  // corner, keeps it above (Testing/Benchmarks/error_by_landmark.py: 47% of its error).
+  constexpr int n = 4;
+  Fitted f = Fit(std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json", n);
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  extract->SetLevel(n);
+  vtkNew<vtkMIMeshSurfaceDistance> distance;
+  distance->SetApproximationConnection(extract->GetOutputPort());
+  auto rms = [&](int k)
+  {
+    extract->SetTarget(k);
+    distance->SetReferenceData(f.Pipeline->GetInputReader(k)->GetOutput());
+    distance->Update();
+    EXPECT_EQ(distance->GetLastError(), "");
+    return distance->GetRMSPercent();
+  };
+  const double bound[3] = { 0.10, 0.14, 0.10 };
+  std::vector<double> reduced(3);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_GT(f.Pipeline->GetParameterization(k)->GetNumberOfStretchIterations(), 0);
+    reduced[k] = rms(k);
+    EXPECT_LE(reduced[k], bound[k]) << Inputs[k];
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    f.Pipeline->GetParameterization(k)->SetStretchIterations(0);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const double alone = rms(k);
+    std::cout << Inputs[k] << ": RMS at M^4 " << reduced[k] << "% with stretch reduction, "
+              << alone << "% with eq. (1) alone\n";
+    EXPECT_LT(reduced[k], 0.75 * alone) << Inputs[k];
   }
 }
 

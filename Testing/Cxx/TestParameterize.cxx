@@ -311,10 +311,14 @@ struct Parameterized
 
 Parameterized Parameterize(vtkPolyData* cut, vtkPolyData* base,
   int weights = vtkMIMeshParameterize::FLOATER_SHAPE_PRESERVING, bool failOnFlips = false,
-  int solver = vtkMIMeshParameterize::SOLVER_ITERATIVE)
+  int solver = vtkMIMeshParameterize::SOLVER_ITERATIVE, int stretchIterations = -1)
 {
   Parameterized r;
   r.Filter = vtkSmartPointer<vtkMIMeshParameterize>::New();
+  if (stretchIterations >= 0)
+  {
+    r.Filter->SetStretchIterations(stretchIterations);
+  }
   r.Filter->SetInputData(0, cut);
   r.Filter->SetBaseData(base);
   r.Filter->SetWeights(weights);
@@ -356,6 +360,58 @@ double DistanceFromGrid(const Parameterized& r, const Octahedron& o, vtkIdType f
     }
   }
   return worst;
+}
+
+// Sander et al.'s L2 stretch of patch f's map from the base triangle (laid out equilateral,
+// as the filter's reference) onto the surface, over the grid's triangles, scaled by the
+// areas so that 1 is the least possible.
+double PatchStretch(const Parameterized& r, const Octahedron& o, vtkIdType f)
+{
+  auto layout = [&](int i, int j)
+  {
+    const auto w = NodeWeights(r, o, f, i, j);
+    return std::array<double, 2>{ w[1] + 0.5 * w[2], 0.8660254037844386 * w[2] };
+  };
+  auto point = [&](int i, int j)
+  {
+    std::array<double, 3> p;
+    o.Cut->GetPoint(o.At(f, i, j), p.data());
+    return p;
+  };
+  double sum = 0.0, surface = 0.0, parameter = 0.0;
+  auto add = [&](int i0, int j0, int i1, int j1, int i2, int j2)
+  {
+    const auto a = layout(i0, j0), b = layout(i1, j1), c = layout(i2, j2);
+    const auto pa = point(i0, j0), pb = point(i1, j1), pc = point(i2, j2);
+    const double area2 = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    double ds2 = 0.0, dt2 = 0.0, cross[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const double ds = (pa[k] * (b[1] - c[1]) + pb[k] * (c[1] - a[1]) + pc[k] * (a[1] - b[1]));
+      const double dt = (pa[k] * (c[0] - b[0]) + pb[k] * (a[0] - c[0]) + pc[k] * (b[0] - a[0]));
+      ds2 += ds * ds / (area2 * area2);
+      dt2 += dt * dt / (area2 * area2);
+    }
+    cross[0] = (pb[1] - pa[1]) * (pc[2] - pa[2]) - (pb[2] - pa[2]) * (pc[1] - pa[1]);
+    cross[1] = (pb[2] - pa[2]) * (pc[0] - pa[0]) - (pb[0] - pa[0]) * (pc[2] - pa[2]);
+    cross[2] = (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]);
+    const double a3 = 0.5 * std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    sum += a3 * 0.5 * (ds2 + dt2);
+    surface += a3;
+    parameter += 0.5 * area2;
+  };
+  for (int i = 0; i < o.N; ++i)
+  {
+    for (int j = 0; i + j < o.N; ++j)
+    {
+      add(i, j, i + 1, j, i, j + 1);
+      if (i + j + 1 < o.N)
+      {
+        add(i + 1, j, i + 1, j + 1, i, j + 1);
+      }
+    }
+  }
+  return std::sqrt(sum / surface * parameter / surface);
 }
 
 // t of a curve point from its coordinates on face f: the weight of the edge's larger vertex.
@@ -414,6 +470,9 @@ TEST(Parameterize, DefaultsAndOptions)
   EXPECT_EQ(filter->GetSolver(), vtkMIMeshParameterize::SOLVER_ITERATIVE);
   filter->SetSolverToDirect();
   EXPECT_EQ(filter->GetSolver(), vtkMIMeshParameterize::SOLVER_DIRECT);
+  EXPECT_EQ(filter->GetStretchIterations(), 3);
+  filter->SetStretchIterations(-1);
+  EXPECT_EQ(filter->GetStretchIterations(), 0) << "clamped";
   EXPECT_EQ(filter->GetNumberOfPatches(), 0) << "nothing before an execution";
   double uv[2];
   EXPECT_FALSE(filter->GetPatchCoordinates(0, 0, uv));
@@ -635,36 +694,49 @@ TEST(Parameterize, SpherePatchKeepsItsSymmetryAndStaysNearTheGrid)
 {
   // Face 0 = (+x, +y, +z): cycling the coordinates turns it by 120 degrees about its centre
   // (grid node (i, j) -> (n - i - j, i)) and swapping y and z mirrors it ((i, j) -> (j, i)).
-  // The parameterization must turn and mirror with it.
+  // The parameterization must turn and mirror with it, with and without the stretch
+  // reduction; eq. (1) alone (0 rounds) stays near the grid, and the rounds lower the stretch.
   const int n = 16;
   const Octahedron o = MakeOctahedron(n, Shape::Sphere);
   for (int w : AllWeights)
   {
-    const Parameterized r = Parameterize(o.Cut, o.Base, w);
-    ASSERT_TRUE(r.Succeeded);
-    double asymmetry = 0.0;
-    for (int i = 0; i <= n; ++i)
+    const Parameterized alone =
+      Parameterize(o.Cut, o.Base, w, false, vtkMIMeshParameterize::SOLVER_ITERATIVE, 0);
+    const Parameterized reduced = Parameterize(o.Cut, o.Base, w);
+    ASSERT_TRUE(alone.Succeeded);
+    ASSERT_TRUE(reduced.Succeeded);
+    EXPECT_EQ(alone.Filter->GetNumberOfStretchIterations(), 0);
+    EXPECT_GT(reduced.Filter->GetNumberOfStretchIterations(), 0) << WeightName(w);
+    EXPECT_TRUE(reduced.Filter->GetIsBijective()) << WeightName(w);
+    for (const Parameterized* r : { &alone, &reduced })
     {
-      for (int j = 0; i + j <= n; ++j)
+      double asymmetry = 0.0;
+      for (int i = 0; i <= n; ++i)
       {
-        const auto p = NodeWeights(r, o, 0, i, j);
-        const auto turned = NodeWeights(r, o, 0, n - i - j, i);
-        const auto mirrored = NodeWeights(r, o, 0, j, i);
-        for (int k = 0; k < 3; ++k)
+        for (int j = 0; i + j <= n; ++j)
         {
-          asymmetry = std::max({ asymmetry, std::abs(turned[(k + 1) % 3] - p[k]),
-            std::abs(mirrored[(3 - k) % 3] - p[k]) });
+          const auto p = NodeWeights(*r, o, 0, i, j);
+          const auto turned = NodeWeights(*r, o, 0, n - i - j, i);
+          const auto mirrored = NodeWeights(*r, o, 0, j, i);
+          for (int k = 0; k < 3; ++k)
+          {
+            asymmetry = std::max({ asymmetry, std::abs(turned[(k + 1) % 3] - p[k]),
+              std::abs(mirrored[(3 - k) % 3] - p[k]) });
+          }
         }
       }
+      EXPECT_LT(asymmetry, 1e-9) << WeightName(w);
     }
-    const double offGrid = DistanceFromGrid(r, o, 0);
-    EXPECT_LT(asymmetry, 1e-9) << WeightName(w);
+    const double offGrid = DistanceFromGrid(alone, o, 0);
     // The boundary alone is off the grid by up to 0.045: projected to the sphere, the
     // edge's even steps are uneven in arc length (atan(1/3) / (pi/2) = 0.205 at 1/4).
     // Measured overall: 0.055 shape-preserving, 0.057 mean value, 0.045 uniform.
     EXPECT_LT(offGrid, 0.06) << WeightName(w);
+    const double before = PatchStretch(alone, o, 0), after = PatchStretch(reduced, o, 0);
+    EXPECT_LT(after, before) << WeightName(w);
     std::cout << "sphere n=" << n << ", " << WeightName(w) << ": largest distance from the grid "
-              << offGrid << " (barycentric), asymmetry " << asymmetry << "\n";
+              << offGrid << " (barycentric); L2 stretch " << before << " -> " << after << " after "
+              << reduced.Filter->GetNumberOfStretchIterations() << " rounds over 8 patches\n";
   }
 }
 
