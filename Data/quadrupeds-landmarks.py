@@ -23,6 +23,7 @@ import numpy as np
 MESHES = ['cow', 'bull', 'triceratops']
 LEGS = (('FL', 'front_left'), ('FR', 'front_right'), ('HL', 'hind_left'), ('HR', 'hind_right'))
 RING = 1.6  # leg ring distance from the hoof, in units of the lower-leg length
+TAIL_RING = 0.5  # tail ring distance from the tail tip, in units of the tail length
 TRIC_NECK = 0.46  # the triceratops' neck section, just behind its frill (body x)
 # Anchors: extremities found reliably by queries on every mesh.
 ANCHORS = ['nose', 'chin', 'poll', 'horn_left', 'horn_right', 'tail_tip',
@@ -60,6 +61,13 @@ HOW = {
     'belly': 'lowest midline vertex midway between front and hind legs',
     'tail_base': 'where a surface ball grown from the tail tip first has a boundary 3 times the '
                  'median so far (it reaches the body): its highest vertex',
+    'tail_ring': 'on the loop at surface distance %.2f tail lengths from the tail tip (tail length: '
+                 'the surface distance from tip to tail base): extreme along the animal\'s left (z = -1 made perpendicular '
+                 'to the tail axis, tip to loop centre), or 120 degrees from it about the axis, '
+                 'towards the back of the tail (left x axis) or its belly side' % TAIL_RING,
+    'udder': 'lowest midline vertex (|z| < 0.15) from 0.2 behind to 0.25 in front of the hind legs, '
+             'off the lower legs and the tail (cow: the udder; bull: the scrotum; triceratops: the '
+             'belly between its hind legs)',
     'tail_tip': 'farthest vertex from the nose along the surface, behind x = -0.5, off the lower legs',
     'shoulder_left': 'cow: widest point above the front legs (y -0.3..0.5); bull, triceratops: matched',
     'flank_left': 'widest point midway between front and hind legs (y -0.3..0.5)',
@@ -256,6 +264,26 @@ class Mesh:
                 L['tail_base'] = int(loop[np.argmax(N[loop, 1])])
                 break
             sizes.append(len(loop))
+        # A ring of three around the tail, so that the tuft has patches of its own. Left stays
+        # the animal's left however the tail bends in its plane of symmetry; the other two
+        # follow in the same turning sense on every mesh.
+        comp, _ = components(dt < TAIL_RING * dt[L['tail_base']], adj)
+        loop = boundary(comp == comp[L['tail_tip']], adj)
+        axis = X[loop].mean(0) - X[L['tail_tip']]
+        axis /= np.linalg.norm(axis)
+        left = np.array([0.0, 0.0, -1.0])
+        left -= (left @ axis) * axis
+        left /= np.linalg.norm(left)
+        back = np.cross(axis, left)
+        ring = np.zeros(len(X), bool)
+        ring[loop] = True
+        L['tail_ring_left'] = arg(X, ring, left)
+        L['tail_ring_back'] = arg(X, ring, -0.5 * left + 0.75 ** 0.5 * back)
+        L['tail_ring_under'] = arg(X, ring, -0.5 * left - 0.75 ** 0.5 * back)
+        comp, _ = components(dt < dt[L['tail_base']], adj)
+        tail = comp == comp[L['tail_tip']]
+        L['udder'] = arg(N, (x > xH - 0.2) & (x < xH + 0.25) & (abs(z) < 0.15) & ~lower & ~tail,
+                         (0, -1, 0))
         self.D = np.stack([dijkstra(self.V, adj, L[a]) for a in ANCHORS], 1)
 
     def neck_loop(self, radius):
@@ -317,6 +345,8 @@ def main(directory):
         key = name.replace('_right', '_left')
         if name.endswith('_hoof'):
             key = 'hoof'
+        elif name.startswith('tail_ring'):
+            key = 'tail_ring'
         elif any(name.endswith(s) for s in ('_front', '_back', '_outer', '_inner')) and not name.startswith('horn'):
             key = 'ring'
         text = HOW[key]

@@ -785,7 +785,7 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
 
 TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
 {
-  // The main job's MIMesh (Data/quadrupeds.json, 92 base faces) and its fold-overs as
+  // The main job's MIMesh (Data/quadrupeds.json, 100 base faces) and its fold-overs as
   // `mimesh error` counts them. Not zero: every vertex is at the surface point of its
   // parameter (eq. (2); QuadrupedsEveryVertexOnItsInput...), and the folded faces are
   // slivers where the parameterization bends sharply within one face, mostly where the
@@ -799,10 +799,12 @@ TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
   vtkNew<vtkMIMeshSurfaceDistance> distance;
   distance->SetSamplesFactor(0.01); // the count needs no samples
   distance->SetApproximationConnection(extract->GetOutputPort());
-  // Measured (double positions; the float .mimesh file gives a few more or less), with the
-  // parameterization's default 3 rounds of stretch reduction: M^3 cow 63, bull 105,
-  // triceratops 35; M^4 137, 223, 65. (Eq. (1) alone: M^3 67, 117, 40; M^4 134, 216, 65.)
-  const vtkIdType bound[2][3] = { { 63, 105, 35 }, { 137, 223, 65 } };
+  // Measured (double positions; the float .mimesh file gives a few more or less), on the
+  // 52 landmarks (100 base faces) with the parameterization's default 3 rounds of stretch
+  // reduction: M^3 cow 76, bull 109, triceratops 37 of 6,400 faces; M^4 166, 239, 65 of
+  // 25,600. (The 48 landmarks, 92 faces, with eq. (1) alone: M^3 67, 117, 40 of 5,888;
+  // M^4 134, 216, 65 of 23,552.)
+  const vtkIdType bound[2][3] = { { 76, 109, 37 }, { 166, 239, 65 } };
   for (int k = 0; k < 3; ++k)
   {
     extract->SetTarget(k);
@@ -826,9 +828,8 @@ TEST(Hierarchy, QuadrupedsErrorAtM4WithAndWithoutStretchReduction)
   // The main job's Table 1 at M^4 (`mimesh error`'s Metro-style RMS, % of S^k's diagonal):
   // with the parameterization's default stretch reduction, and again with eq. (1) alone
   // (StretchIterations 0: only the parameterizations and the fit re-execute). Measured:
-  // 0.090, 0.138, 0.059 with it; 0.154, 0.223, 0.083 without. The issue's 0.10% is met on
-  // the cow and the triceratops; the bull's tail tuft, which three patches meet at one
-  // corner, keeps it above (Testing/Benchmarks/error_by_landmark.py: 47% of its error).
+  // 0.059, 0.082, 0.047 with it; 0.109, 0.155, 0.081 without. The issue asks for 0.10% at
+  // most on each input.
   constexpr int n = 4;
   Fitted f = Fit(std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json", n);
   vtkNew<vtkMIMeshExtractLevel> extract;
@@ -844,7 +845,7 @@ TEST(Hierarchy, QuadrupedsErrorAtM4WithAndWithoutStretchReduction)
     EXPECT_EQ(distance->GetLastError(), "");
     return distance->GetRMSPercent();
   };
-  const double bound[3] = { 0.10, 0.14, 0.10 };
+  const double bound[3] = { 0.10, 0.10, 0.10 };
   std::vector<double> reduced(3);
   for (int k = 0; k < 3; ++k)
   {

@@ -198,7 +198,7 @@ TEST(Landmarks, ProposalKeepsExactlyTheLandmarks)
   reader->SetFileName(DataFile("quadrupeds-landmarks.json").c_str());
   ASSERT_TRUE(reader->Read()) << reader->GetLastError();
   const vtkIdType n = reader->GetIds()->GetNumberOfTuples();
-  ASSERT_EQ(n, 48);
+  ASSERT_EQ(n, 52);
   std::vector<std::vector<vtkIdType>> ids;
   std::vector<std::string> names;
   for (vtkIdType l = 0; l < n; ++l)
@@ -298,10 +298,10 @@ TEST(Landmarks, QuadrupedBaseMeshIsReproducibleFromItsLandmarks)
   untangle->Update();
   ASSERT_EQ(propose->GetLastError(), "");
   ASSERT_EQ(untangle->GetLastError(), "");
-  // 12 curves detoured on the simplified cow's connectivity (on the bull and the
-  // triceratops); 10 flips leave none.
-  EXPECT_EQ(untangle->GetNumberOfDetoursBefore(), 12);
-  EXPECT_EQ(untangle->GetFlips().size(), 10u);
+  // 23 curves detoured on the simplified cow's connectivity (on the bull and the
+  // triceratops); 15 flips leave none.
+  EXPECT_EQ(untangle->GetNumberOfDetoursBefore(), 23);
+  EXPECT_EQ(untangle->GetFlips().size(), 15u);
   EXPECT_TRUE(untangle->GetDetours().empty());
   vtkNew<vtkMIMeshBaseMeshReader> committed;
   committed->SetFileName(DataFile("quadrupeds.json").c_str());
@@ -344,18 +344,18 @@ TEST(Landmarks, QuadrupedBaseMeshPartitionsEveryInput)
   for (int k = 0; k < 3; ++k)
   {
     vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
-    EXPECT_EQ(p->GetNumberOfPatches(), 92) << "input " << k;
-    EXPECT_EQ(p->GetNumberOfCurves(), 138) << "input " << k;
+    EXPECT_EQ(p->GetNumberOfPatches(), 100) << "input " << k;
+    EXPECT_EQ(p->GetNumberOfCurves(), 150) << "input " << k;
     EXPECT_EQ(p->GetNumberOfProblems(), 0) << p->GetValidationReport();
     // Curves whose search along the mesh edges was closed off (traced across faces instead).
-    const int repairs[] = { 19, 18, 18 };
+    const int repairs[] = { 20, 20, 18 };
     EXPECT_EQ(p->GetNumberOfRepairs(), repairs[k]) << p->GetRepairReport();
     EXPECT_EQ(pipeline->GetParameterization(k)->GetNumberOfFlippedTriangles(), 0) << "input " << k;
     EXPECT_TRUE(pipeline->GetParameterization(k)->GetIsBijective()) << "input " << k;
     vtkNew<vtkMIMeshExactGeodesic> exact;
     exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
     std::vector<double> r = exact->CurveRatios(pipeline->GetBaseReader()->GetOutput(), k, p);
-    ASSERT_EQ(r.size(), 138u);
+    ASSERT_EQ(r.size(), 150u);
     std::sort(r.begin(), r.end());
     std::cout << "input " << k << ": curve length / exact geodesic min " << r.front() << ", median "
               << r[r.size() / 2] << ", 90th percentile " << r[r.size() * 9 / 10] << ", max "

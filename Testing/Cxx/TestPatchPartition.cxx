@@ -513,10 +513,10 @@ TEST(PatchPartition, RefusesTwoBaseVerticesOnOneInputVertex)
 
 TEST(PatchPartition, OnTheAuthoredBaseMeshEveryCurveIsWithinOnePercent)
 {
-  // Data/quadrupeds.json (48 landmarks, 138 base edges), as vtkMIMeshUntangleBaseMesh left it:
+  // Data/quadrupeds.json (52 landmarks, 150 base edges), as vtkMIMeshUntangleBaseMesh left it:
   // every curve is within 1% of the exact geodesic between its corners, both as constructed
-  // (blocking, sectors, order) and traced alone. (On the simplified cow's connectivity 12
-  // curves had to detour, up to 1.32 times the geodesic, because their geodesics cross on the
+  // (blocking, sectors, order) and traced alone. (On the simplified cow's connectivity 23
+  // curves had to detour, because their geodesics cross on the
   // bull or the triceratops; Data/README.md.)
   const std::string base = std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json";
   const char* meshes[] = { "cow", "bull", "triceratops" };
@@ -524,9 +524,9 @@ TEST(PatchPartition, OnTheAuthoredBaseMeshEveryCurveIsWithinOnePercent)
   {
     Partitioned constructed = Partition(base, meshes[k], k);
     ASSERT_EQ(constructed.Status, 1) << constructed.Filter->GetLastError();
-    EXPECT_EQ(constructed.Filter->GetNumberOfPatches(), 92);
+    EXPECT_EQ(constructed.Filter->GetNumberOfPatches(), 100);
     Partitioned alone = Partition(base, meshes[k], k, /*construct=*/false);
-    const auto withConstruction = GeodesicRatios(constructed, k, 138);
+    const auto withConstruction = GeodesicRatios(constructed, k, 150);
     std::vector<double> traceAlone; // the same exact geodesics: d = length / ratio
     for (size_t e = 0; e < withConstruction.size(); ++e)
     {

@@ -186,10 +186,10 @@ def test_base_from_landmarks(mimesh, mesh_dir, scratch):
     r = mimesh("base", *meshes, "--landmarks", landmarks, "-o", base)
     assert r.returncode == 0, r.stdout + r.stderr
     # The simplified cow's connectivity, then 10 flips of base edges whose curves detoured.
-    assert r.stdout.startswith(f"wrote {base} (48 base vertices, 92 triangles)\n"
-                               "12 curves detoured; 10 base edges flipped, 0 curves still detour\n")
-    assert r.stdout.count("  base edge ") == 10 and "  still: " not in r.stdout
-    assert r.stdout.count(" 92 patches, 138 curves, ") == 3
+    assert r.stdout.startswith(f"wrote {base} (52 base vertices, 100 triangles)\n"
+                               "23 curves detoured; 15 base edges flipped, 0 curves still detour\n")
+    assert r.stdout.count("  base edge ") == 15 and "  still: " not in r.stdout
+    assert r.stdout.count(" 100 patches, 150 curves, ") == 3
     assert r.stdout.count(" repairs, 0 flipped parameter triangles") == 3
     names = [v["name"] for v in json.loads(base.read_text())["vertices"]]
     assert names == [l["name"] for l in json.loads(landmarks.read_text())["landmarks"]]

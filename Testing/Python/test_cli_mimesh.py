@@ -28,12 +28,12 @@ def built(mimesh, build_dir, tmp_path_factory):
 def test_build_reports_every_stage(built):
     out, report = built
     assert out.exists()
-    assert [i["patches"] for i in report["inputs"]] == [92, 92, 92]
+    assert [i["patches"] for i in report["inputs"]] == [100, 100, 100]
     assert [i["flipped_parameter_triangles"] for i in report["inputs"]] == [0, 0, 0]
     assert len(report["fit"]["levels"]) == 3
-    # V = V0 + E0 (2^n - 1) + F0 (2^n - 1)(2^n - 2) / 2 with V0 = 48, E0 = 138, F0 = 92, n = 3.
-    assert report["fit"]["vertices"] == 48 + 138 * 7 + 92 * 7 * 6 // 2
-    assert report["fit"]["faces"] == 92 * (1 + 4 + 16 + 64)
+    # V = V0 + E0 (2^n - 1) + F0 (2^n - 1)(2^n - 2) / 2 with V0 = 52, E0 = 150, F0 = 100, n = 3.
+    assert report["fit"]["vertices"] == 52 + 150 * 7 + 100 * 7 * 6 // 2
+    assert report["fit"]["faces"] == 100 * (1 + 4 + 16 + 64)
     assert report["output"]["bytes"] == out.stat().st_size
 
 
@@ -45,7 +45,7 @@ def test_info_counts_every_level(mimesh, built):
     assert info["encoding"] == "binary"
     assert info["complete_level"] == 3
     assert [(l["faces"], l["vertices"]) for l in info["levels"]] == [
-        (92 * 4**n, 48 + 138 * (2**n - 1) + 92 * (2**n - 1) * (2**n - 2) // 2) for n in range(4)
+        (100 * 4**n, 52 + 150 * (2**n - 1) + 100 * (2**n - 1) * (2**n - 2) // 2) for n in range(4)
     ]
     assert all(i["exists"] for i in info["inputs"])
     assert info["bytes"] == out.stat().st_size
@@ -56,7 +56,7 @@ def test_extract_target_and_blend(mimesh, built, scratch):
     for args, name in ((["--target", 1], "bull3.obj"), (["--weights", "0.2,0.3,0.5"], "blend3.ply")):
         r = mimesh("extract", out, "--level", 3, *args, "-o", scratch / name, "--json")
         assert r.returncode == 0, r.stderr
-        assert json.loads(r.stdout)["faces"] == 92 * 64
+        assert json.loads(r.stdout)["faces"] == 100 * 64
         assert (scratch / name).stat().st_size > 0
 
 
@@ -151,7 +151,7 @@ def test_plot_error_against_faces(mimesh, built, scratch):
     series = json.loads(r.stdout)["series"]
     assert [s["name"] for s in series][:2] == ["cow, MIMesh", "cow, quadric decimation"]
     mimesh_cow = series[0]
-    assert mimesh_cow["faces"] == [92 * 4**n for n in range(4)]
+    assert mimesh_cow["faces"] == [100 * 4**n for n in range(4)]
     assert all(a > b for a, b in zip(mimesh_cow["rms_percent"], mimesh_cow["rms_percent"][1:]))
     with open(png, "rb") as f:
         head = f.read(24)
@@ -173,4 +173,4 @@ def test_writing_into_a_pipe_keeps_the_pipe(mimesh, built, scratch):
     reader.join(timeout=60)
     assert r.returncode == 0, r.stderr
     assert fifo.is_fifo()
-    assert received and received[0].count(b"\nf ") == 92 * 4
+    assert received and received[0].count(b"\nf ") == 100 * 4

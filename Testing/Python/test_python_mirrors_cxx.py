@@ -78,14 +78,14 @@ def test_python_pipeline_equals_the_command_line(build_dir, scratch):
     render.SetHeight(240)
     render.Update()
     assert fit.GetLastError() == "" and blend.GetLastError() == "" and render.GetLastError() == ""
-    assert all(p.GetNumberOfPatches() == 92 for p in stages[1::3])
+    assert all(p.GetNumberOfPatches() == 100 for p in stages[1::3])
 
     # The same points, bit for bit (the file keeps doubles), and the same faces.
     cxx = vtkXMLPolyDataReader()
     cxx.SetFileName(str(scratch / "cxx.vtp"))
     cxx.Update()
     ours, theirs = blend.GetOutput(), cxx.GetOutput()
-    assert ours.GetNumberOfPoints() == theirs.GetNumberOfPoints() == 48 + 138 * 7 + 92 * 7 * 6 // 2
+    assert ours.GetNumberOfPoints() == theirs.GetNumberOfPoints() == 52 + 150 * 7 + 100 * 7 * 6 // 2
     assert np.array_equal(vtk_to_numpy(ours.GetPoints().GetData()), vtk_to_numpy(theirs.GetPoints().GetData()))
     assert np.array_equal(
         vtk_to_numpy(ours.GetPolys().GetConnectivityArray()), vtk_to_numpy(theirs.GetPolys().GetConnectivityArray())
