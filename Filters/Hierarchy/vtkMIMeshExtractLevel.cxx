@@ -4,6 +4,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -34,12 +35,36 @@ vtkSmartPointer<vtkIntArray> OneValue(const char* name, int value)
   a->InsertNextValue(value);
   return a;
 }
+
+// to[i] = the position of hierarchy vertex oldId[i] in `from`, mapped by the 3 x 4 row-major
+// `affine` unless it is null, then rounded to T.
+template <typename T>
+void MapPositions(
+  const double* from, const std::vector<vtkIdType>& oldId, const double* affine, T* to)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(oldId.size()),
+    [from, &oldId, affine, to](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const double* p = from + 3 * oldId[i];
+        T* q = to + 3 * i;
+        for (int j = 0; j < 3; ++j)
+        {
+          q[j] = static_cast<T>(affine ? affine[4 * j] * p[0] + affine[4 * j + 1] * p[1] +
+                                           affine[4 * j + 2] * p[2] + affine[4 * j + 3]
+                                       : p[j]);
+        }
+      }
+    });
+}
 }
 
 vtkMIMeshExtractLevel::vtkMIMeshExtractLevel()
   : Level(0)
   , Target(0)
   , Alignment(ALIGN_NONE)
+  , OutputPointsPrecision(DEFAULT_PRECISION)
 {
 }
 
@@ -120,16 +145,9 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
 
-  std::vector<vtkSmartPointer<vtkDoubleArray>> positions(K);
-  std::vector<double*> to(K);
   std::vector<const double*> from(K);
   for (int k = 0; k < K; ++k)
   {
-    positions[k] = vtkSmartPointer<vtkDoubleArray>::New();
-    positions[k]->SetName(vtkMIMeshArrayNames::Position(k).c_str());
-    positions[k]->SetNumberOfComponents(3);
-    positions[k]->SetNumberOfTuples(n);
-    to[k] = positions[k]->GetPointer(0);
     from[k] = input->GetPositions(k)->GetPointer(0);
   }
   // The maps of every input into the target's frame, from all the hierarchy's vertices.
@@ -147,15 +165,32 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
       }
     }
   }
-  std::vector<std::array<double, 12>> affine(K);
+  const bool single = this->OutputPointsPrecision == SINGLE_PRECISION;
+  std::vector<vtkSmartPointer<vtkDataArray>> positions(K);
   for (int k = 0; k < K; ++k)
   {
+    std::array<double, 12> affine;
     for (int r = 0; r < 3; ++r)
     {
       for (int c = 0; c < 4; ++c)
       {
-        affine[k][4 * r + c] = transform[k](r, c);
+        affine[4 * r + c] = transform[k](r, c);
       }
+    }
+    const double* map =
+      k == this->Target || this->Alignment == ALIGN_NONE ? nullptr : affine.data();
+    positions[k] =
+      vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(single ? VTK_FLOAT : VTK_DOUBLE));
+    positions[k]->SetName(vtkMIMeshArrayNames::Position(k).c_str());
+    positions[k]->SetNumberOfComponents(3);
+    positions[k]->SetNumberOfTuples(n);
+    if (single)
+    {
+      MapPositions(from[k], oldId, map, vtkFloatArray::FastDownCast(positions[k])->GetPointer(0));
+    }
+    else
+    {
+      MapPositions(from[k], oldId, map, vtkDoubleArray::FastDownCast(positions[k])->GetPointer(0));
     }
   }
   vtkNew<vtkIdTypeArray> hierarchyVertex;
@@ -174,21 +209,6 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
       for (vtkIdType i = first; i < last; ++i)
       {
         const vtkIdType v = oldId[i];
-        for (int k = 0; k < K; ++k)
-        {
-          const double* p = from[k] + 3 * v;
-          if (k == this->Target || this->Alignment == ALIGN_NONE)
-          {
-            std::copy(p, p + 3, to[k] + 3 * i);
-            continue;
-          }
-          const double* m = affine[k].data();
-          for (int j = 0; j < 3; ++j)
-          {
-            to[k][3 * i + j] =
-              m[4 * j] * p[0] + m[4 * j + 1] * p[1] + m[4 * j + 2] * p[2] + m[4 * j + 3];
-          }
-        }
         hierarchyVertex->SetValue(i, v);
         baseFace->SetValue(i, input->GetVertexBaseFace(v));
         double uv[2];
@@ -234,5 +254,6 @@ void vtkMIMeshExtractLevel::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Target: " << this->Target << "\n";
   const char* alignments[] = { "None", "Rigid", "Similarity" };
   os << indent << "Alignment: " << alignments[this->Alignment] << "\n";
+  os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

@@ -10,9 +10,10 @@
  * manifold like M^0. Arrays (names in vtkMIMeshArrayNames):
  *
  * - points: the positions on input Target;
- * - point data Position(k), k = 0..K-1 (vtkDoubleArray, 3 components): the positions on
- *   every input (mapped into the target's frame when Alignment asks for it, see below), what
- *   vtkMIMeshBlend blends (eq. (6)). Position(Target) is the points' own array;
+ * - point data Position(k), k = 0..K-1 (3 components; vtkDoubleArray, or vtkFloatArray with
+ *   OutputPointsPrecision SINGLE_PRECISION): the positions on every input (mapped into the
+ *   target's frame when Alignment asks for it, see below), what vtkMIMeshBlend blends
+ *   (eq. (6)). Position(Target) is the points' own array;
  * - point data BaseFace and BaseCoordinates: each vertex's place on M^0 (the parameter);
  *   HierarchyVertex: its id in the hierarchy;
  * - cell data PatchId: the base face each face lies in;
@@ -42,7 +43,7 @@
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshExtractLevel : public vtkPolyDataAlgorithm
 {
 public:
-  /// Level 0, Target 0, Alignment ALIGN_NONE.
+  /// Level 0, Target 0, Alignment ALIGN_NONE, OutputPointsPrecision DEFAULT_PRECISION.
   static vtkMIMeshExtractLevel* New();
   vtkTypeMacro(vtkMIMeshExtractLevel, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -75,6 +76,16 @@ public:
   void SetAlignmentToSimilarity() { this->SetAlignment(ALIGN_SIMILARITY); }
   ///@}
 
+  ///@{
+  /// The type of the points and of the Position(k) arrays: vtkAlgorithm::SINGLE_PRECISION
+  /// (vtkFloatArray: half the memory, and what vtkMIMeshBlend blends fastest),
+  /// DOUBLE_PRECISION (vtkDoubleArray) or DEFAULT_PRECISION, the hierarchy's (vtkDoubleArray).
+  /// The positions are mapped by the Alignment in double either way, then rounded. The other
+  /// arrays keep their types. Default DEFAULT_PRECISION.
+  vtkSetClampMacro(OutputPointsPrecision, int, SINGLE_PRECISION, DEFAULT_PRECISION);
+  vtkGetMacro(OutputPointsPrecision, int);
+  ///@}
+
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -88,6 +99,7 @@ protected:
   int Level;
   int Target;
   int Alignment;
+  int OutputPointsPrecision;
   std::string LastError;
 
 private:

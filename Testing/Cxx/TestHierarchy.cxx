@@ -1096,6 +1096,59 @@ TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)
   EXPECT_EQ(extract->GetOutput()->GetNumberOfPoints(), 4);
 }
 
+TEST(Hierarchy, ExtractInSinglePrecisionRoundsTheDoublePositions)
+{
+  Fitted f = Fit(HandTripleBaseFile(), 2);
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputConnection(f.Fit->GetOutputPort());
+  extract->SetLevel(2);
+  extract->SetTarget(1);
+  extract->SetAlignmentToSimilarity(); // the mapped positions are rounded too
+  EXPECT_EQ(extract->GetOutputPointsPrecision(), vtkAlgorithm::DEFAULT_PRECISION);
+  auto run = [&](int precision)
+  {
+    extract->SetOutputPointsPrecision(precision);
+    extract->Update();
+    EXPECT_EQ(extract->GetLastError(), "");
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->ShallowCopy(extract->GetOutput());
+    return copy;
+  };
+  vtkSmartPointer<vtkPolyData> byDefault = run(vtkAlgorithm::DEFAULT_PRECISION),
+                               doubles = run(vtkAlgorithm::DOUBLE_PRECISION),
+                               floats = run(vtkAlgorithm::SINGLE_PRECISION);
+  EXPECT_EQ(byDefault->GetPoints()->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(doubles->GetPoints()->GetDataType(), VTK_DOUBLE);
+  EXPECT_EQ(floats->GetPoints()->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(
+    floats->GetPoints()->GetData(), floats->GetPointData()->GetArray(Names::Position(1).c_str()));
+  for (int k = 0; k < 3; ++k)
+  {
+    const std::string name = Names::Position(k);
+    auto* d = vtkDoubleArray::SafeDownCast(doubles->GetPointData()->GetArray(name.c_str()));
+    auto* d0 = vtkDoubleArray::SafeDownCast(byDefault->GetPointData()->GetArray(name.c_str()));
+    auto* s = vtkFloatArray::SafeDownCast(floats->GetPointData()->GetArray(name.c_str()));
+    ASSERT_NE(d, nullptr) << name;
+    ASSERT_NE(d0, nullptr) << name;
+    ASSERT_NE(s, nullptr) << name;
+    ASSERT_EQ(s->GetNumberOfValues(), d->GetNumberOfValues());
+    vtkIdType different = 0, unrounded = 0;
+    for (vtkIdType i = 0; i < d->GetNumberOfValues(); ++i)
+    {
+      different += d->GetValue(i) != d0->GetValue(i);
+      unrounded += s->GetValue(i) != static_cast<float>(d->GetValue(i));
+    }
+    EXPECT_EQ(different, 0) << name;
+    EXPECT_EQ(unrounded, 0) << name;
+  }
+  // The other arrays keep their types.
+  EXPECT_NE(
+    vtkDoubleArray::SafeDownCast(floats->GetPointData()->GetArray(Names::BaseCoordinates())),
+    nullptr);
+  EXPECT_NE(
+    vtkDoubleArray::SafeDownCast(floats->GetFieldData()->GetArray(Names::Alignment())), nullptr);
+}
+
 TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
 {
   vtkNew<vtkMIMeshPartitionPipeline> pipeline;
