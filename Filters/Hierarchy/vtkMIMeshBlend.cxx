@@ -67,12 +67,30 @@ void BuildRing(const Id* ids, vtkIdType n, vtkIdType numFaces, std::vector<vtkId
   }
 }
 
-// sum += (b - a) x (c - d)
-inline void AddCross(
-  const double* b, const double* a, const double* c, const double* d, double* sum)
+// The values of position arrays known to be vtkFloatArray (T = float) or vtkDoubleArray.
+template <typename T>
+T* Values(vtkDataArray* a)
 {
-  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-  const double e[3] = { c[0] - d[0], c[1] - d[1], c[2] - d[2] };
+  return vtkAOSDataArrayTemplate<T>::FastDownCast(a)->GetPointer(0);
+}
+
+template <typename T>
+std::vector<const T*> Values(const std::vector<vtkDataArray*>& arrays)
+{
+  std::vector<const T*> values;
+  for (vtkDataArray* a : arrays)
+  {
+    values.push_back(Values<T>(a));
+  }
+  return values;
+}
+
+// sum += (b - a) x (c - d), in double whatever T is.
+template <typename T>
+inline void AddCross(const T* b, const T* a, const T* c, const T* d, double* sum)
+{
+  const double u[3] = { double(b[0]) - a[0], double(b[1]) - a[1], double(b[2]) - a[2] };
+  const double e[3] = { double(c[0]) - d[0], double(c[1]) - d[1], double(c[2]) - d[2] };
   sum[0] += u[1] * e[2] - u[2] * e[1];
   sum[1] += u[2] * e[0] - u[0] * e[2];
   sum[2] += u[0] * e[1] - u[1] * e[0];
@@ -98,7 +116,8 @@ inline void StoreUnit(const double* s, float* normal)
 // Beyond this many vectors a vertex, they cost more memory than they save time.
 constexpr int MaximumTermsPerVertex = 10;
 
-void BuildNormalTerms(const std::vector<const double*>& positions, const vtkIdType* start,
+template <typename T>
+void BuildNormalTerms(const std::vector<const T*>& positions, const vtkIdType* start,
   const vtkIdType* ring, vtkIdType n, double* terms)
 {
   const int K = static_cast<int>(positions.size());
@@ -115,10 +134,10 @@ void BuildNormalTerms(const std::vector<const double*>& positions, const vtkIdTy
           const vtkIdType b = 3 * ring[2 * i], c = 3 * ring[2 * i + 1], a = 3 * v;
           for (int k = 0, m = 0; k < K; ++k)
           {
-            const double* pk = positions[k];
+            const T* pk = positions[k];
             for (int l = k; l < K; ++l, ++m)
             {
-              const double* pl = positions[l];
+              const T* pl = positions[l];
               AddCross(pk + b, pk + a, pl + c, pl + a, term + 3 * m);
               if (l != k)
               {
@@ -127,6 +146,55 @@ void BuildNormalTerms(const std::vector<const double*>& positions, const vtkIdTy
             }
           }
         }
+      }
+    });
+}
+
+// eq. (6), input by input over contiguous memory: out = sum_k t_k P_k.
+template <typename T>
+void BlendPositions(const std::vector<const T*>& positions, const double* w, vtkIdType n, T* out)
+{
+  const int K = static_cast<int>(positions.size());
+  vtkSMPTools::For(0, n,
+    [&positions, w, K, out](vtkIdType first, vtkIdType last)
+    {
+      const vtkIdType b = 3 * first, e = 3 * last;
+      const T* p0 = positions[0];
+      const T w0 = static_cast<T>(w[0]);
+      for (vtkIdType j = b; j < e; ++j)
+      {
+        out[j] = w0 * p0[j];
+      }
+      for (int k = 1; k < K; ++k)
+      {
+        const T* p = positions[k];
+        const T wk = static_cast<T>(w[k]);
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          out[j] += wk * p[j];
+        }
+      }
+    });
+}
+
+// The normals from the faces' cross products on the blended points (too many inputs to keep
+// their terms).
+template <typename T>
+void NormalsFromPoints(
+  const T* points, const vtkIdType* start, const vtkIdType* ring, vtkIdType n, float* normals)
+{
+  vtkSMPTools::For(0, n,
+    [points, start, ring, normals](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType v = first; v < last; ++v)
+      {
+        const T* a = points + 3 * v;
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        for (vtkIdType i = start[v]; i < start[v + 1]; ++i)
+        {
+          AddCross(points + 3 * ring[2 * i], a, points + 3 * ring[2 * i + 1], a, sum);
+        }
+        StoreUnit(sum, normals + 3 * v);
       }
     });
 }
@@ -204,26 +272,35 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
     return refuse("no input");
   }
 
-  // The position arrays: Position(0), Position(1), ... for as long as they exist.
+  // The position arrays: Position(0), Position(1), ... for as long as they exist, all
+  // vtkDoubleArray or all vtkFloatArray.
   const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<const double*> positions;
+  std::vector<vtkDataArray*> arrays;
   for (int k = 0;; ++k)
   {
-    vtkAbstractArray* found =
-      input->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::Position(k).c_str());
+    const std::string name = vtkMIMeshArrayNames::Position(k);
+    vtkAbstractArray* found = input->GetPointData()->GetAbstractArray(name.c_str());
     if (!found)
     {
       break;
     }
-    auto* a = vtkDoubleArray::SafeDownCast(found);
+    vtkDataArray* a = vtkDoubleArray::SafeDownCast(found);
+    a = a ? a : vtkFloatArray::SafeDownCast(found);
     if (!a || a->GetNumberOfComponents() != 3 || a->GetNumberOfTuples() != n)
     {
-      return refuse("the array " + vtkMIMeshArrayNames::Position(k) +
-                    " is not one 3D position per point in a vtkDoubleArray");
+      return refuse("the array " + name +
+                    " is not one 3D position per point in a vtkDoubleArray or a vtkFloatArray");
     }
-    positions.push_back(a->GetPointer(0));
+    if (!arrays.empty() && a->GetDataType() != arrays[0]->GetDataType())
+    {
+      return refuse("the position arrays are not of one type: " + vtkMIMeshArrayNames::Position(0) +
+                    " is a " + arrays[0]->GetClassName() + ", " + name + " a " + a->GetClassName() +
+                    " (blend all in double or all in float)");
+    }
+    arrays.push_back(a);
   }
-  const int K = static_cast<int>(positions.size());
+  const int K = static_cast<int>(arrays.size());
+  const bool single = K > 0 && arrays[0]->GetDataType() == VTK_FLOAT;
   if (K == 0)
   {
     return refuse(std::string("the input has no position arrays (") +
@@ -284,7 +361,16 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
         static_cast<vtkIdType>(this->Terms.size()) != 3 * numTerms * n))
   {
     this->Terms.resize(3 * numTerms * n);
-    BuildNormalTerms(positions, this->RingStart.data(), this->Ring.data(), n, this->Terms.data());
+    const vtkIdType* start = this->RingStart.data();
+    const vtkIdType* ring = this->Ring.data();
+    if (single)
+    {
+      BuildNormalTerms(Values<float>(arrays), start, ring, n, this->Terms.data());
+    }
+    else
+    {
+      BuildNormalTerms(Values<double>(arrays), start, ring, n, this->Terms.data());
+    }
     this->TermsInput = input;
     this->TermsInputTime = input->GetMTime();
   }
@@ -294,32 +380,19 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
     this->TermsInput = nullptr;
   }
 
-  // eq. (6), input by input over contiguous memory: out = sum_k t_k P_k.
-  vtkNew<vtkDoubleArray> blended;
+  // eq. (6), in the positions' type.
+  auto blended = vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(arrays[0]->GetDataType()));
   blended->SetNumberOfComponents(3);
   blended->SetNumberOfTuples(n);
-  double* out = blended->GetPointer(0);
   const double* w = this->Weights.data();
-  vtkSMPTools::For(0, n,
-    [out, w, K, &positions](vtkIdType first, vtkIdType last)
-    {
-      const vtkIdType b = 3 * first, e = 3 * last;
-      const double* p0 = positions[0];
-      const double w0 = w[0];
-      for (vtkIdType j = b; j < e; ++j)
-      {
-        out[j] = w0 * p0[j];
-      }
-      for (int k = 1; k < K; ++k)
-      {
-        const double* p = positions[k];
-        const double wk = w[k];
-        for (vtkIdType j = b; j < e; ++j)
-        {
-          out[j] += wk * p[j];
-        }
-      }
-    });
+  if (single)
+  {
+    BlendPositions(Values<float>(arrays), w, n, Values<float>(blended));
+  }
+  else
+  {
+    BlendPositions(Values<double>(arrays), w, n, Values<double>(blended));
+  }
 
   vtkNew<vtkFloatArray> normals;
   normals->SetName("Normals");
@@ -356,25 +429,13 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
         }
       });
   }
+  else if (nrm && single)
+  {
+    NormalsFromPoints(Values<float>(blended), this->RingStart.data(), this->Ring.data(), n, nrm);
+  }
   else if (nrm)
   {
-    // Too many inputs to keep their terms: the faces' cross products from the blended points.
-    const vtkIdType* start = this->RingStart.data();
-    const vtkIdType* ring = this->Ring.data();
-    vtkSMPTools::For(0, n,
-      [nrm, start, ring, out](vtkIdType first, vtkIdType last)
-      {
-        for (vtkIdType v = first; v < last; ++v)
-        {
-          const double* a = out + 3 * v;
-          double sum[3] = { 0.0, 0.0, 0.0 };
-          for (vtkIdType i = start[v]; i < start[v + 1]; ++i)
-          {
-            AddCross(out + 3 * ring[2 * i], a, out + 3 * ring[2 * i + 1], a, sum);
-          }
-          StoreUnit(sum, nrm + 3 * v);
-        }
-      });
+    NormalsFromPoints(Values<double>(blended), this->RingStart.data(), this->Ring.data(), n, nrm);
   }
 
   output->CopyStructure(input);

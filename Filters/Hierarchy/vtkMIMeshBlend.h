@@ -3,8 +3,9 @@
  * @brief   multi-target morphing: blends the K positions of a MIMesh level (paper eq. (6))
  *
  * Input: a level of a MIMesh as vtkMIMeshExtractLevel writes it, whose point data has the
- * arrays Position(0)..Position(K-1) (vtkMIMeshArrayNames; vtkDoubleArray, 3 components).
- * Output: the same mesh (cells and every array passed) with the points
+ * arrays Position(0)..Position(K-1) (vtkMIMeshArrayNames; 3 components, all vtkDoubleArray or
+ * all vtkFloatArray, as vtkMIMeshExtractLevel's OutputPointsPrecision makes them). Output: the
+ * same mesh (cells and every array passed) with the points, of the positions' type,
  *
  *     v(t_1, ..., t_K) = sum_i t_i v^i,   sum_i t_i = 1,   0 <= t_i <= 1        eq. (6)
  *
@@ -16,11 +17,14 @@
  * more inputs the faces' cross products are taken from the blended points.
  * Field data BlendWeights holds the weights; PositionInput is dropped.
  *
+ * In float the blend is computed in float (the weights rounded to float), the normals' sums in
+ * double either way.
+ *
  * Weights are checked at every execution: exactly K of them (one per position array), each
  * finite and >= 0, summing to 1 within 1e-9. AllowExtrapolation lifts the sign condition
  * (t_i < 0 or > 1 extrapolates along the morph) but keeps the sum, without which the result
- * would depend on where the origin is. A refusal is one error naming the defect (also
- * GetLastError) and an empty output.
+ * would depend on where the origin is. Position arrays of two types are refused, naming them.
+ * A refusal is one error naming the defect (also GetLastError) and an empty output.
  *
  * Changing weights re-executes this filter only: the fit and the extraction upstream are not
  * touched. The faces around each vertex are kept between executions and rebuilt only when

@@ -944,19 +944,28 @@ TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)
     Errors{ "the weights sum to 1.5, not 1 (eq. (6) needs a sum of 1 within 1e-9)" });
   EXPECT_EQ(run({ 1.0, 0.0 }), Errors{ "3 weights are needed (one per input), 2 were given" });
 
-  // A position array that is not doubles (a filter on the way converted it).
-  vtkNew<vtkPolyData> converted;
-  converted->DeepCopy(chain.Extract->GetOutput());
-  vtkNew<vtkFloatArray> single;
-  single->DeepCopy(converted->GetPointData()->GetArray(Names::Position(1).c_str()));
-  converted->GetPointData()->AddArray(single); // replaces the array of the same name
-  vtkNew<vtkMIMeshBlend> onFloats;
-  onFloats->SetInputData(converted);
-  onFloats->SetWeights(3, std::vector<double>{ 0.2, 0.3, 0.5 }.data());
-  MessageCollector floatMessages(onFloats);
-  EXPECT_EQ(onFloats->GetExecutive()->Update(), 0);
-  EXPECT_EQ(floatMessages.Errors,
-    Errors{ "the array mimesh.Position1 is not one 3D position per point in a vtkDoubleArray" });
+  // Position arrays of two types (a filter on the way converted one), and one of neither.
+  auto replaced = [&](vtkDataArray* array)
+  {
+    auto converted = vtkSmartPointer<vtkPolyData>::New();
+    converted->DeepCopy(chain.Extract->GetOutput());
+    array->DeepCopy(converted->GetPointData()->GetArray(Names::Position(1).c_str()));
+    converted->GetPointData()->AddArray(array); // replaces the array of the same name
+    auto b = vtkSmartPointer<vtkMIMeshBlend>::New();
+    b->SetInputData(converted);
+    b->SetWeights(3, std::vector<double>{ 0.2, 0.3, 0.5 }.data());
+    MessageCollector collected(b);
+    EXPECT_EQ(b->GetExecutive()->Update(), 0);
+    EXPECT_EQ(b->GetOutput()->GetNumberOfPoints(), 0);
+    EXPECT_EQ(b->GetLastError(), collected.Errors.empty() ? "" : collected.Errors[0]);
+    return collected.Errors;
+  };
+  EXPECT_EQ(replaced(vtkNew<vtkFloatArray>()),
+    Errors{ "the position arrays are not of one type: mimesh.Position0 is a vtkDoubleArray, "
+            "mimesh.Position1 a vtkFloatArray (blend all in double or all in float)" });
+  EXPECT_EQ(replaced(vtkNew<vtkIntArray>()),
+    Errors{ "the array mimesh.Position1 is not one 3D position per point in a vtkDoubleArray or a "
+            "vtkFloatArray" });
 
   // An input without position arrays.
   vtkNew<vtkMIMeshBlend> other;
@@ -1062,6 +1071,71 @@ TEST(Hierarchy, BlendNormalsAreTheAreaWeightedNormalsOfTheBlendedSurface)
     ASSERT_EQ(many->GetLastError(), "");
     EXPECT_LT(WorstNormalAngle(many->GetOutput()), 1e-3) << numInputs << " inputs";
   }
+}
+
+TEST(Hierarchy, BlendInFloatGivesTheDoublePointsWithinFloatPrecision)
+{
+  Morph chain = MorphChain(HandTripleBaseFile(), 2);
+  vtkNew<vtkMIMeshExtractLevel> extractFloat;
+  extractFloat->SetInputConnection(chain.Fit.Fit->GetOutputPort());
+  extractFloat->SetLevel(2);
+  extractFloat->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
+  vtkNew<vtkMIMeshBlend> blendFloat;
+  blendFloat->SetInputConnection(extractFloat->GetOutputPort());
+  auto farthest = [](vtkPolyData* a, vtkPolyData* b)
+  {
+    double worst = 0.0;
+    for (vtkIdType v = 0; v < a->GetNumberOfPoints(); ++v)
+    {
+      double p[3], q[3];
+      a->GetPoint(v, p);
+      b->GetPoint(v, q);
+      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+    }
+    return worst;
+  };
+  for (const auto& w : { std::vector<double>{ 1.0, 0.0, 0.0 }, std::vector<double>{ 0.2, 0.3, 0.5 },
+         std::vector<double>{ 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 } })
+  {
+    for (vtkMIMeshBlend* b : { chain.Blend.Get(), blendFloat.Get() })
+    {
+      b->SetWeights(3, w.data());
+      b->Update();
+      ASSERT_EQ(b->GetLastError(), "");
+    }
+    vtkPolyData* doubles = chain.Blend->GetOutput();
+    vtkPolyData* floats = blendFloat->GetOutput();
+    EXPECT_EQ(doubles->GetPoints()->GetDataType(), VTK_DOUBLE);
+    ASSERT_EQ(floats->GetPoints()->GetDataType(), VTK_FLOAT);
+    ASSERT_EQ(floats->GetNumberOfPoints(), doubles->GetNumberOfPoints());
+    EXPECT_LT(farthest(floats, doubles), 1e-6 * Diagonal(doubles)) << w[0] << " " << w[1];
+    EXPECT_LT(WorstNormalAngle(floats), 1e-3) << w[0] << " " << w[1];
+  }
+
+  // Five inputs in float (past the terms' limit: the normals from the blended float points).
+  vtkNew<vtkPolyData> five;
+  five->DeepCopy(extractFloat->GetOutput());
+  for (int k = 3; k < 5; ++k)
+  {
+    vtkNew<vtkFloatArray> moved;
+    moved->DeepCopy(five->GetPointData()->GetArray(Names::Position(k - 3).c_str()));
+    moved->SetName(Names::Position(k).c_str());
+    five->GetPointData()->AddArray(moved);
+  }
+  vtkNew<vtkMIMeshBlend> many;
+  many->SetInputData(five);
+  const std::vector<double> w = { 0.1, 0.2, 0.3, 0.2, 0.2 };
+  many->SetWeights(5, w.data());
+  many->Update();
+  ASSERT_EQ(many->GetLastError(), "");
+  EXPECT_EQ(many->GetOutput()->GetPoints()->GetDataType(), VTK_FLOAT);
+  EXPECT_LT(WorstNormalAngle(many->GetOutput()), 1e-3);
+  // Position(3), Position(4) are copies of 0 and 1: the blend of three with (0.3, 0.4, 0.3).
+  const double three[3] = { 0.3, 0.4, 0.3 };
+  blendFloat->SetWeights(3, three);
+  blendFloat->Update();
+  EXPECT_LT(
+    farthest(many->GetOutput(), blendFloat->GetOutput()), 1e-6 * Diagonal(blendFloat->GetOutput()));
 }
 
 TEST(Hierarchy, ExtractRefusesALevelBeyondTheFitAndAMissingTarget)

@@ -11,7 +11,8 @@ from mimesh import (
     vtkMIMeshPartitionPipeline,
 )
 from vtkmodules.util.misc import calldata_type
-from vtkmodules.vtkCommonCore import VTK_STRING, vtkCommand, vtkIdList
+from vtkmodules.vtkCommonCore import VTK_FLOAT, VTK_STRING, vtkCommand, vtkIdList
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 
 def hand_pair(base):
@@ -63,6 +64,19 @@ def test_fit_extract_blend(hand_pair_base):
         expected = [0.25 * a + 0.75 * b for a, b in zip(p0.GetTuple3(v), p1.GetTuple3(v))]
         assert all(math.isclose(x, y, abs_tol=1e-12) for x, y in zip(out.GetPoint(v), expected))
     assert out.GetPointData().GetNormals().GetNumberOfTuples() == out.GetNumberOfPoints()
+
+    # In single precision: the level's positions are floats, and so are the blended points.
+    extract.SetOutputPointsPrecision(vtkAlgorithm.SINGLE_PRECISION)
+    blend.Update()
+    assert blend.GetLastError() == ""
+    level, out = extract.GetOutput(), blend.GetOutput()
+    assert level.GetPointData().GetArray(vtkMIMeshArrayNames.Position(0)).GetDataType() == VTK_FLOAT
+    assert out.GetPoints().GetDataType() == VTK_FLOAT
+    p0 = level.GetPointData().GetArray(vtkMIMeshArrayNames.Position(0))
+    p1 = level.GetPointData().GetArray(vtkMIMeshArrayNames.Position(1))
+    for v in range(0, out.GetNumberOfPoints(), 5):
+        expected = [0.25 * a + 0.75 * b for a, b in zip(p0.GetTuple3(v), p1.GetTuple3(v))]
+        assert all(math.isclose(x, y, rel_tol=1e-6, abs_tol=1e-6) for x, y in zip(out.GetPoint(v), expected))
 
 
 def test_refusals_reach_python_observers(hand_pair_base):
