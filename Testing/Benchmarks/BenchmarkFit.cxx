@@ -3,9 +3,13 @@
 // executions: the whole fit, the location structures, and the split-and-place time of each
 // level; then the blend of the deepest level (with and without normals), and, as the peer,
 // vtkInterpolateDataSetAttributes blending two inputs' positions (made the active vectors,
-// the only way it blends points) against vtkMIMeshBlend on the same two. The blends are timed
-// over their RequestData (the median of the executions) and given in ns per vertex and target
-// (input blended). THREADS 0 keeps vtkSMPTools' default; the peer is not threaded.
+// the only way it blends points) against vtkMIMeshBlend on the same two. Each blend is measured
+// twice: on the level in double (vtkMIMeshExtractLevel's default) and in float
+// (SINGLE_PRECISION; the peer then blends float arrays too). The blends are timed over their
+// RequestData (the median of the executions) and given in ns per vertex and target (input
+// blended). Last, the floor that memory sets: a plain loop making the same two-input blend
+// into a new array, and into the same array again. THREADS 0 keeps vtkSMPTools' default; the
+// peer is not threaded.
 //
 //   build/bin/mimesh_benchmark_fit [BASE.json] [LEVEL] [RUNS] [THREADS]   ("" for the default base)
 //
@@ -18,6 +22,7 @@
 #include "vtkMIMeshPartitionPipeline.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkInterpolateDataSetAttributes.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkNew.h"
@@ -31,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -78,6 +84,96 @@ protected:
     return status;
   }
 };
+
+// The median times (s) of vtkInterpolateDataSetAttributes and of vtkMIMeshBlend with and without
+// normals on two inputs of `level`, and how many executions each.
+struct TwoInputs
+{
+  double Peer, WithNormals, WithoutNormals;
+  size_t Executions;
+};
+
+// The peer on two inputs: the level's mesh with input k's positions (of the level's type) as
+// points and vectors (vtkInterpolateDataSetAttributes blends coordinates only as the active
+// vectors), against vtkMIMeshBlend on the same mesh with the same two positions, with and
+// without normals. Each executes ten times in a row, as under a slider, and the three take turns
+// for 40 rounds, so that the machine's load falls on all of them alike.
+TwoInputs BlendTwoInputs(vtkPolyData* level)
+{
+  vtkNew<Timed<vtkInterpolateDataSetAttributes>> peer;
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkDataArray* source =
+      level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str());
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->CopyStructure(level);
+    vtkNew<vtkPoints> points;
+    auto positions = vtk::TakeSmartPointer(source->NewInstance());
+    positions->DeepCopy(source);
+    points->SetData(positions);
+    mesh->SetPoints(points);
+    mesh->GetPointData()->SetVectors(positions);
+    peer->AddInputData(mesh);
+  }
+  vtkNew<vtkPolyData> two;
+  two->CopyStructure(level);
+  for (int k = 0; k < 2; ++k)
+  {
+    two->GetPointData()->AddArray(
+      level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()));
+  }
+  vtkNew<Timed<vtkMIMeshBlend>> withNormals, withoutNormals;
+  withoutNormals->SetComputeNormals(false);
+  for (vtkMIMeshBlend* b : { withNormals.Get(), withoutNormals.Get() })
+  {
+    b->SetInputData(two);
+  }
+  for (int round = 0; round < 40; ++round)
+  {
+    for (int r = 0; r < 10; ++r)
+    {
+      peer->SetT(r % 2 == 0 ? 0.5 : 0.5 + 1e-12);
+      peer->Update();
+    }
+    for (vtkMIMeshBlend* b : { withNormals.Get(), withoutNormals.Get() })
+    {
+      for (int r = 0; r < 10; ++r)
+      {
+        const double t = r % 2 == 0 ? 0.5 : 0.5 + 1e-12;
+        const double tw[2] = { 1.0 - t, t };
+        b->SetWeights(2, tw);
+        b->Update();
+      }
+    }
+  }
+  return { Median(peer->Times), Median(withNormals->Times), Median(withoutNormals->Times),
+    peer->Times.size() };
+}
+
+// The median time (s) of out = (1 - t) a + t b over the n 3D points of a and b in a plain loop,
+// into a new array each time (as a filter that allocates its output) or into the same one.
+template <typename T>
+double PlainBlend(const T* a, const T* b, vtkIdType n, bool newArray)
+{
+  std::vector<T> kept(newArray ? 0 : 3 * n);
+  std::vector<double> times;
+  for (int r = 0; r < 400; ++r)
+  {
+    const T t = static_cast<T>(r % 2 == 0 ? 0.5 : 0.5 + 1e-7);
+    times.push_back(Seconds(
+      [&]
+      {
+        // Not zeroed, as vtkDataArray::SetNumberOfTuples leaves it.
+        std::unique_ptr<T[]> made(newArray ? new T[3 * n] : nullptr);
+        T* out = newArray ? made.get() : kept.data();
+        for (vtkIdType j = 0; j < 3 * n; ++j)
+        {
+          out[j] = (1 - t) * a[j] + t * b[j];
+        }
+      }));
+  }
+  return Median(times);
+}
 }
 
 int main(int argc, char* argv[])
@@ -146,95 +242,76 @@ int main(int argc, char* argv[])
     std::printf("  (%.1f triangles tested per vertex and input)\n", fit->GetMeanTrianglesTested());
   }
 
-  // The blend of the deepest level: only the blend re-executes when the weights change. Every
-  // Update executes it (two weight sets in turn, both unlike the last); the times are those of
-  // its RequestData, the median of the executions.
-  vtkNew<vtkMIMeshExtractLevel> extract;
-  extract->SetInputConnection(fit->GetOutputPort());
-  extract->SetLevel(maxLevel);
+  // The blend of the deepest level, in double and in float: only the blend re-executes when the
+  // weights change. Every Update executes it (two weight sets in turn, both unlike the last); the
+  // times are those of its RequestData, the median of the executions.
+  vtkNew<vtkMIMeshExtractLevel> extract, extractFloat;
+  for (vtkMIMeshExtractLevel* e : { extract.Get(), extractFloat.Get() })
+  {
+    e->SetInputConnection(fit->GetOutputPort());
+    e->SetLevel(maxLevel);
+  }
+  extractFloat->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
   extract->Update();
+  extractFloat->Update();
   vtkPolyData* level = extract->GetOutput();
+  vtkPolyData* levelFloat = extractFloat->GetOutput();
   const vtkIdType numPoints = level->GetNumberOfPoints();
   const int K = pipeline->GetNumberOfInputs();
   auto perVertexAndTarget = [numPoints](double seconds, int targets)
   { return seconds * 1e9 / (static_cast<double>(numPoints) * targets); };
-  vtkNew<Timed<vtkMIMeshBlend>> blend;
-  blend->SetInputConnection(extract->GetOutputPort());
-  for (int normals = 1; normals >= 0; --normals)
+  for (vtkMIMeshExtractLevel* e : { extract.Get(), extractFloat.Get() })
   {
-    blend->SetComputeNormals(normals);
-    blend->Times.clear();
-    std::vector<double> w(K, 1.0 / K);
-    for (int r = 0; r < 2000; ++r)
+    const char* type = e == extract.Get() ? "" : ", float";
+    vtkNew<Timed<vtkMIMeshBlend>> blend;
+    blend->SetInputConnection(e->GetOutputPort());
+    for (int normals = 1; normals >= 0; --normals)
     {
-      const double d = r % 2 == 0 ? 1e-12 : -1e-12;
-      w[0] = 1.0 / K + d;
-      w[1] = 1.0 / K - d;
-      blend->SetWeights(K, w.data());
-      blend->Update();
+      blend->SetComputeNormals(normals);
+      blend->Times.clear();
+      std::vector<double> w(K, 1.0 / K);
+      for (int r = 0; r < 2000; ++r)
+      {
+        const double d = r % 2 == 0 ? 1e-12 : -1e-12;
+        w[0] = 1.0 / K + d;
+        w[1] = 1.0 / K - d;
+        blend->SetWeights(K, w.data());
+        blend->Update();
+      }
+      std::printf("blend of level %d (%lld points, %d inputs%s)%s: %.1f us, %.2f ns per vertex "
+                  "and target\n",
+        maxLevel, static_cast<long long>(numPoints), K, type,
+        normals ? " with normals" : ", no normals", Median(blend->Times) * 1e6,
+        perVertexAndTarget(Median(blend->Times), K));
     }
-    std::printf("blend of level %d (%lld points, %d inputs)%s: %.1f us, %.2f ns per vertex and "
-                "target\n",
-      maxLevel, static_cast<long long>(numPoints), K, normals ? " with normals" : ", no normals",
-      Median(blend->Times) * 1e6, perVertexAndTarget(Median(blend->Times), K));
   }
 
-  // The peer on two inputs: the level's mesh with input k's positions as points and vectors
-  // (vtkInterpolateDataSetAttributes blends coordinates only as the active vectors), against
-  // vtkMIMeshBlend on the same mesh with the same two positions, with and without normals. Each
-  // executes ten times in a row, as under a slider, and the three take turns for 40 rounds, so
-  // that the machine's load falls on all of them alike.
-  vtkNew<Timed<vtkInterpolateDataSetAttributes>> peer;
-  for (int k = 0; k < 2; ++k)
+  for (vtkPolyData* mesh : { level, levelFloat })
   {
-    auto mesh = vtkSmartPointer<vtkPolyData>::New();
-    mesh->CopyStructure(level);
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkDoubleArray> positions;
-    positions->DeepCopy(level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()));
-    points->SetData(positions);
-    mesh->SetPoints(points);
-    mesh->GetPointData()->SetVectors(positions);
-    peer->AddInputData(mesh);
+    const TwoInputs m = BlendTwoInputs(mesh);
+    std::printf("two inputs, level %d%s, ns per vertex and target (RequestData, median of %zu):\n"
+                "  vtkInterpolateDataSetAttributes %.2f\n"
+                "  vtkMIMeshBlend with normals     %.2f  (%.1fx)\n"
+                "  vtkMIMeshBlend no normals       %.2f  (%.1fx)\n",
+      maxLevel, mesh == level ? "" : ", float positions (the peer's too)", m.Executions,
+      perVertexAndTarget(m.Peer, 2), perVertexAndTarget(m.WithNormals, 2), m.Peer / m.WithNormals,
+      perVertexAndTarget(m.WithoutNormals, 2), m.Peer / m.WithoutNormals);
   }
-  vtkNew<vtkPolyData> two;
-  two->CopyStructure(level);
-  for (int k = 0; k < 2; ++k)
-  {
-    two->GetPointData()->AddArray(
-      level->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()));
-  }
-  vtkNew<Timed<vtkMIMeshBlend>> withNormals, withoutNormals;
-  withoutNormals->SetComputeNormals(false);
-  for (vtkMIMeshBlend* b : { withNormals.Get(), withoutNormals.Get() })
-  {
-    b->SetInputData(two);
-  }
-  for (int round = 0; round < 40; ++round)
-  {
-    for (int r = 0; r < 10; ++r)
-    {
-      peer->SetT(r % 2 == 0 ? 0.5 : 0.5 + 1e-12);
-      peer->Update();
-    }
-    for (vtkMIMeshBlend* b : { withNormals.Get(), withoutNormals.Get() })
-    {
-      for (int r = 0; r < 10; ++r)
-      {
-        const double t = r % 2 == 0 ? 0.5 : 0.5 + 1e-12;
-        const double tw[2] = { 1.0 - t, t };
-        b->SetWeights(2, tw);
-        b->Update();
-      }
-    }
-  }
-  const double p = Median(peer->Times), with = Median(withNormals->Times),
-               without = Median(withoutNormals->Times);
-  std::printf("two inputs, level %d, ns per vertex and target (RequestData, median of %zu):\n"
-              "  vtkInterpolateDataSetAttributes %.2f\n"
-              "  vtkMIMeshBlend with normals     %.2f  (%.1fx)\n"
-              "  vtkMIMeshBlend no normals       %.2f  (%.1fx)\n",
-    maxLevel, peer->Times.size(), perVertexAndTarget(p, 2), perVertexAndTarget(with, 2), p / with,
-    perVertexAndTarget(without, 2), p / without);
+
+  // What memory allows: the same two-input blend in a plain loop, without a pipeline.
+  auto positions = [](vtkPolyData* mesh, int k)
+  { return mesh->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(k).c_str()); };
+  const double* a = vtkDoubleArray::FastDownCast(positions(level, 0))->GetPointer(0);
+  const double* b = vtkDoubleArray::FastDownCast(positions(level, 1))->GetPointer(0);
+  const float* af = vtkFloatArray::FastDownCast(positions(levelFloat, 0))->GetPointer(0);
+  const float* bf = vtkFloatArray::FastDownCast(positions(levelFloat, 1))->GetPointer(0);
+  std::printf("plain loop out = (1 - t) a + t b, level %d, ns per vertex and target (median of "
+              "400), into a new array / the same array:\n"
+              "  double %.2f / %.2f\n"
+              "  float  %.2f / %.2f\n",
+    maxLevel, perVertexAndTarget(PlainBlend(a, b, numPoints, true), 2),
+    perVertexAndTarget(PlainBlend(a, b, numPoints, false), 2),
+    perVertexAndTarget(PlainBlend(af, bf, numPoints, true), 2),
+    perVertexAndTarget(PlainBlend(af, bf, numPoints, false), 2));
   return 0;
 }
