@@ -150,7 +150,8 @@ void BuildNormalTerms(const std::vector<const T*>& positions, const vtkIdType* s
     });
 }
 
-// eq. (6), input by input over contiguous memory: out = sum_k t_k P_k.
+// eq. (6) over contiguous memory: out = sum_k t_k P_k, the first two inputs in one pass (all of
+// them for two: no partial sums to read back), then each further one added.
 template <typename T>
 void BlendPositions(const std::vector<const T*>& positions, const double* w, vtkIdType n, T* out)
 {
@@ -161,11 +162,21 @@ void BlendPositions(const std::vector<const T*>& positions, const double* w, vtk
       const vtkIdType b = 3 * first, e = 3 * last;
       const T* p0 = positions[0];
       const T w0 = static_cast<T>(w[0]);
+      if (K == 1)
+      {
+        for (vtkIdType j = b; j < e; ++j)
+        {
+          out[j] = w0 * p0[j];
+        }
+        return;
+      }
+      const T* p1 = positions[1];
+      const T w1 = static_cast<T>(w[1]);
       for (vtkIdType j = b; j < e; ++j)
       {
-        out[j] = w0 * p0[j];
+        out[j] = w0 * p0[j] + w1 * p1[j];
       }
-      for (int k = 1; k < K; ++k)
+      for (int k = 2; k < K; ++k)
       {
         const T* p = positions[k];
         const T wk = static_cast<T>(w[k]);
