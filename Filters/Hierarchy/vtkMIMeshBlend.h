@@ -31,10 +31,15 @@
  * the input's cells change, the vectors N^{kl} only when the input changes. The loops are plain
  * loops over the raw arrays, threaded with vtkSMPTools, one vertex an iteration (no atomics).
  *
- * Speed (mimesh_benchmark_fit, one thread, two inputs, quadrupeds at M5 and M6, medians of 5
- * runs): the points 0.68 and 0.92 ns per vertex and target, bound by the memory traffic of
- * reading K double positions and writing one; with the normals 3.3 and 3.9 ns.
- * vtkInterpolateDataSetAttributes on the same blend of coordinates: 27 and 33 ns.
+ * Speed (mimesh_benchmark_fit BASE LEVEL 1 1: one thread, two inputs, quadrupeds at M5 and M6,
+ * medians of 3 runs): the points 0.46 and 0.68 ns per vertex and target in double, 0.24 and
+ * 0.31 in float, near a plain loop making the same blend (0.41 and 0.47; 0.19 and 0.22), which
+ * memory bounds: two positions read and one written a vertex; with the normals 3.0 and 3.6 ns
+ * (double), 2.8 and 3.1 (float). vtkInterpolateDataSetAttributes on the same blend of
+ * coordinates: 26 and 37 ns on doubles, 28 and 37 on floats. The output arrays are new at each
+ * execution, as VTK filters make them: reusing them measured no faster (the plain loop takes
+ * as long into a new array as into the same one), and the normals' terms stay double (float
+ * terms measured no faster).
  */
 #ifndef vtkMIMeshBlend_h
 #define vtkMIMeshBlend_h
