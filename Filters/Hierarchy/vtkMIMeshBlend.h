@@ -3,8 +3,9 @@
  * @brief   multi-target morphing: blends the K positions of a MIMesh level (paper eq. (6))
  *
  * Input: a level of a MIMesh as vtkMIMeshExtractLevel writes it, whose point data has the
- * arrays Position(0)..Position(K-1) (vtkMIMeshArrayNames; vtkDoubleArray, 3 components).
- * Output: the same mesh (cells and every array passed) with the points
+ * arrays Position(0)..Position(K-1) (vtkMIMeshArrayNames; 3 components, all vtkDoubleArray or
+ * all vtkFloatArray, as vtkMIMeshExtractLevel's OutputPointsPrecision makes them). Output: the
+ * same mesh (cells and every array passed) with the points, of the positions' type,
  *
  *     v(t_1, ..., t_K) = sum_i t_i v^i,   sum_i t_i = 1,   0 <= t_i <= 1        eq. (6)
  *
@@ -16,21 +17,29 @@
  * more inputs the faces' cross products are taken from the blended points.
  * Field data BlendWeights holds the weights; PositionInput is dropped.
  *
+ * In float the blend is computed in float (the weights rounded to float), the normals' sums in
+ * double either way.
+ *
  * Weights are checked at every execution: exactly K of them (one per position array), each
  * finite and >= 0, summing to 1 within 1e-9. AllowExtrapolation lifts the sign condition
  * (t_i < 0 or > 1 extrapolates along the morph) but keeps the sum, without which the result
- * would depend on where the origin is. A refusal is one error naming the defect (also
- * GetLastError) and an empty output.
+ * would depend on where the origin is. Position arrays of two types are refused, naming them.
+ * A refusal is one error naming the defect (also GetLastError) and an empty output.
  *
  * Changing weights re-executes this filter only: the fit and the extraction upstream are not
  * touched. The faces around each vertex are kept between executions and rebuilt only when
  * the input's cells change, the vectors N^{kl} only when the input changes. The loops are plain
  * loops over the raw arrays, threaded with vtkSMPTools, one vertex an iteration (no atomics).
  *
- * Speed (mimesh_benchmark_fit, one thread, two inputs, quadrupeds at M5 and M6, medians of 5
- * runs): the points 0.68 and 0.92 ns per vertex and target, bound by the memory traffic of
- * reading K double positions and writing one; with the normals 3.3 and 3.9 ns.
- * vtkInterpolateDataSetAttributes on the same blend of coordinates: 27 and 33 ns.
+ * Speed (mimesh_benchmark_fit BASE LEVEL 1 1: one thread, two inputs, quadrupeds at M5 and M6,
+ * medians of 3 runs): the points 0.46 and 0.68 ns per vertex and target in double, 0.24 and
+ * 0.31 in float, near a plain loop making the same blend (0.41 and 0.47; 0.19 and 0.22), which
+ * memory bounds: two positions read and one written a vertex; with the normals 3.0 and 3.6 ns
+ * (double), 2.8 and 3.1 (float). vtkInterpolateDataSetAttributes on the same blend of
+ * coordinates: 26 and 37 ns on doubles, 28 and 37 on floats. The output arrays are new at each
+ * execution, as VTK filters make them: reusing them measured no faster (the plain loop takes
+ * as long into a new array as into the same one), and the normals' terms stay double (float
+ * terms measured no faster).
  */
 #ifndef vtkMIMeshBlend_h
 #define vtkMIMeshBlend_h
