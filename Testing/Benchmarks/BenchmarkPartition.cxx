@@ -148,10 +148,16 @@ int main(int argc, char** argv)
     param.push_back(parameterize->GetSolveTime());
   }
   vtkPolyData* cutMesh = partition->GetOutput(0);
+  double ourLength = 0.0;
+  for (vtkIdType e = 0; e < partition->GetNumberOfCurves(); ++e)
+  {
+    ourLength += partition->GetCurveLength(e);
+  }
   if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
   {
-    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (medians of %d)\n",
-      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), runs);
+    // The total length to 10 digits: an optimization that keeps the paths keeps it exactly.
+    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (medians of %d); curve length %.10f\n",
+      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), runs, ourLength);
     return 0;
   }
 
@@ -163,10 +169,9 @@ int main(int argc, char** argv)
   exact->SetMesh(mesh);
   std::vector<double> ratios;
   const double cgalGeodesic = Seconds([&] { ratios = exact->CurveRatios(base, 0, partition); });
-  double exactLength = 0.0, ourLength = 0.0;
+  double exactLength = 0.0;
   for (vtkIdType e = 0; e < static_cast<vtkIdType>(ratios.size()); ++e)
   {
-    ourLength += partition->GetCurveLength(e);
     exactLength += partition->GetCurveLength(e) / ratios[e];
   }
 
