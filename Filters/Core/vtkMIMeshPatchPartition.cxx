@@ -272,6 +272,7 @@ struct Node
 {
   vtkIdType A, B; // B == -1 for a vertex
   int I, N;       // Steiner point I of the N on its edge
+  int Edge;       // the search's index of that edge (-1 for a vertex)
 };
 
 struct SearchRequest
@@ -319,61 +320,75 @@ public:
 
   // Shortest path as nodes from source to target (A*, Euclidean heuristic); empty when there
   // is none. Nodes are made lazily, so the cost follows the region searched; each face's
-  // nodes are looked up once per search and cached.
+  // nodes are looked up once per search and cached, and so are the faces of each edge.
   std::vector<Node> Search(const SearchRequest& r)
   {
     const CutMesh& m = this->Mesh;
     const Point target = m.P[r.Target];
-    ++this->Stamp;
+    if (++this->Stamp == 0)
+    {
+      // The stamps wrapped around: forget them all (once in 2^32 searches).
+      std::fill(this->VertexStamp.begin(), this->VertexStamp.end(), 0u);
+      for (FaceCache& c : this->FaceNodes)
+      {
+        c.Stamp = 0;
+      }
+      this->Stamp = 1;
+    }
     this->Nodes.clear();
+    this->Flags.clear();
     this->States.clear();
-    this->EdgeBase.clear();
+    this->Edges.clear();
+    this->EdgeFaces.clear();
+    this->EdgeIndex.Clear();
     if (this->VertexStamp.size() < m.P.size())
     {
       this->VertexStamp.resize(m.P.size(), 0);
       this->VertexNode.resize(m.P.size(), -1);
     }
-    if (this->FaceStamp.size() < m.T.size())
+    if (this->FaceNodes.size() < m.T.size())
     {
-      this->FaceStamp.resize(m.T.size(), 0);
       this->FaceNodes.resize(m.T.size());
     }
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
-      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(),
-        -1, -1, static_cast<char>(0), static_cast<char>(blocked ? 1 : 0),
-        static_cast<char>(n.B < 0 && n.A == r.Target ? 1 : 0) });
+      this->Flags.push_back(static_cast<unsigned char>(
+        (blocked ? BlockedFlag : 0) | (n.B < 0 && n.A == r.Target ? TargetFlag : 0)));
+      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), -1, -1 });
       return static_cast<int>(this->Nodes.size() - 1);
     };
     auto nodeOfVertex = [&](vtkIdType v) {
       if (this->VertexStamp[v] != this->Stamp)
       {
         this->VertexStamp[v] = this->Stamp;
-        this->VertexNode[v] = addNode({ v, -1, 0, 0 }, m.P[v], r.Blocks(m, v));
+        this->VertexNode[v] = addNode({ v, -1, 0, 0, -1 }, m.P[v], r.Blocks(m, v));
       }
       return this->VertexNode[v];
     };
+    // The Steiner points of edge (a, b), made on first use: (first node, count).
     auto steinerBase = [&](vtkIdType a, vtkIdType b) {
-      const auto [it, fresh] = this->EdgeBase.emplace(EdgeKey(a, b), static_cast<int>(this->Nodes.size()));
-      if (fresh)
+      int& edge = this->EdgeIndex.FindOrAdd(EdgeKey(a, b));
+      if (edge < 0)
       {
+        edge = static_cast<int>(this->Edges.size());
         const int count = this->Count(a, b, r.Steiner);
         const vtkIdType lo = std::min(a, b), hi = std::max(a, b);
         const bool blocked = r.Block && m.IsCurveEdge(a, b);
+        this->Edges.push_back({ static_cast<int>(this->Nodes.size()), count, -1, 0 });
         for (int i = 1; i <= count; ++i)
         {
-          const Node n{ lo, hi, i, count };
+          const Node n{ lo, hi, i, count, edge };
           addNode(n, this->Position(n), blocked);
         }
       }
-      return std::make_pair(it->second, this->Nodes[it->second].N);
+      return std::make_pair(this->Edges[edge].Base, this->Edges[edge].Count);
     };
     // The nodes of face f: its three vertices, then each edge's Steiner points.
     auto faceNodes = [&](vtkIdType f) -> const FaceCache& {
       FaceCache& c = this->FaceNodes[f];
-      if (this->FaceStamp[f] != this->Stamp)
+      if (c.Stamp != this->Stamp)
       {
-        this->FaceStamp[f] = this->Stamp;
+        c.Stamp = this->Stamp;
         const auto& t = m.T[f];
         for (int i = 0; i < 3; ++i)
         {
@@ -390,6 +405,24 @@ public:
       }
       return c;
     };
+    // The live faces of the edge of Steiner points `edge` (A < B), in the order of VF[A].
+    auto facesOfEdge = [&](int edge, vtkIdType a, vtkIdType b) {
+      EdgeNodes& e = this->Edges[edge];
+      if (e.FirstFace < 0)
+      {
+        e.FirstFace = static_cast<int>(this->EdgeFaces.size());
+        for (vtkIdType f : m.VF[a])
+        {
+          const auto& t = m.T[f];
+          if (m.Alive[f] && (t[0] == b || t[1] == b || t[2] == b))
+          {
+            this->EdgeFaces.push_back(f);
+          }
+        }
+        e.FaceCount = static_cast<int>(this->EdgeFaces.size()) - e.FirstFace;
+      }
+      return std::make_pair(e.FirstFace, e.FirstFace + e.FaceCount);
+    };
     this->Heap.clear();
     const int source = nodeOfVertex(r.Source);
     this->States[source].Dist = 0.0;
@@ -398,31 +431,33 @@ public:
     while (!this->Heap.empty())
     {
       const int n = this->PopMin();
-      if (this->States[n].Done)
+      if (this->Flags[n] & DoneFlag)
       {
         continue;
       }
-      this->States[n].Done = 1;
-      const Node here = this->Nodes[n];
-      if (here.B < 0 && here.A == r.Target)
+      this->Flags[n] |= DoneFlag;
+      if (this->Flags[n] & TargetFlag)
       {
         goal = n;
         break;
       }
+      const Node here = this->Nodes[n];
       const Point pn = this->States[n].P;
       const double dn = this->States[n].Dist;
+      // The flags are read first: closed and blocked nodes (most of those relaxed) are
+      // skipped without touching their state.
       auto relax = [&](int q, vtkIdType f) {
+        const unsigned char flags = this->Flags[q];
+        if (q == n || (flags & (DoneFlag | BlockedFlag)))
+        {
+          return;
+        }
+        if ((flags & TargetFlag) && r.TargetFaces && !(*r.TargetFaces)[f])
+        {
+          return;
+        }
         State& sq = this->States[q];
-        if (q == n || sq.Done || sq.Blocked)
-        {
-          return;
-        }
-        if (sq.Target && r.TargetFaces && !(*r.TargetFaces)[f])
-        {
-          return;
-        }
-        const Point& pq = sq.P;
-        const double d = dn + Distance(pn, pq);
+        const double d = dn + Distance(pn, sq.P);
         if (d < sq.Dist)
         {
           sq.Dist = d;
@@ -435,12 +470,11 @@ public:
         {
           return;
         }
-        if (r.SourceFaces && here.B < 0 && here.A == r.Source && !(*r.SourceFaces)[f])
+        if (r.SourceFaces && n == source && !(*r.SourceFaces)[f])
         {
           return;
         }
         const FaceCache& c = faceNodes(f);
-        const auto& t = m.T[f];
         for (int i = 0; i < 3; ++i)
         {
           relax(c.Vertex[i], f);
@@ -460,7 +494,7 @@ public:
             }
             continue;
           }
-          if (here.B < 0 && c.EdgeCount[i] > 0 && (t[i] == here.A || t[(i + 1) % 3] == here.A))
+          if (here.B < 0 && c.EdgeCount[i] > 0 && (c.Vertex[i] == n || c.Vertex[(i + 1) % 3] == n))
           {
             // Along an edge of its own, a vertex reaches the nearest point only.
             const Node& first = this->Nodes[c.EdgeBase[i]];
@@ -485,13 +519,10 @@ public:
       }
       else
       {
-        for (vtkIdType f : m.VF[here.A])
+        const auto [first, last] = facesOfEdge(here.Edge, here.A, here.B);
+        for (int i = first; i < last; ++i)
         {
-          const auto& t = m.T[f];
-          if (m.Alive[f] && (t[0] == here.B || t[1] == here.B || t[2] == here.B))
-          {
-            relaxFace(f);
-          }
+          relaxFace(this->EdgeFaces[i]);
         }
       }
     }
@@ -518,44 +549,48 @@ public:
 private:
   // A binary heap of node ids keyed by A*'s f = Dist + H, with each node's place kept in
   // State::HeapPos, so that a shorter distance lowers the key in place instead of pushing the
-  // node again. Lower(q) inserts q, or moves it up after its Dist fell.
-  double Key(int q) const { return this->States[q].Dist + this->States[q].H; }
+  // node again. The key is kept beside the id, so that sifting reads no node state. Lower(q)
+  // inserts q, or moves it up after its Dist fell.
+  struct HeapEntry
+  {
+    double Key;
+    int Node;
+  };
 
   void Lower(int q)
   {
     State& s = this->States[q];
-    const double f = this->Key(q);
+    const double f = s.Dist + s.H;
     if (s.HeapPos < 0)
     {
       s.HeapPos = static_cast<int>(this->Heap.size());
-      this->Heap.push_back(q);
+      this->Heap.push_back({ f, q });
     }
     int i = s.HeapPos;
     while (i > 0)
     {
       const int up = (i - 1) / 2;
-      if (this->Key(this->Heap[up]) <= f)
+      if (this->Heap[up].Key <= f)
       {
         break;
       }
       this->Heap[i] = this->Heap[up];
-      this->States[this->Heap[i]].HeapPos = i;
+      this->States[this->Heap[i].Node].HeapPos = i;
       i = up;
     }
-    this->Heap[i] = q;
+    this->Heap[i] = { f, q };
     s.HeapPos = i;
   }
 
   int PopMin()
   {
-    const int top = this->Heap.front();
+    const int top = this->Heap.front().Node;
     this->States[top].HeapPos = -1;
-    const int last = this->Heap.back();
+    const HeapEntry last = this->Heap.back();
     this->Heap.pop_back();
     const int n = static_cast<int>(this->Heap.size());
     if (n > 0)
     {
-      const double f = this->Key(last);
       int i = 0;
       for (;;)
       {
@@ -564,32 +599,123 @@ private:
         {
           break;
         }
-        if (child + 1 < n && this->Key(this->Heap[child + 1]) < this->Key(this->Heap[child]))
+        if (child + 1 < n && this->Heap[child + 1].Key < this->Heap[child].Key)
         {
           ++child;
         }
-        if (this->Key(this->Heap[child]) >= f)
+        if (this->Heap[child].Key >= last.Key)
         {
           break;
         }
         this->Heap[i] = this->Heap[child];
-        this->States[this->Heap[i]].HeapPos = i;
+        this->States[this->Heap[i].Node].HeapPos = i;
         i = child;
       }
       this->Heap[i] = last;
-      this->States[last].HeapPos = i;
+      this->States[last.Node].HeapPos = i;
     }
     return top;
   }
 
+  // An open-addressing table from edge keys to small ints (here: indices into Edges),
+  // emptied in O(1) by a stamp; it replaces a node-based map that allocated per edge.
+  class EdgeTable
+  {
+  public:
+    void Clear()
+    {
+      this->Used = 0;
+      if (++this->Stamp == 0)
+      {
+        for (Slot& s : this->Slots)
+        {
+          s.Stamp = 0;
+        }
+        this->Stamp = 1;
+      }
+    }
+
+    // The value of `key`, -1 when it was not there (the caller sets it).
+    int& FindOrAdd(std::uint64_t key)
+    {
+      if (2 * (this->Used + 1) > this->Slots.size())
+      {
+        this->Grow();
+      }
+      const size_t mask = this->Slots.size() - 1;
+      for (size_t i = this->Hash(key) & mask;; i = (i + 1) & mask)
+      {
+        Slot& s = this->Slots[i];
+        if (s.Stamp != this->Stamp)
+        {
+          s = { key, -1, this->Stamp };
+          ++this->Used;
+          return s.Value;
+        }
+        if (s.Key == key)
+        {
+          return s.Value;
+        }
+      }
+    }
+
+  private:
+    struct Slot
+    {
+      std::uint64_t Key;
+      int Value;
+      unsigned Stamp;
+    };
+
+    static size_t Hash(std::uint64_t key)
+    {
+      return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 32);
+    }
+
+    void Grow()
+    {
+      std::vector<Slot> old;
+      old.swap(this->Slots);
+      this->Slots.assign(std::max<size_t>(1024, 2 * old.size()), Slot{ 0, -1, 0 });
+      const unsigned stamp = this->Stamp;
+      this->Stamp = 1;
+      this->Used = 0;
+      for (const Slot& s : old)
+      {
+        if (s.Stamp == stamp)
+        {
+          this->FindOrAdd(s.Key) = s.Value;
+        }
+      }
+    }
+
+    std::vector<Slot> Slots;
+    size_t Used = 0;
+    unsigned Stamp = 1;
+  };
+
   struct FaceCache
   {
+    unsigned Stamp = 0;
     std::array<int, 3> Vertex, EdgeBase, EdgeCount;
+  };
+  // The Steiner points of one edge (Count nodes from Base) and where its faces are listed in
+  // EdgeFaces (FirstFace -1 until first needed).
+  struct EdgeNodes
+  {
+    int Base, Count, FirstFace, FaceCount;
   };
   const CutMesh& Mesh;
   double Spacing;
   unsigned Stamp = 0;
-  // The search's state of each node, together (one cache line or two per node).
+  // The search's state of each node; its flags apart, in one byte each (read on every
+  // relaxation, they stay in cache).
+  enum : unsigned char
+  {
+    DoneFlag = 1,
+    BlockedFlag = 2,
+    TargetFlag = 4
+  };
   struct State
   {
     Point P;
@@ -597,15 +723,17 @@ private:
     double Dist; // from the source
     int Parent;
     int HeapPos; // place in Heap, -1 when not in it
-    char Done, Blocked, Target;
   };
-  std::vector<int> Heap;
+  std::vector<HeapEntry> Heap;
   std::vector<Node> Nodes;
+  std::vector<unsigned char> Flags;
   std::vector<State> States;
-  std::vector<unsigned> VertexStamp, FaceStamp;
+  std::vector<EdgeNodes> Edges;
+  std::vector<vtkIdType> EdgeFaces;
+  EdgeTable EdgeIndex;
+  std::vector<unsigned> VertexStamp;
   std::vector<int> VertexNode;
   std::vector<FaceCache> FaceNodes;
-  std::unordered_map<std::uint64_t, int> EdgeBase;
 };
 
 // A point of a traced curve: mesh vertex A (B == -1), or the point at fraction S from A on
