@@ -298,6 +298,85 @@ struct SearchRequest
   }
 };
 
+// An open-addressing table from 64-bit keys (edge keys, face ids) to ints, emptied in O(1) by
+// a stamp: no allocation per key, unlike a node-based map. A value of -1 means "absent" (so
+// setting it to -1 erases the key).
+class KeyIndex
+{
+public:
+  void Clear()
+  {
+    this->Used = 0;
+    if (++this->Stamp == 0)
+    {
+      for (Slot& s : this->Slots)
+      {
+        s.Stamp = 0;
+      }
+      this->Stamp = 1;
+    }
+  }
+
+  // The value of `key`, -1 when it was not there (the caller sets it). The reference is
+  // valid until the next call.
+  int& FindOrAdd(std::uint64_t key)
+  {
+    if (2 * (this->Used + 1) > this->Slots.size())
+    {
+      this->Grow();
+    }
+    const size_t mask = this->Slots.size() - 1;
+    for (size_t i = this->Hash(key) & mask;; i = (i + 1) & mask)
+    {
+      Slot& s = this->Slots[i];
+      if (s.Stamp != this->Stamp)
+      {
+        s = { key, -1, this->Stamp };
+        ++this->Used;
+        return s.Value;
+      }
+      if (s.Key == key)
+      {
+        return s.Value;
+      }
+    }
+  }
+
+private:
+  struct Slot
+  {
+    std::uint64_t Key;
+    int Value;
+    unsigned Stamp;
+  };
+
+  static size_t Hash(std::uint64_t key)
+  {
+    return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 32);
+  }
+
+  void Grow()
+  {
+    std::vector<Slot> old;
+    old.swap(this->Slots);
+    this->Slots.assign(std::max<size_t>(1024, 2 * old.size()), Slot{ 0, -1, 0 });
+    const unsigned stamp = this->Stamp;
+    this->Stamp = 1;
+    this->Used = 0;
+    for (const Slot& s : old)
+    {
+      if (s.Stamp == stamp)
+      {
+        this->FindOrAdd(s.Key) = s.Value;
+      }
+    }
+  }
+
+  std::vector<Slot> Slots;
+  size_t Used = 0;
+  unsigned Stamp = 1;
+};
+
 class Tracer
 {
 public:
@@ -617,83 +696,6 @@ private:
     return top;
   }
 
-  // An open-addressing table from edge keys to small ints (here: indices into Edges),
-  // emptied in O(1) by a stamp; it replaces a node-based map that allocated per edge.
-  class EdgeTable
-  {
-  public:
-    void Clear()
-    {
-      this->Used = 0;
-      if (++this->Stamp == 0)
-      {
-        for (Slot& s : this->Slots)
-        {
-          s.Stamp = 0;
-        }
-        this->Stamp = 1;
-      }
-    }
-
-    // The value of `key`, -1 when it was not there (the caller sets it).
-    int& FindOrAdd(std::uint64_t key)
-    {
-      if (2 * (this->Used + 1) > this->Slots.size())
-      {
-        this->Grow();
-      }
-      const size_t mask = this->Slots.size() - 1;
-      for (size_t i = this->Hash(key) & mask;; i = (i + 1) & mask)
-      {
-        Slot& s = this->Slots[i];
-        if (s.Stamp != this->Stamp)
-        {
-          s = { key, -1, this->Stamp };
-          ++this->Used;
-          return s.Value;
-        }
-        if (s.Key == key)
-        {
-          return s.Value;
-        }
-      }
-    }
-
-  private:
-    struct Slot
-    {
-      std::uint64_t Key;
-      int Value;
-      unsigned Stamp;
-    };
-
-    static size_t Hash(std::uint64_t key)
-    {
-      return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 32);
-    }
-
-    void Grow()
-    {
-      std::vector<Slot> old;
-      old.swap(this->Slots);
-      this->Slots.assign(std::max<size_t>(1024, 2 * old.size()), Slot{ 0, -1, 0 });
-      const unsigned stamp = this->Stamp;
-      this->Stamp = 1;
-      this->Used = 0;
-      for (const Slot& s : old)
-      {
-        if (s.Stamp == stamp)
-        {
-          this->FindOrAdd(s.Key) = s.Value;
-        }
-      }
-    }
-
-    std::vector<Slot> Slots;
-    size_t Used = 0;
-    unsigned Stamp = 1;
-  };
-
   struct FaceCache
   {
     unsigned Stamp = 0;
@@ -730,7 +732,7 @@ private:
   std::vector<State> States;
   std::vector<EdgeNodes> Edges;
   std::vector<vtkIdType> EdgeFaces;
-  EdgeTable EdgeIndex;
+  KeyIndex EdgeIndex;
   std::vector<unsigned> VertexStamp;
   std::vector<int> VertexNode;
   std::vector<FaceCache> FaceNodes;
@@ -1080,20 +1082,22 @@ private:
   bool Clean(std::vector<vtkIdType>& strip) const
   {
     std::vector<vtkIdType> out;
-    std::unordered_map<vtkIdType, size_t> at;
+    KeyIndex& at = this->StripIndex; // face -> its place in out
+    at.Clear();
     for (vtkIdType f : strip)
     {
-      const auto found = at.find(f);
-      if (found != at.end())
+      int& place = at.FindOrAdd(static_cast<std::uint64_t>(f));
+      if (place >= 0)
       {
-        for (size_t q = found->second + 1; q < out.size(); ++q)
+        const size_t keep = static_cast<size_t>(place) + 1;
+        for (size_t q = keep; q < out.size(); ++q)
         {
-          at.erase(out[q]);
+          at.FindOrAdd(static_cast<std::uint64_t>(out[q])) = -1;
         }
-        out.resize(found->second + 1);
+        out.resize(keep);
         continue;
       }
-      at[f] = out.size();
+      place = static_cast<int>(out.size());
       out.push_back(f);
     }
     const vtkIdType s = this->Request.Source, t = this->Request.Target;
@@ -1164,7 +1168,25 @@ private:
       vtkIdType VLeft, VRight;
     };
     const vtkIdType s = this->Request.Source, t = this->Request.Target;
-    std::unordered_map<vtkIdType, Vec2> uv; // 2D positions in the current face's unfolding
+    // The current face's three vertices and their 2D positions in the unfolding.
+    struct Unfolded
+    {
+      std::array<vtkIdType, 3> V{ { -1, -1, -1 } };
+      std::array<Vec2, 3> P{};
+      bool Has(vtkIdType v) const { return v == this->V[0] || v == this->V[1] || v == this->V[2]; }
+      Vec2 operator[](vtkIdType v) const
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          if (this->V[i] == v)
+          {
+            return this->P[i];
+          }
+        }
+        return { 0.0, 0.0 };
+      }
+    };
+    Unfolded uv;
     auto len = [&](vtkIdType a, vtkIdType b) { return Distance(this->Mesh.P[a], this->Mesh.P[b]); };
     auto third = [&](vtkIdType f, vtkIdType a, vtkIdType b) {
       for (vtkIdType v : this->Mesh.T[f])
@@ -1185,9 +1207,8 @@ private:
       }
       const double c = len(f[0], f[1]), b = len(f[0], f[2]), a = len(f[1], f[2]);
       const double x = (b * b + c * c - a * a) / (2.0 * c);
-      uv[f[0]] = { 0.0, 0.0 };
-      uv[f[1]] = { c, 0.0 };
-      uv[f[2]] = { x, std::sqrt(std::max(0.0, b * b - x * x)) };
+      uv.V = f;
+      uv.P = { { { 0.0, 0.0 }, { c, 0.0 }, { x, std::sqrt(std::max(0.0, b * b - x * x)) } } };
     }
     auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
       return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
@@ -1229,7 +1250,6 @@ private:
         ey = { -ey[0], -ey[1] };
       }
       const Vec2 pd{ pa[0] + x * ex[0] + y * ey[0], pa[1] + x * ex[1] + y * ey[1] };
-      std::unordered_map<vtkIdType, Vec2> next{ { a, pa }, { b, pb }, { d, pd } };
       // Left when crossing from c's side: c left of a->b means b is on the left.
       const bool bLeft = cross(pa, pb, pc) > 0;
       Portal p{ {}, {}, pa, pb, a, b, bLeft ? b : a, bLeft ? a : b };
@@ -1240,9 +1260,10 @@ private:
       p.Left = bLeft ? sb : sa;
       p.Right = bLeft ? sa : sb;
       portals.push_back(p);
-      uv.swap(next);
+      uv.V = { { a, b, d } };
+      uv.P = { { pa, pb, pd } };
     }
-    if (!uv.count(t))
+    if (!uv.Has(t))
     {
       return false;
     }
@@ -1361,6 +1382,7 @@ private:
   const CutMesh& Mesh;
   const SearchRequest& Request;
   double Clearance, Snap;
+  mutable KeyIndex StripIndex; // Clean's, kept to reuse its memory
 };
 
 std::string EdgeName(const vtkMIMeshBaseTopology* base, vtkIdType e)
