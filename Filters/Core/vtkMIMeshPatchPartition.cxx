@@ -452,7 +452,9 @@ public:
         edge = static_cast<int>(this->Edges.size());
         const int count = this->Count(a, b, r.Steiner);
         const vtkIdType lo = std::min(a, b), hi = std::max(a, b);
-        const bool blocked = r.Block && m.IsCurveEdge(a, b);
+        // A curve's edge joins two vertices on curves: the map is asked only then.
+        auto onCurve = [&](vtkIdType v) { return m.Corner[v] >= 0 || !m.VertexCurves[v].empty(); };
+        const bool blocked = r.Block && onCurve(a) && onCurve(b) && m.IsCurveEdge(a, b);
         this->Edges.push_back({ static_cast<int>(this->Nodes.size()), count, -1, 0 });
         for (int i = 1; i <= count; ++i)
         {
