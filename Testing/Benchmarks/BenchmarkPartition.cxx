@@ -36,6 +36,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <map>
 #include <string>
@@ -52,6 +53,17 @@ double Seconds(const std::function<void()>& f)
   const auto t0 = std::chrono::steady_clock::now();
   f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Thread CPU time: unlike the wall-clock figures it leaves out the time the thread waits for a
+// core, so that A/B comparisons hold on a busy shared machine.
+double CpuSeconds(const std::function<void()>& f)
+{
+  timespec t0, t1;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  f();
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  return double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec);
 }
 
 double Median(std::vector<double> v)
@@ -115,7 +127,7 @@ int main(int argc, char** argv)
     file.c_str(), (long long)mesh->GetNumberOfPoints(), (long long)mesh->GetNumberOfPolys(),
     (long long)base->GetNumberOfPoints(), (long long)base->GetNumberOfPolys());
 
-  std::vector<double> trace, cut, param, paramUpdate;
+  std::vector<double> trace, cut, param, paramUpdate, partitionCpu;
   vtkNew<vtkMIMeshPatchPartition> partition;
   if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "points,rings" to compare settings
   {
@@ -136,7 +148,7 @@ int main(int argc, char** argv)
   for (int r = 0; r < runs; ++r)
   {
     partition->Modified();
-    partition->Update();
+    partitionCpu.push_back(CpuSeconds([&] { partition->Update(); }));
     if (!partition->GetLastError().empty())
     {
       std::fprintf(stderr, "partition failed: %s\n", partition->GetLastError().c_str());
@@ -156,8 +168,10 @@ int main(int argc, char** argv)
   if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
   {
     // The total length to 10 digits: an optimization that keeps the paths keeps it exactly.
-    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (medians of %d); curve length %.10f\n",
-      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), runs, ourLength);
+    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms, partition Update %.1f ms CPU (medians of %d); "
+                "curve length %.10f\n",
+      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(partitionCpu), runs,
+      ourLength);
     return 0;
   }
 
