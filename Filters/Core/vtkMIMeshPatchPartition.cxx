@@ -546,25 +546,39 @@ public:
           this->Lower(q);
         }
       };
-      auto relaxFace = [&](vtkIdType f) {
+      // `again`: n is a Steiner point whose own edge was relaxed from an earlier face. Its
+      // ends and neighbours along the edge are skipped then: relaxing them again gives the
+      // same distances, so changes nothing, except at the target, which the earlier face may
+      // have refused (outside its sector). Returns whether the face was relaxed.
+      auto relaxFace = [&](vtkIdType f, bool again) {
         if (r.Corridor && !(*r.Corridor)[f])
         {
-          return;
+          return false;
         }
         if (r.SourceFaces && n == source && !(*r.SourceFaces)[f])
         {
-          return;
+          return false;
         }
         const FaceCache& c = faceNodes(f);
         for (int i = 0; i < 3; ++i)
         {
-          relax(c.Vertex[i], f);
+          const int q = c.Vertex[i];
+          if (again && !(this->Flags[q] & TargetFlag) &&
+            (this->Nodes[q].A == here.A || this->Nodes[q].A == here.B))
+          {
+            continue;
+          }
+          relax(q, f);
         }
         for (int i = 0; i < 3; ++i)
         {
           if (here.B >= 0 && n >= c.EdgeBase[i] && n < c.EdgeBase[i] + c.EdgeCount[i])
           {
             // Along its own edge, only the neighbouring points (the rest are further on).
+            if (again)
+            {
+              continue;
+            }
             if (n > c.EdgeBase[i])
             {
               relax(n - 1, f);
@@ -587,6 +601,7 @@ public:
             relax(c.EdgeBase[i] + s, f);
           }
         }
+        return true;
       };
       if (here.B < 0)
       {
@@ -594,16 +609,17 @@ public:
         {
           if (m.Alive[f])
           {
-            relaxFace(f);
+            relaxFace(f, false);
           }
         }
       }
       else
       {
         const auto [first, last] = facesOfEdge(here.Edge, here.A, here.B);
+        bool again = false;
         for (int i = first; i < last; ++i)
         {
-          relaxFace(this->EdgeFaces[i]);
+          again = relaxFace(this->EdgeFaces[i], again) || again;
         }
       }
     }
