@@ -72,7 +72,7 @@ public:
   std::vector<Point> P;
   std::vector<std::array<vtkIdType, 3>> T;
   std::vector<char> Alive;
-  std::vector<std::vector<vtkIdType>> VF; // faces around each vertex, dead ones included
+  std::vector<std::vector<vtkIdType>> VF; // live faces around each vertex, oldest first
   std::vector<vtkIdType> Corner;           // base vertex, or -1
   std::vector<std::vector<vtkIdType>> VertexCurves;       // curves through a non-corner vertex
   std::unordered_map<std::uint64_t, std::vector<vtkIdType>> CurveEdges; // mesh edge -> curves
@@ -103,10 +103,19 @@ public:
   {
     for (vtkIdType face : this->VF[v])
     {
-      if (this->Alive[face])
-      {
-        f(face);
-      }
+      f(face);
+    }
+  }
+
+  // Face f dies: it leaves the lists of its corners (the others keep their order), so that
+  // walks around a vertex need not read Alive.
+  void Kill(vtkIdType f)
+  {
+    this->Alive[f] = 0;
+    for (vtkIdType v : this->T[f])
+    {
+      auto& around = this->VF[v];
+      around.erase(std::find(around.begin(), around.end(), f));
     }
   }
 
@@ -116,7 +125,7 @@ public:
     for (vtkIdType f : this->VF[a])
     {
       const auto& t = this->T[f];
-      if (this->Alive[f] && (t[0] == b || t[1] == b || t[2] == b))
+      if (t[0] == b || t[1] == b || t[2] == b)
       {
         out.push_back(f);
       }
@@ -138,7 +147,7 @@ public:
       {
         std::rotate(t.begin(), t.begin() + 1, t.end());
       }
-      this->Alive[f] = 0;
+      this->Kill(f);
       this->AddFace(t[0], v, t[2]);
       this->AddFace(v, t[1], t[2]);
     }
@@ -181,7 +190,7 @@ public:
     for (int guard = 0; guard < 10000 && this->FacesOfEdge(at, w).empty(); ++guard)
     {
       vtkIdType next = -1;
-      const std::vector<vtkIdType> around = this->VF[at]; // SplitEdge appends to VF
+      const std::vector<vtkIdType> around = this->VF[at]; // SplitEdge changes VF
       for (vtkIdType f : around)
       {
         if (next >= 0)
@@ -495,7 +504,7 @@ public:
         for (vtkIdType f : m.VF[a])
         {
           const auto& t = m.T[f];
-          if (m.Alive[f] && (t[0] == b || t[1] == b || t[2] == b))
+          if (t[0] == b || t[1] == b || t[2] == b)
           {
             this->EdgeFaces.push_back(f);
           }
@@ -607,10 +616,7 @@ public:
       {
         for (vtkIdType f : m.VF[here.A])
         {
-          if (m.Alive[f])
-          {
-            relaxFace(f, false);
-          }
+          relaxFace(f, false);
         }
       }
       else
@@ -1743,9 +1749,14 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     }
     std::vector<char> corridor;
     std::vector<char> near; // ring + 1 of each vertex in the corridor, 0 outside
+    std::vector<vtkIdType> frontier, grown;
+    // The faces of every vertex within `rings` - 1 rings of p's vertices. A face is marked when
+    // a ring grows through it, which sets `near` for all its corners: met again, it has nothing
+    // more to give.
     auto corridorAround = [&](const std::vector<PathPoint>& p, int rings) {
       near.assign(mesh.P.size(), 0);
-      std::vector<vtkIdType> frontier;
+      corridor.assign(mesh.T.size(), 0);
+      frontier.clear();
       for (const PathPoint& n : p)
       {
         for (vtkIdType v : { n.A, n.B })
@@ -1757,13 +1768,17 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
           }
         }
       }
-      std::vector<vtkIdType> all = frontier;
       for (int ring = 1; ring < rings; ++ring)
       {
-        std::vector<vtkIdType> grown;
+        grown.clear();
         for (vtkIdType v : frontier)
         {
           mesh.ForFaces(v, [&](vtkIdType f) {
+            if (corridor[f])
+            {
+              return;
+            }
+            corridor[f] = 1;
             for (vtkIdType w : mesh.T[f])
             {
               if (!near[w])
@@ -1774,11 +1789,10 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
             }
           });
         }
-        all.insert(all.end(), grown.begin(), grown.end());
         frontier.swap(grown);
       }
-      corridor.assign(mesh.T.size(), 0);
-      for (vtkIdType v : all)
+      // The outermost ring was not grown from.
+      for (vtkIdType v : frontier)
       {
         mesh.ForFaces(v, [&](vtkIdType f) { corridor[f] = 1; });
       }
