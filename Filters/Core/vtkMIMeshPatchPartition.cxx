@@ -659,6 +659,7 @@ private:
     double Key;
     int Node;
   };
+  static constexpr int Arity = 4; // children per heap node: fewer levels to sift through
 
   void Lower(int q)
   {
@@ -672,7 +673,7 @@ private:
     int i = s.HeapPos;
     while (i > 0)
     {
-      const int up = (i - 1) / 2;
+      const int up = (i - 1) / Arity;
       if (this->Heap[up].Key <= f)
       {
         break;
@@ -697,14 +698,15 @@ private:
       int i = 0;
       for (;;)
       {
-        int child = 2 * i + 1;
-        if (child >= n)
+        const int first = Arity * i + 1;
+        if (first >= n)
         {
           break;
         }
-        if (child + 1 < n && this->Heap[child + 1].Key < this->Heap[child].Key)
+        int child = first;
+        for (int c = first + 1; c < std::min(n, first + Arity); ++c)
         {
-          ++child;
+          child = this->Heap[c].Key < this->Heap[child].Key ? c : child;
         }
         if (this->Heap[child].Key >= last.Key)
         {
