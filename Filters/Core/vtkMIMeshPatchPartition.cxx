@@ -990,6 +990,21 @@ private:
     return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
   }
 
+  // The surface angle around v, summed once per straightener (the mesh does not change while
+  // it runs, and the funnel asks again at every iteration).
+  double TotalAngle(vtkIdType v) const
+  {
+    int& at = this->TotalAngleIndex.FindOrAdd(static_cast<std::uint64_t>(v));
+    if (at < 0)
+    {
+      double total = 0.0;
+      this->Mesh.ForFaces(v, [&](vtkIdType f) { total += this->CornerAngle(f, v); });
+      at = static_cast<int>(this->TotalAngles.size());
+      this->TotalAngles.push_back(total);
+    }
+    return this->TotalAngles[at];
+  }
+
   // The faces around v from f to g (both excluded), along the side of smaller angle when
   // `shorter`, else along the side that does not contain `avoid` (the faces of the other run).
   bool Around(vtkIdType v, vtkIdType f, vtkIdType g, std::vector<vtkIdType>& between,
@@ -1016,13 +1031,13 @@ private:
     for (std::ptrdiff_t q = (i + 1) % n; q != j; q = (q + 1) % n)
     {
       ccw.push_back(ring[q][0]);
-      angleCcw += this->CornerAngle(ring[q][0], v);
+      angleCcw += avoid ? 0.0 : this->CornerAngle(ring[q][0], v); // only the shorter side needs angles
       ccwHits = ccwHits || hits(ring[q][0]);
     }
     for (std::ptrdiff_t q = (i - 1 + n) % n; q != j; q = (q - 1 + n) % n)
     {
       cw.push_back(ring[q][0]);
-      angleCw += this->CornerAngle(ring[q][0], v);
+      angleCw += avoid ? 0.0 : this->CornerAngle(ring[q][0], v);
       cwHits = cwHits || hits(ring[q][0]);
     }
     if (avoid && avoid->empty())
@@ -1392,8 +1407,7 @@ private:
           const double ax = from[0] - at[0], ay = from[1] - at[1];
           const double bx = next[0] - at[0], by = next[1] - at[1];
           const double inside = std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
-          double total = 0.0;
-          this->Mesh.ForFaces(v, [&](vtkIdType f) { total += this->CornerAngle(f, v); });
+          const double total = this->TotalAngle(v);
           if (total - (2.0 * vtkMath::Pi() - inside) < vtkMath::Pi() - 1e-9)
           {
             flipAt.push_back(v);
@@ -1409,6 +1423,8 @@ private:
   const SearchRequest& Request;
   double Clearance, Snap;
   mutable KeyIndex StripIndex; // Clean's, kept to reuse its memory
+  mutable KeyIndex TotalAngleIndex; // vertex -> its place in TotalAngles
+  mutable std::vector<double> TotalAngles;
 };
 
 std::string EdgeName(const vtkMIMeshBaseTopology* base, vtkIdType e)
