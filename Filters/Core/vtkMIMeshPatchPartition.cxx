@@ -412,6 +412,10 @@ public:
   std::vector<Node> Search(const SearchRequest& r)
   {
     const CutMesh& m = this->Mesh;
+    if (r.Steiner == 0 && (this->ClosedOff(r, r.Source, r.SourceFaces) || this->ClosedOff(r, r.Target, r.TargetFaces)))
+    {
+      return {}; // without searching the whole region on the other side
+    }
     const Point target = m.P[r.Target];
     if (++this->Stamp == 0)
     {
@@ -636,6 +640,28 @@ public:
     }
     std::reverse(path.begin(), path.end());
     return path;
+  }
+
+  // Whether end v of the path (source or target) has no neighbour along the mesh edges that
+  // the path may use: every vertex of its allowed faces is blocked. (At a corner whose sector
+  // the curves already traced have closed off.)
+  bool ClosedOff(const SearchRequest& r, vtkIdType v, const std::vector<char>* allowed) const
+  {
+    for (vtkIdType f : this->Mesh.VF[v])
+    {
+      if (allowed && !(*allowed)[f])
+      {
+        continue;
+      }
+      for (vtkIdType w : this->Mesh.T[f])
+      {
+        if (w != v && !r.Blocks(this->Mesh, w))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
   }
 
   static double Fraction(const Node& n) { return n.B < 0 ? 0.0 : double(n.I) / double(n.N + 1); }
