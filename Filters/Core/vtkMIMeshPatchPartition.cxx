@@ -72,7 +72,7 @@ public:
   std::vector<Point> P;
   std::vector<std::array<vtkIdType, 3>> T;
   std::vector<char> Alive;
-  std::vector<std::vector<vtkIdType>> VF; // faces around each vertex, dead ones included
+  std::vector<std::vector<vtkIdType>> VF; // live faces around each vertex, oldest first
   std::vector<vtkIdType> Corner;           // base vertex, or -1
   std::vector<std::vector<vtkIdType>> VertexCurves;       // curves through a non-corner vertex
   std::unordered_map<std::uint64_t, std::vector<vtkIdType>> CurveEdges; // mesh edge -> curves
@@ -103,10 +103,19 @@ public:
   {
     for (vtkIdType face : this->VF[v])
     {
-      if (this->Alive[face])
-      {
-        f(face);
-      }
+      f(face);
+    }
+  }
+
+  // Face f dies: it leaves the lists of its corners (the others keep their order), so that
+  // walks around a vertex need not read Alive.
+  void Kill(vtkIdType f)
+  {
+    this->Alive[f] = 0;
+    for (vtkIdType v : this->T[f])
+    {
+      auto& around = this->VF[v];
+      around.erase(std::find(around.begin(), around.end(), f));
     }
   }
 
@@ -116,7 +125,7 @@ public:
     for (vtkIdType f : this->VF[a])
     {
       const auto& t = this->T[f];
-      if (this->Alive[f] && (t[0] == b || t[1] == b || t[2] == b))
+      if (t[0] == b || t[1] == b || t[2] == b)
       {
         out.push_back(f);
       }
@@ -138,7 +147,7 @@ public:
       {
         std::rotate(t.begin(), t.begin() + 1, t.end());
       }
-      this->Alive[f] = 0;
+      this->Kill(f);
       this->AddFace(t[0], v, t[2]);
       this->AddFace(v, t[1], t[2]);
     }
@@ -181,7 +190,7 @@ public:
     for (int guard = 0; guard < 10000 && this->FacesOfEdge(at, w).empty(); ++guard)
     {
       vtkIdType next = -1;
-      const std::vector<vtkIdType> around = this->VF[at]; // SplitEdge appends to VF
+      const std::vector<vtkIdType> around = this->VF[at]; // SplitEdge changes VF
       for (vtkIdType f : around)
       {
         if (next >= 0)
@@ -272,6 +281,7 @@ struct Node
 {
   vtkIdType A, B; // B == -1 for a vertex
   int I, N;       // Steiner point I of the N on its edge
+  int Edge;       // the search's index of that edge (-1 for a vertex)
 };
 
 struct SearchRequest
@@ -297,6 +307,85 @@ struct SearchRequest
   }
 };
 
+// An open-addressing table from 64-bit keys (edge keys, face ids) to ints, emptied in O(1) by
+// a stamp: no allocation per key, unlike a node-based map. A value of -1 means "absent" (so
+// setting it to -1 erases the key).
+class KeyIndex
+{
+public:
+  void Clear()
+  {
+    this->Used = 0;
+    if (++this->Stamp == 0)
+    {
+      for (Slot& s : this->Slots)
+      {
+        s.Stamp = 0;
+      }
+      this->Stamp = 1;
+    }
+  }
+
+  // The value of `key`, -1 when it was not there (the caller sets it). The reference is
+  // valid until the next call.
+  int& FindOrAdd(std::uint64_t key)
+  {
+    if (2 * (this->Used + 1) > this->Slots.size())
+    {
+      this->Grow();
+    }
+    const size_t mask = this->Slots.size() - 1;
+    for (size_t i = this->Hash(key) & mask;; i = (i + 1) & mask)
+    {
+      Slot& s = this->Slots[i];
+      if (s.Stamp != this->Stamp)
+      {
+        s = { key, -1, this->Stamp };
+        ++this->Used;
+        return s.Value;
+      }
+      if (s.Key == key)
+      {
+        return s.Value;
+      }
+    }
+  }
+
+private:
+  struct Slot
+  {
+    std::uint64_t Key;
+    int Value;
+    unsigned Stamp;
+  };
+
+  static size_t Hash(std::uint64_t key)
+  {
+    return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 32);
+  }
+
+  void Grow()
+  {
+    std::vector<Slot> old;
+    old.swap(this->Slots);
+    this->Slots.assign(std::max<size_t>(1024, 2 * old.size()), Slot{ 0, -1, 0 });
+    const unsigned stamp = this->Stamp;
+    this->Stamp = 1;
+    this->Used = 0;
+    for (const Slot& s : old)
+    {
+      if (s.Stamp == stamp)
+      {
+        this->FindOrAdd(s.Key) = s.Value;
+      }
+    }
+  }
+
+  std::vector<Slot> Slots;
+  size_t Used = 0;
+  unsigned Stamp = 1;
+};
+
 class Tracer
 {
 public:
@@ -319,61 +408,81 @@ public:
 
   // Shortest path as nodes from source to target (A*, Euclidean heuristic); empty when there
   // is none. Nodes are made lazily, so the cost follows the region searched; each face's
-  // nodes are looked up once per search and cached.
+  // nodes are looked up once per search and cached, and so are the faces of each edge.
   std::vector<Node> Search(const SearchRequest& r)
   {
     const CutMesh& m = this->Mesh;
+    if (r.Steiner == 0 && (this->ClosedOff(r, r.Source, r.SourceFaces) || this->ClosedOff(r, r.Target, r.TargetFaces)))
+    {
+      return {}; // without searching the whole region on the other side
+    }
     const Point target = m.P[r.Target];
-    ++this->Stamp;
+    if (++this->Stamp == 0)
+    {
+      // The stamps wrapped around: forget them all (once in 2^32 searches).
+      std::fill(this->VertexStamp.begin(), this->VertexStamp.end(), 0u);
+      for (FaceCache& c : this->FaceNodes)
+      {
+        c.Stamp = 0;
+      }
+      this->Stamp = 1;
+    }
     this->Nodes.clear();
+    this->Flags.clear();
     this->States.clear();
-    this->EdgeBase.clear();
+    this->Edges.clear();
+    this->EdgeFaces.clear();
+    this->EdgeIndex.Clear();
     if (this->VertexStamp.size() < m.P.size())
     {
       this->VertexStamp.resize(m.P.size(), 0);
       this->VertexNode.resize(m.P.size(), -1);
     }
-    if (this->FaceStamp.size() < m.T.size())
+    if (this->FaceNodes.size() < m.T.size())
     {
-      this->FaceStamp.resize(m.T.size(), 0);
       this->FaceNodes.resize(m.T.size());
     }
     auto addNode = [&](const Node& n, const Point& p, bool blocked) {
       this->Nodes.push_back(n);
-      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(),
-        -1, -1, static_cast<char>(0), static_cast<char>(blocked ? 1 : 0),
-        static_cast<char>(n.B < 0 && n.A == r.Target ? 1 : 0) });
+      this->Flags.push_back(static_cast<unsigned char>(
+        (blocked ? BlockedFlag : 0) | (n.B < 0 && n.A == r.Target ? TargetFlag : 0)));
+      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), -1, -1 });
       return static_cast<int>(this->Nodes.size() - 1);
     };
     auto nodeOfVertex = [&](vtkIdType v) {
       if (this->VertexStamp[v] != this->Stamp)
       {
         this->VertexStamp[v] = this->Stamp;
-        this->VertexNode[v] = addNode({ v, -1, 0, 0 }, m.P[v], r.Blocks(m, v));
+        this->VertexNode[v] = addNode({ v, -1, 0, 0, -1 }, m.P[v], r.Blocks(m, v));
       }
       return this->VertexNode[v];
     };
+    // The Steiner points of edge (a, b), made on first use: (first node, count).
     auto steinerBase = [&](vtkIdType a, vtkIdType b) {
-      const auto [it, fresh] = this->EdgeBase.emplace(EdgeKey(a, b), static_cast<int>(this->Nodes.size()));
-      if (fresh)
+      int& edge = this->EdgeIndex.FindOrAdd(EdgeKey(a, b));
+      if (edge < 0)
       {
+        edge = static_cast<int>(this->Edges.size());
         const int count = this->Count(a, b, r.Steiner);
         const vtkIdType lo = std::min(a, b), hi = std::max(a, b);
-        const bool blocked = r.Block && m.IsCurveEdge(a, b);
+        // A curve's edge joins two vertices on curves: the map is asked only then.
+        auto onCurve = [&](vtkIdType v) { return m.Corner[v] >= 0 || !m.VertexCurves[v].empty(); };
+        const bool blocked = r.Block && onCurve(a) && onCurve(b) && m.IsCurveEdge(a, b);
+        this->Edges.push_back({ static_cast<int>(this->Nodes.size()), count, -1, 0 });
         for (int i = 1; i <= count; ++i)
         {
-          const Node n{ lo, hi, i, count };
+          const Node n{ lo, hi, i, count, edge };
           addNode(n, this->Position(n), blocked);
         }
       }
-      return std::make_pair(it->second, this->Nodes[it->second].N);
+      return std::make_pair(this->Edges[edge].Base, this->Edges[edge].Count);
     };
     // The nodes of face f: its three vertices, then each edge's Steiner points.
     auto faceNodes = [&](vtkIdType f) -> const FaceCache& {
       FaceCache& c = this->FaceNodes[f];
-      if (this->FaceStamp[f] != this->Stamp)
+      if (c.Stamp != this->Stamp)
       {
-        this->FaceStamp[f] = this->Stamp;
+        c.Stamp = this->Stamp;
         const auto& t = m.T[f];
         for (int i = 0; i < 3; ++i)
         {
@@ -390,6 +499,24 @@ public:
       }
       return c;
     };
+    // The live faces of the edge of Steiner points `edge` (A < B), in the order of VF[A].
+    auto facesOfEdge = [&](int edge, vtkIdType a, vtkIdType b) {
+      EdgeNodes& e = this->Edges[edge];
+      if (e.FirstFace < 0)
+      {
+        e.FirstFace = static_cast<int>(this->EdgeFaces.size());
+        for (vtkIdType f : m.VF[a])
+        {
+          const auto& t = m.T[f];
+          if (t[0] == b || t[1] == b || t[2] == b)
+          {
+            this->EdgeFaces.push_back(f);
+          }
+        }
+        e.FaceCount = static_cast<int>(this->EdgeFaces.size()) - e.FirstFace;
+      }
+      return std::make_pair(e.FirstFace, e.FirstFace + e.FaceCount);
+    };
     this->Heap.clear();
     const int source = nodeOfVertex(r.Source);
     this->States[source].Dist = 0.0;
@@ -398,31 +525,33 @@ public:
     while (!this->Heap.empty())
     {
       const int n = this->PopMin();
-      if (this->States[n].Done)
+      if (this->Flags[n] & DoneFlag)
       {
         continue;
       }
-      this->States[n].Done = 1;
-      const Node here = this->Nodes[n];
-      if (here.B < 0 && here.A == r.Target)
+      this->Flags[n] |= DoneFlag;
+      if (this->Flags[n] & TargetFlag)
       {
         goal = n;
         break;
       }
+      const Node here = this->Nodes[n];
       const Point pn = this->States[n].P;
       const double dn = this->States[n].Dist;
+      // The flags are read first: closed and blocked nodes (most of those relaxed) are
+      // skipped without touching their state.
       auto relax = [&](int q, vtkIdType f) {
+        const unsigned char flags = this->Flags[q];
+        if (q == n || (flags & (DoneFlag | BlockedFlag)))
+        {
+          return;
+        }
+        if ((flags & TargetFlag) && r.TargetFaces && !(*r.TargetFaces)[f])
+        {
+          return;
+        }
         State& sq = this->States[q];
-        if (q == n || sq.Done || sq.Blocked)
-        {
-          return;
-        }
-        if (sq.Target && r.TargetFaces && !(*r.TargetFaces)[f])
-        {
-          return;
-        }
-        const Point& pq = sq.P;
-        const double d = dn + Distance(pn, pq);
+        const double d = dn + Distance(pn, sq.P);
         if (d < sq.Dist)
         {
           sq.Dist = d;
@@ -430,26 +559,39 @@ public:
           this->Lower(q);
         }
       };
-      auto relaxFace = [&](vtkIdType f) {
+      // `again`: n is a Steiner point whose own edge was relaxed from an earlier face. Its
+      // ends and neighbours along the edge are skipped then: relaxing them again gives the
+      // same distances, so changes nothing, except at the target, which the earlier face may
+      // have refused (outside its sector). Returns whether the face was relaxed.
+      auto relaxFace = [&](vtkIdType f, bool again) {
         if (r.Corridor && !(*r.Corridor)[f])
         {
-          return;
+          return false;
         }
-        if (r.SourceFaces && here.B < 0 && here.A == r.Source && !(*r.SourceFaces)[f])
+        if (r.SourceFaces && n == source && !(*r.SourceFaces)[f])
         {
-          return;
+          return false;
         }
         const FaceCache& c = faceNodes(f);
-        const auto& t = m.T[f];
         for (int i = 0; i < 3; ++i)
         {
-          relax(c.Vertex[i], f);
+          const int q = c.Vertex[i];
+          if (again && !(this->Flags[q] & TargetFlag) &&
+            (this->Nodes[q].A == here.A || this->Nodes[q].A == here.B))
+          {
+            continue;
+          }
+          relax(q, f);
         }
         for (int i = 0; i < 3; ++i)
         {
           if (here.B >= 0 && n >= c.EdgeBase[i] && n < c.EdgeBase[i] + c.EdgeCount[i])
           {
             // Along its own edge, only the neighbouring points (the rest are further on).
+            if (again)
+            {
+              continue;
+            }
             if (n > c.EdgeBase[i])
             {
               relax(n - 1, f);
@@ -460,7 +602,7 @@ public:
             }
             continue;
           }
-          if (here.B < 0 && c.EdgeCount[i] > 0 && (t[i] == here.A || t[(i + 1) % 3] == here.A))
+          if (here.B < 0 && c.EdgeCount[i] > 0 && (c.Vertex[i] == n || c.Vertex[(i + 1) % 3] == n))
           {
             // Along an edge of its own, a vertex reaches the nearest point only.
             const Node& first = this->Nodes[c.EdgeBase[i]];
@@ -472,26 +614,22 @@ public:
             relax(c.EdgeBase[i] + s, f);
           }
         }
+        return true;
       };
       if (here.B < 0)
       {
         for (vtkIdType f : m.VF[here.A])
         {
-          if (m.Alive[f])
-          {
-            relaxFace(f);
-          }
+          relaxFace(f, false);
         }
       }
       else
       {
-        for (vtkIdType f : m.VF[here.A])
+        const auto [first, last] = facesOfEdge(here.Edge, here.A, here.B);
+        bool again = false;
+        for (int i = first; i < last; ++i)
         {
-          const auto& t = m.T[f];
-          if (m.Alive[f] && (t[0] == here.B || t[1] == here.B || t[2] == here.B))
-          {
-            relaxFace(f);
-          }
+          again = relaxFace(this->EdgeFaces[i], again) || again;
         }
       }
     }
@@ -502,6 +640,28 @@ public:
     }
     std::reverse(path.begin(), path.end());
     return path;
+  }
+
+  // Whether end v of the path (source or target) has no neighbour along the mesh edges that
+  // the path may use: every vertex of its allowed faces is blocked. (At a corner whose sector
+  // the curves already traced have closed off.)
+  bool ClosedOff(const SearchRequest& r, vtkIdType v, const std::vector<char>* allowed) const
+  {
+    for (vtkIdType f : this->Mesh.VF[v])
+    {
+      if (allowed && !(*allowed)[f])
+      {
+        continue;
+      }
+      for (vtkIdType w : this->Mesh.T[f])
+      {
+        if (w != v && !r.Blocks(this->Mesh, w))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
   }
 
   static double Fraction(const Node& n) { return n.B < 0 ? 0.0 : double(n.I) / double(n.N + 1); }
@@ -518,78 +678,98 @@ public:
 private:
   // A binary heap of node ids keyed by A*'s f = Dist + H, with each node's place kept in
   // State::HeapPos, so that a shorter distance lowers the key in place instead of pushing the
-  // node again. Lower(q) inserts q, or moves it up after its Dist fell.
-  double Key(int q) const { return this->States[q].Dist + this->States[q].H; }
+  // node again. The key is kept beside the id, so that sifting reads no node state. Lower(q)
+  // inserts q, or moves it up after its Dist fell.
+  struct HeapEntry
+  {
+    double Key;
+    int Node;
+  };
+  static constexpr int Arity = 4; // children per heap node: fewer levels to sift through
 
   void Lower(int q)
   {
     State& s = this->States[q];
-    const double f = this->Key(q);
+    const double f = s.Dist + s.H;
     if (s.HeapPos < 0)
     {
       s.HeapPos = static_cast<int>(this->Heap.size());
-      this->Heap.push_back(q);
+      this->Heap.push_back({ f, q });
     }
     int i = s.HeapPos;
     while (i > 0)
     {
-      const int up = (i - 1) / 2;
-      if (this->Key(this->Heap[up]) <= f)
+      const int up = (i - 1) / Arity;
+      if (this->Heap[up].Key <= f)
       {
         break;
       }
       this->Heap[i] = this->Heap[up];
-      this->States[this->Heap[i]].HeapPos = i;
+      this->States[this->Heap[i].Node].HeapPos = i;
       i = up;
     }
-    this->Heap[i] = q;
+    this->Heap[i] = { f, q };
     s.HeapPos = i;
   }
 
   int PopMin()
   {
-    const int top = this->Heap.front();
+    const int top = this->Heap.front().Node;
     this->States[top].HeapPos = -1;
-    const int last = this->Heap.back();
+    const HeapEntry last = this->Heap.back();
     this->Heap.pop_back();
     const int n = static_cast<int>(this->Heap.size());
     if (n > 0)
     {
-      const double f = this->Key(last);
       int i = 0;
       for (;;)
       {
-        int child = 2 * i + 1;
-        if (child >= n)
+        const int first = Arity * i + 1;
+        if (first >= n)
         {
           break;
         }
-        if (child + 1 < n && this->Key(this->Heap[child + 1]) < this->Key(this->Heap[child]))
+        int child = first;
+        for (int c = first + 1; c < std::min(n, first + Arity); ++c)
         {
-          ++child;
+          child = this->Heap[c].Key < this->Heap[child].Key ? c : child;
         }
-        if (this->Key(this->Heap[child]) >= f)
+        if (this->Heap[child].Key >= last.Key)
         {
           break;
         }
         this->Heap[i] = this->Heap[child];
-        this->States[this->Heap[i]].HeapPos = i;
+        this->States[this->Heap[i].Node].HeapPos = i;
         i = child;
       }
       this->Heap[i] = last;
-      this->States[last].HeapPos = i;
+      this->States[last.Node].HeapPos = i;
     }
     return top;
   }
 
   struct FaceCache
   {
+    unsigned Stamp = 0;
     std::array<int, 3> Vertex, EdgeBase, EdgeCount;
+  };
+  // The Steiner points of one edge (Count nodes from Base) and where its faces are listed in
+  // EdgeFaces (FirstFace -1 until first needed).
+  struct EdgeNodes
+  {
+    int Base, Count, FirstFace, FaceCount;
   };
   const CutMesh& Mesh;
   double Spacing;
   unsigned Stamp = 0;
-  // The search's state of each node, together (one cache line or two per node).
+  // The search's state of each node; its flags apart, in one byte each (read on every
+  // relaxation, they stay in cache).
+  enum : unsigned char
+  {
+    DoneFlag = 1,
+    BlockedFlag = 2,
+    TargetFlag = 4
+  };
   struct State
   {
     Point P;
@@ -597,15 +777,17 @@ private:
     double Dist; // from the source
     int Parent;
     int HeapPos; // place in Heap, -1 when not in it
-    char Done, Blocked, Target;
   };
-  std::vector<int> Heap;
+  std::vector<HeapEntry> Heap;
   std::vector<Node> Nodes;
+  std::vector<unsigned char> Flags;
   std::vector<State> States;
-  std::vector<unsigned> VertexStamp, FaceStamp;
+  std::vector<EdgeNodes> Edges;
+  std::vector<vtkIdType> EdgeFaces;
+  KeyIndex EdgeIndex;
+  std::vector<unsigned> VertexStamp;
   std::vector<int> VertexNode;
   std::vector<FaceCache> FaceNodes;
-  std::unordered_map<std::uint64_t, int> EdgeBase;
 };
 
 // A point of a traced curve: mesh vertex A (B == -1), or the point at fraction S from A on
@@ -834,6 +1016,21 @@ private:
     return std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), ax * bx + ay * by + az * bz);
   }
 
+  // The surface angle around v, summed once per straightener (the mesh does not change while
+  // it runs, and the funnel asks again at every iteration).
+  double TotalAngle(vtkIdType v) const
+  {
+    int& at = this->TotalAngleIndex.FindOrAdd(static_cast<std::uint64_t>(v));
+    if (at < 0)
+    {
+      double total = 0.0;
+      this->Mesh.ForFaces(v, [&](vtkIdType f) { total += this->CornerAngle(f, v); });
+      at = static_cast<int>(this->TotalAngles.size());
+      this->TotalAngles.push_back(total);
+    }
+    return this->TotalAngles[at];
+  }
+
   // The faces around v from f to g (both excluded), along the side of smaller angle when
   // `shorter`, else along the side that does not contain `avoid` (the faces of the other run).
   bool Around(vtkIdType v, vtkIdType f, vtkIdType g, std::vector<vtkIdType>& between,
@@ -860,13 +1057,13 @@ private:
     for (std::ptrdiff_t q = (i + 1) % n; q != j; q = (q + 1) % n)
     {
       ccw.push_back(ring[q][0]);
-      angleCcw += this->CornerAngle(ring[q][0], v);
+      angleCcw += avoid ? 0.0 : this->CornerAngle(ring[q][0], v); // only the shorter side needs angles
       ccwHits = ccwHits || hits(ring[q][0]);
     }
     for (std::ptrdiff_t q = (i - 1 + n) % n; q != j; q = (q - 1 + n) % n)
     {
       cw.push_back(ring[q][0]);
-      angleCw += this->CornerAngle(ring[q][0], v);
+      angleCw += avoid ? 0.0 : this->CornerAngle(ring[q][0], v);
       cwHits = cwHits || hits(ring[q][0]);
     }
     if (avoid && avoid->empty())
@@ -952,20 +1149,22 @@ private:
   bool Clean(std::vector<vtkIdType>& strip) const
   {
     std::vector<vtkIdType> out;
-    std::unordered_map<vtkIdType, size_t> at;
+    KeyIndex& at = this->StripIndex; // face -> its place in out
+    at.Clear();
     for (vtkIdType f : strip)
     {
-      const auto found = at.find(f);
-      if (found != at.end())
+      int& place = at.FindOrAdd(static_cast<std::uint64_t>(f));
+      if (place >= 0)
       {
-        for (size_t q = found->second + 1; q < out.size(); ++q)
+        const size_t keep = static_cast<size_t>(place) + 1;
+        for (size_t q = keep; q < out.size(); ++q)
         {
-          at.erase(out[q]);
+          at.FindOrAdd(static_cast<std::uint64_t>(out[q])) = -1;
         }
-        out.resize(found->second + 1);
+        out.resize(keep);
         continue;
       }
-      at[f] = out.size();
+      place = static_cast<int>(out.size());
       out.push_back(f);
     }
     const vtkIdType s = this->Request.Source, t = this->Request.Target;
@@ -1036,7 +1235,25 @@ private:
       vtkIdType VLeft, VRight;
     };
     const vtkIdType s = this->Request.Source, t = this->Request.Target;
-    std::unordered_map<vtkIdType, Vec2> uv; // 2D positions in the current face's unfolding
+    // The current face's three vertices and their 2D positions in the unfolding.
+    struct Unfolded
+    {
+      std::array<vtkIdType, 3> V{ { -1, -1, -1 } };
+      std::array<Vec2, 3> P{};
+      bool Has(vtkIdType v) const { return v == this->V[0] || v == this->V[1] || v == this->V[2]; }
+      Vec2 operator[](vtkIdType v) const
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          if (this->V[i] == v)
+          {
+            return this->P[i];
+          }
+        }
+        return { 0.0, 0.0 };
+      }
+    };
+    Unfolded uv;
     auto len = [&](vtkIdType a, vtkIdType b) { return Distance(this->Mesh.P[a], this->Mesh.P[b]); };
     auto third = [&](vtkIdType f, vtkIdType a, vtkIdType b) {
       for (vtkIdType v : this->Mesh.T[f])
@@ -1057,9 +1274,8 @@ private:
       }
       const double c = len(f[0], f[1]), b = len(f[0], f[2]), a = len(f[1], f[2]);
       const double x = (b * b + c * c - a * a) / (2.0 * c);
-      uv[f[0]] = { 0.0, 0.0 };
-      uv[f[1]] = { c, 0.0 };
-      uv[f[2]] = { x, std::sqrt(std::max(0.0, b * b - x * x)) };
+      uv.V = f;
+      uv.P = { { { 0.0, 0.0 }, { c, 0.0 }, { x, std::sqrt(std::max(0.0, b * b - x * x)) } } };
     }
     auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
       return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
@@ -1101,7 +1317,6 @@ private:
         ey = { -ey[0], -ey[1] };
       }
       const Vec2 pd{ pa[0] + x * ex[0] + y * ey[0], pa[1] + x * ex[1] + y * ey[1] };
-      std::unordered_map<vtkIdType, Vec2> next{ { a, pa }, { b, pb }, { d, pd } };
       // Left when crossing from c's side: c left of a->b means b is on the left.
       const bool bLeft = cross(pa, pb, pc) > 0;
       Portal p{ {}, {}, pa, pb, a, b, bLeft ? b : a, bLeft ? a : b };
@@ -1112,9 +1327,10 @@ private:
       p.Left = bLeft ? sb : sa;
       p.Right = bLeft ? sa : sb;
       portals.push_back(p);
-      uv.swap(next);
+      uv.V = { { a, b, d } };
+      uv.P = { { pa, pb, pd } };
     }
-    if (!uv.count(t))
+    if (!uv.Has(t))
     {
       return false;
     }
@@ -1217,8 +1433,7 @@ private:
           const double ax = from[0] - at[0], ay = from[1] - at[1];
           const double bx = next[0] - at[0], by = next[1] - at[1];
           const double inside = std::atan2(std::abs(ax * by - ay * bx), ax * bx + ay * by);
-          double total = 0.0;
-          this->Mesh.ForFaces(v, [&](vtkIdType f) { total += this->CornerAngle(f, v); });
+          const double total = this->TotalAngle(v);
           if (total - (2.0 * vtkMath::Pi() - inside) < vtkMath::Pi() - 1e-9)
           {
             flipAt.push_back(v);
@@ -1233,6 +1448,9 @@ private:
   const CutMesh& Mesh;
   const SearchRequest& Request;
   double Clearance, Snap;
+  mutable KeyIndex StripIndex; // Clean's, kept to reuse its memory
+  mutable KeyIndex TotalAngleIndex; // vertex -> its place in TotalAngles
+  mutable std::vector<double> TotalAngles;
 };
 
 std::string EdgeName(const vtkMIMeshBaseTopology* base, vtkIdType e)
@@ -1575,9 +1793,14 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     }
     std::vector<char> corridor;
     std::vector<char> near; // ring + 1 of each vertex in the corridor, 0 outside
+    std::vector<vtkIdType> frontier, grown;
+    // The faces of every vertex within `rings` - 1 rings of p's vertices. A face is marked when
+    // a ring grows through it, which sets `near` for all its corners: met again, it has nothing
+    // more to give.
     auto corridorAround = [&](const std::vector<PathPoint>& p, int rings) {
       near.assign(mesh.P.size(), 0);
-      std::vector<vtkIdType> frontier;
+      corridor.assign(mesh.T.size(), 0);
+      frontier.clear();
       for (const PathPoint& n : p)
       {
         for (vtkIdType v : { n.A, n.B })
@@ -1589,13 +1812,17 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
           }
         }
       }
-      std::vector<vtkIdType> all = frontier;
       for (int ring = 1; ring < rings; ++ring)
       {
-        std::vector<vtkIdType> grown;
+        grown.clear();
         for (vtkIdType v : frontier)
         {
           mesh.ForFaces(v, [&](vtkIdType f) {
+            if (corridor[f])
+            {
+              return;
+            }
+            corridor[f] = 1;
             for (vtkIdType w : mesh.T[f])
             {
               if (!near[w])
@@ -1606,11 +1833,10 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
             }
           });
         }
-        all.insert(all.end(), grown.begin(), grown.end());
         frontier.swap(grown);
       }
-      corridor.assign(mesh.T.size(), 0);
-      for (vtkIdType v : all)
+      // The outermost ring was not grown from.
+      for (vtkIdType v : frontier)
       {
         mesh.ForFaces(v, [&](vtkIdType f) { corridor[f] = 1; });
       }
