@@ -142,9 +142,16 @@ int main(int argc, char** argv)
   }
   partition->SetInputData(0, mesh);
   partition->SetInputData(1, base);
-  vtkNew<vtkMIMeshParameterize> parameterize;
-  parameterize->SetInputConnection(partition->GetOutputPort(0));
-  parameterize->SetInputData(1, base);
+  // Eq. (1) alone, the job CGAL's parameterizer does; and with the filter's default rounds of
+  // stretch reduction after it, what the pipeline runs.
+  vtkNew<vtkMIMeshParameterize> parameterize, stretched;
+  parameterize->SetStretchIterations(0);
+  for (vtkMIMeshParameterize* p : { parameterize.Get(), stretched.Get() })
+  {
+    p->SetInputConnection(partition->GetOutputPort(0));
+    p->SetInputData(1, base);
+  }
+  std::vector<double> stretchedParam;
   for (int r = 0; r < runs; ++r)
   {
     partition->Modified();
@@ -158,6 +165,8 @@ int main(int argc, char** argv)
     cut.push_back(partition->GetCutTime());
     paramUpdate.push_back(Seconds([&] { parameterize->Update(); }));
     param.push_back(parameterize->GetSolveTime());
+    stretched->Update();
+    stretchedParam.push_back(stretched->GetSolveTime());
   }
   vtkPolyData* cutMesh = partition->GetOutput(0);
   double ourLength = 0.0;
@@ -168,10 +177,10 @@ int main(int argc, char** argv)
   if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
   {
     // The total length to 10 digits: an optimization that keeps the paths keeps it exactly.
-    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms, partition Update %.1f ms CPU (medians of %d); "
-                "curve length %.10f\n",
-      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(partitionCpu), runs,
-      ourLength);
+    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (%.1f ms with %d rounds of stretch "
+                "reduction), partition Update %.1f ms CPU (medians of %d); curve length %.10f\n",
+      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(stretchedParam),
+      stretched->GetStretchIterations(), 1000.0 * Median(partitionCpu), runs, ourLength);
     return 0;
   }
 
@@ -222,9 +231,12 @@ int main(int argc, char** argv)
   std::printf("| all %lld curves traced | %.1f ms | %.1f ms (exact geodesics) | %.0fx faster |\n",
     (long long)topo->GetNumberOfEdges(), 1000.0 * Median(trace), 1000.0 * cgalGeodesic, cgalGeodesic / Median(trace));
   std::printf("| cutting and gathering patches | %.1f ms | - | - |\n", 1000.0 * Median(cut));
-  std::printf("| all %lld patches parameterized (solve) | %.1f ms | %.1f ms (mean value, circle) | %.1fx |\n",
+  std::printf("| all %lld patches parameterized (solve), eq. (1) | %.1f ms | %.1f ms (mean value, circle) | %.1fx |\n",
     (long long)topo->GetNumberOfFaces(), 1000.0 * Median(param), 1000.0 * Median(cgalParam),
     Median(cgalParam) / Median(param));
+  std::printf("| the same, then up to %d rounds of stretch reduction (%lld kept) | %.1f ms | - | - |\n",
+    stretched->GetStretchIterations(), (long long)stretched->GetNumberOfStretchIterations(),
+    1000.0 * Median(stretchedParam));
   std::printf("| parameterize filter, whole Update() | %.1f ms | | |\n", 1000.0 * Median(paramUpdate));
   std::printf("\ncurve length, all curves: %.6f (ours) vs %.6f (exact): +%.3f%%\n", ourLength, exactLength,
     100.0 * (ourLength / exactLength - 1.0));
