@@ -3,7 +3,6 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshBlend.h"
-#include "vtkMIMeshChartImage.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
@@ -20,8 +19,6 @@
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshReader.h"
-#include "vtkMIMeshRenderImage.h"
-#include "vtkMIMeshOffscreenRenderWindow.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkFieldData.h"
@@ -37,6 +34,12 @@
 #include "vtkOutputWindow.h"
 #include "vtkObjectFactory.h"
 
+#if MIMESH_CLI_RENDERING
+#include "vtkMIMeshChartImage.h"
+#include "vtkMIMeshOffscreenRenderWindow.h"
+#include "vtkMIMeshRenderImage.h"
+#endif
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -51,6 +54,8 @@
 #include <string>
 #include <vector>
 
+#include <cerrno>
+#include <cstring>
 #include <unistd.h>
 
 namespace
@@ -240,6 +245,7 @@ struct RenderOptions
   bool json = false;
 };
 
+#if MIMESH_CLI_RENDERING
 int RunRender(const RenderOptions& options)
 {
   std::smatch m;
@@ -330,6 +336,8 @@ int RunRender(const RenderOptions& options)
   }
   return 0;
 }
+#endif
+
 struct BaseOptions
 {
   std::vector<std::string> meshes;
@@ -968,6 +976,7 @@ int RunError(const FileOptions& options)
   return 0;
 }
 
+#if MIMESH_CLI_RENDERING
 // RMS error against face count for every level and input, and the quadric decimation of
 // each input at the same counts, as a log-log chart.
 int RunPlot(const FileOptions& options)
@@ -1042,6 +1051,21 @@ int RunPlot(const FileOptions& options)
   }
   return 0;
 }
+#else
+// `render` and `plot` run in mimesh_render, the same command line linked with the offscreen
+// rendering (OSMesa, whose LLVM alone takes about 0.1 s to load): the other subcommands
+// start without it.
+int RunInRenderingBinary(char** argv)
+{
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string binary = (ec ? std::filesystem::path(argv[0]) : self).parent_path() / "mimesh_render";
+  execv(binary.c_str(), argv);
+  std::cerr << "mimesh: error: " << argv[1] << " runs " << binary << ", which could not be started ("
+            << std::strerror(errno) << ")\n";
+  return 1;
+}
+#endif
 } // namespace
 
 int main(int argc, char** argv)
@@ -1166,10 +1190,17 @@ int main(int argc, char** argv)
   plotCommand->add_flag("--json", plot.json, "Machine-readable output");
 
   CLI11_PARSE(app, argc, argv);
+#if !MIMESH_CLI_RENDERING
+  if (plotCommand->parsed() || renderCommand->parsed())
+  {
+    return RunInRenderingBinary(argv);
+  }
+#else
   if (plotCommand->parsed())
   {
     return RunPlot(plot);
   }
+#endif
   if (checkCommand->parsed())
   {
     return RunCheck(check);
@@ -1198,5 +1229,9 @@ int main(int argc, char** argv)
   {
     return RunError(error);
   }
+#if MIMESH_CLI_RENDERING
   return RunRender(render);
+#else
+  return 1;
+#endif
 }

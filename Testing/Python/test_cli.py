@@ -209,3 +209,25 @@ def test_base_from_landmarks(mimesh, mesh_dir, scratch):
     assert r.stderr.strip() == (f"mimesh: error: {bad}: landmark 5 (cheek_left): id 2832 on input 2 "
                                 f"({meshes[2]}) is out of range (2832 vertices)")
     assert not (scratch / "c.json").exists()
+
+
+def test_render_and_plot_run_in_mimesh_render(build_dir, mesh_dir, tmp_path):
+    # mimesh itself does not load the offscreen rendering (OSMesa and its LLVM): `render` and
+    # `plot` execute mimesh_render beside it, with the same arguments. Without it, one error.
+    exe = build_dir / "bin" / "mimesh"
+    libraries = subprocess.run(["ldd", str(exe)], capture_output=True, text=True).stdout
+    assert "libOSMesa" not in libraries and "libLLVM" not in libraries
+    alone = tmp_path / "mimesh"
+    alone.write_bytes(exe.read_bytes())
+    alone.chmod(0o755)
+    r = subprocess.run([str(alone), "render", str(mesh_dir / "cow.off"), "-o", str(tmp_path / "cow.png")],
+                       capture_output=True, text=True, timeout=60)
+    assert r.returncode == 1
+    assert r.stderr == (f"mimesh: error: render runs {tmp_path / 'mimesh_render'}, which could not be "
+                        "started (No such file or directory)\n")
+    assert not (tmp_path / "cow.png").exists()
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    r = subprocess.run([str(exe), "render", str(mesh_dir / "cow.off"), "-o", str(tmp_path / "cow.png"),
+                        "--size", "64x48"], capture_output=True, text=True, timeout=120, env=env)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert png_size(tmp_path / "cow.png") == (64, 48)
