@@ -3,14 +3,14 @@
 # inputs into ${MIMESH_MESH_DIR} as NAME.off with a JSON sidecar NAME.json. The target
 # mimesh_synthetic_meshes is part of ALL, so a plain build always makes them. Each case also
 # gets a base interpolation mesh for (input, NAME.off), NAME.base.json one level up (beside the
-# other base meshes, whose inputs are meshes/NAME.off): 36 base vertices proposed on the input,
+# other base meshes, whose inputs are meshes/NAME.off): 44 base vertices proposed on the input,
 # matched on NAME.off through the true preimages.
 # Each case: output name, input mesh, deformation, amount.
 set(MIMESH_SYNTHETIC_CASES
   "hand_bent hand bend 40"
   "homer_twisted homer twist 45"
   "cactus_scaled cactus scale 30")
-set(MIMESH_SYNTHETIC_BASE_VERTICES 36)
+set(MIMESH_SYNTHETIC_BASE_VERTICES 44)
 get_filename_component(_data_dir "${MIMESH_MESH_DIR}" DIRECTORY)
 set(_synthetic_outputs "")
 foreach(_case IN LISTS MIMESH_SYNTHETIC_CASES)

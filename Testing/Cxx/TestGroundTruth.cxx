@@ -50,7 +50,10 @@ TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
   // met (see the printed table): the corners are exact (S^2 keeps them, mimesh_make_synthetic),
   // but the patch boundaries are geodesics on each input, which a bend, a twist or an
   // anisotropic scale does not map onto each other, and Floater's map inside a patch is not D
-  // either. What is checked is what the method guarantees: the corners are where the truth
+  // either. Both grow with the patches' size: 44 base vertices instead of 36 took M4's max
+  // from 9.08, 10.60, 2.96% to 5.99, 3.61, 1.74% (hand_bent, homer_twisted, cactus_scaled) and
+  // the RMS from 1.35, 0.87, 0.44% to 1.01, 0.34, 0.35% (Data/Synthetic.md, "Why 44 base
+  // vertices"). What is checked is what the method guarantees: the corners are where the truth
   // puts them, and refining from M2 to M4 changes the RMS by less than 10% (both shapes
   // converge to one map, the MIMesh's, which differs from D by what is printed).
   for (const char* name : { "hand_bent", "cactus_scaled", "homer_twisted" })

@@ -1373,7 +1373,7 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
                   }
                 }
               }),
-    Errors{ "input 1: point 757 of a triangle of patch 3 has its parameter in base face 2, not "
+    Errors{ "input 1: point 608 of a triangle of patch 3 has its parameter in base face 2, not "
             "on that patch's base face" });
   vtkNew<vtkIdList> face2;
   pipeline->GetBaseReader()->GetOutput()->GetCellPoints(2, face2);

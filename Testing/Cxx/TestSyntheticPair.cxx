@@ -440,7 +440,7 @@ TEST(SyntheticPair, Refusals)
   }
 }
 
-// The base mesh of each pair: 36 vertices proposed on S^1 (68 faces, 2V - 4), each matched on
+// The base mesh of each pair: 44 vertices proposed on S^1 (84 faces, 2V - 4), each matched on
 // S^2 through the truth: the free S^2 vertex whose true preimage is nearest (Data/Synthetic.md).
 // S^2 kept those vertices through the remeshing, so the match is exact: the preimage is the
 // base vertex itself and its S^2 vertex is D of it.
@@ -453,8 +453,8 @@ TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
     base->Update();
     ASSERT_EQ(base->GetLastError(), "") << c.Name;
     vtkPolyData* b = base->GetOutput();
-    ASSERT_EQ(b->GetNumberOfPoints(), 36) << c.Name;
-    EXPECT_EQ(b->GetNumberOfPolys(), 68) << c.Name;
+    ASSERT_EQ(b->GetNumberOfPoints(), 44) << c.Name;
+    EXPECT_EQ(b->GetNumberOfPolys(), 84) << c.Name;
     auto* ids = vtkIdTypeArray::SafeDownCast(
       b->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
     ASSERT_TRUE(ids && ids->GetNumberOfComponents() == 2);
@@ -493,7 +493,7 @@ TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
   }
 }
 
-// Both inputs of each pair's base mesh partition into 68 disks (one per base face) without
+// Both inputs of each pair's base mesh partition into 84 disks (one per base face) without
 // repairs or flipped parameter triangles, and every curve is within 1% of the exact geodesic
 // between its corners (CGAL: about 10 s for all six inputs). (Before vtkMIMeshUntangleBaseMesh flipped 8 of its edges, cactus_scaled's S^2 had
 // 20 curves detouring around others, up to 4.2 times the geodesic: the anisotropic scale makes
@@ -510,15 +510,15 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
     {
       const std::string what = std::string(c.Name) + " input " + std::to_string(k);
       vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
-      EXPECT_EQ(p->GetNumberOfPatches(), 68) << what;
-      EXPECT_EQ(p->GetNumberOfCurves(), 102) << what;
+      EXPECT_EQ(p->GetNumberOfPatches(), 84) << what;
+      EXPECT_EQ(p->GetNumberOfCurves(), 126) << what;
       EXPECT_EQ(p->GetNumberOfProblems(), 0) << what << ": " << p->GetValidationReport();
       // Curves whose search along the mesh edges was closed off (traced across faces).
-      const std::map<std::string, std::array<int, 2>> repairs{ { "hand_bent", { 4, 3 } },
-        { "homer_twisted", { 7, 6 } }, { "cactus_scaled", { 11, 18 } } };
+      const std::map<std::string, std::array<int, 2>> repairs{ { "hand_bent", { 6, 6 } },
+        { "homer_twisted", { 7, 4 } }, { "cactus_scaled", { 11, 17 } } };
       EXPECT_EQ(p->GetNumberOfRepairs(), repairs.at(c.Name)[k]) << what << ": " << p->GetRepairReport();
       const auto chi = PatchEulerCharacteristics(p->GetOutput(0));
-      EXPECT_EQ(chi.size(), 68u) << what;
+      EXPECT_EQ(chi.size(), 84u) << what;
       for (const auto& [patch, x] : chi)
       {
         EXPECT_EQ(x, 1) << what << ": patch " << patch << " is not a disk";
@@ -528,7 +528,7 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
       vtkNew<vtkMIMeshExactGeodesic> exact;
       exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
       std::vector<double> r = exact->CurveRatios(pipeline->GetBaseReader()->GetOutput(), k, p);
-      ASSERT_EQ(r.size(), 102u) << what;
+      ASSERT_EQ(r.size(), 126u) << what;
       std::sort(r.begin(), r.end());
       std::cout << what << ": curve length / exact geodesic min " << r.front() << ", median "
                 << r[r.size() / 2] << ", 90th percentile " << r[r.size() * 9 / 10] << ", max "
