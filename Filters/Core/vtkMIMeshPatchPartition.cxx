@@ -119,9 +119,9 @@ public:
     }
   }
 
-  std::vector<vtkIdType> FacesOfEdge(vtkIdType a, vtkIdType b) const
+  // Appends the live faces of edge (a, b) to `out`, in the order of VF[a].
+  void AppendFacesOfEdge(vtkIdType a, vtkIdType b, std::vector<vtkIdType>& out) const
   {
-    std::vector<vtkIdType> out;
     for (vtkIdType f : this->VF[a])
     {
       const auto& t = this->T[f];
@@ -130,10 +130,19 @@ public:
         out.push_back(f);
       }
     }
+  }
+
+  std::vector<vtkIdType> FacesOfEdge(vtkIdType a, vtkIdType b) const
+  {
+    std::vector<vtkIdType> out;
+    this->AppendFacesOfEdge(a, b, out);
     return out;
   }
 
   bool IsCurveEdge(vtkIdType a, vtkIdType b) const { return this->CurveEdges.count(EdgeKey(a, b)) > 0; }
+
+  // A corner, or a vertex of a traced curve.
+  bool OnCurve(vtkIdType v) const { return this->Corner[v] >= 0 || !this->VertexCurves[v].empty(); }
 
   // Inserts a vertex on edge (a, b) at fraction s from a and splits the faces on both sides.
   vtkIdType SplitEdge(vtkIdType a, vtkIdType b, double s)
@@ -302,7 +311,7 @@ struct SearchRequest
     {
       return false;
     }
-    return mesh.Corner[v] >= 0 || !mesh.VertexCurves[v].empty() ||
+    return mesh.OnCurve(v) ||
       (this->Reserved && v < static_cast<vtkIdType>(this->Reserved->size()) && (*this->Reserved)[v]);
   }
 };
@@ -466,8 +475,7 @@ public:
         const int count = this->Count(a, b, r.Steiner);
         const vtkIdType lo = std::min(a, b), hi = std::max(a, b);
         // A curve's edge joins two vertices on curves: the map is asked only then.
-        auto onCurve = [&](vtkIdType v) { return m.Corner[v] >= 0 || !m.VertexCurves[v].empty(); };
-        const bool blocked = r.Block && onCurve(a) && onCurve(b) && m.IsCurveEdge(a, b);
+        const bool blocked = r.Block && m.OnCurve(a) && m.OnCurve(b) && m.IsCurveEdge(a, b);
         this->Edges.push_back({ static_cast<int>(this->Nodes.size()), count, -1, 0 });
         for (int i = 1; i <= count; ++i)
         {
@@ -505,14 +513,7 @@ public:
       if (e.FirstFace < 0)
       {
         e.FirstFace = static_cast<int>(this->EdgeFaces.size());
-        for (vtkIdType f : m.VF[a])
-        {
-          const auto& t = m.T[f];
-          if (t[0] == b || t[1] == b || t[2] == b)
-          {
-            this->EdgeFaces.push_back(f);
-          }
-        }
+        m.AppendFacesOfEdge(a, b, this->EdgeFaces);
         e.FaceCount = static_cast<int>(this->EdgeFaces.size()) - e.FirstFace;
       }
       return std::make_pair(e.FirstFace, e.FirstFace + e.FaceCount);
