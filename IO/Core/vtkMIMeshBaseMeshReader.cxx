@@ -12,6 +12,7 @@
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshJSONSupport.h"
 #include "vtkMIMeshReader.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -58,9 +59,7 @@ int vtkMIMeshBaseMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   if (!this->FileName || !*this->FileName)
   {
-    this->LastError = "No file name given.";
-    vtkErrorMacro(<< this->LastError);
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, "No file name given.");
   }
   const std::string fileName = this->FileName;
 
@@ -380,10 +379,7 @@ int vtkMIMeshBaseMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   }
   catch (const BaseMeshError& e)
   {
-    this->LastError = fileName + ": " + e.what();
-    vtkErrorMacro(<< this->LastError);
-    output->Initialize();
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, fileName + ": " + e.what());
   }
   return 1;
 }

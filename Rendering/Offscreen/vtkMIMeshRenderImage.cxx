@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -103,9 +104,7 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   const int n = inputVector[0]->GetNumberOfInformationObjects();
   if (n == 0)
   {
-    this->LastError = "No input to render.";
-    vtkErrorMacro(<< this->LastError);
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, "No input to render.");
   }
 
   vtkNew<vtkRenderer> renderer;
@@ -212,9 +211,7 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   vtkMIMeshOffscreenRenderWindow* window = this->GetRenderWindow();
   if (!window->RenderImage(renderer, this->Width, this->Height, output))
   {
-    this->LastError = window->GetLastError();
-    vtkErrorMacro(<< this->LastError);
-    return 0;
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, window->GetLastError());
   }
   return 1;
 }
