@@ -12,5 +12,15 @@ set(classes
 vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes} HEADERS vtkMIMeshRefusal.h)
 # Eigen and CGAL stay private to this module; CGAL's exact predicates need -frounding-math.
 vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen CGAL::CGAL)
-set_source_files_properties(vtkMIMeshExactGeodesic.cxx PROPERTIES COMPILE_OPTIONS -frounding-math)
-set_source_files_properties(vtkMIMeshSurfaceDistance.cxx PROPERTIES COMPILE_OPTIONS -frounding-math)
+set(cgal_sources vtkMIMeshExactGeodesic.cxx vtkMIMeshSurfaceDistance.cxx)
+set_source_files_properties(${cgal_sources} PROPERTIES COMPILE_OPTIONS -frounding-math)
+# CGAL::CGAL's usage requirements give -frounding-math to every source of the module, which
+# makes GCC treat each floating-point operation as depending on the rounding mode: no
+# vectorized sqrt, less folding, in the tracer's and Eigen's inner loops. The sources that do
+# not include CGAL are compiled with GCC's defaults instead, and without errno from math
+# functions (nothing reads it), which is what lets a loop of sqrt vectorize.
+foreach(c IN LISTS classes)
+  if(NOT "${c}.cxx" IN_LIST cgal_sources)
+    set_source_files_properties(${c}.cxx PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-math-errno")
+  endif()
+endforeach()

@@ -438,7 +438,12 @@ public:
     }
     this->Nodes.clear();
     this->Flags.clear();
-    this->States.clear();
+    for (auto* v : { &this->X, &this->Y, &this->Z, &this->H, &this->Dist })
+    {
+      v->clear();
+    }
+    this->Parent.clear();
+    this->HeapPos.clear();
     this->Edges.clear();
     this->EdgeFaces.clear();
     this->EdgeIndex.Clear();
@@ -455,7 +460,13 @@ public:
       this->Nodes.push_back(n);
       this->Flags.push_back(static_cast<unsigned char>(
         (blocked ? BlockedFlag : 0) | (n.B < 0 && n.A == r.Target ? TargetFlag : 0)));
-      this->States.push_back({ p, Distance(p, target), std::numeric_limits<double>::infinity(), -1, -1 });
+      this->X.push_back(p[0]);
+      this->Y.push_back(p[1]);
+      this->Z.push_back(p[2]);
+      this->H.push_back(Distance(p, target));
+      this->Dist.push_back(std::numeric_limits<double>::infinity());
+      this->Parent.push_back(-1);
+      this->HeapPos.push_back(-1);
       return static_cast<int>(this->Nodes.size() - 1);
     };
     auto nodeOfVertex = [&](vtkIdType v) {
@@ -520,7 +531,7 @@ public:
     };
     this->Heap.clear();
     const int source = nodeOfVertex(r.Source);
-    this->States[source].Dist = 0.0;
+    this->Dist[source] = 0.0;
     this->Lower(source);
     int goal = -1;
     while (!this->Heap.empty())
@@ -537,27 +548,45 @@ public:
         break;
       }
       const Node here = this->Nodes[n];
-      const Point pn = this->States[n].P;
-      const double dn = this->States[n].Dist;
-      // The flags are read first: closed and blocked nodes (most of those relaxed) are
-      // skipped without touching their state.
-      auto relax = [&](int q, vtkIdType f) {
+      const double px = this->X[n], py = this->Y[n], pz = this->Z[n];
+      const double dn = this->Dist[n];
+      // Node q at distance d through n, in face f: taken when shorter, q is open and not
+      // blocked, and (at the target) f is a face it may be entered through. The distance is
+      // compared first: most nodes met are closed or farther, and that is one branch.
+      auto improve = [&](int q, double d, vtkIdType f) {
+        if (!(d < this->Dist[q]))
+        {
+          return;
+        }
         const unsigned char flags = this->Flags[q];
-        if (q == n || (flags & (DoneFlag | BlockedFlag)))
+        if ((flags & (DoneFlag | BlockedFlag)) ||
+          ((flags & TargetFlag) && r.TargetFaces && !(*r.TargetFaces)[f]))
         {
           return;
         }
-        if ((flags & TargetFlag) && r.TargetFaces && !(*r.TargetFaces)[f])
+        this->Dist[q] = d;
+        this->Parent[q] = n;
+        this->Lower(q);
+      };
+      auto relax = [&](int q, vtkIdType f) {
+        const double dx = px - this->X[q], dy = py - this->Y[q], dz = pz - this->Z[q];
+        improve(q, dn + std::sqrt(dx * dx + dy * dy + dz * dz), f);
+      };
+      // The Steiner points first .. first + count - 1 of one edge: their distances in one
+      // pass without branches (which the compiler vectorizes), then the comparisons.
+      auto relaxRun = [&](int first, int count, vtkIdType f) {
+        double d[MaxRun];
+        const double* x = this->X.data() + first;
+        const double* y = this->Y.data() + first;
+        const double* z = this->Z.data() + first;
+        for (int i = 0; i < count; ++i)
         {
-          return;
+          const double dx = px - x[i], dy = py - y[i], dz = pz - z[i];
+          d[i] = dn + std::sqrt(dx * dx + dy * dy + dz * dz);
         }
-        State& sq = this->States[q];
-        const double d = dn + Distance(pn, sq.P);
-        if (d < sq.Dist)
+        for (int i = 0; i < count; ++i)
         {
-          sq.Dist = d;
-          sq.Parent = n;
-          this->Lower(q);
+          improve(first + i, d[i], f);
         }
       };
       // `again`: n is a Steiner point whose own edge was relaxed from an earlier face. Its
@@ -610,10 +639,7 @@ public:
             relax(first.A == here.A ? c.EdgeBase[i] : c.EdgeBase[i] + c.EdgeCount[i] - 1, f);
             continue;
           }
-          for (int s = 0; s < c.EdgeCount[i]; ++s)
-          {
-            relax(c.EdgeBase[i] + s, f);
-          }
+          relaxRun(c.EdgeBase[i], c.EdgeCount[i], f);
         }
         return true;
       };
@@ -635,7 +661,7 @@ public:
       }
     }
     std::vector<Node> path;
-    for (int n = goal; n >= 0; n = this->States[n].Parent)
+    for (int n = goal; n >= 0; n = this->Parent[n])
     {
       path.push_back(this->Nodes[n]);
     }
@@ -690,14 +716,13 @@ private:
 
   void Lower(int q)
   {
-    State& s = this->States[q];
-    const double f = s.Dist + s.H;
-    if (s.HeapPos < 0)
+    const double f = this->Dist[q] + this->H[q];
+    if (this->HeapPos[q] < 0)
     {
-      s.HeapPos = static_cast<int>(this->Heap.size());
+      this->HeapPos[q] = static_cast<int>(this->Heap.size());
       this->Heap.push_back({ f, q });
     }
-    int i = s.HeapPos;
+    int i = this->HeapPos[q];
     while (i > 0)
     {
       const int up = (i - 1) / Arity;
@@ -706,17 +731,17 @@ private:
         break;
       }
       this->Heap[i] = this->Heap[up];
-      this->States[this->Heap[i].Node].HeapPos = i;
+      this->HeapPos[this->Heap[i].Node] = i;
       i = up;
     }
     this->Heap[i] = { f, q };
-    s.HeapPos = i;
+    this->HeapPos[q] = i;
   }
 
   int PopMin()
   {
     const int top = this->Heap.front().Node;
-    this->States[top].HeapPos = -1;
+    this->HeapPos[top] = -1;
     const HeapEntry last = this->Heap.back();
     this->Heap.pop_back();
     const int n = static_cast<int>(this->Heap.size());
@@ -740,11 +765,11 @@ private:
           break;
         }
         this->Heap[i] = this->Heap[child];
-        this->States[this->Heap[i].Node].HeapPos = i;
+        this->HeapPos[this->Heap[i].Node] = i;
         i = child;
       }
       this->Heap[i] = last;
-      this->States[last.Node].HeapPos = i;
+      this->HeapPos[last.Node] = i;
     }
     return top;
   }
@@ -763,26 +788,22 @@ private:
   const CutMesh& Mesh;
   double Spacing;
   unsigned Stamp = 0;
-  // The search's state of each node; its flags apart, in one byte each (read on every
-  // relaxation, they stay in cache).
+  // The search's state of each node, one array per field: flags (one byte each, read on
+  // every relaxation, they stay in cache), position, A*'s heuristic H (the straight-line
+  // distance to the target), distance from the source, parent, and place in Heap (-1 when
+  // not in it). A run of Steiner points is contiguous in each, for relaxRun's pass.
   enum : unsigned char
   {
     DoneFlag = 1,
     BlockedFlag = 2,
     TargetFlag = 4
   };
-  struct State
-  {
-    Point P;
-    double H;    // straight-line distance to the target (A*'s heuristic)
-    double Dist; // from the source
-    int Parent;
-    int HeapPos; // place in Heap, -1 when not in it
-  };
+  static constexpr int MaxRun = 4 * 32; // Count()'s largest, for SteinerPoints' largest
   std::vector<HeapEntry> Heap;
   std::vector<Node> Nodes;
   std::vector<unsigned char> Flags;
-  std::vector<State> States;
+  std::vector<double> X, Y, Z, H, Dist;
+  std::vector<int> Parent, HeapPos;
   std::vector<EdgeNodes> Edges;
   std::vector<vtkIdType> EdgeFaces;
   KeyIndex EdgeIndex;
