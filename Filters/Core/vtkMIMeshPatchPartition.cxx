@@ -302,6 +302,10 @@ struct SearchRequest
   const std::vector<char>* TargetFaces = nullptr; // faces it may enter the target through
   bool Block = true;
   const std::vector<char>* Reserved = nullptr; // vertices nobody but their own curve may use
+  // A*'s heuristic is this times the straight-line distance to the target: above 1 the path
+  // found may be longer than the graph's shortest, by at most this factor (closed nodes are
+  // not reopened; the bound holds for a consistent heuristic, Likhachev et al. 2003).
+  double HeuristicWeight = 1.0;
 
   // Whether the path may not pass through vertex v of `mesh`: another corner, a vertex of a
   // traced curve, or another curve's mid-point (never its own ends).
@@ -463,7 +467,7 @@ public:
       this->X.push_back(p[0]);
       this->Y.push_back(p[1]);
       this->Z.push_back(p[2]);
-      this->H.push_back(Distance(p, target));
+      this->H.push_back(r.HeuristicWeight * Distance(p, target));
       this->Dist.push_back(std::numeric_limits<double>::infinity());
       this->Parent.push_back(-1);
       this->HeapPos.push_back(-1);
@@ -1488,6 +1492,8 @@ vtkMIMeshPatchPartition::vtkMIMeshPatchPartition()
   , ConstructValidity(1)
   , SteinerPoints(3)
   , CorridorRings(12)
+  , CoarseHeuristicWeight(1.2)
+  , RefinedHeuristicWeight(1.03)
   , StraightenCurves(1)
 {
   this->SetNumberOfInputPorts(2);
@@ -1780,6 +1786,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     r.Source = from;
     r.Target = to;
     r.Block = construct;
+    r.HeuristicWeight = this->CoarseHeuristicWeight;
     r.Reserved = construct ? &reserved : nullptr;
     if (construct && atStart)
     {
@@ -1896,8 +1903,10 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
       corridorAround(best, this->CorridorRings);
       r.Corridor = &corridor;
       r.Steiner = this->SteinerPoints;
+      r.HeuristicWeight = this->RefinedHeuristicWeight;
       const std::vector<Node> refined = tracer.Search(r);
       r.Corridor = nullptr;
+      r.HeuristicWeight = this->CoarseHeuristicWeight;
       if (refined.empty())
       {
         return false;
@@ -2401,5 +2410,7 @@ void vtkMIMeshPatchPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConstructValidity: " << this->ConstructValidity << "\n";
   os << indent << "SteinerPoints: " << this->SteinerPoints << "\n";
   os << indent << "CorridorRings: " << this->CorridorRings << "\n";
+  os << indent << "CoarseHeuristicWeight: " << this->CoarseHeuristicWeight << "\n";
+  os << indent << "RefinedHeuristicWeight: " << this->RefinedHeuristicWeight << "\n";
   os << indent << "StraightenCurves: " << this->StraightenCurves << "\n";
 }

@@ -13,11 +13,13 @@
  *    tree first leaves one disk-shaped region; each later curve splits a region in two.
  * 2. Trace each curve between its corners (through its mid-points, if any) with the
  *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]), made exact
- *    where they can be: A* on the mesh edges (one Steiner point per edge where that is closed
+ *    where they can be (both searches are weighted A*, see CoarseHeuristicWeight): A* on the
+ *    mesh edges (one Steiner point per edge where that is closed
  *    off), the path then shortened exactly inside its strip of faces (unfolded, funnel
  *    algorithm, with wedge flips at free vertices where the other side is shorter); then A*
  *    on a graph refined with SteinerPoints per edge of mean length (more on longer edges) in
- *    a corridor of CorridorRings around that, shortened the same way; the shorter is kept,
+ *    a corridor of CorridorRings around that,
+ *    shortened the same way; the shorter is kept,
  *    and while the refined path runs within two rings of the corridor's rim the refined
  *    search is repeated around it (up to four times).
  *    Curves cross faces; on the real meshes every unconstrained curve is within 0.9% of the
@@ -50,7 +52,8 @@
  *
  * ConstructValidity off traces plain independent shortest paths (no blocking, no sectors, no
  * ordering, no repairs); the validation still runs. It exists to show what the construction
- * prevents, and for tests of the validation.
+ * prevents, and for tests of the validation (which set both heuristic weights to 1, so that
+ * the paths are the graphs' shortest before shortening).
  */
 #ifndef vtkMIMeshPatchPartition_h
 #define vtkMIMeshPatchPartition_h
@@ -100,6 +103,22 @@ public:
   ///@}
 
   ///@{
+  /// Weights on the searches' A* heuristic, the straight-line distance to the target: with
+  /// weight w the path found is at most w times as long as its graph's shortest (weighted A*,
+  /// Pohl 1970; the bound holds without reopening closed nodes, Likhachev et al. 2003), and
+  /// the search visits fewer nodes. 1 is plain A*. Each path is shortened exactly afterwards.
+  /// The coarse search, on the mesh edges (and its repair with a point per edge), only places
+  /// the refined search's corridor and offers a candidate, so it may be greedier (default
+  /// 1.2); the refined search's default is 1.03. With both defaults every curve of the real
+  /// meshes stays as close to its geodesic as with plain A* (within 1%), and tracing takes
+  /// about 30% less time.
+  vtkSetClampMacro(CoarseHeuristicWeight, double, 1.0, 2.0);
+  vtkGetMacro(CoarseHeuristicWeight, double);
+  vtkSetClampMacro(RefinedHeuristicWeight, double, 1.0, 2.0);
+  vtkGetMacro(RefinedHeuristicWeight, double);
+  ///@}
+
+  ///@{
   /// Shorten each traced path exactly inside the strip of faces it runs through (funnel
   /// algorithm, with wedge flips at free vertices). Default on.
   vtkSetMacro(StraightenCurves, vtkTypeBool);
@@ -141,6 +160,8 @@ protected:
   vtkTypeBool ConstructValidity;
   int SteinerPoints;
   int CorridorRings;
+  double CoarseHeuristicWeight;
+  double RefinedHeuristicWeight;
   vtkTypeBool StraightenCurves;
 
   std::string LastError;

@@ -136,12 +136,26 @@ int main(int argc, char** argv)
     partition->SetSteinerPoints(points);
     partition->SetCorridorRings(rings);
   }
+  if (const char* weights = std::getenv("MIMESH_BENCH_WEIGHTS")) // "coarse,refined" heuristic weights
+  {
+    double coarse = 1.0, refined = 1.0;
+    std::sscanf(weights, "%lf,%lf", &coarse, &refined);
+    partition->SetCoarseHeuristicWeight(coarse);
+    partition->SetRefinedHeuristicWeight(refined);
+  }
   if (const char* straighten = std::getenv("MIMESH_BENCH_STRAIGHTEN")) // 0: without the funnel
   {
     partition->SetStraightenCurves(std::atoi(straighten));
   }
   partition->SetInputData(0, mesh);
   partition->SetInputData(1, base);
+  // The same with plain A* in both searches (weights 1), measured in the same runs.
+  vtkNew<vtkMIMeshPatchPartition> plain;
+  plain->SetCoarseHeuristicWeight(1.0);
+  plain->SetRefinedHeuristicWeight(1.0);
+  plain->SetInputData(0, mesh);
+  plain->SetInputData(1, base);
+  std::vector<double> plainTrace;
   // Eq. (1) alone, the job CGAL's parameterizer does; and with the filter's default rounds of
   // stretch reduction after it, what the pipeline runs.
   vtkNew<vtkMIMeshParameterize> parameterize, stretched;
@@ -162,6 +176,9 @@ int main(int argc, char** argv)
       return 1;
     }
     trace.push_back(partition->GetTraceTime());
+    plain->Modified();
+    plain->Update();
+    plainTrace.push_back(plain->GetTraceTime());
     cut.push_back(partition->GetCutTime());
     paramUpdate.push_back(Seconds([&] { parameterize->Update(); }));
     param.push_back(parameterize->GetSolveTime());
@@ -169,18 +186,21 @@ int main(int argc, char** argv)
     stretchedParam.push_back(stretched->GetSolveTime());
   }
   vtkPolyData* cutMesh = partition->GetOutput(0);
-  double ourLength = 0.0;
+  double ourLength = 0.0, plainLength = 0.0;
   for (vtkIdType e = 0; e < partition->GetNumberOfCurves(); ++e)
   {
     ourLength += partition->GetCurveLength(e);
+    plainLength += plain->GetCurveLength(e);
   }
   if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
   {
     // The total length to 10 digits: an optimization that keeps the paths keeps it exactly.
     std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (%.1f ms with %d rounds of stretch "
-                "reduction), partition Update %.1f ms CPU (medians of %d); curve length %.10f\n",
+                "reduction), partition Update %.1f ms CPU (medians of %d); curve length %.10f; plain A* "
+                "%.1f ms, curve length %.10f\n",
       1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(stretchedParam),
-      stretched->GetStretchIterations(), 1000.0 * Median(partitionCpu), runs, ourLength);
+      stretched->GetStretchIterations(), 1000.0 * Median(partitionCpu), runs, ourLength,
+      1000.0 * Median(plainTrace), plainLength);
     return 0;
   }
 
@@ -230,6 +250,8 @@ int main(int argc, char** argv)
   std::printf("\n| stage (one thread, median of %d) | MIMesh | CGAL peer | ratio |\n|---|---|---|---|\n", runs);
   std::printf("| all %lld curves traced | %.1f ms | %.1f ms (exact geodesics) | %.0fx faster |\n",
     (long long)topo->GetNumberOfEdges(), 1000.0 * Median(trace), 1000.0 * cgalGeodesic, cgalGeodesic / Median(trace));
+  std::printf("| the same with plain A* (heuristic weights 1) | %.1f ms | | %.0fx faster |\n",
+    1000.0 * Median(plainTrace), cgalGeodesic / Median(plainTrace));
   std::printf("| cutting and gathering patches | %.1f ms | - | - |\n", 1000.0 * Median(cut));
   std::printf("| all %lld patches parameterized (solve), eq. (1) | %.1f ms | %.1f ms (mean value, circle) | %.1fx |\n",
     (long long)topo->GetNumberOfFaces(), 1000.0 * Median(param), 1000.0 * Median(cgalParam),
@@ -238,8 +260,9 @@ int main(int argc, char** argv)
     stretched->GetStretchIterations(), (long long)stretched->GetNumberOfStretchIterations(),
     1000.0 * Median(stretchedParam));
   std::printf("| parameterize filter, whole Update() | %.1f ms | | |\n", 1000.0 * Median(paramUpdate));
-  std::printf("\ncurve length, all curves: %.6f (ours) vs %.6f (exact): +%.3f%%\n", ourLength, exactLength,
-    100.0 * (ourLength / exactLength - 1.0));
+  std::printf("\ncurve length, all curves: %.6f (ours) vs %.6f (exact): +%.3f%%; with plain A*: %.6f (+%.3f%%)\n",
+    ourLength, exactLength, 100.0 * (ourLength / exactLength - 1.0), plainLength,
+    100.0 * (plainLength / exactLength - 1.0));
   std::printf("cut mesh: %lld vertices, %lld triangles; flipped parameter triangles: %lld\n",
     (long long)cutMesh->GetNumberOfPoints(), (long long)cutMesh->GetNumberOfPolys(),
     (long long)parameterize->GetNumberOfFlippedTriangles());

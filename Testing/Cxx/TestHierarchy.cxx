@@ -801,10 +801,13 @@ TEST(Hierarchy, QuadrupedsFoldOversAtM3AndM4)
   distance->SetApproximationConnection(extract->GetOutputPort());
   // Measured (double positions; the float .mimesh file gives a few more or less), on the
   // 52 landmarks (100 base faces) with the parameterization's default 3 rounds of stretch
-  // reduction: M^3 cow 76, bull 109, triceratops 37 of 6,400 faces; M^4 166, 239, 65 of
-  // 25,600. (The 48 landmarks, 92 faces, with eq. (1) alone: M^3 67, 117, 40 of 5,888;
-  // M^4 134, 216, 65 of 23,552.)
-  const vtkIdType bound[2][3] = { { 76, 109, 37 }, { 166, 239, 65 } };
+  // reduction and the partition's default heuristic weights (1.2, 1.03): M^3 cow 76, bull
+  // 113, triceratops 36 of 6,400 faces; M^4 162, 252, 64 of 25,600. The counts follow the
+  // curves' exact course: with plain A* (weights 1) they were 76, 109, 37 and 166, 239, 65;
+  // across weights from 1.1 to 1.3 (coarse) and 1.02 to 1.05 (refined) the bull's ranged over
+  // 110-117 and 227-252. (The 48 landmarks, 92 faces, with eq. (1) alone: M^3 67, 117, 40 of
+  // 5,888; M^4 134, 216, 65 of 23,552.)
+  const vtkIdType bound[2][3] = { { 76, 113, 36 }, { 162, 252, 64 } };
   for (int k = 0; k < 3; ++k)
   {
     extract->SetTarget(k);

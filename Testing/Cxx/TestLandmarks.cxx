@@ -348,7 +348,7 @@ TEST(Landmarks, QuadrupedBaseMeshPartitionsEveryInput)
     EXPECT_EQ(p->GetNumberOfCurves(), 150) << "input " << k;
     EXPECT_EQ(p->GetNumberOfProblems(), 0) << p->GetValidationReport();
     // Curves whose search along the mesh edges was closed off (traced across faces instead).
-    const int repairs[] = { 20, 20, 18 };
+    const int repairs[] = { 17, 19, 18 };
     EXPECT_EQ(p->GetNumberOfRepairs(), repairs[k]) << p->GetRepairReport();
     EXPECT_EQ(pipeline->GetParameterization(k)->GetNumberOfFlippedTriangles(), 0) << "input " << k;
     EXPECT_TRUE(pipeline->GetParameterization(k)->GetIsBijective()) << "input " << k;

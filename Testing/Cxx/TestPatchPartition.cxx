@@ -84,6 +84,13 @@ Partitioned Partition(const std::string& baseFile, const std::string& mesh, int 
   p.Filter->SetBaseConnection(p.Base->GetOutputPort());
   p.Filter->SetInputIndex(k);
   p.Filter->SetConstructValidity(construct);
+  if (!construct)
+  {
+    // Independent shortest paths, as the validation tests construct their invalid cases
+    // with: plain A* in both searches.
+    p.Filter->SetCoarseHeuristicWeight(1.0);
+    p.Filter->SetRefinedHeuristicWeight(1.0);
+  }
 
   MessageCollector messages(p.Filter);
   p.Status = p.Filter->GetExecutive()->Update();
@@ -193,18 +200,41 @@ TEST(PatchPartition, ShortestPathsAgainstTheExactGeodesic)
 {
   // The shortest paths themselves, each curve traced alone (no blocking, no sectors), against
   // CGAL's exact geodesic between the same corners: never shorter, and every curve within
-  // the 1% (today the worst of 342 is 0.9%, the median 0.001%).
+  // the 1%, with plain A* in both searches (today the worst of 342 is 0.9%, the median
+  // 0.001%) and with the default heuristic weights, which may return a graph path up to
+  // their weight longer before the exact shortening.
   const char* meshes[] = { "cow", "bull", "triceratops" };
   for (int k = 0; k < 3; ++k)
   {
     Partitioned p = Partition(QuadrupedBase(), meshes[k], k, /*construct=*/false);
     auto ratios = GeodesicRatios(p, k);
+    Partitioned weighted;
+    weighted.Reader = p.Reader;
+    weighted.Base = p.Base;
+    weighted.Filter = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
+    weighted.Filter->SetInputConnection(0, weighted.Reader->GetOutputPort());
+    weighted.Filter->SetBaseConnection(weighted.Base->GetOutputPort());
+    weighted.Filter->SetInputIndex(k);
+    weighted.Filter->SetConstructValidity(false);
+    EXPECT_GT(weighted.Filter->GetCoarseHeuristicWeight(), 1.0);
+    EXPECT_GT(weighted.Filter->GetRefinedHeuristicWeight(), 1.0);
+    {
+      MessageCollector quiet(weighted.Filter); // the unconstrained partition is not valid
+      weighted.Filter->Update();
+    }
+    ASSERT_EQ(weighted.Filter->GetNumberOfCurves(), static_cast<vtkIdType>(ratios.size()));
+    std::vector<double> weightedRatios;
     for (size_t e = 0; e < ratios.size(); ++e)
     {
       EXPECT_GE(ratios[e], 1.0 - 1e-9) << meshes[k] << " edge " << e << ": shorter than the geodesic";
       EXPECT_LE(ratios[e], 1.01) << meshes[k] << " edge " << e;
+      const double exact = p.Filter->GetCurveLength(e) / ratios[e];
+      weightedRatios.push_back(weighted.Filter->GetCurveLength(e) / exact);
+      EXPECT_GE(weightedRatios.back(), 1.0 - 1e-9) << meshes[k] << " edge " << e << ", weighted";
+      EXPECT_LE(weightedRatios.back(), 1.01) << meshes[k] << " edge " << e << ", weighted";
     }
-    PrintStatistics((std::string(meshes[k]) + ", each curve alone").c_str(), ratios);
+    PrintStatistics((std::string(meshes[k]) + ", each curve alone, plain A*").c_str(), ratios);
+    PrintStatistics((std::string(meshes[k]) + ", each curve alone, default weights").c_str(), weightedRatios);
   }
 }
 

@@ -514,7 +514,7 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
       EXPECT_EQ(p->GetNumberOfCurves(), 126) << what;
       EXPECT_EQ(p->GetNumberOfProblems(), 0) << what << ": " << p->GetValidationReport();
       // Curves whose search along the mesh edges was closed off (traced across faces).
-      const std::map<std::string, std::array<int, 2>> repairs{ { "hand_bent", { 6, 6 } },
+      const std::map<std::string, std::array<int, 2>> repairs{ { "hand_bent", { 7, 7 } },
         { "homer_twisted", { 7, 4 } }, { "cactus_scaled", { 11, 17 } } };
       EXPECT_EQ(p->GetNumberOfRepairs(), repairs.at(c.Name)[k]) << what << ": " << p->GetRepairReport();
       const auto chi = PatchEulerCharacteristics(p->GetOutput(0));
