@@ -387,6 +387,17 @@ void SetStretchIterations(vtkMIMeshPartitionPipeline* pipeline, int rounds)
   }
 }
 
+// The A* heuristic weights (coarse, refined) of every input's partition (after Build());
+// none given: the filter's defaults.
+void SetHeuristicWeights(vtkMIMeshPartitionPipeline* pipeline, const std::vector<double>& weights)
+{
+  for (int k = 0; k < pipeline->GetNumberOfInputs() && weights.size() == 2; ++k)
+  {
+    pipeline->GetPartition(k)->SetCoarseHeuristicWeight(weights[0]);
+    pipeline->GetPartition(k)->SetRefinedHeuristicWeight(weights[1]);
+  }
+}
+
 // Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
 int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::json& out,
   const std::string& directory = "", bool checkGeodesic = false)
@@ -412,6 +423,7 @@ int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::
       entry["patches"] = p->GetNumberOfPatches();
       entry["curves"] = p->GetNumberOfCurves();
       entry["repairs"] = p->GetNumberOfRepairs();
+      entry["heuristic_weights"] = { p->GetCoarseHeuristicWeight(), p->GetRefinedHeuristicWeight() };
       entry["repair_report"] = p->GetRepairReport();
       entry["cut_mesh_vertices"] = p->GetOutput()->GetNumberOfPoints();
       entry["cut_mesh_triangles"] = p->GetOutput()->GetNumberOfPolys();
@@ -584,6 +596,7 @@ struct PartitionOptions
   bool json = false;
   bool checkGeodesic = false;
   int stretchIterations = 3;
+  std::vector<double> heuristicWeights; // empty: the filter's
 };
 
 int RunPartition(const PartitionOptions& options)
@@ -600,6 +613,7 @@ int RunPartition(const PartitionOptions& options)
   nlohmann::json out = { { "file", options.base } };
   pipeline->Build();
   SetStretchIterations(pipeline, options.stretchIterations);
+  SetHeuristicWeights(pipeline, options.heuristicWeights);
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -620,6 +634,7 @@ struct BuildOptions
   bool full = false;
   int threads = 0;
   int stretchIterations = 3;
+  std::vector<double> heuristicWeights; // empty: the filter's
   bool json = false;
 };
 
@@ -636,6 +651,7 @@ int RunBuild(const BuildOptions& options)
   nlohmann::json out = { { "file", options.base }, { "level", options.level } };
   pipeline->Build();
   SetStretchIterations(pipeline, options.stretchIterations);
+  SetHeuristicWeights(pipeline, options.heuristicWeights);
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -1109,6 +1125,20 @@ int main(int argc, char** argv)
   renderCommand->add_flag("--json", render.json, "Machine-readable output");
 
   BuildOptions build;
+  // --heuristic-weights of build and partition, with the filter's defaults in the help.
+  auto addHeuristicWeights = [](CLI::App* command, std::vector<double>& weights) {
+    vtkNew<vtkMIMeshPatchPartition> defaults;
+    std::ostringstream help;
+    help << "A* heuristic weights of the coarse and the refined search (vtkMIMeshPatchPartition; "
+         << "each path at most w times its graph's shortest, then shortened exactly; 1,1: plain "
+         << "A*; default " << defaults->GetCoarseHeuristicWeight() << ","
+         << defaults->GetRefinedHeuristicWeight() << ")";
+    command->add_option("--heuristic-weights", weights, help.str())
+      ->delimiter(',')
+      ->expected(2)
+      ->check(CLI::Range(1.0, 2.0));
+  };
+
   auto* buildCommand = app.add_subcommand("build",
     "Partition, parameterize and fit every input of a base-mesh file to a level; write the MIMesh (.mimesh)");
   buildCommand->add_option("base", build.base, "Base-mesh file (.json)")->required();
@@ -1121,6 +1151,7 @@ int main(int argc, char** argv)
   buildCommand->add_option("--stretch-iterations", build.stretchIterations,
       "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
       ->capture_default_str();
+  addHeuristicWeights(buildCommand, build.heuristicWeights);
   buildCommand->add_option("--threads", build.threads, "Threads for the parallel stages (default: all)")
     ->check(CLI::Range(1, 1024));
   buildCommand->add_flag("--json", build.json, "Machine-readable output");
@@ -1176,6 +1207,7 @@ int main(int argc, char** argv)
   partitionCommand->add_option("--stretch-iterations", partition.stretchIterations,
       "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
       ->capture_default_str();
+  addHeuristicWeights(partitionCommand, partition.heuristicWeights);
   partitionCommand->add_flag("--json", partition.json, "Machine-readable output");
   partitionCommand->add_flag("--check-geodesic", partition.checkGeodesic,
     "Compare each curve with the exact geodesic between its corners (CGAL; slow: about 0.1-1.5 s "

@@ -179,6 +179,29 @@ def test_partition_check_geodesic(mimesh, mesh_dir, scratch):
     assert r.stdout.count("curve length / exact geodesic over 6 curves: min 1.0") == 2
 
 
+def test_partition_heuristic_weights(mimesh, mesh_dir, scratch):
+    base = scratch / "hands-weights.json"
+    base.write_text(
+        '{"format": "mimesh-base", "version": 1,\n'
+        f' "inputs": ["{mesh_dir / "hand.off"}", "{mesh_dir / "hand_bent.off"}"],\n'
+        ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
+        ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
+    )
+    lengths = {}
+    for given, expected in ((None, [1.2, 1.03]), ("1,1", [1.0, 1.0]), ("1.5,1.1", [1.5, 1.1])):
+        extra = [] if given is None else ["--heuristic-weights", given]
+        r = mimesh("partition", base, "-o", scratch / "weights", "--json", *extra)
+        assert r.returncode == 0, r.stderr
+        inputs = json.loads(r.stdout)["inputs"]
+        assert [e["heuristic_weights"] for e in inputs] == [expected, expected]
+        assert all(e["ok"] and e["patches"] == 4 for e in inputs)
+    for bad, message in (("0.5,1", "--heuristic-weights: Value 0.5 not in range"),
+                         ("1.2", "--heuristic-weights: At least 2 required but received 1")):
+        r = mimesh("partition", base, "-o", scratch / "weights", "--heuristic-weights", bad)
+        assert r.returncode != 0
+        assert r.stderr.startswith(message), r.stderr
+
+
 def test_base_from_landmarks(mimesh, mesh_dir, scratch):
     landmarks = mesh_dir.parent / "quadrupeds-landmarks.json"
     meshes = [mesh_dir / f"{m}.off" for m in ("cow", "bull", "triceratops")]
