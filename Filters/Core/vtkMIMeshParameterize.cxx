@@ -14,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
@@ -180,23 +181,40 @@ vtkIdTypeArray* IdArray(vtkDataSetAttributes* data, const char* name, const std:
 }
 
 // Steps 1 and 2 of the class doc for one patch: local mesh, disk check, corners and curves
-// on the boundary, interior one-rings. Returns the refusal, or empty.
-std::string BuildPatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& base)
+// on the boundary, interior one-rings. Returns the refusal, or empty. `localOf` (one entry
+// per cut-mesh point, all -1 on entry and on return) maps points to local indices meanwhile,
+// in place of a binary search in Points per triangle corner.
+std::string BuildPatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& base,
+  std::vector<vtkIdType>& localOf)
 {
   const std::string name = "patch " + Id(p.Face);
   const std::string notDisk = name + " is not a disk: ";
   for (vtkIdType cell : p.Cells)
   {
-    p.Points.insert(p.Points.end(), mesh.Triangles[cell].begin(), mesh.Triangles[cell].end());
+    for (vtkIdType point : mesh.Triangles[cell])
+    {
+      if (localOf[point] == -1)
+      {
+        localOf[point] = 0;
+        p.Points.push_back(point);
+      }
+    }
   }
   std::sort(p.Points.begin(), p.Points.end());
-  p.Points.erase(std::unique(p.Points.begin(), p.Points.end()), p.Points.end());
   const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  for (vtkIdType k = 0; k < nv; ++k)
+  {
+    localOf[p.Points[k]] = k;
+  }
   p.Local.reserve(p.Cells.size());
   for (vtkIdType cell : p.Cells)
   {
     const auto& t = mesh.Triangles[cell];
-    p.Local.push_back({ p.LocalIndex(t[0]), p.LocalIndex(t[1]), p.LocalIndex(t[2]) });
+    p.Local.push_back({ localOf[t[0]], localOf[t[1]], localOf[t[2]] });
+  }
+  for (vtkIdType point : p.Points)
+  {
+    localOf[point] = -1;
   }
 
   // One-rings: at corner a of triangle (a, b, c) the ring runs from b to c.
@@ -847,11 +865,14 @@ struct BuildPatches
   std::vector<PatchData>& Patches;
   const CutMesh& Mesh;
   const vtkMIMeshBaseTopology& Base;
+  mutable vtkSMPThreadLocal<std::vector<vtkIdType>> LocalOf; // BuildPatch's map, per thread
   void operator()(vtkIdType begin, vtkIdType end) const
   {
+    std::vector<vtkIdType>& localOf = this->LocalOf.Local();
+    localOf.resize(this->Mesh.Points.size(), -1);
     for (vtkIdType f = begin; f < end; ++f)
     {
-      this->Patches[f].Error = BuildPatch(this->Patches[f], this->Mesh, this->Base);
+      this->Patches[f].Error = BuildPatch(this->Patches[f], this->Mesh, this->Base, localOf);
     }
   }
 };
@@ -1140,7 +1161,7 @@ int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
   this->UpdateProgress(0.05);
 
   // 2. Every patch a disk with the right corners and curves.
-  vtkSMPTools::For(0, numFaces, 1, BuildPatches{ patches, mesh, *base });
+  vtkSMPTools::For(0, numFaces, 1, BuildPatches{ patches, mesh, *base, {} });
   error = FirstError(patches);
   if (!error.empty())
   {

@@ -195,10 +195,11 @@ int main(int argc, char** argv)
   if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
   {
     // The total length to 10 digits: an optimization that keeps the paths keeps it exactly.
-    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (%.1f ms with %d rounds of stretch "
-                "reduction), partition Update %.1f ms CPU (medians of %d); curve length %.10f; plain A* "
-                "%.1f ms, curve length %.10f\n",
-      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(stretchedParam),
+    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (filter Update %.1f ms; %.1f ms with %d "
+                "rounds of stretch reduction), partition Update %.1f ms CPU (medians of %d); curve length "
+                "%.10f; plain A* %.1f ms, curve length %.10f\n",
+      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(paramUpdate),
+      1000.0 * Median(stretchedParam),
       stretched->GetStretchIterations(), 1000.0 * Median(partitionCpu), runs, ourLength,
       1000.0 * Median(plainTrace), plainLength);
     return 0;
