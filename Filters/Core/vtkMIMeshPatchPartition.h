@@ -98,6 +98,9 @@ public:
 
   ///@{
   /// Rings of faces around the first (shortened) path that the refined search may use.
+  /// Default 8: on the real meshes (quadrupeds, the synthetic pairs, the benchmark's homer)
+  /// every curve is the same as with 12, with the default heuristic weights; with 6, two
+  /// curves settle in a longer valley (3.4% over the geodesic on the bull, 2.9% on homer).
   vtkSetClampMacro(CorridorRings, int, 1, 20);
   vtkGetMacro(CorridorRings, int);
   ///@}

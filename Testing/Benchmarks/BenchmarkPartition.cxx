@@ -149,10 +149,12 @@ int main(int argc, char** argv)
   }
   partition->SetInputData(0, mesh);
   partition->SetInputData(1, base);
-  // The same with plain A* in both searches (weights 1), measured in the same runs.
+  // The same with plain A* in both searches (weights 1) and a corridor of 12 rings, the
+  // defaults before the weights, measured in the same runs.
   vtkNew<vtkMIMeshPatchPartition> plain;
   plain->SetCoarseHeuristicWeight(1.0);
   plain->SetRefinedHeuristicWeight(1.0);
+  plain->SetCorridorRings(12);
   plain->SetInputData(0, mesh);
   plain->SetInputData(1, base);
   std::vector<double> plainTrace;
@@ -251,7 +253,7 @@ int main(int argc, char** argv)
   std::printf("\n| stage (one thread, median of %d) | MIMesh | CGAL peer | ratio |\n|---|---|---|---|\n", runs);
   std::printf("| all %lld curves traced | %.1f ms | %.1f ms (exact geodesics) | %.0fx faster |\n",
     (long long)topo->GetNumberOfEdges(), 1000.0 * Median(trace), 1000.0 * cgalGeodesic, cgalGeodesic / Median(trace));
-  std::printf("| the same with plain A* (heuristic weights 1) | %.1f ms | | %.0fx faster |\n",
+  std::printf("| the same with plain A* (heuristic weights 1, corridor of 12 rings) | %.1f ms | | %.0fx faster |\n",
     1000.0 * Median(plainTrace), cgalGeodesic / Median(plainTrace));
   std::printf("| cutting and gathering patches | %.1f ms | - | - |\n", 1000.0 * Median(cut));
   std::printf("| all %lld patches parameterized (solve), eq. (1) | %.1f ms | %.1f ms (mean value, circle) | %.1fx |\n",
