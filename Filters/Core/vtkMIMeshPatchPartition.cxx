@@ -1017,13 +1017,21 @@ private:
 
   std::vector<vtkIdType> FacesOf(const PathPoint& p) const
   {
+    std::vector<vtkIdType> out;
+    this->AppendFacesOf(p, out);
+    return out;
+  }
+
+  void AppendFacesOf(const PathPoint& p, std::vector<vtkIdType>& out) const
+  {
     if (p.B >= 0)
     {
-      return this->Mesh.FacesOfEdge(p.A, p.B);
+      this->Mesh.AppendFacesOfEdge(p.A, p.B, out);
     }
-    std::vector<vtkIdType> out;
-    this->Mesh.ForFaces(p.A, [&](vtkIdType f) { out.push_back(f); });
-    return out;
+    else
+    {
+      out.insert(out.end(), this->Mesh.VF[p.A].begin(), this->Mesh.VF[p.A].end());
+    }
   }
 
   double CornerAngle(vtkIdType f, vtkIdType v) const
@@ -1120,10 +1128,17 @@ private:
   {
     strip.clear();
     vtkIdType previous = -1;
+    // The faces of path[i] and path[i + 1]; each point's are looked up once.
+    std::vector<vtkIdType> here, next;
+    if (!path.empty())
+    {
+      this->AppendFacesOf(path[0], next);
+    }
     for (size_t i = 0; i + 1 < path.size(); ++i)
     {
-      const auto here = this->FacesOf(path[i]);
-      const auto next = this->FacesOf(path[i + 1]);
+      here.swap(next);
+      next.clear();
+      this->AppendFacesOf(path[i + 1], next);
       // A face both points lie in; where there are two (a piece along an edge), the previous
       // one, or one inside the corner's sector at either end.
       vtkIdType face = -1;
