@@ -14,14 +14,13 @@
  * 2. Trace each curve between its corners (through its mid-points, if any) with the
  *    approximate shortest paths of Kanai and Suzuki (the paper's reference [12]), made exact
  *    where they can be (both searches are weighted A*, see CoarseHeuristicWeight): A* on the
- *    mesh edges (one Steiner point per edge where that is closed
- *    off), the path then shortened exactly inside its strip of faces (unfolded, funnel
- *    algorithm, with wedge flips at free vertices where the other side is shorter); then A*
- *    on a graph refined with SteinerPoints per edge of mean length (more on longer edges) in
- *    a corridor of CorridorRings around that,
- *    shortened the same way; the shorter is kept,
- *    and while the refined path runs within two rings of the corridor's rim the refined
- *    search is repeated around it (up to four times).
+ *    mesh edges (one Steiner point per edge where that is closed off), the path then
+ *    shortened exactly inside its strip of faces (unfolded, funnel algorithm, with wedge flips
+ *    at free vertices where the other side is shorter); then A* on a graph refined with
+ *    SteinerPoints per edge of mean length (more on longer edges) in a corridor of
+ *    CorridorRings around that, shortened the same way; the shorter is kept, and while the
+ *    refined path runs within two rings of the corridor's rim the refined search is repeated
+ *    around it (up to four times).
  *    Curves cross faces; on the real meshes every unconstrained curve is within 0.9% of the
  *    exact geodesic (most within 0.01%). While tracing, curves already traced, other corners
  *    and other curves' mid-points are blocked, and at each corner the curve must leave in the
@@ -113,8 +112,9 @@ public:
   /// The coarse search, on the mesh edges (and its repair with a point per edge), only places
   /// the refined search's corridor and offers a candidate, so it may be greedier (default
   /// 1.2); the refined search's default is 1.03. With both defaults every curve of the real
-  /// meshes stays as close to its geodesic as with plain A* (within 1%), and tracing takes
-  /// about 30% less time.
+  /// meshes stays within 1% of its geodesic (each input's worst curve is where plain A* has
+  /// it, but for homer's: 1.0040 instead of 1.0025), and tracing takes about a third less
+  /// time; a refined weight of 1.1 lets a bull curve take a longer valley (1.022).
   vtkSetClampMacro(CoarseHeuristicWeight, double, 1.0, 2.0);
   vtkGetMacro(CoarseHeuristicWeight, double);
   vtkSetClampMacro(RefinedHeuristicWeight, double, 1.0, 2.0);
