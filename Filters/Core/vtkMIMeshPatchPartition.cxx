@@ -707,8 +707,8 @@ public:
   }
 
 private:
-  // A binary heap of node ids keyed by A*'s f = Dist + H, with each node's place kept in
-  // State::HeapPos, so that a shorter distance lowers the key in place instead of pushing the
+  // A 4-ary heap of node ids keyed by A*'s f = Dist + H, with each node's place kept in
+  // HeapPos, so that a shorter distance lowers the key in place instead of pushing the
   // node again. The key is kept beside the id, so that sifting reads no node state. Lower(q)
   // inserts q, or moves it up after its Dist fell.
   struct HeapEntry
@@ -1916,12 +1916,11 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
         return false;
       }
       corridorAround(best, this->CorridorRings);
-      r.Corridor = &corridor;
-      r.Steiner = this->SteinerPoints;
-      r.HeuristicWeight = this->RefinedHeuristicWeight;
-      const std::vector<Node> refined = tracer.Search(r);
-      r.Corridor = nullptr;
-      r.HeuristicWeight = this->CoarseHeuristicWeight;
+      SearchRequest fine = r;
+      fine.Corridor = &corridor;
+      fine.Steiner = this->SteinerPoints;
+      fine.HeuristicWeight = this->RefinedHeuristicWeight;
+      const std::vector<Node> refined = tracer.Search(fine);
       if (refined.empty())
       {
         return false;
