@@ -378,25 +378,27 @@ nlohmann::json GeodesicStatistics(vtkMIMeshPartitionPipeline* pipeline, int k)
     { "over_1_percent", std::count_if(ratios.begin(), ratios.end(), [](double r) { return r > 1.01; }) } };
 }
 
-// The rounds of stretch reduction of every input's parameterization (after Build()).
-void SetStretchIterations(vtkMIMeshPartitionPipeline* pipeline, int rounds)
+// What `partition` and `build` set on every input's partition and parameterization (after
+// Build()): the rounds of stretch reduction, and the A* heuristic weights (coarse, refined;
+// none given: the filter's defaults).
+struct PartitionSettings
 {
-  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
-  {
-    pipeline->GetParameterization(k)->SetStretchIterations(rounds);
-  }
-}
+  int stretchIterations = 3;
+  std::vector<double> heuristicWeights;
 
-// The A* heuristic weights (coarse, refined) of every input's partition (after Build());
-// none given: the filter's defaults.
-void SetHeuristicWeights(vtkMIMeshPartitionPipeline* pipeline, const std::vector<double>& weights)
-{
-  for (int k = 0; k < pipeline->GetNumberOfInputs() && weights.size() == 2; ++k)
+  void ApplyTo(vtkMIMeshPartitionPipeline* pipeline) const
   {
-    pipeline->GetPartition(k)->SetCoarseHeuristicWeight(weights[0]);
-    pipeline->GetPartition(k)->SetRefinedHeuristicWeight(weights[1]);
+    for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+    {
+      pipeline->GetParameterization(k)->SetStretchIterations(this->stretchIterations);
+      if (this->heuristicWeights.size() == 2)
+      {
+        pipeline->GetPartition(k)->SetCoarseHeuristicWeight(this->heuristicWeights[0]);
+        pipeline->GetPartition(k)->SetRefinedHeuristicWeight(this->heuristicWeights[1]);
+      }
+    }
   }
-}
+};
 
 // Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
 int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::json& out,
@@ -595,8 +597,7 @@ struct PartitionOptions
   std::string output;
   bool json = false;
   bool checkGeodesic = false;
-  int stretchIterations = 3;
-  std::vector<double> heuristicWeights; // empty: the filter's
+  PartitionSettings settings;
 };
 
 int RunPartition(const PartitionOptions& options)
@@ -612,8 +613,7 @@ int RunPartition(const PartitionOptions& options)
   pipeline->SetBaseFileName(options.base);
   nlohmann::json out = { { "file", options.base } };
   pipeline->Build();
-  SetStretchIterations(pipeline, options.stretchIterations);
-  SetHeuristicWeights(pipeline, options.heuristicWeights);
+  options.settings.ApplyTo(pipeline);
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -633,8 +633,7 @@ struct BuildOptions
   bool text = false;
   bool full = false;
   int threads = 0;
-  int stretchIterations = 3;
-  std::vector<double> heuristicWeights; // empty: the filter's
+  PartitionSettings settings;
   bool json = false;
 };
 
@@ -650,8 +649,7 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetLevel(options.level);
   nlohmann::json out = { { "file", options.base }, { "level", options.level } };
   pipeline->Build();
-  SetStretchIterations(pipeline, options.stretchIterations);
-  SetHeuristicWeights(pipeline, options.heuristicWeights);
+  options.settings.ApplyTo(pipeline);
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
@@ -1125,15 +1123,19 @@ int main(int argc, char** argv)
   renderCommand->add_flag("--json", render.json, "Machine-readable output");
 
   BuildOptions build;
-  // --heuristic-weights of build and partition, with the filter's defaults in the help.
-  auto addHeuristicWeights = [](CLI::App* command, std::vector<double>& weights) {
-    vtkNew<vtkMIMeshPatchPartition> defaults;
+  // The options of build and partition that PartitionSettings applies, with the partition
+  // filter's default weights in the help.
+  vtkNew<vtkMIMeshPatchPartition> partitionDefaults;
+  auto addPartitionSettings = [&partitionDefaults](CLI::App* command, PartitionSettings& settings) {
+    command->add_option("--stretch-iterations", settings.stretchIterations,
+      "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
+      ->capture_default_str();
     std::ostringstream help;
     help << "A* heuristic weights of the coarse and the refined search (vtkMIMeshPatchPartition; "
          << "each path at most w times its graph's shortest, then shortened exactly; 1,1: plain "
-         << "A*; default " << defaults->GetCoarseHeuristicWeight() << ","
-         << defaults->GetRefinedHeuristicWeight() << ")";
-    command->add_option("--heuristic-weights", weights, help.str())
+         << "A*; default " << partitionDefaults->GetCoarseHeuristicWeight() << ","
+         << partitionDefaults->GetRefinedHeuristicWeight() << ")";
+    command->add_option("--heuristic-weights", settings.heuristicWeights, help.str())
       ->delimiter(',')
       ->expected(2)
       ->check(CLI::Range(1.0, 2.0));
@@ -1148,10 +1150,7 @@ int main(int argc, char** argv)
   buildCommand->add_option("-o,--output", build.output, ".mimesh file to write")->required();
   buildCommand->add_flag("--text", build.text, "Write the readable text form (default: compact binary)");
   buildCommand->add_flag("--double", build.full, "Positions in double precision (default: float)");
-  buildCommand->add_option("--stretch-iterations", build.stretchIterations,
-      "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
-      ->capture_default_str();
-  addHeuristicWeights(buildCommand, build.heuristicWeights);
+  addPartitionSettings(buildCommand, build.settings);
   buildCommand->add_option("--threads", build.threads, "Threads for the parallel stages (default: all)")
     ->check(CLI::Range(1, 1024));
   buildCommand->add_flag("--json", build.json, "Machine-readable output");
@@ -1204,10 +1203,7 @@ int main(int argc, char** argv)
     "Cut every input of a base-mesh file into patches; write DIR/NAME.cut.vtp and NAME.curves.vtp");
   partitionCommand->add_option("base", partition.base, "Base-mesh file (.json)")->required();
   partitionCommand->add_option("-o,--output", partition.output, "Output directory")->required();
-  partitionCommand->add_option("--stretch-iterations", partition.stretchIterations,
-      "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
-      ->capture_default_str();
-  addHeuristicWeights(partitionCommand, partition.heuristicWeights);
+  addPartitionSettings(partitionCommand, partition.settings);
   partitionCommand->add_flag("--json", partition.json, "Machine-readable output");
   partitionCommand->add_flag("--check-geodesic", partition.checkGeodesic,
     "Compare each curve with the exact geodesic between its corners (CGAL; slow: about 0.1-1.5 s "
