@@ -13,8 +13,8 @@
  *    Surface_mesh, NumberOfIterations iterations, no edge protected, only the KeptVertices)
  *    with target edge length EdgeLengthFactor times the mean edge length of S^1, so that S^2
  *    shares no tessellation with S^1 but those vertices. Every remeshed vertex is then
- *    projected onto S^1 (closest point
- *    of a CGAL AABB tree over S^1's triangles), so it lies on S^1 up to rounding.
+ *    projected onto S^1 (closest point of a CGAL AABB tree over S^1's triangles), so it lies
+ *    on S^1 up to rounding.
  *    Deterministic: the same input and parameters give the same output, bit for bit.
  * 2. The deformation D (below) moves every remeshed vertex x to D(x).
  *

@@ -131,7 +131,7 @@ int main(int argc, char** argv)
   vtkNew<vtkMIMeshPatchPartition> partition;
   if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "points,rings" to compare settings
   {
-    int points = 3, rings = 6;
+    int points = partition->GetSteinerPoints(), rings = partition->GetCorridorRings();
     std::sscanf(steiner, "%d,%d", &points, &rings);
     partition->SetSteinerPoints(points);
     partition->SetCorridorRings(rings);

@@ -831,7 +831,8 @@ TEST(Hierarchy, QuadrupedsErrorAtM4WithAndWithoutStretchReduction)
   // The main job's Table 1 at M^4 (`mimesh error`'s Metro-style RMS, % of S^k's diagonal):
   // with the parameterization's default stretch reduction, and again with eq. (1) alone
   // (StretchIterations 0: only the parameterizations and the fit re-execute). Measured:
-  // 0.059, 0.082, 0.047 with it; 0.109, 0.155, 0.081 without. The issue asks for 0.10% at
+  // 0.059, 0.083, 0.048 with it; 0.109, 0.155, 0.081 without (the latter before the
+  // partition's heuristic weights). The issue asks for 0.10% at
   // most on each input.
   constexpr int n = 4;
   Fitted f = Fit(std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json", n);

@@ -72,7 +72,10 @@ struct Partitioned
   std::vector<std::string> Errors;
 };
 
-Partitioned Partition(const std::string& baseFile, const std::string& mesh, int k, bool construct = true)
+// With construction off the searches are plain A* (weights 1), unless `defaultWeights`:
+// independent shortest paths, as the validation tests construct their invalid cases with.
+Partitioned Partition(const std::string& baseFile, const std::string& mesh, int k, bool construct = true,
+  bool defaultWeights = false)
 {
   Partitioned p;
   p.Reader = vtkSmartPointer<vtkMIMeshReader>::New();
@@ -84,10 +87,8 @@ Partitioned Partition(const std::string& baseFile, const std::string& mesh, int 
   p.Filter->SetBaseConnection(p.Base->GetOutputPort());
   p.Filter->SetInputIndex(k);
   p.Filter->SetConstructValidity(construct);
-  if (!construct)
+  if (!construct && !defaultWeights)
   {
-    // Independent shortest paths, as the validation tests construct their invalid cases
-    // with: plain A* in both searches.
     p.Filter->SetCoarseHeuristicWeight(1.0);
     p.Filter->SetRefinedHeuristicWeight(1.0);
   }
@@ -208,20 +209,9 @@ TEST(PatchPartition, ShortestPathsAgainstTheExactGeodesic)
   {
     Partitioned p = Partition(QuadrupedBase(), meshes[k], k, /*construct=*/false);
     auto ratios = GeodesicRatios(p, k);
-    Partitioned weighted;
-    weighted.Reader = p.Reader;
-    weighted.Base = p.Base;
-    weighted.Filter = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
-    weighted.Filter->SetInputConnection(0, weighted.Reader->GetOutputPort());
-    weighted.Filter->SetBaseConnection(weighted.Base->GetOutputPort());
-    weighted.Filter->SetInputIndex(k);
-    weighted.Filter->SetConstructValidity(false);
+    Partitioned weighted = Partition(QuadrupedBase(), meshes[k], k, /*construct=*/false, /*defaultWeights=*/true);
     EXPECT_GT(weighted.Filter->GetCoarseHeuristicWeight(), 1.0);
     EXPECT_GT(weighted.Filter->GetRefinedHeuristicWeight(), 1.0);
-    {
-      MessageCollector quiet(weighted.Filter); // the unconstrained partition is not valid
-      weighted.Filter->Update();
-    }
     ASSERT_EQ(weighted.Filter->GetNumberOfCurves(), static_cast<vtkIdType>(ratios.size()));
     std::vector<double> weightedRatios;
     for (size_t e = 0; e < ratios.size(); ++e)

@@ -493,8 +493,8 @@ TEST(SyntheticPair, BaseMeshMatchesThroughTheTruePreimages)
   }
 }
 
-// Both inputs of each pair's base mesh partition into 84 disks (one per base face) without
-// repairs or flipped parameter triangles, and every curve is within 1% of the exact geodesic
+// Both inputs of each pair's base mesh partition into 84 disks (one per base face) with the
+// repairs pinned below and no flipped parameter triangles, and every curve is within 1% of the exact geodesic
 // between its corners (CGAL: about 10 s for all six inputs). (Before vtkMIMeshUntangleBaseMesh flipped 8 of its edges, cactus_scaled's S^2 had
 // 20 curves detouring around others, up to 4.2 times the geodesic: the anisotropic scale makes
 // geodesics of the proposed connectivity cross.)

@@ -187,7 +187,6 @@ def test_partition_heuristic_weights(mimesh, mesh_dir, scratch):
         ' "vertices": [[0, 0], [300, 100], [600, 200], [900, 300]],\n'
         ' "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}\n'
     )
-    lengths = {}
     for given, expected in ((None, [1.2, 1.03]), ("1,1", [1.0, 1.0]), ("1.5,1.1", [1.5, 1.1])):
         extra = [] if given is None else ["--heuristic-weights", given]
         r = mimesh("partition", base, "-o", scratch / "weights", "--json", *extra)
@@ -208,7 +207,7 @@ def test_base_from_landmarks(mimesh, mesh_dir, scratch):
     base = scratch / "quadrupeds.json"
     r = mimesh("base", *meshes, "--landmarks", landmarks, "-o", base)
     assert r.returncode == 0, r.stdout + r.stderr
-    # The simplified cow's connectivity, then 10 flips of base edges whose curves detoured.
+    # The simplified cow's connectivity, then 15 flips of base edges whose curves detoured.
     assert r.stdout.startswith(f"wrote {base} (52 base vertices, 100 triangles)\n"
                                "23 curves detoured; 15 base edges flipped, 0 curves still detour\n")
     assert r.stdout.count("  base edge ") == 15 and "  still: " not in r.stdout
