@@ -74,8 +74,9 @@ struct Partitioned
 
 // With construction off the searches are plain A* (weights 1), unless `defaultWeights`:
 // independent shortest paths, as the validation tests construct their invalid cases with.
+// `straighten` off: the search graphs' paths as they are (StraightenCurves off).
 Partitioned Partition(const std::string& baseFile, const std::string& mesh, int k, bool construct = true,
-  bool defaultWeights = false)
+  bool defaultWeights = false, bool straighten = true)
 {
   Partitioned p;
   p.Reader = vtkSmartPointer<vtkMIMeshReader>::New();
@@ -87,6 +88,7 @@ Partitioned Partition(const std::string& baseFile, const std::string& mesh, int 
   p.Filter->SetBaseConnection(p.Base->GetOutputPort());
   p.Filter->SetInputIndex(k);
   p.Filter->SetConstructValidity(construct);
+  p.Filter->SetStraightenCurves(straighten);
   if (!construct && !defaultWeights)
   {
     p.Filter->SetCoarseHeuristicWeight(1.0);
@@ -234,21 +236,11 @@ TEST(PatchPartition, StraighteningMakesTheSearchGraphPathsGeodesic)
   // tenths of a percent long; with it the total of all 114 curves on the cow drops by 0.4%
   // (required: more than 0.1%). Single curves are not compared: each is traced on a mesh
   // already cut by the ones before, which differ between the two runs.
+  // Both with plain A*, as the helper traces construction-off partitions (the unconstrained
+  // partitions are not valid: the helper collects their errors).
   Partitioned with = Partition(QuadrupedBase(), "cow", 0, /*construct=*/false);
-  Partitioned without;
-  without.Reader = vtkSmartPointer<vtkMIMeshReader>::New();
-  without.Reader->SetFileName(Mesh("cow").c_str());
-  without.Base = vtkSmartPointer<vtkMIMeshBaseMeshReader>::New();
-  without.Base->SetFileName(QuadrupedBase().c_str());
-  without.Filter = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
-  without.Filter->SetInputConnection(0, without.Reader->GetOutputPort());
-  without.Filter->SetBaseConnection(without.Base->GetOutputPort());
-  without.Filter->SetConstructValidity(false);
-  without.Filter->SetStraightenCurves(false);
-  {
-    MessageCollector quiet(without.Filter); // the unconstrained partition is not valid
-    without.Filter->Update();
-  }
+  Partitioned without =
+    Partition(QuadrupedBase(), "cow", 0, /*construct=*/false, /*defaultWeights=*/false, /*straighten=*/false);
   ASSERT_EQ(with.Filter->GetNumberOfCurves(), without.Filter->GetNumberOfCurves());
   double totalWith = 0.0, totalWithout = 0.0;
   for (vtkIdType e = 0; e < with.Filter->GetNumberOfCurves(); ++e)
