@@ -59,7 +59,8 @@ add_subdirectory(Rendering/Offscreen/GLShim)
 vtk_module_find_modules(mimesh_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${mimesh_module_files}
-  REQUEST_MODULES MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::IOCore
+  REQUEST_MODULES MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
+    MIMesh::FiltersSynthetic MIMesh::IOCore
     MIMesh::RenderingOffscreen
   PROVIDES_MODULES mimesh_modules
   WANT_BY_DEFAULT ON

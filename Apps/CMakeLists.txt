@@ -7,7 +7,7 @@ target_compile_definitions(mimesh_render PRIVATE MIMESH_CLI_RENDERING=1)
 # Offscreen rendering: the GLX shim and libOSMesa must come first in the link order.
 mimesh_link_offscreen(mimesh_render)
 target_link_libraries(mimesh_render PRIVATE
-  MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::RenderingOffscreen
+  MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::RenderingOffscreen
   VTK::FiltersCore VTK::ImagingCore VTK::CommonDataModel VTK::RenderingContextOpenGL2 VTK::RenderingFreeType
   VTK::CommonCore VTK::CommonDataModel VTK::RenderingOpenGL2 VTK::InteractionStyle
   CLI11::CLI11 nlohmann_json::nlohmann_json mimesh_warnings)
@@ -17,7 +17,7 @@ vtk_module_autoinit(TARGETS mimesh_render MODULES VTK::RenderingOpenGL2 VTK::Int
 add_executable(mimesh mimesh.cxx)
 target_compile_definitions(mimesh PRIVATE MIMESH_CLI_RENDERING=0)
 target_link_libraries(mimesh PRIVATE
-  MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::IOCore
+  MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore
   VTK::FiltersCore VTK::ImagingCore VTK::CommonDataModel VTK::CommonCore
   CLI11::CLI11 nlohmann_json::nlohmann_json mimesh_warnings)
 target_link_options(mimesh PRIVATE -Wl,--as-needed)

@@ -14,7 +14,7 @@
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshLandmarkReader.h"
 #include "vtkMIMeshMessage.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshPNGWriter.h"
@@ -350,7 +350,7 @@ struct BaseOptions
 };
 
 // Curve length / exact geodesic (CGAL) for every base edge of input k without mid-points.
-nlohmann::json GeodesicStatistics(vtkMIMeshPartitionPipeline* pipeline, int k)
+nlohmann::json GeodesicStatistics(vtkMIMeshPipeline* pipeline, int k)
 {
   vtkNew<vtkMIMeshExactGeodesic> exact;
   exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
@@ -386,7 +386,7 @@ struct PartitionSettings
   int stretchIterations = 3;
   std::vector<double> heuristicWeights;
 
-  void ApplyTo(vtkMIMeshPartitionPipeline* pipeline) const
+  void ApplyTo(vtkMIMeshPipeline* pipeline) const
   {
     for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
     {
@@ -401,7 +401,7 @@ struct PartitionSettings
 };
 
 // Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
-int ReportPartitions(vtkMIMeshPartitionPipeline* pipeline, bool json, nlohmann::json& out,
+int ReportPartitions(vtkMIMeshPipeline* pipeline, bool json, nlohmann::json& out,
   const std::string& directory = "", bool checkGeodesic = false)
 {
   int status = 0;
@@ -576,7 +576,7 @@ int RunBase(const BaseOptions& options)
     }
     std::cout << "checking its partition of each input:\n";
   }
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.output);
   int status = 0;
   if (!pipeline->Update() && pipeline->GetNumberOfInputs() == 0)
@@ -609,7 +609,7 @@ int RunPartition(const PartitionOptions& options)
     std::cerr << "mimesh: error: " << options.output << ": cannot create the directory (" << ec.message() << ")\n";
     return 1;
   }
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.base);
   nlohmann::json out = { { "file", options.base } };
   pipeline->Build();
@@ -644,7 +644,7 @@ int RunBuild(const BuildOptions& options)
     vtkSMPTools::Initialize(options.threads);
   }
   const auto start = std::chrono::steady_clock::now();
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.base);
   pipeline->GetFit()->SetLevel(options.level);
   nlohmann::json out = { { "file", options.base }, { "level", options.level } };

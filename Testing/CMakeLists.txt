@@ -32,31 +32,31 @@ function(mimesh_add_gtest name)
 endfunction()
 
 mimesh_add_gtest(TestMeshReaders SOURCES Cxx/TestMeshReaders.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
 mimesh_add_gtest(TestMeshCheck SOURCES Cxx/TestMeshCheck.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestLandmarks SOURCES Cxx/TestLandmarks.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestParameterize SOURCES Cxx/TestParameterize.cxx LIBRARIES MIMesh::FiltersCore)
 mimesh_add_gtest(TestSyntheticPair SOURCES Cxx/TestSyntheticPair.cxx
-  LIBRARIES MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore nlohmann_json::nlohmann_json)
+  LIBRARIES MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore nlohmann_json::nlohmann_json)
 mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore MIMesh::RenderingOffscreen VTK::RenderingOpenGL2
   VTK::InteractionStyle VTK::IOImage VTK::FiltersCore VTK::FiltersExtraction)
 
 mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
-  LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
-  LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   nlohmann_json::nlohmann_json VTK::CommonMath)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
-  LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
   VTK::FiltersSources VTK::CommonTransforms)
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.

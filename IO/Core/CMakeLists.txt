@@ -8,7 +8,6 @@ set(classes
   vtkMIMeshHierarchyWriter
   vtkMIMeshLandmarkReader
   vtkMIMeshPNGWriter
-  vtkMIMeshPartitionPipeline
   vtkMIMeshPolyDataWriter)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
   PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h vtkMIMeshJSONSupport.h

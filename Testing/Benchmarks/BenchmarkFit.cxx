@@ -19,7 +19,7 @@
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -191,7 +191,7 @@ int main(int argc, char* argv[])
   std::printf("%s, levels 1..%d, %d runs, %d threads (%s)\n", base.c_str(), maxLevel, runs,
     vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend());
 
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(base);
   bool ok = true;
   const double prepare = Seconds([&] { ok = pipeline->Update(); });

@@ -2,7 +2,7 @@
 # built with the project but not run by ctest: `build/bin/mimesh_benchmark_partition`,
 # `build/bin/mimesh_benchmark_fit`.
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
-target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::IOCore MIMesh::FiltersCore
+target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   VTK::FiltersModeling VTK::CommonCore CGAL::CGAL Eigen3::Eigen mimesh_warnings)
 # CGAL's parameterizers solve with Eigen when told it is there.
 target_compile_definitions(mimesh_benchmark_partition PRIVATE CGAL_EIGEN3_ENABLED)
@@ -10,6 +10,6 @@ target_compile_options(mimesh_benchmark_partition PRIVATE -frounding-math)
 target_compile_definitions(mimesh_benchmark_partition PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
 
 add_executable(mimesh_benchmark_fit BenchmarkFit.cxx)
-target_link_libraries(mimesh_benchmark_fit PRIVATE MIMesh::FiltersHierarchy MIMesh::IOCore
+target_link_libraries(mimesh_benchmark_fit PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore
   MIMesh::FiltersCore VTK::CommonCore VTK::FiltersGeneral mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_fit PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")

@@ -3,7 +3,7 @@
 #include "TestSupport.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshSyntheticPair.h"
 
 #include "vtkDoubleArray.h"
@@ -69,7 +69,7 @@ TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
     {
       bounds[i] = sidecar["reference_bounds"][i].get<double>();
     }
-    vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+    vtkNew<vtkMIMeshPipeline> pipeline;
     pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
     double previousRMS = -1.0;
     for (int level : { 2, 4 })

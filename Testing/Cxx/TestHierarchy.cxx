@@ -11,7 +11,7 @@
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshSurfaceDistance.h"
 
@@ -73,7 +73,7 @@ std::string HandTripleBaseFile()
 
 struct Fitted
 {
-  vtkSmartPointer<vtkMIMeshPartitionPipeline> Pipeline;
+  vtkSmartPointer<vtkMIMeshPipeline> Pipeline;
   vtkSmartPointer<vtkMIMeshFit> Fit;
 };
 
@@ -81,7 +81,7 @@ struct Fitted
 Fitted Fit(const std::string& baseFile, int level)
 {
   Fitted f;
-  f.Pipeline = vtkSmartPointer<vtkMIMeshPartitionPipeline>::New();
+  f.Pipeline = vtkSmartPointer<vtkMIMeshPipeline>::New();
   f.Pipeline->SetBaseFileName(baseFile);
   EXPECT_TRUE(f.Pipeline->Update()) << f.Pipeline->GetLastError();
   f.Fit = vtkSmartPointer<vtkMIMeshFit>::New();
@@ -1275,7 +1275,7 @@ TEST(Hierarchy, ExtractInSinglePrecisionRoundsTheDoublePositions)
 
 TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
 {
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(HandTripleBaseFile());
   ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
   using Errors = std::vector<std::string>;

@@ -5,7 +5,7 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshHierarchyReader.h"
 #include "vtkMIMeshHierarchyWriter.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 
 #include "vtkDoubleArray.h"
@@ -31,12 +31,12 @@ namespace fs = std::filesystem;
 namespace
 {
 // cow + bull + triceratops fitted to level 3, once per test binary.
-vtkMIMeshPartitionPipeline* Quadrupeds()
+vtkMIMeshPipeline* Quadrupeds()
 {
-  static vtkSmartPointer<vtkMIMeshPartitionPipeline> pipeline;
+  static vtkSmartPointer<vtkMIMeshPipeline> pipeline;
   if (!pipeline)
   {
-    pipeline = vtkSmartPointer<vtkMIMeshPartitionPipeline>::New();
+    pipeline = vtkSmartPointer<vtkMIMeshPipeline>::New();
     pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../quadrupeds-proposed.json");
     pipeline->GetFit()->SetLevel(3);
     EXPECT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
@@ -192,7 +192,7 @@ TEST(HierarchyFile, StorageAgainstTheInputsAsOBJ)
 {
   // Table 2 of the paper: the MIMesh (here to M3) against the K inputs saved as OBJ.
   const std::string dir = ScratchDirectory();
-  vtkMIMeshPartitionPipeline* p = Quadrupeds();
+  vtkMIMeshPipeline* p = Quadrupeds();
   long long obj = 0;
   for (int k = 0; k < p->GetNumberOfInputs(); ++k)
   {

@@ -9,7 +9,7 @@
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshLandmarkReader.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshUntangleBaseMesh.h"
 #include "vtkMIMeshReader.h"
@@ -335,7 +335,7 @@ TEST(Landmarks, QuadrupedBaseMeshIsReproducibleFromItsLandmarks)
 // proposal matched by position had detours up to 9.5 times).
 TEST(Landmarks, QuadrupedBaseMeshPartitionsEveryInput)
 {
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(DataFile("quadrupeds.json"));
   ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
   ASSERT_EQ(pipeline->GetNumberOfInputs(), 3);

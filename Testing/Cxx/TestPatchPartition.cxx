@@ -10,7 +10,7 @@
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshParameterize.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPatchPartition.h"
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
@@ -304,11 +304,11 @@ TEST(PatchPartition, RefusesBadInput)
 
 TEST(PatchPartition, ParameterizationOfEveryRealPatchHasNoFlipsAndIsBijective)
 {
-  // The whole chain through vtkMIMeshPartitionPipeline, the wiring the command line uses.
+  // The whole chain through vtkMIMeshPipeline, the wiring the command line uses.
   for (int weights : { vtkMIMeshParameterize::FLOATER_SHAPE_PRESERVING, vtkMIMeshParameterize::MEAN_VALUE,
          vtkMIMeshParameterize::UNIFORM })
   {
-    vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+    vtkNew<vtkMIMeshPipeline> pipeline;
     pipeline->SetBaseFileName(QuadrupedBase());
     ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
     ASSERT_EQ(pipeline->GetNumberOfInputs(), 3);

@@ -5,7 +5,7 @@
 #include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshImageCompare.h"
 #include "vtkMIMeshParameterCheckerboard.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshReader.h"
@@ -225,7 +225,7 @@ void ExpectMatchesBaseline(vtkMIMeshRenderImage* render, const char* name)
 
 TEST(Rendering, CowColouredByPatchWithCurves)
 {
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(QuadrupedBaseFile());
   ASSERT_TRUE(pipeline->UpdateInput(0)) << pipeline->GetLastError();
   vtkNew<vtkMIMeshRenderImage> render;
@@ -236,7 +236,7 @@ TEST(Rendering, CowColouredByPatchWithCurves)
 
 TEST(Rendering, OnePatchParameterizationThroughACheckerboard)
 {
-  vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+  vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(QuadrupedBaseFile());
   ASSERT_TRUE(pipeline->UpdateInput(0)) << pipeline->GetLastError();
   vtkNew<vtkMIMeshParameterCheckerboard> checker;
@@ -262,7 +262,7 @@ TEST(Rendering, BaseMeshOverEachInput)
     vtkNew<vtkExtractEdges> edges;
     edges->SetInputConnection(base->GetOutputPort());
     vtkNew<vtkMIMeshReader> input;
-    vtkNew<vtkMIMeshPartitionPipeline> files; // only for the input's file name
+    vtkNew<vtkMIMeshPipeline> files; // only for the input's file name
     files->SetBaseFileName(QuadrupedBaseFile());
     ASSERT_TRUE(files->UpdateInput(k)) << files->GetLastError();
     vtkNew<vtkMIMeshRenderImage> render;

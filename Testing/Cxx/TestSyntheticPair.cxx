@@ -9,7 +9,7 @@
 #include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExactGeodesic.h"
-#include "vtkMIMeshPartitionPipeline.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshSyntheticPair.h"
@@ -502,7 +502,7 @@ TEST(SyntheticPair, BaseMeshPartitionsBothInputs)
 {
   for (const Case& c : Cases)
   {
-    vtkNew<vtkMIMeshPartitionPipeline> pipeline;
+    vtkNew<vtkMIMeshPipeline> pipeline;
     pipeline->SetBaseFileName(BaseMeshFile(c));
     ASSERT_TRUE(pipeline->Update()) << c.Name << ": " << pipeline->GetLastError();
     ASSERT_EQ(pipeline->GetNumberOfInputs(), 2);

@@ -8,7 +8,7 @@ from mimesh import (
     vtkMIMeshExtractLevel,
     vtkMIMeshFit,
     vtkMIMeshHierarchy,
-    vtkMIMeshPartitionPipeline,
+    vtkMIMeshPipeline,
 )
 from vtkmodules.util.misc import calldata_type
 from vtkmodules.vtkCommonCore import VTK_FLOAT, VTK_STRING, vtkCommand, vtkIdList
@@ -17,7 +17,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 def hand_pair(base):
     """The partition pipeline over the hand pair (conftest.hand_pair_base)."""
-    pipeline = vtkMIMeshPartitionPipeline()
+    pipeline = vtkMIMeshPipeline()
     pipeline.SetBaseFileName(str(base))
     assert pipeline.Update(), pipeline.GetLastError()
     return pipeline

@@ -134,10 +134,10 @@ def test_importing_vtk_rendering_first_gives_a_clear_error(mesh_dir, scratch):
 
 def test_partition_and_parameterize_from_python(hand_pair_base):
     """The same wiring as the command line: base reader, reader, partition, parameterize."""
-    from mimesh import vtkMIMeshPartitionPipeline
+    from mimesh import vtkMIMeshPipeline
     from vtkmodules.vtkCommonDataModel import vtkPolyData  # noqa: F401
 
-    pipeline = vtkMIMeshPartitionPipeline()
+    pipeline = vtkMIMeshPipeline()
     pipeline.SetBaseFileName(str(hand_pair_base))
     ok = pipeline.UpdateInput(0)
     assert ok, pipeline.GetLastError()

@@ -1,7 +1,7 @@
 """The whole morph composed stage by stage in Python equals what the C++ command line makes.
 
 Python: readers -> partition (k) -> parameterization -> fit -> extract -> blend -> offscreen
-render, wired by hand (not through vtkMIMeshPartitionPipeline). C++: `mimesh build` (double
+render, wired by hand (not through vtkMIMeshPipeline). C++: `mimesh build` (double
 precision) then `mimesh extract` and `mimesh render` on the .mimesh file. The blended points
 must be identical, and the pictures identical pixel for pixel.
 """

@@ -1,0 +1,232 @@
+#include "vtkMIMeshPipeline.h"
+
+#include "vtkFieldData.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+vtkStandardNewMacro(vtkMIMeshPipeline);
+
+vtkMIMeshPipeline::vtkMIMeshPipeline()
+  : Base(vtkSmartPointer<vtkMIMeshBaseMeshReader>::New())
+  , Fit(vtkSmartPointer<vtkMIMeshFit>::New())
+  , MIMeshReader(vtkSmartPointer<vtkMIMeshHierarchyReader>::New())
+  , Extract(vtkSmartPointer<vtkMIMeshExtractLevel>::New())
+{
+  this->Fit->SetBaseConnection(this->Base->GetOutputPort());
+  this->ConnectHierarchy();
+  this->SetNumberOfBlends(1);
+}
+
+vtkMIMeshPipeline::~vtkMIMeshPipeline() = default;
+
+void vtkMIMeshPipeline::SetBaseFileName(const std::string& name)
+{
+  if (name == this->BaseFileName && this->MIMeshFileName.empty())
+  {
+    return;
+  }
+  this->BaseFileName = name;
+  this->MIMeshFileName.clear();
+  // The branches stay: Build() gives their readers the new base file's inputs.
+  this->Base->SetFileName(name.c_str());
+  this->ConnectHierarchy();
+  this->Modified();
+}
+
+void vtkMIMeshPipeline::SetMIMeshFileName(const std::string& name)
+{
+  if (name == this->MIMeshFileName && this->BaseFileName.empty())
+  {
+    return;
+  }
+  this->MIMeshFileName = name;
+  this->BaseFileName.clear();
+  this->MIMeshReader->SetFileName(name.c_str());
+  this->ConnectHierarchy();
+  this->Modified();
+}
+
+void vtkMIMeshPipeline::ConnectHierarchy()
+{
+  vtkAlgorithmOutput* source = this->GetHierarchyPort();
+  if (this->Extract->GetNumberOfInputConnections(0) != 1 ||
+      this->Extract->GetInputConnection(0, 0) != source)
+  {
+    this->Extract->SetInputConnection(source);
+  }
+}
+
+vtkAlgorithmOutput* vtkMIMeshPipeline::GetHierarchyPort()
+{
+  return this->MIMeshFileName.empty() ? this->Fit->GetOutputPort()
+                                      : this->MIMeshReader->GetOutputPort();
+}
+
+void vtkMIMeshPipeline::SetNumberOfBlends(int n)
+{
+  n = std::max(n, 1);
+  if (n == this->GetNumberOfBlends())
+  {
+    return;
+  }
+  this->Blends.resize(n);
+  for (auto& blend : this->Blends)
+  {
+    if (!blend)
+    {
+      blend = vtkSmartPointer<vtkMIMeshBlend>::New();
+      blend->SetInputConnection(this->Extract->GetOutputPort());
+    }
+  }
+  this->Modified();
+}
+
+bool vtkMIMeshPipeline::Succeeded(std::initializer_list<std::string> errors)
+{
+  for (const std::string& error : errors)
+  {
+    if (!error.empty())
+    {
+      this->LastError = error;
+      return false;
+    }
+  }
+  return true;
+}
+
+bool vtkMIMeshPipeline::Build()
+{
+  this->LastError.clear();
+  if (!this->MIMeshFileName.empty())
+  {
+    return true;
+  }
+  this->Base->Update();
+  if (!this->Succeeded({ this->Base->GetLastError() }))
+  {
+    return false;
+  }
+  auto* files = vtkStringArray::SafeDownCast(
+    this->Base->GetOutput()->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  const int K = files ? static_cast<int>(files->GetNumberOfValues()) : 0;
+  if (K != this->GetNumberOfInputs())
+  {
+    this->Readers.resize(std::min(K, this->GetNumberOfInputs()));
+    this->Partitions.resize(this->Readers.size());
+    this->Parameterizations.resize(this->Readers.size());
+    for (int k = this->GetNumberOfInputs(); k < K; ++k)
+    {
+      auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+      auto partition = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
+      partition->SetInputConnection(0, reader->GetOutputPort());
+      partition->SetBaseConnection(this->Base->GetOutputPort());
+      partition->SetInputIndex(k);
+      auto parameterize = vtkSmartPointer<vtkMIMeshParameterize>::New();
+      parameterize->SetInputConnection(0, partition->GetOutputPort(0));
+      parameterize->SetBaseConnection(this->Base->GetOutputPort());
+      this->Readers.push_back(reader);
+      this->Partitions.push_back(partition);
+      this->Parameterizations.push_back(parameterize);
+    }
+    this->Fit->RemoveAllInputConnections(1);
+    for (const auto& parameterize : this->Parameterizations)
+    {
+      this->Fit->AddParameterizationConnection(parameterize->GetOutputPort(0));
+    }
+  }
+  // A reader whose file name is unchanged is not modified, so it does not read again.
+  for (int k = 0; k < K; ++k)
+  {
+    this->Readers[k]->SetFileName(files->GetValue(k).c_str());
+  }
+  return true;
+}
+
+bool vtkMIMeshPipeline::UpdateInput(int k)
+{
+  if (!this->Build())
+  {
+    return false;
+  }
+  if (k < 0 || k >= this->GetNumberOfInputs())
+  {
+    this->LastError = "input " + std::to_string(k) + " does not exist";
+    return false;
+  }
+  this->Parameterizations[k]->Update();
+  return this->Succeeded({ this->Readers[k]->GetLastError(), this->Partitions[k]->GetLastError(),
+    this->Parameterizations[k]->GetLastError() });
+}
+
+bool vtkMIMeshPipeline::Update()
+{
+  if (!this->Build())
+  {
+    return false;
+  }
+  for (int k = 0; k < this->GetNumberOfInputs(); ++k)
+  {
+    if (!this->UpdateInput(k))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool vtkMIMeshPipeline::UpdateFit()
+{
+  if (!this->MIMeshFileName.empty())
+  {
+    this->LastError.clear();
+    this->MIMeshReader->Update();
+    return this->Succeeded({ this->MIMeshReader->GetLastError() });
+  }
+  if (!this->Update())
+  {
+    return false;
+  }
+  this->Fit->Update();
+  return this->Succeeded({ this->Fit->GetLastError() });
+}
+
+bool vtkMIMeshPipeline::UpdateExtract()
+{
+  if (!this->UpdateFit())
+  {
+    return false;
+  }
+  this->Extract->Update();
+  return this->Succeeded({ this->Extract->GetLastError() });
+}
+
+bool vtkMIMeshPipeline::UpdateBlend(int i)
+{
+  if (i < 0 || i >= this->GetNumberOfBlends())
+  {
+    this->LastError = "blend " + std::to_string(i) + " does not exist";
+    return false;
+  }
+  if (!this->UpdateExtract())
+  {
+    return false;
+  }
+  this->Blends[i]->Update();
+  return this->Succeeded({ this->Blends[i]->GetLastError() });
+}
+
+vtkAlgorithmOutput* vtkMIMeshPipeline::GetOutputPort(int k)
+{
+  return this->Parameterizations[k]->GetOutputPort(0);
+}
+
+void vtkMIMeshPipeline::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "BaseFileName: " << this->BaseFileName << "\n";
+  os << indent << "MIMeshFileName: " << this->MIMeshFileName << "\n";
+  os << indent << "NumberOfInputs: " << this->GetNumberOfInputs() << "\n";
+  os << indent << "NumberOfBlends: " << this->GetNumberOfBlends() << "\n";
+}

@@ -1,0 +1,153 @@
+/**
+ * @class   vtkMIMeshPipeline
+ * @brief   the one wiring of the MIMesh stages, used by the command line, the tests, the
+ *          benchmarks and Python alike
+ *
+ * The pipeline of DESIGN.md, as connections between the stages' ports, made here and nowhere
+ * else:
+ *
+ *     vtkMIMeshBaseMeshReader (M^0) ---------------------------+----------------+
+ *     vtkMIMeshReader(S^k) -> vtkMIMeshPatchPartition(k) -> vtkMIMeshParameterize(k)  (k = 0..K-1)
+ *                                                                |  K connections
+ *                                                                v
+ *                                                          vtkMIMeshFit
+ *     vtkMIMeshHierarchyReader (.mimesh) ......................  |  (either source)
+ *                                                                v
+ *                                                   vtkMIMeshExtractLevel
+ *                                                                |
+ *                                              vtkMIMeshBlend(0) ... vtkMIMeshBlend(N-1)
+ *
+ * The MIMesh comes from one of two sources: built from a base-mesh file (SetBaseFileName:
+ * partition, parameterization and fit of every input) or read from a `.mimesh` file
+ * (SetMIMeshFileName). Setting one clears the other. Each stage stays reachable
+ * (GetPartition(k), GetFit(), GetExtract(), GetBlend(i), ...) for its parameters and
+ * results; the pipeline is demand-driven, so that Update() and the stages' own Update() run
+ * only what is out of date: changing one input's partition parameter re-executes that
+ * input's partition and parameterization and what follows (fit, extract, blends), nothing
+ * else; changing a blend's weights re-executes that blend only.
+ *
+ * The branches are made when the base mesh is first read (Build()) and kept after that:
+ * parameters set on a stage survive a change of base file. When the base file names other
+ * inputs, only the readers whose file changed read again; when K changes, branches are added
+ * or removed at the end.
+ *
+ * Errors: every Update* returns false on the first failing stage and GetLastError() is that
+ * stage's message (which the stage has also raised through vtkErrorMacro).
+ *
+ * @sa vtkMIMeshBaseMeshReader vtkMIMeshReader vtkMIMeshPatchPartition vtkMIMeshParameterize
+ * vtkMIMeshFit vtkMIMeshHierarchyReader vtkMIMeshExtractLevel vtkMIMeshBlend
+ */
+#ifndef vtkMIMeshPipeline_h
+#define vtkMIMeshPipeline_h
+
+#include "MIMeshFiltersPipelineModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <initializer_list> // for std::initializer_list
+#include <string>           // for std::string
+#include <vector>           // for std::vector
+
+#include "vtkMIMeshBaseMeshReader.h"  // for the stages
+#include "vtkMIMeshBlend.h"           // for the stages
+#include "vtkMIMeshExtractLevel.h"    // for the stages
+#include "vtkMIMeshFit.h"             // for the stages
+#include "vtkMIMeshHierarchyReader.h" // for the stages
+#include "vtkMIMeshParameterize.h"    // for the stages
+#include "vtkMIMeshPatchPartition.h"  // for the stages
+#include "vtkMIMeshReader.h"          // for the stages
+
+class vtkAlgorithmOutput;
+
+class MIMESHFILTERSPIPELINE_EXPORT vtkMIMeshPipeline : public vtkObject
+{
+public:
+  /// No source (set a base file or a .mimesh file), one blend.
+  static vtkMIMeshPipeline* New();
+  vtkTypeMacro(vtkMIMeshPipeline, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The base-mesh file (JSON, vtkMIMeshBaseMeshReader): the MIMesh is built from it by
+  /// partition, parameterization and fit. Setting it clears the MIMesh file name. Default
+  /// empty.
+  void SetBaseFileName(const std::string& name);
+  std::string GetBaseFileName() const { return this->BaseFileName; }
+  ///@}
+
+  ///@{
+  /// A `.mimesh` file (vtkMIMeshHierarchyReader): the MIMesh is read from it, and extract
+  /// and blends are fed by that reader instead of the fit. Setting it clears the base file
+  /// name. Default empty.
+  void SetMIMeshFileName(const std::string& name);
+  std::string GetMIMeshFileName() const { return this->MIMeshFileName; }
+  ///@}
+
+  /// Reads the base mesh and wires one branch per input, without running them (nothing to
+  /// do for a .mimesh source). False with GetLastError() when the base mesh is refused.
+  bool Build();
+  /// Build(), then updates every input's branch (reader, partition, parameterization).
+  bool Update();
+  /// Build(), then updates only the branch of input k.
+  bool UpdateInput(int k);
+  /// Update(), then the fit; for a .mimesh source, reads the file.
+  bool UpdateFit();
+  /// UpdateFit(), then the extract.
+  bool UpdateExtract();
+  /// UpdateExtract(), then blend i.
+  bool UpdateBlend(int i = 0);
+
+  /// K, once Build() has read the base mesh (0 before, and for a .mimesh source).
+  int GetNumberOfInputs() const { return static_cast<int>(this->Partitions.size()); }
+  vtkMIMeshBaseMeshReader* GetBaseReader() { return this->Base; }
+  vtkMIMeshReader* GetInputReader(int k) { return this->Readers[k]; }
+  vtkMIMeshPatchPartition* GetPartition(int k) { return this->Partitions[k]; }
+  vtkMIMeshParameterize* GetParameterization(int k) { return this->Parameterizations[k]; }
+  /// The end of branch k: the parameterized cut mesh.
+  vtkAlgorithmOutput* GetOutputPort(int k);
+  /// The fit over all branches (its Level is the fit's parameter).
+  vtkMIMeshFit* GetFit() { return this->Fit; }
+  /// The reader of a .mimesh source.
+  vtkMIMeshHierarchyReader* GetMIMeshReader() { return this->MIMeshReader; }
+  /// The MIMesh: the fit's output port, or the .mimesh reader's.
+  vtkAlgorithmOutput* GetHierarchyPort();
+  /// One level of the MIMesh (its Level, Target, Alignment are the extract's parameters).
+  vtkMIMeshExtractLevel* GetExtract() { return this->Extract; }
+
+  ///@{
+  /// Blends of the one extract, each with weights of its own (several pictures of one
+  /// level share the extract). Default 1; at least 1.
+  void SetNumberOfBlends(int n);
+  int GetNumberOfBlends() const { return static_cast<int>(this->Blends.size()); }
+  vtkMIMeshBlend* GetBlend(int i = 0) { return this->Blends[i]; }
+  ///@}
+
+  std::string GetLastError() const { return this->LastError; }
+
+protected:
+  vtkMIMeshPipeline();
+  ~vtkMIMeshPipeline() override;
+
+  /// Feeds the extract from the fit or the .mimesh reader, as the source asks.
+  void ConnectHierarchy();
+  /// False with LastError set when a stage has an error.
+  bool Succeeded(std::initializer_list<std::string> errors);
+
+  std::string BaseFileName;
+  std::string MIMeshFileName;
+  std::string LastError;
+  vtkSmartPointer<vtkMIMeshBaseMeshReader> Base;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> Readers;
+  std::vector<vtkSmartPointer<vtkMIMeshPatchPartition>> Partitions;
+  std::vector<vtkSmartPointer<vtkMIMeshParameterize>> Parameterizations;
+  vtkSmartPointer<vtkMIMeshFit> Fit;
+  vtkSmartPointer<vtkMIMeshHierarchyReader> MIMeshReader;
+  vtkSmartPointer<vtkMIMeshExtractLevel> Extract;
+  std::vector<vtkSmartPointer<vtkMIMeshBlend>> Blends;
+
+private:
+  vtkMIMeshPipeline(const vtkMIMeshPipeline&) = delete;
+  void operator=(const vtkMIMeshPipeline&) = delete;
+};
+
+#endif
