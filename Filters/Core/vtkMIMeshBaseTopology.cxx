@@ -2,6 +2,9 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
@@ -10,9 +13,12 @@
 #include <map>
 
 vtkStandardNewMacro(vtkMIMeshBaseTopology);
+vtkInformationKeyMacro(vtkMIMeshBaseTopology, TOPOLOGY, ObjectBase);
 
 bool vtkMIMeshBaseTopology::Build(vtkPolyData* base)
 {
+  this->Modified();
+  this->Polys = nullptr;
   this->LastError.clear();
   this->EdgeList.clear();
   this->Faces.clear();
@@ -33,7 +39,8 @@ bool vtkMIMeshBaseTopology::Build(vtkPolyData* base)
     it->GetCurrentCell(n, p);
     if (n != 3)
     {
-      this->LastError = "base face " + std::to_string(it->GetCurrentCellId()) + " is not a triangle";
+      this->LastError =
+        "base face " + std::to_string(it->GetCurrentCellId()) + " is not a triangle";
       return false;
     }
     this->Faces.push_back({ p[0], p[1], p[2] });
@@ -47,8 +54,8 @@ bool vtkMIMeshBaseTopology::Build(vtkPolyData* base)
       const auto key = std::make_pair(this->Faces[f][i], this->Faces[f][(i + 1) % 3]);
       if (!directed.emplace(key, f).second)
       {
-        this->LastError = "base edge " + std::to_string(key.first) + "-" + std::to_string(key.second) +
-          " is run the same way by two faces";
+        this->LastError = "base edge " + std::to_string(key.first) + "-" +
+                          std::to_string(key.second) + " is run the same way by two faces";
         return false;
       }
     }
@@ -60,8 +67,8 @@ bool vtkMIMeshBaseTopology::Build(vtkPolyData* base)
     {
       if (!directed.count({ key.second, key.first }))
       {
-        this->LastError = "base edge " + std::to_string(key.first) + "-" + std::to_string(key.second) +
-          " is in one face only";
+        this->LastError = "base edge " + std::to_string(key.first) + "-" +
+                          std::to_string(key.second) + " is in one face only";
         return false;
       }
       this->EdgeList.push_back(key);
@@ -111,7 +118,35 @@ bool vtkMIMeshBaseTopology::Build(vtkPolyData* base)
       u = found->second;
     } while (u != start);
   }
+  this->Polys = base->GetPolys();
+  this->PolysTime = this->Polys->GetMTime();
+  this->NumberOfPointsBuilt = base->GetNumberOfPoints();
   return true;
+}
+
+vtkMIMeshBaseTopology* vtkMIMeshBaseTopology::Get(vtkPolyData* base, std::string& error)
+{
+  error.clear();
+  if (!base || !base->GetPolys())
+  {
+    error = "no base mesh";
+    return nullptr;
+  }
+  auto* kept = vtkMIMeshBaseTopology::SafeDownCast(base->GetInformation()->Get(TOPOLOGY()));
+  if (kept && kept->Polys == base->GetPolys() && kept->PolysTime == base->GetPolys()->GetMTime() &&
+      kept->NumberOfPointsBuilt == base->GetNumberOfPoints())
+  {
+    return kept;
+  }
+  vtkNew<vtkMIMeshBaseTopology> topology;
+  if (!topology->Build(base))
+  {
+    error = topology->GetLastError();
+    base->GetInformation()->Remove(TOPOLOGY());
+    return nullptr;
+  }
+  base->GetInformation()->Set(TOPOLOGY(), topology);
+  return topology;
 }
 
 vtkIdType vtkMIMeshBaseTopology::FindEdge(vtkIdType a, vtkIdType b) const

@@ -8,18 +8,29 @@
  * neighbours are listed in counter-clockwise order as seen from outside (the order the
  * consistently oriented triangles imply), the order the partition's curves must keep at a
  * corner. Build() expects a valid base mesh (vtkMIMeshBaseMeshReader checked it).
+ *
+ * This numbering is the contract between the stages: the partition's CurveId and the curves'
+ * BaseEdgeId, the parameterization's sides, the fit's curve samples and the hierarchy's
+ * vertex records all name base edge e and face edge i as defined here, and a base mesh has one
+ * topology for all of them: Get() builds it once and keeps it with the base mesh (in the data
+ * object's vtkInformation), until the base mesh's triangles change.
+ *
+ * @sa vtkMIMeshPatchLayout vtkMIMeshBaseMeshReader
  */
 #ifndef vtkMIMeshBaseTopology_h
 #define vtkMIMeshBaseTopology_h
 
 #include "MIMeshFiltersCoreModule.h" // for export macro
 #include "vtkObject.h"
+#include "vtkSmartPointer.h" // for members
 
 #include <array>   // for std::array
 #include <string>  // for std::string
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkCellArray;
+class vtkInformationObjectBaseKey;
 class vtkPolyData;
 
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshBaseTopology : public vtkObject
@@ -32,6 +43,15 @@ public:
   /// consistently oriented manifold triangle mesh.
   bool Build(vtkPolyData* base);
   std::string GetLastError() const { return this->LastError; }
+
+  /**
+   * The topology of `base`, kept with it and built only when its triangles are others or were
+   * modified since: every stage fed by one base mesh reads one topology. Null when the mesh is
+   * refused, with the reason in `error`.
+   */
+  static vtkMIMeshBaseTopology* Get(vtkPolyData* base, std::string& error);
+  /// The key under which Get() keeps the topology in a base mesh's information.
+  static vtkInformationObjectBaseKey* TOPOLOGY();
 
   vtkIdType GetNumberOfVertices() const { return this->NumberOfVertices; }
   vtkIdType GetNumberOfEdges() const { return static_cast<vtkIdType>(this->EdgeList.size()); }
@@ -61,6 +81,10 @@ protected:
   std::vector<std::pair<vtkIdType, vtkIdType>> EdgeFaceList;
   std::vector<std::vector<vtkIdType>> Rings;
   std::string LastError;
+  // What Build() read (see Get()).
+  vtkSmartPointer<vtkCellArray> Polys;
+  vtkMTimeType PolysTime = 0;
+  vtkIdType NumberOfPointsBuilt = -1;
 
 private:
   vtkMIMeshBaseTopology(const vtkMIMeshBaseTopology&) = delete;

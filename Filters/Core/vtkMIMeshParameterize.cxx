@@ -9,6 +9,10 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshPatchLayout.h"
+#include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshRingWeights.h"
+#include "vtkMIMeshVectorMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -34,8 +38,7 @@ vtkStandardNewMacro(vtkMIMeshParameterize);
 
 namespace
 {
-using Vec2 = std::array<double, 2>;
-using Vec3 = std::array<double, 3>;
+using namespace vtkMIMeshVectorMath;
 
 // The equilateral reference triangle: c0, c1, c2 counter-clockwise, as the patches run.
 constexpr double HalfSqrt3 = 0.86602540378443864676;
@@ -58,101 +61,32 @@ constexpr double SolverTolerance = 1e-13;
 struct CutMesh
 {
   std::vector<Vec3> Points;
-  std::vector<std::array<vtkIdType, 3>> Triangles;
-  const vtkIdType* Patch = nullptr;  // per triangle
-  const vtkIdType* Corner = nullptr; // per point
-  const vtkIdType* Curve = nullptr;  // per point
 };
 
-// One patch: its own small mesh (local point indices), its boundary and its solution.
+// One patch: its layout (vtkMIMeshPatchLayout: local mesh, boundary, one-rings) and its
+// solution.
 struct PatchData
 {
+  const vtkMIMeshPatchLayout::Patch* Layout = nullptr;
   vtkIdType Face = -1;
-  std::vector<vtkIdType> Cells;                // cut-mesh triangles of the patch
-  std::vector<vtkIdType> Points;               // cut-mesh ids, sorted: position = local index
-  std::vector<std::array<vtkIdType, 3>> Local; // the triangles in local indices
-  std::vector<vtkIdType> Loop;                 // boundary, counter-clockwise, Loop[0] = c0
-  std::array<size_t, 4> CornerAt{};            // Loop positions of c0, c1, c2, then Loop.size()
-  std::vector<vtkIdType> RingStart, Ring;      // interior points' one-rings, counter-clockwise
-  std::vector<vtkIdType> Unknown;              // local index -> row of eq. (1), -1 on the boundary
-  std::vector<Vec2> Uv;                        // position in the reference triangle
-  std::vector<Vec2> Coordinates;               // (u, v) on base face Face
-  vtkIdType Interior = 0;                      // unknowns of eq. (1)
+  std::vector<Vec2> Uv;          // position in the reference triangle
+  std::vector<Vec2> Coordinates; // (u, v) on base face Face
+  vtkIdType Interior = 0;        // unknowns of eq. (1)
   vtkIdType Fallbacks = 0;
-  bool DirectSolve = false; // SparseLU: asked for, or BiCGSTAB stalled
+  bool DirectSolve = false;  // SparseLU: asked for, or BiCGSTAB stalled
   int StretchIterations = 0; // re-solves of ReduceStretch that were kept
   vtkIdType Flipped = 0;
   double AreaError = 0.0;
   double Seconds = 0.0;
   std::string Error;
 
-  vtkIdType LocalIndex(vtkIdType point) const
-  {
-    const auto found = std::lower_bound(this->Points.begin(), this->Points.end(), point);
-    return found != this->Points.end() && *found == point ? found - this->Points.begin() : -1;
-  }
-  /// Cut-mesh ids from corner i to corner i + 1 (both included): the curve of face edge i.
-  std::vector<vtkIdType> Side(int i) const
-  {
-    std::vector<vtkIdType> side;
-    for (size_t k = this->CornerAt[i]; k <= this->CornerAt[i + 1]; ++k)
-    {
-      side.push_back(this->Points[this->Loop[k % this->Loop.size()]]);
-    }
-    return side;
-  }
-  /// After the solve only the points, their coordinates and the measures are kept.
-  void ReleaseWorkingData()
-  {
-    for (auto* ids : { &this->Cells, &this->Loop, &this->RingStart, &this->Ring, &this->Unknown })
-    {
-      std::vector<vtkIdType>().swap(*ids);
-    }
-    std::vector<std::array<vtkIdType, 3>>().swap(this->Local);
-    std::vector<Vec2>().swap(this->Uv);
-  }
+  /// After the solve only the coordinates and the measures are kept.
+  void ReleaseWorkingData() { std::vector<Vec2>().swap(this->Uv); }
 };
 
 std::string Id(vtkIdType id)
 {
   return std::to_string(id);
-}
-
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double Norm(const Vec3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-
-double CrossNorm(const Vec3& a, const Vec3& b)
-{
-  const Vec3 c = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-    a[0] * b[1] - a[1] * b[0] };
-  return Norm(c);
-}
-
-double Cross2(const Vec2& a, const Vec2& b)
-{
-  return a[0] * b[1] - a[1] * b[0];
-}
-
-double SignedArea2(const Vec2& a, const Vec2& b, const Vec2& c)
-{
-  return Cross2({ b[0] - a[0], b[1] - a[1] }, { c[0] - a[0], c[1] - a[1] });
-}
-
-double Length2(const Vec2& a, const Vec2& b)
-{
-  return (b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]);
 }
 
 // Multiples of 2^-52 in [0, 1] make 1 - t, and u + v = 1 on an edge, exact in doubles.
@@ -161,452 +95,33 @@ double Quantize(double t)
   return std::ldexp(std::nearbyint(std::ldexp(std::clamp(t, 0.0, 1.0), 52)), -52);
 }
 
-// The id array `name` of `data`, one value per tuple; else null and `error` says why.
-vtkIdTypeArray* IdArray(vtkDataSetAttributes* data, const char* name, const std::string& where,
-  const std::string& item, vtkIdType tuples, std::string& error)
-{
-  vtkAbstractArray* any = data->GetAbstractArray(name);
-  auto* ids = vtkIdTypeArray::SafeDownCast(any);
-  if (!any)
-  {
-    error = "the cut mesh has no " + where + " array " + name;
-  }
-  else if (!ids || ids->GetNumberOfComponents() != 1 || ids->GetNumberOfTuples() != tuples)
-  {
-    error = "the cut mesh's " + where + " array " + name +
-            " must be a vtkIdTypeArray with one value per " + item;
-    ids = nullptr;
-  }
-  return ids;
-}
-
-// Steps 1 and 2 of the class doc for one patch: local mesh, disk check, corners and curves
-// on the boundary, interior one-rings. Returns the refusal, or empty. `localOf` (one entry
-// per cut-mesh point, all -1 on entry and on return) maps points to local indices meanwhile,
-// in place of a binary search in Points per triangle corner.
-std::string BuildPatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& base,
-  std::vector<vtkIdType>& localOf)
-{
-  const std::string name = "patch " + Id(p.Face);
-  const std::string notDisk = name + " is not a disk: ";
-  for (vtkIdType cell : p.Cells)
-  {
-    for (vtkIdType point : mesh.Triangles[cell])
-    {
-      if (localOf[point] == -1)
-      {
-        localOf[point] = 0;
-        p.Points.push_back(point);
-      }
-    }
-  }
-  std::sort(p.Points.begin(), p.Points.end());
-  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
-  for (vtkIdType k = 0; k < nv; ++k)
-  {
-    localOf[p.Points[k]] = k;
-  }
-  p.Local.reserve(p.Cells.size());
-  for (vtkIdType cell : p.Cells)
-  {
-    const auto& t = mesh.Triangles[cell];
-    p.Local.push_back({ localOf[t[0]], localOf[t[1]], localOf[t[2]] });
-  }
-  for (vtkIdType point : p.Points)
-  {
-    localOf[point] = -1;
-  }
-
-  // One-rings: at corner a of triangle (a, b, c) the ring runs from b to c.
-  std::vector<vtkIdType> fanStart(nv + 1, 0);
-  for (const auto& t : p.Local)
-  {
-    for (vtkIdType v : t)
-    {
-      ++fanStart[v + 1];
-    }
-  }
-  std::partial_sum(fanStart.begin(), fanStart.end(), fanStart.begin());
-  std::vector<std::array<vtkIdType, 2>> fans(fanStart[nv]);
-  {
-    std::vector<vtkIdType> fill(fanStart.begin(), fanStart.end() - 1);
-    for (const auto& t : p.Local)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        fans[fill[t[i]]++] = { t[(i + 1) % 3], t[(i + 2) % 3] };
-      }
-    }
-  }
-
-  // Edges, from the fans: fan (b, c) at a runs edge a-b outwards and c-a inwards. An edge
-  // run outwards once and never back is a boundary edge, the loop running it that way.
-  std::vector<vtkIdType> next(nv, -1);
-  vtkIdType boundaryEdges = 0, pinched = -1;
-  for (vtkIdType a = 0; a < nv; ++a)
-  {
-    for (vtkIdType k = fanStart[a]; k < fanStart[a + 1]; ++k)
-    {
-      const vtkIdType b = fans[k][0];
-      vtkIdType out = 0, back = 0;
-      for (vtkIdType m = fanStart[a]; m < fanStart[a + 1]; ++m)
-      {
-        out += fans[m][0] == b ? 1 : 0;
-        back += fans[m][1] == b ? 1 : 0;
-      }
-      auto edge = [&]()
-      {
-        return "edge " + Id(std::min(p.Points[a], p.Points[b])) + "-" +
-               Id(std::max(p.Points[a], p.Points[b]));
-      };
-      if (out + back > 2)
-      {
-        return notDisk + edge() + " is in " + Id(out + back) + " of its triangles";
-      }
-      if (out > 1)
-      {
-        return notDisk + "its two triangles at " + edge() + " are oriented inconsistently";
-      }
-      if (back == 0)
-      {
-        ++boundaryEdges;
-        pinched = next[a] != -1 && pinched == -1 ? a : pinched;
-        next[a] = b;
-      }
-    }
-  }
-  const vtkIdType edges = (3 * static_cast<vtkIdType>(p.Local.size()) + boundaryEdges) / 2;
-
-  // Connected components of points, across the triangles' edges.
-  {
-    std::vector<char> seen(nv, 0);
-    std::vector<vtkIdType> stack;
-    vtkIdType components = 0;
-    for (vtkIdType s = 0; s < nv; ++s)
-    {
-      if (seen[s])
-      {
-        continue;
-      }
-      ++components;
-      seen[s] = 1;
-      stack.push_back(s);
-      while (!stack.empty())
-      {
-        const vtkIdType v = stack.back();
-        stack.pop_back();
-        for (vtkIdType k = fanStart[v]; k < fanStart[v + 1]; ++k)
-        {
-          for (vtkIdType w : fans[k])
-          {
-            if (!seen[w])
-            {
-              seen[w] = 1;
-              stack.push_back(w);
-            }
-          }
-        }
-      }
-    }
-    if (components != 1)
-    {
-      return notDisk + "its triangles form " + std::to_string(components) + " connected components";
-    }
-  }
-
-  // The boundary: one simple loop.
-  const auto start = std::find_if(next.begin(), next.end(), [](vtkIdType n) { return n != -1; });
-  if (start == next.end())
-  {
-    return notDisk + "it has no boundary";
-  }
-  if (pinched != -1)
-  {
-    return notDisk + "its boundary passes twice through point " + Id(p.Points[pinched]);
-  }
-  {
-    std::vector<char> onLoop(nv, 0);
-    vtkIdType loops = 0;
-    for (vtkIdType s = 0; s < nv; ++s)
-    {
-      if (next[s] == -1 || onLoop[s])
-      {
-        continue;
-      }
-      ++loops;
-      for (vtkIdType v = s; !onLoop[v]; v = next[v])
-      {
-        onLoop[v] = 1;
-        if (loops == 1)
-        {
-          p.Loop.push_back(v);
-        }
-      }
-    }
-    if (loops != 1)
-    {
-      return notDisk + "its boundary has " + std::to_string(loops) + " loops";
-    }
-  }
-  const vtkIdType euler = nv - edges + static_cast<vtkIdType>(p.Local.size());
-  if (euler != 1)
-  {
-    return notDisk + "its Euler characteristic is " + std::to_string(euler) + ", a disk's is 1";
-  }
-
-  // Corners: exactly the base face's three, in its counter-clockwise order.
-  const auto& face = base.Face(p.Face);
-  std::array<vtkIdType, 3> cornerPoint = { -1, -1, -1 };
-  std::array<size_t, 3> cornerAt{};
-  for (size_t k = 0; k < p.Loop.size(); ++k)
-  {
-    const vtkIdType point = p.Points[p.Loop[k]];
-    const vtkIdType corner = mesh.Corner[point];
-    if (corner < 0)
-    {
-      continue;
-    }
-    const auto i = std::find(face.begin(), face.end(), corner) - face.begin();
-    if (i == 3)
-    {
-      return name + ": its boundary passes through point " + Id(point) +
-             ", the corner of base vertex " + Id(corner) + ", which is not a corner of base face " +
-             Id(p.Face);
-    }
-    if (cornerPoint[i] != -1)
-    {
-      return name + ": its boundary passes through two corners of base vertex " + Id(corner) +
-             " (points " + Id(cornerPoint[i]) + " and " + Id(point) + ")";
-    }
-    cornerPoint[i] = point;
-    cornerAt[i] = k;
-  }
-  for (int i = 0; i < 3; ++i)
-  {
-    if (cornerPoint[i] == -1)
-    {
-      return name + ": its boundary does not pass through the corner of base vertex " + Id(face[i]);
-    }
-  }
-  std::rotate(p.Loop.begin(), p.Loop.begin() + cornerAt[0], p.Loop.end());
-  const size_t n = p.Loop.size();
-  p.CornerAt = { 0, (cornerAt[1] + n - cornerAt[0]) % n, (cornerAt[2] + n - cornerAt[0]) % n, n };
-  if (p.CornerAt[1] > p.CornerAt[2])
-  {
-    return name + ": its boundary meets the corners of base vertices " + Id(face[0]) + ", " +
-           Id(face[2]) + ", " + Id(face[1]) + " in this order, base face " + Id(p.Face) + " runs " +
-           Id(face[0]) + ", " + Id(face[1]) + ", " + Id(face[2]) + " (counter-clockwise)";
-  }
-
-  // Between corners i and i + 1 runs the curve of face edge i, and nothing else.
-  const auto& faceEdges = base.FaceEdges(p.Face);
-  for (int i = 0; i < 3; ++i)
-  {
-    for (size_t k = p.CornerAt[i] + 1; k < p.CornerAt[i + 1]; ++k)
-    {
-      const vtkIdType point = p.Points[p.Loop[k]];
-      if (mesh.Curve[point] != faceEdges[i])
-      {
-        return name + ": point " + Id(point) +
-               " on its boundary between the corners of base vertices " + Id(face[i]) + " and " +
-               Id(face[(i + 1) % 3]) + " has CurveId " + Id(mesh.Curve[point]) + ", base edge " +
-               Id(faceEdges[i]) + " expected";
-      }
-    }
-  }
-
-  // Interior points: no marks; their one-rings, in order, are the rows of eq. (1).
-  p.Unknown.assign(nv, 0);
-  for (vtkIdType v : p.Loop)
-  {
-    p.Unknown[v] = -1;
-  }
-  vtkIdType unknowns = 0;
-  p.RingStart.assign(1, 0);
-  for (vtkIdType v = 0; v < nv; ++v)
-  {
-    if (p.Unknown[v] == -1)
-    {
-      continue;
-    }
-    const vtkIdType point = p.Points[v];
-    if (mesh.Corner[point] >= 0)
-    {
-      return name + ": point " + Id(point) + ", the corner of base vertex " +
-             Id(mesh.Corner[point]) + ", is inside the patch";
-    }
-    if (mesh.Curve[point] >= 0)
-    {
-      return name + ": point " + Id(point) + ", on the curve of base edge " +
-             Id(mesh.Curve[point]) + ", is inside the patch";
-    }
-    p.Unknown[v] = unknowns++;
-    const vtkIdType first = fanStart[v], degree = fanStart[v + 1] - first;
-    vtkIdType w = fans[first][0];
-    for (vtkIdType step = 0; step < degree; ++step)
-    {
-      p.Ring.push_back(w);
-      const auto found = std::find_if(fans.begin() + first, fans.begin() + first + degree,
-        [w](const std::array<vtkIdType, 2>& f) { return f[0] == w; });
-      w = found != fans.begin() + first + degree ? (*found)[1] : -1;
-      if (w == -1 || (w == fans[first][0]) != (step == degree - 1))
-      {
-        return notDisk + "its triangles around point " + Id(point) + " do not form one fan";
-      }
-    }
-    p.RingStart.push_back(static_cast<vtkIdType>(p.Ring.size()));
-  }
-  return {};
-}
-
-// Floater 1997: lay the one-ring out by its geodesic polar map (angles scaled to add up to
-// 2 pi, lengths kept); for each neighbour l, the barycentric coordinates of the centre in
-// the map's triangle (l, k, k + 1) that holds it; the weights are their average over l.
-// False where no triangle holds the centre (a scaled angle of pi or more).
-bool ShapePreservingWeights(const std::vector<Vec3>& e, std::vector<double>& w)
-{
-  const size_t d = e.size();
-  std::vector<double> angle(d), phi(d + 1, 0.0);
-  for (size_t k = 0; k < d; ++k)
-  {
-    angle[k] = std::atan2(CrossNorm(e[k], e[(k + 1) % d]), Dot(e[k], e[(k + 1) % d]));
-  }
-  const double total = std::accumulate(angle.begin(), angle.end(), 0.0);
-  if (!(total > 0.0))
-  {
-    return false;
-  }
-  for (size_t k = 0; k < d; ++k)
-  {
-    angle[k] *= 2.0 * Pi / total;
-  }
-  std::vector<Vec2> q(d);
-  for (size_t k = 0; k < d; ++k)
-  {
-    const double r = Norm(e[k]);
-    q[k] = { r * std::cos(phi[k]), r * std::sin(phi[k]) };
-    phi[k + 1] = phi[k] + angle[k];
-  }
-  w.assign(d, 0.0);
-  for (size_t l = 0; l < d; ++l)
-  {
-    // The ray from q_l through the centre leaves the polygon through side (k, k + 1): the
-    // first k at which the angle swept from q_l reaches pi.
-    double swept = 0.0;
-    size_t m = 0;
-    while (m < d && swept + angle[(l + m) % d] < Pi)
-    {
-      swept += angle[(l + m) % d];
-      ++m;
-    }
-    if (m == 0 || m >= d - 1)
-    {
-      return false;
-    }
-    const size_t k = (l + m) % d, k1 = (l + m + 1) % d;
-    const double area = SignedArea2(q[l], q[k], q[k1]);
-    if (!(area > 0.0))
-    {
-      return false;
-    }
-    double tau[3] = { Cross2(q[k], q[k1]) / area, Cross2(q[k1], q[l]) / area,
-      Cross2(q[l], q[k]) / area };
-    for (double& t : tau)
-    {
-      if (t < -1e-12)
-      {
-        return false;
-      }
-      t = std::max(t, 0.0);
-    }
-    const double sum = tau[0] + tau[1] + tau[2];
-    w[l] += tau[0] / sum;
-    w[k] += tau[1] / sum;
-    w[k1] += tau[2] / sum;
-  }
-  for (double& x : w)
-  {
-    x /= static_cast<double>(d);
-  }
-  return true;
-}
-
-// Floater 2003: w_k = (tan(a_{k-1} / 2) + tan(a_k / 2)) / |e_k|, a_k the angle between
-// e_k and e_{k+1}; tan(a / 2) = |a x b| / (|a||b| + a . b) stays accurate for small angles.
-void MeanValueWeights(const std::vector<Vec3>& e, std::vector<double>& w)
-{
-  const size_t d = e.size();
-  std::vector<double> tanHalf(d);
-  for (size_t k = 0; k < d; ++k)
-  {
-    const Vec3& a = e[k];
-    const Vec3& b = e[(k + 1) % d];
-    tanHalf[k] = CrossNorm(a, b) / (Norm(a) * Norm(b) + Dot(a, b));
-  }
-  w.resize(d);
-  for (size_t k = 0; k < d; ++k)
-  {
-    w[k] = (tanHalf[(k + d - 1) % d] + tanHalf[k]) / Norm(e[k]);
-  }
-  const double sum = std::accumulate(w.begin(), w.end(), 0.0);
-  for (double& x : w)
-  {
-    x /= sum;
-  }
-}
-
-bool AllFinitePositive(const std::vector<double>& w)
-{
-  return std::all_of(w.begin(), w.end(), [](double x) { return std::isfinite(x) && x >= 0.0; });
-}
-
-// The lambda_ij of eq. (1) for the ring `e` (neighbours minus centre, counter-clockwise);
-// false where the requested kind fell back (shape-preserving to mean value, to uniform).
-bool RingWeights(const std::vector<Vec3>& e, int type, std::vector<double>& w)
-{
-  if (type == vtkMIMeshParameterize::FLOATER_SHAPE_PRESERVING && ShapePreservingWeights(e, w) &&
-      AllFinitePositive(w))
-  {
-    return true;
-  }
-  if (type != vtkMIMeshParameterize::UNIFORM)
-  {
-    MeanValueWeights(e, w);
-    if (AllFinitePositive(w))
-    {
-      return type == vtkMIMeshParameterize::MEAN_VALUE;
-    }
-  }
-  w.assign(e.size(), 1.0 / static_cast<double>(e.size()));
-  return type == vtkMIMeshParameterize::UNIFORM;
-}
-
 // eq. (1) with the weights `lambda` (per interior point, in ring order), solved into p.Uv's
 // interior points; `warm` starts the iteration from the current p.Uv. False on a singular
 // system (p.Error says so).
 bool SolveSystem(PatchData& p, const std::vector<double>& lambda, int solver, bool warm)
 {
-  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  const vtkMIMeshPatchLayout::Patch& L = *p.Layout;
+  const vtkIdType nv = static_cast<vtkIdType>(L.Points.size());
   const vtkIdType n = p.Interior;
   std::vector<Eigen::Triplet<double>> entries;
-  entries.reserve(p.Ring.size() + n);
+  entries.reserve(L.Ring.size() + n);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
   Eigen::MatrixXd guess(n, 2);
   for (vtkIdType v = 0, row = 0; v < nv; ++v)
   {
-    if (p.Unknown[v] < 0)
+    if (L.Interior[v] < 0)
     {
       continue;
     }
     guess(row, 0) = p.Uv[v][0];
     guess(row, 1) = p.Uv[v][1];
     entries.emplace_back(row, row, 1.0);
-    for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+    for (vtkIdType k = L.RingStart[row]; k < L.RingStart[row + 1]; ++k)
     {
-      const vtkIdType w = p.Ring[k];
-      if (p.Unknown[w] >= 0)
+      const vtkIdType w = L.Ring[k];
+      if (L.Interior[w] >= 0)
       {
-        entries.emplace_back(row, p.Unknown[w], -lambda[k]);
+        entries.emplace_back(row, L.Interior[w], -lambda[k]);
       }
       else
       {
@@ -645,7 +160,7 @@ bool SolveSystem(PatchData& p, const std::vector<double>& lambda, int solver, bo
   }
   for (vtkIdType v = 0; v < nv; ++v)
   {
-    const vtkIdType r = p.Unknown[v];
+    const vtkIdType r = L.Interior[v];
     if (r >= 0)
     {
       p.Uv[v] = { x(r, 0), x(r, 1) };
@@ -657,8 +172,8 @@ bool SolveSystem(PatchData& p, const std::vector<double>& lambda, int solver, bo
 // Sander et al. 2001: the squared L2 stretch of the map from the parameter triangle (a, b, c)
 // onto the surface triangle (pa, pb, pc), the mean of its squared singular values (up to the
 // patch's scale, which cancels below). Infinite for a flat or flipped parameter triangle.
-double SquaredStretch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec3& pa, const Vec3& pb,
-  const Vec3& pc)
+double SquaredStretch(
+  const Vec2& a, const Vec2& b, const Vec2& c, const Vec3& pa, const Vec3& pb, const Vec3& pc)
 {
   const double area2 = SignedArea2(a, b, c);
   if (!(area2 > 0.0))
@@ -680,17 +195,18 @@ double SquaredStretch(const Vec2& a, const Vec2& b, const Vec2& c, const Vec3& p
 // sparsely) grow, while the weights stay convex (the map stays a bijection). Repeats at most
 // `iterations` times while the patch's stretch, sqrt(sum A sigma^2 / sum A) over its surface
 // triangles, decreases; the last map that lowered it is kept.
-void ReduceStretch(PatchData& p, const CutMesh& mesh, std::vector<double>& lambda, int solver,
-  int iterations)
+void ReduceStretch(
+  PatchData& p, const CutMesh& mesh, std::vector<double>& lambda, int solver, int iterations)
 {
-  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
-  std::vector<double> area(p.Local.size());
-  for (size_t t = 0; t < p.Local.size(); ++t)
+  const vtkMIMeshPatchLayout::Patch& L = *p.Layout;
+  const vtkIdType nv = static_cast<vtkIdType>(L.Points.size());
+  std::vector<double> area(L.Local.size());
+  for (size_t t = 0; t < L.Local.size(); ++t)
   {
-    const auto& tri = p.Local[t];
-    const Vec3& a = mesh.Points[p.Points[tri[0]]];
-    area[t] = 0.5 * CrossNorm(Sub(mesh.Points[p.Points[tri[1]]], a),
-                      Sub(mesh.Points[p.Points[tri[2]]], a));
+    const auto& tri = L.Local[t];
+    const Vec3& a = mesh.Points[L.Points[tri[0]]];
+    area[t] =
+      0.5 * CrossNorm(Sub(mesh.Points[L.Points[tri[1]]], a), Sub(mesh.Points[L.Points[tri[2]]], a));
   }
   std::vector<double> stretch(nv), weight(nv);
   // The patch's stretch, and each point's (area-weighted over its triangles).
@@ -699,12 +215,12 @@ void ReduceStretch(PatchData& p, const CutMesh& mesh, std::vector<double>& lambd
     std::fill(stretch.begin(), stretch.end(), 0.0);
     std::fill(weight.begin(), weight.end(), 0.0);
     double sum = 0.0, total = 0.0;
-    for (size_t t = 0; t < p.Local.size(); ++t)
+    for (size_t t = 0; t < L.Local.size(); ++t)
     {
-      const auto& tri = p.Local[t];
-      const double s2 = SquaredStretch(p.Uv[tri[0]], p.Uv[tri[1]], p.Uv[tri[2]],
-        mesh.Points[p.Points[tri[0]]], mesh.Points[p.Points[tri[1]]],
-        mesh.Points[p.Points[tri[2]]]);
+      const auto& tri = L.Local[t];
+      const double s2 =
+        SquaredStretch(p.Uv[tri[0]], p.Uv[tri[1]], p.Uv[tri[2]], mesh.Points[L.Points[tri[0]]],
+          mesh.Points[L.Points[tri[1]]], mesh.Points[L.Points[tri[2]]]);
       if (!std::isfinite(s2) || !(area[t] > 0.0))
       {
         continue;
@@ -730,13 +246,13 @@ void ReduceStretch(PatchData& p, const CutMesh& mesh, std::vector<double>& lambd
     for (vtkIdType row = 0; row < p.Interior; ++row)
     {
       double sum = 0.0;
-      for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+      for (vtkIdType k = L.RingStart[row]; k < L.RingStart[row + 1]; ++k)
       {
-        const double s = stretch[p.Ring[k]];
+        const double s = stretch[L.Ring[k]];
         lambda[k] /= s > 0.0 ? s : current;
         sum += lambda[k];
       }
-      for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+      for (vtkIdType k = L.RingStart[row]; k < L.RingStart[row + 1]; ++k)
       {
         lambda[k] /= sum;
       }
@@ -761,8 +277,9 @@ void ReduceStretch(PatchData& p, const CutMesh& mesh, std::vector<double>& lambd
 void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& base,
   const std::vector<double>& curveT, int weights, int solver, int stretchIterations)
 {
+  const vtkMIMeshPatchLayout::Patch& L = *p.Layout;
   const auto clockStart = std::chrono::steady_clock::now();
-  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  const vtkIdType nv = static_cast<vtkIdType>(L.Points.size());
   const auto& face = base.Face(p.Face);
   const auto& faceEdges = base.FaceEdges(p.Face);
   p.Uv.assign(nv, { 0.0, 0.0 });
@@ -772,16 +289,16 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
   // s = t when the curve's t runs from corner i, else 1 - t (exact, see Quantize).
   for (int i = 0; i < 3; ++i)
   {
-    const vtkIdType c = p.Loop[p.CornerAt[i]];
+    const vtkIdType c = L.Loop[L.CornerAt[i]];
     p.Uv[c] = Reference[i];
     p.Coordinates[c] = { i == 1 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0 };
     const bool fromCorner = base.Edge(faceEdges[i]).first == face[i];
     const Vec2& a = Reference[i];
     const Vec2& b = Reference[(i + 1) % 3];
-    for (size_t k = p.CornerAt[i] + 1; k < p.CornerAt[i + 1]; ++k)
+    for (size_t k = L.CornerAt[i] + 1; k < L.CornerAt[i + 1]; ++k)
     {
-      const vtkIdType v = p.Loop[k];
-      const double t = curveT[p.Points[v]];
+      const vtkIdType v = L.Loop[k];
+      const double t = curveT[L.Points[v]];
       const double s = fromCorner ? t : 1.0 - t;
       p.Uv[v] = { (1.0 - s) * a[0] + s * b[0], (1.0 - s) * a[1] + s * b[1] };
       double weight[3] = { 0.0, 0.0, 0.0 };
@@ -792,30 +309,30 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
   }
 
   // eq. (1): u_i - sum_j lambda_ij u_j = 0, the boundary's terms moved to the right side.
-  const vtkIdType n = static_cast<vtkIdType>(p.RingStart.size()) - 1;
+  const vtkIdType n = static_cast<vtkIdType>(L.RingStart.size()) - 1;
   p.Interior = n;
   if (n > 0)
   {
     // lambda_ij of every interior point, in the order of its ring.
-    std::vector<double> lambda(p.Ring.size());
+    std::vector<double> lambda(L.Ring.size());
     {
       std::vector<Vec3> e;
       std::vector<double> ring;
       vtkIdType row = 0;
       for (vtkIdType v = 0; v < nv; ++v)
       {
-        if (p.Unknown[v] < 0)
+        if (L.Interior[v] < 0)
         {
           continue;
         }
-        const Vec3& centre = mesh.Points[p.Points[v]];
+        const Vec3& centre = mesh.Points[L.Points[v]];
         e.clear();
-        for (vtkIdType k = p.RingStart[row]; k < p.RingStart[row + 1]; ++k)
+        for (vtkIdType k = L.RingStart[row]; k < L.RingStart[row + 1]; ++k)
         {
-          e.push_back(Sub(mesh.Points[p.Points[p.Ring[k]]], centre));
+          e.push_back(Sub(mesh.Points[L.Points[L.Ring[k]]], centre));
         }
-        p.Fallbacks += RingWeights(e, weights, ring) ? 0 : 1;
-        std::copy(ring.begin(), ring.end(), lambda.begin() + p.RingStart[row]);
+        p.Fallbacks += vtkMIMeshRingWeights::Compute(e, weights, ring) ? 0 : 1;
+        std::copy(ring.begin(), ring.end(), lambda.begin() + L.RingStart[row]);
         ++row;
       }
     }
@@ -833,7 +350,7 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
     }
     for (vtkIdType v = 0; v < nv; ++v)
     {
-      if (p.Unknown[v] < 0)
+      if (L.Interior[v] < 0)
       {
         continue;
       }
@@ -847,7 +364,7 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
   // flipped ones. Flat is judged by shape, not size (the mesh check's rule), so that
   // triangles crowded into a small region (a long protrusion) do not count.
   double area = 0.0;
-  for (const auto& t : p.Local)
+  for (const auto& t : L.Local)
   {
     const Vec2 &a = p.Uv[t[0]], &b = p.Uv[t[1]], &c = p.Uv[t[2]];
     const double a2 = SignedArea2(a, b, c);
@@ -859,23 +376,6 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
   p.ReleaseWorkingData();
   p.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
 }
-
-struct BuildPatches
-{
-  std::vector<PatchData>& Patches;
-  const CutMesh& Mesh;
-  const vtkMIMeshBaseTopology& Base;
-  mutable vtkSMPThreadLocal<std::vector<vtkIdType>> LocalOf; // BuildPatch's map, per thread
-  void operator()(vtkIdType begin, vtkIdType end) const
-  {
-    std::vector<vtkIdType>& localOf = this->LocalOf.Local();
-    localOf.resize(this->Mesh.Points.size(), -1);
-    for (vtkIdType f = begin; f < end; ++f)
-    {
-      this->Patches[f].Error = BuildPatch(this->Patches[f], this->Mesh, this->Base, localOf);
-    }
-  }
-};
 
 struct SolvePatches
 {
@@ -913,6 +413,7 @@ std::string FirstError(const std::vector<PatchData>& patches)
 //------------------------------------------------------------------------------
 struct vtkMIMeshParameterize::Results
 {
+  vtkSmartPointer<vtkMIMeshPatchLayout> Layout; // what Patches[f].Layout points into
   std::vector<PatchData> Patches;
   double SolveTime = 0.0;
 };
@@ -1038,7 +539,7 @@ bool vtkMIMeshParameterize::GetPatchCoordinates(
     return false;
   }
   const PatchData& p = this->Last->Patches[patch];
-  const vtkIdType local = p.LocalIndex(pointId);
+  const vtkIdType local = p.Layout->LocalIndex(pointId);
   if (local < 0)
   {
     return false;
@@ -1049,189 +550,67 @@ bool vtkMIMeshParameterize::GetPatchCoordinates(
 }
 
 //------------------------------------------------------------------------------
-int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* baseMesh = vtkPolyData::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  this->Last = std::make_unique<Results>();
-  this->LastError.clear();
-  // Keeping the results lets a caller see which patches a FailOnFlips refusal is about.
-  auto refuse = [this, output](const std::string& message, bool keepResults = false)
+// Step 3 of the class doc: one t per curve point, its fraction of the curve's 3D arc length
+// from the corner of the smaller base vertex; NaN elsewhere. Returns the refusal, or empty.
+std::string CurveFractions(const vtkMIMeshPatchLayout& layout, const vtkMIMeshBaseTopology& base,
+  const CutMesh& mesh, std::vector<double>& curveT)
+{
+  curveT.assign(mesh.Points.size(), std::numeric_limits<double>::quiet_NaN());
+  for (vtkIdType e = 0; e < base.GetNumberOfEdges(); ++e)
   {
-    this->LastError = message;
-    if (!keepResults)
+    const std::vector<vtkIdType>& curve = layout.GetCurve(e);
+    std::vector<double> length(curve.size(), 0.0);
+    for (size_t k = 1; k < curve.size(); ++k)
     {
-      this->Last = std::make_unique<Results>();
-    }
-    vtkErrorMacro(<< message);
-    output->Initialize();
-    return 0;
-  };
-  if (!input || !baseMesh)
-  {
-    return refuse(!input ? "no cut mesh on input port 0" : "no base mesh on input port 1");
-  }
-
-  // 1. Arrays, triangles, patches.
-  vtkNew<vtkMIMeshBaseTopology> base;
-  if (!base->Build(baseMesh))
-  {
-    return refuse("the base mesh: " + base->GetLastError());
-  }
-  const vtkIdType numPoints = input->GetNumberOfPoints();
-  const vtkIdType numCells = input->GetNumberOfCells();
-  std::string error;
-  vtkIdTypeArray* patchIds = IdArray(
-    input->GetCellData(), vtkMIMeshArrayNames::PatchId(), "cell data", "cell", numCells, error);
-  vtkIdTypeArray* cornerIds = patchIds
-                                ? IdArray(input->GetPointData(), vtkMIMeshArrayNames::CornerId(),
-                                    "point data", "point", numPoints, error)
-                                : nullptr;
-  vtkIdTypeArray* curveIds = cornerIds
-                               ? IdArray(input->GetPointData(), vtkMIMeshArrayNames::CurveId(),
-                                   "point data", "point", numPoints, error)
-                               : nullptr;
-  if (!curveIds)
-  {
-    return refuse(error);
-  }
-  if (input->GetNumberOfPolys() != numCells)
-  {
-    return refuse("the cut mesh has " + Id(numCells - input->GetNumberOfPolys()) +
-                  " cells that are not polygons, the parameterization needs triangles only");
-  }
-  CutMesh mesh;
-  mesh.Patch = patchIds->GetPointer(0);
-  mesh.Corner = cornerIds->GetPointer(0);
-  mesh.Curve = curveIds->GetPointer(0);
-  mesh.Triangles.reserve(numCells);
-  {
-    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      it->GetCurrentCell(npts, pts);
-      if (npts != 3)
-      {
-        return refuse("cell " + Id(it->GetCurrentCellId()) + " of the cut mesh is not a triangle");
-      }
-      mesh.Triangles.push_back({ pts[0], pts[1], pts[2] });
-    }
-  }
-  mesh.Points.resize(numPoints);
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    input->GetPoint(i, mesh.Points[i].data());
-  }
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    if (mesh.Corner[i] < -1 || mesh.Corner[i] >= base->GetNumberOfVertices())
-    {
-      return refuse("point " + Id(i) + " has CornerId " + Id(mesh.Corner[i]) +
-                    ", the base mesh has " + Id(base->GetNumberOfVertices()) + " vertices");
-    }
-    if (mesh.Curve[i] < -1 || mesh.Curve[i] >= base->GetNumberOfEdges())
-    {
-      return refuse("point " + Id(i) + " has CurveId " + Id(mesh.Curve[i]) +
-                    ", the base mesh has " + Id(base->GetNumberOfEdges()) + " edges");
-    }
-  }
-  const vtkIdType numFaces = base->GetNumberOfFaces();
-  std::vector<PatchData> patches(numFaces);
-  for (vtkIdType c = 0; c < numCells; ++c)
-  {
-    if (mesh.Patch[c] < 0 || mesh.Patch[c] >= numFaces)
-    {
-      return refuse("triangle " + Id(c) + " has PatchId " + Id(mesh.Patch[c]) +
-                    ", the base mesh has " + Id(numFaces) + " faces");
-    }
-    patches[mesh.Patch[c]].Cells.push_back(c);
-  }
-  for (vtkIdType f = 0; f < numFaces; ++f)
-  {
-    patches[f].Face = f;
-    if (patches[f].Cells.empty())
-    {
-      return refuse("base face " + Id(f) + " has no patch (no triangle has PatchId " + Id(f) + ")");
-    }
-  }
-  this->UpdateProgress(0.05);
-
-  // 2. Every patch a disk with the right corners and curves.
-  vtkSMPTools::For(0, numFaces, 1, BuildPatches{ patches, mesh, *base, {} });
-  error = FirstError(patches);
-  if (!error.empty())
-  {
-    return refuse(error);
-  }
-  this->UpdateProgress(0.1);
-
-  // 3. One t per curve point, from the face that runs the curve from its smaller vertex.
-  std::vector<double> curveT(numPoints, std::numeric_limits<double>::quiet_NaN());
-  for (vtkIdType e = 0; e < base->GetNumberOfEdges(); ++e)
-  {
-    const auto [a, b] = base->Edge(e);
-    const auto [f1, f2] = base->EdgeFaces(e);
-    const auto side = [&](vtkIdType f)
-    {
-      const auto& edges = base->FaceEdges(f);
-      return patches[f].Side(
-        static_cast<int>(std::find(edges.begin(), edges.end(), e) - edges.begin()));
-    };
-    const std::vector<vtkIdType> forward = side(f1);
-    std::vector<vtkIdType> backward = side(f2);
-    std::reverse(backward.begin(), backward.end());
-    const std::string curve =
-      "the curve of base edge " + Id(e) + " (base vertices " + Id(a) + "-" + Id(b) + ")";
-    if (forward != backward)
-    {
-      return refuse(curve + " is not the same in patches " + Id(f1) + " and " + Id(f2));
-    }
-    std::vector<double> length(forward.size(), 0.0);
-    for (size_t k = 1; k < forward.size(); ++k)
-    {
-      length[k] = length[k - 1] + Norm(Sub(mesh.Points[forward[k]], mesh.Points[forward[k - 1]]));
+      length[k] = length[k - 1] + Norm(Sub(mesh.Points[curve[k]], mesh.Points[curve[k - 1]]));
     }
     if (!(length.back() > 0.0) || !std::isfinite(length.back()))
     {
-      return refuse(curve + " has zero length");
+      const auto [a, b] = base.Edge(e);
+      return "the curve of base edge " + Id(e) + " (base vertices " + Id(a) + "-" + Id(b) +
+             ") has zero length";
     }
-    for (size_t k = 1; k + 1 < forward.size(); ++k)
+    for (size_t k = 1; k + 1 < curve.size(); ++k)
     {
-      curveT[forward[k]] = Quantize(length[k] / length.back());
+      curveT[curve[k]] = Quantize(length[k] / length.back());
     }
   }
-  this->UpdateProgress(0.15);
+  return {};
+}
 
-  // 4-5. The solves, in batches between which progress is reported and abort honoured.
+// Steps 4 and 5 for every patch, in batches between which progress is reported and abort
+// honoured; false when aborted. `seconds` is the wall-clock time of the solves.
+bool SolveAll(vtkMIMeshParameterize* self, std::vector<PatchData>& patches,
+  const vtkMIMeshBaseTopology& base, const CutMesh& mesh, const std::vector<double>& curveT,
+  double& seconds)
+{
+  const vtkIdType numFaces = static_cast<vtkIdType>(patches.size());
   const auto clockStart = std::chrono::steady_clock::now();
   const vtkIdType batch =
     std::max<vtkIdType>(2 * vtkSMPTools::GetEstimatedNumberOfThreads(), (numFaces + 9) / 10);
   for (vtkIdType first = 0; first < numFaces; first += batch)
   {
     const vtkIdType last = std::min(numFaces, first + batch);
-    vtkSMPTools::For(
-      first, last, 1, SolvePatches{
-      patches, mesh, *base, curveT, this->Weights, this->Solver, this->StretchIterations });
-    this->UpdateProgress(0.15 + 0.8 * static_cast<double>(last) / static_cast<double>(numFaces));
-    if (this->GetAbortExecute())
+    vtkSMPTools::For(first, last, 1,
+      SolvePatches{ patches, mesh, base, curveT, self->GetWeights(), self->GetSolver(),
+        self->GetStretchIterations() });
+    self->UpdateProgress(0.15 + 0.8 * static_cast<double>(last) / static_cast<double>(numFaces));
+    if (self->GetAbortExecute())
     {
-      output->Initialize();
-      return 1;
+      return false;
     }
   }
-  const double solveTime =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
-  error = FirstError(patches);
-  if (!error.empty())
-  {
-    return refuse(error);
-  }
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
+  return true;
+}
 
-  // 6. Output: each point in the smallest patch that holds it.
+// Step 6: point data BaseFace and BaseCoordinates, each point in the smallest patch that
+// holds it.
+void AddCoordinates(const std::vector<PatchData>& patches, vtkPolyData* output)
+{
+  const vtkIdType numPoints = output->GetNumberOfPoints();
   vtkNew<vtkIdTypeArray> baseFace;
   baseFace->SetName(vtkMIMeshArrayNames::BaseFace());
   baseFace->SetNumberOfValues(numPoints);
@@ -1243,9 +622,9 @@ int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
   coordinates->Fill(0.0);
   for (const auto& p : patches)
   {
-    for (size_t k = 0; k < p.Points.size(); ++k)
+    for (size_t k = 0; k < p.Layout->Points.size(); ++k)
     {
-      const vtkIdType point = p.Points[k];
+      const vtkIdType point = p.Layout->Points[k];
       if (baseFace->GetValue(point) == -1)
       {
         baseFace->SetValue(point, p.Face);
@@ -1253,29 +632,110 @@ int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
       }
     }
   }
-  output->ShallowCopy(input);
   output->GetPointData()->AddArray(baseFace);
   output->GetPointData()->AddArray(coordinates);
+}
+} // namespace
 
-  this->Last->Patches = std::move(patches);
-  this->Last->SolveTime = solveTime;
-  const vtkIdType flipped = this->GetNumberOfFlippedTriangles();
-  if (flipped > 0)
+int vtkMIMeshParameterize::Refuse(vtkPolyData* output, const std::string& message, bool keepResults)
+{
+  // Keeping the results lets a caller see which patches a FailOnFlips refusal is about.
+  if (!keepResults)
   {
-    std::string list;
-    for (const auto& p : this->Last->Patches)
-    {
-      list += p.Flipped > 0 ? (list.empty() ? "" : ", ") + Id(p.Face) : "";
-    }
-    const std::string message = Id(flipped) +
-                                (flipped == 1 ? " flipped parameter triangle in patch"
-                                              : " flipped parameter triangles in patch") +
-                                (list.find(',') == std::string::npos ? " " : "es ") + list;
+    this->Last = std::make_unique<Results>();
+  }
+  return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message);
+}
+
+std::string vtkMIMeshParameterize::FlipReport() const
+{
+  std::string list;
+  for (const auto& p : this->Last->Patches)
+  {
+    list += p.Flipped > 0 ? (list.empty() ? "" : ", ") + Id(p.Face) : "";
+  }
+  const vtkIdType flipped = this->GetNumberOfFlippedTriangles();
+  return Id(flipped) +
+         (flipped == 1 ? " flipped parameter triangle in patch"
+                       : " flipped parameter triangles in patch") +
+         (list.find(',') == std::string::npos ? " " : "es ") + list;
+}
+
+int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* baseMesh = vtkPolyData::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  this->Last = std::make_unique<Results>();
+  this->LastError.clear();
+  if (!input || !baseMesh)
+  {
+    return this->Refuse(
+      output, !input ? "no cut mesh on input port 0" : "no base mesh on input port 1");
+  }
+
+  // 1-2. The base topology and the patch layout (arrays, patches, disks, corners, curves).
+  std::string error;
+  vtkMIMeshBaseTopology* base = vtkMIMeshBaseTopology::Get(baseMesh, error);
+  if (!base)
+  {
+    return this->Refuse(output, "the base mesh: " + error);
+  }
+  this->Last->Layout = vtkMIMeshPatchLayout::Get(input, base, error);
+  if (!this->Last->Layout)
+  {
+    return this->Refuse(output, error);
+  }
+  const vtkIdType numFaces = base->GetNumberOfFaces();
+  this->Last->Patches.resize(numFaces);
+  for (vtkIdType f = 0; f < numFaces; ++f)
+  {
+    this->Last->Patches[f].Face = f;
+    this->Last->Patches[f].Layout = &this->Last->Layout->GetPatch(f);
+  }
+  this->UpdateProgress(0.1);
+
+  // 3. One t per curve point.
+  CutMesh mesh;
+  mesh.Points.resize(input->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    input->GetPoint(i, mesh.Points[i].data());
+  }
+  std::vector<double> curveT;
+  error = CurveFractions(*this->Last->Layout, *base, mesh, curveT);
+  if (!error.empty())
+  {
+    return this->Refuse(output, error);
+  }
+  this->UpdateProgress(0.15);
+
+  // 4-5. Boundaries, eq. (1), stretch reduction, measures.
+  if (!SolveAll(this, this->Last->Patches, *base, mesh, curveT, this->Last->SolveTime))
+  {
+    this->Last = std::make_unique<Results>(); // aborted: no results, no error
+    output->Initialize();
+    return 1;
+  }
+  error = FirstError(this->Last->Patches);
+  if (!error.empty())
+  {
+    return this->Refuse(output, error);
+  }
+
+  // 6. Output.
+  output->ShallowCopy(input);
+  AddCoordinates(this->Last->Patches, output);
+  // The output shares the input's cells and arrays, and so its layout: the fit reads it.
+  output->GetInformation()->Set(vtkMIMeshPatchLayout::LAYOUT(), this->Last->Layout);
+  if (this->GetNumberOfFlippedTriangles() > 0)
+  {
     if (this->FailOnFlips)
     {
-      return refuse(message, true);
+      return this->Refuse(output, this->FlipReport(), true);
     }
-    vtkWarningMacro(<< message);
+    vtkWarningMacro(<< this->FlipReport());
   }
   this->UpdateProgress(1.0);
   return 1;

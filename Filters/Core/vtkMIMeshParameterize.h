@@ -173,6 +173,10 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// The project's refusal (vtkMIMeshRefusal); keepResults leaves the last results readable.
+  int Refuse(vtkPolyData* output, const std::string& message, bool keepResults = false);
+  /// The warning (or, with FailOnFlips, the error) that lists the patches with flips.
+  std::string FlipReport() const;
 
   int Weights;
   int Solver;

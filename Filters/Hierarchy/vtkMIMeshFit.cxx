@@ -13,6 +13,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -290,10 +291,10 @@ vtkIdTypeArray* IdArray(vtkFieldData* data, const char* name)
   return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
 }
 
-// Gathers input k's points, corners, curves and patch triangles (serial); the grids are
+// Gathers input k's points, corners, curves and patch triangles (serial), from its patch
+// layout (vtkMIMeshPatchLayout, which checked the patches) and its parameters; the grids are
 // built afterwards, in parallel. Returns an error message, or empty.
-std::string GatherInput(
-  vtkPolyData* mesh, int k, const vtkMIMeshBaseTopology& base, InputLocator& in)
+std::string GatherInput(vtkPolyData* mesh, int k, vtkMIMeshBaseTopology* base, InputLocator& in)
 {
   const std::string input = "input " + std::to_string(k);
   if (!mesh)
@@ -315,129 +316,94 @@ std::string GatherInput(
            " and the cell array " + vtkMIMeshArrayNames::PatchId() +
            " (as vtkMIMeshParameterize writes them)";
   }
+  std::string error;
+  vtkMIMeshPatchLayout* layout = vtkMIMeshPatchLayout::Get(mesh, base, error);
+  if (!layout)
+  {
+    return input + ": " + error;
+  }
   const vtkIdType numPoints = mesh->GetNumberOfPoints();
-  const vtkIdType numFaces = base.GetNumberOfFaces();
+  const vtkIdType numFaces = base->GetNumberOfFaces();
   in.Points.resize(numPoints);
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     mesh->GetPoint(i, in.Points[i].data());
-  }
-  in.Corner.assign(base.GetNumberOfVertices(), -1);
-  in.Curves.assign(base.GetNumberOfEdges(), {});
-  in.Patches.assign(numFaces, {});
-  for (vtkIdType i = 0; i < numPoints; ++i)
-  {
-    const vtkIdType face = faceIds->GetValue(i), corner = cornerIds->GetValue(i),
-                    curve = curveIds->GetValue(i);
-    if (face < -1 || face >= numFaces || corner < -1 || corner >= base.GetNumberOfVertices() ||
-        curve < -1 || curve >= base.GetNumberOfEdges())
-    {
-      return input + ": point " + Id(i) + " has BaseFace " + Id(face) + ", CornerId " + Id(corner) +
-             ", CurveId " + Id(curve) + ", out of the base mesh's range";
-    }
+    const vtkIdType face = faceIds->GetValue(i);
     double uv[2];
     coordinates->GetTypedTuple(i, uv);
+    if (face < -1 || face >= numFaces)
+    {
+      return input + ": point " + Id(i) + " has BaseFace " + Id(face) +
+             ", out of the base mesh's range";
+    }
     if (face >= 0 && !(std::isfinite(uv[0]) && std::isfinite(uv[1])))
     {
       return input + ": point " + Id(i) + " has a parameter that is not a finite number";
     }
-    if (corner >= 0 && in.Corner[corner] < 0)
+  }
+  in.Corner.resize(base->GetNumberOfVertices());
+  for (vtkIdType v = 0; v < base->GetNumberOfVertices(); ++v)
+  {
+    in.Corner[v] = layout->GetCornerPoint(v);
+  }
+  // Each curve's points in order from Edge(e).first, with t their parameter: the weight of
+  // Edge(e).second in their base face.
+  in.Curves.assign(base->GetNumberOfEdges(), {});
+  for (vtkIdType e = 0; e < base->GetNumberOfEdges(); ++e)
+  {
+    const std::vector<vtkIdType>& curve = layout->GetCurve(e);
+    CurveSamples& c = in.Curves[e];
+    c.Points = curve;
+    c.T.assign(curve.size(), 0.0);
+    c.T.back() = 1.0;
+    for (size_t j = 1; j + 1 < curve.size(); ++j)
     {
-      in.Corner[corner] = i;
-    }
-    else if (corner < 0 && curve >= 0)
-    {
-      const double t = face < 0 ? std::numeric_limits<double>::quiet_NaN()
-                                : CornerWeight(base, face, uv, base.Edge(curve).second);
-      if (!std::isfinite(t))
+      const vtkIdType i = curve[j], face = faceIds->GetValue(i);
+      double uv[2];
+      coordinates->GetTypedTuple(i, uv);
+      c.T[j] = face < 0 ? std::numeric_limits<double>::quiet_NaN()
+                        : CornerWeight(*base, face, uv, base->Edge(e).second);
+      if (!std::isfinite(c.T[j]))
       {
-        return input + ": point " + Id(i) + " on the curve of base edge " + Id(curve) +
+        return input + ": point " + Id(i) + " on the curve of base edge " + Id(e) +
                " has its parameter in base face " + Id(face) + ", which does not have that edge";
       }
-      in.Curves[curve].T.push_back(t);
-      in.Curves[curve].Points.push_back(i);
     }
-  }
-  for (vtkIdType v = 0; v < base.GetNumberOfVertices(); ++v)
-  {
-    if (in.Corner[v] < 0)
-    {
-      return input + " has no corner point for base vertex " + Id(v);
-    }
-  }
-  for (vtkIdType e = 0; e < base.GetNumberOfEdges(); ++e)
-  {
-    CurveSamples& c = in.Curves[e];
-    std::vector<size_t> order(c.T.size());
-    for (size_t j = 0; j < order.size(); ++j)
-    {
-      order[j] = j;
-    }
-    std::sort(order.begin(), order.end(), [&c](size_t a, size_t b) { return c.T[a] < c.T[b]; });
-    CurveSamples sorted;
-    sorted.T.push_back(0.0);
-    sorted.Points.push_back(in.Corner[base.Edge(e).first]);
-    for (size_t j : order)
-    {
-      sorted.T.push_back(c.T[j]);
-      sorted.Points.push_back(c.Points[j]);
-    }
-    sorted.T.push_back(1.0);
-    sorted.Points.push_back(in.Corner[base.Edge(e).second]);
-    c = std::move(sorted);
   }
 
   // Triangles, each corner's (u, v) in the triangle's own patch: a point kept in another face
   // (a corner or curve point) has the same barycentric weights on the shared base vertices.
-  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  vtkIdType npts;
-  const vtkIdType* pts;
-  if (mesh->GetNumberOfPolys() != mesh->GetNumberOfCells() ||
-      patchIds->GetNumberOfValues() != mesh->GetNumberOfCells())
-  {
-    return input + " has cells that are not triangles or a PatchId array of the wrong size";
-  }
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-  {
-    it->GetCurrentCell(npts, pts);
-    const vtkIdType c = it->GetCurrentCellId();
-    const vtkIdType f = patchIds->GetValue(c);
-    if (npts != 3 || f < 0 || f >= numFaces)
-    {
-      return input + ": cell " + Id(c) +
-             (npts != 3 ? " is not a triangle" : " has PatchId " + Id(f) + ", out of range");
-    }
-    std::array<double, 6> uv;
-    for (int j = 0; j < 3; ++j)
-    {
-      const vtkIdType g = faceIds->GetValue(pts[j]);
-      double from[2];
-      coordinates->GetTypedTuple(pts[j], from);
-      if (g == f)
-      {
-        uv[2 * j] = from[0];
-        uv[2 * j + 1] = from[1];
-        continue;
-      }
-      const double wg[3] = { (1.0 - from[0]) - from[1], from[0], from[1] };
-      double w[3];
-      const double mapped = g < 0 ? 0.0 : vtkMIMeshHierarchy::MapWeights(&base, g, wg, f, w);
-      if (std::abs(mapped - 1.0) > 1e-9)
-      {
-        return input + ": point " + Id(pts[j]) + " of a triangle of patch " + Id(f) +
-               " has its parameter in base face " + Id(g) + ", not on that patch's base face";
-      }
-      uv[2 * j] = w[1];
-      uv[2 * j + 1] = w[2];
-    }
-    in.Patches[f].Triangles.push_back({ pts[0], pts[1], pts[2] });
-    in.Patches[f].Uv.push_back(uv);
-  }
+  in.Patches.assign(numFaces, {});
   for (vtkIdType f = 0; f < numFaces; ++f)
   {
-    if (in.Patches[f].Triangles.empty())
+    for (vtkIdType c : layout->GetPatch(f).Cells)
     {
-      return input + " has no patch for base face " + Id(f);
+      const auto& pts = layout->GetTriangles()[c];
+      std::array<double, 6> uv;
+      for (int j = 0; j < 3; ++j)
+      {
+        const vtkIdType g = faceIds->GetValue(pts[j]);
+        double from[2];
+        coordinates->GetTypedTuple(pts[j], from);
+        if (g == f)
+        {
+          uv[2 * j] = from[0];
+          uv[2 * j + 1] = from[1];
+          continue;
+        }
+        const double wg[3] = { (1.0 - from[0]) - from[1], from[0], from[1] };
+        double w[3];
+        const double mapped = g < 0 ? 0.0 : vtkMIMeshHierarchy::MapWeights(base, g, wg, f, w);
+        if (std::abs(mapped - 1.0) > 1e-9)
+        {
+          return input + ": point " + Id(pts[j]) + " of a triangle of patch " + Id(f) +
+                 " has its parameter in base face " + Id(g) + ", not on that patch's base face";
+        }
+        uv[2 * j] = w[1];
+        uv[2 * j + 1] = w[2];
+      }
+      in.Patches[f].Triangles.push_back(pts);
+      in.Patches[f].Uv.push_back(uv);
     }
   }
   return {};
@@ -491,6 +457,95 @@ struct PlaceVertices
     this->Tested += tested;
   }
 };
+// Step 1: the K parameterized inputs, in order, and the output's base (with what the base mesh
+// knows of the inputs). Returns the refusal, or empty.
+std::string ConnectInputs(vtkInformationVector* port1, vtkPolyData* baseMesh,
+  vtkMIMeshHierarchy* output, std::vector<vtkPolyData*>& meshes)
+{
+  const int K = port1->GetNumberOfInformationObjects();
+  if (auto* corresponding = vtkIdTypeArray::SafeDownCast(
+        baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex())))
+  {
+    if (corresponding->GetNumberOfComponents() != K)
+    {
+      return "the base mesh has correspondences for " +
+             std::to_string(corresponding->GetNumberOfComponents()) + " inputs, " +
+             std::to_string(K) + " parameterized inputs are connected";
+    }
+  }
+  meshes.assign(K, nullptr);
+  for (int k = 0; k < K; ++k)
+  {
+    meshes[k] = vtkPolyData::GetData(port1, k);
+    auto* index = meshes[k] ? vtkIntArray::SafeDownCast(meshes[k]->GetFieldData()->GetAbstractArray(
+                                vtkMIMeshArrayNames::InputIndex()))
+                            : nullptr;
+    if (index && index->GetNumberOfValues() == 1 && index->GetValue(0) != k)
+    {
+      return "connection " + std::to_string(k) + " on port 1 is input " +
+             std::to_string(index->GetValue(0)) + " (its " + vtkMIMeshArrayNames::InputIndex() +
+             "): connect the inputs in order";
+    }
+  }
+  if (!output->InitializeBase(baseMesh, K))
+  {
+    return output->GetLastError();
+  }
+  // What the base mesh knows of the inputs goes with the MIMesh (and into its file): the
+  // input file names, the mid-points, and each base vertex's vertex on every input.
+  for (const char* name :
+    { vtkMIMeshArrayNames::InputFiles(), vtkMIMeshArrayNames::EdgeMidPoints() })
+  {
+    if (vtkAbstractArray* array = baseMesh->GetFieldData()->GetAbstractArray(name))
+    {
+      output->GetFieldData()->AddArray(array);
+    }
+  }
+  if (vtkAbstractArray* ids =
+        baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex()))
+  {
+    output->GetFieldData()->AddArray(ids);
+  }
+  return {};
+}
+
+// Step 2: each input's points, corners, curves and patch grids (in parallel). Returns the
+// refusal, or empty.
+std::string BuildLocators(const std::vector<vtkPolyData*>& meshes, vtkMIMeshBaseTopology* topology,
+  std::vector<InputLocator>& inputs)
+{
+  const int K = static_cast<int>(meshes.size());
+  inputs.resize(K);
+  for (int k = 0; k < K; ++k)
+  {
+    const std::string error = GatherInput(meshes[k], k, topology, inputs[k]);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  const vtkIdType numFaces = topology->GetNumberOfFaces();
+  vtkSMPTools::For(0, K * numFaces,
+    [&inputs, numFaces](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        inputs[i / numFaces].Patches[i % numFaces].Build();
+      }
+    });
+  for (int k = 0; k < K; ++k)
+  {
+    for (vtkIdType f = 0; f < numFaces; ++f)
+    {
+      if (!inputs[k].Patches[f].Usable)
+      {
+        return "input " + std::to_string(k) + ": every parameter triangle of patch " + Id(f) +
+               " is flat (a degenerate parameterization has no inverse for eq. (2))";
+      }
+    }
+  }
+  return {};
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -562,55 +617,21 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return refuse("no base mesh on input port 0");
   }
-  const int K = inputVector[1]->GetNumberOfInformationObjects();
-  if (K < 1)
+  if (inputVector[1]->GetNumberOfInformationObjects() < 1)
   {
     return refuse("no parameterized input on port 1");
   }
 
   // 1. Inputs.
-  if (auto* corresponding = vtkIdTypeArray::SafeDownCast(
-        baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex())))
+  std::vector<vtkPolyData*> meshes;
+  std::string error = ConnectInputs(inputVector[1], baseMesh, output, meshes);
+  if (!error.empty())
   {
-    if (corresponding->GetNumberOfComponents() != K)
-    {
-      return refuse("the base mesh has correspondences for " +
-                    std::to_string(corresponding->GetNumberOfComponents()) + " inputs, " +
-                    std::to_string(K) + " parameterized inputs are connected");
-    }
+    return refuse(error);
   }
-  std::vector<vtkPolyData*> meshes(K);
-  for (int k = 0; k < K; ++k)
-  {
-    meshes[k] = vtkPolyData::GetData(inputVector[1], k);
-    auto* index = meshes[k] ? vtkIntArray::SafeDownCast(meshes[k]->GetFieldData()->GetAbstractArray(
-                                vtkMIMeshArrayNames::InputIndex()))
-                            : nullptr;
-    if (index && index->GetNumberOfValues() == 1 && index->GetValue(0) != k)
-    {
-      return refuse("connection " + std::to_string(k) + " on port 1 is input " +
-                    std::to_string(index->GetValue(0)) + " (its " +
-                    vtkMIMeshArrayNames::InputIndex() + "): connect the inputs in order");
-    }
-  }
-  if (!output->InitializeBase(baseMesh, K))
-  {
-    return refuse(output->GetLastError());
-  }
-  // What the base mesh knows of the inputs goes with the MIMesh (and into its file): the
-  // input file names, the mid-points, and each base vertex's vertex on every input.
-  for (const char* name : { vtkMIMeshArrayNames::InputFiles(), vtkMIMeshArrayNames::EdgeMidPoints() })
-  {
-    if (vtkAbstractArray* array = baseMesh->GetFieldData()->GetAbstractArray(name))
-    {
-      output->GetFieldData()->AddArray(array);
-    }
-  }
-  if (vtkAbstractArray* ids = baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex()))
-  {
-    output->GetFieldData()->AddArray(ids);
-  }
-  const vtkMIMeshBaseTopology& base = *output->GetBaseTopology();
+  const int K = static_cast<int>(meshes.size());
+  vtkMIMeshBaseTopology* topology = output->GetBaseTopology();
+  const vtkMIMeshBaseTopology& base = *topology;
   {
     // V = V0 + E0 (2^n - 1) + F0 (2^n - 1)(2^n - 2) / 2 at level n; F0 (4^(n+1) - 1) / 3 faces.
     const vtkIdType s = vtkIdType(1) << this->Level;
@@ -621,35 +642,11 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
 
   // 2. Location structures.
   const auto start = std::chrono::steady_clock::now();
-  std::vector<InputLocator> inputs(K);
-  for (int k = 0; k < K; ++k)
+  std::vector<InputLocator> inputs;
+  error = BuildLocators(meshes, topology, inputs);
+  if (!error.empty())
   {
-    const std::string error = GatherInput(meshes[k], k, base, inputs[k]);
-    if (!error.empty())
-    {
-      return refuse(error);
-    }
-  }
-  const vtkIdType numFaces = base.GetNumberOfFaces();
-  vtkSMPTools::For(0, K * numFaces,
-    [&inputs, numFaces](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType i = first; i < last; ++i)
-      {
-        inputs[i / numFaces].Patches[i % numFaces].Build();
-      }
-    });
-  for (int k = 0; k < K; ++k)
-  {
-    for (vtkIdType f = 0; f < numFaces; ++f)
-    {
-      if (!inputs[k].Patches[f].Usable)
-      {
-        return refuse("input " + std::to_string(k) + ": every parameter triangle of patch " +
-                      Id(f) +
-                      " is flat (a degenerate parameterization has no inverse for eq. (2))");
-      }
-    }
+    return refuse(error);
   }
   this->LocatorTime =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -226,10 +226,12 @@ bool vtkMIMeshHierarchy::InitializeBase(vtkPolyData* base, int numberOfInputs)
       "a MIMesh needs at least one input, " + std::to_string(numberOfInputs) + " were given";
     return false;
   }
-  auto topology = vtkSmartPointer<vtkMIMeshBaseTopology>::New();
-  if (!topology->Build(base))
+  // The topology every stage fed by this base mesh reads (Get keeps it with the mesh).
+  std::string error;
+  vtkSmartPointer<vtkMIMeshBaseTopology> topology = vtkMIMeshBaseTopology::Get(base, error);
+  if (!topology)
   {
-    this->LastError = "the base mesh: " + topology->GetLastError();
+    this->LastError = "the base mesh: " + error;
     return false;
   }
   Storage& s = *this->Data;

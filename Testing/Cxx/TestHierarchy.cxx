@@ -1322,7 +1322,8 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
   EXPECT_EQ(run({}), Errors{ "no parameterized input on port 1" });
 
   // Broken parameterizations: a parameter that is not a number, a curve point off its edge,
-  // a patch of flat triangles only (each one made (c0, c0, c1) of its base face's corners).
+  // a patch of flat triangles only (each one made (c0, c0, c1) of its base face's corners),
+  // which the patch layout (vtkMIMeshPatchLayout) refuses before any parameter is read.
   auto broken = [&](int k, auto&& edit)
   {
     vtkNew<vtkPolyData> copy;
@@ -1407,6 +1408,5 @@ TEST(Hierarchy, FitRefusesInputsThatDoNotMatchTheBaseMesh)
                 }
                 m->SetPolys(polys);
               }),
-    Errors{ "input 0: every parameter triangle of patch 2 is flat (a degenerate "
-            "parameterization has no inverse for eq. (2))" });
+    Errors{ "input 0: patch 2 is not a disk: edge 0-0 is in 200 of its triangles" });
 }
