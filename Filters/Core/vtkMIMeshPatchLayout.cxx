@@ -50,16 +50,20 @@ vtkIdTypeArray* IdArray(vtkDataSetAttributes* data, const char* name, const std:
   return ids;
 }
 
-// Steps 2 and 3 of the class doc for one patch: local mesh, disk check, corners and curves
-// on the boundary, interior one-rings. Returns the refusal, or empty. `localOf` (one entry
-// per cut-mesh point, all -1 on entry and on return) maps points to local indices meanwhile,
-// in place of a binary search in Points per triangle corner.
-std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& triangles,
-  const vtkIdType* cornerOf, const vtkIdType* curveOf, const vtkMIMeshBaseTopology& base,
-  std::vector<vtkIdType>& localOf)
+// The fans of a patch's points: at corner a of triangle (a, b, c) the fan (b, c), the ring
+// running from b to c; Fans[Start[v]..Start[v + 1]) are point v's.
+struct Fans
 {
-  const std::string name = "patch " + Id(p.Face);
-  const std::string notDisk = name + " is not a disk: ";
+  std::vector<vtkIdType> Start;
+  std::vector<std::array<vtkIdType, 2>> Fan;
+};
+
+// The patch's points (sorted cut-mesh ids) and its triangles in local indices. `localOf` (one
+// entry per cut-mesh point, all -1 on entry and on return) maps points to local indices
+// meanwhile, in place of a binary search in Points per triangle corner.
+void GatherLocalMesh(
+  Patch& p, const std::vector<std::array<vtkIdType, 3>>& triangles, std::vector<vtkIdType>& localOf)
+{
   for (vtkIdType cell : p.Cells)
   {
     for (vtkIdType point : triangles[cell])
@@ -87,8 +91,11 @@ std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& tr
   {
     localOf[point] = -1;
   }
+}
 
-  // One-rings: at corner a of triangle (a, b, c) the ring runs from b to c.
+Fans GatherFans(const Patch& p)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
   std::vector<vtkIdType> fanStart(nv + 1, 0);
   for (const auto& t : p.Local)
   {
@@ -110,6 +117,15 @@ std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& tr
     }
   }
 
+  return { std::move(fanStart), std::move(fans) };
+}
+
+// Step 2: the patch is a disk with one simple boundary loop (into p.Loop, in its order).
+std::string CheckDisk(Patch& p, const Fans& f, const std::string& notDisk)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  const std::vector<vtkIdType>& fanStart = f.Start;
+  const std::vector<std::array<vtkIdType, 2>>& fans = f.Fan;
   // Edges, from the fans: fan (b, c) at a runs edge a-b outwards and c-a inwards. An edge
   // run outwards once and never back is a boundary edge, the loop running it that way.
   std::vector<vtkIdType> next(nv, -1);
@@ -225,6 +241,14 @@ std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& tr
     return notDisk + "its Euler characteristic is " + std::to_string(euler) + ", a disk's is 1";
   }
 
+  return {};
+}
+
+// Step 3: the boundary meets the base face's corners in order (p.Loop rotated to start at
+// c0, p.CornerAt set), with each face edge's curve, and nothing else, between them.
+std::string CheckCorners(Patch& p, const vtkIdType* cornerOf, const vtkIdType* curveOf,
+  const vtkMIMeshBaseTopology& base, const std::string& name)
+{
   // Corners: exactly the base face's three, in its counter-clockwise order.
   const auto& face = base.Face(p.Face);
   std::array<vtkIdType, 3> cornerPoint = { -1, -1, -1 };
@@ -286,7 +310,17 @@ std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& tr
     }
   }
 
-  // Interior points: no marks; their one-rings, in order (the rows of eq. (1)).
+  return {};
+}
+
+// Interior points carry no marks, and their triangles form one fan each: their one-rings, in
+// order (the rows of eq. (1)).
+std::string GatherInteriorRings(Patch& p, const Fans& f, const vtkIdType* cornerOf,
+  const vtkIdType* curveOf, const std::string& name, const std::string& notDisk)
+{
+  const vtkIdType nv = static_cast<vtkIdType>(p.Points.size());
+  const std::vector<vtkIdType>& fanStart = f.Start;
+  const std::vector<std::array<vtkIdType, 2>>& fans = f.Fan;
   p.Interior.assign(nv, 0);
   for (vtkIdType v : p.Loop)
   {
@@ -326,6 +360,47 @@ std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& tr
       }
     }
     p.RingStart.push_back(static_cast<vtkIdType>(p.Ring.size()));
+  }
+  return {};
+}
+
+// Steps 2 and 3 of the class doc for one patch: local mesh, disk check, corners and curves
+// on the boundary, interior one-rings. Returns the refusal, or empty.
+std::string BuildPatch(Patch& p, const std::vector<std::array<vtkIdType, 3>>& triangles,
+  const vtkIdType* cornerOf, const vtkIdType* curveOf, const vtkMIMeshBaseTopology& base,
+  std::vector<vtkIdType>& localOf)
+{
+  const std::string name = "patch " + Id(p.Face);
+  const std::string notDisk = name + " is not a disk: ";
+  GatherLocalMesh(p, triangles, localOf);
+  const Fans fans = GatherFans(p);
+  std::string error = CheckDisk(p, fans, notDisk);
+  if (error.empty())
+  {
+    error = CheckCorners(p, cornerOf, curveOf, base, name);
+  }
+  if (error.empty())
+  {
+    error = GatherInteriorRings(p, fans, cornerOf, curveOf, name, notDisk);
+  }
+  return error;
+}
+
+// The cut mesh's cells, each of which must be a triangle. Returns the refusal, or empty.
+std::string ReadTriangles(vtkPolyData* input, std::vector<std::array<vtkIdType, 3>>& triangles)
+{
+  triangles.reserve(input->GetNumberOfCells());
+  auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, pts);
+    if (npts != 3)
+    {
+      return "cell " + Id(it->GetCurrentCellId()) + " of the cut mesh is not a triangle";
+    }
+    triangles.push_back({ pts[0], pts[1], pts[2] });
   }
   return {};
 }
@@ -415,20 +490,10 @@ bool vtkMIMeshPatchLayout::Build(vtkPolyData* input, vtkMIMeshBaseTopology* base
     return refuse("the cut mesh has " + Id(numCells - input->GetNumberOfPolys()) +
                   " cells that are not polygons, the parameterization needs triangles only");
   }
-  this->Triangles.reserve(numCells);
+  error = ReadTriangles(input, this->Triangles);
+  if (!error.empty())
   {
-    auto it = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      it->GetCurrentCell(npts, pts);
-      if (npts != 3)
-      {
-        return refuse("cell " + Id(it->GetCurrentCellId()) + " of the cut mesh is not a triangle");
-      }
-      this->Triangles.push_back({ pts[0], pts[1], pts[2] });
-    }
+    return refuse(error);
   }
   const vtkIdType* patchOf = patchIds->GetPointer(0);
   const vtkIdType* cornerOf = cornerIds->GetPointer(0);
