@@ -48,6 +48,8 @@ mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
 
 mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestPatchLayout SOURCES Cxx/TestPatchLayout.cxx
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
