@@ -50,7 +50,7 @@ public:
         }
         const size_t start = i;
         while (i < stop && this->Text[i] != '#' &&
-          !std::isspace(static_cast<unsigned char>(this->Text[i])))
+               !std::isspace(static_cast<unsigned char>(this->Text[i])))
         {
           ++i;
         }
@@ -93,6 +93,204 @@ bool ParseDouble(const std::string& s, double& value)
   value = std::strtod(s.c_str(), &end);
   return end && *end == '\0' && !s.empty() && errno != ERANGE;
 }
+
+// A refusal that names the line it was found on.
+[[noreturn]] void FailAtLine(
+  const OFFTokens& tokens, const std::string& fileName, const std::string& what)
+{
+  throw OFFError(fileName + ": line " + std::to_string(tokens.LineNumber()) + ": " + what);
+}
+
+// What the header line says: the optional per-vertex fields and the counts.
+struct OFFHeader
+{
+  bool HasTex = false;
+  bool HasColor = false;
+  bool HasNormal = false;
+  long long Vertices = 0;
+  long long Faces = 0;
+};
+
+OFFHeader ReadHeader(OFFTokens& tokens, const std::string& fileName)
+{
+  std::vector<std::string> t;
+  if (!tokens.NextLine(t))
+  {
+    throw OFFError(fileName + ": empty file, expected an OFF header");
+  }
+  // Keyword: [ST][C][N][4][n]OFF; the counts may follow on the same line.
+  OFFHeader header;
+  const std::string key = t[0];
+  if (key.size() < 3 || key.compare(key.size() - 3, 3, "OFF") != 0)
+  {
+    FailAtLine(
+      tokens, fileName, "expected the keyword OFF (or COFF, NOFF, STOFF), found '" + key + "'");
+  }
+  std::string flags = key.substr(0, key.size() - 3);
+  if (flags.compare(0, 2, "ST") == 0)
+  {
+    header.HasTex = true;
+    flags.erase(0, 2);
+  }
+  if (!flags.empty() && flags[0] == 'C')
+  {
+    header.HasColor = true;
+    flags.erase(0, 1);
+  }
+  if (!flags.empty() && flags[0] == 'N')
+  {
+    header.HasNormal = true;
+    flags.erase(0, 1);
+  }
+  if (!flags.empty())
+  {
+    FailAtLine(tokens, fileName,
+      "the OFF variant '" + key + "' is not supported (4OFF and nOFF are not 3D surfaces)");
+  }
+  t.erase(t.begin());
+  if (!t.empty() && t[0] == "BINARY")
+  {
+    FailAtLine(tokens, fileName, "binary OFF is not supported");
+  }
+  if (t.empty() && !tokens.NextLine(t))
+  {
+    FailAtLine(tokens, fileName, "the file ends before the vertex and face counts");
+  }
+  long long& nv = header.Vertices;
+  long long& nf = header.Faces;
+  if (t.size() < 2 || !ParseInt(t[0], nv) || !ParseInt(t[1], nf))
+  {
+    FailAtLine(tokens, fileName, "expected the counts 'vertices faces edges'");
+  }
+  // Each vertex takes at least 6 characters ("0 0 0\n"), each face at least 8: counts
+  // beyond that cannot be in the file, and nothing is allocated from them.
+  if (nv < 0 || nf < 0 || static_cast<unsigned long long>(nv) > tokens.Size() / 6 ||
+      static_cast<unsigned long long>(nf) > tokens.Size() / 8)
+  {
+    FailAtLine(tokens, fileName,
+      "counts of " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+        " faces are impossible for a file of " + std::to_string(tokens.Size()) + " bytes");
+  }
+  return header;
+}
+
+// Colours come as 3 or 4 integers 0..255 or floats 0..1, after the normal and before
+// the texture coordinates; a missing alpha is opaque.
+void ReadColor(const std::vector<std::string>& t, const OFFHeader& header, long long v,
+  const OFFTokens& tokens, const std::string& fileName, unsigned char rgba[4])
+{
+  const size_t first = 3 + (header.HasNormal ? 3 : 0);
+  const size_t last = t.size() - (header.HasTex ? 2 : 0);
+  if (last < first + 3 || last > first + 4)
+  {
+    FailAtLine(
+      tokens, fileName, "vertex " + std::to_string(v) + " needs a colour of 3 or 4 values");
+  }
+  bool isFloat = false;
+  double c[4] = { 0, 0, 0, 1 };
+  for (size_t i = first; i < last; ++i)
+  {
+    if (!ParseDouble(t[i], c[i - first]))
+    {
+      FailAtLine(tokens, fileName,
+        "vertex " + std::to_string(v) + " has a colour value that is not a number");
+    }
+    isFloat = isFloat || t[i].find_first_of(".eE") != std::string::npos;
+  }
+  if (last == first + 3)
+  {
+    c[3] = isFloat ? 1.0 : 255.0;
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    const double scaled = isFloat ? c[i] * 255.0 : c[i];
+    rgba[i] = static_cast<unsigned char>(std::min(255.0, std::max(0.0, std::round(scaled))));
+  }
+}
+
+// The vertex lines: the position, and the colour when the header announced one.
+void ReadVertices(OFFTokens& tokens, const OFFHeader& header, const std::string& fileName,
+  vtkPoints* points, vtkUnsignedCharArray* colors)
+{
+  const long long nv = header.Vertices;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nv);
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(4);
+  if (header.HasColor)
+  {
+    colors->SetNumberOfTuples(nv);
+  }
+  std::vector<std::string> t;
+  for (long long v = 0; v < nv; ++v)
+  {
+    if (!tokens.NextLine(t))
+    {
+      throw OFFError(fileName + ": the file ends after " + std::to_string(v) + " of " +
+                     std::to_string(nv) + " vertices");
+    }
+    double x[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      if (t.size() < 3 || !ParseDouble(t[c], x[c]) || !std::isfinite(x[c]))
+      {
+        FailAtLine(
+          tokens, fileName, "vertex " + std::to_string(v) + " needs three finite coordinates");
+      }
+    }
+    points->SetPoint(v, x);
+    if (header.HasColor)
+    {
+      unsigned char rgba[4] = { 255, 255, 255, 255 };
+      ReadColor(t, header, v, tokens, fileName, rgba);
+      colors->SetTypedTuple(v, rgba);
+    }
+  }
+}
+
+// The face lines: a vertex count of at least 3, then that many ids of vertices read above.
+void ReadFaces(
+  OFFTokens& tokens, const OFFHeader& header, const std::string& fileName, vtkCellArray* polys)
+{
+  const long long nv = header.Vertices;
+  const long long nf = header.Faces;
+  polys->AllocateEstimate(nf, 3);
+  std::vector<std::string> t;
+  std::vector<vtkIdType> ids;
+  for (long long f = 0; f < nf; ++f)
+  {
+    if (!tokens.NextLine(t))
+    {
+      throw OFFError(fileName + ": the file ends after " + std::to_string(f) + " of " +
+                     std::to_string(nf) + " faces");
+    }
+    long long n = 0;
+    if (!ParseInt(t[0], n) || n < 3 || static_cast<size_t>(n) + 1 > t.size())
+    {
+      FailAtLine(tokens, fileName,
+        "face " + std::to_string(f) + " needs a vertex count of at least 3 and that many ids");
+    }
+    ids.resize(static_cast<size_t>(n));
+    for (long long i = 0; i < n; ++i)
+    {
+      long long id = 0;
+      if (!ParseInt(t[1 + i], id))
+      {
+        FailAtLine(tokens, fileName,
+          "face " + std::to_string(f) + " has a vertex id that is not an integer: '" + t[1 + i] +
+            "'");
+      }
+      if (id < 0 || id >= nv)
+      {
+        FailAtLine(tokens, fileName,
+          "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
+            ", but the file has " + std::to_string(nv) + " vertices");
+      }
+      ids[i] = static_cast<vtkIdType>(id);
+    }
+    polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -128,163 +326,19 @@ int vtkMIMeshOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
   buffer << in.rdbuf();
   OFFTokens tokens(buffer.str());
 
+  // Read in the file's order, so that the first defect in the file is the one reported.
   try
   {
-    auto fail = [&](const std::string& what) {
-      throw OFFError(fileName + ": line " + std::to_string(tokens.LineNumber()) + ": " + what);
-    };
-    std::vector<std::string> t;
-    if (!tokens.NextLine(t))
-    {
-      throw OFFError(fileName + ": empty file, expected an OFF header");
-    }
-    // Keyword: [ST][C][N][4][n]OFF; the counts may follow on the same line.
-    std::string key = t[0];
-    bool hasTex = false, hasColor = false, hasNormal = false;
-    if (key.size() < 3 || key.compare(key.size() - 3, 3, "OFF") != 0)
-    {
-      fail("expected the keyword OFF (or COFF, NOFF, STOFF), found '" + key + "'");
-    }
-    std::string flags = key.substr(0, key.size() - 3);
-    if (flags.compare(0, 2, "ST") == 0)
-    {
-      hasTex = true;
-      flags.erase(0, 2);
-    }
-    if (!flags.empty() && flags[0] == 'C')
-    {
-      hasColor = true;
-      flags.erase(0, 1);
-    }
-    if (!flags.empty() && flags[0] == 'N')
-    {
-      hasNormal = true;
-      flags.erase(0, 1);
-    }
-    if (!flags.empty())
-    {
-      fail("the OFF variant '" + key + "' is not supported (4OFF and nOFF are not 3D surfaces)");
-    }
-    t.erase(t.begin());
-    if (!t.empty() && t[0] == "BINARY")
-    {
-      fail("binary OFF is not supported");
-    }
-    if (t.empty() && !tokens.NextLine(t))
-    {
-      fail("the file ends before the vertex and face counts");
-    }
-    long long nv = 0, nf = 0;
-    if (t.size() < 2 || !ParseInt(t[0], nv) || !ParseInt(t[1], nf))
-    {
-      fail("expected the counts 'vertices faces edges'");
-    }
-    // Each vertex takes at least 6 characters ("0 0 0\n"), each face at least 8: counts
-    // beyond that cannot be in the file, and nothing is allocated from them.
-    if (nv < 0 || nf < 0 || static_cast<unsigned long long>(nv) > tokens.Size() / 6 ||
-      static_cast<unsigned long long>(nf) > tokens.Size() / 8)
-    {
-      fail("counts of " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
-        " faces are impossible for a file of " + std::to_string(tokens.Size()) + " bytes");
-    }
-
+    const OFFHeader header = ReadHeader(tokens, fileName);
     vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(nv);
     vtkNew<vtkUnsignedCharArray> colors;
-    colors->SetName("Colors");
-    colors->SetNumberOfComponents(4);
-    if (hasColor)
-    {
-      colors->SetNumberOfTuples(nv);
-    }
-    const size_t skip = hasNormal ? 3 : 0;
-    for (long long v = 0; v < nv; ++v)
-    {
-      if (!tokens.NextLine(t))
-      {
-        throw OFFError(fileName + ": the file ends after " + std::to_string(v) + " of " +
-          std::to_string(nv) + " vertices");
-      }
-      double x[3];
-      for (int c = 0; c < 3; ++c)
-      {
-        if (t.size() < 3 || !ParseDouble(t[c], x[c]) || !std::isfinite(x[c]))
-        {
-          fail("vertex " + std::to_string(v) + " needs three finite coordinates");
-        }
-      }
-      points->SetPoint(v, x);
-      if (hasColor)
-      {
-        // Colours come as 3 or 4 integers 0..255 or floats 0..1, after the normal.
-        const size_t first = 3 + skip;
-        const size_t last = t.size() - (hasTex ? 2 : 0);
-        unsigned char rgba[4] = { 255, 255, 255, 255 };
-        if (last < first + 3 || last > first + 4)
-        {
-          fail("vertex " + std::to_string(v) + " needs a colour of 3 or 4 values");
-        }
-        bool isFloat = false;
-        double c[4] = { 0, 0, 0, 1 };
-        for (size_t i = first; i < last; ++i)
-        {
-          if (!ParseDouble(t[i], c[i - first]))
-          {
-            fail("vertex " + std::to_string(v) + " has a colour value that is not a number");
-          }
-          isFloat = isFloat || t[i].find_first_of(".eE") != std::string::npos;
-        }
-        if (last == first + 3)
-        {
-          c[3] = isFloat ? 1.0 : 255.0;
-        }
-        for (int i = 0; i < 4; ++i)
-        {
-          const double scaled = isFloat ? c[i] * 255.0 : c[i];
-          rgba[i] = static_cast<unsigned char>(std::min(255.0, std::max(0.0, std::round(scaled))));
-        }
-        colors->SetTypedTuple(v, rgba);
-      }
-    }
-
+    ReadVertices(tokens, header, fileName, points, colors);
     vtkNew<vtkCellArray> polys;
-    polys->AllocateEstimate(nf, 3);
-    std::vector<vtkIdType> ids;
-    for (long long f = 0; f < nf; ++f)
-    {
-      if (!tokens.NextLine(t))
-      {
-        throw OFFError(fileName + ": the file ends after " + std::to_string(f) + " of " +
-          std::to_string(nf) + " faces");
-      }
-      long long n = 0;
-      if (!ParseInt(t[0], n) || n < 3 || static_cast<size_t>(n) + 1 > t.size())
-      {
-        fail("face " + std::to_string(f) + " needs a vertex count of at least 3 and that many ids");
-      }
-      ids.resize(static_cast<size_t>(n));
-      for (long long i = 0; i < n; ++i)
-      {
-        long long id = 0;
-        if (!ParseInt(t[1 + i], id))
-        {
-          fail("face " + std::to_string(f) + " has a vertex id that is not an integer: '" +
-            t[1 + i] + "'");
-        }
-        if (id < 0 || id >= nv)
-        {
-          fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(id) +
-            ", but the file has " + std::to_string(nv) + " vertices");
-        }
-        ids[i] = static_cast<vtkIdType>(id);
-      }
-      polys->InsertNextCell(static_cast<vtkIdType>(n), ids.data());
-    }
+    ReadFaces(tokens, header, fileName, polys);
 
     output->SetPoints(points);
     output->SetPolys(polys);
-    if (hasColor)
+    if (header.HasColor)
     {
       output->GetPointData()->SetScalars(colors);
     }
