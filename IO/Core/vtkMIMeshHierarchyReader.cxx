@@ -65,12 +65,13 @@ struct Parsed
 };
 
 // Counts must fit what is left of the file before anything is allocated for them.
-void CheckFits(std::uint64_t count, std::uint64_t bytesEach, std::uint64_t left, const std::string& what)
+void CheckFits(
+  std::uint64_t count, std::uint64_t bytesEach, std::uint64_t left, const std::string& what)
 {
   if (bytesEach > 0 && count > left / bytesEach)
   {
     throw FormatError(what + ": " + std::to_string(count) + " elements do not fit in the " +
-      std::to_string(left) + " bytes left (truncated or corrupt)");
+                      std::to_string(left) + " bytes left (truncated or corrupt)");
   }
 }
 
@@ -120,7 +121,8 @@ public:
     const auto attributes = this->Get<std::uint32_t>("the counts");
     if (positionBytes != 4 && positionBytes != 8)
     {
-      throw FormatError("positions of " + std::to_string(positionBytes) + " bytes (4 or 8 expected)");
+      throw FormatError(
+        "positions of " + std::to_string(positionBytes) + " bytes (4 or 8 expected)");
     }
     CheckFits(p.F0, 12, this->Left(), "base triangles");
     for (std::uint64_t f = 0; f < p.F0; ++f)
@@ -152,46 +154,7 @@ public:
     CheckFits(attributes, 16, this->Left(), "attributes");
     for (std::uint32_t i = 0; i < attributes; ++i)
     {
-      Attribute a;
-      a.Name = this->GetString("an attribute's name");
-      a.Type = this->Get<std::uint32_t>("an attribute's type");
-      a.Components = this->Get<std::uint32_t>("an attribute's size");
-      a.Tuples = this->Get<std::uint64_t>("an attribute's size");
-      const std::string what = "attribute '" + a.Name + "'";
-      if (a.Components == 0 || a.Components > 1024)
-      {
-        throw FormatError(what + ": " + std::to_string(a.Components) + " components");
-      }
-      CheckFits(a.Tuples, a.Components, this->Left(), what); // at least a byte each
-      const std::uint64_t n = a.Tuples * a.Components;
-      if (a.Type == format::DoubleArray || a.Type == format::IntegerArray)
-      {
-        CheckFits(n, 8, this->Left(), what);
-        for (std::uint64_t j = 0; j < n; ++j)
-        {
-          if (a.Type == format::DoubleArray)
-          {
-            a.Doubles.push_back(this->Get<double>(what.c_str()));
-          }
-          else
-          {
-            a.Integers.push_back(this->Get<std::int64_t>(what.c_str()));
-          }
-        }
-      }
-      else if (a.Type == format::StringArray)
-      {
-        CheckFits(n, 4, this->Left(), what);
-        for (std::uint64_t j = 0; j < n; ++j)
-        {
-          a.Strings.push_back(this->GetString(what.c_str()));
-        }
-      }
-      else
-      {
-        throw FormatError(what + ": unknown type " + std::to_string(a.Type));
-      }
-      p.Attributes.push_back(std::move(a));
+      p.Attributes.push_back(this->GetAttribute());
     }
     if (this->Left() != 0)
     {
@@ -201,6 +164,51 @@ public:
   }
 
 private:
+  // An attribute: its name, type, components and tuples, then its values.
+  Attribute GetAttribute()
+  {
+    Attribute a;
+    a.Name = this->GetString("an attribute's name");
+    a.Type = this->Get<std::uint32_t>("an attribute's type");
+    a.Components = this->Get<std::uint32_t>("an attribute's size");
+    a.Tuples = this->Get<std::uint64_t>("an attribute's size");
+    const std::string what = "attribute '" + a.Name + "'";
+    if (a.Components == 0 || a.Components > 1024)
+    {
+      throw FormatError(what + ": " + std::to_string(a.Components) + " components");
+    }
+    CheckFits(a.Tuples, a.Components, this->Left(), what); // at least a byte each
+    const std::uint64_t n = a.Tuples * a.Components;
+    if (a.Type == format::DoubleArray || a.Type == format::IntegerArray)
+    {
+      CheckFits(n, 8, this->Left(), what);
+      for (std::uint64_t j = 0; j < n; ++j)
+      {
+        if (a.Type == format::DoubleArray)
+        {
+          a.Doubles.push_back(this->Get<double>(what.c_str()));
+        }
+        else
+        {
+          a.Integers.push_back(this->Get<std::int64_t>(what.c_str()));
+        }
+      }
+    }
+    else if (a.Type == format::StringArray)
+    {
+      CheckFits(n, 4, this->Left(), what);
+      for (std::uint64_t j = 0; j < n; ++j)
+      {
+        a.Strings.push_back(this->GetString(what.c_str()));
+      }
+    }
+    else
+    {
+      throw FormatError(what + ": unknown type " + std::to_string(a.Type));
+    }
+    return a;
+  }
+
   const unsigned char* Data;
   std::size_t Size;
   std::size_t At = 0;
@@ -249,7 +257,8 @@ public:
     }
     if (p.Splits.size() != p.S)
     {
-      throw FormatError(std::to_string(p.Splits.size()) + " split faces, " + std::to_string(p.S) + " expected");
+      throw FormatError(
+        std::to_string(p.Splits.size()) + " split faces, " + std::to_string(p.S) + " expected");
     }
     CheckFits(p.K, 12, this->Left(), "position sets");
     CheckFits(p.V, 6 * std::max<std::uint64_t>(p.K, 1), this->Left(), "positions");
@@ -258,7 +267,8 @@ public:
       const std::string head = this->Line("positions " + std::to_string(k));
       if (head != "positions " + std::to_string(k))
       {
-        throw FormatError(this->Where() + ": 'positions " + std::to_string(k) + "' expected, got '" + head + "'");
+        throw FormatError(
+          this->Where() + ": 'positions " + std::to_string(k) + "' expected, got '" + head + "'");
       }
       std::vector<double> xyz;
       xyz.reserve(3 * p.V);
@@ -274,89 +284,12 @@ public:
       }
       p.Positions.push_back(std::move(xyz));
     }
-    for (;;)
+    for (Attribute a; this->NextAttribute(a); a = Attribute())
     {
-      const std::string head = this->Line("'attribute' or 'end'");
-      if (head == "end")
-      {
-        break;
-      }
-      if (head.rfind("attribute \"", 0) != 0)
-      {
-        throw FormatError(this->Where() + ": 'attribute \"NAME\" ...' or 'end' expected, got '" + head + "'");
-      }
-      // The quoted name (it may hold spaces and escaped quotes), then the sizes.
-      size_t close = 11;
-      while (close < head.size() && head[close] != '"')
-      {
-        close += head[close] == '\\' ? 2 : 1;
-      }
-      const std::string name = head.substr(10, close + 1 - 10);
-      std::istringstream line(close < head.size() ? head.substr(close + 1) : std::string());
-      std::string type;
-      Attribute a;
-      try
-      {
-        a.Name = nlohmann::json::parse(name).get<std::string>();
-      }
-      catch (const std::exception&)
-      {
-        throw FormatError(this->Where() + ": an attribute's name must be a quoted string, got " + name);
-      }
-      const std::string what = "attribute '" + a.Name + "'";
-      line >> type;
-      a.Type = type.size() == 1 ? static_cast<std::uint8_t>(type[0]) : 0;
-      a.Components = static_cast<std::uint32_t>(this->Integer(line, what));
-      a.Tuples = this->Integer(line, what);
-      this->End(line, what);
-      if (a.Components == 0 || a.Components > 1024)
-      {
-        throw FormatError(this->Where() + ": " + what + " has " + std::to_string(a.Components) + " components");
-      }
-      CheckFits(a.Tuples, 2 * a.Components, this->Left(), what);
-      const std::uint64_t n = a.Tuples * a.Components;
-      if (a.Type == format::StringArray)
-      {
-        for (std::uint64_t j = 0; j < n; ++j)
-        {
-          const std::string value = this->Line(what);
-          try
-          {
-            a.Strings.push_back(nlohmann::json::parse(value).get<std::string>());
-          }
-          catch (const std::exception&)
-          {
-            throw FormatError(this->Where() + ": " + what + ": a quoted string expected, got " + value);
-          }
-        }
-      }
-      else if (a.Type == format::DoubleArray || a.Type == format::IntegerArray)
-      {
-        for (std::uint64_t t = 0; t < a.Tuples; ++t)
-        {
-          std::istringstream values(this->Line(what));
-          for (std::uint32_t c = 0; c < a.Components; ++c)
-          {
-            if (a.Type == format::DoubleArray)
-            {
-              a.Doubles.push_back(this->Real(values, what));
-            }
-            else
-            {
-              a.Integers.push_back(static_cast<std::int64_t>(this->SignedInteger(values, what)));
-            }
-          }
-          this->End(values, what);
-        }
-      }
-      else
-      {
-        throw FormatError(this->Where() + ": " + what + ": unknown type '" + type + "'");
-      }
       p.Attributes.push_back(std::move(a));
     }
     if (this->At < this->Text.size() &&
-      this->Text.find_first_not_of(" \t\r\n", this->At) != std::string::npos)
+        this->Text.find_first_not_of(" \t\r\n", this->At) != std::string::npos)
     {
       throw FormatError("line " + std::to_string(this->LineNumber + 1) + ": text after 'end'");
     }
@@ -364,6 +297,103 @@ public:
   }
 
 private:
+  // The next attribute into a; false at 'end'. Its line holds the quoted name (it may hold
+  // spaces and escaped quotes), the type and the sizes; its values follow.
+  bool NextAttribute(Attribute& a)
+  {
+    const std::string head = this->Line("'attribute' or 'end'");
+    if (head == "end")
+    {
+      return false;
+    }
+    if (head.rfind("attribute \"", 0) != 0)
+    {
+      throw FormatError(
+        this->Where() + ": 'attribute \"NAME\" ...' or 'end' expected, got '" + head + "'");
+    }
+    size_t close = 11;
+    while (close < head.size() && head[close] != '"')
+    {
+      close += head[close] == '\\' ? 2 : 1;
+    }
+    const std::string name = head.substr(10, close + 1 - 10);
+    std::istringstream line(close < head.size() ? head.substr(close + 1) : std::string());
+    std::string type;
+    try
+    {
+      a.Name = nlohmann::json::parse(name).get<std::string>();
+    }
+    catch (const std::exception&)
+    {
+      throw FormatError(
+        this->Where() + ": an attribute's name must be a quoted string, got " + name);
+    }
+    const std::string what = "attribute '" + a.Name + "'";
+    line >> type;
+    a.Type = type.size() == 1 ? static_cast<std::uint8_t>(type[0]) : 0;
+    a.Components = static_cast<std::uint32_t>(this->Integer(line, what));
+    a.Tuples = this->Integer(line, what);
+    this->End(line, what);
+    if (a.Components == 0 || a.Components > 1024)
+    {
+      throw FormatError(
+        this->Where() + ": " + what + " has " + std::to_string(a.Components) + " components");
+    }
+    CheckFits(a.Tuples, 2 * a.Components, this->Left(), what);
+    if (a.Type == format::StringArray)
+    {
+      this->StringValues(a, what);
+    }
+    else if (a.Type == format::DoubleArray || a.Type == format::IntegerArray)
+    {
+      this->NumberValues(a, what);
+    }
+    else
+    {
+      throw FormatError(this->Where() + ": " + what + ": unknown type '" + type + "'");
+    }
+    return true;
+  }
+
+  // A string attribute's values: one quoted (JSON) string per line.
+  void StringValues(Attribute& a, const std::string& what)
+  {
+    const std::uint64_t n = a.Tuples * a.Components;
+    for (std::uint64_t j = 0; j < n; ++j)
+    {
+      const std::string value = this->Line(what);
+      try
+      {
+        a.Strings.push_back(nlohmann::json::parse(value).get<std::string>());
+      }
+      catch (const std::exception&)
+      {
+        throw FormatError(this->Where() + ": " + what + ": a quoted string expected, got " + value);
+      }
+    }
+  }
+
+  // A number attribute's values: one tuple per line.
+  void NumberValues(Attribute& a, const std::string& what)
+  {
+    for (std::uint64_t t = 0; t < a.Tuples; ++t)
+    {
+      std::istringstream values(this->Line(what));
+      for (std::uint32_t c = 0; c < a.Components; ++c)
+      {
+        if (a.Type == format::DoubleArray)
+        {
+          a.Doubles.push_back(this->Real(values, what));
+        }
+        else
+        {
+          a.Integers.push_back(static_cast<std::int64_t>(this->SignedInteger(values, what)));
+        }
+      }
+      this->End(values, what);
+    }
+  }
+
   std::uint64_t Left() const { return this->Text.size() - this->At; }
   std::string Where() const { return "line " + std::to_string(this->LineNumber); }
 
@@ -479,6 +509,241 @@ private:
   size_t At = 0;
   int LineNumber = 1; // the header line was read
 };
+
+//------------------------------------------------------------------------------
+// The header line picks the encoding (given back in encoding as soon as it is known); a
+// binary payload is checked whole (size, then checksum) before any of it is parsed.
+Parsed ParseFile(const std::string& bytes, std::string& encoding)
+{
+  const size_t eol = bytes.find('\n');
+  const std::string header =
+    bytes.substr(0, eol == std::string::npos ? std::min<size_t>(bytes.size(), 64) : eol + 1);
+  if (header.rfind(format::Magic, 0) != 0)
+  {
+    throw FormatError("not a .mimesh file (it does not start with 'MIMESH')");
+  }
+  if (header == format::BinaryHeader)
+  {
+    encoding = "binary";
+    const size_t start = header.size();
+    if (bytes.size() < start + 16)
+    {
+      throw FormatError("the file ends inside its size and checksum (truncated)");
+    }
+    std::uint64_t size, checksum;
+    std::memcpy(&size, bytes.data() + start, 8);
+    std::memcpy(&checksum, bytes.data() + start + 8, 8);
+    const std::uint64_t actual = bytes.size() - start - 16;
+    if (size != actual)
+    {
+      throw FormatError("the payload should have " + std::to_string(size) +
+                        " bytes, the file has " + std::to_string(actual) +
+                        (actual < size ? " (truncated)" : " (extra bytes)"));
+    }
+    const auto* payload = reinterpret_cast<const unsigned char*>(bytes.data() + start + 16);
+    if (format::Checksum(payload, actual) != checksum)
+    {
+      throw FormatError("the checksum does not match (the file is corrupt)");
+    }
+    return BinaryParser(payload, actual).Parse();
+  }
+  if (header == format::TextHeader)
+  {
+    encoding = "text";
+    const std::string body = bytes.substr(header.size());
+    return TextParser(body).Parse();
+  }
+  std::string shown = header;
+  while (!shown.empty() && (shown.back() == '\n' || shown.back() == '\r'))
+  {
+    shown.pop_back();
+  }
+  throw FormatError(
+    "unknown header '" + shown + "' (this reader knows 'MIMESH 1 binary' and 'MIMESH 1 text')");
+}
+
+// The base mesh M^0 from the counts and the base triangles (its points are placeholders:
+// the positions come later, for every vertex at once).
+vtkSmartPointer<vtkMIMeshHierarchy> BuildBase(const Parsed& p)
+{
+  if (p.K < 1 || p.V0 < 4 || p.F0 < 4)
+  {
+    throw FormatError("a MIMesh needs at least 1 input and a base mesh of 4 vertices and 4 faces; "
+                      "the file has " +
+                      std::to_string(p.K) + ", " + std::to_string(p.V0) + " and " +
+                      std::to_string(p.F0));
+  }
+  if (p.V0 > 3 * p.F0)
+  {
+    throw FormatError(std::to_string(p.V0) + " base vertices cannot all be in " +
+                      std::to_string(p.F0) + " triangles");
+  }
+  vtkNew<vtkPolyData> base;
+  vtkNew<vtkPoints> points;
+  points->SetNumberOfPoints(static_cast<vtkIdType>(p.V0));
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(p.V0); ++v)
+  {
+    points->SetPoint(v, 0.0, 0.0, 0.0);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (std::uint64_t f = 0; f < p.F0; ++f)
+  {
+    vtkIdType t[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      if (p.Triangles[f][i] >= p.V0)
+      {
+        throw FormatError("base triangle " + std::to_string(f) + ": vertex " +
+                          std::to_string(p.Triangles[f][i]) + " is out of range (" +
+                          std::to_string(p.V0) + " base vertices)");
+      }
+      t[i] = static_cast<vtkIdType>(p.Triangles[f][i]);
+    }
+    polys->InsertNextCell(3, t);
+  }
+  base->SetPoints(points);
+  base->SetPolys(polys);
+  auto h = vtkSmartPointer<vtkMIMeshHierarchy>::New();
+  if (!h->InitializeBase(base, static_cast<int>(p.K)))
+  {
+    throw FormatError(h->GetLastError());
+  }
+  return h;
+}
+
+// The splits replayed in the file's order give back the writer's face and vertex ids; each
+// must split a face that exists and is still a leaf, and together they must make exactly
+// the vertices the file has positions for.
+void ReplaySplits(const Parsed& p, vtkMIMeshHierarchy* h)
+{
+  if (p.V < p.V0 || p.S > (std::uint64_t(1) << 31) / 4)
+  {
+    throw FormatError(std::to_string(p.V) + " vertices for " + std::to_string(p.V0) +
+                      " base vertices and " + std::to_string(p.S) + " splits");
+  }
+  h->Reserve(static_cast<vtkIdType>(p.V), static_cast<vtkIdType>(p.F0 + 4 * p.S));
+  for (std::uint64_t i = 0; i < p.S; ++i)
+  {
+    const auto f = static_cast<vtkIdType>(p.Splits[i]);
+    if (f < 0 || f >= h->GetNumberOfFaces() || h->GetFaceNumberOfChildren(f) != 0 ||
+        h->Subdivide(f) < 0)
+    {
+      throw FormatError(
+        "split " + std::to_string(i) + ": face " + std::to_string(p.Splits[i]) +
+        (f >= 0 && f < h->GetNumberOfFaces() ? " is split already" : " does not exist yet"));
+    }
+    if (h->GetNumberOfVertices() > static_cast<vtkIdType>(p.V))
+    {
+      throw FormatError("split " + std::to_string(i) + " makes more vertices than the " +
+                        std::to_string(p.V) + " the file has");
+    }
+  }
+  if (h->GetNumberOfVertices() != static_cast<vtkIdType>(p.V))
+  {
+    throw FormatError("the splits make " + std::to_string(h->GetNumberOfVertices()) +
+                      " vertices, the file has positions for " + std::to_string(p.V));
+  }
+}
+
+// The K positions of every vertex, which must be finite.
+void SetPositions(const Parsed& p, vtkMIMeshHierarchy* h)
+{
+  for (std::uint64_t k = 0; k < p.K; ++k)
+  {
+    for (vtkIdType v = 0; v < static_cast<vtkIdType>(p.V); ++v)
+    {
+      const double* x = p.Positions[k].data() + 3 * v;
+      if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+      {
+        throw FormatError("vertex " + std::to_string(v) + " on input " + std::to_string(k) +
+                          " has a position that is not a finite number");
+      }
+      h->SetPosition(static_cast<int>(k), v, x);
+    }
+  }
+}
+
+// A string attribute as a field array. The input file names (one per input) are resolved
+// against the file's directory and, with checkInputFiles, must exist.
+vtkSmartPointer<vtkStringArray> StringArray(
+  const Attribute& a, std::uint64_t K, const fs::path& dir, bool checkInputFiles)
+{
+  auto array = vtkSmartPointer<vtkStringArray>::New();
+  array->SetName(a.Name.c_str());
+  array->SetNumberOfComponents(static_cast<int>(a.Components));
+  const bool paths = a.Name == vtkMIMeshArrayNames::InputFiles();
+  if (paths && (a.Strings.size() != K || a.Components != 1))
+  {
+    throw FormatError("attribute '" + a.Name + "' has " + std::to_string(a.Strings.size()) +
+                      " names for " + std::to_string(K) + " inputs");
+  }
+  for (size_t k = 0; k < a.Strings.size(); ++k)
+  {
+    std::string value = a.Strings[k];
+    if (paths)
+    {
+      const fs::path given(value);
+      const fs::path resolved = (given.is_absolute() ? given : dir / given).lexically_normal();
+      if (checkInputFiles && !fs::exists(resolved))
+      {
+        throw FormatError("input " + std::to_string(k) + ", " + resolved.string() + ", is missing");
+      }
+      value = resolved.string();
+    }
+    array->InsertNextValue(value);
+  }
+  return array;
+}
+
+// A number attribute as a field array: doubles, or integers as vtkIdType.
+vtkSmartPointer<vtkDataArray> NumberArray(const Attribute& a)
+{
+  vtkSmartPointer<vtkDataArray> array;
+  if (a.Type == format::DoubleArray)
+  {
+    array = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    array = vtkSmartPointer<vtkIdTypeArray>::New();
+  }
+  array->SetName(a.Name.c_str());
+  array->SetNumberOfComponents(static_cast<int>(a.Components));
+  array->SetNumberOfTuples(static_cast<vtkIdType>(a.Tuples));
+  for (std::uint64_t j = 0; j < a.Tuples * a.Components; ++j)
+  {
+    const double x =
+      a.Type == format::DoubleArray ? a.Doubles[j] : static_cast<double>(a.Integers[j]);
+    array->SetComponent(
+      static_cast<vtkIdType>(j / a.Components), static_cast<int>(j % a.Components), x);
+  }
+  return array;
+}
+
+// Every attribute into the hierarchy's field data, in the file's order; the input file
+// names must be among them.
+void AddAttributes(
+  const Parsed& p, vtkMIMeshHierarchy* h, const fs::path& dir, bool checkInputFiles)
+{
+  bool haveInputs = false;
+  for (const Attribute& a : p.Attributes)
+  {
+    if (a.Type == format::StringArray)
+    {
+      h->GetFieldData()->AddArray(StringArray(a, p.K, dir, checkInputFiles));
+      haveInputs = haveInputs || a.Name == vtkMIMeshArrayNames::InputFiles();
+    }
+    else
+    {
+      h->GetFieldData()->AddArray(NumberArray(a));
+    }
+  }
+  if (!haveInputs)
+  {
+    throw FormatError(
+      std::string("no input file names (attribute ") + vtkMIMeshArrayNames::InputFiles() + ")");
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -522,7 +787,8 @@ int vtkMIMeshHierarchyReader::RequestData(
   this->FileSize = 0;
   vtkMIMeshHierarchy* output = vtkMIMeshHierarchy::GetData(outputVector);
   const std::string file = this->FileName ? this->FileName : "";
-  auto fail = [&](const std::string& message) {
+  auto fail = [&](const std::string& message)
+  {
     this->LastError = file.empty() ? message : file + ": " + message;
     vtkErrorMacro(<< this->LastError);
     if (output)
@@ -542,194 +808,17 @@ int vtkMIMeshHierarchyReader::RequestData(
   }
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   this->FileSize = static_cast<vtkTypeInt64>(bytes.size());
-  const size_t eol = bytes.find('\n');
-  const std::string header = bytes.substr(0, eol == std::string::npos ? std::min<size_t>(bytes.size(), 64) : eol + 1);
-  Parsed p;
+
+  // The whole file is parsed, then the MIMesh is rebuilt as the writer made it: the base
+  // mesh, the splits replayed in their order, the positions, the field arrays. Nothing
+  // reaches the output until all of it has been checked.
   try
   {
-    if (header.rfind(format::Magic, 0) != 0)
-    {
-      throw FormatError("not a .mimesh file (it does not start with 'MIMESH')");
-    }
-    if (header == format::BinaryHeader)
-    {
-      this->Encoding = "binary";
-      const size_t start = header.size();
-      if (bytes.size() < start + 16)
-      {
-        throw FormatError("the file ends inside its size and checksum (truncated)");
-      }
-      std::uint64_t size, checksum;
-      std::memcpy(&size, bytes.data() + start, 8);
-      std::memcpy(&checksum, bytes.data() + start + 8, 8);
-      const std::uint64_t actual = bytes.size() - start - 16;
-      if (size != actual)
-      {
-        throw FormatError("the payload should have " + std::to_string(size) + " bytes, the file has " +
-          std::to_string(actual) + (actual < size ? " (truncated)" : " (extra bytes)"));
-      }
-      const auto* payload = reinterpret_cast<const unsigned char*>(bytes.data() + start + 16);
-      if (format::Checksum(payload, actual) != checksum)
-      {
-        throw FormatError("the checksum does not match (the file is corrupt)");
-      }
-      p = BinaryParser(payload, actual).Parse();
-    }
-    else if (header == format::TextHeader)
-    {
-      this->Encoding = "text";
-      const std::string body = bytes.substr(header.size());
-      p = TextParser(body).Parse();
-    }
-    else
-    {
-      std::string shown = header;
-      while (!shown.empty() && (shown.back() == '\n' || shown.back() == '\r'))
-      {
-        shown.pop_back();
-      }
-      throw FormatError("unknown header '" + shown + "' (this reader knows 'MIMESH 1 binary' and 'MIMESH 1 text')");
-    }
-
-    // The base mesh, then the splits replayed in their order.
-    if (p.K < 1 || p.V0 < 4 || p.F0 < 4)
-    {
-      throw FormatError("a MIMesh needs at least 1 input and a base mesh of 4 vertices and 4 faces; "
-                        "the file has " + std::to_string(p.K) + ", " + std::to_string(p.V0) + " and " +
-        std::to_string(p.F0));
-    }
-    if (p.V0 > 3 * p.F0)
-    {
-      throw FormatError(std::to_string(p.V0) + " base vertices cannot all be in " + std::to_string(p.F0) + " triangles");
-    }
-    vtkNew<vtkPolyData> base;
-    vtkNew<vtkPoints> points;
-    points->SetNumberOfPoints(static_cast<vtkIdType>(p.V0));
-    for (vtkIdType v = 0; v < static_cast<vtkIdType>(p.V0); ++v)
-    {
-      points->SetPoint(v, 0.0, 0.0, 0.0);
-    }
-    vtkNew<vtkCellArray> polys;
-    for (std::uint64_t f = 0; f < p.F0; ++f)
-    {
-      vtkIdType t[3];
-      for (int i = 0; i < 3; ++i)
-      {
-        if (p.Triangles[f][i] >= p.V0)
-        {
-          throw FormatError("base triangle " + std::to_string(f) + ": vertex " +
-            std::to_string(p.Triangles[f][i]) + " is out of range (" + std::to_string(p.V0) + " base vertices)");
-        }
-        t[i] = static_cast<vtkIdType>(p.Triangles[f][i]);
-      }
-      polys->InsertNextCell(3, t);
-    }
-    base->SetPoints(points);
-    base->SetPolys(polys);
-    vtkNew<vtkMIMeshHierarchy> h;
-    if (!h->InitializeBase(base, static_cast<int>(p.K)))
-    {
-      throw FormatError(h->GetLastError());
-    }
-    if (p.V < p.V0 || p.S > (std::uint64_t(1) << 31) / 4)
-    {
-      throw FormatError(std::to_string(p.V) + " vertices for " + std::to_string(p.V0) +
-        " base vertices and " + std::to_string(p.S) + " splits");
-    }
-    h->Reserve(static_cast<vtkIdType>(p.V), static_cast<vtkIdType>(p.F0 + 4 * p.S));
-    for (std::uint64_t i = 0; i < p.S; ++i)
-    {
-      const auto f = static_cast<vtkIdType>(p.Splits[i]);
-      if (f < 0 || f >= h->GetNumberOfFaces() || h->GetFaceNumberOfChildren(f) != 0 || h->Subdivide(f) < 0)
-      {
-        throw FormatError("split " + std::to_string(i) + ": face " + std::to_string(p.Splits[i]) +
-          (f >= 0 && f < h->GetNumberOfFaces() ? " is split already" : " does not exist yet"));
-      }
-      if (h->GetNumberOfVertices() > static_cast<vtkIdType>(p.V))
-      {
-        throw FormatError("split " + std::to_string(i) + " makes more vertices than the " +
-          std::to_string(p.V) + " the file has");
-      }
-    }
-    if (h->GetNumberOfVertices() != static_cast<vtkIdType>(p.V))
-    {
-      throw FormatError("the splits make " + std::to_string(h->GetNumberOfVertices()) +
-        " vertices, the file has positions for " + std::to_string(p.V));
-    }
-    for (std::uint64_t k = 0; k < p.K; ++k)
-    {
-      for (vtkIdType v = 0; v < static_cast<vtkIdType>(p.V); ++v)
-      {
-        const double* x = p.Positions[k].data() + 3 * v;
-        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-        {
-          throw FormatError("vertex " + std::to_string(v) + " on input " + std::to_string(k) +
-            " has a position that is not a finite number");
-        }
-        h->SetPosition(static_cast<int>(k), v, x);
-      }
-    }
-
-    // Attributes into field data; the input files resolved and checked.
-    const fs::path dir = fs::absolute(fs::path(file)).parent_path();
-    bool haveInputs = false;
-    for (const Attribute& a : p.Attributes)
-    {
-      if (a.Type == format::StringArray)
-      {
-        vtkNew<vtkStringArray> array;
-        array->SetName(a.Name.c_str());
-        array->SetNumberOfComponents(static_cast<int>(a.Components));
-        const bool paths = a.Name == vtkMIMeshArrayNames::InputFiles();
-        if (paths && (a.Strings.size() != p.K || a.Components != 1))
-        {
-          throw FormatError("attribute '" + a.Name + "' has " + std::to_string(a.Strings.size()) +
-            " names for " + std::to_string(p.K) + " inputs");
-        }
-        for (size_t k = 0; k < a.Strings.size(); ++k)
-        {
-          std::string value = a.Strings[k];
-          if (paths)
-          {
-            const fs::path given(value);
-            const fs::path resolved = (given.is_absolute() ? given : dir / given).lexically_normal();
-            if (this->CheckInputFiles && !fs::exists(resolved))
-            {
-              throw FormatError("input " + std::to_string(k) + ", " + resolved.string() + ", is missing");
-            }
-            value = resolved.string();
-          }
-          array->InsertNextValue(value);
-        }
-        haveInputs = haveInputs || paths;
-        h->GetFieldData()->AddArray(array);
-      }
-      else
-      {
-        vtkSmartPointer<vtkDataArray> array;
-        if (a.Type == format::DoubleArray)
-        {
-          array = vtkSmartPointer<vtkDoubleArray>::New();
-        }
-        else
-        {
-          array = vtkSmartPointer<vtkIdTypeArray>::New();
-        }
-        array->SetName(a.Name.c_str());
-        array->SetNumberOfComponents(static_cast<int>(a.Components));
-        array->SetNumberOfTuples(static_cast<vtkIdType>(a.Tuples));
-        for (std::uint64_t j = 0; j < a.Tuples * a.Components; ++j)
-        {
-          const double x = a.Type == format::DoubleArray ? a.Doubles[j] : static_cast<double>(a.Integers[j]);
-          array->SetComponent(static_cast<vtkIdType>(j / a.Components), static_cast<int>(j % a.Components), x);
-        }
-        h->GetFieldData()->AddArray(array);
-      }
-    }
-    if (!haveInputs)
-    {
-      throw FormatError(std::string("no input file names (attribute ") + vtkMIMeshArrayNames::InputFiles() + ")");
-    }
+    const Parsed p = ParseFile(bytes, this->Encoding);
+    vtkSmartPointer<vtkMIMeshHierarchy> h = BuildBase(p);
+    ReplaySplits(p, h);
+    SetPositions(p, h);
+    AddAttributes(p, h, fs::absolute(fs::path(file)).parent_path(), this->CheckInputFiles != 0);
     output->ShallowCopy(h);
   }
   catch (const FormatError& e)
