@@ -10,7 +10,7 @@ set(classes
   vtkMIMeshPNGWriter
   vtkMIMeshPolyDataWriter)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
-  PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h vtkMIMeshJSONSupport.h
-  SOURCES vtkMIMeshJSONSupport.cxx)
+  PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h vtkMIMeshHierarchyParser.h vtkMIMeshJSONSupport.h
+  SOURCES vtkMIMeshHierarchyParser.cxx vtkMIMeshJSONSupport.cxx)
 # JSON stays private to this module.
 vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json)
