@@ -48,8 +48,16 @@ mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
 
 mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
-mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
-  LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
+# The helpers of the suites that fit a MIMesh through the one pipeline (TestFitSupport.h).
+add_library(mimesh_fit_test_support STATIC Cxx/TestFitSupport.cxx)
+target_link_libraries(mimesh_fit_test_support PUBLIC mimesh_test_support MIMesh::FiltersPipeline
+  MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel
+  PRIVATE mimesh_warnings)
+foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline)
+  mimesh_add_gtest(${t} SOURCES Cxx/${t}.cxx LIBRARIES mimesh_fit_test_support)
+endforeach()
+target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML
+  nlohmann_json::nlohmann_json)
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   nlohmann_json::nlohmann_json VTK::CommonMath)
