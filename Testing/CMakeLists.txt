@@ -39,7 +39,14 @@ mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestLandmarks SOURCES Cxx/TestLandmarks.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
-mimesh_add_gtest(TestParameterize SOURCES Cxx/TestParameterize.cxx LIBRARIES MIMesh::FiltersCore)
+# The octahedron fixtures of the parameterization's suites and benchmark.
+add_library(mimesh_parameterize_fixture STATIC Cxx/TestParameterizeFixture.cxx)
+target_link_libraries(mimesh_parameterize_fixture PUBLIC mimesh_test_support MIMesh::FiltersCore
+  PRIVATE mimesh_warnings)
+mimesh_add_gtest(TestParameterize SOURCES Cxx/TestParameterize.cxx
+  LIBRARIES mimesh_parameterize_fixture)
+mimesh_add_gtest(TestParameterizeRefusals SOURCES Cxx/TestParameterizeRefusals.cxx
+  LIBRARIES mimesh_parameterize_fixture)
 mimesh_add_gtest(TestSyntheticPair SOURCES Cxx/TestSyntheticPair.cxx
   LIBRARIES MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore nlohmann_json::nlohmann_json)
 mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
