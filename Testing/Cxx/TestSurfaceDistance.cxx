@@ -30,7 +30,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -302,10 +301,7 @@ TEST(SurfaceDistance, CowAgainstDecimatedCow)
   ASSERT_LT(a->GetNumberOfCells(), cow->GetNumberOfCells() / 3);
 
   vtkNew<vtkMIMeshSurfaceDistance> filter;
-  const auto start = std::chrono::steady_clock::now();
   const Outcome o = Execute(filter, a, cow);
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(o.Succeeded);
   EXPECT_TRUE(o.Errors.empty());
   std::cout << "cow (" << cow->GetNumberOfCells() << " triangles) vs decimated ("
@@ -315,8 +311,7 @@ TEST(SurfaceDistance, CowAgainstDecimatedCow)
             << filter->GetRMSPercent() << "% max " << filter->GetMaxPercent()
             << "% of the diagonal " << filter->GetReferenceDiagonal() << "; "
             << filter->GetForwardNumberOfSamples() << " + " << filter->GetBackwardNumberOfSamples()
-            << " samples, " << seconds << " s (" << vtkSMPTools::GetBackend() << ", "
-            << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads)\n";
+            << " samples\n";
 
   ExpectConventions(filter, Diagonal(cow));
   EXPECT_GT(filter->GetForwardRMS(), 0.0);
