@@ -7,6 +7,7 @@
 #include "vtkMIMeshSyntheticPair.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkMIMeshReader.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -17,6 +18,8 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <string>
+#include <vector>
 
 using namespace mimesh_test;
 
@@ -42,69 +45,105 @@ double MeanEdgeLength(vtkPolyData* mesh)
   }
   return sum / static_cast<double>(count);
 }
+
+// How far the MIMesh's second shapes lie from the known map D applied to its first, in % of
+// the second input's bounding-box diagonal: over every vertex, and over the base vertices.
+struct GroundTruthError
+{
+  double Max = 0.0, RMS = 0.0, CornerMax = 0.0;
+};
+
+// The synthetic pair `name` fitted to each of `levels` through the one pipeline, measured.
+std::vector<GroundTruthError> Measure(const std::string& name, const std::vector<int>& levels)
+{
+  std::vector<GroundTruthError> errors;
+  std::ifstream in(std::string(MIMESH_MESH_DIR) + "/" + name + ".json");
+  const nlohmann::json sidecar = nlohmann::json::parse(in, nullptr, false);
+  EXPECT_FALSE(sidecar.is_discarded()) << name;
+  if (sidecar.is_discarded())
+  {
+    return errors;
+  }
+  const int deformation = vtkMIMeshSyntheticPair::GetDeformationFromName(
+    sidecar["deformation"].get<std::string>().c_str());
+  const double amount = sidecar["amount"].get<double>();
+  double bounds[6];
+  for (int i = 0; i < 6; ++i)
+  {
+    bounds[i] = sidecar["reference_bounds"][i].get<double>();
+  }
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
+  for (int level : levels)
+  {
+    pipeline->GetFit()->SetLevel(level);
+    EXPECT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
+    vtkMIMeshHierarchy* h = pipeline->GetFit()->GetOutput();
+    vtkPolyData* second = pipeline->GetInputReader(1)->GetOutput();
+    const double percent = 100.0 / second->GetLength();
+    GroundTruthError e;
+    double sum2 = 0.0;
+    for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
+    {
+      double p0[3], p1[3], image[3];
+      h->GetPosition(0, v, p0);
+      h->GetPosition(1, v, p1);
+      EXPECT_TRUE(vtkMIMeshSyntheticPair::ApplyDeformation(deformation, amount, bounds, p0, image));
+      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(image, p1)) * percent;
+      e.Max = std::max(e.Max, d);
+      sum2 += d * d;
+      if (v < h->GetNumberOfBaseVertices())
+      {
+        e.CornerMax = std::max(e.CornerMax, d);
+      }
+    }
+    e.RMS = std::sqrt(sum2 / static_cast<double>(h->GetNumberOfVertices()));
+    std::cout << name << ", M" << level << " (" << h->GetNumberOfVertices()
+              << " vertices): |x2 - D(x1)| max " << e.Max << "%, RMS " << e.RMS
+              << "% of the diagonal; corners max " << e.CornerMax << "% ("
+              << e.CornerMax / (percent * MeanEdgeLength(second)) << " edge lengths)\n";
+    errors.push_back(e);
+  }
+  return errors;
+}
+
+const char* const Pairs[] = { "hand_bent", "cactus_scaled", "homer_twisted" };
 } // namespace
 
 TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
 {
-  // The issue's target is every vertex within 0.5% of the bounding-box diagonal. It is not
-  // met (see the printed table): the corners are exact (S^2 keeps them, mimesh_make_synthetic),
-  // but the patch boundaries are geodesics on each input, which a bend, a twist or an
-  // anisotropic scale does not map onto each other, and Floater's map inside a patch is not D
-  // either. Both grow with the patches' size: 44 base vertices instead of 36 took M4's max
-  // from 9.08, 10.60, 2.96% to 5.99, 3.61, 1.74% (hand_bent, homer_twisted, cactus_scaled) and
-  // the RMS from 1.35, 0.87, 0.44% to 1.01, 0.34, 0.35% (Data/Synthetic.md, "Why 44 base
-  // vertices"). What is checked is what the method guarantees: the corners are where the truth
-  // puts them, and refining from M2 to M4 changes the RMS by less than 10% (both shapes
-  // converge to one map, the MIMesh's, which differs from D by what is printed).
-  for (const char* name : { "hand_bent", "cactus_scaled", "homer_twisted" })
+  // The corners are exact (S^2 keeps them, mimesh_make_synthetic), and refining from M2 to M4
+  // changes the RMS by less than 10%: both shapes converge to one map, the MIMesh's, which
+  // differs from D. The patch boundaries are geodesics on each input, which a bend, a twist or
+  // an anisotropic scale does not map onto each other, and Floater's map inside a patch is not
+  // D either (Data/Synthetic.md, "Why 44 base vertices"). M4's max and RMS are held to today's
+  // values with a margin of 10% (a regression check; the target is
+  // DISABLED_EveryVertexWithinHalfAPercentOfTheKnownMap): measured max 5.99, 1.74, 3.61% and
+  // RMS 1.006, 0.346, 0.345% (hand_bent, cactus_scaled, homer_twisted).
+  const double maxBound[] = { 6.6, 1.92, 3.97 };
+  const double rmsBound[] = { 1.11, 0.38, 0.38 };
+  for (int i = 0; i < 3; ++i)
   {
-    std::ifstream in(std::string(MIMESH_MESH_DIR) + "/" + name + ".json");
-    const nlohmann::json sidecar = nlohmann::json::parse(in, nullptr, false);
-    ASSERT_FALSE(sidecar.is_discarded()) << name;
-    const int deformation =
-      vtkMIMeshSyntheticPair::GetDeformationFromName(sidecar["deformation"].get<std::string>().c_str());
-    const double amount = sidecar["amount"].get<double>();
-    double bounds[6];
-    for (int i = 0; i < 6; ++i)
+    const auto errors = Measure(Pairs[i], { 2, 4 });
+    ASSERT_EQ(errors.size(), 2u) << Pairs[i];
+    for (const GroundTruthError& e : errors)
     {
-      bounds[i] = sidecar["reference_bounds"][i].get<double>();
+      EXPECT_LE(e.CornerMax, 1e-7) << Pairs[i];
     }
-    vtkNew<vtkMIMeshPipeline> pipeline;
-    pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
-    double previousRMS = -1.0;
-    for (int level : { 2, 4 })
-    {
-      pipeline->GetFit()->SetLevel(level);
-      ASSERT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
-      auto* h = vtkMIMeshHierarchy::SafeDownCast(pipeline->GetFit()->GetOutputDataObject(0));
-      vtkPolyData* second = pipeline->GetInputReader(1)->GetOutput();
-      const double diagonal = second->GetLength();
-      const double edge = MeanEdgeLength(second);
-      double maxAll = 0.0, sum2 = 0.0, maxCorner = 0.0;
-      for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
-      {
-        double p0[3], p1[3], image[3];
-        h->GetPosition(0, v, p0);
-        h->GetPosition(1, v, p1);
-        ASSERT_TRUE(vtkMIMeshSyntheticPair::ApplyDeformation(deformation, amount, bounds, p0, image));
-        const double d = std::sqrt(vtkMath::Distance2BetweenPoints(image, p1));
-        maxAll = std::max(maxAll, d);
-        sum2 += d * d;
-        if (v < h->GetNumberOfBaseVertices())
-        {
-          maxCorner = std::max(maxCorner, d);
-        }
-      }
-      const double rms = std::sqrt(sum2 / static_cast<double>(h->GetNumberOfVertices()));
-      std::cout << name << ", M" << level << " (" << h->GetNumberOfVertices() << " vertices): |x2 - D(x1)| max "
-                << 100.0 * maxAll / diagonal << "%, RMS " << 100.0 * rms / diagonal << "% of the diagonal; corners max "
-                << 100.0 * maxCorner / diagonal << "% (" << maxCorner / edge << " edge lengths)\n";
-      EXPECT_LE(maxCorner, 1e-9 * diagonal) << name;
-      if (previousRMS >= 0.0)
-      {
-        EXPECT_NEAR(rms, previousRMS, 0.1 * previousRMS) << name;
-      }
-      previousRMS = rms;
-    }
+    EXPECT_NEAR(errors[1].RMS, errors[0].RMS, 0.1 * errors[0].RMS) << Pairs[i];
+    EXPECT_LE(errors[1].Max, maxBound[i]) << Pairs[i] << " at M4";
+    EXPECT_LE(errors[1].RMS, rmsBound[i]) << Pairs[i] << " at M4";
+  }
+}
+
+// The target: every M4 vertex's second shape within 0.5% of the diagonal of where the known
+// map puts it. A known gap until the correspondence issue (#13) makes the K maps agree.
+TEST(GroundTruth, DISABLED_EveryVertexWithinHalfAPercentOfTheKnownMap)
+{
+  for (const char* name : Pairs)
+  {
+    const auto errors = Measure(name, { 4 });
+    ASSERT_EQ(errors.size(), 1u) << name;
+    EXPECT_LE(errors[0].Max, 0.5) << name;
   }
 }
