@@ -150,6 +150,12 @@ TwoInputs BlendTwoInputs(vtkPolyData* level)
     peer->Times.size() };
 }
 
+// Nanoseconds per vertex and target (input blended) of `seconds` over `numPoints` vertices.
+double PerVertexAndTarget(double seconds, vtkIdType numPoints, int targets)
+{
+  return seconds * 1e9 / (static_cast<double>(numPoints) * targets);
+}
+
 // The median time (s) of out = (1 - t) a + t b over the n 3D points of a and b in a plain loop,
 // into a new array each time (as a filter that allocates its output) or into the same one.
 template <typename T>
@@ -203,12 +209,7 @@ int main(int argc, char* argv[])
   std::printf("partition and parameterization of %d inputs: %.0f ms\n",
     pipeline->GetNumberOfInputs(), prepare * 1e3);
 
-  vtkNew<vtkMIMeshFit> fit;
-  fit->SetBaseConnection(pipeline->GetBaseReader()->GetOutputPort());
-  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
-  {
-    fit->AddParameterizationConnection(pipeline->GetOutputPort(k));
-  }
+  vtkMIMeshFit* fit = pipeline->GetFit();
   std::printf("%5s %9s %9s %11s %11s  split and place per level (ms)\n", "level", "faces",
     "vertices", "fit (ms)", "locate (ms)");
   for (int n = 1; n <= maxLevel; ++n)
@@ -242,29 +243,29 @@ int main(int argc, char* argv[])
     std::printf("  (%.1f triangles tested per vertex and input)\n", fit->GetMeanTrianglesTested());
   }
 
-  // The blend of the deepest level, in double and in float: only the blend re-executes when the
-  // weights change. Every Update executes it (two weight sets in turn, both unlike the last); the
-  // times are those of its RequestData, the median of the executions.
-  vtkNew<vtkMIMeshExtractLevel> extract, extractFloat;
-  for (vtkMIMeshExtractLevel* e : { extract.Get(), extractFloat.Get() })
-  {
-    e->SetInputConnection(fit->GetOutputPort());
-    e->SetLevel(maxLevel);
-  }
-  extractFloat->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
-  extract->Update();
-  extractFloat->Update();
-  vtkPolyData* level = extract->GetOutput();
-  vtkPolyData* levelFloat = extractFloat->GetOutput();
-  const vtkIdType numPoints = level->GetNumberOfPoints();
+  // The blend of the deepest level, in double and in float (the pipeline's extract in each
+  // precision in turn, its level kept): only the blend re-executes when the weights change.
+  // Every Update executes it (two weight sets in turn, both unlike the last); the times are
+  // those of its RequestData, the median of the executions. The blend timed is a subclass of
+  // vtkMIMeshBlend (Timed) on the pipeline's extract, not the pipeline's own blend.
+  vtkMIMeshExtractLevel* extract = pipeline->GetExtract();
+  extract->SetLevel(maxLevel);
+  vtkNew<vtkPolyData> level, levelFloat;
   const int K = pipeline->GetNumberOfInputs();
-  auto perVertexAndTarget = [numPoints](double seconds, int targets)
-  { return seconds * 1e9 / (static_cast<double>(numPoints) * targets); };
-  for (vtkMIMeshExtractLevel* e : { extract.Get(), extractFloat.Get() })
+  for (vtkPolyData* kept : { level.Get(), levelFloat.Get() })
   {
-    const char* type = e == extract.Get() ? "" : ", float";
+    const bool inFloat = kept == levelFloat.Get();
+    extract->SetOutputPointsPrecision(
+      inFloat ? vtkAlgorithm::SINGLE_PRECISION : vtkAlgorithm::DEFAULT_PRECISION);
+    if (!pipeline->UpdateExtract())
+    {
+      std::fprintf(stderr, "%s\n", pipeline->GetLastError().c_str());
+      return 1;
+    }
+    kept->DeepCopy(extract->GetOutput());
+    const vtkIdType numPoints = kept->GetNumberOfPoints();
     vtkNew<Timed<vtkMIMeshBlend>> blend;
-    blend->SetInputConnection(e->GetOutputPort());
+    blend->SetInputConnection(extract->GetOutputPort());
     for (int normals = 1; normals >= 0; --normals)
     {
       blend->SetComputeNormals(normals);
@@ -280,20 +281,23 @@ int main(int argc, char* argv[])
       }
       std::printf("blend of level %d (%lld points, %d inputs%s)%s: %.1f us, %.2f ns per vertex "
                   "and target\n",
-        maxLevel, static_cast<long long>(numPoints), K, type,
+        maxLevel, static_cast<long long>(numPoints), K, inFloat ? ", float" : "",
         normals ? " with normals" : ", no normals", Median(blend->Times) * 1e6,
-        perVertexAndTarget(Median(blend->Times), K));
+        PerVertexAndTarget(Median(blend->Times), numPoints, K));
     }
   }
+  const vtkIdType numPoints = level->GetNumberOfPoints();
+  auto perVertexAndTarget = [numPoints](double seconds, int targets)
+  { return PerVertexAndTarget(seconds, numPoints, targets); };
 
-  for (vtkPolyData* mesh : { level, levelFloat })
+  for (vtkPolyData* mesh : { level.Get(), levelFloat.Get() })
   {
     const TwoInputs m = BlendTwoInputs(mesh);
     std::printf("two inputs, level %d%s, ns per vertex and target (RequestData, median of %zu):\n"
                 "  vtkInterpolateDataSetAttributes %.2f\n"
                 "  vtkMIMeshBlend with normals     %.2f  (%.1fx)\n"
                 "  vtkMIMeshBlend no normals       %.2f  (%.1fx)\n",
-      maxLevel, mesh == level ? "" : ", float positions (the peer's too)", m.Executions,
+      maxLevel, mesh == level.Get() ? "" : ", float positions (the peer's too)", m.Executions,
       perVertexAndTarget(m.Peer, 2), perVertexAndTarget(m.WithNormals, 2), m.Peer / m.WithNormals,
       perVertexAndTarget(m.WithoutNormals, 2), m.Peer / m.WithoutNormals);
   }
