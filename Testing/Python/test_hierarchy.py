@@ -4,9 +4,6 @@ import math
 import mimesh  # noqa: F401  (first: it makes OSMesa answer VTK's GL calls)
 from mimesh import (
     vtkMIMeshArrayNames,
-    vtkMIMeshBlend,
-    vtkMIMeshExtractLevel,
-    vtkMIMeshFit,
     vtkMIMeshHierarchy,
     vtkMIMeshPipeline,
 )
@@ -16,7 +13,7 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 
 
 def hand_pair(base):
-    """The partition pipeline over the hand pair (conftest.hand_pair_base)."""
+    """The one pipeline over the hand pair (conftest.hand_pair_base), its branches updated."""
     pipeline = vtkMIMeshPipeline()
     pipeline.SetBaseFileName(str(base))
     assert pipeline.Update(), pipeline.GetLastError()
@@ -25,12 +22,9 @@ def hand_pair(base):
 
 def test_fit_extract_blend(hand_pair_base):
     pipeline = hand_pair(hand_pair_base)
-    fit = vtkMIMeshFit()
-    fit.SetBaseConnection(pipeline.GetBaseReader().GetOutputPort())
-    for k in range(pipeline.GetNumberOfInputs()):
-        fit.AddParameterizationConnection(pipeline.GetOutputPort(k))
+    fit = pipeline.GetFit()
     fit.SetLevel(3)
-    fit.Update()
+    assert pipeline.UpdateFit(), pipeline.GetLastError()
     assert fit.GetLastError() == ""
     h = fit.GetOutput()
     assert isinstance(h, vtkMIMeshHierarchy)
@@ -46,12 +40,10 @@ def test_fit_extract_blend(hand_pair_base):
     h.GetVertexParameter(129, uv)
     assert 0.0 <= uv[0] <= 1.0 and 0.0 <= uv[1] <= 1.0
 
-    extract = vtkMIMeshExtractLevel()
-    extract.SetInputConnection(fit.GetOutputPort())
+    extract = pipeline.GetExtract()
     extract.SetLevel(2)
     extract.SetTarget(1)
-    blend = vtkMIMeshBlend()
-    blend.SetInputConnection(extract.GetOutputPort())
+    blend = pipeline.GetBlend(0)
     blend.SetWeights(2, [0.25, 0.75])
     blend.Update()
     assert blend.GetLastError() == ""
@@ -81,13 +73,8 @@ def test_fit_extract_blend(hand_pair_base):
 
 def test_refusals_reach_python_observers(hand_pair_base):
     pipeline = hand_pair(hand_pair_base)
-    fit = vtkMIMeshFit()
-    fit.SetBaseConnection(pipeline.GetBaseReader().GetOutputPort())
-    for k in range(2):
-        fit.AddParameterizationConnection(pipeline.GetOutputPort(k))
-    fit.SetLevel(1)
-    extract = vtkMIMeshExtractLevel()
-    extract.SetInputConnection(fit.GetOutputPort())
+    pipeline.GetFit().SetLevel(1)
+    extract = pipeline.GetExtract()
     extract.SetLevel(2)
     messages = []
 
@@ -102,8 +89,7 @@ def test_refusals_reach_python_observers(hand_pair_base):
     assert len(messages) == 1
 
     extract.SetLevel(1)
-    blend = vtkMIMeshBlend()
-    blend.SetInputConnection(extract.GetOutputPort())
+    blend = pipeline.GetBlend(0)
     blend.AddObserver(vtkCommand.ErrorEvent, collect)
     blend.SetWeights(2, [0.5, 0.6])
     blend.Update()

@@ -1,7 +1,8 @@
 """The whole morph composed stage by stage in Python equals what the C++ command line makes.
 
 Python: readers -> partition (k) -> parameterization -> fit -> extract -> blend -> offscreen
-render, wired by hand (not through vtkMIMeshPipeline). C++: `mimesh build` (double
+render, wired by hand (not through vtkMIMeshPipeline) on purpose: the point is that the stages
+compose from Python as the one pipeline composes them in C++. C++: `mimesh build` (double
 precision) then `mimesh extract` and `mimesh render` on the .mimesh file. The blended points
 must be identical, and the pictures identical pixel for pixel.
 """
