@@ -4,14 +4,15 @@
 
 #include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshImageCompare.h"
-#include "vtkMIMeshParameterCheckerboard.h"
-#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshPNGWriter.h"
+#include "vtkMIMeshParameterCheckerboard.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshRenderImage.h"
 
 #include "vtkExtractEdges.h"
+#include "vtkImageAppend.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -22,7 +23,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdlib>
+#include <vector>
 
 using namespace mimesh_test;
 
@@ -78,7 +81,8 @@ TEST(Rendering, CowMatchesBaselineWithoutDisplay)
   auto image = RenderCow(render);
   vtkOutputWindow::SetInstance(nullptr);
   EXPECT_EQ(render->GetLastError(), "");
-  EXPECT_TRUE(output->Texts.empty()) << "no GLEW/GLX message reaches the user: " << output->Texts[0];
+  EXPECT_TRUE(output->Texts.empty())
+    << "no GLEW/GLX message reaches the user: " << output->Texts[0];
   EXPECT_NE(render->GetRenderWindow()->GetRendererString().find("llvmpipe"), std::string::npos)
     << render->GetRenderWindow()->GetRendererString();
   int dims[3];
@@ -141,8 +145,8 @@ TEST(Rendering, ImageCompareFindsChangesAndWritesTheDifference)
   EXPECT_EQ(compare->Compare(band, "cow"), 0);
   EXPECT_GT(compare->GetDifferingFraction(), 0.01);
   EXPECT_EQ(compare->GetMaximumDifference(), 255);
-  EXPECT_NE(compare->GetMessage().find("FAIL; rendered image " + dir + "/cow.png, difference image " + dir +
-              "/cow.diff.png"),
+  EXPECT_NE(compare->GetMessage().find("FAIL; rendered image " + dir +
+                                       "/cow.png, difference image " + dir + "/cow.diff.png"),
     std::string::npos)
     << compare->GetMessage();
   EXPECT_TRUE(Exists(dir + "/cow.png"));
@@ -208,18 +212,23 @@ std::string QuadrupedBaseFile()
   return std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json";
 }
 
+void ExpectImageMatchesBaseline(vtkImageData* image, const char* name)
+{
+  EXPECT_GT(NonBackgroundFraction(image), 0.10) << name;
+  vtkNew<vtkMIMeshImageCompare> compare;
+  compare->SetBaselineDirectory(MIMESH_BASELINE_DIR);
+  compare->SetOutputDirectory(ScratchDirectory().c_str());
+  EXPECT_EQ(compare->Compare(image, name), 1) << compare->GetMessage();
+  std::cout << compare->GetMessage() << "\n";
+}
+
 void ExpectMatchesBaseline(vtkMIMeshRenderImage* render, const char* name)
 {
   render->SetWidth(480);
   render->SetHeight(360);
   render->Update();
   ASSERT_EQ(render->GetLastError(), "");
-  EXPECT_GT(NonBackgroundFraction(render->GetOutput()), 0.10) << name;
-  vtkNew<vtkMIMeshImageCompare> compare;
-  compare->SetBaselineDirectory(MIMESH_BASELINE_DIR);
-  compare->SetOutputDirectory(ScratchDirectory().c_str());
-  EXPECT_EQ(compare->Compare(render->GetOutput(), name), 1) << compare->GetMessage();
-  std::cout << compare->GetMessage() << "\n";
+  ExpectImageMatchesBaseline(render->GetOutput(), name);
 }
 } // namespace
 
@@ -274,4 +283,42 @@ TEST(Rendering, BaseMeshOverEachInput)
     }
     ExpectMatchesBaseline(render, names[k]);
   }
+}
+
+TEST(Rendering, MorphStripAtM3)
+{
+  // The main job's MIMesh at M^3, blended at (1, 0, 0), (1/3, 1/3, 1/3) and (0, 0, 1) and
+  // aligned onto the cow: one extract feeding three blends, one picture each, side by side.
+  const std::vector<std::array<double, 3>> weights = { { 1.0, 0.0, 0.0 },
+    { 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 }, { 0.0, 0.0, 1.0 } };
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(QuadrupedBaseFile());
+  pipeline->GetFit()->SetLevel(3);
+  pipeline->GetExtract()->SetLevel(3);
+  pipeline->GetExtract()->SetAlignmentToSimilarity();
+  pipeline->SetNumberOfBlends(static_cast<int>(weights.size()));
+  vtkNew<vtkImageAppend> strip;
+  strip->SetAppendAxis(0);
+  std::vector<vtkSmartPointer<vtkMIMeshRenderImage>> renders;
+  for (int i = 0; i < pipeline->GetNumberOfBlends(); ++i)
+  {
+    pipeline->GetBlend(i)->SetWeights(3, weights[i].data());
+    ASSERT_TRUE(pipeline->UpdateBlend(i)) << pipeline->GetLastError();
+    auto render = vtkSmartPointer<vtkMIMeshRenderImage>::New();
+    render->SetInputConnection(pipeline->GetBlend(i)->GetOutputPort());
+    render->SetWidth(240);
+    render->SetHeight(180);
+    strip->AddInputConnection(render->GetOutputPort());
+    renders.push_back(render);
+  }
+  strip->Update();
+  for (const auto& render : renders)
+  {
+    ASSERT_EQ(render->GetLastError(), "");
+  }
+  int dims[3];
+  strip->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 720);
+  EXPECT_EQ(dims[1], 180);
+  ExpectImageMatchesBaseline(strip->GetOutput(), "morph_strip_m3");
 }
