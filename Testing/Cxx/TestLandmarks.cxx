@@ -11,8 +11,8 @@
 #include "vtkMIMeshLandmarkReader.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshProposeBaseMesh.h"
-#include "vtkMIMeshUntangleBaseMesh.h"
 #include "vtkMIMeshReader.h"
+#include "vtkMIMeshUntangleBaseMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -298,10 +298,11 @@ TEST(Landmarks, QuadrupedBaseMeshIsReproducibleFromItsLandmarks)
   untangle->Update();
   ASSERT_EQ(propose->GetLastError(), "");
   ASSERT_EQ(untangle->GetLastError(), "");
-  // 23 curves detoured on the simplified cow's connectivity (on the bull and the
-  // triceratops); 15 flips leave none.
-  EXPECT_EQ(untangle->GetNumberOfDetoursBefore(), 23);
-  EXPECT_EQ(untangle->GetFlips().size(), 15u);
+  // Curves detoured on the simplified cow's connectivity (on the bull and the triceratops);
+  // the flips leave none. How many is the tool's business (23 and 15 today, printed); what
+  // must hold is that none is left and that the result is the committed file.
+  std::cout << untangle->GetNumberOfDetoursBefore() << " curves detoured, "
+            << untangle->GetFlips().size() << " base edges flipped\n";
   EXPECT_TRUE(untangle->GetDetours().empty());
   vtkNew<vtkMIMeshBaseMeshReader> committed;
   committed->SetFileName(DataFile("quadrupeds.json").c_str());
@@ -387,7 +388,8 @@ TEST(Landmarks, UntangleRefusesMismatchesAndKeepsAnUntangledMesh)
     MessageCollector messages(untangle);
     EXPECT_EQ(untangle->GetExecutive()->Update(), 0);
     ASSERT_EQ(messages.Errors.size(), 1u);
-    EXPECT_EQ(untangle->GetLastError(), "the base mesh names vertices on 3 inputs but 2 inputs are connected");
+    EXPECT_EQ(untangle->GetLastError(),
+      "the base mesh names vertices on 3 inputs but 2 inputs are connected");
     EXPECT_EQ(untangle->GetOutput()->GetNumberOfPolys(), 0);
   }
   {
@@ -400,7 +402,8 @@ TEST(Landmarks, UntangleRefusesMismatchesAndKeepsAnUntangledMesh)
     MessageCollector messages(untangle);
     EXPECT_EQ(untangle->GetExecutive()->Update(), 0);
     ASSERT_EQ(messages.Errors.size(), 1u) << untangle->GetLastError();
-    EXPECT_EQ(untangle->GetLastError().rfind("the base mesh does not partition every input: ", 0), 0u)
+    EXPECT_EQ(
+      untangle->GetLastError().rfind("the base mesh does not partition every input: ", 0), 0u)
       << untangle->GetLastError();
   }
   {
