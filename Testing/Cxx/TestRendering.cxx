@@ -270,10 +270,9 @@ TEST(Rendering, BaseMeshOverEachInput)
     base->SetPositionInput(k); // the base vertices where they sit on input k
     vtkNew<vtkExtractEdges> edges;
     edges->SetInputConnection(base->GetOutputPort());
-    vtkNew<vtkMIMeshReader> input;
-    vtkNew<vtkMIMeshPipeline> files; // only for the input's file name
+    vtkNew<vtkMIMeshPipeline> files; // only for the input's reader (Build() names its file)
     files->SetBaseFileName(QuadrupedBaseFile());
-    ASSERT_TRUE(files->UpdateInput(k)) << files->GetLastError();
+    ASSERT_TRUE(files->Build()) << files->GetLastError();
     vtkNew<vtkMIMeshRenderImage> render;
     render->AddInputConnection(files->GetInputReader(k)->GetOutputPort());
     render->AddInputConnection(edges->GetOutputPort());
