@@ -128,6 +128,8 @@ int main(int argc, char** argv)
     (long long)base->GetNumberOfPoints(), (long long)base->GetNumberOfPolys());
 
   std::vector<double> trace, cut, param, paramUpdate, partitionCpu;
+  // The stages wired by hand, not through vtkMIMeshPipeline: the mesh and its base mesh are
+  // made in memory here (subdivided, proposed), and the pipeline reads its inputs from files.
   vtkNew<vtkMIMeshPatchPartition> partition;
   if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "points,rings" to compare settings
   {
