@@ -43,6 +43,11 @@ void vtkMIMeshPipeline::SetMIMeshFileName(const std::string& name)
   }
   this->MIMeshFileName = name;
   this->BaseFileName.clear();
+  // The branches belong to a base file: a .mimesh source has none.
+  this->Readers.clear();
+  this->Partitions.clear();
+  this->Parameterizations.clear();
+  this->Fit->RemoveAllInputConnections(1);
   this->MIMeshReader->SetFileName(name.c_str());
   this->ConnectHierarchy();
   this->Modified();

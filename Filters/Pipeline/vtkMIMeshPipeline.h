@@ -78,7 +78,7 @@ public:
   ///@{
   /// A `.mimesh` file (vtkMIMeshHierarchyReader): the MIMesh is read from it, and extract
   /// and blends are fed by that reader instead of the fit. Setting it clears the base file
-  /// name. Default empty.
+  /// name and the input branches (and the parameters set on them). Default empty.
   void SetMIMeshFileName(const std::string& name);
   std::string GetMIMeshFileName() const { return this->MIMeshFileName; }
   ///@}
