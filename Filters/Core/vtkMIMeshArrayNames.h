@@ -4,6 +4,9 @@
  *
  * Stages never include each other: a downstream filter reads the named arrays an upstream
  * one wrote. Every such name is declared here, once, and nowhere else.
+ *
+ * @sa vtkMIMeshBaseMeshReader vtkMIMeshPatchPartition vtkMIMeshParameterize vtkMIMeshFit
+ * vtkMIMeshExtractLevel vtkMIMeshBlend vtkMIMeshSyntheticPair
  */
 #ifndef vtkMIMeshArrayNames_h
 #define vtkMIMeshArrayNames_h
@@ -51,6 +54,9 @@ public:
   static const char* CurveId() { return "mimesh.CurveId"; }
   /// Cell data of the curves output (polylines), vtkIdTypeArray: the base edge of a curve.
   static const char* BaseEdgeId() { return "mimesh.BaseEdgeId"; }
+  /// Cell data of the curves output, vtkDoubleArray: the length of a curve on S^k, in the
+  /// input's units (the sum of its segments' Euclidean lengths).
+  static const char* CurveLength() { return "mimesh.CurveLength"; }
   /// Field data, vtkIntArray (1 value): which input k (0-based) a partition belongs to.
   static const char* InputIndex() { return "mimesh.InputIndex"; }
   ///@}
