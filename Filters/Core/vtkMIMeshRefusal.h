@@ -1,8 +1,10 @@
 /**
- * The one rule for refusing, shared by MIMesh's filters, readers and image sources: a
- * refusal is one error message, raised on the filter (its ErrorEvent observers and the
- * output window see it) and kept for its GetLastError(), and an empty output.
- * RequestData returns what Refuse returns: 0, a failed execution.
+ * The one rule for refusing, shared by MIMesh's filters, readers, writers and image sources:
+ * a refusal is one error message, raised on the algorithm (its ErrorEvent observers and the
+ * output window see it) and kept for its GetLastError(), and an empty output (a writer has
+ * none: it leaves no file). RequestData returns what Refuse returns: 0, a failed execution.
+ *
+ * @sa vtkMIMeshFileWriter
  */
 #ifndef vtkMIMeshRefusal_h
 #define vtkMIMeshRefusal_h
@@ -15,13 +17,21 @@
 
 namespace vtkMIMeshRefusal
 {
+/// For an algorithm without an output (a writer): the message, raised and kept; returns 0.
+inline int Refuse(vtkAlgorithm* algorithm, std::string& lastError, const std::string& message)
+{
+  lastError = message;
+  vtkErrorWithObjectMacro(algorithm, << message);
+  return 0;
+}
+
+/// The message, raised and kept, and `output` emptied; returns 0.
 inline int Refuse(
   vtkAlgorithm* filter, std::string& lastError, vtkDataObject* output, const std::string& message)
 {
-  lastError = message;
-  vtkErrorWithObjectMacro(filter, << message);
+  const int result = Refuse(filter, lastError, message);
   output->Initialize();
-  return 0;
+  return result;
 }
 }
 

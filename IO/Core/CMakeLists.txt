@@ -4,6 +4,7 @@ set(classes
   vtkMIMeshReader
   vtkMIMeshBaseMeshReader
   vtkMIMeshBaseMeshWriter
+  vtkMIMeshFileWriter
   vtkMIMeshHierarchyReader
   vtkMIMeshHierarchyWriter
   vtkMIMeshLandmarkReader

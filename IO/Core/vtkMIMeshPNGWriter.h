@@ -2,44 +2,32 @@
  * @class   vtkMIMeshPNGWriter
  * @brief   writes a PNG without ever leaving a half-written file
  *
- * vtkPNGWriter writes to a temporary name beside FileName, which is renamed into place
- * only when complete (vtkMIMeshAtomicFile). Write() returns 1 on success, 0 on failure
- * with GetLastError() naming the file.
+ * Input: a vtkImageData (8-bit RGB or RGBA, as vtkMIMeshRenderImage and vtkMIMeshChartImage
+ * make it). vtkPNGWriter writes it to a temporary name beside FileName, which is renamed
+ * into place only when complete (vtkMIMeshFileWriter, vtkMIMeshAtomicFile). Write() returns
+ * 1 on success, 0 on failure with one error, kept in GetLastError(), naming the file.
+ *
+ * @sa vtkMIMeshFileWriter vtkMIMeshRenderImage vtkMIMeshChartImage vtkMIMeshImageCompare
  */
 #ifndef vtkMIMeshPNGWriter_h
 #define vtkMIMeshPNGWriter_h
 
-#include "vtkImageAlgorithm.h"
 #include "MIMeshIOCoreModule.h" // for export macro
+#include "vtkMIMeshFileWriter.h"
 
-#include <string> // for std::string
-
-class MIMESHIOCORE_EXPORT vtkMIMeshPNGWriter : public vtkImageAlgorithm
+class MIMESHIOCORE_EXPORT vtkMIMeshPNGWriter : public vtkMIMeshFileWriter
 {
 public:
+  /// No file name.
   static vtkMIMeshPNGWriter* New();
-  vtkTypeMacro(vtkMIMeshPNGWriter, vtkImageAlgorithm);
-
-  ///@{
-  /// The file to write.
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  /// Updates the input and writes it; 1 on success.
-  int Write();
-
-  /// The message of the last failed write, or empty.
-  std::string GetLastError() const { return this->LastError; }
+  vtkTypeMacro(vtkMIMeshPNGWriter, vtkMIMeshFileWriter);
 
 protected:
   vtkMIMeshPNGWriter();
-  ~vtkMIMeshPNGWriter() override;
+  ~vtkMIMeshPNGWriter() override = default;
 
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
-
-  char* FileName;
-  std::string LastError;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  void WriteData() override;
 
 private:
   vtkMIMeshPNGWriter(const vtkMIMeshPNGWriter&) = delete;

@@ -1,9 +1,8 @@
 #include "vtkMIMeshPolyDataWriter.h"
 
-#include "vtkAlgorithmOutput.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
@@ -52,54 +51,36 @@ bool WriteOFF(vtkPolyData* mesh, const std::string& path)
 } // namespace
 
 vtkMIMeshPolyDataWriter::vtkMIMeshPolyDataWriter()
-  : FileName(nullptr)
+  : vtkMIMeshFileWriter("mesh")
 {
-  this->SetNumberOfOutputPorts(0);
 }
 
-vtkMIMeshPolyDataWriter::~vtkMIMeshPolyDataWriter()
+int vtkMIMeshPolyDataWriter::FillInputPortInformation(int, vtkInformation* info)
 {
-  this->SetFileName(nullptr);
-}
-
-int vtkMIMeshPolyDataWriter::FillOutputPortInformation(int, vtkInformation*)
-{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
   return 1;
 }
 
-int vtkMIMeshPolyDataWriter::Write()
+void vtkMIMeshPolyDataWriter::WriteData()
 {
-  this->LastError.clear();
-  auto fail = [this](const std::string& m) {
-    this->LastError = m;
-    vtkErrorMacro(<< m);
-    return 0;
-  };
-  if (!this->FileName || !*this->FileName)
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInput());
+  if (!this->CheckData(mesh && mesh->GetNumberOfPoints() > 0))
   {
-    return fail("No file name given.");
+    return;
   }
   const std::string path = this->FileName;
-  if (this->GetNumberOfInputConnections(0) == 0)
-  {
-    return fail(path + ": no mesh to write");
-  }
-  this->GetInputAlgorithm(0, 0)->Update(this->GetInputConnection(0, 0)->GetIndex());
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!mesh || mesh->GetNumberOfPoints() == 0)
-  {
-    return fail(path + ": no mesh to write (the pipeline above failed)");
-  }
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string ext = path.substr(
+    path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   // The temporary keeps the extension: some VTK writers append theirs otherwise.
   const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path) + "." + ext;
   bool ok = false;
-  vtkNew<vtkCallbackCommand> quiet;
-  auto run = [&](auto writer) {
+  auto run = [&](auto writer)
+  {
     writer->SetInputData(mesh);
     writer->SetFileName(temporary.c_str());
-    writer->AddObserver(vtkCommand::ErrorEvent, quiet);
+    Silence(writer);
     ok = writer->Write() == 1 && writer->GetErrorCode() == 0;
   };
   if (ext == "vtp")
@@ -124,17 +105,9 @@ int vtkMIMeshPolyDataWriter::Write()
   }
   else
   {
-    return fail(path + ": unknown mesh format '" + ext + "', expected .vtp, .obj, .ply, .stl or .off");
+    this->Refuse(
+      path + ": unknown mesh format '" + ext + "', expected .vtp, .obj, .ply, .stl or .off");
+    return;
   }
-  if (!ok)
-  {
-    vtkMIMeshAtomicFile::Discard(temporary);
-    return fail(path + ": cannot write the file");
-  }
-  std::string error;
-  if (!vtkMIMeshAtomicFile::Commit(temporary, path, &error))
-  {
-    return fail(error);
-  }
-  return 1;
+  this->CommitFile(ok, temporary);
 }

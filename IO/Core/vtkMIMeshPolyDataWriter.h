@@ -2,42 +2,36 @@
  * @class   vtkMIMeshPolyDataWriter
  * @brief   writes a mesh (.vtp, .obj, .ply, .stl or .off by extension) whole or not at all
  *
- * The data goes to a temporary name beside FileName and is renamed into place only when
- * complete (vtkMIMeshAtomicFile). .vtp keeps every array; the other formats keep geometry
- * and faces (and what the format itself stores). Write() returns 1 on success, 0 on failure
- * with GetLastError() naming the file.
+ * Input: a vtkPolyData. The extension of FileName (case-insensitive) picks the format:
+ * .vtp (vtkXMLPolyDataWriter) keeps every array; .obj, .ply and .stl (VTK's writers) and
+ * .off (ASCII, 17 significant digits, the polygons) keep geometry and faces (and what the
+ * format itself stores). The data goes to a temporary name beside FileName and is renamed
+ * into place only when complete (vtkMIMeshFileWriter, vtkMIMeshAtomicFile). Write() returns
+ * 1 on success, 0 on failure with one error, kept in GetLastError(), naming the file; an
+ * unknown extension is refused: "FILE: unknown mesh format 'EXT', expected .vtp, .obj,
+ * .ply, .stl or .off".
+ *
+ * @sa vtkMIMeshFileWriter vtkMIMeshReader vtkMIMeshExtractLevel vtkMIMeshBlend
  */
 #ifndef vtkMIMeshPolyDataWriter_h
 #define vtkMIMeshPolyDataWriter_h
 
 #include "MIMeshIOCoreModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMIMeshFileWriter.h"
 
-#include <string> // for std::string
-
-class MIMESHIOCORE_EXPORT vtkMIMeshPolyDataWriter : public vtkPolyDataAlgorithm
+class MIMESHIOCORE_EXPORT vtkMIMeshPolyDataWriter : public vtkMIMeshFileWriter
 {
 public:
+  /// No file name.
   static vtkMIMeshPolyDataWriter* New();
-  vtkTypeMacro(vtkMIMeshPolyDataWriter, vtkPolyDataAlgorithm);
-
-  ///@{
-  /// The file to write; its extension picks the format.
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
-
-  /// Updates the input and writes it; 1 on success.
-  int Write();
-  std::string GetLastError() const { return this->LastError; }
+  vtkTypeMacro(vtkMIMeshPolyDataWriter, vtkMIMeshFileWriter);
 
 protected:
   vtkMIMeshPolyDataWriter();
-  ~vtkMIMeshPolyDataWriter() override;
-  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  ~vtkMIMeshPolyDataWriter() override = default;
 
-  char* FileName;
-  std::string LastError;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  void WriteData() override;
 
 private:
   vtkMIMeshPolyDataWriter(const vtkMIMeshPolyDataWriter&) = delete;

@@ -3,6 +3,7 @@
 
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshOFFReader.h"
+#include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshReader.h"
 
 #include "vtkCellArray.h"
@@ -20,6 +21,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 using namespace mimesh_test;
 
@@ -218,4 +221,47 @@ TEST(MeshReaders, OFFAcceptsCommentsCountsOnHeaderLineAndPolygons)
   EXPECT_EQ(mesh->GetNumberOfPoints(), 4);
   ASSERT_EQ(mesh->GetNumberOfPolys(), 1);
   EXPECT_EQ(mesh->GetPolys()->GetCellSize(0), 4);
+}
+
+TEST(MeshWriters, PolyDataWriterWritesEveryFormatWholeOrRefusesWithOneMessage)
+{
+  const std::string dir = ScratchDirectory();
+  auto cow = Read(Mesh("cow"));
+  vtkNew<vtkMIMeshPolyDataWriter> writer;
+  writer->SetInputData(cow);
+  for (const char* ext : { "OFF", "obj", "off", "ply", "stl", "vtp" })
+  {
+    const std::string file = dir + "/cow." + ext;
+    writer->SetFileName(file.c_str());
+    ASSERT_EQ(writer->Write(), 1) << ext << ": " << writer->GetLastError();
+    EXPECT_EQ(writer->GetLastError(), "");
+    std::string error;
+    auto back = Read(file, &error);
+    EXPECT_EQ(error, "") << ext;
+    EXPECT_EQ(back->GetNumberOfPolys(), 5804) << ext;
+  }
+  const std::vector<std::string> written = Listing(dir);
+  EXPECT_EQ(written,
+    std::vector<std::string>({ "cow.OFF", "cow.obj", "cow.off", "cow.ply", "cow.stl", "cow.vtp" }));
+
+  // Each refusal is one error, kept for GetLastError(), and leaves no file behind.
+  auto expectRefusal = [&](const std::string& expected)
+  { ExpectWriteRefused(writer.Get(), expected, dir, written); };
+  writer->SetFileName((dir + "/cow.xyz").c_str());
+  expectRefusal(
+    dir + "/cow.xyz: unknown mesh format 'xyz', expected .vtp, .obj, .ply, .stl or .off");
+  writer->SetFileName((dir + "/no/such/dir/cow.vtp").c_str());
+  expectRefusal(dir + "/no/such/dir/cow.vtp: cannot write the file");
+  writer->SetFileName(nullptr);
+  expectRefusal("No file name given.");
+  writer->SetFileName((dir + "/empty.vtp").c_str());
+  vtkNew<vtkPolyData> empty;
+  writer->SetInputData(empty);
+  expectRefusal(dir + "/empty.vtp: no mesh to write (the pipeline above failed)");
+  vtkNew<vtkMIMeshReader> missing;
+  missing->SetFileName("/nonexistent/cow.off");
+  writer->SetInputConnection(missing->GetOutputPort());
+  expectRefusal(dir + "/empty.vtp: no mesh to write (the pipeline above failed)");
+  writer->RemoveAllInputConnections(0);
+  expectRefusal(dir + "/empty.vtp: no mesh to write");
 }

@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <string>
 
 using namespace mimesh_test;
 
@@ -174,11 +175,19 @@ TEST(Rendering, PNGWriterWritesWholeFilesOrNothing)
   EXPECT_EQ(dims[0], 64);
   EXPECT_EQ(dims[1], 48);
 
+  // Each refusal is one error, kept for GetLastError(), and leaves no file behind.
+  auto expectRefusal = [&](const std::string& expected)
+  { ExpectWriteRefused(writer.Get(), expected, dir, { "cow.png" }); };
   writer->SetFileName((dir + "/no/such/dir/cow.png").c_str());
-  MessageCollector messages(writer);
-  EXPECT_EQ(writer->Write(), 0);
-  EXPECT_EQ(writer->GetLastError(), dir + "/no/such/dir/cow.png: cannot write the file");
-  EXPECT_EQ(messages.Errors.size(), 1u);
+  expectRefusal(dir + "/no/such/dir/cow.png: cannot write the file");
+  writer->SetFileName(nullptr);
+  expectRefusal("No file name given.");
+  writer->SetFileName((dir + "/empty.png").c_str());
+  vtkNew<vtkImageData> empty;
+  writer->SetInputData(empty);
+  expectRefusal(dir + "/empty.png: no image to write (the pipeline above failed)");
+  writer->RemoveAllInputConnections(0);
+  expectRefusal(dir + "/empty.png: no image to write");
 }
 
 TEST(Rendering, FailsCleanlyWithoutInputMesh)
@@ -198,6 +207,9 @@ TEST(Rendering, FailsCleanlyWithoutInputMesh)
   EXPECT_FALSE(Exists(dir + "/cow.png"));
   ASSERT_EQ(readerMessages.Errors.size(), 1u);
   EXPECT_EQ(readerMessages.Errors[0], "/nonexistent/cow.off: cannot open the file");
+  EXPECT_EQ(
+    writer->GetLastError(), dir + "/cow.png: no image to write (the pipeline above failed)");
+  EXPECT_EQ(writerMessages.Errors.size(), 1u);
 }
 
 namespace

@@ -51,6 +51,17 @@ bool Exists(const std::string& path)
   return fs::exists(path);
 }
 
+std::vector<std::string> Listing(const std::string& dir)
+{
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir))
+  {
+    names.push_back(entry.path().filename().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::map<long long, int> PatchEulerCharacteristics(vtkPolyData* cut)
 {
   auto* patch =

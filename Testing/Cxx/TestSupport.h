@@ -2,6 +2,8 @@
 #ifndef TestSupport_h
 #define TestSupport_h
 
+#include <gtest/gtest.h>
+
 #include <map>
 #include <string>
 #include <vector>
@@ -21,6 +23,8 @@ std::string ScratchDirectory();
 void WriteText(const std::string& path, const std::string& text);
 /// True when `path` exists.
 bool Exists(const std::string& path);
+/// The names in directory `dir`, sorted: what a write left there.
+std::vector<std::string> Listing(const std::string& dir);
 
 /// V - E + F of each patch of a cut mesh (cells grouped by vtkMIMeshArrayNames::PatchId()):
 /// 1 for a disk. Empty when the cut mesh has no patch ids.
@@ -41,6 +45,20 @@ private:
   struct Listener;
   std::vector<Listener*> Listeners;
 };
+
+/// Expects `writer`'s Write() to refuse with `expected` (a MIMesh writer's rule: 0, one error
+/// raised, the same message in GetLastError()) and to leave the files of `dir` as `files`.
+template <typename Writer>
+void ExpectWriteRefused(Writer* writer, const std::string& expected, const std::string& dir,
+  const std::vector<std::string>& files)
+{
+  MessageCollector messages(writer);
+  EXPECT_EQ(writer->Write(), 0) << expected;
+  EXPECT_EQ(writer->GetLastError(), expected);
+  ASSERT_EQ(messages.Errors.size(), 1u) << expected;
+  EXPECT_EQ(messages.Errors[0], expected);
+  EXPECT_EQ(Listing(dir), files) << expected;
+}
 }
 
 #endif

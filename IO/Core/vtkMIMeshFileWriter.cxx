@@ -1,0 +1,87 @@
+#include "vtkMIMeshFileWriter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshRefusal.h"
+#include "vtkNew.h"
+
+vtkMIMeshFileWriter::vtkMIMeshFileWriter(const char* noun)
+  : FileName(nullptr)
+  , Noun(noun)
+{
+}
+
+vtkMIMeshFileWriter::~vtkMIMeshFileWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshFileWriter::Write()
+{
+  this->LastError.clear();
+  if (!this->FileName || !*this->FileName)
+  {
+    return this->Refuse("No file name given.");
+  }
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    return this->Refuse(std::string(this->FileName) + ": no " + this->Noun + " to write");
+  }
+  this->DataChecked = false;
+  this->Superclass::Write(); // always writes: it marks this writer modified
+  if (!this->DataChecked)
+  {
+    // WriteData never ran: the pipeline above failed.
+    this->CheckData(false);
+  }
+  return this->LastError.empty() ? 1 : 0;
+}
+
+bool vtkMIMeshFileWriter::CheckData(bool hasData)
+{
+  this->DataChecked = true;
+  if (!hasData)
+  {
+    this->Refuse(
+      std::string(this->FileName) + ": no " + this->Noun + " to write (the pipeline above failed)");
+  }
+  return hasData;
+}
+
+void vtkMIMeshFileWriter::Silence(vtkObject* formatWriter)
+{
+  vtkNew<vtkCallbackCommand> quiet;
+  formatWriter->AddObserver(vtkCommand::ErrorEvent, quiet);
+}
+
+bool vtkMIMeshFileWriter::CommitFile(bool written, const std::string& temporary)
+{
+  const std::string path = this->FileName;
+  if (!written)
+  {
+    vtkMIMeshAtomicFile::Discard(temporary);
+    this->Refuse(path + ": cannot write the file");
+    return false;
+  }
+  std::string error;
+  if (!vtkMIMeshAtomicFile::Commit(temporary, path, &error))
+  {
+    this->Refuse(error);
+    return false;
+  }
+  return true;
+}
+
+int vtkMIMeshFileWriter::Refuse(const std::string& message)
+{
+  return vtkMIMeshRefusal::Refuse(this, this->LastError, message);
+}
+
+//------------------------------------------------------------------------------
+void vtkMIMeshFileWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}

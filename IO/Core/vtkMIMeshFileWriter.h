@@ -1,0 +1,73 @@
+/**
+ * @class   vtkMIMeshFileWriter
+ * @brief   the base of the writers that hand their input to a VTK format writer, whole
+ *          files or none
+ *
+ * What vtkMIMeshPNGWriter and vtkMIMeshPolyDataWriter share: FileName; Write(), which
+ * updates the input and writes it, returning 1 on success and 0 on failure; the refusal
+ * rule (vtkMIMeshRefusal: one error message, raised on the writer and kept for
+ * GetLastError()); and the atomic write: a subclass's WriteData has the format writer write
+ * to a temporary name beside FileName (vtkMIMeshAtomicFile::TemporaryName), with that
+ * writer's own errors silenced, and CommitFile() renames it into place, or removes it and
+ * refuses with "FILE: cannot write the file". A failed write leaves no file behind.
+ *
+ * Refusals, in the order they are checked: "No file name given."; "FILE: no NOUN to write"
+ * (no input connection); "FILE: no NOUN to write (the pipeline above failed)" (the input is
+ * missing or has no points), NOUN being the subclass's "image" or "mesh".
+ *
+ * @sa vtkMIMeshAtomicFile vtkMIMeshRefusal vtkMIMeshPNGWriter vtkMIMeshPolyDataWriter
+ */
+#ifndef vtkMIMeshFileWriter_h
+#define vtkMIMeshFileWriter_h
+
+#include "MIMeshIOCoreModule.h" // for export macro
+#include "vtkWriter.h"
+
+#include <string> // for std::string
+
+class MIMESHIOCORE_EXPORT vtkMIMeshFileWriter : public vtkWriter
+{
+public:
+  vtkTypeMacro(vtkMIMeshFileWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The file to write. Default none (Write() refuses).
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  /// Updates the input and writes it; 1 on success, 0 on failure (see GetLastError).
+  int Write() override;
+
+  /// The message of the last failed write, or empty.
+  std::string GetLastError() const { return this->LastError; }
+
+protected:
+  /// `noun` names the input in messages ("image", "mesh").
+  explicit vtkMIMeshFileWriter(const char* noun);
+  ~vtkMIMeshFileWriter() override;
+
+  /// For WriteData: false, after refusing, unless `hasData` (the input has points).
+  bool CheckData(bool hasData);
+  /// For WriteData: silences `formatWriter`'s errors (its complaint becomes this writer's
+  /// one message).
+  static void Silence(vtkObject* formatWriter);
+  /// For WriteData: renames `temporary` to FileName when `written`; otherwise, or when the
+  /// rename fails, removes it and refuses. Returns whether the file is in place.
+  bool CommitFile(bool written, const std::string& temporary);
+  /// Raises and keeps `message` (vtkMIMeshRefusal::Refuse); returns 0.
+  int Refuse(const std::string& message);
+
+  char* FileName;
+  std::string LastError;
+
+private:
+  const std::string Noun;
+  bool DataChecked = false;
+
+  vtkMIMeshFileWriter(const vtkMIMeshFileWriter&) = delete;
+  void operator=(const vtkMIMeshFileWriter&) = delete;
+};
+
+#endif
