@@ -2,12 +2,15 @@
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 
-vtkMIMeshFileWriter::vtkMIMeshFileWriter(const char* noun)
+vtkMIMeshFileWriter::vtkMIMeshFileWriter(const char* dataType, const char* noun)
   : FileName(nullptr)
+  , DataType(dataType)
   , Noun(noun)
 {
 }
@@ -29,25 +32,38 @@ int vtkMIMeshFileWriter::Write()
   {
     return this->Refuse(std::string(this->FileName) + ": no " + this->Noun + " to write");
   }
-  this->DataChecked = false;
+  this->InputChecked = false;
   this->Superclass::Write(); // always writes: it marks this writer modified
-  if (!this->DataChecked)
+  if (!this->InputChecked)
   {
     // WriteData never ran: the pipeline above failed.
-    this->CheckData(false);
+    this->RefuseMissingInput();
   }
   return this->LastError.empty() ? 1 : 0;
 }
 
-bool vtkMIMeshFileWriter::CheckData(bool hasData)
+int vtkMIMeshFileWriter::FillInputPortInformation(int, vtkInformation* info)
 {
-  this->DataChecked = true;
-  if (!hasData)
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), this->DataType.c_str());
+  return 1;
+}
+
+vtkDataSet* vtkMIMeshFileWriter::GetInputToWrite()
+{
+  this->InputChecked = true;
+  vtkDataSet* input = vtkDataSet::SafeDownCast(this->GetInput());
+  if (!input || input->GetNumberOfPoints() == 0)
   {
-    this->Refuse(
-      std::string(this->FileName) + ": no " + this->Noun + " to write (the pipeline above failed)");
+    this->RefuseMissingInput();
+    return nullptr;
   }
-  return hasData;
+  return input;
+}
+
+void vtkMIMeshFileWriter::RefuseMissingInput()
+{
+  this->Refuse(
+    std::string(this->FileName) + ": no " + this->Noun + " to write (the pipeline above failed)");
 }
 
 void vtkMIMeshFileWriter::Silence(vtkObject* formatWriter)

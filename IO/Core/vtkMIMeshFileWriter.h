@@ -25,6 +25,8 @@
 
 #include <string> // for std::string
 
+class vtkDataSet;
+
 class MIMESHIOCORE_EXPORT vtkMIMeshFileWriter : public vtkWriter
 {
 public:
@@ -44,12 +46,15 @@ public:
   std::string GetLastError() const { return this->LastError; }
 
 protected:
-  /// `noun` names the input in messages ("image", "mesh").
-  explicit vtkMIMeshFileWriter(const char* noun);
+  /// `dataType` is the input's required type ("vtkImageData"), `noun` names it in messages
+  /// ("image").
+  vtkMIMeshFileWriter(const char* dataType, const char* noun);
   ~vtkMIMeshFileWriter() override;
 
-  /// For WriteData: false, after refusing, unless `hasData` (the input has points).
-  bool CheckData(bool hasData);
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+
+  /// For WriteData: the input, or null, after refusing, when it is missing or has no points.
+  vtkDataSet* GetInputToWrite();
   /// For WriteData: silences `formatWriter`'s errors (its complaint becomes this writer's
   /// one message).
   static void Silence(vtkObject* formatWriter);
@@ -63,8 +68,11 @@ protected:
   std::string LastError;
 
 private:
+  void RefuseMissingInput();
+
+  const std::string DataType;
   const std::string Noun;
-  bool DataChecked = false;
+  bool InputChecked = false;
 
   vtkMIMeshFileWriter(const vtkMIMeshFileWriter&) = delete;
   void operator=(const vtkMIMeshFileWriter&) = delete;

@@ -1,7 +1,6 @@
 #include "vtkMIMeshPNGWriter.h"
 
 #include "vtkImageData.h"
-#include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -10,20 +9,14 @@
 vtkStandardNewMacro(vtkMIMeshPNGWriter);
 
 vtkMIMeshPNGWriter::vtkMIMeshPNGWriter()
-  : vtkMIMeshFileWriter("image")
+  : vtkMIMeshFileWriter("vtkImageData", "image")
 {
-}
-
-int vtkMIMeshPNGWriter::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
-  return 1;
 }
 
 void vtkMIMeshPNGWriter::WriteData()
 {
-  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
-  if (!this->CheckData(image && image->GetNumberOfPoints() > 0))
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInputToWrite());
+  if (!image)
   {
     return;
   }

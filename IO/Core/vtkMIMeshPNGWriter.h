@@ -26,7 +26,6 @@ protected:
   vtkMIMeshPNGWriter();
   ~vtkMIMeshPNGWriter() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
 
 private:

@@ -2,7 +2,6 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
 #include "vtkNew.h"
 #include "vtkOBJWriter.h"
@@ -51,20 +50,14 @@ bool WriteOFF(vtkPolyData* mesh, const std::string& path)
 } // namespace
 
 vtkMIMeshPolyDataWriter::vtkMIMeshPolyDataWriter()
-  : vtkMIMeshFileWriter("mesh")
+  : vtkMIMeshFileWriter("vtkPolyData", "mesh")
 {
-}
-
-int vtkMIMeshPolyDataWriter::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  return 1;
 }
 
 void vtkMIMeshPolyDataWriter::WriteData()
 {
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInput());
-  if (!this->CheckData(mesh && mesh->GetNumberOfPoints() > 0))
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInputToWrite());
+  if (!mesh)
   {
     return;
   }

@@ -30,7 +30,6 @@ protected:
   vtkMIMeshPolyDataWriter();
   ~vtkMIMeshPolyDataWriter() override = default;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
 
 private:
