@@ -8,6 +8,9 @@
  * neighbours are listed in counter-clockwise order as seen from outside (the order the
  * consistently oriented triangles imply), the order the partition's curves must keep at a
  * corner. Build() expects a valid base mesh (vtkMIMeshBaseMeshReader checked it).
+ *
+ * @sa vtkMIMeshBaseMeshReader vtkMIMeshPatchPartition vtkMIMeshParameterize vtkMIMeshFit
+ * vtkMIMeshHierarchy
  */
 #ifndef vtkMIMeshBaseTopology_h
 #define vtkMIMeshBaseTopology_h
@@ -25,6 +28,7 @@ class vtkPolyData;
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshBaseTopology : public vtkObject
 {
 public:
+  /// Empty (no vertices, edges or faces) until Build().
   static vtkMIMeshBaseTopology* New();
   vtkTypeMacro(vtkMIMeshBaseTopology, vtkObject);
 

@@ -25,6 +25,9 @@
  * The mesh's name comes from MeshName, else from the field data array
  * vtkMIMeshArrayNames::SourceFile() that vtkMIMeshReader writes (its file name), else
  * "mesh".
+ *
+ * @sa vtkMIMeshReader (the stage before) vtkMIMeshBaseMeshReader (which checks every input
+ * with it, and its base mesh with Analyze) vtkMIMeshSyntheticPair
  */
 #ifndef vtkMIMeshCheck_h
 #define vtkMIMeshCheck_h
@@ -53,7 +56,7 @@ public:
   ///@}
 
   ///@{
-  /// Name used in messages (a file name, usually). Default: empty, see the class doc.
+  /// Name used in messages (a file name, usually). Default none: see the class doc.
   vtkSetStringMacro(MeshName);
   vtkGetStringMacro(MeshName);
   ///@}

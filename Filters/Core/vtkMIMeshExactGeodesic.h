@@ -3,9 +3,13 @@
  * @brief   exact geodesic distances between vertices of a triangle mesh (CGAL), as an oracle
  *
  * Wraps CGAL's Surface_mesh_shortest_path (the Chen-Han / Xin-Wang algorithm): one sequence
- * tree per source vertex, then any number of distances from it. It costs about 0.1-1.5 s per
- * source on meshes of 5k-50k faces here, so the partition never uses it to trace; it measures
- * the partition's curves (`mimesh partition --check-geodesic`, the tests, the benchmark).
+ * tree per source vertex, then any number of distances from it. A sequence tree costs far
+ * more than the partition's whole search (Testing/Benchmarks/README.md, "Exact geodesics"),
+ * so the partition never uses it to trace; it measures the partition's curves
+ * (`mimesh partition --check-geodesic`, the tests, the benchmark). Distances are in the
+ * mesh's units.
+ *
+ * @sa vtkMIMeshPatchPartition vtkMIMeshUntangleBaseMesh vtkMIMeshBaseTopology
  */
 #ifndef vtkMIMeshExactGeodesic_h
 #define vtkMIMeshExactGeodesic_h
@@ -22,6 +26,7 @@ class vtkPolyData;
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshExactGeodesic : public vtkObject
 {
 public:
+  /// No mesh: set one before asking for distances.
   static vtkMIMeshExactGeodesic* New();
   vtkTypeMacro(vtkMIMeshExactGeodesic, vtkObject);
 

@@ -6,6 +6,8 @@
  * (through the output window) or "vtkClass (0x55d0): message" (to ErrorEvent observers).
  * Text() keeps "message": the location line and the object prefix go when present, and
  * trailing white space. Text that has neither is returned as it is (trimmed).
+ *
+ * @sa vtkMIMeshRefusal
  */
 #ifndef vtkMIMeshMessage_h
 #define vtkMIMeshMessage_h

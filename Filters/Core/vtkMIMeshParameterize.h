@@ -53,6 +53,9 @@
  * obtuse fan), no triangle of the map holds the centre; such a vertex gets mean value
  * weights instead, and where weights are not finite (coincident points) uniform ones.
  * GetNumberOfWeightFallbacks() counts these vertices.
+ *
+ * @sa vtkMIMeshPatchPartition (the stage before: the cut mesh) vtkMIMeshFit (the stage after)
+ * vtkMIMeshArrayNames vtkMIMeshBaseTopology vtkMIMeshParameterCheckerboard
  */
 #ifndef vtkMIMeshParameterize_h
 #define vtkMIMeshParameterize_h
@@ -80,7 +83,8 @@ public:
   };
 
   ///@{
-  /// The convex-combination weights lambda_ij of eq. (1). Default FLOATER_SHAPE_PRESERVING.
+  /// The convex-combination weights lambda_ij of eq. (1): FLOATER_SHAPE_PRESERVING,
+  /// MEAN_VALUE or UNIFORM. Default FLOATER_SHAPE_PRESERVING.
   vtkSetClampMacro(Weights, int, FLOATER_SHAPE_PRESERVING, UNIFORM);
   vtkGetMacro(Weights, int);
   void SetWeightsToShapePreserving() { this->SetWeights(FLOATER_SHAPE_PRESERVING); }
@@ -95,8 +99,9 @@ public:
   };
 
   ///@{
-  /// How each patch's system is solved. Default SOLVER_ITERATIVE (the faster here; both
-  /// agree to about 1e-12).
+  /// How each patch's system is solved: SOLVER_ITERATIVE or SOLVER_DIRECT. Default
+  /// SOLVER_ITERATIVE. Both give the same parameters up to rounding (TestParameterize
+  /// checks them within 1e-11).
   vtkSetClampMacro(Solver, int, SOLVER_ITERATIVE, SOLVER_DIRECT);
   vtkGetMacro(Solver, int);
   void SetSolverToIterative() { this->SetSolver(SOLVER_ITERATIVE); }
@@ -110,10 +115,10 @@ public:
    * at neighbour j and eq. (1) is solved again, with the same boundary, while the patch's
    * stretch decreases. Regions that the map shrinks, such as a tail or a leg inside a patch
    * that also holds body, grow in the base triangle, so that the subdivision fitting samples
-   * them more densely (on Data/quadrupeds.json at M4, `mimesh error`'s RMS for cow, bull and
-   * triceratops: 0.154, 0.223, 0.083% of the diagonal with 0 rounds; 0.090, 0.138, 0.059%
-   * with 3; 0.089, 0.136, 0.059% with 5). The weights stay convex, so the map stays a
-   * bijection. Each round costs about one more solve. Default 3; 0 gives eq. (1) alone.
+   * them more densely (the errors with 0, 3 and 5 rounds: Testing/Benchmarks/README.md,
+   * "Parameterization"). The weights stay convex, so the map stays a bijection. Each round
+   * costs about one more solve. Rounds, clamped to [0, 100]; default 3; 0 gives eq. (1)
+   * alone.
    */
   vtkSetClampMacro(StretchIterations, int, 0, 100);
   vtkGetMacro(StretchIterations, int);

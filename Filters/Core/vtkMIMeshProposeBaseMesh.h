@@ -39,6 +39,9 @@
  * Input port 0 (repeatable): the K inputs, each a closed genus-0 triangle mesh with the
  * SourceFile field array vtkMIMeshReader writes. Output: a base mesh as
  * vtkMIMeshBaseMeshReader makes it (write it with vtkMIMeshBaseMeshWriter).
+ *
+ * @sa vtkMIMeshReader (the inputs) vtkMIMeshLandmarkReader vtkMIMeshUntangleBaseMesh (the
+ * stage after, in `mimesh base`) vtkMIMeshBaseMeshWriter vtkMIMeshSyntheticPair
  */
 #ifndef vtkMIMeshProposeBaseMesh_h
 #define vtkMIMeshProposeBaseMesh_h
@@ -61,7 +64,8 @@ public:
   vtkTypeMacro(vtkMIMeshProposeBaseMesh, vtkPolyDataAlgorithm);
 
   ///@{
-  /// Base vertices wanted (at least 4).
+  /// Base vertices wanted (a count, clamped to [4, 100000]). Default 40. Ignored with
+  /// landmarks.
   vtkSetClampMacro(TargetVertices, int, 4, 100000);
   vtkGetMacro(TargetVertices, int);
   ///@}
@@ -92,6 +96,7 @@ public:
 
   ///@{
   /// Where the landmarks came from (a file name); errors about a landmark begin with it.
+  /// Default none.
   vtkSetStringMacro(LandmarkSource);
   vtkGetStringMacro(LandmarkSource);
   ///@}

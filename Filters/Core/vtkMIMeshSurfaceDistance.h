@@ -54,6 +54,9 @@
  *
  * Every *Percent value is 100 * value / GetReferenceDiagonal(), the length of the diagonal of
  * the bounding box of the points of S used by triangles, whichever direction it belongs to.
+ * The other distances are in the inputs' units.
+ *
+ * @sa vtkMIMeshExtractLevel (the approximation) vtkMIMeshReader (the reference)
  */
 #ifndef vtkMIMeshSurfaceDistance_h
 #define vtkMIMeshSurfaceDistance_h

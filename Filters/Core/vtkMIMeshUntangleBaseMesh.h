@@ -26,6 +26,9 @@
  * Input port 1 (repeatable): the K inputs S^1..S^K, in order. Output: the base mesh with the
  * flipped triangles (points, point data and field data unchanged). The execution fails with
  * one error when the given base mesh does not partition some input.
+ *
+ * @sa vtkMIMeshProposeBaseMesh (the stage before, in `mimesh base`) vtkMIMeshPatchPartition
+ * (which it runs on every input) vtkMIMeshBaseMeshWriter vtkMIMeshBaseTopology
  */
 #ifndef vtkMIMeshUntangleBaseMesh_h
 #define vtkMIMeshUntangleBaseMesh_h
@@ -51,12 +54,13 @@ public:
 
   ///@{
   /// A curve detours when it is more than (1 + Tolerance) times its length traced alone.
+  /// A fraction of that length, clamped to [0, 10]. Default 0.01.
   vtkSetClampMacro(Tolerance, double, 0.0, 10.0);
   vtkGetMacro(Tolerance, double);
   ///@}
 
   ///@{
-  /// At most this many flips.
+  /// At most this many flips (a count, clamped to [0, 100000]). Default 40.
   vtkSetClampMacro(MaximumFlips, int, 0, 100000);
   vtkGetMacro(MaximumFlips, int);
   ///@}

@@ -30,16 +30,13 @@
  * touched. The faces around each vertex are kept between executions and rebuilt only when
  * the input's cells change, the vectors N^{kl} only when the input changes. The loops are plain
  * loops over the raw arrays, threaded with vtkSMPTools, one vertex an iteration (no atomics).
+ * The output arrays are new at each execution, as VTK filters make them, and the normals'
+ * terms stay double: the blend runs near the speed of a plain loop making the same blend,
+ * which memory bounds (the timings, against vtkInterpolateDataSetAttributes too:
+ * Testing/Benchmarks/README.md, "Fit and blend").
  *
- * Speed (mimesh_benchmark_fit BASE LEVEL 1 1: one thread, two inputs, quadrupeds at M5 and M6,
- * medians of 3 runs): the points 0.46 and 0.68 ns per vertex and target in double, 0.24 and
- * 0.31 in float, near a plain loop making the same blend (0.41 and 0.47; 0.19 and 0.22), which
- * memory bounds: two positions read and one written a vertex; with the normals 3.0 and 3.6 ns
- * (double), 2.8 and 3.1 (float). vtkInterpolateDataSetAttributes on the same blend of
- * coordinates: 26 and 37 ns on doubles, 28 and 37 on floats. The output arrays are new at each
- * execution, as VTK filters make them: reusing them measured no faster (the plain loop takes
- * as long into a new array as into the same one), and the normals' terms stay double (float
- * terms measured no faster).
+ * @sa vtkMIMeshExtractLevel (the stage before) vtkMIMeshFit vtkMIMeshArrayNames
+ * vtkMIMeshRenderImage vtkMIMeshPolyDataWriter
  */
 #ifndef vtkMIMeshBlend_h
 #define vtkMIMeshBlend_h
@@ -60,7 +57,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The weights t_1..t_K of eq. (6), t_i for input i - 1.
+  /// The weights t_1..t_K of eq. (6) (numbers, no unit), t_i for input i - 1. Default none:
+  /// an execution needs K of them.
   void SetWeights(int n, const double* weights) VTK_SIZEHINT(weights, n);
   void SetNumberOfWeights(int n);
   int GetNumberOfWeights() const { return static_cast<int>(this->Weights.size()); }

@@ -19,7 +19,7 @@
  * - cell data PatchId: the base face each face lies in;
  * - field data Level, PositionInput (= Target) and Alignment.
  *
- * Alignment. The inputs are used where they are: a cow 17 times smaller than a triceratops,
+ * Alignment. The inputs are used where they are: an input many times smaller than another,
  * or facing the other way, makes the blend of eq. (6) a shape dominated by one input or folded
  * through itself. Alignment ALIGN_RIGID or ALIGN_SIMILARITY maps every input's positions into
  * the target's frame first, by the rotation and translation (and uniform scale) that best
@@ -31,6 +31,9 @@
  * Nothing is recomputed to change the level or target: the positions are the fit's.
  * A level beyond the hierarchy's complete level, or a target that is not one of its
  * inputs, is refused with an error and an empty output.
+ *
+ * @sa vtkMIMeshFit (the stage before) vtkMIMeshBlend (the stage after) vtkMIMeshHierarchy
+ * vtkMIMeshHierarchyReader vtkMIMeshSurfaceDistance vtkMIMeshArrayNames
  */
 #ifndef vtkMIMeshExtractLevel_h
 #define vtkMIMeshExtractLevel_h
@@ -49,13 +52,15 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The subdivision level L to extract (0 = the base mesh). Default 0.
+  /// The subdivision level L to extract (0 = the base mesh; at most the hierarchy's complete
+  /// level, see the class doc). Default 0.
   vtkSetClampMacro(Level, int, 0, VTK_INT_MAX);
   vtkGetMacro(Level, int);
   ///@}
 
   ///@{
-  /// The input k whose positions are the output's points. Default 0.
+  /// The input k (0-based, below the hierarchy's number of inputs) whose positions are the
+  /// output's points. Default 0.
   vtkSetClampMacro(Target, int, 0, VTK_INT_MAX);
   vtkGetMacro(Target, int);
   ///@}

@@ -40,7 +40,10 @@
  *
  * Progress is reported per stage and level and GetAbortExecute honoured (an aborted
  * execution leaves an empty output, no error). Every refusal is one error message (also
- * GetLastError) and an empty output.
+ * GetLastError) and an empty output. Timings of the fit: Testing/Benchmarks/README.md.
+ *
+ * @sa vtkMIMeshParameterize (the stage before) vtkMIMeshExtractLevel (the stage after)
+ * vtkMIMeshHierarchy vtkMIMeshHierarchyWriter vtkMIMeshBaseTopology vtkMIMeshArrayNames
  */
 #ifndef vtkMIMeshFit_h
 #define vtkMIMeshFit_h
@@ -62,8 +65,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The subdivision level n of the uniform fitting: M^1..M^n are built. Default 3; 0..8
-  /// (76 base faces give 4.98 million faces at level 8).
+  /// The subdivision level n of the uniform fitting: M^1..M^n are built, M^n with 4^n faces
+  /// per base face (65,536 at level 8). Clamped to [0, 8]; default 3.
   vtkSetClampMacro(Level, int, 0, 8);
   vtkGetMacro(Level, int);
   ///@}

@@ -3,7 +3,8 @@
  * @brief   the multiresolution interpolation mesh (MIMesh): quad-trees of faces over M^0
  *
  * The data structure of paper section 3.3, with no pipeline code in it: vtkMIMeshFit builds
- * it, vtkMIMeshExtractLevel reads it (and so will the .mimesh reader and writer).
+ * it, vtkMIMeshExtractLevel reads it, vtkMIMeshHierarchyWriter writes it as a .mimesh file
+ * and vtkMIMeshHierarchyReader reads that back into one.
  *
  * Faces. Every face of the base interpolation mesh M^0 is the root of a quad-tree: faces
  * 0..F0-1 are the base faces (level 0) with their corners in the base mesh's order.
@@ -37,6 +38,9 @@
  *
  * ShallowCopy shares the storage (as VTK's arrays are shared): a later Subdivide on either
  * object changes both. DeepCopy copies it.
+ *
+ * @sa vtkMIMeshFit vtkMIMeshExtractLevel vtkMIMeshHierarchyWriter vtkMIMeshHierarchyReader
+ * vtkMIMeshBaseTopology
  */
 #ifndef vtkMIMeshHierarchy_h
 #define vtkMIMeshHierarchy_h

@@ -49,6 +49,8 @@
  * Deform() applies D with the frame and parameters of the last successful execution (D
  * depends on the input's box), so that any point of S^1 can be mapped to S^2;
  * ApplyDeformation() does the same for an explicit frame.
+ *
+ * @sa vtkMIMeshCheck vtkMIMeshProposeBaseMesh (PreimageArrayName) vtkMIMeshArrayNames
  */
 #ifndef vtkMIMeshSyntheticPair_h
 #define vtkMIMeshSyntheticPair_h
@@ -99,7 +101,7 @@ public:
 
   ///@{
   /// Target edge length of the remeshing, as a multiple of the input's mean edge length.
-  /// Default 1.3 (about 40% fewer vertices than the input). Clamped to [0.2, 10].
+  /// Default 1.3 (1 / 1.3^2: about 40% fewer vertices than the input). Clamped to [0.2, 10].
   vtkSetClampMacro(EdgeLengthFactor, double, 0.2, 10.0);
   vtkGetMacro(EdgeLengthFactor, double);
   ///@}

@@ -7,6 +7,8 @@
  * temporary file in the same directory (`NAME.tmp.PID.N`), which is renamed over NAME only
  * when it is complete (rename(2) within one file system is atomic). A NAME that is a device
  * or a pipe (/dev/null, /dev/stdout, a FIFO) is written into instead of replaced.
+ *
+ * @sa vtkMIMeshFileWriter vtkMIMeshBaseMeshWriter vtkMIMeshHierarchyWriter
  */
 #ifndef vtkMIMeshAtomicFile_h
 #define vtkMIMeshAtomicFile_h

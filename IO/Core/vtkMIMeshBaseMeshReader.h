@@ -34,6 +34,9 @@
  * positions on input PositionInput, with the arrays named in vtkMIMeshArrayNames:
  * CorrespondingVertex and VertexName (point data), InputFiles, EdgeMidPoints and
  * PositionInput (field data).
+ *
+ * @sa vtkMIMeshBaseMeshWriter vtkMIMeshReader vtkMIMeshCheck vtkMIMeshBaseTopology
+ * vtkMIMeshPatchPartition (the stage after) vtkMIMeshProposeBaseMesh
  */
 #ifndef vtkMIMeshBaseMeshReader_h
 #define vtkMIMeshBaseMeshReader_h
@@ -52,7 +55,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The base-mesh file.
+  /// The base-mesh file (.json). Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}

@@ -8,6 +8,8 @@
  * people: one vertex, triangle or mid-point entry per line. Reading the written file gives
  * back the same base mesh (a round trip loses nothing). The file appears only when it is
  * complete (vtkMIMeshAtomicFile); a malformed input fails with an error naming the array.
+ *
+ * @sa vtkMIMeshBaseMeshReader vtkMIMeshProposeBaseMesh vtkMIMeshUntangleBaseMesh
  */
 #ifndef vtkMIMeshBaseMeshWriter_h
 #define vtkMIMeshBaseMeshWriter_h
@@ -28,7 +30,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The file to write.
+  /// The file to write. Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}

@@ -33,6 +33,8 @@
  *
  * Output: the vtkMIMeshHierarchy, with every attribute as a field array (InputFiles with the
  * resolved paths).
+ *
+ * @sa vtkMIMeshHierarchyWriter vtkMIMeshHierarchy vtkMIMeshExtractLevel (the stage after)
  */
 #ifndef vtkMIMeshHierarchyReader_h
 #define vtkMIMeshHierarchyReader_h
@@ -53,8 +55,12 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
+  /// The .mimesh file to read. Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
   /// Refuse a file whose input meshes are missing. Default on.
   vtkSetMacro(CheckInputFiles, vtkTypeBool);
   vtkGetMacro(CheckInputFiles, vtkTypeBool);

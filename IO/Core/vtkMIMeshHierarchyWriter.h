@@ -23,6 +23,8 @@
  * Only 4-to-1 splits are written (format version 1); a face with another number of
  * children is refused. Writing goes to a temporary name and is renamed into place
  * (vtkMIMeshAtomicFile), so a failed write leaves no partial file.
+ *
+ * @sa vtkMIMeshHierarchyReader vtkMIMeshHierarchy vtkMIMeshFit (the stage before)
  */
 #ifndef vtkMIMeshHierarchyWriter_h
 #define vtkMIMeshHierarchyWriter_h
@@ -49,13 +51,21 @@ public:
   };
 
   ///@{
+  /// The .mimesh file to write. Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /// BINARY (compact, checksummed) or TEXT (readable; see the class doc). Default BINARY.
   vtkSetClampMacro(Encoding, int, BINARY, TEXT);
   vtkGetMacro(Encoding, int);
   void SetEncodingToBinary() { this->SetEncoding(BINARY); }
   void SetEncodingToText() { this->SetEncoding(TEXT); }
-  /// Positions as doubles (exact) instead of floats (half the size).
+  ///@}
+
+  ///@{
+  /// Positions as doubles (exact) instead of floats (half the size). Default off.
   vtkSetMacro(DoublePrecision, vtkTypeBool);
   vtkGetMacro(DoublePrecision, vtkTypeBool);
   vtkBooleanMacro(DoublePrecision, vtkTypeBool);

@@ -23,6 +23,8 @@
  * string saying how it was found); other keys are refused, as are fewer than 4 landmarks.
  * Ids out of range or shared by two landmarks are found by vtkMIMeshProposeBaseMesh, which
  * has the meshes. Each error names the file and the landmark.
+ *
+ * @sa vtkMIMeshProposeBaseMesh (which takes the landmarks) vtkMIMeshBaseMeshReader
  */
 #ifndef vtkMIMeshLandmarkReader_h
 #define vtkMIMeshLandmarkReader_h
@@ -40,11 +42,12 @@ class vtkStringArray;
 class MIMESHIOCORE_EXPORT vtkMIMeshLandmarkReader : public vtkObject
 {
 public:
+  /// No file name.
   static vtkMIMeshLandmarkReader* New();
   vtkTypeMacro(vtkMIMeshLandmarkReader, vtkObject);
 
   ///@{
-  /// The landmark file.
+  /// The landmark file (.json). Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}

@@ -14,6 +14,8 @@
  * with missing or non-finite coordinates, a face with fewer than three vertices or an id
  * out of range, and a file that ends early. The output is then empty and the execution
  * fails. Counts are checked against the file's size before anything is allocated.
+ *
+ * @sa vtkMIMeshReader (which picks it for .off) vtkMIMeshPolyDataWriter (which writes .off)
  */
 #ifndef vtkMIMeshOFFReader_h
 #define vtkMIMeshOFFReader_h
@@ -30,7 +32,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The file to read.
+  /// The file to read. Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}

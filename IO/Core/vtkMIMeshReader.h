@@ -11,6 +11,8 @@
  *
  * Errors (unknown extension, missing file, the format reader's own complaint, a file
  * with no faces) are reported once, prefixed with the file name, and fail the execution.
+ *
+ * @sa vtkMIMeshOFFReader vtkMIMeshCheck (the stage after) vtkMIMeshPolyDataWriter
  */
 #ifndef vtkMIMeshReader_h
 #define vtkMIMeshReader_h
@@ -29,7 +31,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The file to read.
+  /// The file to read. Default none.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}

@@ -10,6 +10,8 @@
  * display is needed; the output is a Width x Height RGB vtkImageData (write it with
  * vtkMIMeshPNGWriter). A missing input, a missing x column or a table with fewer than
  * one other numeric column fails the execution with one error.
+ *
+ * @sa vtkMIMeshPNGWriter vtkMIMeshOffscreenRenderWindow vtkMIMeshSurfaceDistance
  */
 #ifndef vtkMIMeshChartImage_h
 #define vtkMIMeshChartImage_h
@@ -25,27 +27,52 @@ class vtkMIMeshOffscreenRenderWindow;
 class MIMESHRENDERINGOFFSCREEN_EXPORT vtkMIMeshChartImage : public vtkImageAlgorithm
 {
 public:
-  /// 800 x 600, linear axes, no titles.
+  /// 800 x 600, no XColumn (set one: an execution needs it), no titles, linear axes.
   static vtkMIMeshChartImage* New();
   vtkTypeMacro(vtkMIMeshChartImage, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
+  /// Image size in pixels, each clamped to [16, 8192]. Default 800 x 600.
   vtkSetClampMacro(Width, int, 16, 8192);
   vtkGetMacro(Width, int);
   vtkSetClampMacro(Height, int, 16, 8192);
   vtkGetMacro(Height, int);
+  ///@}
+
+  ///@{
+  /// The name of the column that holds the x values, in every table. Default empty.
   vtkSetStdStringFromCharMacro(XColumn);
   vtkGetCharFromStdStringMacro(XColumn);
+  ///@}
+
+  ///@{
+  /// The chart's title. Default empty.
   vtkSetStdStringFromCharMacro(Title);
   vtkGetCharFromStdStringMacro(Title);
+  ///@}
+
+  ///@{
+  /// The x axis's title. Default empty.
   vtkSetStdStringFromCharMacro(XTitle);
   vtkGetCharFromStdStringMacro(XTitle);
+  ///@}
+
+  ///@{
+  /// The y axis's title. Default empty.
   vtkSetStdStringFromCharMacro(YTitle);
   vtkGetCharFromStdStringMacro(YTitle);
+  ///@}
+
+  ///@{
+  /// Logarithmic x axis. Default off.
   vtkSetMacro(LogX, vtkTypeBool);
   vtkGetMacro(LogX, vtkTypeBool);
   vtkBooleanMacro(LogX, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Logarithmic y axis. Default off.
   vtkSetMacro(LogY, vtkTypeBool);
   vtkGetMacro(LogY, vtkTypeBool);
   vtkBooleanMacro(LogY, vtkTypeBool);

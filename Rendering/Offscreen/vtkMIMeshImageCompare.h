@@ -15,6 +15,8 @@
  * Defaults: PixelTolerance 32, Threshold 0.01 (1% of the pixels). They absorb the
  * anti-aliasing differences between Mesa versions while a moved, missing or recoloured
  * shape changes far more pixels.
+ *
+ * @sa vtkMIMeshRenderImage vtkMIMeshPNGWriter
  */
 #ifndef vtkMIMeshImageCompare_h
 #define vtkMIMeshImageCompare_h
@@ -29,14 +31,19 @@ class vtkImageData;
 class MIMESHRENDERINGOFFSCREEN_EXPORT vtkMIMeshImageCompare : public vtkObject
 {
 public:
+  /// No directories, PixelTolerance 32, Threshold 0.01.
   static vtkMIMeshImageCompare* New();
   vtkTypeMacro(vtkMIMeshImageCompare, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Where baselines are read (name.png), and where failures are written.
+  /// Where baselines are read (name.png). Default none.
   vtkSetStringMacro(BaselineDirectory);
   vtkGetStringMacro(BaselineDirectory);
+  ///@}
+
+  ///@{
+  /// Where failures are written (name.png, name.diff.png). Default none.
   vtkSetStringMacro(OutputDirectory);
   vtkGetStringMacro(OutputDirectory);
   ///@}
@@ -48,7 +55,8 @@ public:
   ///@}
 
   ///@{
-  /// Largest fraction of differing pixels that still passes. Default 0.01.
+  /// Largest fraction of differing pixels that still passes (clamped to [0, 1]). Default
+  /// 0.01.
   vtkSetClampMacro(Threshold, double, 0.0, 1.0);
   vtkGetMacro(Threshold, double);
   ///@}

@@ -7,7 +7,7 @@
  * core profile 3.2) on a client-side pixel buffer, keeps it current, and resizes the buffer
  * with the window. Read the image back with vtkWindowToImageFilter as usual.
  *
- * Two conditions make it work (see Rendering/Offscreen/README.md):
+ * Two conditions make it work (see the README's section "Offscreen rendering"):
  * 1. libOSMesa must answer the gl* calls before GLVND's libGL/libOpenGL, and GLEW's
  *    glXGetProcAddress* queries must reach OSMesa: executables link the mimesh_glshim
  *    library and libOSMesa first (CMake: mimesh_link_offscreen), and the Python package
@@ -18,6 +18,8 @@
  *    so and how to fix it, rather than producing a black image.
  *
  * The window never maps anything on screen; OffScreenRendering is on.
+ *
+ * @sa vtkMIMeshRenderImage vtkMIMeshChartImage
  */
 #ifndef vtkMIMeshOffscreenRenderWindow_h
 #define vtkMIMeshOffscreenRenderWindow_h

@@ -8,6 +8,8 @@
  * patch's base face; vtkMIMeshRenderImage draws such a mesh with a checkerboard texture (one
  * square per unit). Output 1: the other triangles, without arrays (drawn plain). A good
  * parameterization shows even squares, bent smoothly; a flipped one shows torn squares.
+ *
+ * @sa vtkMIMeshParameterize (the stage before) vtkMIMeshRenderImage (the stage after)
  */
 #ifndef vtkMIMeshParameterCheckerboard_h
 #define vtkMIMeshParameterCheckerboard_h
@@ -26,9 +28,14 @@ public:
   void SetBaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
-  /// The patch (base face) to show, and the number of squares along each triangle side.
+  /// The patch (base face id) to show. Default 0.
   vtkSetClampMacro(Patch, vtkIdType, 0, VTK_ID_MAX);
   vtkGetMacro(Patch, vtkIdType);
+  ///@}
+
+  ///@{
+  /// The number of squares along each side of the base triangle (clamped to [1, 1000]).
+  /// Default 8.
   vtkSetClampMacro(Squares, int, 1, 1000);
   vtkGetMacro(Squares, int);
   ///@}

@@ -5,15 +5,18 @@
  * Input port 0 takes one or more vtkPolyData (repeatable). Each becomes an actor: faces
  * are shaded (with the RGB(A) point or cell scalars "Colors" when present, else one colour
  * per patch when the cells carry vtkMIMeshArrayNames::PatchId(), else Color; with a
- * checkerboard texture, one square per unit, when the points carry texture coordinates),
- * lines are drawn as dark tubes-width lines (LineWidth). The camera looks at the bounds of
- * all inputs from the direction given by Azimuth and Elevation (degrees, from VTK's
- * default view down -z with y up). The output is a Width x Height RGB vtkImageData,
+ * checkerboard texture, one square per unit, when the points carry texture coordinates);
+ * an input of lines only is drawn as dark lines LineWidth pixels wide. The camera looks at
+ * the bounds of all inputs from the direction given by Azimuth and Elevation (degrees, from
+ * VTK's default view down -z with y up). The output is a Width x Height RGB vtkImageData,
  * rendered through vtkMIMeshOffscreenRenderWindow (OSMesa, no X display needed); the window
  * is kept between executions, so re-rendering with a new camera is cheap.
  *
  * If rendering is impossible (see vtkMIMeshOffscreenRenderWindow) the execution fails
  * with that window's one error.
+ *
+ * @sa vtkMIMeshBlend vtkMIMeshExtractLevel vtkMIMeshParameterCheckerboard (stages before)
+ * vtkMIMeshPNGWriter (the stage after) vtkMIMeshOffscreenRenderWindow vtkMIMeshImageCompare
  */
 #ifndef vtkMIMeshRenderImage_h
 #define vtkMIMeshRenderImage_h
@@ -36,7 +39,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// Image size in pixels (1 to 8192).
+  /// Image size in pixels, each clamped to [1, 8192]. Default 800 x 600.
   vtkSetClampMacro(Width, int, 1, 8192);
   vtkGetMacro(Width, int);
   vtkSetClampMacro(Height, int, 1, 8192);
@@ -44,23 +47,34 @@ public:
   ///@}
 
   ///@{
-  /// View direction, in degrees, applied to VTK's default camera (see the class doc).
+  /// View direction: the rotation about the view-up axis, in degrees, applied to VTK's
+  /// default camera (see the class doc). Default 30.
   vtkSetMacro(Azimuth, double);
   vtkGetMacro(Azimuth, double);
+  ///@}
+
+  ///@{
+  /// View direction: the rotation up from the horizontal, in degrees, clamped to [-89, 89],
+  /// applied after Azimuth. Default 15.
   vtkSetClampMacro(Elevation, double, -89.0, 89.0);
   vtkGetMacro(Elevation, double);
   ///@}
 
   ///@{
-  /// Surface colour where an input has no "Colors" array, and the background colour.
+  /// Surface colour where an input has neither "Colors" nor PatchId: RGB, each in [0, 1].
+  /// Default (0.82, 0.72, 0.58).
   vtkSetVector3Macro(Color, double);
   vtkGetVector3Macro(Color, double);
+  ///@}
+
+  ///@{
+  /// Background colour: RGB, each in [0, 1]. Default white (1, 1, 1).
   vtkSetVector3Macro(Background, double);
   vtkGetVector3Macro(Background, double);
   ///@}
 
   ///@{
-  /// Width of lines (curves) in pixels.
+  /// Width of lines (curves) in pixels, clamped to [0.5, 20]. Default 3.
   vtkSetClampMacro(LineWidth, double, 0.5, 20.0);
   vtkGetMacro(LineWidth, double);
   ///@}
