@@ -15,7 +15,8 @@
  * topology for all of them: Get() builds it once and keeps it with the base mesh (in the data
  * object's vtkInformation), until the base mesh's triangles change.
  *
- * @sa vtkMIMeshPatchLayout vtkMIMeshBaseMeshReader
+ * @sa vtkMIMeshPatchLayout vtkMIMeshBaseMeshReader vtkMIMeshPatchPartition vtkMIMeshParameterize
+ * vtkMIMeshFit vtkMIMeshHierarchy
  */
 #ifndef vtkMIMeshBaseTopology_h
 #define vtkMIMeshBaseTopology_h
@@ -36,6 +37,7 @@ class vtkPolyData;
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshBaseTopology : public vtkObject
 {
 public:
+  /// Empty (no vertices, edges or faces) until Build().
   static vtkMIMeshBaseTopology* New();
   vtkTypeMacro(vtkMIMeshBaseTopology, vtkObject);
 

@@ -1,7 +1,5 @@
 #include "vtkMIMeshPolyDataWriter.h"
 
-#include "vtkAlgorithmOutput.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkMIMeshAtomicFile.h"
@@ -52,54 +50,30 @@ bool WriteOFF(vtkPolyData* mesh, const std::string& path)
 } // namespace
 
 vtkMIMeshPolyDataWriter::vtkMIMeshPolyDataWriter()
-  : FileName(nullptr)
+  : vtkMIMeshFileWriter("vtkPolyData", "mesh")
 {
-  this->SetNumberOfOutputPorts(0);
 }
 
-vtkMIMeshPolyDataWriter::~vtkMIMeshPolyDataWriter()
+void vtkMIMeshPolyDataWriter::WriteData()
 {
-  this->SetFileName(nullptr);
-}
-
-int vtkMIMeshPolyDataWriter::FillOutputPortInformation(int, vtkInformation*)
-{
-  return 1;
-}
-
-int vtkMIMeshPolyDataWriter::Write()
-{
-  this->LastError.clear();
-  auto fail = [this](const std::string& m) {
-    this->LastError = m;
-    vtkErrorMacro(<< m);
-    return 0;
-  };
-  if (!this->FileName || !*this->FileName)
+  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInputToWrite());
+  if (!mesh)
   {
-    return fail("No file name given.");
+    return;
   }
   const std::string path = this->FileName;
-  if (this->GetNumberOfInputConnections(0) == 0)
-  {
-    return fail(path + ": no mesh to write");
-  }
-  this->GetInputAlgorithm(0, 0)->Update(this->GetInputConnection(0, 0)->GetIndex());
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
-  if (!mesh || mesh->GetNumberOfPoints() == 0)
-  {
-    return fail(path + ": no mesh to write (the pipeline above failed)");
-  }
-  std::string ext = path.substr(path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::string ext = path.substr(
+    path.find_last_of('.') == std::string::npos ? path.size() : path.find_last_of('.') + 1);
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   // The temporary keeps the extension: some VTK writers append theirs otherwise.
   const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path) + "." + ext;
   bool ok = false;
-  vtkNew<vtkCallbackCommand> quiet;
-  auto run = [&](auto writer) {
+  auto run = [&](auto writer)
+  {
     writer->SetInputData(mesh);
     writer->SetFileName(temporary.c_str());
-    writer->AddObserver(vtkCommand::ErrorEvent, quiet);
+    Silence(writer);
     ok = writer->Write() == 1 && writer->GetErrorCode() == 0;
   };
   if (ext == "vtp")
@@ -124,17 +98,9 @@ int vtkMIMeshPolyDataWriter::Write()
   }
   else
   {
-    return fail(path + ": unknown mesh format '" + ext + "', expected .vtp, .obj, .ply, .stl or .off");
+    this->Refuse(
+      path + ": unknown mesh format '" + ext + "', expected .vtp, .obj, .ply, .stl or .off");
+    return;
   }
-  if (!ok)
-  {
-    vtkMIMeshAtomicFile::Discard(temporary);
-    return fail(path + ": cannot write the file");
-  }
-  std::string error;
-  if (!vtkMIMeshAtomicFile::Commit(temporary, path, &error))
-  {
-    return fail(error);
-  }
-  return 1;
+  this->CommitFile(ok, temporary);
 }

@@ -1,0 +1,103 @@
+#include "vtkMIMeshFileWriter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataSet.h"
+#include "vtkInformation.h"
+#include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshRefusal.h"
+#include "vtkNew.h"
+
+vtkMIMeshFileWriter::vtkMIMeshFileWriter(const char* dataType, const char* noun)
+  : FileName(nullptr)
+  , DataType(dataType)
+  , Noun(noun)
+{
+}
+
+vtkMIMeshFileWriter::~vtkMIMeshFileWriter()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkMIMeshFileWriter::Write()
+{
+  this->LastError.clear();
+  if (!this->FileName || !*this->FileName)
+  {
+    return this->Refuse("No file name given.");
+  }
+  if (this->GetNumberOfInputConnections(0) == 0)
+  {
+    return this->Refuse(std::string(this->FileName) + ": no " + this->Noun + " to write");
+  }
+  this->InputChecked = false;
+  this->Superclass::Write(); // always writes: it marks this writer modified
+  if (!this->InputChecked)
+  {
+    // WriteData never ran: the pipeline above failed.
+    this->RefuseMissingInput();
+  }
+  return this->LastError.empty() ? 1 : 0;
+}
+
+int vtkMIMeshFileWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), this->DataType.c_str());
+  return 1;
+}
+
+vtkDataSet* vtkMIMeshFileWriter::GetInputToWrite()
+{
+  this->InputChecked = true;
+  vtkDataSet* input = vtkDataSet::SafeDownCast(this->GetInput());
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    this->RefuseMissingInput();
+    return nullptr;
+  }
+  return input;
+}
+
+void vtkMIMeshFileWriter::RefuseMissingInput()
+{
+  this->Refuse(
+    std::string(this->FileName) + ": no " + this->Noun + " to write (the pipeline above failed)");
+}
+
+void vtkMIMeshFileWriter::Silence(vtkObject* formatWriter)
+{
+  vtkNew<vtkCallbackCommand> quiet;
+  formatWriter->AddObserver(vtkCommand::ErrorEvent, quiet);
+}
+
+bool vtkMIMeshFileWriter::CommitFile(bool written, const std::string& temporary)
+{
+  const std::string path = this->FileName;
+  if (!written)
+  {
+    vtkMIMeshAtomicFile::Discard(temporary);
+    this->Refuse(path + ": cannot write the file");
+    return false;
+  }
+  std::string error;
+  if (!vtkMIMeshAtomicFile::Commit(temporary, path, &error))
+  {
+    this->Refuse(error);
+    return false;
+  }
+  return true;
+}
+
+int vtkMIMeshFileWriter::Refuse(const std::string& message)
+{
+  return vtkMIMeshRefusal::Refuse(this, this->LastError, message);
+}
+
+//------------------------------------------------------------------------------
+void vtkMIMeshFileWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
