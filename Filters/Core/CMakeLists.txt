@@ -9,7 +9,22 @@ set(classes
   vtkMIMeshProposeBaseMesh
   vtkMIMeshSurfaceDistance
   vtkMIMeshUntangleBaseMesh)
-vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes} HEADERS vtkMIMeshRefusal.h)
+# The patch partition's parts (not wrapped, not installed): the cut mesh, the curve tracer,
+# the straightener, the validator, each with its own unit tests (Testing/Cxx/TestCurveTracer.cxx).
+set(private_classes
+  vtkMIMeshCurveNetwork
+  vtkMIMeshCurveStraightener
+  vtkMIMeshCurveTracer
+  vtkMIMeshCutMesh
+  vtkMIMeshPartitionValidator)
+set(private_headers vtkMIMeshKeyIndex.h)
+set(private_sources)
+foreach(c IN LISTS private_classes)
+  list(APPEND private_headers ${c}.h)
+  list(APPEND private_sources ${c}.cxx)
+endforeach()
+vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes} HEADERS vtkMIMeshRefusal.h
+  PRIVATE_HEADERS ${private_headers} SOURCES ${private_sources})
 # Eigen and CGAL stay private to this module; CGAL's exact predicates need -frounding-math.
 vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen CGAL::CGAL)
 set(cgal_sources vtkMIMeshExactGeodesic.cxx vtkMIMeshSurfaceDistance.cxx)
@@ -19,7 +34,7 @@ set_source_files_properties(${cgal_sources} PROPERTIES COMPILE_OPTIONS -froundin
 # vectorized sqrt, less folding, in the tracer's and Eigen's inner loops. The sources that do
 # not include CGAL are compiled with GCC's defaults instead, and without errno from math
 # functions (nothing reads it), which is what lets a loop of sqrt vectorize.
-foreach(c IN LISTS classes)
+foreach(c IN LISTS classes private_classes)
   if(NOT "${c}.cxx" IN_LIST cgal_sources)
     set_source_files_properties(${c}.cxx PROPERTIES COMPILE_OPTIONS "-fno-rounding-math;-fno-math-errno")
   endif()

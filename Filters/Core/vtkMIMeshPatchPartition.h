@@ -178,6 +178,8 @@ protected:
   int CutFailures = 0;     // segments that did not become edges (never, if all is well)
 
 private:
+  void ClearResults();
+
   vtkMIMeshPatchPartition(const vtkMIMeshPatchPartition&) = delete;
   void operator=(const vtkMIMeshPatchPartition&) = delete;
 };
