@@ -48,6 +48,10 @@ mimesh_add_gtest(TestRendering OFFSCREEN SOURCES Cxx/TestRendering.cxx
 
 mimesh_add_gtest(TestPatchPartition SOURCES Cxx/TestPatchPartition.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+# The partition's tracer and straightener are private to MIMesh::FiltersCore: this test alone
+# reads their headers from the module's source directory.
+mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)
+target_include_directories(TestCurveTracer PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 mimesh_add_gtest(TestHierarchy SOURCES Cxx/TestHierarchy.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
