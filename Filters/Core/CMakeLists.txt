@@ -9,8 +9,10 @@ set(classes
   vtkMIMeshProposeBaseMesh
   vtkMIMeshSurfaceDistance
   vtkMIMeshUntangleBaseMesh)
-# The patch partition's parts (not wrapped, not installed): the cut mesh, the curve tracer,
-# the straightener, the validator, each with its own unit tests (Testing/Cxx/TestCurveTracer.cxx).
+# The patch partition's parts (not wrapped, not installed; namespace mimesh::partition): the
+# cut mesh, the curve tracer, the straightener, the construction of all curves and the
+# validator. The tracer and the straightener have unit tests of their own
+# (Testing/Cxx/TestCurveTracer.cxx, which includes these headers from the source directory).
 set(private_classes
   vtkMIMeshCurveNetwork
   vtkMIMeshCurveStraightener

@@ -107,8 +107,10 @@ public:
   }
 
 private:
-  // The search's steps, defined inline in the .cxx (the only place that calls them), so that
-  // the compiler may inline them into Search as it did the lambdas they were.
+  // The search's steps are defined inline in the .cxx, the only place that calls them: the
+  // library is built with -fPIC and default visibility, where GCC does not inline a function
+  // of external linkage that is not inline (it could be interposed), and these run in the
+  // search's inner loop, as the lambdas they were did.
   //
   // A 4-ary heap of node ids keyed by A*'s f = Dist + H, with each node's place kept in
   // HeapPos, so that a shorter distance lowers the key in place instead of pushing the

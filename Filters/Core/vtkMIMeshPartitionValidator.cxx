@@ -12,10 +12,10 @@ namespace partition
 {
 namespace
 {
-// Whether (u, w) is an edge of a curve; if so, adds its curves to `curves` and, for each, the
-// base face on the side of the face (u, w, ...) to `sides`.
+// Whether (u, w) is an edge of a curve; if so, adds its curves to `curves` (when given) and,
+// for each, the base face on the side of the face (u, w, ...) to `sides` (when given).
 bool CurveSides(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, vtkIdType u, vtkIdType w,
-  std::set<vtkIdType>& curves, std::set<vtkIdType>& sides)
+  std::set<vtkIdType>* curves, std::set<vtkIdType>* sides)
 {
   const auto curve = mesh.CurveEdges.find(EdgeKey(u, w));
   if (curve == mesh.CurveEdges.end())
@@ -24,11 +24,18 @@ bool CurveSides(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, vtkIdTyp
   }
   for (vtkIdType e : curve->second)
   {
-    curves.insert(e);
+    if (curves)
+    {
+      curves->insert(e);
+    }
+    if (!sides)
+    {
+      continue;
+    }
     const auto& seq = mesh.Curves[e];
     const auto at = std::find(seq.begin(), seq.end(), u) - seq.begin();
     const bool forward = at + 1 < static_cast<std::ptrdiff_t>(seq.size()) && seq[at + 1] == w;
-    sides.insert(forward ? base->EdgeFaces(e).first : base->EdgeFaces(e).second);
+    sides->insert(forward ? base->EdgeFaces(e).first : base->EdgeFaces(e).second);
   }
   return true;
 }
@@ -215,7 +222,6 @@ PatchRegions GatherPatches(const CutMesh& mesh, const vtkMIMeshBaseTopology* bas
     }
   }
   patches.Region.assign(patches.Faces.size(), -1);
-  std::set<vtkIdType> curves; // unused here: only the sides name the patch
   for (size_t start = 0; start < patches.Faces.size(); ++start)
   {
     if (patches.Region[start] >= 0)
@@ -234,7 +240,7 @@ PatchRegions GatherPatches(const CutMesh& mesh, const vtkMIMeshBaseTopology* bas
       for (int i = 0; i < 3; ++i)
       {
         const vtkIdType u = t[i], w = t[(i + 1) % 3];
-        if (CurveSides(mesh, base, u, w, curves, sides))
+        if (CurveSides(mesh, base, u, w, nullptr, &sides))
         {
           continue;
         }
@@ -259,7 +265,8 @@ void ValidatePatches(const CutMesh& mesh, const PatchRegions& patches,
   const vtkMIMeshBaseTopology* base, const std::string& onInput, std::vector<std::string>& problems)
 {
   // Each region's vertices, edges and faces (for its Euler characteristic), the curves around
-  // it and the base faces on their inner sides.
+  // it and, for a region without a patch (the report names them), the base faces on their
+  // inner sides.
   struct Region
   {
     std::set<vtkIdType> Vertices, Curves, Sides;
@@ -270,6 +277,7 @@ void ValidatePatches(const CutMesh& mesh, const PatchRegions& patches,
   for (size_t c = 0; c < patches.Faces.size(); ++c)
   {
     Region& r = regions[patches.Region[c]];
+    std::set<vtkIdType>* sides = patches.Patch[patches.Region[c]] < 0 ? &r.Sides : nullptr;
     ++r.Faces;
     const auto& t = mesh.T[patches.Faces[c]];
     for (int i = 0; i < 3; ++i)
@@ -277,7 +285,7 @@ void ValidatePatches(const CutMesh& mesh, const PatchRegions& patches,
       const vtkIdType u = t[i], w = t[(i + 1) % 3];
       r.Vertices.insert(u);
       r.Edges.insert(EdgeKey(u, w));
-      CurveSides(mesh, base, u, w, r.Curves, r.Sides);
+      CurveSides(mesh, base, u, w, &r.Curves, sides);
     }
   }
   std::vector<char> hasPatch(base->GetNumberOfFaces(), 0);
