@@ -20,12 +20,12 @@
  *    SteinerPoints per edge of mean length (more on longer edges) in a corridor of
  *    CorridorRings around that, shortened the same way; the shorter is kept, and while the
  *    refined path runs within two rings of the corridor's rim the refined search is repeated
- *    around it (up to four times).
- *    Curves cross faces; on the real meshes every unconstrained curve is within 0.9% of the
- *    exact geodesic (most within 0.01%). While tracing, curves already traced, other corners
- *    and other curves' mid-points are blocked, and at each corner the curve must leave in the
- *    sector between the curves that neighbour it in the base mesh's cyclic order (as Praun et
- *    al. 2001 do): curves can neither cross nor touch, and they keep the cyclic order.
+ *    around it (up to four times). Curves cross faces. While tracing, curves already traced,
+ *    other corners and other curves' mid-points are blocked, and at each corner the curve
+ *    must leave in the sector between the curves that neighbour it in the base mesh's cyclic
+ *    order (as Praun et al. 2001 do): curves can neither cross nor touch, and they keep the
+ *    cyclic order. How close the curves come to the exact geodesics is measured in
+ *    Testing/Benchmarks/README.md (and asserted, within 1%, by TestPatchPartition).
  * 3. Cut: where a curve crosses an edge a vertex is inserted, and the faces are split so that
  *    every curve runs along mesh edges.
  * 4. Repair: where a curve finds no path along the mesh edges (a corner's sector or the gap
@@ -38,11 +38,16 @@
  *    curve always exists; curves that detour around each other are a matter of the base
  *    mesh's connectivity (vtkMIMeshUntangleBaseMesh).
  * 5. Gather the patches (faces connected across non-curve edges), give each the id of its base
- *    face, and validate everything (see Validate): two curves crossing, sharing an edge or a
- *    vertex other than a common endpoint, a wrong cyclic order at a corner, a patch that is not
- *    a disk bounded by exactly its base face's three curves. Any of these fails the execution
- *    with a report that names the base edge or vertex and the input k; an invalid partition is
- *    never output.
+ *    face, and validate everything: two curves crossing, sharing an edge or a vertex other
+ *    than a common endpoint, a wrong cyclic order at a corner, a patch that is not a disk
+ *    bounded by exactly its base face's three curves. Any of these fails the execution with a
+ *    report that names the base edge or vertex and the input k; an invalid partition is never
+ *    output.
+ *
+ * Steps 1-4 are in the module's private files vtkMIMeshCurveNetwork (order, sectors, the
+ * tracing of every curve), vtkMIMeshCurveTracer (the searches, Steiner points, corridors),
+ * vtkMIMeshCurveStraightener (the exact shortening) and vtkMIMeshCutMesh (cutting); step 5 in
+ * vtkMIMeshPartitionValidator.
  *
  * Output 0: the cut mesh: S^k's vertices first (same ids), then the inserted ones; cell data
  * PatchId; point data CornerId and CurveId (names in vtkMIMeshArrayNames); field data
@@ -53,6 +58,12 @@
  * ordering, no repairs); the validation still runs. It exists to show what the construction
  * prevents, and for tests of the validation (which set both heuristic weights to 1, so that
  * the paths are the graphs' shortest before shortening).
+ *
+ * Units: curve lengths are in the input mesh's units; the corridor is counted in rings of
+ * faces, and the Steiner points per edge of the mesh's mean edge length.
+ *
+ * @sa vtkMIMeshBaseMeshReader vtkMIMeshParameterize vtkMIMeshUntangleBaseMesh
+ * vtkMIMeshExactGeodesic
  */
 #ifndef vtkMIMeshPatchPartition_h
 #define vtkMIMeshPatchPartition_h
@@ -60,14 +71,15 @@
 #include "MIMeshFiltersCoreModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <string> // for std::string
+#include <string>  // for std::string
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshPatchPartition : public vtkPolyDataAlgorithm
 {
 public:
-  /// InputIndex 0, ConstructValidity on, 3 Steiner points per edge, corridor of 12 rings.
+  /// Defaults: InputIndex 0, ConstructValidity on, SteinerPoints 3, CorridorRings 8,
+  /// CoarseHeuristicWeight 1.2, RefinedHeuristicWeight 1.03, StraightenCurves on.
   static vtkMIMeshPatchPartition* New();
   vtkTypeMacro(vtkMIMeshPatchPartition, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -76,13 +88,15 @@ public:
   void SetBaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
-  /// Which input k (0-based) this partition is for.
+  /// Which input k (0-based) this partition is for: the component of the base mesh's
+  /// CorrespondingVertex and the input column of its EdgeMidPoints to use. Default 0.
   vtkSetClampMacro(InputIndex, int, 0, VTK_INT_MAX);
   vtkGetMacro(InputIndex, int);
   ///@}
 
   ///@{
-  /// Build a valid partition (blocking, sectors, order, repairs). Default on.
+  /// Build a valid partition (blocking, sectors, order, repairs; steps 1 and 4 and the
+  /// constraints of step 2). Off: independent shortest paths, validated all the same. Default on.
   vtkSetMacro(ConstructValidity, vtkTypeBool);
   vtkGetMacro(ConstructValidity, vtkTypeBool);
   vtkBooleanMacro(ConstructValidity, vtkTypeBool);
@@ -90,31 +104,30 @@ public:
 
   ///@{
   /// Steiner points per edge of mean length in the refined search (longer edges get
-  /// proportionally more, up to four times as many). 0: no refined search.
+  /// proportionally more, up to four times as many), 0 to 32. 0: no refined search.
+  /// Default 3.
   vtkSetClampMacro(SteinerPoints, int, 0, 32);
   vtkGetMacro(SteinerPoints, int);
   ///@}
 
   ///@{
-  /// Rings of faces around the first (shortened) path that the refined search may use.
-  /// Default 8: on the real meshes (quadrupeds, the synthetic pairs, the benchmark's homer)
-  /// every curve is the same as with 12, with the default heuristic weights; with 6, two
-  /// curves settle in a longer valley (3.4% over the geodesic on the bull, 2.9% on homer).
+  /// Rings of faces around the first (shortened) path that the refined search may use, 1 to
+  /// 20 (in rings of faces). A refined path that comes within two rings of the rim is searched
+  /// around again (up to four times). Too narrow a corridor can keep a curve in a longer
+  /// valley than the geodesic's. Default 8 (Testing/Benchmarks/README.md: how it was chosen).
   vtkSetClampMacro(CorridorRings, int, 1, 20);
   vtkGetMacro(CorridorRings, int);
   ///@}
 
   ///@{
-  /// Weights on the searches' A* heuristic, the straight-line distance to the target: with
-  /// weight w the path found is at most w times as long as its graph's shortest (weighted A*,
-  /// Pohl 1970; the bound holds without reopening closed nodes, Likhachev et al. 2003), and
-  /// the search visits fewer nodes. 1 is plain A*. Each path is shortened exactly afterwards.
-  /// The coarse search, on the mesh edges (and its repair with a point per edge), only places
-  /// the refined search's corridor and offers a candidate, so it may be greedier (default
-  /// 1.2); the refined search's default is 1.03. With both defaults every curve of the real
-  /// meshes stays within 1% of its geodesic (each input's worst curve is where plain A* has
-  /// it, but for homer's: 1.0040 instead of 1.0025), and tracing takes about a third less
-  /// time; a refined weight of 1.1 lets a bull curve take a longer valley (1.022).
+  /// Weights on the searches' A* heuristic, the straight-line distance to the target, 1 to 2
+  /// (no unit: a factor): with weight w the path found is at most w times as long as its
+  /// graph's shortest (weighted A*, Pohl 1970; the bound holds without reopening closed nodes,
+  /// Likhachev et al. 2003), and the search visits fewer nodes. 1 is plain A*. Each path is
+  /// shortened exactly afterwards. The coarse search, on the mesh edges (and its repair with a
+  /// point per edge), only places the refined search's corridor and offers a candidate, so it
+  /// may be greedier: default 1.2. The refined search's path is the curve: default 1.03.
+  /// Testing/Benchmarks/README.md has what the defaults cost and save.
   vtkSetClampMacro(CoarseHeuristicWeight, double, 1.0, 2.0);
   vtkGetMacro(CoarseHeuristicWeight, double);
   vtkSetClampMacro(RefinedHeuristicWeight, double, 1.0, 2.0);
@@ -123,7 +136,8 @@ public:
 
   ///@{
   /// Shorten each traced path exactly inside the strip of faces it runs through (funnel
-  /// algorithm, with wedge flips at free vertices). Default on.
+  /// algorithm, with wedge flips at free vertices); off keeps the search graphs' paths.
+  /// Default on.
   vtkSetMacro(StraightenCurves, vtkTypeBool);
   vtkGetMacro(StraightenCurves, vtkTypeBool);
   vtkBooleanMacro(StraightenCurves, vtkTypeBool);
@@ -142,10 +156,14 @@ public:
   /// a mesh edge or leave a common corner out of the base mesh's cyclic order: what the
   /// validation found, as data (with ConstructValidity off: which shortest paths are in each
   /// other's way).
-  const std::vector<std::pair<vtkIdType, vtkIdType>>& GetConflicts() const { return this->Conflicts; }
+  const std::vector<std::pair<vtkIdType, vtkIdType>>& GetConflicts() const
+  {
+    return this->Conflicts;
+  }
   vtkIdType GetNumberOfPatches() const { return this->NumberOfPatches; }
   vtkIdType GetNumberOfCurves() const { return static_cast<vtkIdType>(this->CurveLengths.size()); }
-  /// Length of the curve of base edge e on the cut mesh (also after a failed validation).
+  /// Length of the curve of base edge e on the cut mesh, in the input's units (also after a
+  /// failed validation).
   double GetCurveLength(vtkIdType e) const { return this->CurveLengths[e]; }
   /// Seconds spent tracing all curves, and cutting and gathering.
   double GetTraceTime() const { return this->TraceTime; }
@@ -175,7 +193,7 @@ protected:
   vtkIdType NumberOfPatches = 0;
   double TraceTime = 0.0;
   double CutTime = 0.0;
-  int CutFailures = 0;     // segments that did not become edges (never, if all is well)
+  int CutFailures = 0; // segments that did not become edges (never, if all is well)
 
 private:
   void ClearResults();
