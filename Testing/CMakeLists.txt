@@ -67,6 +67,10 @@ foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline
 endforeach()
 target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML
   nlohmann_json::nlohmann_json)
+# The partition's tracer and straightener are private to MIMesh::FiltersCore: this test alone
+# reads their headers from the module's source directory.
+mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)
+target_include_directories(TestCurveTracer PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   nlohmann_json::nlohmann_json VTK::CommonMath)
