@@ -291,7 +291,7 @@ void WriteCurves(const CutMesh& mesh, const std::vector<double>& lengths, vtkPol
   vtkNew<vtkIdTypeArray> edgeIds;
   edgeIds->SetName(vtkMIMeshArrayNames::BaseEdgeId());
   vtkNew<vtkDoubleArray> lengthArray;
-  lengthArray->SetName("mimesh.CurveLength");
+  lengthArray->SetName(vtkMIMeshArrayNames::CurveLength());
   for (vtkIdType e = 0; e < static_cast<vtkIdType>(mesh.Curves.size()); ++e)
   {
     const auto& seq = mesh.Curves[e];

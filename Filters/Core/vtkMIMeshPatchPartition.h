@@ -52,7 +52,7 @@
  * Output 0: the cut mesh: S^k's vertices first (same ids), then the inserted ones; cell data
  * PatchId; point data CornerId and CurveId (names in vtkMIMeshArrayNames); field data
  * InputIndex. Output 1: the curves as polylines from the smaller to the larger base vertex,
- * with cell data BaseEdgeId and "mimesh.CurveLength".
+ * with cell data BaseEdgeId and CurveLength (vtkMIMeshArrayNames).
  *
  * ConstructValidity off traces plain independent shortest paths (no blocking, no sectors, no
  * ordering, no repairs); the validation still runs. It exists to show what the construction
