@@ -185,7 +185,8 @@ public:
 
 // For every vertex, the landmark (its vertex on input 0) nearest along the mesh's edges:
 // Dijkstra from all landmarks at once.
-std::vector<vtkIdType> NearestLandmark(const Simplifier& s, const std::vector<std::vector<vtkIdType>>& landmarks)
+std::vector<vtkIdType> NearestLandmark(
+  const Simplifier& s, const std::vector<std::vector<vtkIdType>>& landmarks)
 {
   const size_t n = s.P.size();
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
@@ -219,6 +220,425 @@ std::vector<vtkIdType> NearestLandmark(const Simplifier& s, const std::vector<st
     }
   }
   return nearest;
+}
+
+// The name an input goes by in messages and in the base file: its source file, or else one
+// made up from its index.
+std::string InputName(vtkPolyData* input, int k)
+{
+  auto* source = vtkStringArray::SafeDownCast(
+    input->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+  return source && source->GetNumberOfValues() > 0 ? source->GetValue(0)
+                                                   : "input" + std::to_string(k) + ".off";
+}
+
+// The landmarks as the filter holds them, and how messages name them.
+struct LandmarkSet
+{
+  const std::vector<std::vector<vtkIdType>>& Ids; // [landmark][input]
+  const std::vector<std::string>& Names;          // empty, or one per landmark
+  std::string Source;                             // "FILE: " before every message, or ""
+
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Ids.size()); }
+  std::string Name(vtkIdType l) const
+  {
+    const bool named = l < static_cast<vtkIdType>(this->Names.size()) && !this->Names[l].empty();
+    return "landmark " + std::to_string(l) + (named ? " (" + this->Names[l] + ")" : std::string());
+  }
+};
+
+// At least two inputs, each with faces: "" or why not.
+std::string GetInputs(vtkInformationVector* inputVector, std::vector<vtkPolyData*>& inputs)
+{
+  const int K = inputVector->GetNumberOfInformationObjects();
+  if (K < 2)
+  {
+    return "a base mesh needs at least 2 inputs, got " + std::to_string(K);
+  }
+  inputs.assign(K, nullptr);
+  for (int k = 0; k < K; ++k)
+  {
+    inputs[k] = vtkPolyData::GetData(inputVector, k);
+    if (!inputs[k] || inputs[k]->GetNumberOfPolys() == 0)
+    {
+      return "input " + std::to_string(k) + " has no faces";
+    }
+  }
+  return "";
+}
+
+// Every input but the first carries its preimages (a point of S^1 per vertex) in `arrayName`:
+// "" or the first that does not.
+std::string GetPreimages(const std::vector<vtkPolyData*>& inputs, const char* arrayName,
+  std::vector<vtkDataArray*>& preimages)
+{
+  for (int k = 1; k < static_cast<int>(inputs.size()); ++k)
+  {
+    preimages[k] = inputs[k]->GetPointData()->GetArray(arrayName);
+    if (!preimages[k] || preimages[k]->GetNumberOfComponents() != 3 ||
+        preimages[k]->GetNumberOfTuples() != inputs[k]->GetNumberOfPoints())
+    {
+      return "input " + std::to_string(k) + " (" + InputName(inputs[k], k) +
+             ") has no point-data array '" + arrayName + "' of 3 components (PreimageArrayName)";
+    }
+  }
+  return "";
+}
+
+// The landmarks against the inputs, before anything is computed: at least a tetrahedron's, one
+// id per input, in range, and no vertex two landmarks. "" or the first problem.
+std::string CheckLandmarks(const LandmarkSet& landmarks, const std::vector<vtkPolyData*>& inputs)
+{
+  const vtkIdType nl = landmarks.Size();
+  const int K = static_cast<int>(inputs.size());
+  if (nl < 4)
+  {
+    return landmarks.Source + "a base mesh needs at least 4 landmarks (a tetrahedron), got " +
+           std::to_string(nl);
+  }
+  if (!landmarks.Names.empty() && static_cast<vtkIdType>(landmarks.Names.size()) != nl)
+  {
+    return landmarks.Source + std::to_string(landmarks.Names.size()) + " landmark names for " +
+           std::to_string(nl) + " landmarks";
+  }
+  for (int k = 0; k < K; ++k)
+  {
+    std::vector<vtkIdType> owner(inputs[k]->GetNumberOfPoints(), -1);
+    for (vtkIdType l = 0; l < nl; ++l)
+    {
+      if (static_cast<int>(landmarks.Ids[l].size()) != K)
+      {
+        return landmarks.Source + landmarks.Name(l) + " has " +
+               std::to_string(landmarks.Ids[l].size()) + " ids, but there are " +
+               std::to_string(K) + " inputs";
+      }
+      const vtkIdType id = landmarks.Ids[l][k];
+      if (id < 0 || id >= inputs[k]->GetNumberOfPoints())
+      {
+        return landmarks.Source + landmarks.Name(l) + ": id " + std::to_string(id) + " on input " +
+               std::to_string(k) + " (" + InputName(inputs[k], k) + ") is out of range (" +
+               std::to_string(inputs[k]->GetNumberOfPoints()) + " vertices)";
+      }
+      if (owner[id] >= 0)
+      {
+        return landmarks.Source + landmarks.Name(owner[id]) + " and " + landmarks.Name(l) +
+               " are both vertex " + std::to_string(id) + " of input " + std::to_string(k) + " (" +
+               InputName(inputs[k], k) + ")";
+      }
+      owner[id] = l;
+    }
+  }
+  return "";
+}
+
+// S^1 (input 0) loaded into `s`, each vertex with the quadric of its faces' planes (weighted
+// by area) and the landmarks kept: "" or why not.
+std::string LoadSimplifier(
+  vtkPolyData* first, const std::vector<std::vector<vtkIdType>>& landmarks, Simplifier& s)
+{
+  const vtkIdType n = first->GetNumberOfPoints();
+  s.P.resize(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    first->GetPoint(v, s.P[v].data());
+  }
+  auto it = vtk::TakeSmartPointer(first->GetPolys()->NewIterator());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, pts);
+    if (npts != 3)
+    {
+      return "input 0 is not triangulated";
+    }
+    s.T.push_back({ pts[0], pts[1], pts[2] });
+  }
+  s.FaceAlive.assign(s.T.size(), 1);
+  s.VertexAlive.assign(n, 1);
+  s.Kept.assign(n, 0);
+  for (const auto& landmark : landmarks)
+  {
+    s.Kept[landmark[0]] = 1;
+  }
+  s.VF.assign(n, {});
+  s.Q.assign(n, {});
+  s.Stamp.assign(n, 0);
+  for (vtkIdType f = 0; f < static_cast<vtkIdType>(s.T.size()); ++f)
+  {
+    const auto& t = s.T[f];
+    const Vec nrm = Cross(Sub(s.P[t[1]], s.P[t[0]]), Sub(s.P[t[2]], s.P[t[0]]));
+    const double len = std::sqrt(Dot(nrm, nrm));
+    if (len > 0)
+    {
+      const Vec u = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
+      for (vtkIdType v : t)
+      {
+        s.Q[v].AddPlane(u, -Dot(u, s.P[t[0]]), 0.5 * len);
+      }
+    }
+    for (vtkIdType v : t)
+    {
+      s.VF[v].insert(f);
+    }
+  }
+  return "";
+}
+
+// A half-edge collapse of U into V and its quadric cost; the stamps tell whether U and V have
+// changed since it was queued. Ties go to the smaller ids, so that the order is reproducible.
+struct Candidate
+{
+  double Cost;
+  vtkIdType U, V;
+  unsigned SU, SV;
+  bool operator>(const Candidate& o) const
+  {
+    return this->Cost != o.Cost ? this->Cost > o.Cost
+                                : (this->U != o.U ? this->U > o.U : this->V > o.V);
+  }
+};
+
+// Collapses the cheapest allowed half-edges of `s` until `target` vertices are left or no
+// collapse is allowed; returns the number of vertices left.
+//
+// With landmarks every other vertex must go, in up to three stages. First a vertex only
+// collapses into a neighbour nearest (along edges) to the same landmark, so that each
+// landmark's region shrinks onto it and the base edges join landmarks whose regions touch
+// (the dual of the geodesic Voronoi diagram, as a Delaunay triangulation of the landmarks).
+// Whatever that leaves (a region that is not a disk) may then collapse across regions, and
+// last, if each collapse left would turn a face by more than 90 degrees, with that test off
+// (the partition uses only the connectivity; a folded base face is a poor picture, not an
+// error).
+vtkIdType Simplify(
+  Simplifier& s, vtkIdType target, const std::vector<std::vector<vtkIdType>>& landmarkIds)
+{
+  const vtkIdType n = static_cast<vtkIdType>(s.P.size());
+  const bool landmarks = !landmarkIds.empty();
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
+  auto push = [&](vtkIdType u, vtkIdType v)
+  {
+    Quadric q = s.Q[u];
+    q.Add(s.Q[v]);
+    queue.push({ q.Error(s.P[v]), u, v, s.Stamp[u], s.Stamp[v] });
+  };
+  for (vtkIdType u = 0; u < n; ++u)
+  {
+    for (vtkIdType v : s.Neighbours(u))
+    {
+      push(u, v);
+    }
+  }
+  vtkIdType alive = n;
+  std::vector<vtkIdType> region;
+  if (landmarks)
+  {
+    region = NearestLandmark(s, landmarkIds);
+  }
+  int stage = 0;
+  while (alive > target && (!queue.empty() || (landmarks && stage < 2)))
+  {
+    if (queue.empty())
+    {
+      ++stage;
+      for (vtkIdType u = 0; u < n; ++u)
+      {
+        for (vtkIdType v : s.VertexAlive[u] && !s.Kept[u] ? s.Neighbours(u) : std::set<vtkIdType>())
+        {
+          push(u, v);
+        }
+      }
+      continue;
+    }
+    const Candidate c = queue.top();
+    queue.pop();
+    if (!s.VertexAlive[c.U] || !s.VertexAlive[c.V] || c.SU != s.Stamp[c.U] || c.SV != s.Stamp[c.V])
+    {
+      continue;
+    }
+    if (s.Kept[c.U] || (landmarks && stage == 0 && region[c.U] != region[c.V]) ||
+        !s.Allowed(c.U, c.V, stage == 2))
+    {
+      continue;
+    }
+    s.Collapse(c.U, c.V);
+    --alive;
+    for (vtkIdType w : s.Neighbours(c.V))
+    {
+      push(w, c.V);
+      push(c.V, w);
+      for (vtkIdType x : s.Neighbours(w))
+      {
+        if (x != c.V)
+        {
+          push(w, x);
+        }
+      }
+    }
+  }
+  return alive;
+}
+
+// Why S^1 kept `alive` vertices, more than it should.
+std::string SimplificationFailure(
+  const Simplifier& s, vtkIdType alive, const LandmarkSet& landmarks, const std::string& firstName)
+{
+  if (landmarks.Size() == 0)
+  {
+    return "input 0 could not be simplified below " + std::to_string(alive) + " vertices";
+  }
+  vtkIdType first = 0;
+  while (!s.VertexAlive[first] || s.Kept[first])
+  {
+    ++first;
+  }
+  return landmarks.Source + "input 0 (" + firstName + ") could not be simplified to its " +
+         std::to_string(landmarks.Size()) +
+         " landmarks: " + std::to_string(alive - landmarks.Size()) +
+         " other vertices remain (the first: " + std::to_string(first) +
+         "); every remaining collapse would break the surface";
+}
+
+// The base vertices (their ids on S^1) in landmark order, or else in S^1 id order; baseIndex
+// maps an S^1 vertex to its base vertex, or -1.
+std::vector<vtkIdType> BaseVertices(const Simplifier& s,
+  const std::vector<std::vector<vtkIdType>>& landmarks, std::vector<vtkIdType>& baseIndex)
+{
+  const vtkIdType n = static_cast<vtkIdType>(s.P.size());
+  std::vector<vtkIdType> kept;
+  baseIndex.assign(n, -1);
+  for (vtkIdType v = 0; v < n && landmarks.empty(); ++v)
+  {
+    if (s.VertexAlive[v] && !s.VF[v].empty())
+    {
+      kept.push_back(v);
+    }
+  }
+  for (const auto& landmark : landmarks)
+  {
+    kept.push_back(landmark[0]);
+  }
+  for (size_t b = 0; b < kept.size(); ++b)
+  {
+    baseIndex[kept[b]] = static_cast<vtkIdType>(b);
+  }
+  return kept;
+}
+
+// The points of `mesh` rotated by `rotation` (degrees about x, then y, then z) and scaled
+// into [-1, 1] per axis, where inputs of different poses and sizes can be compared.
+std::vector<Vec> Normalised(vtkPolyData* mesh, const std::array<double, 3>& rotation)
+{
+  std::vector<Vec> out(mesh->GetNumberOfPoints());
+  Vec lo = { 1e300, 1e300, 1e300 }, hi = { -1e300, -1e300, -1e300 };
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    Vec p;
+    mesh->GetPoint(v, p.data());
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const double a = rotation[axis] * M_PI / 180.0, c = std::cos(a), sn = std::sin(a);
+      const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+      const double pi = p[i], pj = p[j];
+      p[i] = c * pi - sn * pj;
+      p[j] = sn * pi + c * pj;
+    }
+    out[v] = p;
+    for (int c = 0; c < 3; ++c)
+    {
+      lo[c] = std::min(lo[c], p[c]);
+      hi[c] = std::max(hi[c], p[c]);
+    }
+  }
+  for (auto& p : out)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      p[c] = hi[c] > lo[c] ? 2.0 * (p[c] - lo[c]) / (hi[c] - lo[c]) - 1.0 : 0.0;
+    }
+  }
+  return out;
+}
+
+// The preimages of an input's vertices (points of S^1, so S^1's own positions meet them).
+std::vector<Vec> Preimages(vtkDataArray* preimages)
+{
+  std::vector<Vec> out(preimages->GetNumberOfTuples());
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(out.size()); ++v)
+  {
+    preimages->GetTuple(v, out[v].data());
+  }
+  return out;
+}
+
+// Component k of `corresponding`: for each base vertex in turn, the vertex of `target`
+// nearest to its reference position that no earlier base vertex took.
+void MatchNearest(const std::vector<Vec>& reference, const std::vector<vtkIdType>& kept,
+  const std::vector<Vec>& target, int k, vtkIdTypeArray* corresponding)
+{
+  std::vector<char> taken(target.size(), 0);
+  for (vtkIdType b = 0; b < static_cast<vtkIdType>(kept.size()); ++b)
+  {
+    const Vec& p = reference[kept[b]];
+    vtkIdType best = -1;
+    double bestD = 1e300;
+    for (vtkIdType v = 0; v < static_cast<vtkIdType>(target.size()); ++v)
+    {
+      const Vec d = Sub(target[v], p);
+      const double dd = Dot(d, d);
+      if (!taken[v] && dd < bestD)
+      {
+        bestD = dd;
+        best = v;
+      }
+    }
+    taken[best] = 1;
+    corresponding->SetTypedComponent(b, k, best);
+  }
+}
+
+// The base mesh: the vertices S^1 kept, in base order, and its faces left alive.
+void BuildBaseMesh(const Simplifier& s, const std::vector<vtkIdType>& kept,
+  const std::vector<vtkIdType>& baseIndex, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (vtkIdType v : kept)
+  {
+    points->InsertNextPoint(s.P[v].data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (vtkIdType f = 0; f < static_cast<vtkIdType>(s.T.size()); ++f)
+  {
+    if (s.FaceAlive[f])
+    {
+      const auto& t = s.T[f];
+      polys->InsertNextCell({ baseIndex[t[0]], baseIndex[t[1]], baseIndex[t[2]] });
+    }
+  }
+  output->SetPoints(points);
+  output->SetPolys(polys);
+}
+
+// The base vertices' names (the landmarks', or empty) and the inputs' file names.
+void AddNames(const std::vector<std::string>& landmarkNames, vtkIdType nb,
+  const std::vector<vtkPolyData*>& inputs, vtkPolyData* output)
+{
+  vtkNew<vtkStringArray> names;
+  names->SetName(vtkMIMeshArrayNames::VertexName());
+  names->SetNumberOfValues(nb);
+  for (vtkIdType b = 0; b < nb && !landmarkNames.empty(); ++b)
+  {
+    names->SetValue(b, landmarkNames[b]);
+  }
+  vtkNew<vtkStringArray> files;
+  files->SetName(vtkMIMeshArrayNames::InputFiles());
+  for (int k = 0; k < static_cast<int>(inputs.size()); ++k)
+  {
+    files->InsertNextValue(InputName(inputs[k], k));
+  }
+  output->GetPointData()->AddArray(names);
+  output->GetFieldData()->AddArray(files);
 }
 } // namespace
 
@@ -291,287 +711,50 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->LastError.clear();
-  auto fail = [&](const std::string& m) { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
-  const int K = inputVector[0]->GetNumberOfInformationObjects();
-  if (K < 2)
-  {
-    return fail("a base mesh needs at least 2 inputs, got " + std::to_string(K));
-  }
-  std::vector<vtkPolyData*> inputs(K);
-  for (int k = 0; k < K; ++k)
-  {
-    inputs[k] = vtkPolyData::GetData(inputVector[0], k);
-    if (!inputs[k] || inputs[k]->GetNumberOfPolys() == 0)
-    {
-      return fail("input " + std::to_string(k) + " has no faces");
-    }
-  }
-  auto inputName = [&](int k) {
-    auto* source = vtkStringArray::SafeDownCast(
-      inputs[k]->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
-    return source && source->GetNumberOfValues() > 0 ? source->GetValue(0) : "input" + std::to_string(k) + ".off";
-  };
+  auto fail = [&](const std::string& m)
+  { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
 
-  // Preimages: every other input must carry them.
+  // Everything is checked before anything is computed.
+  std::vector<vtkPolyData*> inputs;
+  std::string error = GetInputs(inputVector[0], inputs);
+  if (!error.empty())
+  {
+    return fail(error);
+  }
+  const int K = static_cast<int>(inputs.size());
   const bool byPreimage = this->PreimageArrayName && *this->PreimageArrayName;
   std::vector<vtkDataArray*> preimages(K, nullptr);
-  for (int k = 1; k < K && byPreimage; ++k)
+  if (byPreimage && !(error = GetPreimages(inputs, this->PreimageArrayName, preimages)).empty())
   {
-    preimages[k] = inputs[k]->GetPointData()->GetArray(this->PreimageArrayName);
-    if (!preimages[k] || preimages[k]->GetNumberOfComponents() != 3 ||
-      preimages[k]->GetNumberOfTuples() != inputs[k]->GetNumberOfPoints())
-    {
-      return fail("input " + std::to_string(k) + " (" + inputName(k) + ") has no point-data array '" +
-        this->PreimageArrayName + "' of 3 components (PreimageArrayName)");
-    }
+    return fail(error);
   }
-
-  // Landmarks: checked against the inputs before anything is computed.
-  const bool landmarks = !this->Landmarks.empty();
-  const vtkIdType nl = static_cast<vtkIdType>(this->Landmarks.size());
-  auto landmarkName = [&](vtkIdType l) {
-    const bool named = l < static_cast<vtkIdType>(this->LandmarkNames.size()) && !this->LandmarkNames[l].empty();
-    return "landmark " + std::to_string(l) + (named ? " (" + this->LandmarkNames[l] + ")" : std::string());
-  };
-  const std::string source = this->LandmarkSource ? std::string(this->LandmarkSource) + ": " : "";
-  if (landmarks)
+  const LandmarkSet landmarks{ this->Landmarks, this->LandmarkNames,
+    this->LandmarkSource ? std::string(this->LandmarkSource) + ": " : "" };
+  const bool byLandmarks = landmarks.Size() > 0;
+  if (byLandmarks && !(error = CheckLandmarks(landmarks, inputs)).empty())
   {
-    if (nl < 4)
-    {
-      return fail(source + "a base mesh needs at least 4 landmarks (a tetrahedron), got " + std::to_string(nl));
-    }
-    if (!this->LandmarkNames.empty() && static_cast<vtkIdType>(this->LandmarkNames.size()) != nl)
-    {
-      return fail(source + std::to_string(this->LandmarkNames.size()) + " landmark names for " + std::to_string(nl) +
-        " landmarks");
-    }
-    for (int k = 0; k < K; ++k)
-    {
-      std::vector<vtkIdType> owner(inputs[k]->GetNumberOfPoints(), -1);
-      for (vtkIdType l = 0; l < nl; ++l)
-      {
-        if (static_cast<int>(this->Landmarks[l].size()) != K)
-        {
-          return fail(source + landmarkName(l) + " has " + std::to_string(this->Landmarks[l].size()) +
-            " ids, but there are " + std::to_string(K) + " inputs");
-        }
-        const vtkIdType id = this->Landmarks[l][k];
-        if (id < 0 || id >= inputs[k]->GetNumberOfPoints())
-        {
-          return fail(source + landmarkName(l) + ": id " + std::to_string(id) + " on input " + std::to_string(k) + " (" +
-            inputName(k) + ") is out of range (" + std::to_string(inputs[k]->GetNumberOfPoints()) +
-            " vertices)");
-        }
-        if (owner[id] >= 0)
-        {
-          return fail(source + landmarkName(owner[id]) + " and " + landmarkName(l) + " are both vertex " +
-            std::to_string(id) + " of input " + std::to_string(k) + " (" + inputName(k) + ")");
-        }
-        owner[id] = l;
-      }
-    }
+    return fail(error);
   }
 
   // 1. Simplify S^1 by half-edge collapses.
   Simplifier s;
-  vtkPolyData* first = inputs[0];
-  const vtkIdType n = first->GetNumberOfPoints();
-  s.P.resize(n);
-  for (vtkIdType v = 0; v < n; ++v)
+  if (!(error = LoadSimplifier(inputs[0], this->Landmarks, s)).empty())
   {
-    first->GetPoint(v, s.P[v].data());
+    return fail(error);
   }
-  {
-    auto it = vtk::TakeSmartPointer(first->GetPolys()->NewIterator());
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      it->GetCurrentCell(npts, pts);
-      if (npts != 3)
-      {
-        return fail("input 0 is not triangulated");
-      }
-      s.T.push_back({ pts[0], pts[1], pts[2] });
-    }
-  }
-  s.FaceAlive.assign(s.T.size(), 1);
-  s.VertexAlive.assign(n, 1);
-  s.Kept.assign(n, 0);
-  for (const auto& landmark : this->Landmarks)
-  {
-    s.Kept[landmark[0]] = 1;
-  }
-  s.VF.assign(n, {});
-  s.Q.assign(n, {});
-  s.Stamp.assign(n, 0);
-  for (vtkIdType f = 0; f < static_cast<vtkIdType>(s.T.size()); ++f)
-  {
-    const auto& t = s.T[f];
-    const Vec nrm = Cross(Sub(s.P[t[1]], s.P[t[0]]), Sub(s.P[t[2]], s.P[t[0]]));
-    const double len = std::sqrt(Dot(nrm, nrm));
-    if (len > 0)
-    {
-      const Vec u = { nrm[0] / len, nrm[1] / len, nrm[2] / len };
-      for (vtkIdType v : t)
-      {
-        s.Q[v].AddPlane(u, -Dot(u, s.P[t[0]]), 0.5 * len);
-      }
-    }
-    for (vtkIdType v : t)
-    {
-      s.VF[v].insert(f);
-    }
-  }
-  struct Candidate
-  {
-    double Cost;
-    vtkIdType U, V;
-    unsigned SU, SV;
-    bool operator>(const Candidate& o) const
-    {
-      return this->Cost != o.Cost ? this->Cost > o.Cost : (this->U != o.U ? this->U > o.U : this->V > o.V);
-    }
-  };
-  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<Candidate>> queue;
-  auto push = [&](vtkIdType u, vtkIdType v) {
-    Quadric q = s.Q[u];
-    q.Add(s.Q[v]);
-    queue.push({ q.Error(s.P[v]), u, v, s.Stamp[u], s.Stamp[v] });
-  };
-  for (vtkIdType u = 0; u < n; ++u)
-  {
-    for (vtkIdType v : s.Neighbours(u))
-    {
-      push(u, v);
-    }
-  }
-  vtkIdType alive = n;
-  const vtkIdType target = landmarks ? nl : this->TargetVertices;
-  // With landmarks every other vertex must go, in up to three stages. First a vertex only
-  // collapses into a neighbour nearest (along edges) to the same landmark, so that each
-  // landmark's region shrinks onto it and the base edges join landmarks whose regions touch
-  // (the dual of the geodesic Voronoi diagram, as a Delaunay triangulation of the landmarks).
-  // Whatever that leaves (a region that is not a disk) may then collapse across regions, and
-  // last, if each collapse left would turn a face by more than 90 degrees, with that test off
-  // (the partition uses only the connectivity; a folded base face is a poor picture, not an
-  // error).
-  std::vector<vtkIdType> region;
-  if (landmarks)
-  {
-    region = NearestLandmark(s, this->Landmarks);
-  }
-  int stage = 0;
-  while (alive > target && (!queue.empty() || (landmarks && stage < 2)))
-  {
-    if (queue.empty())
-    {
-      ++stage;
-      for (vtkIdType u = 0; u < n; ++u)
-      {
-        for (vtkIdType v : s.VertexAlive[u] && !s.Kept[u] ? s.Neighbours(u) : std::set<vtkIdType>())
-        {
-          push(u, v);
-        }
-      }
-      continue;
-    }
-    const Candidate c = queue.top();
-    queue.pop();
-    if (!s.VertexAlive[c.U] || !s.VertexAlive[c.V] || c.SU != s.Stamp[c.U] || c.SV != s.Stamp[c.V])
-    {
-      continue;
-    }
-    if (s.Kept[c.U] || (landmarks && stage == 0 && region[c.U] != region[c.V]) ||
-      !s.Allowed(c.U, c.V, stage == 2))
-    {
-      continue;
-    }
-    s.Collapse(c.U, c.V);
-    --alive;
-    for (vtkIdType w : s.Neighbours(c.V))
-    {
-      push(w, c.V);
-      push(c.V, w);
-      for (vtkIdType x : s.Neighbours(w))
-      {
-        if (x != c.V)
-        {
-          push(w, x);
-        }
-      }
-    }
-  }
+  const vtkIdType target = byLandmarks ? landmarks.Size() : this->TargetVertices;
+  const vtkIdType alive = Simplify(s, target, this->Landmarks);
   if (alive > target)
   {
-    if (landmarks)
-    {
-      vtkIdType first = 0;
-      while (!s.VertexAlive[first] || s.Kept[first])
-      {
-        ++first;
-      }
-      return fail(source + "input 0 (" + inputName(0) + ") could not be simplified to its " + std::to_string(nl) +
-        " landmarks: " + std::to_string(alive - nl) + " other vertices remain (the first: " +
-        std::to_string(first) + "); every remaining collapse would break the surface");
-    }
-    return fail("input 0 could not be simplified below " + std::to_string(alive) + " vertices");
+    return fail(SimplificationFailure(s, alive, landmarks, InputName(inputs[0], 0)));
   }
-
-  // Base vertices in landmark order, or else in S^1 id order.
-  std::vector<vtkIdType> kept, baseIndex(n, -1);
-  for (vtkIdType v = 0; v < n && !landmarks; ++v)
-  {
-    if (s.VertexAlive[v] && !s.VF[v].empty())
-    {
-      kept.push_back(v);
-    }
-  }
-  for (const auto& landmark : this->Landmarks)
-  {
-    kept.push_back(landmark[0]);
-  }
-  for (size_t b = 0; b < kept.size(); ++b)
-  {
-    baseIndex[kept[b]] = static_cast<vtkIdType>(b);
-  }
+  std::vector<vtkIdType> baseIndex;
+  const std::vector<vtkIdType> kept = BaseVertices(s, this->Landmarks, baseIndex);
   const vtkIdType nb = static_cast<vtkIdType>(kept.size());
 
-  // 2. Correspondence by nearest vertex in normalised space.
-  auto normalised = [&](int k) {
-    vtkPolyData* mesh = inputs[k];
-    const std::array<double, 3> rot = k < static_cast<int>(this->Rotations.size()) ? this->Rotations[k]
-                                                                                 : std::array<double, 3>{ 0, 0, 0 };
-    std::vector<Vec> out(mesh->GetNumberOfPoints());
-    Vec lo = { 1e300, 1e300, 1e300 }, hi = { -1e300, -1e300, -1e300 };
-    for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
-    {
-      Vec p;
-      mesh->GetPoint(v, p.data());
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const double a = rot[axis] * M_PI / 180.0, c = std::cos(a), sn = std::sin(a);
-        const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-        const double pi = p[i], pj = p[j];
-        p[i] = c * pi - sn * pj;
-        p[j] = sn * pi + c * pj;
-      }
-      out[v] = p;
-      for (int c = 0; c < 3; ++c)
-      {
-        lo[c] = std::min(lo[c], p[c]);
-        hi[c] = std::max(hi[c], p[c]);
-      }
-    }
-    for (auto& p : out)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        p[c] = hi[c] > lo[c] ? 2.0 * (p[c] - lo[c]) / (hi[c] - lo[c]) - 1.0 : 0.0;
-      }
-    }
-    return out;
-  };
+  // 2. Correspondence: the landmarks' own ids, or else, on each other input, the vertex nearest
+  // to the base vertex: whose preimage is nearest its point of S^1, or nearest in normalised
+  // space.
   vtkNew<vtkIdTypeArray> corresponding;
   corresponding->SetName(vtkMIMeshArrayNames::CorrespondingVertex());
   corresponding->SetNumberOfComponents(K);
@@ -579,80 +762,26 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   for (vtkIdType b = 0; b < nb; ++b)
   {
     corresponding->SetTypedComponent(b, 0, kept[b]);
-  }
-  for (vtkIdType b = 0; b < nb && landmarks; ++b)
-  {
-    for (int k = 1; k < K; ++k)
+    for (int k = 1; k < K && byLandmarks; ++k)
     {
       corresponding->SetTypedComponent(b, k, this->Landmarks[b][k]);
     }
   }
-  // Through preimages, S^1's own positions meet the preimages (points of S^1).
-  auto preimagesOf = [&](int k) {
-    std::vector<Vec> out(inputs[k]->GetNumberOfPoints());
-    for (vtkIdType v = 0; v < static_cast<vtkIdType>(out.size()); ++v)
-    {
-      preimages[k]->GetTuple(v, out[v].data());
-    }
-    return out;
-  };
-  const std::vector<Vec> reference = landmarks ? std::vector<Vec>() : (byPreimage ? s.P : normalised(0));
-  for (int k = 1; k < K && !landmarks; ++k)
+  auto rotation = [this](int k)
   {
-    const std::vector<Vec> target = byPreimage ? preimagesOf(k) : normalised(k);
-    std::vector<char> taken(target.size(), 0);
-    for (vtkIdType b = 0; b < nb; ++b)
-    {
-      const Vec& p = reference[kept[b]];
-      vtkIdType best = -1;
-      double bestD = 1e300;
-      for (vtkIdType v = 0; v < static_cast<vtkIdType>(target.size()); ++v)
-      {
-        const Vec d = Sub(target[v], p);
-        const double dd = Dot(d, d);
-        if (!taken[v] && dd < bestD)
-        {
-          bestD = dd;
-          best = v;
-        }
-      }
-      taken[best] = 1;
-      corresponding->SetTypedComponent(b, k, best);
-    }
+    return k < static_cast<int>(this->Rotations.size()) ? this->Rotations[k]
+                                                        : std::array<double, 3>{ 0, 0, 0 };
+  };
+  const std::vector<Vec> reference =
+    byLandmarks ? std::vector<Vec>() : (byPreimage ? s.P : Normalised(inputs[0], rotation(0)));
+  for (int k = 1; k < K && !byLandmarks; ++k)
+  {
+    MatchNearest(reference, kept,
+      byPreimage ? Preimages(preimages[k]) : Normalised(inputs[k], rotation(k)), k, corresponding);
   }
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  for (vtkIdType v : kept)
-  {
-    points->InsertNextPoint(s.P[v].data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (vtkIdType f = 0; f < static_cast<vtkIdType>(s.T.size()); ++f)
-  {
-    if (s.FaceAlive[f])
-    {
-      const auto& t = s.T[f];
-      polys->InsertNextCell({ baseIndex[t[0]], baseIndex[t[1]], baseIndex[t[2]] });
-    }
-  }
-  vtkNew<vtkStringArray> names;
-  names->SetName(vtkMIMeshArrayNames::VertexName());
-  names->SetNumberOfValues(nb);
-  for (vtkIdType b = 0; b < nb && !this->LandmarkNames.empty(); ++b)
-  {
-    names->SetValue(b, this->LandmarkNames[b]);
-  }
-  vtkNew<vtkStringArray> files;
-  files->SetName(vtkMIMeshArrayNames::InputFiles());
-  for (int k = 0; k < K; ++k)
-  {
-    files->InsertNextValue(inputName(k));
-  }
-  output->SetPoints(points);
-  output->SetPolys(polys);
+  BuildBaseMesh(s, kept, baseIndex, output);
   output->GetPointData()->AddArray(corresponding);
-  output->GetPointData()->AddArray(names);
-  output->GetFieldData()->AddArray(files);
+  AddNames(this->LandmarkNames, nb, inputs, output);
   return 1;
 }
