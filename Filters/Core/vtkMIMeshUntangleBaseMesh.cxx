@@ -70,8 +70,8 @@ struct Score
   bool Better(const Score& o) const
   {
     return this->Valid &&
-      (this->Detours.size() < o.Detours.size() ||
-        (this->Detours.size() == o.Detours.size() && this->Excess < o.Excess - 1e-9));
+           (this->Detours.size() < o.Detours.size() ||
+             (this->Detours.size() == o.Detours.size() && this->Excess < o.Excess - 1e-9));
   }
 };
 
@@ -121,6 +121,288 @@ VertexPair Flip(std::vector<Triangle>& tris, VertexPair edge)
   tris[t2] = { d, b, c };
   return Pair(c, d);
 }
+
+// The base mesh with the connectivity `tris` instead of its own (its points and arrays kept).
+vtkSmartPointer<vtkPolyData> WithTriangles(vtkPolyData* base, const std::vector<Triangle>& tris)
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(base);
+  vtkNew<vtkCellArray> polys;
+  for (const Triangle& tri : tris)
+  {
+    polys->InsertNextCell({ tri[0], tri[1], tri[2] });
+  }
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+// Scores connectivities of one base mesh by partitioning every input with them. Each edge's
+// curve traced alone on each input, and which of those cross, touch or overlap, depend on
+// nothing else in the connectivity, so both are kept as found, for every later candidate.
+class Scorer
+{
+public:
+  Scorer(
+    vtkPolyData* base, const std::vector<vtkSmartPointer<vtkPolyData>>& inputs, double tolerance)
+    : Base(base)
+    , Inputs(inputs)
+    , Tolerance(tolerance)
+    , Conflicts(inputs.size())
+  {
+  }
+
+  // The score of connectivity `t`; with a `bound`, it stops (invalid) as soon as it cannot be
+  // better than that, measuring input `first` first.
+  Score Evaluate(const std::vector<Triangle>& t, const Score* bound, int first)
+  {
+    const int K = static_cast<int>(this->Inputs.size());
+    Score s;
+    vtkSmartPointer<vtkPolyData> candidate = WithTriangles(this->Base, t);
+    vtkNew<vtkMIMeshBaseTopology> topology;
+    if (!topology->Build(candidate))
+    {
+      s.Error = topology->GetLastError();
+      return s;
+    }
+    for (int i = 0; i < K; ++i)
+    {
+      const int k = (first + i) % K;
+      const auto [error, lengths] = this->Partition(candidate, k, true, topology);
+      if (!error.empty() || lengths.size() != static_cast<size_t>(topology->GetNumberOfEdges()))
+      {
+        s.Error = error;
+        return s;
+      }
+      this->TraceAlone(candidate, k, topology);
+      for (vtkIdType e = 0; e < topology->GetNumberOfEdges(); ++e)
+      {
+        const double reference = this->Alone[{ k, topology->Edge(e) }];
+        const double ratio = reference > 0.0 ? lengths[e] / reference : 1.0;
+        if (ratio > 1.0 + this->Tolerance)
+        {
+          s.Detours.push_back({ k, topology->Edge(e), ratio });
+          s.Excess += ratio - 1.0 - this->Tolerance;
+        }
+      }
+      if (bound && i + 1 < K &&
+          (s.Detours.size() > bound->Detours.size() ||
+            (s.Detours.size() == bound->Detours.size() && s.Excess >= bound->Excess - 1e-9)))
+      {
+        s.Error = "not better";
+        return s;
+      }
+    }
+    std::sort(s.Detours.begin(), s.Detours.end(),
+      [](const Detour& a, const Detour& b) { return a.Ratio > b.Ratio; });
+    s.Valid = true;
+    return s;
+  }
+
+  // The pairs of edges whose curves traced alone on input k cross, touch or overlap (both
+  // orders).
+  const std::set<std::pair<VertexPair, VertexPair>>& GetConflicts(int k) const
+  {
+    return this->Conflicts[k];
+  }
+  int GetNumberOfPartitions() const { return this->Partitions; }
+
+private:
+  // Input k partitioned by `candidate`: the partition's message ("" when it succeeded) and its
+  // curves' lengths. Without `construct`, the curves are traced alone, each as if no other
+  // existed, and their conflicts are recorded.
+  std::pair<std::string, std::vector<double>> Partition(
+    vtkPolyData* candidate, int k, bool construct, vtkMIMeshBaseTopology* topology)
+  {
+    vtkNew<vtkMIMeshPatchPartition> p;
+    p->SetInputData(0, this->Inputs[k]);
+    p->SetInputData(1, candidate);
+    p->SetInputIndex(k);
+    p->SetConstructValidity(construct);
+    // Its messages become this filter's one message (or are expected: the curves traced
+    // alone cross), so they are not printed.
+    vtkNew<vtkCallbackCommand> quiet;
+    for (vtkObject* o : { static_cast<vtkObject*>(p), static_cast<vtkObject*>(p->GetExecutive()) })
+    {
+      o->AddObserver(vtkCommand::ErrorEvent, quiet);
+      o->AddObserver(vtkCommand::WarningEvent, quiet);
+    }
+    p->GetExecutive()->Update();
+    ++this->Partitions;
+    std::vector<double> lengths;
+    for (vtkIdType e = 0; e < p->GetNumberOfCurves(); ++e)
+    {
+      lengths.push_back(p->GetCurveLength(e));
+    }
+    if (!construct)
+    {
+      for (const auto& [e1, e2] : p->GetConflicts())
+      {
+        const VertexPair a = topology->Edge(e1), b = topology->Edge(e2);
+        this->Conflicts[k].insert({ a, b });
+        this->Conflicts[k].insert({ b, a });
+      }
+    }
+    return std::make_pair(p->GetLastError(), lengths);
+  }
+
+  // The curves of the candidate's edges traced alone on input k, unless all are known.
+  void TraceAlone(vtkPolyData* candidate, int k, vtkMIMeshBaseTopology* topology)
+  {
+    bool known = true;
+    for (vtkIdType e = 0; e < topology->GetNumberOfEdges() && known; ++e)
+    {
+      known = this->Alone.count({ k, topology->Edge(e) }) > 0;
+    }
+    if (!known)
+    {
+      const auto free = this->Partition(candidate, k, false, topology);
+      for (vtkIdType e = 0; e < static_cast<vtkIdType>(free.second.size()); ++e)
+      {
+        this->Alone[{ k, topology->Edge(e) }] = free.second[e];
+      }
+    }
+  }
+
+  vtkPolyData* Base;
+  const std::vector<vtkSmartPointer<vtkPolyData>>& Inputs;
+  double Tolerance;
+  std::map<std::pair<int, VertexPair>, double> Alone; // (input, edge) -> length traced alone
+  std::vector<std::set<std::pair<VertexPair, VertexPair>>> Conflicts;
+  int Partitions = 0;
+};
+
+// The search for flips that remove detours: the connectivity so far, its score, and what
+// keeps it from trying the same thing twice.
+struct FlipSearch
+{
+  std::vector<Triangle> Tris;
+  Score Current;
+  std::set<VertexPair> Fixed;                   // edges with mid-points: never flipped
+  std::set<std::vector<Triangle>> Seen;         // every connectivity scored
+  std::map<VertexPair, size_t> StuckAt;         // detour -> flips made when it got stuck
+  std::vector<std::set<vtkIdType>> FlipCorners; // the corners of each flip's two triangles
+
+  // A detour none of whose flips helped is tried again only once a later flip has changed a
+  // triangle at one of its corners.
+  bool IsStuck(const Detour& d) const
+  {
+    const auto stuck = this->StuckAt.find(d.Edge);
+    if (stuck == this->StuckAt.end())
+    {
+      return false;
+    }
+    for (size_t f = stuck->second; f < this->FlipCorners.size(); ++f)
+    {
+      if (this->FlipCorners[f].count(d.Edge.first) || this->FlipCorners[f].count(d.Edge.second))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The edges whose flip might remove detour d, most promising first: its own, those whose
+  // curves traced alone conflict with its curve, and last the other edges of its two
+  // triangles.
+  std::vector<VertexPair> Candidates(const Detour& d, const Scorer& scorer) const
+  {
+    std::vector<VertexPair> candidates{ d.Edge };
+    for (const auto& [a, b] : scorer.GetConflicts(d.K))
+    {
+      if (a == d.Edge)
+      {
+        candidates.push_back(b);
+      }
+    }
+    for (const Triangle& t : this->Tris)
+    {
+      if (std::count(t.begin(), t.end(), d.Edge.first) &&
+          std::count(t.begin(), t.end(), d.Edge.second))
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          const VertexPair side = Pair(t[i], t[(i + 1) % 3]);
+          if (side != d.Edge &&
+              std::find(candidates.begin(), candidates.end(), side) == candidates.end())
+          {
+            candidates.push_back(side);
+          }
+        }
+      }
+    }
+    return candidates;
+  }
+
+  // Makes the first flip that scores better than the current connectivity, trying the
+  // detours worst first; appends its description to `flips`. False when no flip helps.
+  bool FlipOnce(
+    Scorer& scorer, const std::vector<std::string>& names, std::vector<std::string>& flips)
+  {
+    for (const Detour& d : this->Current.Detours)
+    {
+      if (this->IsStuck(d))
+      {
+        continue;
+      }
+      for (const VertexPair& edge : this->Candidates(d, scorer))
+      {
+        if (this->Fixed.count(edge))
+        {
+          continue;
+        }
+        std::vector<Triangle> next = this->Tris;
+        const VertexPair made = Flip(next, edge);
+        if (made.first < 0 || !this->Seen.insert(next).second)
+        {
+          continue;
+        }
+        const Score s = scorer.Evaluate(next, &this->Current, d.K);
+        if (!s.Better(this->Current))
+        {
+          continue;
+        }
+        flips.push_back("base edge " + PairName(edge) + " flipped to " + PairName(made) + ": on " +
+                        names[d.K] + " the curve of " + PairName(d.Edge) + " was " +
+                        Ratio(d.Ratio) + " times its length traced alone; curves detouring " +
+                        std::to_string(this->Current.Detours.size()) + " -> " +
+                        std::to_string(s.Detours.size()));
+        this->FlipCorners.push_back({ edge.first, edge.second, made.first, made.second });
+        this->Tris.swap(next);
+        this->Current = s;
+        return true;
+      }
+      this->StuckAt[d.Edge] = this->FlipCorners.size();
+    }
+    return false;
+  }
+};
+
+// The base mesh's triangles (`tris`) and the edges that carry mid-points (`fixed`): "" or why
+// the base mesh cannot be untangled.
+std::string ReadBase(vtkPolyData* base, std::vector<Triangle>& tris, std::set<VertexPair>& fixed)
+{
+  auto it = vtk::TakeSmartPointer(base->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* pts;
+    it->GetCurrentCell(n, pts);
+    if (n != 3)
+    {
+      return "base face " + std::to_string(it->GetCurrentCellId()) + " is not a triangle";
+    }
+    tris.push_back({ pts[0], pts[1], pts[2] });
+  }
+  if (auto* mid = vtkIdTypeArray::SafeDownCast(
+        base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::EdgeMidPoints())))
+  {
+    for (vtkIdType i = 0; i < mid->GetNumberOfTuples(); ++i)
+    {
+      fixed.insert(Pair(mid->GetValue(4 * i), mid->GetValue(4 * i + 1)));
+    }
+  }
+  return "";
+}
 }
 
 vtkMIMeshUntangleBaseMesh::vtkMIMeshUntangleBaseMesh()
@@ -151,17 +433,21 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   this->Detours.clear();
   this->DetoursBefore = 0;
   this->LastError.clear();
-  auto fail = [&](const std::string& m) { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
+  auto fail = [&](const std::string& m)
+  { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
   const int K = inputVector[1]->GetNumberOfInformationObjects();
-  auto* corresponding = base ? base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()) : nullptr;
+  auto* corresponding =
+    base ? base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()) : nullptr;
   if (!base || !corresponding)
   {
-    return fail("the base mesh has no " + std::string(vtkMIMeshArrayNames::CorrespondingVertex()) + " array");
+    return fail(
+      "the base mesh has no " + std::string(vtkMIMeshArrayNames::CorrespondingVertex()) + " array");
   }
   if (corresponding->GetNumberOfComponents() != K)
   {
-    return fail("the base mesh names vertices on " + std::to_string(corresponding->GetNumberOfComponents()) +
-      " inputs but " + std::to_string(K) + " inputs are connected");
+    return fail("the base mesh names vertices on " +
+                std::to_string(corresponding->GetNumberOfComponents()) + " inputs but " +
+                std::to_string(K) + " inputs are connected");
   }
   std::vector<vtkSmartPointer<vtkPolyData>> inputs;
   std::vector<std::string> names;
@@ -171,235 +457,44 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
     auto copy = vtkSmartPointer<vtkPolyData>::New();
     copy->ShallowCopy(in);
     inputs.push_back(copy);
-    auto* source = vtkStringArray::SafeDownCast(in->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
-    names.push_back(source && source->GetNumberOfValues() > 0 ? source->GetValue(0) : "input " + std::to_string(k));
+    auto* source = vtkStringArray::SafeDownCast(
+      in->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    names.push_back(source && source->GetNumberOfValues() > 0 ? source->GetValue(0)
+                                                              : "input " + std::to_string(k));
   }
-  std::vector<Triangle> tris;
+  FlipSearch search;
+  const std::string error = ReadBase(base, search.Tris, search.Fixed);
+  if (!error.empty())
   {
-    auto it = vtk::TakeSmartPointer(base->GetPolys()->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType n;
-      const vtkIdType* pts;
-      it->GetCurrentCell(n, pts);
-      if (n != 3)
-      {
-        return fail("base face " + std::to_string(it->GetCurrentCellId()) + " is not a triangle");
-      }
-      tris.push_back({ pts[0], pts[1], pts[2] });
-    }
-  }
-  std::set<VertexPair> fixed; // edges with mid-points
-  if (auto* mid = vtkIdTypeArray::SafeDownCast(base->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::EdgeMidPoints())))
-  {
-    for (vtkIdType i = 0; i < mid->GetNumberOfTuples(); ++i)
-    {
-      fixed.insert(Pair(mid->GetValue(4 * i), mid->GetValue(4 * i + 1)));
-    }
+    return fail(error);
   }
 
-  auto withTriangles = [&](const std::vector<Triangle>& t) {
-    auto mesh = vtkSmartPointer<vtkPolyData>::New();
-    mesh->ShallowCopy(base);
-    vtkNew<vtkCellArray> polys;
-    for (const Triangle& tri : t)
-    {
-      polys->InsertNextCell({ tri[0], tri[1], tri[2] });
-    }
-    mesh->SetPolys(polys);
-    return mesh;
-  };
-  // Each edge's curve traced alone on each input, and which of those cross, touch or
-  // overlap: neither depends on the rest of the connectivity, so both are kept as found.
-  std::map<std::pair<int, VertexPair>, double> alone;
-  std::vector<std::set<std::pair<VertexPair, VertexPair>>> conflicts(K);
-  int partitions = 0;
-  auto partition = [&](vtkPolyData* candidate, int k, bool construct, vtkMIMeshBaseTopology* topology) {
-    vtkNew<vtkMIMeshPatchPartition> p;
-    p->SetInputData(0, inputs[k]);
-    p->SetInputData(1, candidate);
-    p->SetInputIndex(k);
-    p->SetConstructValidity(construct);
-    // Its messages become this filter's one message (or are expected: the curves traced
-    // alone cross), so they are not printed.
-    vtkNew<vtkCallbackCommand> quiet;
-    for (vtkObject* o : { static_cast<vtkObject*>(p), static_cast<vtkObject*>(p->GetExecutive()) })
-    {
-      o->AddObserver(vtkCommand::ErrorEvent, quiet);
-      o->AddObserver(vtkCommand::WarningEvent, quiet);
-    }
-    p->GetExecutive()->Update();
-    ++partitions;
-    std::vector<double> lengths;
-    for (vtkIdType e = 0; e < p->GetNumberOfCurves(); ++e)
-    {
-      lengths.push_back(p->GetCurveLength(e));
-    }
-    if (!construct)
-    {
-      for (const auto& [e1, e2] : p->GetConflicts())
-      {
-        const VertexPair a = topology->Edge(e1), b = topology->Edge(e2);
-        conflicts[k].insert({ a, b });
-        conflicts[k].insert({ b, a });
-      }
-    }
-    return std::make_pair(p->GetLastError(), lengths);
-  };
-  // The score of connectivity `t`; with a `bound`, it stops (invalid) as soon as it cannot
-  // be better than that, measuring input `first` first.
-  auto evaluate = [&](const std::vector<Triangle>& t, const Score* bound, int first) {
-    Score s;
-    vtkSmartPointer<vtkPolyData> candidate = withTriangles(t);
-    vtkNew<vtkMIMeshBaseTopology> topology;
-    if (!topology->Build(candidate))
-    {
-      s.Error = topology->GetLastError();
-      return s;
-    }
-    for (int i = 0; i < K; ++i)
-    {
-      const int k = (first + i) % K;
-      const auto [error, lengths] = partition(candidate, k, true, topology);
-      if (!error.empty() || lengths.size() != static_cast<size_t>(topology->GetNumberOfEdges()))
-      {
-        s.Error = error;
-        return s;
-      }
-      bool known = true;
-      for (vtkIdType e = 0; e < topology->GetNumberOfEdges() && known; ++e)
-      {
-        known = alone.count({ k, topology->Edge(e) }) > 0;
-      }
-      if (!known)
-      {
-        const auto free = partition(candidate, k, false, topology);
-        for (vtkIdType e = 0; e < static_cast<vtkIdType>(free.second.size()); ++e)
-        {
-          alone[{ k, topology->Edge(e) }] = free.second[e];
-        }
-      }
-      for (vtkIdType e = 0; e < topology->GetNumberOfEdges(); ++e)
-      {
-        const double reference = alone[{ k, topology->Edge(e) }];
-        const double ratio = reference > 0.0 ? lengths[e] / reference : 1.0;
-        if (ratio > 1.0 + this->Tolerance)
-        {
-          s.Detours.push_back({ k, topology->Edge(e), ratio });
-          s.Excess += ratio - 1.0 - this->Tolerance;
-        }
-      }
-      if (bound && i + 1 < K &&
-        (s.Detours.size() > bound->Detours.size() ||
-          (s.Detours.size() == bound->Detours.size() && s.Excess >= bound->Excess - 1e-9)))
-      {
-        s.Error = "not better";
-        return s;
-      }
-    }
-    std::sort(s.Detours.begin(), s.Detours.end(), [](const Detour& a, const Detour& b) { return a.Ratio > b.Ratio; });
-    s.Valid = true;
-    return s;
-  };
-
-  Score current = evaluate(tris, nullptr, 0);
-  if (!current.Valid)
+  Scorer scorer(base, inputs, this->Tolerance);
+  search.Current = scorer.Evaluate(search.Tris, nullptr, 0);
+  if (!search.Current.Valid)
   {
-    return fail("the base mesh does not partition every input: " + current.Error);
+    return fail("the base mesh does not partition every input: " + search.Current.Error);
   }
-  this->DetoursBefore = static_cast<int>(current.Detours.size());
-  std::set<std::vector<Triangle>> seen{ tris };
-  std::map<VertexPair, size_t> stuckAt;           // detour -> flips made when it got stuck
-  std::vector<std::set<vtkIdType>> flipCorners;   // the corners of each flip's two triangles
-  while (!current.Detours.empty() && static_cast<int>(this->Flips.size()) < this->MaximumFlips)
+  this->DetoursBefore = static_cast<int>(search.Current.Detours.size());
+  search.Seen.insert(search.Tris);
+  while (
+    !search.Current.Detours.empty() && static_cast<int>(this->Flips.size()) < this->MaximumFlips)
   {
-    bool flipped = false;
-    for (const Detour& d : current.Detours)
-    {
-      // A detour none of whose flips helped is tried again only once a later flip has
-      // changed a triangle at one of its corners.
-      const auto stuck = stuckAt.find(d.Edge);
-      if (stuck != stuckAt.end())
-      {
-        bool changed = false;
-        for (size_t f = stuck->second; f < flipCorners.size() && !changed; ++f)
-        {
-          changed = flipCorners[f].count(d.Edge.first) || flipCorners[f].count(d.Edge.second);
-        }
-        if (!changed)
-        {
-          continue;
-        }
-      }
-      std::vector<VertexPair> candidates{ d.Edge };
-      for (const auto& [a, b] : conflicts[d.K])
-      {
-        if (a == d.Edge)
-        {
-          candidates.push_back(b);
-        }
-      }
-      // Last, the other edges of its two triangles.
-      for (const Triangle& t : tris)
-      {
-        if (std::count(t.begin(), t.end(), d.Edge.first) && std::count(t.begin(), t.end(), d.Edge.second))
-        {
-          for (int i = 0; i < 3; ++i)
-          {
-            const VertexPair side = Pair(t[i], t[(i + 1) % 3]);
-            if (side != d.Edge && std::find(candidates.begin(), candidates.end(), side) == candidates.end())
-            {
-              candidates.push_back(side);
-            }
-          }
-        }
-      }
-      for (const VertexPair& edge : candidates)
-      {
-        if (fixed.count(edge))
-        {
-          continue;
-        }
-        std::vector<Triangle> next = tris;
-        const VertexPair made = Flip(next, edge);
-        if (made.first < 0 || !seen.insert(next).second)
-        {
-          continue;
-        }
-        const Score s = evaluate(next, &current, d.K);
-        if (!s.Better(current))
-        {
-          continue;
-        }
-        this->Flips.push_back("base edge " + PairName(edge) + " flipped to " + PairName(made) + ": on " +
-          names[d.K] + " the curve of " + PairName(d.Edge) + " was " + Ratio(d.Ratio) +
-          " times its length traced alone; curves detouring " + std::to_string(current.Detours.size()) +
-          " -> " + std::to_string(s.Detours.size()));
-        flipCorners.push_back({ edge.first, edge.second, made.first, made.second });
-        tris.swap(next);
-        current = s;
-        flipped = true;
-        break;
-      }
-      if (flipped)
-      {
-        break;
-      }
-      stuckAt[d.Edge] = flipCorners.size();
-    }
-    this->UpdateProgress(std::min(1.0, double(this->Flips.size()) / double(std::max(1, this->MaximumFlips))));
+    const bool flipped = search.FlipOnce(scorer, names, this->Flips);
+    this->UpdateProgress(
+      std::min(1.0, double(this->Flips.size()) / double(std::max(1, this->MaximumFlips))));
     if (!flipped || this->GetAbortExecute())
     {
       break;
     }
   }
-  for (const Detour& d : current.Detours)
+  for (const Detour& d : search.Current.Detours)
   {
-    this->Detours.push_back(names[d.K] + ": base edge " + PairName(d.Edge) + " is " + Ratio(d.Ratio) +
-      " times its curve traced alone");
+    this->Detours.push_back(names[d.K] + ": base edge " + PairName(d.Edge) + " is " +
+                            Ratio(d.Ratio) + " times its curve traced alone");
   }
-  vtkDebugMacro(<< partitions << " partitions");
-  output->ShallowCopy(withTriangles(tris));
+  vtkDebugMacro(<< scorer.GetNumberOfPartitions() << " partitions");
+  output->ShallowCopy(WithTriangles(base, search.Tris));
   return 1;
 }
 
