@@ -66,6 +66,268 @@ std::string BaseName(const std::string& path)
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
+
+using Face = std::array<vtkIdType, 3>;
+using Result = vtkMIMeshCheck::Result;
+
+// The triangles among `polys`; the others are counted in r.NonTriangles.
+std::vector<Face> Triangles(vtkCellArray* polys, Result& r)
+{
+  std::vector<Face> faces;
+  faces.reserve(polys->GetNumberOfCells());
+  auto it = vtk::TakeSmartPointer(polys->NewIterator());
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, pts);
+    if (npts != 3)
+    {
+      ++r.NonTriangles;
+      continue;
+    }
+    faces.push_back({ pts[0], pts[1], pts[2] });
+  }
+  return faces;
+}
+
+// A face that repeats a vertex, or (with points) whose area is zero relative to its longest
+// edge.
+bool IsDegenerate(const Face& t, vtkPoints* points)
+{
+  if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+  {
+    return true;
+  }
+  if (!points)
+  {
+    return false;
+  }
+  double p[3][3];
+  for (int i = 0; i < 3; ++i)
+  {
+    points->GetPoint(t[i], p[i]);
+  }
+  double e[3][3], lmax2 = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    double l2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      e[i][c] = p[(i + 1) % 3][c] - p[i][c];
+      l2 += e[i][c] * e[i][c];
+    }
+    lmax2 = std::max(lmax2, l2);
+  }
+  const double cx = e[0][1] * e[2][2] - e[0][2] * e[2][1];
+  const double cy = e[0][2] * e[2][0] - e[0][0] * e[2][2];
+  const double cz = e[0][0] * e[2][1] - e[0][1] * e[2][0];
+  return std::sqrt(cx * cx + cy * cy + cz * cz) <= 1e-10 * lmax2;
+}
+
+// The 3F edge uses, sorted so that the uses of one undirected edge are adjacent.
+std::vector<EdgeUse> SortedEdgeUses(const std::vector<Face>& faces)
+{
+  std::vector<EdgeUse> uses;
+  uses.reserve(3 * faces.size());
+  for (vtkIdType f = 0; f < static_cast<vtkIdType>(faces.size()); ++f)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = faces[f][i], b = faces[f][(i + 1) % 3];
+      if (a == b)
+      {
+        continue;
+      }
+      uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
+    }
+  }
+  std::sort(uses.begin(), uses.end(),
+    [](const EdgeUse& x, const EdgeUse& y)
+    {
+      return x.Low != y.Low ? x.Low < y.Low
+                            : (x.High != y.High ? x.High < y.High : x.Face < y.Face);
+    });
+  return uses;
+}
+
+// What the edges join: the corners (face, vertex) joined across shared edges form the fans
+// around each vertex; the vertices joined by edges, the components; by boundary edges, the
+// boundary loops.
+struct Joins
+{
+  UnionFind Fans, Components, Boundary;
+  std::vector<char> OnBoundary;
+  explicit Joins(vtkIdType numFaces, vtkIdType numPoints)
+    : Fans(3 * numFaces)
+    , Components(numPoints)
+    , Boundary(numPoints)
+    , OnBoundary(numPoints, 0)
+  {
+  }
+};
+
+// Counts the edges and their defects (boundary, non-manifold, misoriented) into r, and joins
+// what they join.
+void ScanEdges(
+  const std::vector<Face>& faces, const std::vector<EdgeUse>& uses, Result& r, Joins& joins)
+{
+  auto corner = [&faces](vtkIdType f, vtkIdType v)
+  {
+    const auto& t = faces[f];
+    return 3 * f + (t[0] == v ? 0 : (t[1] == v ? 1 : 2));
+  };
+  for (size_t i = 0; i < uses.size();)
+  {
+    size_t j = i;
+    int forward = 0;
+    while (j < uses.size() && uses[j].Low == uses[i].Low && uses[j].High == uses[i].High)
+    {
+      forward += uses[j].Forward ? 1 : 0;
+      ++j;
+    }
+    const vtkIdType count = static_cast<vtkIdType>(j - i);
+    const vtkIdType a = uses[i].Low, b = uses[i].High;
+    ++r.Edges;
+    joins.Components.Union(a, b);
+    if (count == 1)
+    {
+      if (r.BoundaryEdges++ == 0)
+      {
+        r.FirstBoundaryEdge = EdgeName(a, b);
+      }
+      joins.Boundary.Union(a, b);
+      joins.OnBoundary[a] = joins.OnBoundary[b] = 1;
+    }
+    else if (count > 2)
+    {
+      if (r.NonManifoldEdges++ == 0)
+      {
+        r.FirstNonManifoldEdge = EdgeName(a, b) + " in " + std::to_string(count) + " faces";
+      }
+    }
+    else if (forward != 1 && r.MisorientedEdges++ == 0)
+    {
+      r.FirstMisorientedEdge = EdgeName(a, b);
+    }
+    for (size_t k = i + 1; k < j; ++k)
+    {
+      joins.Fans.Union(corner(uses[i].Face, a), corner(uses[k].Face, a));
+      joins.Fans.Union(corner(uses[i].Face, b), corner(uses[k].Face, b));
+    }
+    i = j;
+  }
+}
+
+// Per vertex, the root of its first fan (-1 for a vertex in no face); counts into r the unused
+// vertices and the non-manifold ones (where more than one fan meets).
+std::vector<vtkIdType> CountFans(const std::vector<Face>& faces, Joins& joins, Result& r)
+{
+  const vtkIdType nf = static_cast<vtkIdType>(faces.size());
+  std::vector<vtkIdType> firstFan(r.Points, -1);
+  std::vector<vtkIdType> fanCount(r.Points, 0);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType v = faces[f][i];
+      const vtkIdType root = joins.Fans.Find(3 * f + i);
+      if (firstFan[v] == -1)
+      {
+        firstFan[v] = root;
+        fanCount[v] = 1;
+      }
+      else if (firstFan[v] != root)
+      {
+        fanCount[v] = -1; // more than one fan: counted exactly below (rare)
+      }
+    }
+  }
+  for (vtkIdType v = 0; v < r.Points; ++v)
+  {
+    if (firstFan[v] == -1 && r.UnusedPoints++ == 0)
+    {
+      r.FirstUnusedPoint = "vertex " + std::to_string(v);
+    }
+  }
+  if (std::none_of(fanCount.begin(), fanCount.end(), [](vtkIdType c) { return c < 0; }))
+  {
+    return firstFan;
+  }
+  std::vector<std::vector<vtkIdType>> roots(r.Points);
+  for (vtkIdType f = 0; f < nf; ++f)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      if (fanCount[faces[f][i]] < 0)
+      {
+        roots[faces[f][i]].push_back(joins.Fans.Find(3 * f + i));
+      }
+    }
+  }
+  for (vtkIdType v = 0; v < r.Points; ++v)
+  {
+    if (fanCount[v] >= 0)
+    {
+      continue;
+    }
+    auto& rv = roots[v];
+    std::sort(rv.begin(), rv.end());
+    const auto n = std::unique(rv.begin(), rv.end()) - rv.begin();
+    if (r.NonManifoldVertices++ == 0)
+    {
+      r.FirstNonManifoldVertex =
+        "vertex " + std::to_string(v) + ", where " + std::to_string(n) + " fans of faces meet";
+    }
+  }
+  return firstFan;
+}
+
+// Components, boundary loops, Euler characteristic and (on a manifold) genus, from
+// chi = V - E + F = 2 C - 2 g - B.
+void CountTopology(const std::vector<vtkIdType>& firstFan, Joins& joins, vtkIdType nf, Result& r)
+{
+  vtkIdType usedPoints = 0;
+  for (vtkIdType v = 0; v < r.Points; ++v)
+  {
+    usedPoints += firstFan[v] != -1 ? 1 : 0;
+    if (firstFan[v] != -1 && joins.Components.Find(v) == v)
+    {
+      ++r.Components;
+    }
+    if (joins.OnBoundary[v] && joins.Boundary.Find(v) == v)
+    {
+      ++r.BoundaryLoops;
+    }
+  }
+  r.EulerCharacteristic = usedPoints - r.Edges + nf;
+  if (r.NonManifoldEdges == 0 && r.NonManifoldVertices == 0 && nf > 0)
+  {
+    r.Genus = (2 * r.Components - r.EulerCharacteristic - r.BoundaryLoops) / 2;
+  }
+}
+
+// Duplicate points: identical coordinates.
+void CountDuplicatePoints(vtkPoints* points, Result& r)
+{
+  std::vector<vtkIdType> order(r.Points);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  std::vector<std::array<double, 3>> xyz(r.Points);
+  for (vtkIdType v = 0; v < r.Points; ++v)
+  {
+    points->GetPoint(v, xyz[v].data());
+  }
+  std::sort(
+    order.begin(), order.end(), [&xyz](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b]; });
+  for (vtkIdType i = 1; i < r.Points; ++i)
+  {
+    if (xyz[order[i]] == xyz[order[i - 1]] && r.DuplicatePoints++ == 0)
+    {
+      r.FirstDuplicatePoint = "vertices " + std::to_string(std::min(order[i], order[i - 1])) +
+                              " and " + std::to_string(std::max(order[i], order[i - 1]));
+    }
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -85,231 +347,23 @@ vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeom
 {
   Result r;
   r.Points = mesh->GetNumberOfPoints();
-  std::vector<std::array<vtkIdType, 3>> faces;
-  vtkCellArray* polys = mesh->GetPolys();
-  faces.reserve(polys->GetNumberOfCells());
-  {
-    auto it = vtk::TakeSmartPointer(polys->NewIterator());
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      it->GetCurrentCell(npts, pts);
-      if (npts != 3)
-      {
-        ++r.NonTriangles;
-        continue;
-      }
-      faces.push_back({ pts[0], pts[1], pts[2] });
-    }
-  }
+  const std::vector<Face> faces = Triangles(mesh->GetPolys(), r);
   r.Faces = static_cast<vtkIdType>(faces.size());
-  const vtkIdType nf = r.Faces;
-
-  // Degenerate faces.
   vtkPoints* points = mesh->GetPoints();
-  for (vtkIdType f = 0; f < nf; ++f)
+  for (vtkIdType f = 0; f < r.Faces; ++f)
   {
-    const auto& t = faces[f];
-    bool degenerate = t[0] == t[1] || t[1] == t[2] || t[0] == t[2];
-    if (!degenerate && checkGeometry && points)
-    {
-      double p[3][3];
-      for (int i = 0; i < 3; ++i)
-      {
-        points->GetPoint(t[i], p[i]);
-      }
-      double e[3][3], lmax2 = 0.0;
-      for (int i = 0; i < 3; ++i)
-      {
-        double l2 = 0.0;
-        for (int c = 0; c < 3; ++c)
-        {
-          e[i][c] = p[(i + 1) % 3][c] - p[i][c];
-          l2 += e[i][c] * e[i][c];
-        }
-        lmax2 = std::max(lmax2, l2);
-      }
-      const double cx = e[0][1] * e[2][2] - e[0][2] * e[2][1];
-      const double cy = e[0][2] * e[2][0] - e[0][0] * e[2][2];
-      const double cz = e[0][0] * e[2][1] - e[0][1] * e[2][0];
-      degenerate = std::sqrt(cx * cx + cy * cy + cz * cz) <= 1e-10 * lmax2;
-    }
-    if (degenerate && r.DegenerateFaces++ == 0)
+    if (IsDegenerate(faces[f], checkGeometry ? points : nullptr) && r.DegenerateFaces++ == 0)
     {
       r.FirstDegenerateFace = "face " + std::to_string(f);
     }
   }
-
-  // Edges: sort the 3F edge uses so that the uses of one undirected edge are adjacent.
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * nf);
-  for (vtkIdType f = 0; f < nf; ++f)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      const vtkIdType a = faces[f][i], b = faces[f][(i + 1) % 3];
-      if (a == b)
-      {
-        continue;
-      }
-      uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
-    }
-  }
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) {
-    return x.Low != y.Low ? x.Low < y.Low : (x.High != y.High ? x.High < y.High : x.Face < y.Face);
-  });
-
-  // Corners (face, vertex) joined across shared edges form the fans around each vertex.
-  auto corner = [&faces](vtkIdType f, vtkIdType v) {
-    const auto& t = faces[f];
-    return 3 * f + (t[0] == v ? 0 : (t[1] == v ? 1 : 2));
-  };
-  UnionFind fans(3 * nf);
-  UnionFind components(r.Points);
-  UnionFind boundary(r.Points);
-  std::vector<char> onBoundary(r.Points, 0);
-  for (size_t i = 0; i < uses.size();)
-  {
-    size_t j = i;
-    int forward = 0;
-    while (j < uses.size() && uses[j].Low == uses[i].Low && uses[j].High == uses[i].High)
-    {
-      forward += uses[j].Forward ? 1 : 0;
-      ++j;
-    }
-    const vtkIdType count = static_cast<vtkIdType>(j - i);
-    const vtkIdType a = uses[i].Low, b = uses[i].High;
-    ++r.Edges;
-    components.Union(a, b);
-    if (count == 1)
-    {
-      if (r.BoundaryEdges++ == 0)
-      {
-        r.FirstBoundaryEdge = EdgeName(a, b);
-      }
-      boundary.Union(a, b);
-      onBoundary[a] = onBoundary[b] = 1;
-    }
-    else if (count > 2)
-    {
-      if (r.NonManifoldEdges++ == 0)
-      {
-        r.FirstNonManifoldEdge = EdgeName(a, b) + " in " + std::to_string(count) + " faces";
-      }
-    }
-    else if (forward != 1 && r.MisorientedEdges++ == 0)
-    {
-      r.FirstMisorientedEdge = EdgeName(a, b);
-    }
-    for (size_t k = i + 1; k < j; ++k)
-    {
-      fans.Union(corner(uses[i].Face, a), corner(uses[k].Face, a));
-      fans.Union(corner(uses[i].Face, b), corner(uses[k].Face, b));
-    }
-    i = j;
-  }
-
-  // Per vertex: used or not, number of fans.
-  std::vector<vtkIdType> firstFan(r.Points, -1);
-  std::vector<vtkIdType> fanCount(r.Points, 0);
-  for (vtkIdType f = 0; f < nf; ++f)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      const vtkIdType v = faces[f][i];
-      const vtkIdType root = fans.Find(3 * f + i);
-      if (firstFan[v] == -1)
-      {
-        firstFan[v] = root;
-        fanCount[v] = 1;
-      }
-      else if (firstFan[v] != root)
-      {
-        fanCount[v] = -1; // more than one fan: counted exactly below (rare)
-      }
-    }
-  }
-  vtkIdType usedPoints = 0;
-  for (vtkIdType v = 0; v < r.Points; ++v)
-  {
-    if (firstFan[v] == -1)
-    {
-      if (r.UnusedPoints++ == 0)
-      {
-        r.FirstUnusedPoint = "vertex " + std::to_string(v);
-      }
-      continue;
-    }
-    ++usedPoints;
-  }
-  if (std::any_of(fanCount.begin(), fanCount.end(), [](vtkIdType c) { return c < 0; }))
-  {
-    std::vector<std::vector<vtkIdType>> roots(r.Points);
-    for (vtkIdType f = 0; f < nf; ++f)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        if (fanCount[faces[f][i]] < 0)
-        {
-          roots[faces[f][i]].push_back(fans.Find(3 * f + i));
-        }
-      }
-    }
-    for (vtkIdType v = 0; v < r.Points; ++v)
-    {
-      if (fanCount[v] >= 0)
-      {
-        continue;
-      }
-      auto& rv = roots[v];
-      std::sort(rv.begin(), rv.end());
-      const auto n = std::unique(rv.begin(), rv.end()) - rv.begin();
-      if (r.NonManifoldVertices++ == 0)
-      {
-        r.FirstNonManifoldVertex =
-          "vertex " + std::to_string(v) + ", where " + std::to_string(n) + " fans of faces meet";
-      }
-    }
-  }
-
-  // Components, boundary loops, Euler characteristic, genus.
-  for (vtkIdType v = 0; v < r.Points; ++v)
-  {
-    if (firstFan[v] != -1 && components.Find(v) == v)
-    {
-      ++r.Components;
-    }
-    if (onBoundary[v] && boundary.Find(v) == v)
-    {
-      ++r.BoundaryLoops;
-    }
-  }
-  r.EulerCharacteristic = usedPoints - r.Edges + nf;
-  if (r.NonManifoldEdges == 0 && r.NonManifoldVertices == 0 && nf > 0)
-  {
-    r.Genus = (2 * r.Components - r.EulerCharacteristic - r.BoundaryLoops) / 2;
-  }
-
-  // Duplicate points: identical coordinates.
+  Joins joins(r.Faces, r.Points);
+  ScanEdges(faces, SortedEdgeUses(faces), r, joins);
+  const std::vector<vtkIdType> firstFan = CountFans(faces, joins, r);
+  CountTopology(firstFan, joins, r.Faces, r);
   if (checkGeometry && points && r.Points > 1)
   {
-    std::vector<vtkIdType> order(r.Points);
-    std::iota(order.begin(), order.end(), vtkIdType(0));
-    std::vector<std::array<double, 3>> xyz(r.Points);
-    for (vtkIdType v = 0; v < r.Points; ++v)
-    {
-      points->GetPoint(v, xyz[v].data());
-    }
-    std::sort(order.begin(), order.end(), [&xyz](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b]; });
-    for (vtkIdType i = 1; i < r.Points; ++i)
-    {
-      if (xyz[order[i]] == xyz[order[i - 1]] && r.DuplicatePoints++ == 0)
-      {
-        r.FirstDuplicatePoint = "vertices " + std::to_string(std::min(order[i], order[i - 1])) +
-          " and " + std::to_string(std::max(order[i], order[i - 1]));
-      }
-    }
+    CountDuplicatePoints(points, r);
   }
   return r;
 }
@@ -330,23 +384,25 @@ std::string vtkMIMeshCheck::Result::Defects() const
   if (this->NonManifoldEdges > 0)
   {
     d.push_back(Plural(this->NonManifoldEdges, "non-manifold edge", "non-manifold edges") +
-      " (first: " + this->FirstNonManifoldEdge + "), the method needs a manifold surface");
+                " (first: " + this->FirstNonManifoldEdge +
+                "), the method needs a manifold surface");
   }
   if (this->NonManifoldVertices > 0)
   {
     d.push_back(Plural(this->NonManifoldVertices, "non-manifold vertex", "non-manifold vertices") +
-      " (first: " + this->FirstNonManifoldVertex + "), the method needs a manifold surface");
+                " (first: " + this->FirstNonManifoldVertex +
+                "), the method needs a manifold surface");
   }
   if (this->BoundaryEdges > 0)
   {
     d.push_back(Plural(this->BoundaryEdges, "boundary edge", "boundary edges") + " in " +
-      Plural(this->BoundaryLoops, "loop", "loops") + " (first: " + this->FirstBoundaryEdge +
-      "), the method needs a closed surface");
+                Plural(this->BoundaryLoops, "loop", "loops") +
+                " (first: " + this->FirstBoundaryEdge + "), the method needs a closed surface");
   }
   if (this->Components > 1)
   {
     d.push_back(Plural(this->Components, "connected component", "connected components") +
-      ", the method needs one connected surface");
+                ", the method needs one connected surface");
   }
   if (this->Genus > 0)
   {
@@ -355,14 +411,14 @@ std::string vtkMIMeshCheck::Result::Defects() const
   if (this->MisorientedEdges > 0)
   {
     d.push_back(Plural(this->MisorientedEdges, "edge whose", "edges whose") +
-      " two faces are oriented inconsistently (first: " + this->FirstMisorientedEdge +
-      "), the method needs a consistently oriented surface");
+                " two faces are oriented inconsistently (first: " + this->FirstMisorientedEdge +
+                "), the method needs a consistently oriented surface");
   }
   if (this->DegenerateFaces > 0)
   {
     d.push_back(Plural(this->DegenerateFaces, "degenerate face", "degenerate faces") +
-      " (first: " + this->FirstDegenerateFace +
-      ", zero area), the method needs non-degenerate triangles");
+                " (first: " + this->FirstDegenerateFace +
+                ", zero area), the method needs non-degenerate triangles");
   }
   std::string out;
   for (const auto& s : d)
@@ -378,17 +434,17 @@ std::string vtkMIMeshCheck::Result::Warnings() const
   if (this->NonTriangles > 0)
   {
     w.push_back(Plural(this->NonTriangles, "face was not a triangle", "faces were not triangles") +
-      " and got triangulated");
+                " and got triangulated");
   }
   if (this->DuplicatePoints > 0)
   {
     w.push_back(Plural(this->DuplicatePoints, "duplicate vertex", "duplicate vertices") +
-      " (first: " + this->FirstDuplicatePoint + " at the same position)");
+                " (first: " + this->FirstDuplicatePoint + " at the same position)");
   }
   if (this->UnusedPoints > 0)
   {
-    w.push_back(Plural(this->UnusedPoints, "vertex", "vertices") + " in no face (first: " +
-      this->FirstUnusedPoint + ")");
+    w.push_back(Plural(this->UnusedPoints, "vertex", "vertices") +
+                " in no face (first: " + this->FirstUnusedPoint + ")");
   }
   std::string out;
   for (const auto& s : w)
@@ -428,8 +484,8 @@ int vtkMIMeshCheck::RequestData(vtkInformation* vtkNotUsed(request),
   std::string name = this->MeshName ? this->MeshName : "";
   if (name.empty())
   {
-    auto* source =
-      vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
+    auto* source = vtkStringArray::SafeDownCast(
+      input->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
     name = source && source->GetNumberOfValues() > 0 ? BaseName(source->GetValue(0)) : "mesh";
   }
 
