@@ -58,6 +58,164 @@ void MapPositions(
       }
     });
 }
+
+// The hierarchy vertices that `faces` use, in hierarchy order (oldId), and each
+// hierarchy vertex's index among them (newId, -1 for none).
+std::vector<vtkIdType> LevelVertices(
+  vtkMIMeshHierarchy* input, const std::vector<vtkIdType>& faces, std::vector<vtkIdType>& newId)
+{
+  newId.assign(input->GetNumberOfVertices(), -1);
+  for (vtkIdType f : faces)
+  {
+    vtkIdType v[3];
+    input->GetFaceVertices(f, v);
+    for (vtkIdType id : v)
+    {
+      newId[id] = 0;
+    }
+  }
+  std::vector<vtkIdType> oldId;
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(newId.size()); ++v)
+  {
+    if (newId[v] == 0)
+    {
+      newId[v] = static_cast<vtkIdType>(oldId.size());
+      oldId.push_back(v);
+    }
+  }
+  return oldId;
+}
+
+// The level's triangles on its own vertices, and their base faces into `patch`.
+vtkSmartPointer<vtkCellArray> LevelTriangles(vtkMIMeshHierarchy* input,
+  const std::vector<vtkIdType>& faces, const std::vector<vtkIdType>& newId, vtkIdTypeArray* patch)
+{
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(faces.size()) + 1);
+  patch->SetNumberOfValues(static_cast<vtkIdType>(faces.size()));
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    vtkIdType v[3];
+    input->GetFaceVertices(faces[i], v);
+    for (int j = 0; j < 3; ++j)
+    {
+      connectivity->SetValue(3 * i + j, newId[v[j]]);
+    }
+    offsets->SetValue(i, 3 * i);
+    patch->SetValue(i, input->GetFaceBaseFace(faces[i]));
+  }
+  offsets->SetValue(faces.size(), 3 * faces.size());
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  polys->SetData(offsets, connectivity);
+  return polys;
+}
+
+// The maps of every input into the target's frame (Umeyama's least squares, rigid or with a
+// scale), from all the hierarchy's vertices; identities without alignment.
+std::vector<Eigen::Matrix4d> Alignments(
+  const std::vector<const double*>& from, vtkIdType numVertices, int target, int alignment)
+{
+  const int K = static_cast<int>(from.size());
+  std::vector<Eigen::Matrix4d> transform(K, Eigen::Matrix4d::Identity());
+  if (alignment != vtkMIMeshExtractLevel::ALIGN_NONE)
+  {
+    using Points = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>>;
+    const Points to(from[target], 3, numVertices);
+    for (int k = 0; k < K; ++k)
+    {
+      if (k != target)
+      {
+        transform[k] = Eigen::umeyama(Points(from[k], 3, numVertices), to,
+          alignment == vtkMIMeshExtractLevel::ALIGN_SIMILARITY);
+      }
+    }
+  }
+  return transform;
+}
+
+// Position(k): the positions of input k (`from`) at the level's vertices, mapped by
+// `transform` unless it is null, in float or double.
+vtkSmartPointer<vtkDataArray> LevelPositions(const double* from,
+  const std::vector<vtkIdType>& oldId, const Eigen::Matrix4d* transform, bool single, int k)
+{
+  std::array<double, 12> affine;
+  for (int r = 0; r < 3 && transform; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      affine[4 * r + c] = (*transform)(r, c);
+    }
+  }
+  const double* map = transform ? affine.data() : nullptr;
+  auto positions =
+    vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(single ? VTK_FLOAT : VTK_DOUBLE));
+  positions->SetName(vtkMIMeshArrayNames::Position(k).c_str());
+  positions->SetNumberOfComponents(3);
+  positions->SetNumberOfTuples(static_cast<vtkIdType>(oldId.size()));
+  if (single)
+  {
+    MapPositions(from, oldId, map, vtkFloatArray::FastDownCast(positions)->GetPointer(0));
+  }
+  else
+  {
+    MapPositions(from, oldId, map, vtkDoubleArray::FastDownCast(positions)->GetPointer(0));
+  }
+  return positions;
+}
+
+// The level's vertices in the hierarchy: their ids, base faces and base coordinates, as point
+// data of `output`.
+void AddHierarchyArrays(
+  vtkMIMeshHierarchy* input, const std::vector<vtkIdType>& oldId, vtkPolyData* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(oldId.size());
+  vtkNew<vtkIdTypeArray> hierarchyVertex;
+  hierarchyVertex->SetName(vtkMIMeshArrayNames::HierarchyVertex());
+  hierarchyVertex->SetNumberOfValues(n);
+  vtkNew<vtkIdTypeArray> baseFace;
+  baseFace->SetName(vtkMIMeshArrayNames::BaseFace());
+  baseFace->SetNumberOfValues(n);
+  vtkNew<vtkDoubleArray> coordinates;
+  coordinates->SetName(vtkMIMeshArrayNames::BaseCoordinates());
+  coordinates->SetNumberOfComponents(2);
+  coordinates->SetNumberOfTuples(n);
+  vtkSMPTools::For(0, n,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const vtkIdType v = oldId[i];
+        hierarchyVertex->SetValue(i, v);
+        baseFace->SetValue(i, input->GetVertexBaseFace(v));
+        double uv[2];
+        input->GetVertexParameter(v, uv);
+        coordinates->SetTypedTuple(i, uv);
+      }
+    });
+  output->GetPointData()->AddArray(hierarchyVertex);
+  output->GetPointData()->AddArray(baseFace);
+  output->GetPointData()->AddArray(coordinates);
+}
+
+// The alignment maps as one 4 x 4 row-major matrix a tuple, one tuple per input.
+vtkSmartPointer<vtkDoubleArray> AlignmentArray(const std::vector<Eigen::Matrix4d>& transform)
+{
+  auto alignment = vtkSmartPointer<vtkDoubleArray>::New();
+  alignment->SetName(vtkMIMeshArrayNames::Alignment());
+  alignment->SetNumberOfComponents(16);
+  for (const Eigen::Matrix4d& t : transform)
+  {
+    double m[16];
+    for (int j = 0; j < 16; ++j)
+    {
+      m[j] = t(j / 4, j % 4);
+    }
+    alignment->InsertNextTypedTuple(m);
+  }
+  return alignment;
+}
 }
 
 vtkMIMeshExtractLevel::vtkMIMeshExtractLevel()
@@ -101,121 +259,27 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
 
   // The level's faces and the vertices they use, in hierarchy order.
   const std::vector<vtkIdType> faces = input->GetLevelFaces(this->Level);
-  const vtkIdType numVertices = input->GetNumberOfVertices();
-  std::vector<vtkIdType> newId(numVertices, -1);
-  for (vtkIdType f : faces)
-  {
-    vtkIdType v[3];
-    input->GetFaceVertices(f, v);
-    for (vtkIdType id : v)
-    {
-      newId[id] = 0;
-    }
-  }
-  std::vector<vtkIdType> oldId;
-  for (vtkIdType v = 0; v < numVertices; ++v)
-  {
-    if (newId[v] == 0)
-    {
-      newId[v] = static_cast<vtkIdType>(oldId.size());
-      oldId.push_back(v);
-    }
-  }
-  const vtkIdType n = static_cast<vtkIdType>(oldId.size());
-
-  vtkNew<vtkIdTypeArray> connectivity;
-  connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
-  vtkNew<vtkIdTypeArray> offsets;
-  offsets->SetNumberOfValues(static_cast<vtkIdType>(faces.size()) + 1);
+  std::vector<vtkIdType> newId;
+  const std::vector<vtkIdType> oldId = LevelVertices(input, faces, newId);
   vtkNew<vtkIdTypeArray> patch;
   patch->SetName(vtkMIMeshArrayNames::PatchId());
-  patch->SetNumberOfValues(static_cast<vtkIdType>(faces.size()));
-  for (size_t i = 0; i < faces.size(); ++i)
-  {
-    vtkIdType v[3];
-    input->GetFaceVertices(faces[i], v);
-    for (int j = 0; j < 3; ++j)
-    {
-      connectivity->SetValue(3 * i + j, newId[v[j]]);
-    }
-    offsets->SetValue(i, 3 * i);
-    patch->SetValue(i, input->GetFaceBaseFace(faces[i]));
-  }
-  offsets->SetValue(faces.size(), 3 * faces.size());
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
+  vtkSmartPointer<vtkCellArray> polys = LevelTriangles(input, faces, newId, patch);
 
+  // Every input's positions, in the target's frame when aligned.
   std::vector<const double*> from(K);
   for (int k = 0; k < K; ++k)
   {
     from[k] = input->GetPositions(k)->GetPointer(0);
   }
-  // The maps of every input into the target's frame, from all the hierarchy's vertices.
-  std::vector<Eigen::Matrix4d> transform(K, Eigen::Matrix4d::Identity());
-  if (this->Alignment != ALIGN_NONE)
-  {
-    using Points = Eigen::Map<const Eigen::Matrix<double, 3, Eigen::Dynamic>>;
-    const Points target(from[this->Target], 3, numVertices);
-    for (int k = 0; k < K; ++k)
-    {
-      if (k != this->Target)
-      {
-        transform[k] = Eigen::umeyama(
-          Points(from[k], 3, numVertices), target, this->Alignment == ALIGN_SIMILARITY);
-      }
-    }
-  }
+  const std::vector<Eigen::Matrix4d> transform =
+    Alignments(from, input->GetNumberOfVertices(), this->Target, this->Alignment);
   const bool single = this->OutputPointsPrecision == SINGLE_PRECISION;
   std::vector<vtkSmartPointer<vtkDataArray>> positions(K);
   for (int k = 0; k < K; ++k)
   {
-    std::array<double, 12> affine;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        affine[4 * r + c] = transform[k](r, c);
-      }
-    }
-    const double* map =
-      k == this->Target || this->Alignment == ALIGN_NONE ? nullptr : affine.data();
-    positions[k] =
-      vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(single ? VTK_FLOAT : VTK_DOUBLE));
-    positions[k]->SetName(vtkMIMeshArrayNames::Position(k).c_str());
-    positions[k]->SetNumberOfComponents(3);
-    positions[k]->SetNumberOfTuples(n);
-    if (single)
-    {
-      MapPositions(from[k], oldId, map, vtkFloatArray::FastDownCast(positions[k])->GetPointer(0));
-    }
-    else
-    {
-      MapPositions(from[k], oldId, map, vtkDoubleArray::FastDownCast(positions[k])->GetPointer(0));
-    }
+    const bool mapped = k != this->Target && this->Alignment != ALIGN_NONE;
+    positions[k] = LevelPositions(from[k], oldId, mapped ? &transform[k] : nullptr, single, k);
   }
-  vtkNew<vtkIdTypeArray> hierarchyVertex;
-  hierarchyVertex->SetName(vtkMIMeshArrayNames::HierarchyVertex());
-  hierarchyVertex->SetNumberOfValues(n);
-  vtkNew<vtkIdTypeArray> baseFace;
-  baseFace->SetName(vtkMIMeshArrayNames::BaseFace());
-  baseFace->SetNumberOfValues(n);
-  vtkNew<vtkDoubleArray> coordinates;
-  coordinates->SetName(vtkMIMeshArrayNames::BaseCoordinates());
-  coordinates->SetNumberOfComponents(2);
-  coordinates->SetNumberOfTuples(n);
-  vtkSMPTools::For(0, n,
-    [&](vtkIdType first, vtkIdType last)
-    {
-      for (vtkIdType i = first; i < last; ++i)
-      {
-        const vtkIdType v = oldId[i];
-        hierarchyVertex->SetValue(i, v);
-        baseFace->SetValue(i, input->GetVertexBaseFace(v));
-        double uv[2];
-        input->GetVertexParameter(v, uv);
-        coordinates->SetTypedTuple(i, uv);
-      }
-    });
 
   vtkNew<vtkPoints> points;
   points->SetData(positions[this->Target]);
@@ -225,23 +289,9 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   {
     output->GetPointData()->AddArray(positions[k]);
   }
-  output->GetPointData()->AddArray(hierarchyVertex);
-  output->GetPointData()->AddArray(baseFace);
-  output->GetPointData()->AddArray(coordinates);
+  AddHierarchyArrays(input, oldId, output);
   output->GetCellData()->AddArray(patch);
-  vtkNew<vtkDoubleArray> alignment;
-  alignment->SetName(vtkMIMeshArrayNames::Alignment());
-  alignment->SetNumberOfComponents(16);
-  for (int k = 0; k < K; ++k)
-  {
-    double m[16];
-    for (int j = 0; j < 16; ++j)
-    {
-      m[j] = transform[k](j / 4, j % 4);
-    }
-    alignment->InsertNextTypedTuple(m);
-  }
-  output->GetFieldData()->AddArray(alignment);
+  output->GetFieldData()->AddArray(AlignmentArray(transform));
   output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::Level(), this->Level));
   output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::PositionInput(), this->Target));
   return 1;
