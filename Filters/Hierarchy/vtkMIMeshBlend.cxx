@@ -217,6 +217,181 @@ std::string Number(double x)
   s << x;
   return s.str();
 }
+
+// Calls f with a value of the positions' type: a float for vtkFloatArray, else a double.
+template <typename F>
+void WithValueType(vtkDataArray* positions, F&& f)
+{
+  if (positions->GetDataType() == VTK_FLOAT)
+  {
+    f(float());
+  }
+  else
+  {
+    f(double());
+  }
+}
+
+// The position arrays of `input` into `arrays`: Position(0), Position(1), ... for as long as
+// they exist, all vtkDoubleArray or all vtkFloatArray. "" or why not.
+std::string GetPositions(vtkPolyData* input, std::vector<vtkDataArray*>& arrays)
+{
+  const vtkIdType n = input->GetNumberOfPoints();
+  for (int k = 0;; ++k)
+  {
+    const std::string name = vtkMIMeshArrayNames::Position(k);
+    vtkAbstractArray* found = input->GetPointData()->GetAbstractArray(name.c_str());
+    if (!found)
+    {
+      break;
+    }
+    vtkDataArray* a = vtkDoubleArray::SafeDownCast(found);
+    a = a ? a : vtkFloatArray::SafeDownCast(found);
+    if (!a || a->GetNumberOfComponents() != 3 || a->GetNumberOfTuples() != n)
+    {
+      return "the array " + name +
+             " is not one 3D position per point in a vtkDoubleArray or a vtkFloatArray";
+    }
+    if (!arrays.empty() && a->GetDataType() != arrays[0]->GetDataType())
+    {
+      return "the position arrays are not of one type: " + vtkMIMeshArrayNames::Position(0) +
+             " is a " + arrays[0]->GetClassName() + ", " + name + " a " + a->GetClassName() +
+             " (blend all in double or all in float)";
+    }
+    arrays.push_back(a);
+  }
+  if (arrays.empty())
+  {
+    return std::string("the input has no position arrays (") + vtkMIMeshArrayNames::Position(0) +
+           ", ...): blend a level extracted by vtkMIMeshExtractLevel";
+  }
+  return "";
+}
+
+// The weights of eq. (6): one per input, finite, >= 0 unless extrapolating, with a sum of 1.
+// "" or why not.
+std::string CheckWeights(const std::vector<double>& weights, int K, bool allowExtrapolation)
+{
+  const int given = static_cast<int>(weights.size());
+  if (given != K)
+  {
+    return std::to_string(K) + " weights are needed (one per input), " + std::to_string(given) +
+           (given == 1 ? " was" : " were") + " given";
+  }
+  double sum = 0.0;
+  for (int k = 0; k < K; ++k)
+  {
+    const double t = weights[k];
+    if (!std::isfinite(t))
+    {
+      return "weight " + std::to_string(k) + " is not a finite number (" + Number(t) + ")";
+    }
+    if (t < 0.0 && !allowExtrapolation)
+    {
+      return "weight " + std::to_string(k) + " is negative (" + Number(t) +
+             "): eq. (6) blends with weights >= 0; AllowExtrapolation accepts it";
+    }
+    sum += t;
+  }
+  if (!(std::abs(sum - 1.0) <= 1e-9))
+  {
+    return "the weights sum to " + Number(sum) + ", not 1 (eq. (6) needs a sum of 1 within 1e-9)";
+  }
+  return "";
+}
+
+// The corners around each vertex of `polys` (BuildRing) for n points: "" or why not.
+std::string BuildRings(
+  vtkCellArray* polys, vtkIdType n, std::vector<vtkIdType>& start, std::vector<vtkIdType>& ring)
+{
+  const vtkIdType numFaces = polys->GetNumberOfCells();
+  if (numFaces > 0 && polys->IsHomogeneous() != 3)
+  {
+    return "the input's faces are not all triangles";
+  }
+  WithConnectivity(
+    polys, [n, numFaces, &start, &ring](auto* ids) { BuildRing(ids, n, numFaces, start, ring); });
+  return "";
+}
+
+// The unit normals of the blended surface from the terms of BuildNormalTerms: the sum over
+// the pairs k <= l of t_k t_l N^{kl}.
+void NormalsFromTerms(const double* terms, const double* w, int K, vtkIdType n, float* normals)
+{
+  const int numTerms = K * (K + 1) / 2;
+  // The factor of each term: t_k t_l for the pair k <= l, in the order BuildNormalTerms uses.
+  std::vector<double> factors;
+  for (int k = 0; k < K; ++k)
+  {
+    for (int l = k; l < K; ++l)
+    {
+      factors.push_back(w[k] * w[l]);
+    }
+  }
+  const double* factor = factors.data();
+  vtkSMPTools::For(0, n,
+    [normals, terms, factor, numTerms](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType v = first; v < last; ++v)
+      {
+        const double* term = terms + 3 * numTerms * v;
+        double sum[3] = { 0.0, 0.0, 0.0 };
+        for (int m = 0; m < numTerms; ++m)
+        {
+          sum[0] += factor[m] * term[3 * m];
+          sum[1] += factor[m] * term[3 * m + 1];
+          sum[2] += factor[m] * term[3 * m + 2];
+        }
+        StoreUnit(sum, normals + 3 * v);
+      }
+    });
+}
+
+// The unit vertex normals of the blended surface: from the terms of BuildNormalTerms when
+// there are (not null), else from the faces around each vertex (start, ring) on the blended
+// points.
+vtkSmartPointer<vtkFloatArray> BlendedNormals(const double* terms, const double* w, int K,
+  vtkDataArray* blended, const vtkIdType* start, const vtkIdType* ring)
+{
+  const vtkIdType n = blended->GetNumberOfTuples();
+  auto normals = vtkSmartPointer<vtkFloatArray>::New();
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  float* nrm = normals->GetPointer(0);
+  if (terms)
+  {
+    NormalsFromTerms(terms, w, K, n, nrm);
+  }
+  else
+  {
+    WithValueType(blended,
+      [&](auto zero) { NormalsFromPoints(Values<decltype(zero)>(blended), start, ring, n, nrm); });
+  }
+  return normals;
+}
+
+// The output's structure, point and cell data and field data from the input, with the
+// weights as the BlendWeights array and without PositionInput (the points are no input's).
+void PassInput(vtkPolyData* input, const std::vector<double>& weights, vtkPolyData* output)
+{
+  output->CopyStructure(input);
+  // The input's normals (of other points) are not passed: ComputeNormals makes new ones.
+  output->GetPointData()->CopyNormalsOff();
+  output->GetPointData()->PassData(input->GetPointData());
+  output->GetCellData()->PassData(input->GetCellData());
+  vtkNew<vtkFieldData> field;
+  field->ShallowCopy(input->GetFieldData());
+  field->RemoveArray(vtkMIMeshArrayNames::PositionInput());
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(vtkMIMeshArrayNames::BlendWeights());
+  for (double t : weights)
+  {
+    array->InsertNextValue(t);
+  }
+  field->AddArray(array);
+  output->SetFieldData(field);
+}
 }
 
 vtkMIMeshBlend::vtkMIMeshBlend()
@@ -282,87 +457,32 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return refuse("no input");
   }
-
-  // The position arrays: Position(0), Position(1), ... for as long as they exist, all
-  // vtkDoubleArray or all vtkFloatArray.
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<vtkDataArray*> arrays;
-  for (int k = 0;; ++k)
+  std::string error = GetPositions(input, arrays);
+  if (error.empty())
   {
-    const std::string name = vtkMIMeshArrayNames::Position(k);
-    vtkAbstractArray* found = input->GetPointData()->GetAbstractArray(name.c_str());
-    if (!found)
-    {
-      break;
-    }
-    vtkDataArray* a = vtkDoubleArray::SafeDownCast(found);
-    a = a ? a : vtkFloatArray::SafeDownCast(found);
-    if (!a || a->GetNumberOfComponents() != 3 || a->GetNumberOfTuples() != n)
-    {
-      return refuse("the array " + name +
-                    " is not one 3D position per point in a vtkDoubleArray or a vtkFloatArray");
-    }
-    if (!arrays.empty() && a->GetDataType() != arrays[0]->GetDataType())
-    {
-      return refuse("the position arrays are not of one type: " + vtkMIMeshArrayNames::Position(0) +
-                    " is a " + arrays[0]->GetClassName() + ", " + name + " a " + a->GetClassName() +
-                    " (blend all in double or all in float)");
-    }
-    arrays.push_back(a);
+    error = CheckWeights(this->Weights, static_cast<int>(arrays.size()), this->AllowExtrapolation);
+  }
+  if (!error.empty())
+  {
+    return refuse(error);
   }
   const int K = static_cast<int>(arrays.size());
-  const bool single = K > 0 && arrays[0]->GetDataType() == VTK_FLOAT;
-  if (K == 0)
-  {
-    return refuse(std::string("the input has no position arrays (") +
-                  vtkMIMeshArrayNames::Position(0) +
-                  ", ...): blend a level extracted by vtkMIMeshExtractLevel");
-  }
-
-  // The weights of eq. (6).
-  if (this->GetNumberOfWeights() != K)
-  {
-    return refuse(std::to_string(K) + " weights are needed (one per input), " +
-                  std::to_string(this->GetNumberOfWeights()) +
-                  (this->GetNumberOfWeights() == 1 ? " was" : " were") + " given");
-  }
-  double sum = 0.0;
-  for (int k = 0; k < K; ++k)
-  {
-    const double t = this->Weights[k];
-    if (!std::isfinite(t))
-    {
-      return refuse("weight " + std::to_string(k) + " is not a finite number (" + Number(t) + ")");
-    }
-    if (t < 0.0 && !this->AllowExtrapolation)
-    {
-      return refuse("weight " + std::to_string(k) + " is negative (" + Number(t) +
-                    "): eq. (6) blends with weights >= 0; AllowExtrapolation accepts it");
-    }
-    sum += t;
-  }
-  if (!(std::abs(sum - 1.0) <= 1e-9))
-  {
-    return refuse(
-      "the weights sum to " + Number(sum) + ", not 1 (eq. (6) needs a sum of 1 within 1e-9)");
-  }
 
   // For the normals: the corners around each vertex, kept while the cells are the same, and the
   // terms of the normals (BuildNormalTerms), kept while the input is; the weights enter neither.
   vtkCellArray* polys = input->GetPolys();
-  const vtkIdType numFaces = polys->GetNumberOfCells();
   const int numTerms = K * (K + 1) / 2;
   const bool termsPerVertex = numTerms <= MaximumTermsPerVertex;
   if (this->ComputeNormals &&
       (polys != this->AdjacencyCells || polys->GetMTime() != this->AdjacencyCellsTime ||
         static_cast<vtkIdType>(this->RingStart.size()) != n + 1))
   {
-    if (numFaces > 0 && polys->IsHomogeneous() != 3)
+    if (!(error = BuildRings(polys, n, this->RingStart, this->Ring)).empty())
     {
-      return refuse("the input's faces are not all triangles");
+      return refuse(error);
     }
-    WithConnectivity(polys,
-      [this, n, numFaces](auto* ids) { BuildRing(ids, n, numFaces, this->RingStart, this->Ring); });
     this->AdjacencyCells = polys;
     this->AdjacencyCellsTime = polys->GetMTime();
     this->TermsInput = nullptr;
@@ -372,16 +492,12 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
         static_cast<vtkIdType>(this->Terms.size()) != 3 * numTerms * n))
   {
     this->Terms.resize(3 * numTerms * n);
-    const vtkIdType* start = this->RingStart.data();
-    const vtkIdType* ring = this->Ring.data();
-    if (single)
-    {
-      BuildNormalTerms(Values<float>(arrays), start, ring, n, this->Terms.data());
-    }
-    else
-    {
-      BuildNormalTerms(Values<double>(arrays), start, ring, n, this->Terms.data());
-    }
+    WithValueType(arrays[0],
+      [&](auto zero)
+      {
+        BuildNormalTerms(Values<decltype(zero)>(arrays), this->RingStart.data(), this->Ring.data(),
+          n, this->Terms.data());
+      });
     this->TermsInput = input;
     this->TermsInputTime = input->GetMTime();
   }
@@ -391,84 +507,29 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
     this->TermsInput = nullptr;
   }
 
-  // eq. (6), in the positions' type.
+  // eq. (6), in the positions' type, and the normals of the blended surface.
   auto blended = vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(arrays[0]->GetDataType()));
   blended->SetNumberOfComponents(3);
   blended->SetNumberOfTuples(n);
   const double* w = this->Weights.data();
-  if (single)
-  {
-    BlendPositions(Values<float>(arrays), w, n, Values<float>(blended));
-  }
-  else
-  {
-    BlendPositions(Values<double>(arrays), w, n, Values<double>(blended));
-  }
-
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples(this->ComputeNormals ? n : 0);
-  float* nrm = this->ComputeNormals ? normals->GetPointer(0) : nullptr;
-  if (nrm && termsPerVertex)
-  {
-    // The factor of each term: t_k t_l for the pair k <= l, in the order BuildNormalTerms uses.
-    std::vector<double> factors;
-    for (int k = 0; k < K; ++k)
+  WithValueType(arrays[0],
+    [&](auto zero)
     {
-      for (int l = k; l < K; ++l)
-      {
-        factors.push_back(w[k] * w[l]);
-      }
-    }
-    const double* terms = this->Terms.data();
-    const double* factor = factors.data();
-    vtkSMPTools::For(0, n,
-      [nrm, terms, factor, numTerms](vtkIdType first, vtkIdType last)
-      {
-        for (vtkIdType v = first; v < last; ++v)
-        {
-          const double* term = terms + 3 * numTerms * v;
-          double sum[3] = { 0.0, 0.0, 0.0 };
-          for (int m = 0; m < numTerms; ++m)
-          {
-            sum[0] += factor[m] * term[3 * m];
-            sum[1] += factor[m] * term[3 * m + 1];
-            sum[2] += factor[m] * term[3 * m + 2];
-          }
-          StoreUnit(sum, nrm + 3 * v);
-        }
-      });
-  }
-  else if (nrm && single)
+      using T = decltype(zero);
+      BlendPositions(Values<T>(arrays), w, n, Values<T>(blended));
+    });
+  vtkSmartPointer<vtkFloatArray> normals;
+  if (this->ComputeNormals)
   {
-    NormalsFromPoints(Values<float>(blended), this->RingStart.data(), this->Ring.data(), n, nrm);
-  }
-  else if (nrm)
-  {
-    NormalsFromPoints(Values<double>(blended), this->RingStart.data(), this->Ring.data(), n, nrm);
+    normals = BlendedNormals(termsPerVertex ? this->Terms.data() : nullptr, w, K, blended,
+      this->RingStart.data(), this->Ring.data());
   }
 
-  output->CopyStructure(input);
-  // The input's normals (of other points) are not passed: ComputeNormals makes new ones.
-  output->GetPointData()->CopyNormalsOff();
-  output->GetPointData()->PassData(input->GetPointData());
-  output->GetCellData()->PassData(input->GetCellData());
-  vtkNew<vtkFieldData> field;
-  field->ShallowCopy(input->GetFieldData());
-  field->RemoveArray(vtkMIMeshArrayNames::PositionInput());
-  vtkNew<vtkDoubleArray> weights;
-  weights->SetName(vtkMIMeshArrayNames::BlendWeights());
-  for (double t : this->Weights)
-  {
-    weights->InsertNextValue(t);
-  }
-  field->AddArray(weights);
-  output->SetFieldData(field);
+  PassInput(input, this->Weights, output);
   vtkNew<vtkPoints> points;
   points->SetData(blended);
   output->SetPoints(points);
-  if (nrm)
+  if (normals)
   {
     output->GetPointData()->SetNormals(normals);
   }
