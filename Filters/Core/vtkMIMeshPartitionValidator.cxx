@@ -264,27 +264,22 @@ PatchRegions GatherPatches(const CutMesh& mesh, const vtkMIMeshBaseTopology* bas
 void ValidatePatches(const CutMesh& mesh, const PatchRegions& patches,
   const vtkMIMeshBaseTopology* base, const std::string& onInput, std::vector<std::string>& problems)
 {
-  // Each region's vertices, edges and faces (for its Euler characteristic), the curves around
-  // it and, for a region without a patch (the report names them), the base faces on their
-  // inner sides.
+  // The curves around each region and, for a region without a patch (the report names
+  // them), the base faces on their inner sides. That a patch is a disk with its corners in
+  // order is vtkMIMeshPatchLayout's check, made once on the output.
   struct Region
   {
-    std::set<vtkIdType> Vertices, Curves, Sides;
-    std::set<std::uint64_t> Edges;
-    vtkIdType Faces = 0;
+    std::set<vtkIdType> Curves, Sides;
   };
   std::vector<Region> regions(patches.Patch.size());
   for (size_t c = 0; c < patches.Faces.size(); ++c)
   {
     Region& r = regions[patches.Region[c]];
     std::set<vtkIdType>* sides = patches.Patch[patches.Region[c]] < 0 ? &r.Sides : nullptr;
-    ++r.Faces;
     const auto& t = mesh.T[patches.Faces[c]];
     for (int i = 0; i < 3; ++i)
     {
       const vtkIdType u = t[i], w = t[(i + 1) % 3];
-      r.Vertices.insert(u);
-      r.Edges.insert(EdgeKey(u, w));
       CurveSides(mesh, base, u, w, &r.Curves, sides);
     }
   }
@@ -309,12 +304,6 @@ void ValidatePatches(const CutMesh& mesh, const PatchRegions& patches,
       problems.push_back(named + " is bounded by base edges (" + curvesText +
                          ") instead of its three (" + std::to_string(fe[0]) + ", " +
                          std::to_string(fe[1]) + ", " + std::to_string(fe[2]) + ")");
-    }
-    const vtkIdType chi =
-      static_cast<vtkIdType>(r.Vertices.size()) - static_cast<vtkIdType>(r.Edges.size()) + r.Faces;
-    if (chi != 1)
-    {
-      problems.push_back(named + " is not a disk (V - E + F = " + std::to_string(chi) + ")");
     }
     if (hasPatch[patch])
     {

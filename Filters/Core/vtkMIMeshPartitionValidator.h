@@ -51,9 +51,11 @@ MIMESHFILTERSCORE_EXPORT void ValidateCurves(const CutMesh& mesh, const vtkMIMes
   const std::vector<vtkIdType>& cornerOf, const std::string& onInput,
   std::vector<std::string>& problems, std::vector<std::pair<vtkIdType, vtkIdType>>& conflicts);
 
-/// Checks the patches: every region belongs to one base face, is a disk (V - E + F = 1) and
-/// is bounded by exactly its base face's three curves, and every base face has exactly one
-/// region. Appends one line per problem to `problems`.
+/// Checks the regions: every region belongs to one base face and is bounded by exactly its
+/// base face's three curves, and every base face has exactly one region. Appends one line per
+/// problem to `problems`. (That each patch is a disk, its corners in order and its sides its
+/// face edges' curves, is vtkMIMeshPatchLayout's check, which the partition makes on its
+/// output.)
 MIMESHFILTERSCORE_EXPORT void ValidatePatches(const CutMesh& mesh, const PatchRegions& patches,
   const vtkMIMeshBaseTopology* base, const std::string& onInput,
   std::vector<std::string>& problems);

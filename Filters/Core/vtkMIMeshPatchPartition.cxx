@@ -19,6 +19,7 @@
 #include "vtkMIMeshCurveNetwork.h"
 #include "vtkMIMeshCutMesh.h"
 #include "vtkMIMeshPartitionValidator.h"
+#include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -51,7 +52,7 @@ std::string InputName(vtkPolyData* input, int k)
 
 // Checks both inputs and builds the base topology; the refusal's message, or "".
 std::string CheckInputs(
-  vtkPolyData* input, vtkPolyData* baseMesh, int k, vtkMIMeshBaseTopology* base, std::string& name)
+  vtkPolyData* input, vtkPolyData* baseMesh, int k, vtkMIMeshBaseTopology*& base, std::string& name)
 {
   if (!input || !baseMesh)
   {
@@ -77,9 +78,11 @@ std::string CheckInputs(
            (check.NonTriangles ? "faces are not all triangles (triangulate first)"
                                : check.Defects());
   }
-  if (!base->Build(baseMesh))
+  std::string error;
+  base = vtkMIMeshBaseTopology::Get(baseMesh, error); // the one topology of this base mesh
+  if (!base)
   {
-    return "the base mesh is not valid: " + base->GetLastError();
+    return "the base mesh is not valid: " + error;
   }
   return "";
 }
@@ -160,7 +163,7 @@ std::string ReadWaypoints(vtkPolyData* baseMesh, int k, const vtkMIMeshBaseTopol
 // Checks the inputs; makes S^k the mesh to cut, with its corners and each base edge's
 // waypoints. The refusal's message, or "".
 std::string ReadInputs(vtkPolyData* input, vtkPolyData* baseMesh, int k,
-  vtkMIMeshBaseTopology* base, std::string& name, CutMesh& mesh, CurveEnds& ends)
+  vtkMIMeshBaseTopology*& base, std::string& name, CutMesh& mesh, CurveEnds& ends)
 {
   std::string error = CheckInputs(input, baseMesh, k, base, name);
   if (!error.empty())
@@ -382,7 +385,7 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   };
 
   // Inputs: S^k as the mesh to cut, the corners on it and each base edge's waypoints.
-  vtkNew<vtkMIMeshBaseTopology> base;
+  vtkMIMeshBaseTopology* base = nullptr;
   std::string name; // for messages: the input's file, or "input k"
   CutMesh mesh;
   CurveEnds ends;
@@ -428,8 +431,17 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   }
   this->NumberOfPatches = base->GetNumberOfFaces();
 
-  // Outputs.
+  // Outputs. The patches' layout (vtkMIMeshPatchLayout: each a disk, its corners in order,
+  // its sides the curves of its face edges) is checked once, here, and kept with the cut
+  // mesh for the parameterization and the fit.
   WriteCutMesh(mesh, patches, input, k, output);
+  std::string layoutError;
+  if (!vtkMIMeshPatchLayout::Get(output, base, layoutError))
+  {
+    this->Problems.push_back(layoutError + onInput);
+    this->NumberOfPatches = 0;
+    return fail(InvalidRefusal(name, this->Problems));
+  }
   WriteCurves(mesh, this->CurveLengths, curvesOut);
   this->UpdateProgress(1.0);
   return 1;

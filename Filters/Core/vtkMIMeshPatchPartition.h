@@ -39,10 +39,13 @@
  *    mesh's connectivity (vtkMIMeshUntangleBaseMesh).
  * 5. Gather the patches (faces connected across non-curve edges), give each the id of its base
  *    face, and validate everything: two curves crossing, sharing an edge or a vertex other
- *    than a common endpoint, a wrong cyclic order at a corner, a patch that is not a disk
- *    bounded by exactly its base face's three curves. Any of these fails the execution with a
- *    report that names the base edge or vertex and the input k; an invalid partition is never
- *    output.
+ *    than a common endpoint, a wrong cyclic order at a corner, a region that is not one base
+ *    face's patch or not bounded by exactly its three curves; then the patch layout of the
+ *    cut mesh (vtkMIMeshPatchLayout: every patch a disk, its corners in the base face's
+ *    order, each side the curve of its face edge), which is kept with the output, so that the
+ *    parameterization and the fit read it instead of checking again. Any of these fails the
+ *    execution with a report that names the base edge or vertex and the input k; an invalid
+ *    partition is never output.
  *
  * Steps 1-4 are in the module's private files vtkMIMeshCurveNetwork (order, sectors, the
  * tracing of every curve), vtkMIMeshCurveTracer (the searches, Steiner points, corridors),
