@@ -58,6 +58,8 @@ mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
   VTK::FiltersSources VTK::CommonTransforms)
+mimesh_add_gtest(TestErrorTable SOURCES Cxx/TestErrorTable.cxx
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel)
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")

@@ -1,1 +1,1 @@
-vtk_module_add_module(MIMesh::FiltersPipeline CLASSES vtkMIMeshPipeline)
+vtk_module_add_module(MIMesh::FiltersPipeline CLASSES vtkMIMeshPipeline vtkMIMeshErrorTable)
