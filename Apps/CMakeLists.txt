@@ -1,8 +1,16 @@
-# The command line, built twice from one source: mimesh_render has every subcommand and the
-# offscreen rendering (OSMesa and its LLVM, about 0.1 s to load); mimesh has the same
+# The command line, built twice from one set of sources: mimesh_render has every subcommand
+# and the offscreen rendering (OSMesa and its LLVM, about 0.1 s to load); mimesh has the same
 # subcommands without that link and runs `render` and `plot` by executing mimesh_render, so
-# that `build`, `check`, `error` and the rest start without loading it.
-add_executable(mimesh_render mimesh.cxx)
+# that `build`, `check`, `error` and the rest start without loading it. mimeshCommandLine.h
+# says which file holds which subcommands.
+set(mimesh_cli_sources
+  mimesh.cxx
+  mimeshCommandLine.cxx
+  mimeshMeshCommands.cxx
+  mimeshBuildCommands.cxx
+  mimeshFileCommands.cxx)
+
+add_executable(mimesh_render ${mimesh_cli_sources})
 target_compile_definitions(mimesh_render PRIVATE MIMESH_CLI_RENDERING=1)
 # Offscreen rendering: the GLX shim and libOSMesa must come first in the link order.
 mimesh_link_offscreen(mimesh_render)
@@ -14,7 +22,7 @@ target_link_libraries(mimesh_render PRIVATE
 vtk_module_autoinit(TARGETS mimesh_render MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
 
-add_executable(mimesh mimesh.cxx)
+add_executable(mimesh ${mimesh_cli_sources})
 target_compile_definitions(mimesh PRIVATE MIMESH_CLI_RENDERING=0)
 target_link_libraries(mimesh PRIVATE
   MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore

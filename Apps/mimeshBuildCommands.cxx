@@ -1,0 +1,540 @@
+// mimesh base, partition and build: propose a base mesh, cut every input into patches, build
+// the MIMesh; the last two through a vtkMIMeshPipeline built from the base-mesh file.
+#include "mimeshCommandLine.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkMIMeshBaseMeshWriter.h"
+#include "vtkMIMeshExactGeodesic.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshHierarchyWriter.h"
+#include "vtkMIMeshLandmarkReader.h"
+#include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshPolyDataWriter.h"
+#include "vtkMIMeshProposeBaseMesh.h"
+#include "vtkMIMeshUntangleBaseMesh.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <regex>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace mimesh_cli
+{
+namespace
+{
+struct BaseOptions
+{
+  std::vector<std::string> meshes;
+  std::string output;
+  int vertices = 40;
+  std::vector<std::string> rotations;
+  std::string landmarks;
+  bool keepConnectivity = false;
+  bool json = false;
+};
+
+// Curve length / exact geodesic (CGAL) for every base edge of input k without mid-points.
+nlohmann::json GeodesicStatistics(vtkMIMeshPipeline* pipeline, int k)
+{
+  vtkNew<vtkMIMeshExactGeodesic> exact;
+  exact->SetMesh(pipeline->GetInputReader(k)->GetOutput());
+  std::vector<double> ratios;
+  size_t skipped = 0;
+  for (double r :
+    exact->CurveRatios(pipeline->GetBaseReader()->GetOutput(), k, pipeline->GetPartition(k)))
+  {
+    if (std::isnan(r))
+    {
+      ++skipped; // an edge with mid-points
+    }
+    else
+    {
+      ratios.push_back(r);
+    }
+  }
+  std::sort(ratios.begin(), ratios.end());
+  if (ratios.empty())
+  {
+    return { { "curves", 0 } };
+  }
+  return { { "curves", ratios.size() }, { "skipped_with_mid_points", skipped },
+    { "min", ratios.front() }, { "median", ratios[ratios.size() / 2] },
+    { "p90", ratios[ratios.size() * 9 / 10] }, { "max", ratios.back() },
+    { "over_1_percent",
+      std::count_if(ratios.begin(), ratios.end(), [](double r) { return r > 1.01; }) } };
+}
+
+// What `partition` and `build` set on every input's partition and parameterization (after
+// Build()): the rounds of stretch reduction, and the A* heuristic weights (coarse, refined;
+// none given: the filter's defaults).
+struct PartitionSettings
+{
+  int stretchIterations = 3;
+  std::vector<double> heuristicWeights;
+
+  void ApplyTo(vtkMIMeshPipeline* pipeline) const
+  {
+    for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+    {
+      pipeline->GetParameterization(k)->SetStretchIterations(this->stretchIterations);
+      if (this->heuristicWeights.size() == 2)
+      {
+        pipeline->GetPartition(k)->SetCoarseHeuristicWeight(this->heuristicWeights[0]);
+        pipeline->GetPartition(k)->SetRefinedHeuristicWeight(this->heuristicWeights[1]);
+      }
+    }
+  }
+};
+
+// Partitions every input of a base-mesh file; prints one line per input, or collects JSON.
+int ReportPartitions(vtkMIMeshPipeline* pipeline, bool json, nlohmann::json& out,
+  const std::string& directory = "", bool checkGeodesic = false)
+{
+  int status = 0;
+  out["inputs"] = nlohmann::json::array();
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const bool ok = pipeline->UpdateInput(k);
+    const double seconds = SecondsSince(start);
+    vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
+    vtkMIMeshParameterize* param = pipeline->GetParameterization(k);
+    const std::string file = pipeline->GetInputReader(k)->GetFileName();
+    nlohmann::json entry = { { "input", k }, { "file", file }, { "ok", ok } };
+    if (!ok)
+    {
+      status = 1;
+      entry["error"] = pipeline->GetLastError();
+    }
+    else
+    {
+      entry["patches"] = p->GetNumberOfPatches();
+      entry["curves"] = p->GetNumberOfCurves();
+      entry["repairs"] = p->GetNumberOfRepairs();
+      entry["heuristic_weights"] = { p->GetCoarseHeuristicWeight(),
+        p->GetRefinedHeuristicWeight() };
+      entry["repair_report"] = p->GetRepairReport();
+      entry["cut_mesh_vertices"] = p->GetOutput()->GetNumberOfPoints();
+      entry["cut_mesh_triangles"] = p->GetOutput()->GetNumberOfPolys();
+      if (checkGeodesic)
+      {
+        const auto start = std::chrono::steady_clock::now();
+        entry["curve_length_over_exact_geodesic"] = GeodesicStatistics(pipeline, k);
+        entry["seconds_exact_geodesic"] = SecondsSince(start);
+      }
+      entry["flipped_parameter_triangles"] = param->GetNumberOfFlippedTriangles();
+      entry["bijective"] = param->GetIsBijective();
+      entry["stretch_iterations"] = param->GetNumberOfStretchIterations();
+      entry["seconds"] = { { "trace", p->GetTraceTime() }, { "cut_and_gather", p->GetCutTime() },
+        { "parameterize", param->GetSolveTime() }, { "total", seconds } };
+      if (!directory.empty())
+      {
+        const std::string stem = std::filesystem::path(file).stem().string();
+        const std::string cut = directory + "/" + stem + ".cut.vtp";
+        const std::string curves = directory + "/" + stem + ".curves.vtp";
+        for (const auto& [port, path] : { std::make_pair(0, cut), std::make_pair(1, curves) })
+        {
+          vtkNew<vtkMIMeshPolyDataWriter> writer;
+          writer->SetInputConnection(port == 0 ? pipeline->GetOutputPort(k) : p->GetOutputPort(1));
+          writer->SetFileName(path.c_str());
+          if (!writer->Write())
+          {
+            return 1;
+          }
+        }
+        entry["files"] = { cut, curves };
+      }
+    }
+    if (!json)
+    {
+      if (ok)
+      {
+        std::cout << file << ": " << p->GetNumberOfPatches() << " patches, "
+                  << p->GetNumberOfCurves() << " curves, " << p->GetNumberOfRepairs()
+                  << " repairs, " << param->GetNumberOfFlippedTriangles()
+                  << " flipped parameter triangles"
+                  << (param->GetIsBijective() ? "" : " (not bijective)") << "; trace "
+                  << 1000.0 * p->GetTraceTime() << " ms, cut and gather "
+                  << 1000.0 * p->GetCutTime() << " ms, parameterize "
+                  << 1000.0 * param->GetSolveTime() << " ms\n";
+        if (!directory.empty()) // `partition` lists the repairs; `base` and `build` count them
+        {
+          std::istringstream lines(p->GetRepairReport());
+          for (std::string line; std::getline(lines, line);)
+          {
+            std::cout << "  repaired: " << line << "\n";
+          }
+        }
+        if (checkGeodesic)
+        {
+          const auto& g = entry["curve_length_over_exact_geodesic"];
+          if (g["curves"].get<size_t>() > 0)
+          {
+            std::ostringstream line;
+            line << std::fixed << std::setprecision(4) << "  curve length / exact geodesic over "
+                 << g["curves"] << " curves: min " << g["min"].get<double>() << ", median "
+                 << g["median"].get<double>() << ", 90th percentile " << g["p90"].get<double>()
+                 << ", max " << g["max"].get<double>() << "; " << g["over_1_percent"]
+                 << " over 1% (CGAL, " << std::setprecision(1)
+                 << entry["seconds_exact_geodesic"].get<double>() << " s)\n";
+            std::cout << line.str();
+          }
+        }
+      }
+      else
+      {
+        std::cout << file << ": " << pipeline->GetLastError() << "\n";
+      }
+    }
+    out["inputs"].push_back(entry);
+  }
+  return status;
+}
+
+int RunBase(const BaseOptions& options)
+{
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  propose->SetTargetVertices(options.vertices);
+  vtkNew<vtkMIMeshLandmarkReader> landmarks;
+  if (!options.landmarks.empty())
+  {
+    landmarks->SetFileName(options.landmarks.c_str());
+    if (!landmarks->Read())
+    {
+      return 1; // the reader has printed its one error
+    }
+    const std::string mismatch = landmarks->CheckInputs(options.meshes);
+    if (!mismatch.empty())
+    {
+      std::cerr << "mimesh: error: " << mismatch << "\n";
+      return 1;
+    }
+    propose->SetLandmarks(landmarks->GetIds(), landmarks->GetNames());
+    propose->SetLandmarkSource(options.landmarks.c_str());
+  }
+  const auto readers = ConnectReaders(propose, options.meshes);
+  static const std::regex rotation("([0-9]+):(-?[0-9.]+):(-?[0-9.]+):(-?[0-9.]+)");
+  for (const auto& r : options.rotations)
+  {
+    std::smatch m;
+    if (!std::regex_match(r, m, rotation))
+    {
+      std::cerr << "mimesh: error: --rotate '" << r
+                << "' must be INPUT:X:Y:Z (degrees), for example 1:0:180:0\n";
+      return 2;
+    }
+    propose->SetRotation(std::stoi(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]));
+  }
+  // Then flip base edges whose curves would detour on some input (unless told not to).
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  untangle->SetBaseConnection(propose->GetOutputPort());
+  for (const auto& reader : readers)
+  {
+    untangle->AddMeshConnection(reader->GetOutputPort());
+  }
+  vtkAlgorithm* last = options.keepConnectivity ? static_cast<vtkAlgorithm*>(propose) : untangle;
+  vtkNew<vtkMIMeshBaseMeshWriter> writer;
+  writer->SetInputConnection(last->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  nlohmann::json out = { { "file", options.output } };
+  if (!options.keepConnectivity)
+  {
+    out["untangle"] = { { "detours_before", untangle->GetNumberOfDetoursBefore() },
+      { "flips", untangle->GetFlips() }, { "detours_after", untangle->GetDetours() } };
+  }
+  if (!options.json)
+  {
+    auto* written = vtkPolyData::SafeDownCast(last->GetOutputDataObject(0));
+    std::cout << "wrote " << options.output << " (" << written->GetNumberOfPoints()
+              << " base vertices, " << written->GetNumberOfPolys() << " triangles)\n";
+    if (!options.keepConnectivity)
+    {
+      std::cout << untangle->GetNumberOfDetoursBefore() << " curves detoured; "
+                << untangle->GetFlips().size() << " base edges flipped, "
+                << untangle->GetDetours().size() << " curves still detour\n";
+      for (const auto& line : untangle->GetFlips())
+      {
+        std::cout << "  " << line << "\n";
+      }
+      for (const auto& line : untangle->GetDetours())
+      {
+        std::cout << "  still: " << line << "\n";
+      }
+    }
+    std::cout << "checking its partition of each input:\n";
+  }
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(options.output);
+  int status = 0;
+  if (!pipeline->Update() && pipeline->GetNumberOfInputs() == 0)
+  {
+    return 1; // the base reader has printed its one error
+  }
+  status = ReportPartitions(pipeline, options.json, out);
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  return status;
+}
+
+struct PartitionOptions
+{
+  std::string base;
+  std::string output;
+  bool json = false;
+  bool checkGeodesic = false;
+  PartitionSettings settings;
+};
+
+int RunPartition(const PartitionOptions& options)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(options.output, ec);
+  if (ec)
+  {
+    std::cerr << "mimesh: error: " << options.output << ": cannot create the directory ("
+              << ec.message() << ")\n";
+    return 1;
+  }
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(options.base);
+  nlohmann::json out = { { "file", options.base } };
+  pipeline->Build();
+  options.settings.ApplyTo(pipeline);
+  if (pipeline->GetNumberOfInputs() == 0)
+  {
+    return 1; // the base reader has printed its one error
+  }
+  const int status =
+    ReportPartitions(pipeline, options.json, out, options.output, options.checkGeodesic);
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  return status;
+}
+
+struct BuildOptions
+{
+  std::string base;
+  std::string output;
+  int level = 4;
+  bool text = false;
+  bool full = false;
+  int threads = 0;
+  PartitionSettings settings;
+  bool json = false;
+};
+
+int RunBuild(const BuildOptions& options)
+{
+  if (options.threads > 0)
+  {
+    vtkSMPTools::Initialize(options.threads);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(options.base);
+  pipeline->GetFit()->SetLevel(options.level);
+  nlohmann::json out = { { "file", options.base }, { "level", options.level } };
+  pipeline->Build();
+  options.settings.ApplyTo(pipeline);
+  if (pipeline->GetNumberOfInputs() == 0)
+  {
+    return 1; // the base reader has printed its one error
+  }
+  if (ReportPartitions(pipeline, options.json, out) != 0)
+  {
+    if (options.json)
+    {
+      std::cout << out.dump(2) << "\n";
+    }
+    return 1;
+  }
+  // Progress: a bar on a terminal, nothing between the plain lines otherwise.
+  vtkNew<vtkCallbackCommand> progress;
+  const bool terminal = !options.json && isatty(STDERR_FILENO);
+  progress->SetCallback(
+    [](vtkObject*, unsigned long, void*, void* data)
+    {
+      const double p = *static_cast<double*>(data);
+      const int filled = static_cast<int>(std::lround(30.0 * p));
+      std::cerr << "\rfit [" << std::string(filled, '#') << std::string(30 - filled, ' ') << "] "
+                << std::setw(3) << static_cast<int>(std::lround(100.0 * p)) << "%" << std::flush;
+    });
+  if (terminal)
+  {
+    pipeline->GetFit()->AddObserver(vtkCommand::ProgressEvent, progress);
+  }
+  const auto fitStart = std::chrono::steady_clock::now();
+  const bool fitted = pipeline->UpdateFit();
+  const double fitSeconds = SecondsSince(fitStart);
+  if (terminal)
+  {
+    std::cerr << "\n";
+  }
+  if (!fitted)
+  {
+    return 1; // the fit has printed its one error
+  }
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  vtkNew<vtkMIMeshHierarchyWriter> writer;
+  writer->SetInputConnection(fit->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  writer->SetEncoding(
+    options.text ? vtkMIMeshHierarchyWriter::TEXT : vtkMIMeshHierarchyWriter::BINARY);
+  writer->SetDoublePrecision(options.full);
+  const auto writeStart = std::chrono::steady_clock::now();
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  const double writeSeconds = SecondsSince(writeStart);
+  auto* h = vtkMIMeshHierarchy::SafeDownCast(fit->GetOutputDataObject(0));
+  const double total = SecondsSince(start);
+  nlohmann::json levels = nlohmann::json::array();
+  for (int l = 1; l <= options.level; ++l)
+  {
+    levels.push_back(fit->GetLevelTime(l));
+  }
+  out["fit"] = { { "seconds", fitSeconds }, { "locators", fit->GetLocatorTime() },
+    { "levels", levels }, { "vertices", h->GetNumberOfVertices() },
+    { "faces", h->GetNumberOfFaces() } };
+  out["output"] = { { "file", options.output }, { "bytes", writer->GetNumberOfBytesWritten() },
+    { "seconds", writeSeconds } };
+  out["seconds_total"] = total;
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "fit to level " << options.level << ": " << 1000.0 * fitSeconds << " ms (locators "
+            << 1000.0 * fit->GetLocatorTime() << " ms";
+  for (int l = 1; l <= options.level; ++l)
+  {
+    std::cout << ", level " << l << " " << 1000.0 * fit->GetLevelTime(l) << " ms";
+  }
+  std::cout << "); " << h->GetNumberOfVertices() << " vertices, " << h->GetNumberOfFaces()
+            << " faces in all levels\nwrote " << options.output << " ("
+            << writer->GetNumberOfBytesWritten() << " bytes, " << 1000.0 * writeSeconds
+            << " ms); total " << 1000.0 * total << " ms\n";
+  return 0;
+}
+
+// The help of --heuristic-weights, with the partition filter's defaults (one filter asked,
+// once, for both subcommands).
+const std::string& HeuristicWeightsHelp()
+{
+  static const std::string help = []
+  {
+    vtkNew<vtkMIMeshPatchPartition> defaults;
+    std::ostringstream text;
+    text << "A* heuristic weights of the coarse and the refined search (vtkMIMeshPatchPartition; "
+         << "each path at most w times its graph's shortest, then shortened exactly; 1,1: plain "
+         << "A*; default " << defaults->GetCoarseHeuristicWeight() << ","
+         << defaults->GetRefinedHeuristicWeight() << ")";
+    return text.str();
+  }();
+  return help;
+}
+
+// The options of build and partition that PartitionSettings applies.
+void AddPartitionSettings(CLI::App* command, PartitionSettings& settings)
+{
+  command
+    ->add_option("--stretch-iterations", settings.stretchIterations,
+      "Rounds of stretch reduction after eq. (1) (vtkMIMeshParameterize; 0: eq. (1) alone)")
+    ->capture_default_str();
+  command->add_option("--heuristic-weights", settings.heuristicWeights, HeuristicWeightsHelp())
+    ->delimiter(',')
+    ->expected(2)
+    ->check(CLI::Range(1.0, 2.0));
+}
+}
+
+Subcommand AddBuild(CLI::App& app)
+{
+  return Declare<BuildOptions>(
+    app, "build",
+    "Partition, parameterize and fit every input of a base-mesh file to a level; write the "
+    "MIMesh (.mimesh)",
+    [](CLI::App* command, BuildOptions& options)
+    {
+      command->add_option("base", options.base, "Base-mesh file (.json)")->required();
+      command->add_option("--level", options.level, "Subdivision level n (0-8)")
+        ->check(CLI::Range(0, 8))
+        ->capture_default_str();
+      command->add_option("-o,--output", options.output, ".mimesh file to write")->required();
+      command->add_flag(
+        "--text", options.text, "Write the readable text form (default: compact binary)");
+      command->add_flag("--double", options.full, "Positions in double precision (default: float)");
+      AddPartitionSettings(command, options.settings);
+      command
+        ->add_option("--threads", options.threads, "Threads for the parallel stages (default: all)")
+        ->check(CLI::Range(1, 1024));
+      AddJsonFlag(command, options.json);
+    },
+    RunBuild);
+}
+
+Subcommand AddBase(CLI::App& app)
+{
+  return Declare<BaseOptions>(
+    app, "base",
+    "Propose a base interpolation mesh for K inputs (simplify the first, match the others by "
+    "normalised position), write it, and check its partition of every input",
+    [](CLI::App* command, BaseOptions& options)
+    {
+      command->add_option("meshes", options.meshes, "K >= 2 mesh files")
+        ->required()
+        ->expected(2, 1000);
+      command->add_option("-o,--output", options.output, "Base-mesh file to write (.json)")
+        ->required();
+      command->add_option("--vertices", options.vertices, "Base vertices wanted")
+        ->capture_default_str();
+      command->add_option("--rotate", options.rotations,
+        "INPUT:X:Y:Z, degrees about x, y, z applied to that input before matching (repeatable)");
+      command->add_option("--landmarks", options.landmarks,
+        "Landmark file (.json): the base vertices are exactly its landmarks, with their ids on "
+        "every input (--vertices and --rotate are then not used)");
+      command->add_flag("--keep-connectivity", options.keepConnectivity,
+        "Do not flip base edges whose curves would detour around each other on some input");
+      AddJsonFlag(command, options.json);
+    },
+    RunBase);
+}
+
+Subcommand AddPartition(CLI::App& app)
+{
+  return Declare<PartitionOptions>(
+    app, "partition",
+    "Cut every input of a base-mesh file into patches; write DIR/NAME.cut.vtp and "
+    "NAME.curves.vtp",
+    [](CLI::App* command, PartitionOptions& options)
+    {
+      command->add_option("base", options.base, "Base-mesh file (.json)")->required();
+      command->add_option("-o,--output", options.output, "Output directory")->required();
+      AddPartitionSettings(command, options.settings);
+      AddJsonFlag(command, options.json);
+      command->add_flag("--check-geodesic", options.checkGeodesic,
+        "Compare each curve with the exact geodesic between its corners (CGAL; slow: about "
+        "0.1-1.5 s per base vertex)");
+    },
+    RunPartition);
+}
+}

@@ -1,0 +1,62 @@
+// The helpers of mimeshCommandLine.h that several subcommands use.
+#include "mimeshCommandLine.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkMIMeshExtractLevel.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace mimesh_cli
+{
+std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
+  vtkAlgorithm* consumer, const std::vector<std::string>& files, int port)
+{
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const auto& file : files)
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(file.c_str());
+    consumer->AddInputConnection(port, reader->GetOutputPort());
+    readers.push_back(reader);
+  }
+  return readers;
+}
+
+bool ParseWeights(const std::string& text, std::vector<double>& weights, std::string& error)
+{
+  weights.clear();
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ','))
+  {
+    char* end = nullptr;
+    const double w = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(w))
+    {
+      error = "--weights '" + text + "': '" + item + "' is not a number";
+      return false;
+    }
+    weights.push_back(w);
+  }
+  if (weights.empty())
+  {
+    error = "--weights is empty";
+    return false;
+  }
+  return true;
+}
+
+int AlignmentFromName(const std::string& name)
+{
+  return name == "rigid"        ? vtkMIMeshExtractLevel::ALIGN_RIGID
+         : name == "similarity" ? vtkMIMeshExtractLevel::ALIGN_SIMILARITY
+                                : vtkMIMeshExtractLevel::ALIGN_NONE;
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}

@@ -1,0 +1,89 @@
+// What the files of the mimesh command line share: how a subcommand is declared and run,
+// and the few helpers several subcommands use. Each subcommand parses its options, calls
+// the library (a vtkMIMeshPipeline for anything MIMesh) and prints; the algorithms live in
+// Filters/, IO/ and Rendering/.
+//
+// The files: mimesh.cxx (main: the subcommands in the order of the help, and the dispatch),
+// mimeshMeshCommands.cxx (check, render), mimeshBuildCommands.cxx (base, partition, build),
+// mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file). All are compiled
+// twice: with MIMESH_CLI_RENDERING=1 into mimesh_render, with 0 into mimesh, which runs
+// `render` and `plot` by executing mimesh_render.
+#ifndef mimeshCommandLine_h
+#define mimeshCommandLine_h
+
+#include "vtkMIMeshReader.h"
+#include "vtkSmartPointer.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+
+namespace mimesh_cli
+{
+/// A subcommand: its parser, the options it parses into, and what runs it once it is parsed
+/// (exit status). An empty Run means the subcommand runs in mimesh_render (see mimesh.cxx).
+struct Subcommand
+{
+  CLI::App* Command = nullptr;
+  std::shared_ptr<void> Options;
+  std::function<int()> Run;
+};
+
+///@{
+/// Each adds one subcommand (its options) to `app`; main() adds them in the order of the help.
+Subcommand AddCheck(CLI::App& app);
+Subcommand AddRender(CLI::App& app);
+Subcommand AddBuild(CLI::App& app);
+Subcommand AddInfo(CLI::App& app);
+Subcommand AddExtract(CLI::App& app);
+Subcommand AddError(CLI::App& app);
+Subcommand AddBase(CLI::App& app);
+Subcommand AddPartition(CLI::App& app);
+Subcommand AddPlot(CLI::App& app);
+///@}
+
+/// Adds subcommand `name` to `app`: `declare` adds its options, `run` (null: run in
+/// mimesh_render) runs it on them.
+template <typename Options>
+Subcommand Declare(CLI::App& app, const std::string& name, const std::string& description,
+  void (*declare)(CLI::App*, Options&), int (*run)(const Options&))
+{
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(name, description);
+  declare(command, *options);
+  Subcommand subcommand{ command, options, {} };
+  if (run)
+  {
+    subcommand.Run = [options, run] { return run(*options); };
+  }
+  return subcommand;
+}
+
+/// The --json flag every subcommand has.
+inline void AddJsonFlag(CLI::App* command, bool& json)
+{
+  command->add_flag("--json", json, "Machine-readable output");
+}
+
+/// One reader per file, each connected to `consumer`'s input port `port`; the readers live as
+/// long as the returned vector.
+std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
+  vtkAlgorithm* consumer, const std::vector<std::string>& files, int port = 0);
+
+/// "0.2,0.3,0.5" -> weights; false (with a message) for anything that is not numbers.
+bool ParseWeights(const std::string& text, std::vector<double>& weights, std::string& error);
+
+/// "none", "rigid" or "similarity" -> vtkMIMeshExtractLevel's Alignment.
+int AlignmentFromName(const std::string& name);
+
+/// Seconds since `start` (steady clock).
+double SecondsSince(std::chrono::steady_clock::time_point start);
+}
+
+#endif

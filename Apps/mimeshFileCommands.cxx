@@ -1,0 +1,427 @@
+// mimesh info, extract, error and plot: the commands on a .mimesh file, each reading it
+// through a vtkMIMeshPipeline (SetMIMeshFileName); error and plot print vtkMIMeshErrorTable.
+#include "mimeshCommandLine.h"
+
+#include "vtkFieldData.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshErrorTable.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshPolyDataWriter.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#if MIMESH_CLI_RENDERING
+#include "vtkDoubleArray.h"
+#include "vtkMIMeshChartImage.h"
+#include "vtkMIMeshPNGWriter.h"
+#endif
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace mimesh_cli
+{
+namespace
+{
+struct FileOptions
+{
+  std::string file;
+  int level = -1;
+  int target = 0;
+  std::string weights;
+  std::string align = "similarity";
+  std::string output;
+  bool json = false;
+};
+
+// The input files a MIMesh names (field data InputFiles).
+std::vector<std::string> InputFiles(vtkMIMeshHierarchy* h)
+{
+  std::vector<std::string> files;
+  auto* names = vtkStringArray::SafeDownCast(
+    h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  for (vtkIdType k = 0; names && k < names->GetNumberOfValues(); ++k)
+  {
+    files.push_back(names->GetValue(k));
+  }
+  return files;
+}
+
+int RunInfo(const FileOptions& options)
+{
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetMIMeshFileName(options.file);
+  vtkMIMeshHierarchyReader* reader = pipeline->GetMIMeshReader();
+  reader->CheckInputFilesOff(); // say which are missing instead of refusing
+  if (!pipeline->UpdateFit())
+  {
+    return 1; // the reader has printed its one error
+  }
+  vtkMIMeshHierarchy* h = reader->GetOutput();
+  nlohmann::json out = { { "file", options.file }, { "encoding", reader->GetEncoding() },
+    { "bytes", reader->GetFileSize() }, { "inputs", nlohmann::json::array() },
+    { "base",
+      { { "vertices", h->GetNumberOfBaseVertices() }, { "faces", h->GetNumberOfBaseFaces() } } },
+    { "complete_level", h->GetCompleteLevel() }, { "max_level", h->GetMaxLevel() },
+    { "levels", nlohmann::json::array() } };
+  for (const std::string& file : InputFiles(h))
+  {
+    out["inputs"].push_back({ { "file", file }, { "exists", std::filesystem::exists(file) } });
+  }
+  // Each level's faces and the vertices they use: the extract's mesh of that level.
+  for (int l = 0; l <= h->GetCompleteLevel(); ++l)
+  {
+    pipeline->GetExtract()->SetLevel(l);
+    if (!pipeline->UpdateExtract())
+    {
+      return 1; // the extract has printed its one error
+    }
+    vtkPolyData* level = pipeline->GetExtract()->GetOutput();
+    out["levels"].push_back({ { "level", l }, { "faces", level->GetNumberOfPolys() },
+      { "vertices", level->GetNumberOfPoints() } });
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << options.file << ": " << out["encoding"].get<std::string>() << ", "
+            << reader->GetFileSize() << " bytes; base mesh " << h->GetNumberOfBaseVertices()
+            << " vertices, " << h->GetNumberOfBaseFaces() << " faces; levels 0.."
+            << h->GetCompleteLevel() << "\n";
+  for (const auto& input : out["inputs"])
+  {
+    std::cout << "  input " << input["file"].get<std::string>()
+              << (input["exists"].get<bool>() ? "" : " (missing)") << "\n";
+  }
+  for (const auto& level : out["levels"])
+  {
+    std::cout << "  M" << level["level"] << ": " << level["faces"] << " faces, "
+              << level["vertices"] << " vertices\n";
+  }
+  return 0;
+}
+
+int RunExtract(const FileOptions& options)
+{
+  std::vector<double> weights;
+  std::string error;
+  if (!options.weights.empty() && !ParseWeights(options.weights, weights, error))
+  {
+    std::cerr << "mimesh: error: " << error << "\n";
+    return 2;
+  }
+  const bool blended = !weights.empty();
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetMIMeshFileName(options.file);
+  vtkMIMeshExtractLevel* extract = pipeline->GetExtract();
+  extract->SetLevel(options.level);
+  extract->SetTarget(options.target);
+  extract->SetAlignment(
+    blended ? AlignmentFromName(options.align) : vtkMIMeshExtractLevel::ALIGN_NONE);
+  vtkPolyDataAlgorithm* last = extract;
+  if (blended)
+  {
+    pipeline->GetBlend()->SetWeights(static_cast<int>(weights.size()), weights.data());
+    last = pipeline->GetBlend();
+  }
+  if (!(blended ? pipeline->UpdateBlend() : pipeline->UpdateExtract()))
+  {
+    return 1; // the failing stage has printed its one error; nothing is written
+  }
+  vtkNew<vtkMIMeshPolyDataWriter> writer;
+  writer->SetInputConnection(last->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1; // the failing stage has printed its one error
+  }
+  vtkPolyData* mesh = last->GetOutput();
+  nlohmann::json out = { { "file", options.output }, { "level", options.level },
+    { "vertices", mesh->GetNumberOfPoints() }, { "faces", mesh->GetNumberOfPolys() } };
+  if (blended)
+  {
+    out["weights"] = weights;
+    out["alignment"] = options.align;
+  }
+  else
+  {
+    out["target"] = options.target;
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  else
+  {
+    std::cout << "wrote " << options.output << ": M" << options.level << ", "
+              << mesh->GetNumberOfPolys() << " faces, " << mesh->GetNumberOfPoints()
+              << " vertices\n";
+  }
+  return 0;
+}
+
+// A .mimesh file read through a pipeline, and the error table of its levels against the
+// inputs it names.
+struct MeasuredMIMesh
+{
+  vtkNew<vtkMIMeshPipeline> Pipeline;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> Inputs;
+  vtkNew<vtkMIMeshErrorTable> Errors;
+  std::vector<std::string> Files;
+  std::vector<std::string> Names; // the files' stems
+
+  // `level`: one level, or -1 for every level. False when a stage refused (it has printed its
+  // one error).
+  bool Measure(const std::string& file, int level)
+  {
+    this->Pipeline->SetMIMeshFileName(file);
+    if (!this->Pipeline->UpdateFit())
+    {
+      return false;
+    }
+    this->Files = InputFiles(this->Pipeline->GetMIMeshReader()->GetOutput());
+    for (const std::string& input : this->Files)
+    {
+      this->Names.push_back(std::filesystem::path(input).stem().string());
+    }
+    this->Errors->SetMIMeshConnection(this->Pipeline->GetHierarchyPort());
+    this->Inputs = ConnectReaders(this->Errors, this->Files, 1);
+    this->Errors->SetLevel(level);
+    this->Errors->Update();
+    for (const auto& input : this->Inputs)
+    {
+      if (!input->GetLastError().empty())
+      {
+        return false;
+      }
+    }
+    return this->Errors->GetLastError().empty();
+  }
+
+  vtkTable* Table() { return this->Errors->GetOutput(); }
+  double Number(vtkIdType row, const char* column)
+  {
+    return this->Table()->GetValueByName(row, column).ToDouble();
+  }
+  vtkIdType Count(vtkIdType row, const char* column)
+  {
+    return this->Table()->GetValueByName(row, column).ToTypeInt64();
+  }
+};
+
+// The error table of one level (paper Table 1), with the quadric decimation as reference.
+int RunError(const FileOptions& options)
+{
+  MeasuredMIMesh mimesh;
+  if (!mimesh.Measure(options.file, std::max(options.level, 0))) // the extract clamps at 0
+  {
+    return 1;
+  }
+  using T = vtkMIMeshErrorTable;
+  nlohmann::json out = { { "file", options.file }, { "level", options.level },
+    { "convention", mimesh.Errors->GetConvention() }, { "inputs", nlohmann::json::array() } };
+  std::vector<std::string> rows;
+  for (vtkIdType k = 0; k < mimesh.Table()->GetNumberOfRows(); ++k) // one row per input
+  {
+    const vtkIdType faces = mimesh.Count(k, T::FacesColumnName());
+    const double rms = mimesh.Number(k, T::RMSPercentColumnName());
+    const double max = mimesh.Number(k, T::MaxPercentColumnName());
+    const vtkIdType folded = mimesh.Count(k, T::FoldedFacesColumnName());
+    nlohmann::json entry = { { "input", k }, { "file", mimesh.Files[k] }, { "faces", faces },
+      { "rms_percent", rms }, { "max_percent", max }, { "folded_faces", folded } };
+    const bool reference = faces < mimesh.Count(k, T::InputFacesColumnName());
+    const vtkIdType decimatedFaces = mimesh.Count(k, T::DecimatedFacesColumnName());
+    const double decimatedRMS = mimesh.Number(k, T::DecimatedRMSPercentColumnName());
+    const double decimatedMax = mimesh.Number(k, T::DecimatedMaxPercentColumnName());
+    if (reference)
+    {
+      entry["decimated"] = { { "faces", decimatedFaces }, { "rms_percent", decimatedRMS },
+        { "max_percent", decimatedMax } };
+    }
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(3) << "| " << mimesh.Names[k] << " | " << faces << " | "
+         << rms << " | " << max << " | " << folded << " | ";
+    if (reference)
+    {
+      line << decimatedFaces << " | " << decimatedRMS << " | " << decimatedMax << " |";
+    }
+    else
+    {
+      line << "- | - | - |";
+    }
+    rows.push_back(line.str());
+    out["inputs"].push_back(entry);
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << out["convention"].get<std::string>() << "\n"
+            << "| input | faces | RMS % | max % | folded faces | quadric decimation: faces | RMS "
+               "% | max % |\n"
+            << "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : rows)
+  {
+    std::cout << row << "\n";
+  }
+  return 0;
+}
+
+#if MIMESH_CLI_RENDERING
+// RMS error against face count for every level and input, and the quadric decimation of
+// each input at the same counts, as a log-log chart.
+int RunPlot(const FileOptions& options)
+{
+  MeasuredMIMesh mimesh;
+  if (!mimesh.Measure(options.file, -1))
+  {
+    return 1;
+  }
+  using T = vtkMIMeshErrorTable;
+  vtkNew<vtkMIMeshChartImage> chart;
+  chart->SetXColumn("faces");
+  chart->SetTitle("RMS error against face count (Metro-style, % of the bounding-box diagonal)");
+  chart->SetXTitle("faces");
+  chart->SetYTitle("RMS error (%)");
+  chart->LogXOn();
+  chart->LogYOn();
+  chart->SetWidth(900);
+  chart->SetHeight(600);
+  nlohmann::json out = { { "file", options.output }, { "series", nlohmann::json::array() } };
+  // Rows input-major: input k's levels are the rows k * levels .. (k + 1) * levels - 1.
+  const vtkIdType levels =
+    mimesh.Table()->GetNumberOfRows() / std::max<vtkIdType>(mimesh.Files.size(), 1);
+  for (size_t k = 0; k < mimesh.Files.size(); ++k)
+  {
+    for (bool decimated : { false, true })
+    {
+      vtkNew<vtkTable> table;
+      vtkNew<vtkDoubleArray> faces, rms;
+      faces->SetName("faces");
+      rms->SetName((mimesh.Names[k] + (decimated ? ", quadric decimation" : ", MIMesh")).c_str());
+      nlohmann::json series = { { "name", rms->GetName() }, { "faces", nlohmann::json::array() },
+        { "rms_percent", nlohmann::json::array() } };
+      for (vtkIdType row = k * levels; row < static_cast<vtkIdType>(k + 1) * levels; ++row)
+      {
+        const vtkIdType inputFaces = mimesh.Count(row, T::InputFacesColumnName());
+        const vtkIdType n =
+          mimesh.Count(row, decimated ? T::DecimatedFacesColumnName() : T::FacesColumnName());
+        if (decimated && (mimesh.Count(row, T::FacesColumnName()) >= inputFaces || n >= inputFaces))
+        {
+          break; // as many faces as the input: nothing to decimate
+        }
+        const double r = mimesh.Number(
+          row, decimated ? T::DecimatedRMSPercentColumnName() : T::RMSPercentColumnName());
+        faces->InsertNextValue(static_cast<double>(n));
+        rms->InsertNextValue(r);
+        series["faces"].push_back(n);
+        series["rms_percent"].push_back(r);
+      }
+      table->AddColumn(faces);
+      table->AddColumn(rms);
+      out["series"].push_back(series);
+      chart->AddInputData(table);
+    }
+  }
+  vtkNew<vtkMIMeshPNGWriter> writer;
+  writer->SetInputConnection(chart->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  if (options.json)
+  {
+    std::cout << out.dump(2) << "\n";
+  }
+  else
+  {
+    std::cout << "wrote " << options.output << " (RMS error against face count, "
+              << out["series"].size() << " series)\n";
+  }
+  return 0;
+}
+#endif
+// A command on a .mimesh file: the file, `more` options, --json.
+template <void (*More)(CLI::App*, FileOptions&)>
+void DeclareFileCommand(CLI::App* command, FileOptions& options)
+{
+  command->add_option("file", options.file, ".mimesh file")->required();
+  More(command, options);
+  AddJsonFlag(command, options.json);
+}
+
+void NoMoreOptions(CLI::App*, FileOptions&) {}
+
+void AddLevelOption(CLI::App* command, FileOptions& options)
+{
+  command->add_option("--level", options.level, "Level")->required();
+}
+
+void AddExtractOptions(CLI::App* command, FileOptions& options)
+{
+  AddLevelOption(command, options);
+  auto* target = command->add_option("--target", options.target, "Input whose shape is written");
+  command->add_option("--weights", options.weights, "Blend weights w1,...,wK (>= 0, sum 1)")
+    ->excludes(target);
+  command
+    ->add_option(
+      "--align", options.align, "With --weights: none, rigid or similarity (onto input 0)")
+    ->check(CLI::IsMember({ "none", "rigid", "similarity" }))
+    ->capture_default_str();
+  command->add_option("-o,--output", options.output, "Mesh to write (.obj .ply .stl .vtp .off)")
+    ->required();
+}
+
+void AddPNGOption(CLI::App* command, FileOptions& options)
+{
+  command->add_option("-o,--output", options.output, "PNG file to write")->required();
+}
+}
+
+Subcommand AddInfo(CLI::App& app)
+{
+  return Declare<FileOptions>(app, "info",
+    "Levels, face and vertex counts per level, inputs and bytes of a .mimesh file",
+    DeclareFileCommand<NoMoreOptions>, RunInfo);
+}
+
+Subcommand AddExtract(CLI::App& app)
+{
+  return Declare<FileOptions>(app, "extract",
+    "Write one level of a .mimesh file as a mesh: one input's shape (--target) or a blend "
+    "(--weights)",
+    DeclareFileCommand<AddExtractOptions>, RunExtract);
+}
+
+Subcommand AddError(CLI::App& app)
+{
+  return Declare<FileOptions>(app, "error",
+    "Metro-style error of one level against every input (RMS and max, % of the bounding-box "
+    "diagonal), next to a quadric decimation with as many faces",
+    DeclareFileCommand<AddLevelOption>, RunError);
+}
+
+Subcommand AddPlot(CLI::App& app)
+{
+#if MIMESH_CLI_RENDERING
+  int (*run)(const FileOptions&) = RunPlot;
+#else
+  int (*run)(const FileOptions&) = nullptr;
+#endif
+  return Declare<FileOptions>(app, "plot",
+    "Plot the RMS error of every level against its face count, per input, next to quadric "
+    "decimation (log-log, offscreen, PNG)",
+    DeclareFileCommand<AddPNGOption>, run);
+}
+}

@@ -1,0 +1,286 @@
+// mimesh check and render: the commands on meshes (render also draws .mimesh files, through
+// a vtkMIMeshPipeline: one extract per file feeding one blend per weight vector).
+#include "mimeshCommandLine.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkMIMeshCheck.h"
+#include "vtkMIMeshPipeline.h"
+#include "vtkNew.h"
+
+#if MIMESH_CLI_RENDERING
+#include "vtkImageAppend.h"
+#include "vtkMIMeshOffscreenRenderWindow.h"
+#include "vtkMIMeshPNGWriter.h"
+#include "vtkMIMeshRenderImage.h"
+#endif
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <regex>
+#include <sstream>
+
+namespace mimesh_cli
+{
+namespace
+{
+struct CheckOptions
+{
+  std::vector<std::string> meshes;
+  bool json = false;
+};
+
+int RunCheck(const CheckOptions& options)
+{
+  int status = 0;
+  nlohmann::json results = nlohmann::json::array();
+  for (const auto& file : options.meshes)
+  {
+    vtkNew<vtkMIMeshReader> reader;
+    reader->SetFileName(file.c_str());
+    vtkNew<vtkMIMeshCheck> check;
+    check->RequireMorphableOff(); // report every mesh; the exit status says which failed
+    check->SetMeshName(file.c_str());
+    check->SetInputConnection(reader->GetOutputPort());
+    vtkNew<vtkCallbackCommand> quiet; // the report line below carries the warnings
+    check->AddObserver(vtkCommand::WarningEvent, quiet);
+    check->Update();
+    nlohmann::json entry = { { "file", file } };
+    if (!reader->GetLastError().empty())
+    {
+      status = 1;
+      entry["ok"] = false;
+      entry["error"] = reader->GetLastError();
+    }
+    else
+    {
+      const auto& r = check->GetResult();
+      const bool ok = r.IsMorphable();
+      status = ok ? status : 1;
+      entry["ok"] = ok;
+      entry["report"] = check->GetReport();
+      entry["vertices"] = r.Points;
+      entry["triangles"] = r.Faces;
+      entry["non_triangles"] = r.NonTriangles;
+      entry["boundary_edges"] = r.BoundaryEdges;
+      entry["boundary_loops"] = r.BoundaryLoops;
+      entry["non_manifold_edges"] = r.NonManifoldEdges;
+      entry["non_manifold_vertices"] = r.NonManifoldVertices;
+      entry["misoriented_edges"] = r.MisorientedEdges;
+      entry["components"] = r.Components;
+      entry["euler_characteristic"] = r.EulerCharacteristic;
+      entry["genus"] = r.Genus;
+      entry["degenerate_faces"] = r.DegenerateFaces;
+      entry["duplicate_vertices"] = r.DuplicatePoints;
+      entry["unused_vertices"] = r.UnusedPoints;
+      if (!options.json)
+      {
+        std::cout << check->GetReport() << "\n";
+      }
+    }
+    results.push_back(entry);
+  }
+  if (options.json)
+  {
+    std::cout << results.dump(2) << "\n";
+  }
+  return status;
+}
+
+struct RenderOptions
+{
+  std::vector<std::string> meshes;
+  std::string output;
+  std::string size = "800x600";
+  double azimuth = 30.0;
+  double elevation = 15.0;
+  int level = -1;      // for .mimesh files
+  int target = 0;      // for .mimesh files
+  std::string weights; // for .mimesh files: "w1,...,wK", several separated by ';'
+  std::string align = "similarity";
+  bool json = false;
+};
+
+#if MIMESH_CLI_RENDERING
+bool IsMIMeshFile(const std::string& file)
+{
+  return std::filesystem::path(file).extension() == ".mimesh";
+}
+
+// "w1,...,wK;w1,...,wK": one weight vector per picture; none given: one picture, no blend.
+bool ParseWeightVectors(const std::string& text, std::vector<std::vector<double>>& vectors)
+{
+  std::stringstream list(text);
+  for (std::string item; std::getline(list, item, ';');)
+  {
+    std::string error;
+    vectors.emplace_back();
+    if (!ParseWeights(item, vectors.back(), error))
+    {
+      std::cerr << "mimesh: error: " << error << "\n";
+      return false;
+    }
+  }
+  if (vectors.empty())
+  {
+    vectors.emplace_back(); // no weights: one picture
+  }
+  return true;
+}
+
+int RunRender(const RenderOptions& options)
+{
+  std::smatch m;
+  static const std::regex sizePattern("([0-9]{1,4})x([0-9]{1,4})");
+  if (!std::regex_match(options.size, m, sizePattern) || std::stoi(m[1]) < 1 ||
+      std::stoi(m[2]) < 1 || std::stoi(m[1]) > 8192 || std::stoi(m[2]) > 8192)
+  {
+    std::cerr << "mimesh: error: --size '" << options.size
+              << "' must be WIDTHxHEIGHT, each 1 to 8192, for example 800x600\n";
+    return 2;
+  }
+  // One picture per weight vector, side by side; a .mimesh file is drawn at --level, as
+  // --target or blended with the vector's weights.
+  std::vector<std::vector<double>> vectors;
+  if (!ParseWeightVectors(options.weights, vectors))
+  {
+    return 2;
+  }
+  const bool blended = !vectors.front().empty();
+  if (std::any_of(options.meshes.begin(), options.meshes.end(), IsMIMeshFile) && options.level < 0)
+  {
+    std::cerr << "mimesh: error: a .mimesh file is drawn at a level: give --level\n";
+    return 2;
+  }
+  // Each file once: a mesh's reader, or a .mimesh file's pipeline (one extract, a blend per
+  // picture), shared by every picture.
+  std::map<std::string, vtkSmartPointer<vtkMIMeshPipeline>> pipelines;
+  std::map<std::string, vtkSmartPointer<vtkMIMeshReader>> readers;
+  for (const auto& file : options.meshes)
+  {
+    if (IsMIMeshFile(file) && !pipelines.count(file))
+    {
+      auto pipeline = vtkSmartPointer<vtkMIMeshPipeline>::New();
+      pipeline->SetMIMeshFileName(file);
+      pipeline->GetExtract()->SetLevel(options.level);
+      pipeline->GetExtract()->SetTarget(options.target);
+      pipeline->GetExtract()->SetAlignment(
+        blended ? AlignmentFromName(options.align) : vtkMIMeshExtractLevel::ALIGN_NONE);
+      pipeline->SetNumberOfBlends(static_cast<int>(vectors.size()));
+      for (size_t i = 0; blended && i < vectors.size(); ++i)
+      {
+        pipeline->GetBlend(static_cast<int>(i))
+          ->SetWeights(static_cast<int>(vectors[i].size()), vectors[i].data());
+      }
+      pipelines[file] = pipeline;
+    }
+    else if (!IsMIMeshFile(file) && !readers.count(file))
+    {
+      readers[file] = vtkSmartPointer<vtkMIMeshReader>::New();
+      readers[file]->SetFileName(file.c_str());
+    }
+  }
+  std::vector<vtkSmartPointer<vtkMIMeshRenderImage>> renders;
+  vtkNew<vtkImageAppend> strip;
+  strip->SetAppendAxis(0);
+  for (size_t i = 0; i < vectors.size(); ++i)
+  {
+    auto render = vtkSmartPointer<vtkMIMeshRenderImage>::New();
+    for (const auto& file : options.meshes)
+    {
+      vtkMIMeshPipeline* pipeline = IsMIMeshFile(file) ? pipelines[file].Get() : nullptr;
+      render->AddInputConnection(!pipeline ? readers[file]->GetOutputPort()
+                                 : blended
+                                   ? pipeline->GetBlend(static_cast<int>(i))->GetOutputPort()
+                                   : pipeline->GetExtract()->GetOutputPort());
+    }
+    render->SetWidth(std::stoi(m[1]));
+    render->SetHeight(std::stoi(m[2]));
+    render->SetAzimuth(options.azimuth);
+    render->SetElevation(options.elevation);
+    strip->AddInputConnection(render->GetOutputPort());
+    renders.push_back(render);
+  }
+  vtkMIMeshRenderImage* render = renders.front();
+  vtkNew<vtkMIMeshPNGWriter> writer;
+  writer->SetInputConnection(
+    renders.size() == 1 ? render->GetOutputPort() : strip->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1; // the failing stage has printed its one error
+  }
+  const int width = render->GetWidth() * static_cast<int>(renders.size());
+  const std::string renderer = render->GetRenderWindow()->GetRendererString();
+  if (options.json)
+  {
+    std::cout << nlohmann::json{
+      { "file", options.output }, { "width", width }, { "height", render->GetHeight() },
+      { "pictures", renders.size() }, { "renderer", renderer }
+    }.dump(2) << "\n";
+  }
+  else
+  {
+    std::cout << "wrote " << options.output << " (" << width << "x" << render->GetHeight() << ", "
+              << renderer << ")\n";
+  }
+  return 0;
+}
+#endif
+}
+
+Subcommand AddCheck(CLI::App& app)
+{
+  return Declare<CheckOptions>(
+    app, "check",
+    "Check meshes: one line each; exit status 1 if any is not a closed, manifold, connected, "
+    "genus-0 triangle mesh",
+    [](CLI::App* command, CheckOptions& options)
+    {
+      command->add_option("meshes", options.meshes, "Mesh files (.off .obj .ply .stl .vtp)")
+        ->required();
+      AddJsonFlag(command, options.json);
+    },
+    RunCheck);
+}
+
+Subcommand AddRender(CLI::App& app)
+{
+#if MIMESH_CLI_RENDERING
+  int (*run)(const RenderOptions&) = RunRender;
+#else
+  int (*run)(const RenderOptions&) = nullptr;
+#endif
+  return Declare<RenderOptions>(
+    app, "render",
+    "Render meshes offscreen to a PNG (several: drawn together, e.g. a cut mesh and its curves)",
+    [](CLI::App* command, RenderOptions& options)
+    {
+      command->add_option("meshes", options.meshes, "Mesh files")->required();
+      command->add_option("-o,--output", options.output, "PNG file to write")->required();
+      command->add_option("--size", options.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+      command->add_option("--azimuth", options.azimuth, "View azimuth in degrees")
+        ->capture_default_str();
+      command->add_option("--elevation", options.elevation, "View elevation in degrees")
+        ->capture_default_str();
+      command->add_option("--level", options.level, "For a .mimesh file: the level to draw");
+      command
+        ->add_option(
+          "--target", options.target, "For a .mimesh file: the input whose shape is drawn")
+        ->capture_default_str();
+      command->add_option("--weights", options.weights,
+        "For a .mimesh file: blend weights w1,...,wK (>= 0, sum 1); several vectors separated by "
+        "';' make a strip of pictures");
+      command
+        ->add_option(
+          "--align", options.align, "With --weights: none, rigid or similarity (onto --target)")
+        ->check(CLI::IsMember({ "none", "rigid", "similarity" }))
+        ->capture_default_str();
+      AddJsonFlag(command, options.json);
+    },
+    run);
+}
+}
