@@ -26,11 +26,11 @@
 #include "vtkStringArray.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <algorithm>
 #include <chrono>
@@ -98,6 +98,69 @@ Mesh ToCGAL(vtkPolyData* poly, const std::vector<vtkIdType>& cells)
   }
   return m;
 }
+// The settings the environment asks for (see Testing/Benchmarks/README.md).
+void ApplyEnvironment(vtkMIMeshPatchPartition* partition)
+{
+  if (const char* steiner =
+        std::getenv("MIMESH_BENCH_STEINER")) // "points,rings" to compare settings
+  {
+    int points = partition->GetSteinerPoints(), rings = partition->GetCorridorRings();
+    std::sscanf(steiner, "%d,%d", &points, &rings);
+    partition->SetSteinerPoints(points);
+    partition->SetCorridorRings(rings);
+  }
+  if (const char* weights =
+        std::getenv("MIMESH_BENCH_WEIGHTS")) // "coarse,refined" heuristic weights
+  {
+    double coarse = 1.0, refined = 1.0;
+    std::sscanf(weights, "%lf,%lf", &coarse, &refined);
+    partition->SetCoarseHeuristicWeight(coarse);
+    partition->SetRefinedHeuristicWeight(refined);
+  }
+  if (const char* straighten = std::getenv("MIMESH_BENCH_STRAIGHTEN")) // 0: without the funnel
+  {
+    partition->SetStraightenCurves(std::atoi(straighten));
+  }
+}
+
+// CGAL's mean-value parameterization (circular border) of each patch of `cutMesh`, timed
+// `runs` times.
+std::vector<double> CgalParameterizeSeconds(
+  vtkPolyData* cutMesh, vtkIdType numberOfPatches, int runs)
+{
+  auto* patchIds =
+    vtkIdTypeArray::SafeDownCast(cutMesh->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
+  std::vector<std::vector<vtkIdType>> patchCells(numberOfPatches);
+  for (vtkIdType c = 0; c < cutMesh->GetNumberOfCells(); ++c)
+  {
+    patchCells[patchIds->GetValue(c)].push_back(c);
+  }
+  std::vector<Mesh> patches;
+  for (const auto& cells : patchCells)
+  {
+    patches.push_back(ToCGAL(cutMesh, cells));
+  }
+  std::vector<double> cgalParam;
+  for (int r = 0; r < runs; ++r)
+  {
+    cgalParam.push_back(Seconds(
+      [&]
+      {
+        for (Mesh& m : patches)
+        {
+          using Halfedge = boost::graph_traits<Mesh>::halfedge_descriptor;
+          const Halfedge border = CGAL::Polygon_mesh_processing::longest_border(m).first;
+          auto uv = m.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
+          using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
+          using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border>;
+          SMP::parameterize(m, Parameterizer(), border, uv);
+          m.remove_property_map(uv);
+        }
+      }));
+  }
+
+  return cgalParam;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -123,7 +186,8 @@ int main(int argc, char** argv)
   propose->AddInputData(mesh);
   propose->Update();
   vtkPolyData* base = propose->GetOutput();
-  std::printf("mesh: %s subdivided once: %lld vertices, %lld triangles; base mesh: %lld vertices, %lld faces\n",
+  std::printf("mesh: %s subdivided once: %lld vertices, %lld triangles; base mesh: %lld vertices, "
+              "%lld faces\n",
     file.c_str(), (long long)mesh->GetNumberOfPoints(), (long long)mesh->GetNumberOfPolys(),
     (long long)base->GetNumberOfPoints(), (long long)base->GetNumberOfPolys());
 
@@ -131,24 +195,7 @@ int main(int argc, char** argv)
   // The stages wired by hand, not through vtkMIMeshPipeline: the mesh and its base mesh are
   // made in memory here (subdivided, proposed), and the pipeline reads its inputs from files.
   vtkNew<vtkMIMeshPatchPartition> partition;
-  if (const char* steiner = std::getenv("MIMESH_BENCH_STEINER")) // "points,rings" to compare settings
-  {
-    int points = partition->GetSteinerPoints(), rings = partition->GetCorridorRings();
-    std::sscanf(steiner, "%d,%d", &points, &rings);
-    partition->SetSteinerPoints(points);
-    partition->SetCorridorRings(rings);
-  }
-  if (const char* weights = std::getenv("MIMESH_BENCH_WEIGHTS")) // "coarse,refined" heuristic weights
-  {
-    double coarse = 1.0, refined = 1.0;
-    std::sscanf(weights, "%lf,%lf", &coarse, &refined);
-    partition->SetCoarseHeuristicWeight(coarse);
-    partition->SetRefinedHeuristicWeight(refined);
-  }
-  if (const char* straighten = std::getenv("MIMESH_BENCH_STRAIGHTEN")) // 0: without the funnel
-  {
-    partition->SetStraightenCurves(std::atoi(straighten));
-  }
+  ApplyEnvironment(partition);
   partition->SetInputData(0, mesh);
   partition->SetInputData(1, base);
   // The same with plain A* in both searches (weights 1) and a corridor of 12 rings, the
@@ -199,11 +246,12 @@ int main(int argc, char** argv)
   if (std::getenv("MIMESH_BENCH_NO_PEERS")) // quick comparisons of settings: no CGAL runs
   {
     // The total length to 10 digits: an optimization that keeps the paths keeps it exactly.
-    std::printf("traced %.1f ms, cut %.1f ms, parameterized %.1f ms (filter Update %.1f ms; %.1f ms with %d "
-                "rounds of stretch reduction), partition Update %.1f ms CPU (medians of %d); curve length "
-                "%.10f; plain A* %.1f ms, curve length %.10f\n",
-      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param), 1000.0 * Median(paramUpdate),
-      1000.0 * Median(stretchedParam),
+    std::printf(
+      "traced %.1f ms, cut %.1f ms, parameterized %.1f ms (filter Update %.1f ms; %.1f ms with %d "
+      "rounds of stretch reduction), partition Update %.1f ms CPU (medians of %d); curve length "
+      "%.10f; plain A* %.1f ms, curve length %.10f\n",
+      1000.0 * Median(trace), 1000.0 * Median(cut), 1000.0 * Median(param),
+      1000.0 * Median(paramUpdate), 1000.0 * Median(stretchedParam),
       stretched->GetStretchIterations(), 1000.0 * Median(partitionCpu), runs, ourLength,
       1000.0 * Median(plainTrace), plainLength);
     return 0;
@@ -224,48 +272,31 @@ int main(int argc, char** argv)
   }
 
   // CGAL: mean-value parameterization of each patch of our cut mesh (circular border).
-  auto* patchIds = vtkIdTypeArray::SafeDownCast(cutMesh->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
-  std::vector<std::vector<vtkIdType>> patchCells(topo->GetNumberOfFaces());
-  for (vtkIdType c = 0; c < cutMesh->GetNumberOfCells(); ++c)
-  {
-    patchCells[patchIds->GetValue(c)].push_back(c);
-  }
-  std::vector<Mesh> patches;
-  for (const auto& cells : patchCells)
-  {
-    patches.push_back(ToCGAL(cutMesh, cells));
-  }
-  std::vector<double> cgalParam;
-  for (int r = 0; r < std::min(runs, 3); ++r)
-  {
-    cgalParam.push_back(Seconds([&] {
-      for (Mesh& m : patches)
-      {
-        using Halfedge = boost::graph_traits<Mesh>::halfedge_descriptor;
-        const Halfedge border = CGAL::Polygon_mesh_processing::longest_border(m).first;
-        auto uv = m.add_property_map<Mesh::Vertex_index, Kernel::Point_2>("v:uv").first;
-        using Border = SMP::Circular_border_arc_length_parameterizer_3<Mesh>;
-        using Parameterizer = SMP::Mean_value_coordinates_parameterizer_3<Mesh, Border>;
-        SMP::parameterize(m, Parameterizer(), border, uv);
-        m.remove_property_map(uv);
-      }
-    }));
-  }
+  const std::vector<double> cgalParam =
+    CgalParameterizeSeconds(cutMesh, topo->GetNumberOfFaces(), std::min(runs, 3));
 
-  std::printf("\n| stage (one thread, median of %d) | MIMesh | CGAL peer | ratio |\n|---|---|---|---|\n", runs);
+  std::printf(
+    "\n| stage (one thread, median of %d) | MIMesh | CGAL peer | ratio |\n|---|---|---|---|\n",
+    runs);
   std::printf("| all %lld curves traced | %.1f ms | %.1f ms (exact geodesics) | %.0fx faster |\n",
-    (long long)topo->GetNumberOfEdges(), 1000.0 * Median(trace), 1000.0 * cgalGeodesic, cgalGeodesic / Median(trace));
-  std::printf("| the same with plain A* (heuristic weights 1, corridor of 12 rings) | %.1f ms | | %.0fx faster |\n",
+    (long long)topo->GetNumberOfEdges(), 1000.0 * Median(trace), 1000.0 * cgalGeodesic,
+    cgalGeodesic / Median(trace));
+  std::printf("| the same with plain A* (heuristic weights 1, corridor of 12 rings) | %.1f ms | | "
+              "%.0fx faster |\n",
     1000.0 * Median(plainTrace), cgalGeodesic / Median(plainTrace));
   std::printf("| cutting and gathering patches | %.1f ms | - | - |\n", 1000.0 * Median(cut));
-  std::printf("| all %lld patches parameterized (solve), eq. (1) | %.1f ms | %.1f ms (mean value, circle) | %.1fx |\n",
+  std::printf("| all %lld patches parameterized (solve), eq. (1) | %.1f ms | %.1f ms (mean value, "
+              "circle) | %.1fx |\n",
     (long long)topo->GetNumberOfFaces(), 1000.0 * Median(param), 1000.0 * Median(cgalParam),
     Median(cgalParam) / Median(param));
-  std::printf("| the same, then up to %d rounds of stretch reduction (%lld kept) | %.1f ms | - | - |\n",
+  std::printf(
+    "| the same, then up to %d rounds of stretch reduction (%lld kept) | %.1f ms | - | - |\n",
     stretched->GetStretchIterations(), (long long)stretched->GetNumberOfStretchIterations(),
     1000.0 * Median(stretchedParam));
-  std::printf("| parameterize filter, whole Update() | %.1f ms | | |\n", 1000.0 * Median(paramUpdate));
-  std::printf("\ncurve length, all curves: %.6f (ours) vs %.6f (exact): +%.3f%%; with plain A*: %.6f (+%.3f%%)\n",
+  std::printf(
+    "| parameterize filter, whole Update() | %.1f ms | | |\n", 1000.0 * Median(paramUpdate));
+  std::printf("\ncurve length, all curves: %.6f (ours) vs %.6f (exact): +%.3f%%; with plain A*: "
+              "%.6f (+%.3f%%)\n",
     ourLength, exactLength, 100.0 * (ourLength / exactLength - 1.0), plainLength,
     100.0 * (plainLength / exactLength - 1.0));
   std::printf("cut mesh: %lld vertices, %lld triangles; flipped parameter triangles: %lld\n",
