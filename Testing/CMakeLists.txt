@@ -71,6 +71,10 @@ target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGen
 # reads their headers from the module's source directory.
 mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)
 target_include_directories(TestCurveTracer PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+mimesh_add_gtest(TestLocalFit SOURCES Cxx/TestLocalFit.cxx
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+# The local fit's private helpers (vtkMIMeshLocalFit.h) are tested directly.
+target_include_directories(TestLocalFit PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Hierarchy")
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   nlohmann_json::nlohmann_json VTK::CommonMath)

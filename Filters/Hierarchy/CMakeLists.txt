@@ -3,6 +3,9 @@ set(classes
   vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy)
-vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes})
+# vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's).
+vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes}
+  PRIVATE_HEADERS vtkMIMeshLocalFit.h
+  SOURCES vtkMIMeshLocalFit.cxx)
 # Eigen (the alignment's least-squares similarity) stays private to this module.
 vtk_module_link(MIMesh::FiltersHierarchy PRIVATE Eigen3::Eigen)

@@ -59,16 +59,14 @@ void MapPositions(
     });
 }
 
-// The hierarchy vertices that `faces` use, in hierarchy order (oldId), and each
+// The hierarchy vertices that `triangles` use, in hierarchy order (oldId), and each
 // hierarchy vertex's index among them (newId, -1 for none).
-std::vector<vtkIdType> LevelVertices(
-  vtkMIMeshHierarchy* input, const std::vector<vtkIdType>& faces, std::vector<vtkIdType>& newId)
+std::vector<vtkIdType> LevelVertices(vtkMIMeshHierarchy* input,
+  const std::vector<std::array<vtkIdType, 3>>& triangles, std::vector<vtkIdType>& newId)
 {
   newId.assign(input->GetNumberOfVertices(), -1);
-  for (vtkIdType f : faces)
+  for (const auto& v : triangles)
   {
-    vtkIdType v[3];
-    input->GetFaceVertices(f, v);
     for (vtkIdType id : v)
     {
       newId[id] = 0;
@@ -86,9 +84,11 @@ std::vector<vtkIdType> LevelVertices(
   return oldId;
 }
 
-// The level's triangles on its own vertices, and their base faces into `patch`.
+// The level's triangles on its own vertices, and the base faces of their hierarchy faces
+// (`faces`) into `patch`.
 vtkSmartPointer<vtkCellArray> LevelTriangles(vtkMIMeshHierarchy* input,
-  const std::vector<vtkIdType>& faces, const std::vector<vtkIdType>& newId, vtkIdTypeArray* patch)
+  const std::vector<std::array<vtkIdType, 3>>& triangles, const std::vector<vtkIdType>& faces,
+  const std::vector<vtkIdType>& newId, vtkIdTypeArray* patch)
 {
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
@@ -97,11 +97,9 @@ vtkSmartPointer<vtkCellArray> LevelTriangles(vtkMIMeshHierarchy* input,
   patch->SetNumberOfValues(static_cast<vtkIdType>(faces.size()));
   for (size_t i = 0; i < faces.size(); ++i)
   {
-    vtkIdType v[3];
-    input->GetFaceVertices(faces[i], v);
     for (int j = 0; j < 3; ++j)
     {
-      connectivity->SetValue(3 * i + j, newId[v[j]]);
+      connectivity->SetValue(3 * i + j, newId[triangles[i][j]]);
     }
     offsets->SetValue(i, 3 * i);
     patch->SetValue(i, input->GetFaceBaseFace(faces[i]));
@@ -223,6 +221,7 @@ vtkMIMeshExtractLevel::vtkMIMeshExtractLevel()
   , Target(0)
   , Alignment(ALIGN_NONE)
   , OutputPointsPrecision(DEFAULT_PRECISION)
+  , Leaves(0)
 {
 }
 
@@ -244,11 +243,14 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return refuse("the input has no MIMesh (an empty hierarchy: did the fit fail?)");
   }
-  const int built = input->GetCompleteLevel();
-  if (this->Level > built)
+  // A uniform hierarchy has levels 0..n; an adaptive one (local fitting) every level to its
+  // deepest leaf, each cut conforming through the red-green closure.
+  const int built = input->GetMaxLevel();
+  const int level = this->Leaves ? built : this->Level;
+  if (level > built)
   {
-    return refuse("level " + std::to_string(this->Level) +
-                  " was not built: the MIMesh has levels 0.." + std::to_string(built));
+    return refuse("level " + std::to_string(level) + " was not built: the MIMesh has levels 0.." +
+                  std::to_string(built));
   }
   const int K = input->GetNumberOfInputs();
   if (this->Target >= K)
@@ -257,13 +259,16 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
                   std::to_string(K) + (K == 1 ? " input" : " inputs"));
   }
 
-  // The level's faces and the vertices they use, in hierarchy order.
-  const std::vector<vtkIdType> faces = input->GetLevelFaces(this->Level);
+  // The level's faces (with the closure's bisections: vtkMIMeshHierarchy::GetConformingFaces)
+  // and the vertices they use, in hierarchy order.
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  std::vector<vtkIdType> faces; // the hierarchy face of each triangle
+  const vtkIdType closure = input->GetConformingFaces(level, triangles, faces);
   std::vector<vtkIdType> newId;
-  const std::vector<vtkIdType> oldId = LevelVertices(input, faces, newId);
+  const std::vector<vtkIdType> oldId = LevelVertices(input, triangles, newId);
   vtkNew<vtkIdTypeArray> patch;
   patch->SetName(vtkMIMeshArrayNames::PatchId());
-  vtkSmartPointer<vtkCellArray> polys = LevelTriangles(input, faces, newId, patch);
+  vtkSmartPointer<vtkCellArray> polys = LevelTriangles(input, triangles, faces, newId, patch);
 
   // Every input's positions, in the target's frame when aligned.
   std::vector<const double*> from(K);
@@ -292,7 +297,8 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   AddHierarchyArrays(input, oldId, output);
   output->GetCellData()->AddArray(patch);
   output->GetFieldData()->AddArray(AlignmentArray(transform));
-  output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::Level(), this->Level));
+  output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::Level(), level));
+  this->NumberOfClosureFaces = closure;
   output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::PositionInput(), this->Target));
   return 1;
 }
@@ -301,6 +307,7 @@ void vtkMIMeshExtractLevel::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Level: " << this->Level << "\n";
+  os << indent << "Leaves: " << this->Leaves << "\n";
   os << indent << "Target: " << this->Target << "\n";
   const char* alignments[] = { "None", "Rigid", "Similarity" };
   os << indent << "Alignment: " << alignments[this->Alignment] << "\n";

@@ -28,8 +28,15 @@
  * the level, so that switching levels does not move the shape; field data Alignment holds
  * them (16 components, row-major 4 x 4, one tuple per input; the identity for the target).
  *
+ * Adaptive hierarchies (vtkMIMeshFit's local fitting): a level is the tree cut at that
+ * depth (every face at that level and every leaf above it), and Leaves gives the deepest cut;
+ * where a face has one T-vertex, the midpoint made by its finer neighbour, it is bisected
+ * into two triangles (the red-green closure, vtkMIMeshHierarchy::GetConformingFaces), so that
+ * the output is conforming at every level: every edge in exactly two faces. PatchId is the
+ * bisected face's. On a uniform hierarchy no face is bisected.
+ *
  * Nothing is recomputed to change the level or target: the positions are the fit's.
- * A level beyond the hierarchy's complete level, or a target that is not one of its
+ * A level beyond the hierarchy's deepest level, or a target that is not one of its
  * inputs, is refused with an error and an empty output.
  *
  * @sa vtkMIMeshFit (the stage before) vtkMIMeshBlend (the stage after) vtkMIMeshHierarchy
@@ -57,6 +64,18 @@ public:
   vtkSetClampMacro(Level, int, 0, VTK_INT_MAX);
   vtkGetMacro(Level, int);
   ///@}
+
+  ///@{
+  /// Extract the leaves (the adaptive mesh of the local fitting: the cut at the deepest
+  /// level) whatever Level is. Default off.
+  vtkSetMacro(Leaves, vtkTypeBool);
+  vtkGetMacro(Leaves, vtkTypeBool);
+  vtkBooleanMacro(Leaves, vtkTypeBool);
+  ///@}
+
+  /// Faces of the last output that are halves of a bisected face (the red-green closure's;
+  /// twice the number of bisected faces).
+  vtkIdType GetNumberOfClosureFaces() const { return 2 * this->NumberOfClosureFaces; }
 
   ///@{
   /// The input k (0-based, below the hierarchy's number of inputs) whose positions are the
@@ -105,6 +124,8 @@ protected:
   int Target;
   int Alignment;
   int OutputPointsPrecision;
+  vtkTypeBool Leaves;
+  vtkIdType NumberOfClosureFaces = 0;
   std::string LastError;
 
 private:

@@ -13,6 +13,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkObjectFactory.h"
@@ -551,6 +552,9 @@ std::string BuildLocators(const std::vector<vtkPolyData*>& meshes, vtkMIMeshBase
 //------------------------------------------------------------------------------
 vtkMIMeshFit::vtkMIMeshFit()
   : Level(3)
+  , LocalFitting(0)
+  , Epsilon(0.01)
+  , MaximumLevel(8)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
@@ -606,6 +610,10 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->TrianglesTested = 0;
   this->LocatorTime = 0.0;
   this->LevelTimes.assign(this->Level + 1, 0.0);
+  this->ErrorSplits = this->ClosureSplits = 0;
+  this->LocalTime = 0.0;
+  this->FaceErrors.clear();
+  this->FaceInputErrors.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
   auto abort = [this, output]()
@@ -620,6 +628,17 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   if (inputVector[1]->GetNumberOfInformationObjects() < 1)
   {
     return refuse("no parameterized input on port 1");
+  }
+  if (this->LocalFitting && !(this->Epsilon > 0.0 && std::isfinite(this->Epsilon)))
+  {
+    return refuse(
+      "the local fitting's epsilon is " + std::to_string(this->Epsilon) +
+      ": it must be a number greater than 0 (a fraction of each input's bounding-box diagonal)");
+  }
+  if (this->LocalFitting && this->MaximumLevel < this->Level)
+  {
+    return refuse("the local fitting's maximum level " + std::to_string(this->MaximumLevel) +
+                  " is under the uniform level " + std::to_string(this->Level) + " it starts from");
   }
 
   // 1. Inputs.
@@ -689,20 +708,64 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     this->LevelTimes[l] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
     done += std::pow(4.0, l);
-    this->UpdateProgress(0.1 + 0.9 * done / work);
+    // With local fitting to come, the uniform levels take the progress to one half.
+    this->UpdateProgress(0.1 + (this->LocalFitting ? 0.4 : 0.9) * done / work);
     if (this->GetAbortExecute())
     {
       return abort();
     }
   }
+  // 4. Local fitting from there (section 3.3, steps 1-5).
+  if (this->LocalFitting)
+  {
+    const auto localStart = std::chrono::steady_clock::now();
+    std::vector<vtkMIMeshLocalFit::Samples> samples;
+    for (vtkPolyData* mesh : meshes)
+    {
+      samples.push_back(vtkMIMeshLocalFit::Gather(mesh));
+    }
+    const auto result = vtkMIMeshLocalFit::Refine(
+      output, samples, this->Epsilon, this->MaximumLevel, place,
+      [this](int round)
+      {
+        this->UpdateProgress(std::min(0.99, 0.5 + 0.05 * round));
+        return !this->GetAbortExecute();
+      },
+      this->FaceErrors, this->FaceInputErrors);
+    if (result.Aborted)
+    {
+      return abort();
+    }
+    this->ErrorSplits = result.Splits;
+    this->ClosureSplits = result.ClosureSplits;
+    this->LocalTime =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - localStart).count();
+  }
   this->LocateFallbacks = fallbacks;
   this->Locates = locates;
   this->TrianglesTested = tested;
-  if (this->Level == 0)
+  if (this->Level == 0 || this->LocalFitting)
   {
     this->UpdateProgress(1.0);
   }
   return 1;
+}
+
+double vtkMIMeshFit::GetFaceError(vtkIdType face) const
+{
+  return face >= 0 && face < static_cast<vtkIdType>(this->FaceErrors.size())
+           ? this->FaceErrors[face]
+           : std::numeric_limits<double>::quiet_NaN();
+}
+
+double vtkMIMeshFit::GetFaceInputError(vtkIdType face, int k) const
+{
+  const size_t K =
+    this->FaceErrors.empty() ? 0 : this->FaceInputErrors.size() / this->FaceErrors.size();
+  return face >= 0 && k >= 0 && static_cast<size_t>(k) < K &&
+             face < static_cast<vtkIdType>(this->FaceErrors.size())
+           ? this->FaceInputErrors[face * K + k]
+           : std::numeric_limits<double>::quiet_NaN();
 }
 
 //------------------------------------------------------------------------------
@@ -710,6 +773,9 @@ void vtkMIMeshFit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Level: " << this->Level << "\n";
+  os << indent << "LocalFitting: " << this->LocalFitting << "\n";
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
   os << indent << "LocateFallbacks: " << this->LocateFallbacks << "\n";
   os << indent << "MeanTrianglesTested: " << this->GetMeanTrianglesTested() << "\n";
   os << indent << "LocatorTime: " << this->LocatorTime << " s\n";

@@ -38,6 +38,15 @@
  *    where the parameterization folds) takes the nearest triangle of its grid cell and
  *    its neighbours, with clamped coordinates; GetNumberOfLocateFallbacks counts them.
  *
+ * 4. with LocalFitting on, goes on from level Level by the local subdivision fitting of
+ *    section 3.3 (eq. (3), (4), steps 1-5, see vtkMIMeshLocalFit.h): every leaf whose error
+ *    E(f), the largest distance from the input's points in the face to the face's
+ *    triangle, in units of the input's bounding-box diagonal and the maximum over the
+ *    inputs, is over Epsilon is split 4-to-1, and the leaves the red-green closure needs
+ *    (vtkMIMeshHierarchy::Restrict), until no leaf below MaximumLevel is over Epsilon.
+ *    The hierarchy's leaves are then at different levels; vtkMIMeshExtractLevel extracts
+ *    them, and any level, conforming (vtkMIMeshHierarchy::GetConformingFaces).
+ *
  * Progress is reported per stage and level and GetAbortExecute honoured (an aborted
  * execution leaves an empty output, no error). Every refusal is one error message (also
  * GetLastError) and an empty output. Timings of the fit: Testing/Benchmarks/README.md.
@@ -59,7 +68,7 @@ class vtkMIMeshHierarchy;
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshFit : public vtkDataObjectAlgorithm
 {
 public:
-  /// Level 3.
+  /// Level 3, LocalFitting off, Epsilon 0.01, MaximumLevel 8.
   static vtkMIMeshFit* New();
   vtkTypeMacro(vtkMIMeshFit, vtkDataObjectAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -69,6 +78,28 @@ public:
   /// per base face (65,536 at level 8). Clamped to [0, 8]; default 3.
   vtkSetClampMacro(Level, int, 0, 8);
   vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /// Local subdivision fitting (step 4) after the uniform levels. Default off.
+  vtkSetMacro(LocalFitting, vtkTypeBool);
+  vtkGetMacro(LocalFitting, vtkTypeBool);
+  vtkBooleanMacro(LocalFitting, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The threshold epsilon of the local fitting on E(f) (eq. (4)), a fraction of each input's
+  /// bounding-box diagonal (the paper's 0.01 and 0.001). Default 0.01; must be a number > 0
+  /// (the execution refuses others).
+  vtkSetMacro(Epsilon, double);
+  vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /// The deepest level the local fitting may split to. Default 8; 0..16, and at least Level
+  /// (the execution refuses less).
+  vtkSetClampMacro(MaximumLevel, int, 0, 16);
+  vtkGetMacro(MaximumLevel, int);
   ///@}
 
   ///@{
@@ -96,6 +127,15 @@ public:
   double GetLocatorTime() const { return this->LocatorTime; }
   /// Seconds to split and place level l (1..Level); 0 for other l.
   double GetLevelTime(int level) const;
+  /// Local fitting: faces split because E(f) > Epsilon, and by the closure.
+  vtkIdType GetNumberOfErrorSplits() const { return this->ErrorSplits; }
+  vtkIdType GetNumberOfClosureSplits() const { return this->ClosureSplits; }
+  /// Local fitting: seconds of step 4 (errors, splits, closure and placing).
+  double GetLocalTime() const { return this->LocalTime; }
+  /// Local fitting: E(f) of eq. (4) of hierarchy face f, and input k's term E^k(f) / B(S^k)
+  /// (NaN for faces it did not measure, and without local fitting).
+  double GetFaceError(vtkIdType face) const;
+  double GetFaceInputError(vtkIdType face, int k) const;
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
   ///@}
@@ -110,6 +150,14 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Level;
+  vtkTypeBool LocalFitting;
+  double Epsilon;
+  int MaximumLevel;
+  vtkIdType ErrorSplits = 0;
+  vtkIdType ClosureSplits = 0;
+  double LocalTime = 0.0;
+  std::vector<double> FaceErrors;
+  std::vector<double> FaceInputErrors;
   vtkIdType LocateFallbacks = 0;
   vtkIdType Locates = 0;
   vtkIdType TrianglesTested = 0;

@@ -465,6 +465,106 @@ void vtkMIMeshHierarchy::GetLevelFaces(int level, vtkIdList* faces) const
   std::copy(list.begin(), list.end(), faces->GetPointer(0));
 }
 
+int vtkMIMeshHierarchy::GetFaceTVertices(
+  vtkIdType face, int level, vtkIdType midpoints[3], bool* gap) const
+{
+  const Storage& s = *this->Data;
+  const auto& v = s.FaceVertices[face];
+  int count = 0;
+  bool finer = false;
+  for (int i = 0; i < 3; ++i)
+  {
+    midpoints[i] = -1;
+    // A face on the cut, or split above it, has no T-vertex in the cut.
+    if (s.FaceLevel[face] >= level || s.FaceChildren[face] != 0)
+    {
+      continue;
+    }
+    const vtkIdType a = v[i], b = v[(i + 1) % 3];
+    const vtkIdType m = this->FindMidpoint(a, b);
+    if (m < 0)
+    {
+      continue;
+    }
+    midpoints[i] = m;
+    ++count;
+    // The halves' midpoints are made by faces one level finer than the face; they are in
+    // the cut when those faces are above it.
+    if (s.FaceLevel[face] + 1 < level &&
+        (this->FindMidpoint(a, m) >= 0 || this->FindMidpoint(m, b) >= 0))
+    {
+      finer = true;
+    }
+  }
+  if (gap)
+  {
+    *gap = finer;
+  }
+  return count;
+}
+
+std::vector<vtkIdType> vtkMIMeshHierarchy::Restrict()
+{
+  const Storage& s = *this->Data;
+  std::vector<vtkIdType> split;
+  // Each pass looks at every leaf; a split can only make its neighbours worse, so passes go
+  // on until one splits nothing.
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    const vtkIdType faces = this->GetNumberOfFaces();
+    for (vtkIdType f = 0; f < faces; ++f)
+    {
+      if (s.FaceChildren[f] != 0)
+      {
+        continue;
+      }
+      vtkIdType m[3];
+      bool gap = false;
+      if (this->GetFaceTVertices(f, std::numeric_limits<int>::max(), m, &gap) >= 2 || gap)
+      {
+        this->Subdivide(f);
+        split.push_back(f);
+        changed = true;
+      }
+    }
+  }
+  return split;
+}
+
+vtkIdType vtkMIMeshHierarchy::GetConformingFaces(
+  int level, std::vector<std::array<vtkIdType, 3>>& triangles, std::vector<vtkIdType>& faceOf) const
+{
+  const Storage& s = *this->Data;
+  triangles.clear();
+  faceOf.clear();
+  vtkIdType bisected = 0;
+  for (vtkIdType f : this->GetLevelFaces(level))
+  {
+    const auto& v = s.FaceVertices[f];
+    vtkIdType m[3];
+    int edge = -1;
+    if (this->GetFaceTVertices(f, level, m) == 1)
+    {
+      edge = m[0] >= 0 ? 0 : (m[1] >= 0 ? 1 : 2);
+    }
+    if (edge < 0)
+    {
+      triangles.push_back(v);
+      faceOf.push_back(f);
+      continue;
+    }
+    // Bisection from the T-vertex on edge (v_i, v_i+1) to the opposite corner v_i+2.
+    const vtkIdType a = v[edge], b = v[(edge + 1) % 3], c = v[(edge + 2) % 3];
+    triangles.push_back({ a, m[edge], c });
+    triangles.push_back({ m[edge], b, c });
+    faceOf.push_back(f);
+    faceOf.push_back(f);
+    ++bisected;
+  }
+  return bisected;
+}
+
 int vtkMIMeshHierarchy::GetVertexLevel(vtkIdType vertex) const
 {
   return this->Data->VertexLevel[vertex];

@@ -49,6 +49,7 @@
 #include "vtkDataObject.h"
 #include "vtkWrappingHints.h" // for VTK_WRAPEXCLUDE
 
+#include <array>  // for std::array
 #include <memory> // for std::shared_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -150,6 +151,43 @@ public:
    */
   void GetLevelFaces(int level, vtkIdList* faces) const;
   VTK_WRAPEXCLUDE std::vector<vtkIdType> GetLevelFaces(int level) const;
+  ///@}
+
+  ///@{
+  /**
+   * Red-green closure (paper Fig. 6, Labsik et al. 2000). In the tree cut at `level` (the
+   * faces of GetLevelFaces(level)), a T-vertex of a face is the midpoint of one of its edges
+   * made by the finer neighbour across it. A hierarchy is *restricted* when, in every such
+   * cut, each face has at most one T-vertex and no neighbour two levels finer (no midpoint on
+   * the halves of its edges); then bisecting each face with one T-vertex (from the T-vertex to
+   * the opposite corner: two triangles oriented like the face) makes the cut conforming:
+   * every edge in exactly two triangles, no T-vertex. The bisections are the temporary
+   * "red" faces of the closure: they are not stored, and a bisected face that is refined later
+   * is split 4-to-1 like any leaf, so bisections never nest. The cut of a restricted
+   * hierarchy at any level is restricted (a face's T-vertices in the cut are those of the
+   * full tree when the face is above the cut, and none on it).
+   *
+   * GetFaceTVertices: the T-vertices of `face` in the cut at `level`: midpoints[i] the
+   * midpoint on edge i (corner i to corner i + 1), or -1; returns how many. `gap` (if not
+   * null) is set when a neighbour is two or more levels finer.
+   */
+  int GetFaceTVertices(
+    vtkIdType face, int level, vtkIdType midpoints[3], bool* gap = nullptr) const;
+  /**
+   * Splits leaves 4-to-1 until the hierarchy is restricted (above): every leaf with two or
+   * more T-vertices, or with a neighbour two levels finer, is split, and its neighbours
+   * looked at again. New vertices have NaN positions (the fit places them). Returns the
+   * faces split, in order.
+   */
+  VTK_WRAPEXCLUDE std::vector<vtkIdType> Restrict();
+  /**
+   * The conforming triangles of the tree cut at `level` (use GetMaxLevel() for the leaves):
+   * each face of GetLevelFaces(level), or its two halves where it has one T-vertex, as vertex
+   * triples; `faceOf` gets the hierarchy face each triangle is or halves. Returns the number of
+   * bisected faces (the closure). Expects a restricted hierarchy (a uniform one is).
+   */
+  VTK_WRAPEXCLUDE vtkIdType GetConformingFaces(int level,
+    std::vector<std::array<vtkIdType, 3>>& triangles, std::vector<vtkIdType>& faceOf) const;
   ///@}
 
   ///@{

@@ -32,33 +32,6 @@
 using namespace mimesh_test;
 using Names = vtkMIMeshArrayNames;
 
-namespace
-{
-// The octahedron, outward (faces as in TestParameterize's fixture).
-vtkSmartPointer<vtkPolyData> Octahedron()
-{
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  const double v[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
-    { 0, 0, -1 } };
-  for (const auto& p : v)
-  {
-    points->InsertNextPoint(p);
-  }
-  vtkNew<vtkCellArray> faces;
-  for (int k = 0; k < 8; ++k)
-  {
-    const vtkIdType x = k & 1 ? 1 : 0, y = k & 2 ? 3 : 2, z = k & 4 ? 5 : 4;
-    const bool even = ((k & 1) + ((k >> 1) & 1) + ((k >> 2) & 1)) % 2 == 0;
-    const vtkIdType face[3] = { x, even ? y : z, even ? z : y };
-    faces->InsertNextCell(3, face);
-  }
-  mesh->SetPoints(points);
-  mesh->SetPolys(faces);
-  return mesh;
-}
-} // namespace
-
 TEST(Hierarchy, QuadTreesSharedVerticesAndLeavesAtDifferentLevels)
 {
   vtkNew<vtkMIMeshHierarchy> h;

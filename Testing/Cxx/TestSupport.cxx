@@ -7,6 +7,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshMessage.h"
+#include "vtkCellArray.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -60,6 +62,29 @@ std::vector<std::string> Listing(const std::string& dir)
   }
   std::sort(names.begin(), names.end());
   return names;
+}
+
+vtkSmartPointer<vtkPolyData> Octahedron()
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  const double v[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
+    { 0, 0, -1 } };
+  for (const auto& p : v)
+  {
+    points->InsertNextPoint(p);
+  }
+  auto faces = vtkSmartPointer<vtkCellArray>::New();
+  for (int k = 0; k < 8; ++k)
+  {
+    const vtkIdType x = k & 1 ? 1 : 0, y = k & 2 ? 3 : 2, z = k & 4 ? 5 : 4;
+    const bool even = ((k & 1) + ((k >> 1) & 1) + ((k >> 2) & 1)) % 2 == 0;
+    const vtkIdType face[3] = { x, even ? y : z, even ? z : y };
+    faces->InsertNextCell(3, face);
+  }
+  mesh->SetPoints(points);
+  mesh->SetPolys(faces);
+  return mesh;
 }
 
 std::map<long long, int> PatchEulerCharacteristics(vtkPolyData* cut)

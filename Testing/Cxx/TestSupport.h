@@ -2,6 +2,8 @@
 #ifndef TestSupport_h
 #define TestSupport_h
 
+#include "vtkSmartPointer.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
@@ -25,6 +27,10 @@ void WriteText(const std::string& path, const std::string& text);
 bool Exists(const std::string& path);
 /// The names in directory `dir`, sorted: what a write left there.
 std::vector<std::string> Listing(const std::string& dir);
+
+/// The regular octahedron (vertices +-x, +-y, +-z), 8 outward triangles: the smallest base mesh
+/// whose faces all have three neighbours.
+vtkSmartPointer<vtkPolyData> Octahedron();
 
 /// V - E + F of each patch of a cut mesh (cells grouped by vtkMIMeshArrayNames::PatchId()):
 /// 1 for a disk. Empty when the cut mesh has no patch ids.

@@ -1,0 +1,281 @@
+#include "vtkMIMeshLocalFit.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace
+{
+using Vec3 = std::array<double, 3>;
+
+Vec3 Sub(const double a[3], const double b[3])
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+
+double Dot(const Vec3& a, const Vec3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// Each sample's face, per input: Assigned[k][face] lists input k's samples in that face.
+using Assignment = std::vector<std::vector<std::vector<vtkIdType>>>;
+
+// The child of split face `face` holding parameter `uv` (of base face `baseFace`): child i
+// where its corner's weight is at least 1/2, else the middle one (Fig. 4).
+int ChildHolding(const vtkMIMeshHierarchy* h, vtkIdType face, const std::array<double, 2>& uv)
+{
+  vtkIdType v[3];
+  h->GetFaceVertices(face, v);
+  const vtkIdType base = h->GetFaceBaseFace(face);
+  double c[3][2];
+  for (int i = 0; i < 3; ++i)
+  {
+    h->GetVertexParameterInFace(v[i], base, c[i]);
+  }
+  const double e1[2] = { c[1][0] - c[0][0], c[1][1] - c[0][1] };
+  const double e2[2] = { c[2][0] - c[0][0], c[2][1] - c[0][1] };
+  const double d[2] = { uv[0] - c[0][0], uv[1] - c[0][1] };
+  const double area = e1[0] * e2[1] - e1[1] * e2[0];
+  const double w1 = (d[0] * e2[1] - d[1] * e2[0]) / area;
+  const double w2 = (e1[0] * d[1] - e1[1] * d[0]) / area;
+  const double w[3] = { 1.0 - w1 - w2, w1, w2 };
+  for (int i = 0; i < 3; ++i)
+  {
+    if (w[i] >= 0.5)
+    {
+      return i;
+    }
+  }
+  return 3;
+}
+
+// Hands split face f's samples to its four children.
+void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit::Samples>& inputs,
+  vtkIdType f, Assignment& assigned)
+{
+  const vtkIdType first = h->GetFaceChild(f, 0);
+  for (size_t k = 0; k < inputs.size(); ++k)
+  {
+    auto& lists = assigned[k];
+    lists.resize(h->GetNumberOfFaces());
+    for (vtkIdType s : lists[f])
+    {
+      lists[first + ChildHolding(h, f, inputs[k].Uv[s])].push_back(s);
+    }
+    std::vector<vtkIdType>().swap(lists[f]);
+  }
+}
+
+// eq. (3) and (4) for the faces `faces`, in parallel.
+void ComputeErrors(const vtkMIMeshHierarchy* h,
+  const std::vector<vtkMIMeshLocalFit::Samples>& inputs, const Assignment& assigned,
+  const std::vector<vtkIdType>& faces, std::vector<double>& errors, std::vector<double>& perInput)
+{
+  const size_t K = inputs.size();
+  errors.resize(h->GetNumberOfFaces(), std::numeric_limits<double>::quiet_NaN());
+  perInput.resize(h->GetNumberOfFaces() * K, std::numeric_limits<double>::quiet_NaN());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(faces.size()),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const vtkIdType f = faces[i];
+        vtkIdType v[3];
+        h->GetFaceVertices(f, v);
+        double e = 0.0;
+        for (size_t k = 0; k < K; ++k)
+        {
+          double corner[3][3];
+          for (int j = 0; j < 3; ++j)
+          {
+            h->GetPosition(static_cast<int>(k), v[j], corner[j]);
+          }
+          double ek = 0.0; // eq. (3)
+          for (vtkIdType s : assigned[k][f])
+          {
+            ek = std::max(ek, vtkMIMeshLocalFit::PointTriangleDistance(
+                                inputs[k].Points[s].data(), corner[0], corner[1], corner[2]));
+          }
+          perInput[f * K + k] = ek / inputs[k].Diagonal;
+          e = std::max(e, ek / inputs[k].Diagonal); // eq. (4)
+        }
+        errors[f] = e;
+      }
+    });
+}
+} // namespace
+
+namespace vtkMIMeshLocalFit
+{
+double PointTriangleDistance(
+  const double p[3], const double a[3], const double b[3], const double c[3])
+{
+  // Ericson 2005, 5.1.5: which Voronoi region of the triangle holds p.
+  const Vec3 ab = Sub(b, a), ac = Sub(c, a), ap = Sub(p, a);
+  Vec3 closest;
+  auto at = [&](double v, double w)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      closest[i] = a[i] + v * ab[i] + w * ac[i];
+    }
+  };
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  const Vec3 bp = Sub(p, b), cp = Sub(p, c);
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp), d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    at(0.0, 0.0); // corner a
+  }
+  else if (d3 >= 0.0 && d4 <= d3)
+  {
+    at(1.0, 0.0); // corner b
+  }
+  else if (d6 >= 0.0 && d5 <= d6)
+  {
+    at(0.0, 1.0); // corner c
+  }
+  else if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    at(d1 / (d1 - d3), 0.0); // edge ab
+  }
+  else if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    at(0.0, d2 / (d2 - d6)); // edge ac
+  }
+  else if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6)); // edge bc
+    for (int i = 0; i < 3; ++i)
+    {
+      closest[i] = b[i] + w * (c[i] - b[i]);
+    }
+  }
+  else
+  {
+    const double denom = va + vb + vc;
+    at(vb / denom, vc / denom); // inside
+  }
+  const Vec3 d = Sub(p, closest.data());
+  return std::sqrt(Dot(d, d));
+}
+
+Samples Gather(vtkPolyData* mesh)
+{
+  Samples s;
+  auto* faces = vtkIdTypeArray::SafeDownCast(
+    mesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::BaseFace()));
+  auto* uv = vtkDoubleArray::SafeDownCast(
+    mesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::BaseCoordinates()));
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  s.Diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+                         (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                         (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  if (!(s.Diagonal > 0.0))
+  {
+    s.Diagonal = 1.0;
+  }
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    if (faces->GetValue(i) < 0)
+    {
+      continue;
+    }
+    std::array<double, 3> p;
+    mesh->GetPoint(i, p.data());
+    std::array<double, 2> t;
+    uv->GetTypedTuple(i, t.data());
+    s.Points.push_back(p);
+    s.Face.push_back(faces->GetValue(i));
+    s.Uv.push_back(t);
+  }
+  return s;
+}
+
+Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double epsilon,
+  int maximumLevel, const std::function<void(vtkIdType, vtkIdType)>& place,
+  const std::function<bool(int)>& progress, std::vector<double>& errors,
+  std::vector<double>& perInput)
+{
+  Result result;
+  // Step 1: every sample in its leaf (descending from its base face's root).
+  Assignment assigned(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k)
+  {
+    assigned[k].resize(h->GetNumberOfFaces());
+    for (vtkIdType s = 0; s < static_cast<vtkIdType>(inputs[k].Face.size()); ++s)
+    {
+      vtkIdType f = inputs[k].Face[s];
+      while (h->GetFaceNumberOfChildren(f) == 4)
+      {
+        f = h->GetFaceChild(f, ChildHolding(h, f, inputs[k].Uv[s]));
+      }
+      assigned[k][f].push_back(s);
+    }
+  }
+  std::vector<vtkIdType> active = h->GetLevelFaces(h->GetMaxLevel());
+  while (!active.empty())
+  {
+    // Step 2: E(f) of the new leaves; those over epsilon stay in the list.
+    ComputeErrors(h, inputs, assigned, active, errors, perInput);
+    std::vector<vtkIdType> split;
+    for (vtkIdType f : active)
+    {
+      if (errors[f] > epsilon && h->GetFaceLevel(f) < maximumLevel)
+      {
+        split.push_back(f);
+      }
+    }
+    if (split.empty())
+    {
+      break;
+    }
+    // Step 3: the 4-to-1 splits; step 4: the closure's (red-green) splits.
+    const vtkIdType firstVertex = h->GetNumberOfVertices();
+    const vtkIdType firstFace = h->GetNumberOfFaces();
+    for (vtkIdType f : split)
+    {
+      h->Subdivide(f);
+      Distribute(h, inputs, f, assigned);
+    }
+    const std::vector<vtkIdType> closure = h->Restrict();
+    for (vtkIdType f : closure)
+    {
+      Distribute(h, inputs, f, assigned);
+    }
+    result.Splits += static_cast<vtkIdType>(split.size());
+    result.ClosureSplits += static_cast<vtkIdType>(closure.size());
+    place(firstVertex, h->GetNumberOfVertices());
+    // Step 5: again, for the leaves this round made.
+    active.clear();
+    for (vtkIdType f = firstFace; f < h->GetNumberOfFaces(); ++f)
+    {
+      if (h->GetFaceNumberOfChildren(f) == 0)
+      {
+        active.push_back(f);
+      }
+    }
+    ++result.Rounds;
+    if (!progress(result.Rounds))
+    {
+      result.Aborted = true;
+      break;
+    }
+  }
+  errors.resize(h->GetNumberOfFaces(), std::numeric_limits<double>::quiet_NaN());
+  perInput.resize(h->GetNumberOfFaces() * inputs.size(), std::numeric_limits<double>::quiet_NaN());
+  return result;
+}
+}

@@ -1,0 +1,79 @@
+/**
+ * The local subdivision fitting of paper section 3.3 (eq. (3), (4), steps 1-5), private to
+ * MIMesh::FiltersHierarchy: vtkMIMeshFit runs it when its Epsilon is set.
+ *
+ * Samples. Every point of input k's parameterized cut mesh with a parameter (BaseFace f0 and
+ * (u, v), as vtkMIMeshParameterize writes them) is a sample of S^k; it belongs to the one
+ * MIMesh face whose parameter triangle holds (u, v) in f0's quad-tree: at a 4-to-1 split,
+ * with w its barycentric weights on the face's corners, child i (i < 3) when w_i >= 1/2, else
+ * the middle child (the children of Fig. 4 tile the face exactly). A point on a base edge or
+ * base vertex belongs to the face of its kept base face (the smaller one) only.
+ *
+ * Error. E^k(f), eq. (3), is the largest Euclidean distance from f's samples of S^k to f's
+ * triangle on S^k (its corners' positions on input k), each distance to the closest point
+ * of the triangle (Ericson 2005, "Real-Time Collision Detection" 5.1.5: the Voronoi region of
+ * the point decides between a corner, an edge and the inside). E(f), eq. (4), is
+ * max_k E^k(f) / B(S^k), B the diagonal of S^k's bounding box. A face without samples has
+ * E = 0.
+ *
+ * Refinement. Steps 2-5: every leaf with E(f) > epsilon below the maximum level is split
+ * 4-to-1, its samples handed to its children; then vtkMIMeshHierarchy::Restrict() splits
+ * what the red-green closure needs (step 4: a leaf with two T-vertices or a neighbour two
+ * levels finer), those splits also handing their samples on; the new vertices are placed (by
+ * the caller's `place`, the uniform fit's point location); the new leaves' errors are
+ * computed, and so on until no leaf is over epsilon (or at the maximum level). The closure's
+ * bisections are made when a level is extracted (vtkMIMeshHierarchy::GetConformingFaces).
+ */
+#ifndef vtkMIMeshLocalFit_h
+#define vtkMIMeshLocalFit_h
+
+#include "MIMeshFiltersHierarchyModule.h" // for export macro
+#include "vtkType.h"
+
+#include <array>
+#include <functional>
+#include <vector>
+
+class vtkMIMeshHierarchy;
+class vtkPolyData;
+
+namespace vtkMIMeshLocalFit
+{
+/// One input's samples.
+struct Samples
+{
+  std::vector<std::array<double, 3>> Points;
+  std::vector<vtkIdType> Face;           // base face of the parameter
+  std::vector<std::array<double, 2>> Uv; // (u, v) on it
+  double Diagonal = 1.0;                 // B(S^k)
+};
+
+/// The samples of a parameterized cut mesh (points with BaseFace >= 0); its arrays checked.
+Samples Gather(vtkPolyData* parameterized);
+
+/// E(f) of eq. (4) for every face of `faces`, given each face's samples per input.
+struct Result
+{
+  vtkIdType Splits = 0;        ///< faces split because E(f) > epsilon
+  vtkIdType ClosureSplits = 0; ///< faces split by the closure (Restrict)
+  int Rounds = 0;
+  bool Aborted = false;
+};
+
+/**
+ * Steps 2-5 on `hierarchy`, whose leaves are placed: refines until no leaf below
+ * `maximumLevel` has E(f) > `epsilon`. `place(first, last)` places vertices first..last-1;
+ * `progress(fraction)` returns false to abort. `errors` gets E(f) per face (NaN where not
+ * computed: split faces keep theirs), `perInput` E^k(f) / B(S^k) per face and input.
+ */
+Result Refine(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs, double epsilon,
+  int maximumLevel, const std::function<void(vtkIdType, vtkIdType)>& place,
+  const std::function<bool(int round)>& progress, std::vector<double>& errors,
+  std::vector<double>& perInput);
+
+/// The distance from `p` to the triangle (a, b, c): to its closest point (see the file doc).
+MIMESHFILTERSHIERARCHY_EXPORT double PointTriangleDistance(
+  const double p[3], const double a[3], const double b[3], const double c[3]);
+}
+
+#endif

@@ -1,0 +1,254 @@
+// The local subdivision fitting (paper section 3.3, eq. (3), (4), Fig. 6): the red-green
+// closure on hand-made hierarchies with exact counts, and the local fit on the real meshes
+// (conforming output, every leaf within epsilon or at the maximum level), and its refusals.
+#include "TestSupport.h"
+
+#include "vtkCellArray.h"
+#include "vtkIdList.h"
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshLocalFit.h"
+#include "vtkMIMeshPipeline.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <utility>
+
+using mimesh_test::MessageCollector;
+using mimesh_test::Octahedron;
+
+namespace
+{
+// Conforming and oriented: every directed edge once, with its reverse once; no T-vertex (a
+// vertex inside another triangle's edge cannot happen then on a closed surface). Returns the
+// first defect, or empty.
+std::string Conforming(const std::vector<std::array<vtkIdType, 3>>& triangles)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> directed;
+  for (const auto& t : triangles)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      if (t[i] == t[(i + 1) % 3])
+      {
+        return "a degenerate triangle";
+      }
+      if (++directed[{ t[i], t[(i + 1) % 3] }] > 1)
+      {
+        return "edge " + std::to_string(t[i]) + "-" + std::to_string(t[(i + 1) % 3]) +
+               " run twice the same way";
+      }
+    }
+  }
+  for (const auto& [edge, count] : directed)
+  {
+    if (!directed.count({ edge.second, edge.first }))
+    {
+      return "edge " + std::to_string(edge.first) + "-" + std::to_string(edge.second) +
+             " in one triangle only (a T-vertex or a hole)";
+    }
+  }
+  return {};
+}
+
+std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
+{
+  std::vector<std::array<vtkIdType, 3>> out;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    mesh->GetCellPoints(c, ids);
+    out.push_back({ ids->GetId(0), ids->GetId(1), ids->GetId(2) });
+  }
+  return out;
+}
+}
+
+// Fig. 6: one face split makes one T-vertex in each of its three neighbours, which the
+// closure bisects: 7 + 4 leaves, 3 of them bisected, 14 triangles.
+TEST(LocalFit, ClosureBisectsTheNeighboursOfOneSplitFace)
+{
+  vtkNew<vtkMIMeshHierarchy> h;
+  ASSERT_TRUE(h->InitializeBase(Octahedron(), 1));
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  std::vector<vtkIdType> faceOf;
+  EXPECT_EQ(h->GetConformingFaces(0, triangles, faceOf), 0);
+  EXPECT_EQ(triangles.size(), 8u);
+  ASSERT_EQ(h->Subdivide(0), 8);
+  EXPECT_TRUE(h->Restrict().empty()) << "one T-vertex per neighbour needs no split";
+  EXPECT_EQ(h->GetConformingFaces(1, triangles, faceOf), 3);
+  EXPECT_EQ(triangles.size(), 14u);
+  EXPECT_EQ(Conforming(triangles), "");
+  // The cut at level 0 is the base mesh, with nothing bisected.
+  EXPECT_EQ(h->GetConformingFaces(0, triangles, faceOf), 0);
+  EXPECT_EQ(triangles.size(), 8u);
+  EXPECT_EQ(Conforming(triangles), "");
+}
+
+// Two T-vertices in a face: it is split 4-to-1 (green) instead, and so on (the closure
+// propagates); and a corner child split next to an unsplit face (a neighbour two levels
+// finer) makes the closure split that face.
+TEST(LocalFit, ClosureSplitsFacesWithTwoTVerticesOrAGap)
+{
+  vtkNew<vtkMIMeshHierarchy> h;
+  ASSERT_TRUE(h->InitializeBase(Octahedron(), 1));
+  // Face 0 split, and a face two steps away across n0 (face 0's neighbour across its edge
+  // 0): n0 then has two T-vertices.
+  vtkMIMeshBaseTopology* base = h->GetBaseTopology();
+  const auto neighbour = [&](vtkIdType f, int i)
+  {
+    const vtkIdType e = base->FaceEdges(f)[i];
+    const auto [a, b] = base->EdgeFaces(e);
+    return a == f ? b : a;
+  };
+  const vtkIdType n0 = neighbour(0, 0);
+  // Another neighbour of n0 than face 0.
+  vtkIdType other = -1;
+  for (int i = 0; i < 3; ++i)
+  {
+    other = neighbour(n0, i) != 0 ? neighbour(n0, i) : other;
+  }
+  const vtkIdType twoT = n0;
+  h->Subdivide(0);
+  h->Subdivide(other);
+  const std::vector<vtkIdType> closure = h->Restrict();
+  ASSERT_FALSE(closure.empty());
+  EXPECT_EQ(std::count(closure.begin(), closure.end(), twoT), 1) << "a face between two split faces";
+  std::vector<std::array<vtkIdType, 3>> triangles;
+  std::vector<vtkIdType> faceOf;
+  h->GetConformingFaces(h->GetMaxLevel(), triangles, faceOf);
+  EXPECT_EQ(Conforming(triangles), "");
+  for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+  {
+    if (h->GetFaceNumberOfChildren(f) == 0)
+    {
+      vtkIdType m[3];
+      bool gap = true;
+      EXPECT_LE(h->GetFaceTVertices(f, h->GetMaxLevel(), m, &gap), 1) << "face " << f;
+      EXPECT_FALSE(gap) << "face " << f;
+    }
+  }
+
+  // A corner child of face 0 split: its two outer edges lie on face 0's edges, whose
+  // neighbours (level 0) then have a neighbour two levels finer.
+  vtkNew<vtkMIMeshHierarchy> g;
+  ASSERT_TRUE(g->InitializeBase(Octahedron(), 1));
+  const vtkIdType first = g->Subdivide(0);
+  g->Subdivide(first); // child 0, at corner 0
+  const std::vector<vtkIdType> gapSplits = g->Restrict();
+  const std::set<vtkIdType> split(gapSplits.begin(), gapSplits.end());
+  EXPECT_TRUE(split.count(neighbour(0, 0)));
+  EXPECT_TRUE(split.count(neighbour(0, 2)));
+  g->GetConformingFaces(g->GetMaxLevel(), triangles, faceOf);
+  EXPECT_EQ(Conforming(triangles), "");
+  // Every cut of a restricted hierarchy is conforming.
+  for (int level = 0; level <= g->GetMaxLevel(); ++level)
+  {
+    g->GetConformingFaces(level, triangles, faceOf);
+    EXPECT_EQ(Conforming(triangles), "") << "level " << level;
+  }
+}
+
+TEST(LocalFit, PointTriangleDistanceInEveryVoronoiRegion)
+{
+  const double a[3] = { 0, 0, 0 }, b[3] = { 2, 0, 0 }, c[3] = { 0, 2, 0 };
+  auto d = [&](double x, double y, double z)
+  {
+    const double p[3] = { x, y, z };
+    return vtkMIMeshLocalFit::PointTriangleDistance(p, a, b, c);
+  };
+  EXPECT_DOUBLE_EQ(d(0.5, 0.5, 3), 3.0);               // inside
+  EXPECT_DOUBLE_EQ(d(-1, -1, 0), std::sqrt(2.0));      // corner a
+  EXPECT_DOUBLE_EQ(d(3, 0, 0), 1.0);                   // corner b
+  EXPECT_DOUBLE_EQ(d(0, 3, 4), std::sqrt(1.0 + 16.0)); // corner c
+  EXPECT_DOUBLE_EQ(d(1, -2, 0), 2.0);                  // edge ab
+  EXPECT_DOUBLE_EQ(d(-2, 1, 0), 2.0);                  // edge ac
+  EXPECT_DOUBLE_EQ(d(2, 2, 0), std::sqrt(2.0));        // edge bc
+}
+
+// The local fit on every real input set: the leaves' extraction is conforming, every leaf
+// below the maximum level has E(f) <= epsilon, and the refined mesh has fewer faces than the
+// uniform level as deep as its deepest leaf.
+TEST(LocalFit, EveryLeafWithinEpsilonAndTheOutputConformingOnTheRealMeshes)
+{
+  const std::string data = std::string(MIMESH_MESH_DIR) + "/../";
+  for (const std::string& file : { data + "quadrupeds.json", data + "cactus_scaled.base.json",
+         data + "hand_bent.base.json", data + "homer_twisted.base.json" })
+  {
+    SCOPED_TRACE(file);
+    vtkNew<vtkMIMeshPipeline> pipeline;
+    pipeline->SetBaseFileName(file);
+    vtkMIMeshFit* fit = pipeline->GetFit();
+    fit->SetLevel(0);
+    fit->LocalFittingOn();
+    fit->SetEpsilon(0.01);
+    fit->SetMaximumLevel(5);
+    pipeline->GetExtract()->LeavesOn();
+    ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+    vtkMIMeshHierarchy* h = fit->GetOutput();
+    EXPECT_GT(fit->GetNumberOfErrorSplits(), 0);
+    for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+    {
+      if (h->GetFaceNumberOfChildren(f) == 0 && h->GetFaceLevel(f) < fit->GetMaximumLevel())
+      {
+        EXPECT_LE(fit->GetFaceError(f), fit->GetEpsilon()) << "leaf " << f;
+      }
+      double worst = 0.0;
+      for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+      {
+        worst = std::max(worst, fit->GetFaceInputError(f, k));
+      }
+      if (!std::isnan(fit->GetFaceError(f)))
+      {
+        EXPECT_EQ(worst, fit->GetFaceError(f)) << "eq. (4) is the maximum over the inputs";
+      }
+    }
+    vtkPolyData* leaves = pipeline->GetExtract()->GetOutput();
+    EXPECT_EQ(Conforming(Triangles(leaves)), "");
+    const vtkIdType uniform = h->GetNumberOfBaseFaces() * (vtkIdType(1) << (2 * h->GetMaxLevel()));
+    EXPECT_LT(leaves->GetNumberOfCells(), uniform);
+    // Every cut is conforming too.
+    for (int level = 0; level <= h->GetMaxLevel(); ++level)
+    {
+      pipeline->GetExtract()->LeavesOff();
+      pipeline->GetExtract()->SetLevel(level);
+      ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+      EXPECT_EQ(Conforming(Triangles(pipeline->GetExtract()->GetOutput())), "")
+        << "level " << level;
+    }
+  }
+}
+
+TEST(LocalFit, RefusesAnEpsilonThatIsNoPositiveNumberAndAMaximumLevelUnderTheUniformOne)
+{
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../cactus_scaled.base.json");
+  ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  fit->LocalFittingOn();
+  for (double epsilon : { 0.0, -0.01, std::nan("") })
+  {
+    fit->SetEpsilon(epsilon);
+    MessageCollector messages(fit);
+    EXPECT_FALSE(pipeline->UpdateFit());
+    ASSERT_EQ(messages.Errors.size(), 1u);
+    EXPECT_NE(messages.Errors[0].find("the local fitting's epsilon is "), std::string::npos);
+    EXPECT_NE(messages.Errors[0].find(": it must be a number greater than 0"), std::string::npos);
+    EXPECT_EQ(fit->GetOutput()->GetNumberOfFaces(), 0);
+  }
+  fit->SetEpsilon(0.01);
+  fit->SetLevel(3);
+  fit->SetMaximumLevel(2);
+  MessageCollector messages(fit);
+  EXPECT_FALSE(pipeline->UpdateFit());
+  EXPECT_EQ(messages.Errors,
+    std::vector<std::string>{
+      "the local fitting's maximum level 2 is under the uniform level 3 it starts from" });
+}
