@@ -7,6 +7,7 @@
 #include "vtkIdList.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshHierarchyWriter.h"
 #include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkNew.h"
@@ -120,7 +121,8 @@ TEST(LocalFit, ClosureSplitsFacesWithTwoTVerticesOrAGap)
   h->Subdivide(other);
   const std::vector<vtkIdType> closure = h->Restrict();
   ASSERT_FALSE(closure.empty());
-  EXPECT_EQ(std::count(closure.begin(), closure.end(), twoT), 1) << "a face between two split faces";
+  EXPECT_EQ(std::count(closure.begin(), closure.end(), twoT), 1)
+    << "a face between two split faces";
   std::vector<std::array<vtkIdType, 3>> triangles;
   std::vector<vtkIdType> faceOf;
   h->GetConformingFaces(h->GetMaxLevel(), triangles, faceOf);
@@ -251,4 +253,56 @@ TEST(LocalFit, RefusesAnEpsilonThatIsNoPositiveNumberAndAMaximumLevelUnderTheUni
   EXPECT_EQ(messages.Errors,
     std::vector<std::string>{
       "the local fitting's maximum level 2 is under the uniform level 3 it starts from" });
+}
+
+// The file keeps the splits (faces stay implicit, the closure is made again when a level is
+// extracted): an adaptive MIMesh read back has the same faces, vertices and positions, and
+// its leaves extract to the same mesh.
+TEST(LocalFit, AnAdaptiveMIMeshFileReadsBackTheSameLeaves)
+{
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../cactus_scaled.base.json");
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  fit->SetLevel(1);
+  fit->LocalFittingOn();
+  fit->SetEpsilon(0.005);
+  pipeline->GetExtract()->LeavesOn();
+  ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+  vtkMIMeshHierarchy* built = fit->GetOutput();
+  ASSERT_GT(built->GetMaxLevel(), built->GetCompleteLevel()) << "leaves at several levels";
+  const std::string file = mimesh_test::ScratchDirectory() + "/adaptive.mimesh";
+  vtkNew<vtkMIMeshHierarchyWriter> writer;
+  writer->SetInputConnection(fit->GetOutputPort());
+  writer->SetFileName(file.c_str());
+  writer->DoublePrecisionOn();
+  ASSERT_EQ(writer->Write(), 1) << writer->GetLastError();
+
+  vtkNew<vtkMIMeshPipeline> again;
+  again->SetMIMeshFileName(file);
+  again->GetExtract()->LeavesOn();
+  ASSERT_TRUE(again->UpdateExtract()) << again->GetLastError();
+  vtkMIMeshHierarchy* read = again->GetMIMeshReader()->GetOutput();
+  ASSERT_EQ(read->GetNumberOfFaces(), built->GetNumberOfFaces());
+  ASSERT_EQ(read->GetNumberOfVertices(), built->GetNumberOfVertices());
+  for (vtkIdType f = 0; f < built->GetNumberOfFaces(); ++f)
+  {
+    vtkIdType a[3], b[3];
+    built->GetFaceVertices(f, a);
+    read->GetFaceVertices(f, b);
+    ASSERT_TRUE(std::equal(a, a + 3, b)) << "face " << f;
+  }
+  for (int k = 0; k < built->GetNumberOfInputs(); ++k)
+  {
+    for (vtkIdType v = 0; v < built->GetNumberOfVertices(); ++v)
+    {
+      double p[3], q[3];
+      built->GetPosition(k, v, p);
+      read->GetPosition(k, v, q);
+      ASSERT_TRUE(std::equal(p, p + 3, q)) << "vertex " << v << " on input " << k;
+    }
+  }
+  EXPECT_EQ(
+    Triangles(again->GetExtract()->GetOutput()), Triangles(pipeline->GetExtract()->GetOutput()));
+  EXPECT_EQ(again->GetExtract()->GetNumberOfClosureFaces(),
+    pipeline->GetExtract()->GetNumberOfClosureFaces());
 }

@@ -1,0 +1,177 @@
+// Benchmark of the local subdivision fitting (paper section 3.3, Table 1's epsilon columns):
+// for each epsilon, the adaptive mesh (the leaves, with the red-green closure) of every input:
+// faces, RMS and max distance to the input (Metro-style, vtkMIMeshSurfaceDistance, % of the
+// input's bounding-box diagonal), folded faces; next to it the peers measured in the same
+// run: the uniform level with the nearest face count, and quadric decimation
+// (vtkQuadricDecimation) of the input to the same face count. Times: the median of RUNS fits
+// (partition and parameterization run once), the local one and the uniform peer's, one
+// thread.
+//
+//   build/bin/mimesh_benchmark_local_fit [BASE.json] [RUNS] [EPSILON...]   ("" for the default)
+//
+// Default: the committed quadruped base mesh (cow, bull, triceratops), 3 runs, epsilon 0.01,
+// 0.003, 0.002 and 0.001 (the paper's 0.01 and 0.001 and two between).
+#include "vtkMIMeshExtractLevel.h"
+#include "vtkMIMeshFit.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshSurfaceDistance.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+double Median(std::vector<double> v)
+{
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+struct Distance
+{
+  double RMS = 0.0, Max = 0.0;
+  vtkIdType Folded = 0;
+};
+
+Distance Measure(vtkPolyData* approximation, vtkPolyData* input)
+{
+  vtkNew<vtkMIMeshSurfaceDistance> d;
+  d->SetApproximationData(approximation);
+  d->SetReferenceData(input);
+  d->Update();
+  return { d->GetRMSPercent(), d->GetMaxPercent(), d->GetNumberOfFoldedFaces() };
+}
+
+// The input decimated to about `faces` triangles.
+Distance Decimated(vtkPolyData* input, vtkIdType faces)
+{
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputData(input);
+  decimate->SetTargetReduction(std::max(
+    0.0, 1.0 - static_cast<double>(faces) / static_cast<double>(input->GetNumberOfCells())));
+  decimate->VolumePreservationOn();
+  decimate->Update();
+  return Measure(decimate->GetOutput(), input);
+}
+
+double Fit(vtkMIMeshPipeline* pipeline, int runs)
+{
+  std::vector<double> seconds;
+  for (int r = 0; r < runs; ++r)
+  {
+    pipeline->GetFit()->Modified();
+    const auto t0 = std::chrono::steady_clock::now();
+    if (!pipeline->UpdateFit())
+    {
+      std::fprintf(stderr, "mimesh_benchmark_local_fit: %s\n", pipeline->GetLastError().c_str());
+      std::exit(1);
+    }
+    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return Median(seconds);
+}
+}
+
+int main(int argc, char** argv)
+{
+  const std::string base =
+    argc > 1 && argv[1][0] ? argv[1] : std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json";
+  const int runs = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  std::vector<double> epsilons;
+  for (int i = 3; i < argc; ++i)
+  {
+    epsilons.push_back(std::atof(argv[i]));
+  }
+  if (epsilons.empty())
+  {
+    epsilons = { 0.01, 0.003, 0.002, 0.001 };
+  }
+  vtkSMPTools::Initialize(1);
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(base);
+  if (!pipeline->Update())
+  {
+    std::fprintf(stderr, "mimesh_benchmark_local_fit: %s\n", pipeline->GetLastError().c_str());
+    return 1;
+  }
+  const int K = pipeline->GetNumberOfInputs();
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  vtkMIMeshExtractLevel* extract = pipeline->GetExtract();
+  std::printf("local fitting of %s, one thread, median of %d runs; distances in %% of each "
+              "input's bounding-box diagonal\n",
+    base.c_str(), runs);
+  std::printf(
+    "| epsilon | input | faces | closure faces | RMS %% | max %% | folded | uniform M^L: L, "
+    "faces | RMS %% | max %% | folded | decimation: RMS %% | max %% | local fit s | "
+    "uniform fit s |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (double epsilon : epsilons)
+  {
+    fit->SetLevel(0);
+    fit->LocalFittingOn();
+    fit->SetEpsilon(epsilon);
+    fit->SetMaximumLevel(8);
+    const double local = Fit(pipeline, runs);
+    vtkNew<vtkMIMeshHierarchy> adaptive;
+    adaptive->ShallowCopy(fit->GetOutput());
+    std::vector<vtkSmartPointer<vtkPolyData>> leaves(K);
+    vtkIdType closure = 0;
+    extract->LeavesOn();
+    for (int k = 0; k < K; ++k)
+    {
+      extract->SetTarget(k);
+      pipeline->UpdateExtract();
+      leaves[k] = vtkSmartPointer<vtkPolyData>::New();
+      leaves[k]->DeepCopy(extract->GetOutput());
+      closure = extract->GetNumberOfClosureFaces();
+    }
+    const vtkIdType faces = leaves[0]->GetNumberOfCells();
+    // The uniform peer: the level whose face count is nearest (its fit timed too).
+    const vtkIdType baseFaces = adaptive->GetNumberOfBaseFaces();
+    int level = 0;
+    for (int l = 1; l <= 8; ++l)
+    {
+      const double a = std::abs(std::log(static_cast<double>(baseFaces << (2 * l)) / faces));
+      const double b = std::abs(std::log(static_cast<double>(baseFaces << (2 * level)) / faces));
+      level = a < b ? l : level;
+    }
+    fit->LocalFittingOff();
+    fit->SetLevel(level);
+    const double uniform = Fit(pipeline, runs);
+    extract->LeavesOff();
+    extract->SetLevel(level);
+    for (int k = 0; k < K; ++k)
+    {
+      vtkPolyData* input = pipeline->GetInputReader(k)->GetOutput();
+      const Distance a = Measure(leaves[k], input);
+      extract->SetTarget(k);
+      pipeline->UpdateExtract();
+      const Distance u = Measure(extract->GetOutput(), input);
+      // Decimation has no peer at the input's own face count or more.
+      char decimated[64] = "- | -";
+      if (faces < input->GetNumberOfCells())
+      {
+        const Distance d = Decimated(input, faces);
+        std::snprintf(decimated, sizeof(decimated), "%.4f | %.4f", d.RMS, d.Max);
+      }
+      std::printf("| %g | %d | %lld | %lld | %.4f | %.4f | %lld | %d, %lld | %.4f | %.4f | %lld | "
+                  "%s | %.3f | %.3f |\n",
+        epsilon, k, static_cast<long long>(faces), static_cast<long long>(closure), a.RMS, a.Max,
+        static_cast<long long>(a.Folded), level,
+        static_cast<long long>(extract->GetOutput()->GetNumberOfCells()), u.RMS, u.Max,
+        static_cast<long long>(u.Folded), decimated, local, uniform);
+    }
+  }
+  return 0;
+}
