@@ -26,6 +26,13 @@ for level in 0 2 4; do
   "$mimesh" error "$out/quadrupeds.mimesh" --level "$level"
 done
 
+echo "== main job: local fitting (paper section 3.3, Table 1's epsilon columns)"
+for epsilon in 0.01 0.001; do
+  "$mimesh" build "$build_dir/Data/quadrupeds.json" --epsilon "$epsilon" -o "$out/quadrupeds_eps$epsilon.mimesh"
+  echo "== error of the adaptive mesh, epsilon $epsilon (its leaves)"
+  "$mimesh" error "$out/quadrupeds_eps$epsilon.mimesh" --level leaves
+done
+
 echo "== main job: error against face count (VTK charts, offscreen)"
 env -u DISPLAY "$mimesh" plot "$out/quadrupeds.mimesh" -o "$out/error_vs_faces.png"
 
@@ -40,6 +47,7 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --size 400x30
 echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
+echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (extract, error, render: --level leaves)"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"
 echo "   error_vs_faces.png               RMS error of M0..M4 against face count, next to quadric decimation"

@@ -334,6 +334,10 @@ struct BuildOptions
   std::string base;
   std::string output;
   int level = 4;
+  bool levelGiven = false;
+  double epsilon = 0.0; // > 0: local fitting (vtkMIMeshFit::LocalFitting)
+  bool local = false;
+  int maxLevel = 8;
   bool text = false;
   bool full = false;
   int threads = 0;
@@ -350,8 +354,18 @@ int RunBuild(const BuildOptions& options)
   const auto start = std::chrono::steady_clock::now();
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.base);
-  pipeline->GetFit()->SetLevel(options.level);
-  nlohmann::json out = { { "file", options.base }, { "level", options.level } };
+  // With --epsilon the local fitting starts from --level, by default from M^0.
+  const int level = options.local && !options.levelGiven ? 0 : options.level;
+  pipeline->GetFit()->SetLevel(level);
+  pipeline->GetFit()->SetLocalFitting(options.local);
+  pipeline->GetFit()->SetEpsilon(options.epsilon);
+  pipeline->GetFit()->SetMaximumLevel(options.maxLevel);
+  nlohmann::json out = { { "file", options.base }, { "level", level } };
+  if (options.local)
+  {
+    out["epsilon"] = options.epsilon;
+    out["max_level"] = options.maxLevel;
+  }
   pipeline->Build();
   options.settings.ApplyTo(pipeline);
   if (pipeline->GetNumberOfInputs() == 0)
@@ -408,13 +422,19 @@ int RunBuild(const BuildOptions& options)
   auto* h = vtkMIMeshHierarchy::SafeDownCast(fit->GetOutputDataObject(0));
   const double total = SecondsSince(start);
   nlohmann::json levels = nlohmann::json::array();
-  for (int l = 1; l <= options.level; ++l)
+  for (int l = 1; l <= level; ++l)
   {
     levels.push_back(fit->GetLevelTime(l));
   }
   out["fit"] = { { "seconds", fitSeconds }, { "locators", fit->GetLocatorTime() },
     { "levels", levels }, { "vertices", h->GetNumberOfVertices() },
     { "faces", h->GetNumberOfFaces() } };
+  if (options.local)
+  {
+    out["fit"]["local"] = { { "seconds", fit->GetLocalTime() },
+      { "error_splits", fit->GetNumberOfErrorSplits() },
+      { "closure_splits", fit->GetNumberOfClosureSplits() }, { "max_level", h->GetMaxLevel() } };
+  }
   out["output"] = { { "file", options.output }, { "bytes", writer->GetNumberOfBytesWritten() },
     { "seconds", writeSeconds } };
   out["seconds_total"] = total;
@@ -423,11 +443,18 @@ int RunBuild(const BuildOptions& options)
     std::cout << out.dump(2) << "\n";
     return 0;
   }
-  std::cout << "fit to level " << options.level << ": " << 1000.0 * fitSeconds << " ms (locators "
+  std::cout << "fit to level " << level << ": " << 1000.0 * fitSeconds << " ms (locators "
             << 1000.0 * fit->GetLocatorTime() << " ms";
-  for (int l = 1; l <= options.level; ++l)
+  for (int l = 1; l <= level; ++l)
   {
     std::cout << ", level " << l << " " << 1000.0 * fit->GetLevelTime(l) << " ms";
+  }
+  if (options.local)
+  {
+    std::cout << ", local fitting (epsilon " << options.epsilon << ") "
+              << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
+              << " faces over epsilon split, " << fit->GetNumberOfClosureSplits()
+              << " by the closure, leaves to level " << h->GetMaxLevel();
   }
   std::cout << "); " << h->GetNumberOfVertices() << " vertices, " << h->GetNumberOfFaces()
             << " faces in all levels\nwrote " << options.output << " ("
@@ -476,8 +503,20 @@ Subcommand AddBuild(CLI::App& app)
     [](CLI::App* command, BuildOptions& options)
     {
       command->add_option("base", options.base, "Base-mesh file (.json)")->required();
-      command->add_option("--level", options.level, "Subdivision level n (0-8)")
-        ->check(CLI::Range(0, 8))
+      auto* level = command->add_option("--level", options.level, "Subdivision level n (0-8)")
+                      ->check(CLI::Range(0, 8))
+                      ->capture_default_str();
+      level->each([&options](const std::string&) { options.levelGiven = true; });
+      command
+        ->add_option("--epsilon", options.epsilon,
+          "Local fitting (paper section 3.3): from --level (default 0), split every face whose "
+          "error E(f) of eq. (4) is over EPSILON (a fraction of each input's bounding-box "
+          "diagonal, > 0), with the red-green closure")
+        ->each([&options](const std::string&) { options.local = true; });
+      command
+        ->add_option("--max-level", options.maxLevel,
+          "With --epsilon: the deepest level the local fitting may split to (0-16, >= --level)")
+        ->check(CLI::Range(0, 16))
         ->capture_default_str();
       command->add_option("-o,--output", options.output, ".mimesh file to write")->required();
       command->add_flag(

@@ -4,6 +4,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkMIMeshExtractLevel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -58,5 +59,33 @@ int AlignmentFromName(const std::string& name)
 double SecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+CLI::Option* AddLevelOption(CLI::App* command, int& level, bool& leaves, const std::string& help)
+{
+  const CLI::Validator levelOrLeaves(
+    [](std::string& text) -> std::string
+    {
+      if (text == "leaves")
+      {
+        return {};
+      }
+      const bool digits =
+        !text.empty() && text.size() < 4 &&
+        std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+      return digits ? std::string()
+                    : "'" + text + "' is neither a level (0, 1, 2, ...) nor 'leaves'";
+    },
+    "LEVEL|leaves");
+  return command
+    ->add_option_function<std::string>(
+      "--level",
+      [&level, &leaves](const std::string& text)
+      {
+        leaves = text == "leaves";
+        level = leaves ? -1 : std::stoi(text);
+      },
+      help)
+    ->check(levelOrLeaves);
 }
 }

@@ -82,6 +82,11 @@ bool ParseWeights(const std::string& text, std::vector<double>& weights, std::st
 /// "none", "rigid" or "similarity" -> vtkMIMeshExtractLevel's Alignment.
 int AlignmentFromName(const std::string& name);
 
+/// Adds `--level` to `command`: a level L >= 0 of a .mimesh file, or `leaves` (the adaptive
+/// mesh of a local fit: vtkMIMeshExtractLevel's Leaves), into `level` (-1 for leaves) and
+/// `leaves`. Anything else is refused by the parser, naming the value.
+CLI::Option* AddLevelOption(CLI::App* command, int& level, bool& leaves, const std::string& help);
+
 /// Seconds since `start` (steady clock).
 double SecondsSince(std::chrono::steady_clock::time_point start);
 }

@@ -35,6 +35,7 @@ struct FileOptions
 {
   std::string file;
   int level = -1;
+  bool leaves = false; // --level leaves
   int target = 0;
   std::string weights;
   std::string align = "similarity";
@@ -76,8 +77,15 @@ int RunInfo(const FileOptions& options)
   {
     out["inputs"].push_back({ { "file", file }, { "exists", std::filesystem::exists(file) } });
   }
-  // Each level's faces and the vertices they use: the extract's mesh of that level.
-  for (int l = 0; l <= h->GetCompleteLevel(); ++l)
+  // Each level's faces and the vertices they use: the extract's mesh of that level (for an
+  // adaptive MIMesh, the cut at that level, with the closure's faces), and the leaves at it.
+  std::vector<vtkIdType> leavesAt(h->GetMaxLevel() + 1, 0);
+  for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+  {
+    leavesAt[h->GetFaceLevel(f)] += h->GetFaceNumberOfChildren(f) == 0 ? 1 : 0;
+  }
+  const bool adaptive = h->GetMaxLevel() > h->GetCompleteLevel();
+  for (int l = 0; l <= h->GetMaxLevel(); ++l)
   {
     pipeline->GetExtract()->SetLevel(l);
     if (!pipeline->UpdateExtract())
@@ -87,6 +95,11 @@ int RunInfo(const FileOptions& options)
     vtkPolyData* level = pipeline->GetExtract()->GetOutput();
     out["levels"].push_back({ { "level", l }, { "faces", level->GetNumberOfPolys() },
       { "vertices", level->GetNumberOfPoints() } });
+    if (adaptive)
+    {
+      out["levels"].back()["leaves"] = leavesAt[l];
+      out["levels"].back()["closure_faces"] = pipeline->GetExtract()->GetNumberOfClosureFaces();
+    }
   }
   if (options.json)
   {
@@ -96,7 +109,11 @@ int RunInfo(const FileOptions& options)
   std::cout << options.file << ": " << out["encoding"].get<std::string>() << ", "
             << reader->GetFileSize() << " bytes; base mesh " << h->GetNumberOfBaseVertices()
             << " vertices, " << h->GetNumberOfBaseFaces() << " faces; levels 0.."
-            << h->GetCompleteLevel() << "\n";
+            << h->GetMaxLevel()
+            << (adaptive ? " (adaptive: complete to " + std::to_string(h->GetCompleteLevel()) +
+                             ", --level leaves for the adaptive mesh)"
+                         : "")
+            << "\n";
   for (const auto& input : out["inputs"])
   {
     std::cout << "  input " << input["file"].get<std::string>()
@@ -105,7 +122,13 @@ int RunInfo(const FileOptions& options)
   for (const auto& level : out["levels"])
   {
     std::cout << "  M" << level["level"] << ": " << level["faces"] << " faces, "
-              << level["vertices"] << " vertices\n";
+              << level["vertices"] << " vertices";
+    if (adaptive)
+    {
+      std::cout << " (" << level["leaves"] << " leaves at this level; " << level["closure_faces"]
+                << " closure faces)";
+    }
+    std::cout << "\n";
   }
   return 0;
 }
@@ -124,6 +147,7 @@ int RunExtract(const FileOptions& options)
   pipeline->SetMIMeshFileName(options.file);
   vtkMIMeshExtractLevel* extract = pipeline->GetExtract();
   extract->SetLevel(options.level);
+  extract->SetLeaves(options.leaves);
   extract->SetTarget(options.target);
   extract->SetAlignment(
     blended ? AlignmentFromName(options.align) : vtkMIMeshExtractLevel::ALIGN_NONE);
@@ -145,7 +169,8 @@ int RunExtract(const FileOptions& options)
     return 1; // the failing stage has printed its one error
   }
   vtkPolyData* mesh = last->GetOutput();
-  nlohmann::json out = { { "file", options.output }, { "level", options.level },
+  nlohmann::json out = { { "file", options.output },
+    { "level", options.leaves ? nlohmann::json("leaves") : nlohmann::json(options.level) },
     { "vertices", mesh->GetNumberOfPoints() }, { "faces", mesh->GetNumberOfPolys() } };
   if (blended)
   {
@@ -162,8 +187,9 @@ int RunExtract(const FileOptions& options)
   }
   else
   {
-    std::cout << "wrote " << options.output << ": M" << options.level << ", "
-              << mesh->GetNumberOfPolys() << " faces, " << mesh->GetNumberOfPoints()
+    std::cout << "wrote " << options.output << ": "
+              << (options.leaves ? std::string("the leaves") : "M" + std::to_string(options.level))
+              << ", " << mesh->GetNumberOfPolys() << " faces, " << mesh->GetNumberOfPoints()
               << " vertices\n";
   }
   return 0;
@@ -181,7 +207,7 @@ struct MeasuredMIMesh
 
   // `level`: one level, or -1 for every level. False when a stage refused (it has printed its
   // one error).
-  bool Measure(const std::string& file, int level)
+  bool Measure(const std::string& file, int level, bool leaves = false)
   {
     this->Pipeline->SetMIMeshFileName(file);
     if (!this->Pipeline->UpdateFit())
@@ -196,6 +222,7 @@ struct MeasuredMIMesh
     this->Errors->SetMIMeshConnection(this->Pipeline->GetHierarchyPort());
     this->Inputs = ConnectReaders(this->Errors, this->Files, 1);
     this->Errors->SetLevel(level);
+    this->Errors->SetLeaves(leaves);
     this->Errors->Update();
     for (const auto& input : this->Inputs)
     {
@@ -222,12 +249,13 @@ struct MeasuredMIMesh
 int RunError(const FileOptions& options)
 {
   MeasuredMIMesh mimesh;
-  if (!mimesh.Measure(options.file, std::max(options.level, 0))) // the extract clamps at 0
+  if (!mimesh.Measure(options.file, std::max(options.level, 0), options.leaves))
   {
     return 1;
   }
   using T = vtkMIMeshErrorTable;
-  nlohmann::json out = { { "file", options.file }, { "level", options.level },
+  nlohmann::json out = { { "file", options.file },
+    { "level", options.leaves ? nlohmann::json("leaves") : nlohmann::json(options.level) },
     { "convention", mimesh.Errors->GetConvention() }, { "inputs", nlohmann::json::array() } };
   std::vector<std::string> rows;
   for (vtkIdType k = 0; k < mimesh.Table()->GetNumberOfRows(); ++k) // one row per input
@@ -365,7 +393,9 @@ void NoMoreOptions(CLI::App*, FileOptions&) {}
 
 void AddLevelOption(CLI::App* command, FileOptions& options)
 {
-  command->add_option("--level", options.level, "Level")->required();
+  mimesh_cli::AddLevelOption(command, options.level, options.leaves,
+    "Level L (0: the base mesh), or 'leaves': the adaptive mesh of a local fit")
+    ->required();
 }
 
 void AddExtractOptions(CLI::App* command, FileOptions& options)

@@ -98,6 +98,7 @@ struct RenderOptions
   double azimuth = 30.0;
   double elevation = 15.0;
   int level = -1;      // for .mimesh files
+  bool leaves = false; // for .mimesh files: --level leaves
   int target = 0;      // for .mimesh files
   std::string weights; // for .mimesh files: "w1,...,wK", several separated by ';'
   std::string align = "similarity";
@@ -150,7 +151,8 @@ int RunRender(const RenderOptions& options)
     return 2;
   }
   const bool blended = !vectors.front().empty();
-  if (std::any_of(options.meshes.begin(), options.meshes.end(), IsMIMeshFile) && options.level < 0)
+  if (std::any_of(options.meshes.begin(), options.meshes.end(), IsMIMeshFile) &&
+      options.level < 0 && !options.leaves)
   {
     std::cerr << "mimesh: error: a .mimesh file is drawn at a level: give --level\n";
     return 2;
@@ -166,6 +168,7 @@ int RunRender(const RenderOptions& options)
       auto pipeline = vtkSmartPointer<vtkMIMeshPipeline>::New();
       pipeline->SetMIMeshFileName(file);
       pipeline->GetExtract()->SetLevel(options.level);
+      pipeline->GetExtract()->SetLeaves(options.leaves);
       pipeline->GetExtract()->SetTarget(options.target);
       pipeline->GetExtract()->SetAlignment(
         blended ? AlignmentFromName(options.align) : vtkMIMeshExtractLevel::ALIGN_NONE);
@@ -266,7 +269,8 @@ Subcommand AddRender(CLI::App& app)
         ->capture_default_str();
       command->add_option("--elevation", options.elevation, "View elevation in degrees")
         ->capture_default_str();
-      command->add_option("--level", options.level, "For a .mimesh file: the level to draw");
+      AddLevelOption(command, options.level, options.leaves,
+        "For a .mimesh file: the level to draw, or 'leaves' (the adaptive mesh of a local fit)");
       command
         ->add_option(
           "--target", options.target, "For a .mimesh file: the input whose shape is drawn")

@@ -70,6 +70,7 @@ void Silence(vtkAlgorithm* stage, vtkCommand* quiet)
 
 vtkMIMeshErrorTable::vtkMIMeshErrorTable()
   : Level(-1)
+  , Leaves(0)
   , CompareWithDecimation(1)
   , SamplesFactor(10.0)
 {
@@ -122,8 +123,11 @@ int vtkMIMeshErrorTable::RequestData(vtkInformation* vtkNotUsed(request),
                   (inputs == 1 ? " input, " : " inputs, ") + std::to_string(K) +
                   (K == 1 ? " mesh was given" : " meshes were given"));
   }
-  const int first = this->Level < 0 ? 0 : this->Level;
-  const int last = this->Level < 0 ? std::max(input->GetCompleteLevel(), 0) : this->Level;
+  // Every level is a conforming cut of an adaptive MIMesh too (vtkMIMeshExtractLevel), so
+  // "every level" runs to the deepest leaf; the leaves are the deepest cut.
+  const int deepest = std::max(input->GetMaxLevel(), 0);
+  const int first = this->Leaves ? deepest : (this->Level < 0 ? 0 : this->Level);
+  const int last = this->Leaves || this->Level < 0 ? deepest : this->Level;
 
   // Shallow copies, so that the internal stages do not join the caller's pipeline.
   vtkNew<vtkMIMeshHierarchy> mimesh;
@@ -131,6 +135,7 @@ int vtkMIMeshErrorTable::RequestData(vtkInformation* vtkNotUsed(request),
   vtkNew<vtkCallbackCommand> quiet;
   vtkNew<vtkMIMeshExtractLevel> extract;
   extract->SetInputData(mimesh);
+  extract->SetLeaves(this->Leaves);
   Silence(extract, quiet);
   Columns columns;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -206,6 +211,7 @@ void vtkMIMeshErrorTable::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Level: " << this->Level << "\n";
+  os << indent << "Leaves: " << this->Leaves << "\n";
   os << indent << "CompareWithDecimation: " << this->CompareWithDecimation << "\n";
   os << indent << "SamplesFactor: " << this->SamplesFactor << "\n";
 }

@@ -9,10 +9,10 @@
  * built from a base file, its input readers; for a .mimesh file, readers of the files its
  * field data InputFiles names).
  *
- * For every input k and every level L asked for (Level; default every level 0..the complete
- * level), the filter:
+ * For every input k and every level L asked for (Level; default every level 0..the deepest
+ * level, each a conforming cut for an adaptive MIMesh; or the leaves, with Leaves), the filter:
  *
- * 1. extracts M^L on input k (vtkMIMeshExtractLevel, Target k, no alignment);
+ * 1. extracts M^L on input k (vtkMIMeshExtractLevel, Target k, no alignment, Leaves as set);
  * 2. measures it against S^k with vtkMIMeshSurfaceDistance (Metro-style: vertices, edges and
  *    faces of both surfaces sampled, exact closest points, both directions; SamplesFactor is
  *    passed on): the symmetric RMS and max (Hausdorff) distance in % of the diagonal of S^k's
@@ -74,10 +74,18 @@ public:
   ///@}
 
   ///@{
-  /// The level measured, or -1 for every level 0..the MIMesh's complete level. Default -1;
-  /// clamped to [-1, VTK_INT_MAX] (a level beyond the complete one is refused).
+  /// The level measured, or -1 for every level 0..the MIMesh's deepest level. Default -1;
+  /// clamped to [-1, VTK_INT_MAX] (a level beyond the deepest one is refused).
   vtkSetClampMacro(Level, int, -1, VTK_INT_MAX);
   vtkGetMacro(Level, int);
+  ///@}
+
+  ///@{
+  /// Measure the leaves (the adaptive mesh of a local fit, vtkMIMeshExtractLevel's Leaves: the
+  /// deepest cut, one row per input) instead of Level. Default off.
+  vtkSetMacro(Leaves, vtkTypeBool);
+  vtkGetMacro(Leaves, vtkTypeBool);
+  vtkBooleanMacro(Leaves, vtkTypeBool);
   ///@}
 
   ///@{
@@ -123,6 +131,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Level;
+  vtkTypeBool Leaves;
   vtkTypeBool CompareWithDecimation;
   double SamplesFactor;
   std::string LastError;

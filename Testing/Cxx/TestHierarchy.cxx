@@ -36,9 +36,9 @@ TEST(Hierarchy, QuadTreesSharedVerticesAndLeavesAtDifferentLevels)
 {
   vtkNew<vtkMIMeshHierarchy> h;
   EXPECT_EQ(h->GetCompleteLevel(), -1);
-  EXPECT_FALSE(h->InitializeBase(Octahedron(), 0));
+  EXPECT_FALSE(h->InitializeBase(OctahedronMesh(), 0));
   EXPECT_EQ(h->GetLastError(), "a MIMesh needs at least one input, 0 were given");
-  ASSERT_TRUE(h->InitializeBase(Octahedron(), 2)) << h->GetLastError();
+  ASSERT_TRUE(h->InitializeBase(OctahedronMesh(), 2)) << h->GetLastError();
   EXPECT_EQ(h->GetNumberOfVertices(), 6);
   EXPECT_EQ(h->GetNumberOfFaces(), 8);
   EXPECT_EQ(h->GetCompleteLevel(), 0);

@@ -23,7 +23,7 @@
 #include <utility>
 
 using mimesh_test::MessageCollector;
-using mimesh_test::Octahedron;
+using mimesh_test::OctahedronMesh;
 
 namespace
 {
@@ -77,7 +77,7 @@ std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
 TEST(LocalFit, ClosureBisectsTheNeighboursOfOneSplitFace)
 {
   vtkNew<vtkMIMeshHierarchy> h;
-  ASSERT_TRUE(h->InitializeBase(Octahedron(), 1));
+  ASSERT_TRUE(h->InitializeBase(OctahedronMesh(), 1));
   std::vector<std::array<vtkIdType, 3>> triangles;
   std::vector<vtkIdType> faceOf;
   EXPECT_EQ(h->GetConformingFaces(0, triangles, faceOf), 0);
@@ -99,7 +99,7 @@ TEST(LocalFit, ClosureBisectsTheNeighboursOfOneSplitFace)
 TEST(LocalFit, ClosureSplitsFacesWithTwoTVerticesOrAGap)
 {
   vtkNew<vtkMIMeshHierarchy> h;
-  ASSERT_TRUE(h->InitializeBase(Octahedron(), 1));
+  ASSERT_TRUE(h->InitializeBase(OctahedronMesh(), 1));
   // Face 0 split, and a face two steps away across n0 (face 0's neighbour across its edge
   // 0): n0 then has two T-vertices.
   vtkMIMeshBaseTopology* base = h->GetBaseTopology();
@@ -141,7 +141,7 @@ TEST(LocalFit, ClosureSplitsFacesWithTwoTVerticesOrAGap)
   // A corner child of face 0 split: its two outer edges lie on face 0's edges, whose
   // neighbours (level 0) then have a neighbour two levels finer.
   vtkNew<vtkMIMeshHierarchy> g;
-  ASSERT_TRUE(g->InitializeBase(Octahedron(), 1));
+  ASSERT_TRUE(g->InitializeBase(OctahedronMesh(), 1));
   const vtkIdType first = g->Subdivide(0);
   g->Subdivide(first); // child 0, at corner 0
   const std::vector<vtkIdType> gapSplits = g->Restrict();

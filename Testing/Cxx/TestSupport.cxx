@@ -64,7 +64,7 @@ std::vector<std::string> Listing(const std::string& dir)
   return names;
 }
 
-vtkSmartPointer<vtkPolyData> Octahedron()
+vtkSmartPointer<vtkPolyData> OctahedronMesh()
 {
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   auto points = vtkSmartPointer<vtkPoints>::New();

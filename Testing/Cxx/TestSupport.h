@@ -30,7 +30,7 @@ std::vector<std::string> Listing(const std::string& dir);
 
 /// The regular octahedron (vertices +-x, +-y, +-z), 8 outward triangles: the smallest base mesh
 /// whose faces all have three neighbours.
-vtkSmartPointer<vtkPolyData> Octahedron();
+vtkSmartPointer<vtkPolyData> OctahedronMesh();
 
 /// V - E + F of each patch of a cut mesh (cells grouped by vtkMIMeshArrayNames::PatchId()):
 /// 1 for a disk. Empty when the cut mesh has no patch ids.

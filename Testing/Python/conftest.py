@@ -1,6 +1,7 @@
 """Shared fixtures of the Python suites: paths come from ctest's environment."""
 import os
 import pathlib
+import subprocess
 
 import pytest
 
@@ -15,6 +16,18 @@ def _path(name):
 @pytest.fixture(scope="session")
 def build_dir():
     return _path("MIMESH_BUILD_DIR")
+
+
+@pytest.fixture(scope="session")
+def mimesh(build_dir):
+    """Runs build/bin/mimesh with the given arguments; its CompletedProcess (text output)."""
+    exe = build_dir / "bin" / "mimesh"
+    assert exe.exists()
+
+    def run(*args):
+        return subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True, timeout=300)
+
+    return run
 
 
 @pytest.fixture(scope="session")

@@ -8,17 +8,6 @@ import subprocess
 import pytest
 
 
-@pytest.fixture(scope="module")
-def mimesh(build_dir):
-    exe = build_dir / "bin" / "mimesh"
-    assert exe.exists()
-
-    def run(*args):
-        return subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True, timeout=300)
-
-    return run
-
-
 def png_size(path):
     with open(path, "rb") as f:
         head = f.read(24)

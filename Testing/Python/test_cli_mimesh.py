@@ -1,19 +1,8 @@
 """mimesh build / info / extract / error / render on a .mimesh file, and their refusals."""
 import json
 import struct
-import subprocess
 
 import pytest
-
-
-@pytest.fixture(scope="module")
-def mimesh(build_dir):
-    exe = build_dir / "bin" / "mimesh"
-
-    def run(*args):
-        return subprocess.run([str(exe), *map(str, args)], capture_output=True, text=True, timeout=300)
-
-    return run
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,90 @@
+"""mimesh build --epsilon (the local fitting of paper section 3.3) and the adaptive MIMesh
+through info, extract, error and render (--level leaves), and the refusals of bad values."""
+import json
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def adaptive(mimesh, build_dir, tmp_path_factory):
+    """The small synthetic cactus pair, fitted locally at epsilon 0.005 from M^1."""
+    out = tmp_path_factory.mktemp("local") / "cactus.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--level", 1,
+               "--epsilon", 0.005, "-o", out, "--json")
+    assert r.returncode == 0, r.stdout + r.stderr
+    return out, json.loads(r.stdout)
+
+
+def test_build_reports_the_local_fitting(adaptive):
+    out, report = adaptive
+    assert out.exists()
+    assert report["level"] == 1 and report["epsilon"] == 0.005
+    local = report["fit"]["local"]
+    assert local["error_splits"] > 0
+    assert local["max_level"] > 1
+
+
+def test_info_lists_the_leaves_and_closure_of_every_level(mimesh, adaptive):
+    out, report = adaptive
+    r = mimesh("info", out, "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert info["max_level"] == report["fit"]["local"]["max_level"]
+    assert info["complete_level"] >= 1
+    levels = info["levels"]
+    assert len(levels) == info["max_level"] + 1
+    # Every hierarchy face is a leaf or split in four: faces = base faces + 4 * splits.
+    leaves = sum(l["leaves"] for l in levels)
+    assert (report["fit"]["faces"] - leaves) * 4 == report["fit"]["faces"] - info["base"]["faces"]
+    # Each cut: its leaves and split faces' children, two triangles per bisected face.
+    assert all(l["closure_faces"] % 2 == 0 for l in levels)
+
+
+def test_extract_and_error_of_the_leaves(mimesh, adaptive, tmp_path):
+    out, _ = adaptive
+    target = tmp_path / "leaves.obj"
+    r = mimesh("extract", out, "--level", "leaves", "--target", 1, "-o", target, "--json")
+    assert r.returncode == 0, r.stderr
+    extracted = json.loads(r.stdout)
+    assert extracted["level"] == "leaves"
+    r = mimesh("error", out, "--level", "leaves", "--json")
+    assert r.returncode == 0, r.stderr
+    error = json.loads(r.stdout)
+    assert error["level"] == "leaves"
+    assert [i["faces"] for i in error["inputs"]] == [extracted["faces"]] * 2
+    assert all(0 <= i["rms_percent"] <= i["max_percent"] for i in error["inputs"])
+
+
+def test_render_draws_the_leaves(mimesh, adaptive, tmp_path):
+    out, _ = adaptive
+    png = tmp_path / "leaves.png"
+    r = mimesh("render", out, "--level", "leaves", "--weights", "0.5,0.5", "--size", "160x120", "-o", png)
+    assert r.returncode == 0, r.stderr
+    assert png.exists()
+
+
+@pytest.mark.parametrize("epsilon", ["0", "-0.01", "nan"])
+def test_build_refuses_an_epsilon_that_is_no_positive_number(mimesh, build_dir, tmp_path, epsilon):
+    out = tmp_path / "never.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--epsilon", epsilon, "-o", out)
+    assert r.returncode == 1
+    assert "the local fitting's epsilon is " in r.stderr, r.stderr
+    assert ": it must be a number greater than 0" in r.stderr, r.stderr
+    assert not out.exists()
+
+
+def test_build_refuses_a_maximum_level_under_the_uniform_one(mimesh, build_dir, tmp_path):
+    out = tmp_path / "never.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--level", 3,
+               "--epsilon", 0.01, "--max-level", 2, "-o", out)
+    assert r.returncode == 1
+    assert "the local fitting's maximum level 2 is under the uniform level 3 it starts from" in r.stderr
+    assert not out.exists()
+
+
+def test_a_level_that_is_no_number_nor_leaves_is_refused(mimesh, adaptive, tmp_path):
+    out, _ = adaptive
+    r = mimesh("extract", out, "--level", "deepest", "--target", 0, "-o", tmp_path / "never.obj")
+    assert r.returncode != 0
+    assert "'deepest' is neither a level (0, 1, 2, ...) nor 'leaves'" in r.stderr, r.stderr
+    assert not (tmp_path / "never.obj").exists()
