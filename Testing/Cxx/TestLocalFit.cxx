@@ -10,6 +10,7 @@
 #include "vtkMIMeshHierarchyWriter.h"
 #include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshSurfaceDistance.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -305,4 +306,51 @@ TEST(LocalFit, AnAdaptiveMIMeshFileReadsBackTheSameLeaves)
     Triangles(again->GetExtract()->GetOutput()), Triangles(pipeline->GetExtract()->GetOutput()));
   EXPECT_EQ(again->GetExtract()->GetNumberOfClosureFaces(),
     pipeline->GetExtract()->GetNumberOfClosureFaces());
+}
+
+// The target of the local fitting (issue 12), a known gap: at some epsilon, on every
+// quadruped, the leaves' RMS is at most M^4's and their max at most 0.5% of the diagonal,
+// with at most 40% of M^4's faces (the paper: 36.5%). Today the RMS of M^4 needs about 94%
+// of its faces (mimesh_benchmark_local_fit), the thin parts' parameterization being the limit.
+TEST(LocalFit, DISABLED_SomeEpsilonReachesTheErrorOfM4WithFortyPercentOfItsFaces)
+{
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json");
+  ASSERT_TRUE(pipeline->Update()) << pipeline->GetLastError();
+  const int K = pipeline->GetNumberOfInputs();
+  auto measure = [&](int k)
+  {
+    pipeline->GetExtract()->SetTarget(k);
+    EXPECT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+    vtkNew<vtkMIMeshSurfaceDistance> d;
+    d->SetApproximationData(pipeline->GetExtract()->GetOutput());
+    d->SetReferenceConnection(pipeline->GetInputReader(k)->GetOutputPort());
+    d->Update();
+    return std::make_pair(d->GetRMSPercent(), d->GetMaxPercent());
+  };
+  pipeline->GetFit()->SetLevel(4);
+  pipeline->GetExtract()->SetLevel(4);
+  std::vector<double> uniformRMS;
+  for (int k = 0; k < K; ++k)
+  {
+    uniformRMS.push_back(measure(k).first);
+  }
+  const vtkIdType uniformFaces = pipeline->GetExtract()->GetOutput()->GetNumberOfCells();
+  bool reached = false;
+  for (double epsilon : { 0.01, 0.007, 0.005, 0.004, 0.003, 0.002 })
+  {
+    pipeline->GetFit()->SetLevel(0);
+    pipeline->GetFit()->LocalFittingOn();
+    pipeline->GetFit()->SetEpsilon(epsilon);
+    pipeline->GetExtract()->LeavesOn();
+    bool all = true;
+    for (int k = 0; k < K && all; ++k)
+    {
+      const auto [rms, max] = measure(k);
+      all = rms <= uniformRMS[k] && max <= 0.5 &&
+            pipeline->GetExtract()->GetOutput()->GetNumberOfCells() <= 0.4 * uniformFaces;
+    }
+    reached = reached || all;
+  }
+  EXPECT_TRUE(reached);
 }
