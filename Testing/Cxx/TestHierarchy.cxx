@@ -32,40 +32,13 @@
 using namespace mimesh_test;
 using Names = vtkMIMeshArrayNames;
 
-namespace
-{
-// The octahedron, outward (faces as in TestParameterize's fixture).
-vtkSmartPointer<vtkPolyData> Octahedron()
-{
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> points;
-  const double v[6][3] = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 },
-    { 0, 0, -1 } };
-  for (const auto& p : v)
-  {
-    points->InsertNextPoint(p);
-  }
-  vtkNew<vtkCellArray> faces;
-  for (int k = 0; k < 8; ++k)
-  {
-    const vtkIdType x = k & 1 ? 1 : 0, y = k & 2 ? 3 : 2, z = k & 4 ? 5 : 4;
-    const bool even = ((k & 1) + ((k >> 1) & 1) + ((k >> 2) & 1)) % 2 == 0;
-    const vtkIdType face[3] = { x, even ? y : z, even ? z : y };
-    faces->InsertNextCell(3, face);
-  }
-  mesh->SetPoints(points);
-  mesh->SetPolys(faces);
-  return mesh;
-}
-} // namespace
-
 TEST(Hierarchy, QuadTreesSharedVerticesAndLeavesAtDifferentLevels)
 {
   vtkNew<vtkMIMeshHierarchy> h;
   EXPECT_EQ(h->GetCompleteLevel(), -1);
-  EXPECT_FALSE(h->InitializeBase(Octahedron(), 0));
+  EXPECT_FALSE(h->InitializeBase(OctahedronMesh(), 0));
   EXPECT_EQ(h->GetLastError(), "a MIMesh needs at least one input, 0 were given");
-  ASSERT_TRUE(h->InitializeBase(Octahedron(), 2)) << h->GetLastError();
+  ASSERT_TRUE(h->InitializeBase(OctahedronMesh(), 2)) << h->GetLastError();
   EXPECT_EQ(h->GetNumberOfVertices(), 6);
   EXPECT_EQ(h->GetNumberOfFaces(), 8);
   EXPECT_EQ(h->GetCompleteLevel(), 0);
