@@ -433,7 +433,17 @@ int RunBuild(const BuildOptions& options)
   {
     out["fit"]["local"] = { { "seconds", fit->GetLocalTime() },
       { "error_splits", fit->GetNumberOfErrorSplits() },
-      { "closure_splits", fit->GetNumberOfClosureSplits() }, { "max_level", h->GetMaxLevel() } };
+      { "closure_splits", fit->GetNumberOfClosureSplits() }, { "max_level", h->GetMaxLevel() },
+      { "inputs", nlohmann::json::array() } };
+    // Per input: its error E^k / B(S^k) over the leaves, and the splits it alone asked for.
+    for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+    {
+      out["fit"]["local"]["inputs"].push_back(
+        { { "leaf_error_median", fit->GetLeafInputErrorQuantile(k, 0.5) },
+          { "leaf_error_p90", fit->GetLeafInputErrorQuantile(k, 0.9) },
+          { "leaf_error_max", fit->GetLeafInputErrorQuantile(k, 1.0) },
+          { "splits_asked_by_it_alone", fit->GetNumberOfSplitsAskedByInputAlone(k) } });
+    }
   }
   out["output"] = { { "file", options.output }, { "bytes", writer->GetNumberOfBytesWritten() },
     { "seconds", writeSeconds } };
@@ -460,6 +470,16 @@ int RunBuild(const BuildOptions& options)
             << " faces in all levels\nwrote " << options.output << " ("
             << writer->GetNumberOfBytesWritten() << " bytes, " << 1000.0 * writeSeconds
             << " ms); total " << 1000.0 * total << " ms\n";
+  for (size_t k = 0; options.local && k < out["fit"]["local"]["inputs"].size(); ++k)
+  {
+    const auto& input = out["fit"]["local"]["inputs"][k];
+    std::cout << "  input " << k << ": leaves' E^k / diagonal median "
+              << input["leaf_error_median"].get<double>() << ", 90% "
+              << input["leaf_error_p90"].get<double>() << ", max "
+              << input["leaf_error_max"].get<double>() << "; "
+              << input["splits_asked_by_it_alone"].get<vtkIdType>() << " of the "
+              << fit->GetNumberOfErrorSplits() << " splits asked by it alone\n";
+  }
   return 0;
 }
 

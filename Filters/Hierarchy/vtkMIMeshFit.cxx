@@ -614,6 +614,8 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->LocalTime = 0.0;
   this->FaceErrors.clear();
   this->FaceInputErrors.clear();
+  this->SoleAskers.clear();
+  this->LeafInputErrors.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
   auto abort = [this, output]()
@@ -738,6 +740,20 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     }
     this->ErrorSplits = result.Splits;
     this->ClosureSplits = result.ClosureSplits;
+    this->SoleAskers = result.SoleAsker;
+    this->SoleAskers.resize(K, 0);
+    this->LeafInputErrors.assign(K, {});
+    for (vtkIdType f = 0; f < output->GetNumberOfFaces(); ++f)
+    {
+      for (int k = 0; k < K && output->GetFaceNumberOfChildren(f) == 0; ++k)
+      {
+        this->LeafInputErrors[k].push_back(this->GetFaceInputError(f, k));
+      }
+    }
+    for (auto& errors : this->LeafInputErrors)
+    {
+      std::sort(errors.begin(), errors.end());
+    }
     this->LocalTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - localStart).count();
   }
@@ -756,6 +772,22 @@ double vtkMIMeshFit::GetFaceError(vtkIdType face) const
   return face >= 0 && face < static_cast<vtkIdType>(this->FaceErrors.size())
            ? this->FaceErrors[face]
            : std::numeric_limits<double>::quiet_NaN();
+}
+
+vtkIdType vtkMIMeshFit::GetNumberOfSplitsAskedByInputAlone(int k) const
+{
+  return k >= 0 && k < static_cast<int>(this->SoleAskers.size()) ? this->SoleAskers[k] : 0;
+}
+
+double vtkMIMeshFit::GetLeafInputErrorQuantile(int k, double q) const
+{
+  if (k < 0 || k >= static_cast<int>(this->LeafInputErrors.size()) ||
+      this->LeafInputErrors[k].empty() || !(q >= 0.0 && q <= 1.0))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const std::vector<double>& e = this->LeafInputErrors[k];
+  return e[static_cast<size_t>(std::lround(q * static_cast<double>(e.size() - 1)))];
 }
 
 double vtkMIMeshFit::GetFaceInputError(vtkIdType face, int k) const

@@ -136,6 +136,12 @@ public:
   /// (NaN for faces it did not measure, and without local fitting).
   double GetFaceError(vtkIdType face) const;
   double GetFaceInputError(vtkIdType face, int k) const;
+  /// Local fitting, per input: the faces split because input k alone was over Epsilon (the
+  /// other inputs' faces there are subdivided "redundantly", as the paper says of eq. (4)).
+  vtkIdType GetNumberOfSplitsAskedByInputAlone(int k) const;
+  /// Local fitting, per input: the q-quantile (0 <= q <= 1; 0.5 the median, 1 the maximum) of
+  /// E^k(f) / B(S^k) over the leaves; NaN without local fitting.
+  double GetLeafInputErrorQuantile(int k, double q) const;
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
   ///@}
@@ -158,6 +164,8 @@ protected:
   double LocalTime = 0.0;
   std::vector<double> FaceErrors;
   std::vector<double> FaceInputErrors;
+  std::vector<vtkIdType> SoleAskers;
+  std::vector<std::vector<double>> LeafInputErrors; // per input, sorted
   vtkIdType LocateFallbacks = 0;
   vtkIdType Locates = 0;
   vtkIdType TrianglesTested = 0;

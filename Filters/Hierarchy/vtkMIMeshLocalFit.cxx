@@ -256,6 +256,20 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
       Distribute(h, inputs, f, assigned);
     }
     result.Splits += static_cast<vtkIdType>(split.size());
+    result.SoleAsker.resize(inputs.size(), 0);
+    for (vtkIdType f : split)
+    {
+      int askers = 0, asker = -1;
+      for (size_t k = 0; k < inputs.size(); ++k)
+      {
+        if (perInput[f * inputs.size() + k] > epsilon)
+        {
+          ++askers;
+          asker = static_cast<int>(k);
+        }
+      }
+      result.SoleAsker[asker] += askers == 1 ? 1 : 0;
+    }
     result.ClosureSplits += static_cast<vtkIdType>(closure.size());
     place(firstVertex, h->GetNumberOfVertices());
     // Step 5: again, for the leaves this round made.

@@ -56,6 +56,9 @@ struct Result
 {
   vtkIdType Splits = 0;        ///< faces split because E(f) > epsilon
   vtkIdType ClosureSplits = 0; ///< faces split by the closure (Restrict)
+  /// Per input k: the splits only input k asked for (E^k(f) / B(S^k) over epsilon for k
+  /// alone): the "redundantly subdivided faces" of the other inputs the paper admits.
+  std::vector<vtkIdType> SoleAsker;
   int Rounds = 0;
   bool Aborted = false;
 };

@@ -213,6 +213,17 @@ TEST(LocalFit, EveryLeafWithinEpsilonAndTheOutputConformingOnTheRealMeshes)
         EXPECT_EQ(worst, fit->GetFaceError(f)) << "eq. (4) is the maximum over the inputs";
       }
     }
+    // The per-input report: quantiles in order, and the splits one input asked for alone are
+    // some of the splits.
+    vtkIdType alone = 0;
+    for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+    {
+      EXPECT_LE(fit->GetLeafInputErrorQuantile(k, 0.0), fit->GetLeafInputErrorQuantile(k, 0.5));
+      EXPECT_LE(fit->GetLeafInputErrorQuantile(k, 0.5), fit->GetLeafInputErrorQuantile(k, 0.9));
+      EXPECT_LE(fit->GetLeafInputErrorQuantile(k, 0.9), fit->GetLeafInputErrorQuantile(k, 1.0));
+      alone += fit->GetNumberOfSplitsAskedByInputAlone(k);
+    }
+    EXPECT_LE(alone, fit->GetNumberOfErrorSplits());
     vtkPolyData* leaves = pipeline->GetExtract()->GetOutput();
     EXPECT_EQ(Conforming(Triangles(leaves)), "");
     const vtkIdType uniform = h->GetNumberOfBaseFaces() * (vtkIdType(1) << (2 * h->GetMaxLevel()));

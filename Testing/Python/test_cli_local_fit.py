@@ -22,6 +22,11 @@ def test_build_reports_the_local_fitting(adaptive):
     local = report["fit"]["local"]
     assert local["error_splits"] > 0
     assert local["max_level"] > 1
+    # The per-input report: K entries, quantiles in order, the splits asked by one input alone.
+    assert len(local["inputs"]) == 2
+    for i in local["inputs"]:
+        assert 0 <= i["leaf_error_median"] <= i["leaf_error_p90"] <= i["leaf_error_max"]
+    assert sum(i["splits_asked_by_it_alone"] for i in local["inputs"]) <= local["error_splits"]
 
 
 def test_info_lists_the_leaves_and_closure_of_every_level(mimesh, adaptive):
