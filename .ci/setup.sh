@@ -33,6 +33,9 @@ for epsilon in 0.01 0.001; do
   "$mimesh" error "$out/quadrupeds_eps$epsilon.mimesh" --level leaves
 done
 
+env -u DISPLAY "$mimesh" render "$out/quadrupeds_eps0.01.mimesh" --level leaves --edges --size 700x500 \
+  --weights "1,0,0;0,1,0;0,0,1" -o "$out/adaptive_edges.png"
+
 echo "== main job: error against face count (VTK charts, offscreen)"
 env -u DISPLAY "$mimesh" plot "$out/quadrupeds.mimesh" -o "$out/error_vs_faces.png"
 
@@ -48,6 +51,7 @@ echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
 echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (extract, error, render: --level leaves)"
+echo "   adaptive_edges.png               the epsilon 0.01 fit's faces on cow, bull, triceratops"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"
 echo "   error_vs_faces.png               RMS error of M0..M4 against face count, next to quadric decimation"

@@ -102,6 +102,7 @@ struct RenderOptions
   int target = 0;      // for .mimesh files
   std::string weights; // for .mimesh files: "w1,...,wK", several separated by ';'
   std::string align = "similarity";
+  bool edges = false;
   bool json = false;
 };
 
@@ -204,6 +205,7 @@ int RunRender(const RenderOptions& options)
     render->SetHeight(std::stoi(m[2]));
     render->SetAzimuth(options.azimuth);
     render->SetElevation(options.elevation);
+    render->SetEdgeVisibility(options.edges);
     strip->AddInputConnection(render->GetOutputPort());
     renders.push_back(render);
   }
@@ -269,6 +271,7 @@ Subcommand AddRender(CLI::App& app)
         ->capture_default_str();
       command->add_option("--elevation", options.elevation, "View elevation in degrees")
         ->capture_default_str();
+      command->add_flag("--edges", options.edges, "Draw the faces' edges");
       AddLevelOption(command, options.level, options.leaves,
         "For a .mimesh file: the level to draw, or 'leaves' (the adaptive mesh of a local fit)");
       command

@@ -5,9 +5,9 @@
 #include "vtkCellData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
-#include "vtkMIMeshArrayNames.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
@@ -43,7 +43,8 @@ vtkSmartPointer<vtkUnsignedCharArray> PatchColors(vtkIdTypeArray* patches)
     const int i = static_cast<int>(h) % 6;
     const double f = h - std::floor(h);
     const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-    const double rgb[6][3] = { { v, t, p }, { q, v, p }, { p, v, t }, { p, q, v }, { t, p, v }, { v, p, q } };
+    const double rgb[6][3] = { { v, t, p }, { q, v, p }, { p, v, t }, { p, q, v }, { t, p, v },
+      { v, p, q } };
     for (int k = 0; k < 3; ++k)
     {
       colors->SetTypedComponent(c, k, static_cast<unsigned char>(255.0 * rgb[i][k]));
@@ -134,12 +135,14 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
     actor->SetMapper(mapper);
     if (!copy->GetCellData()->GetArray("Colors"))
     {
-      if (auto* patches = vtkIdTypeArray::SafeDownCast(copy->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId())))
+      if (auto* patches = vtkIdTypeArray::SafeDownCast(
+            copy->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId())))
       {
         copy->GetCellData()->AddArray(PatchColors(patches));
       }
     }
-    auto* pointColors = vtkUnsignedCharArray::SafeDownCast(copy->GetPointData()->GetArray("Colors"));
+    auto* pointColors =
+      vtkUnsignedCharArray::SafeDownCast(copy->GetPointData()->GetArray("Colors"));
     auto* cellColors = vtkUnsignedCharArray::SafeDownCast(copy->GetCellData()->GetArray("Colors"));
     if (pointColors || cellColors)
     {
@@ -168,6 +171,8 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
     {
       property->SetColor(this->Color);
       property->SetSpecular(0.2);
+      property->SetEdgeVisibility(this->EdgeVisibility);
+      property->SetEdgeColor(0.15, 0.15, 0.15);
       property->SetSpecularPower(20.0);
     }
     if (copy->GetPointData()->GetTCoords() && !linesOnly)
@@ -222,4 +227,5 @@ void vtkMIMeshRenderImage::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
   os << indent << "Azimuth, Elevation: " << this->Azimuth << ", " << this->Elevation << "\n";
+  os << indent << "EdgeVisibility: " << this->EdgeVisibility << "\n";
 }

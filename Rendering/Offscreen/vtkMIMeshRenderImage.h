@@ -21,9 +21,9 @@
 #ifndef vtkMIMeshRenderImage_h
 #define vtkMIMeshRenderImage_h
 
-#include "vtkImageAlgorithm.h"
 #include "MIMeshRenderingOffscreenModule.h" // for export macro
-#include "vtkSmartPointer.h"                  // for the cached window
+#include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // for the cached window
 
 #include <string> // for std::string
 
@@ -79,6 +79,14 @@ public:
   vtkGetMacro(LineWidth, double);
   ///@}
 
+  ///@{
+  /// Draw the surfaces' edges (dark, one pixel): the faces of a MIMesh level, where the local
+  /// fitting refined. Default off.
+  vtkSetMacro(EdgeVisibility, vtkTypeBool);
+  vtkGetMacro(EdgeVisibility, vtkTypeBool);
+  vtkBooleanMacro(EdgeVisibility, vtkTypeBool);
+  ///@}
+
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -97,6 +105,7 @@ protected:
   int Height;
   double Azimuth;
   double Elevation;
+  vtkTypeBool EdgeVisibility = 0;
   double Color[3];
   double Background[3];
   double LineWidth;

@@ -63,7 +63,8 @@ def test_extract_and_error_of_the_leaves(mimesh, adaptive, tmp_path):
 def test_render_draws_the_leaves(mimesh, adaptive, tmp_path):
     out, _ = adaptive
     png = tmp_path / "leaves.png"
-    r = mimesh("render", out, "--level", "leaves", "--weights", "0.5,0.5", "--size", "160x120", "-o", png)
+    r = mimesh("render", out, "--level", "leaves", "--weights", "0.5,0.5", "--size", "160x120",
+               "--edges", "-o", png)
     assert r.returncode == 0, r.stderr
     assert png.exists()
 
