@@ -268,7 +268,10 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
           asker = static_cast<int>(k);
         }
       }
-      result.SoleAsker[asker] += askers == 1 ? 1 : 0;
+      if (askers == 1)
+      {
+        ++result.SoleAsker[asker];
+      }
     }
     result.ClosureSplits += static_cast<vtkIdType>(closure.size());
     place(firstVertex, h->GetNumberOfVertices());

@@ -51,7 +51,7 @@ struct Samples
 /// The samples of a parameterized cut mesh (points with BaseFace >= 0); its arrays checked.
 Samples Gather(vtkPolyData* parameterized);
 
-/// E(f) of eq. (4) for every face of `faces`, given each face's samples per input.
+/// What a refinement did.
 struct Result
 {
   vtkIdType Splits = 0;        ///< faces split because E(f) > epsilon
@@ -59,15 +59,15 @@ struct Result
   /// Per input k: the splits only input k asked for (E^k(f) / B(S^k) over epsilon for k
   /// alone): the "redundantly subdivided faces" of the other inputs the paper admits.
   std::vector<vtkIdType> SoleAsker;
-  int Rounds = 0;
-  bool Aborted = false;
+  int Rounds = 0;       ///< rounds of steps 2-4
+  bool Aborted = false; ///< progress asked to stop
 };
 
 /**
  * Steps 2-5 on `hierarchy`, whose leaves are placed: refines until no leaf below
  * `maximumLevel` has E(f) > `epsilon`. `place(first, last)` places vertices first..last-1;
- * `progress(fraction)` returns false to abort. `errors` gets E(f) per face (NaN where not
- * computed: split faces keep theirs), `perInput` E^k(f) / B(S^k) per face and input.
+ * `progress(round)`, called after each round, returns false to abort. `errors` gets E(f) per face
+ * (NaN where not computed: split faces keep theirs), `perInput` E^k(f) / B(S^k) per face and input.
  */
 Result Refine(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs, double epsilon,
   int maximumLevel, const std::function<void(vtkIdType, vtkIdType)>& place,
