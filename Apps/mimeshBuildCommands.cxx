@@ -337,7 +337,9 @@ struct BuildOptions
   bool levelGiven = false;
   double epsilon = 0.0; // > 0: local fitting (vtkMIMeshFit::LocalFitting)
   bool local = false;
+  bool epsilonGiven = false;
   int maxLevel = 8;
+  long long maxFaces = 0; // > 0: the local fitting's face budget
   bool text = false;
   bool full = false;
   int threads = 0;
@@ -358,13 +360,20 @@ int RunBuild(const BuildOptions& options)
   const int level = options.local && !options.levelGiven ? 0 : options.level;
   pipeline->GetFit()->SetLevel(level);
   pipeline->GetFit()->SetLocalFitting(options.local);
-  pipeline->GetFit()->SetEpsilon(options.epsilon);
+  // A face budget alone refines until the budget (epsilon only stops it where every leaf is
+  // within 1e-12 of its input points).
+  pipeline->GetFit()->SetEpsilon(options.epsilonGiven ? options.epsilon : 1e-12);
   pipeline->GetFit()->SetMaximumLevel(options.maxLevel);
+  pipeline->GetFit()->SetMaximumNumberOfFaces(options.maxFaces);
   nlohmann::json out = { { "file", options.base }, { "level", level } };
   if (options.local)
   {
-    out["epsilon"] = options.epsilon;
+    out["epsilon"] = pipeline->GetFit()->GetEpsilon();
     out["max_level"] = options.maxLevel;
+    if (options.maxFaces > 0)
+    {
+      out["max_faces"] = options.maxFaces;
+    }
   }
   pipeline->Build();
   options.settings.ApplyTo(pipeline);
@@ -461,8 +470,10 @@ int RunBuild(const BuildOptions& options)
   }
   if (options.local)
   {
-    std::cout << ", local fitting (epsilon " << options.epsilon << ") "
-              << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
+    std::cout << ", local fitting (epsilon " << pipeline->GetFit()->GetEpsilon()
+              << (options.maxFaces > 0 ? ", budget " + std::to_string(options.maxFaces) + " faces"
+                                       : "")
+              << ") " << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
               << " faces over epsilon split, " << fit->GetNumberOfClosureSplits()
               << " by the closure, leaves to level " << h->GetMaxLevel();
   }
@@ -532,6 +543,18 @@ Subcommand AddBuild(CLI::App& app)
           "Local fitting (paper section 3.3): from --level (default 0), split every face whose "
           "error E(f) of eq. (4) is over EPSILON (a fraction of each input's bounding-box "
           "diagonal, > 0), with the red-green closure")
+        ->each(
+          [&options](const std::string&)
+          {
+            options.local = true;
+            options.epsilonGiven = true;
+          });
+      command
+        ->add_option("--max-faces", options.maxFaces,
+          "Local fitting to a face budget (beyond the paper): split the face with the largest "
+          "E(f) first, with its closure, until the mesh has this many faces (a few more at the "
+          "last split); with --epsilon, also stop where no face is over it")
+        ->check(CLI::PositiveNumber)
         ->each([&options](const std::string&) { options.local = true; });
       command
         ->add_option("--max-level", options.maxLevel,

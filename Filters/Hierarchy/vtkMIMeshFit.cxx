@@ -637,6 +637,13 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
       "the local fitting's epsilon is " + std::to_string(this->Epsilon) +
       ": it must be a number greater than 0 (a fraction of each input's bounding-box diagonal)");
   }
+  if (this->LocalFitting && this->MaximumNumberOfFaces > 0 &&
+      this->MaximumNumberOfFaces < baseMesh->GetNumberOfPolys())
+  {
+    return refuse("the local fitting's face budget " + std::to_string(this->MaximumNumberOfFaces) +
+                  " is under the base mesh's " + std::to_string(baseMesh->GetNumberOfPolys()) +
+                  " faces");
+  }
   if (this->LocalFitting && this->MaximumLevel < this->Level)
   {
     return refuse("the local fitting's maximum level " + std::to_string(this->MaximumLevel) +
@@ -726,14 +733,17 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     {
       samples.push_back(vtkMIMeshLocalFit::Gather(mesh));
     }
-    const auto result = vtkMIMeshLocalFit::Refine(
-      output, samples, this->Epsilon, this->MaximumLevel, place,
-      [this](int round)
-      {
-        this->UpdateProgress(std::min(0.99, 0.5 + 0.05 * round));
-        return !this->GetAbortExecute();
-      },
-      this->FaceErrors, this->FaceInputErrors);
+    const auto progress = [this](int round)
+    {
+      this->UpdateProgress(std::min(0.99, 0.5 + 0.05 * round));
+      return !this->GetAbortExecute();
+    };
+    const auto result =
+      this->MaximumNumberOfFaces > 0
+        ? vtkMIMeshLocalFit::RefineToBudget(output, samples, this->Epsilon, this->MaximumLevel,
+            this->MaximumNumberOfFaces, place, progress, this->FaceErrors, this->FaceInputErrors)
+        : vtkMIMeshLocalFit::Refine(output, samples, this->Epsilon, this->MaximumLevel, place,
+            progress, this->FaceErrors, this->FaceInputErrors);
     if (result.Aborted)
     {
       return abort();
@@ -808,6 +818,7 @@ void vtkMIMeshFit::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LocalFitting: " << this->LocalFitting << "\n";
   os << indent << "Epsilon: " << this->Epsilon << "\n";
   os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
+  os << indent << "MaximumNumberOfFaces: " << this->MaximumNumberOfFaces << "\n";
   os << indent << "LocateFallbacks: " << this->LocateFallbacks << "\n";
   os << indent << "MeanTrianglesTested: " << this->GetMeanTrianglesTested() << "\n";
   os << indent << "LocatorTime: " << this->LocatorTime << " s\n";

@@ -68,7 +68,7 @@ class vtkMIMeshHierarchy;
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshFit : public vtkDataObjectAlgorithm
 {
 public:
-  /// Level 3, LocalFitting off, Epsilon 0.01, MaximumLevel 8.
+  /// Level 3, LocalFitting off, Epsilon 0.01, MaximumLevel 8, MaximumNumberOfFaces 0.
   static vtkMIMeshFit* New();
   vtkTypeMacro(vtkMIMeshFit, vtkDataObjectAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -93,6 +93,16 @@ public:
   /// (the execution refuses others).
   vtkSetMacro(Epsilon, double);
   vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /// A face budget for the local fitting (beyond the paper): when > 0, the leaf with the
+  /// largest E(f) is split first, one at a time with its closure, while the conforming mesh of
+  /// the leaves has fewer faces than this (and its worst leaf is over Epsilon); the last split
+  /// may pass it by a few faces. Default 0 (no budget: every leaf over Epsilon is split);
+  /// otherwise at least the base mesh's face count (the execution refuses less).
+  vtkSetClampMacro(MaximumNumberOfFaces, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumNumberOfFaces, vtkIdType);
   ///@}
 
   ///@{
@@ -159,6 +169,7 @@ protected:
   vtkTypeBool LocalFitting;
   double Epsilon;
   int MaximumLevel;
+  vtkIdType MaximumNumberOfFaces = 0;
   vtkIdType ErrorSplits = 0;
   vtkIdType ClosureSplits = 0;
   double LocalTime = 0.0;

@@ -11,7 +11,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <queue>
+#include <unordered_map>
+#include <utility>
 
 namespace
 {
@@ -113,6 +117,178 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
       }
     });
 }
+// Step 1: every sample in its leaf (descending from its base face's root).
+Assignment AssignAll(
+  const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit::Samples>& inputs)
+{
+  Assignment assigned(inputs.size());
+  for (size_t k = 0; k < inputs.size(); ++k)
+  {
+    assigned[k].resize(h->GetNumberOfFaces());
+    for (vtkIdType s = 0; s < static_cast<vtkIdType>(inputs[k].Face.size()); ++s)
+    {
+      vtkIdType f = inputs[k].Face[s];
+      while (h->GetFaceNumberOfChildren(f) == 4)
+      {
+        f = h->GetFaceChild(f, ChildHolding(h, f, inputs[k].Uv[s]));
+      }
+      assigned[k][f].push_back(s);
+    }
+  }
+  return assigned;
+}
+
+// The leaves of a hierarchy with their edges, for a closure that looks only at the
+// neighbours of what was split (the face budget splits one face at a time), and the exact
+// number of conforming faces: the leaves, plus one for each leaf with one T-vertex (bisected).
+class LocalClosure
+{
+public:
+  explicit LocalClosure(vtkMIMeshHierarchy* h)
+    : H(h)
+  {
+    for (vtkIdType f : h->GetLevelFaces(h->GetMaxLevel()))
+    {
+      this->AddLeaf(f);
+    }
+  }
+
+  vtkIdType GetNumberOfFaces() const { return this->Leaves + this->Bisected; }
+
+  // Splits leaf f 4-to-1, then every leaf the closure needs around it (two T-vertices or a
+  // neighbour two levels finer), and returns the faces split, f first.
+  std::vector<vtkIdType> Split(vtkIdType f)
+  {
+    std::vector<vtkIdType> split, queue{ f };
+    std::vector<vtkIdType> touched;
+    while (!queue.empty())
+    {
+      const vtkIdType g = queue.back();
+      queue.pop_back();
+      if (this->H->GetFaceNumberOfChildren(g) != 0)
+      {
+        continue;
+      }
+      vtkIdType m[3];
+      bool gap = false;
+      const bool needed =
+        g == f || this->H->GetFaceTVertices(g, std::numeric_limits<int>::max(), m, &gap) >= 2 ||
+        gap;
+      if (!needed)
+      {
+        continue;
+      }
+      const std::vector<vtkIdType> around = this->Neighbours(g);
+      this->RemoveLeaf(g);
+      const vtkIdType first = this->H->Subdivide(g);
+      for (int i = 0; i < 4; ++i)
+      {
+        this->AddLeaf(first + i);
+        touched.push_back(first + i);
+      }
+      split.push_back(g);
+      queue.insert(queue.end(), around.begin(), around.end());
+      touched.insert(touched.end(), around.begin(), around.end());
+    }
+    for (vtkIdType g : touched)
+    {
+      this->Recount(g);
+    }
+    return split;
+  }
+
+private:
+  static std::uint64_t Key(vtkIdType a, vtkIdType b)
+  {
+    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
+  }
+
+  void AddLeaf(vtkIdType f)
+  {
+    vtkIdType v[3];
+    this->H->GetFaceVertices(f, v);
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Owner[Key(v[i], v[(i + 1) % 3])] = f;
+    }
+    ++this->Leaves;
+    this->OneT.resize(std::max<size_t>(this->OneT.size(), f + 1), 0);
+    this->Recount(f);
+  }
+
+  void RemoveLeaf(vtkIdType f)
+  {
+    vtkIdType v[3];
+    this->H->GetFaceVertices(f, v);
+    for (int i = 0; i < 3; ++i)
+    {
+      this->Owner.erase(Key(v[i], v[(i + 1) % 3]));
+    }
+    --this->Leaves;
+    this->Bisected -= this->OneT[f];
+    this->OneT[f] = 0;
+  }
+
+  // Whether leaf f is bisected by the closure (exactly one T-vertex), kept in the count.
+  void Recount(vtkIdType f)
+  {
+    if (this->H->GetFaceNumberOfChildren(f) != 0)
+    {
+      return;
+    }
+    vtkIdType m[3];
+    const char one = this->H->GetFaceTVertices(f, std::numeric_limits<int>::max(), m) == 1 ? 1 : 0;
+    this->Bisected += one - this->OneT[f];
+    this->OneT[f] = one;
+  }
+
+  // The leaves across f's edges at its level or one coarser (the finer ones are not changed
+  // by splitting f: their side already has f's midpoints).
+  std::vector<vtkIdType> Neighbours(vtkIdType f) const
+  {
+    std::vector<vtkIdType> out;
+    vtkIdType v[3];
+    this->H->GetFaceVertices(f, v);
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = v[i], b = v[(i + 1) % 3];
+      if (this->Find(b, a, out))
+      {
+        continue;
+      }
+      // f's edge is half of a coarser neighbour's: b its midpoint (a-c), or a (c-b).
+      vtkIdType pb[2], pa[2];
+      this->H->GetVertexParents(b, pb);
+      this->H->GetVertexParents(a, pa);
+      if (pb[0] == a || pb[1] == a)
+      {
+        this->Find(pb[0] == a ? pb[1] : pb[0], a, out);
+      }
+      else if (pa[0] == b || pa[1] == b)
+      {
+        this->Find(b, pa[0] == b ? pa[1] : pa[0], out);
+      }
+    }
+    return out;
+  }
+
+  bool Find(vtkIdType a, vtkIdType b, std::vector<vtkIdType>& out) const
+  {
+    const auto found = this->Owner.find(Key(a, b));
+    if (found == this->Owner.end())
+    {
+      return false;
+    }
+    out.push_back(found->second);
+    return true;
+  }
+
+  vtkMIMeshHierarchy* H;
+  std::unordered_map<std::uint64_t, vtkIdType> Owner; // directed edge -> the leaf running it
+  std::vector<char> OneT;                             // per face: a leaf with one T-vertex
+  vtkIdType Leaves = 0;
+  vtkIdType Bisected = 0;
+};
 } // namespace
 
 namespace vtkMIMeshLocalFit
@@ -210,21 +386,8 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
   std::vector<double>& perInput)
 {
   Result result;
-  // Step 1: every sample in its leaf (descending from its base face's root).
-  Assignment assigned(inputs.size());
-  for (size_t k = 0; k < inputs.size(); ++k)
-  {
-    assigned[k].resize(h->GetNumberOfFaces());
-    for (vtkIdType s = 0; s < static_cast<vtkIdType>(inputs[k].Face.size()); ++s)
-    {
-      vtkIdType f = inputs[k].Face[s];
-      while (h->GetFaceNumberOfChildren(f) == 4)
-      {
-        f = h->GetFaceChild(f, ChildHolding(h, f, inputs[k].Uv[s]));
-      }
-      assigned[k][f].push_back(s);
-    }
-  }
+  // Step 1: every sample in its leaf.
+  Assignment assigned = AssignAll(h, inputs);
   std::vector<vtkIdType> active = h->GetLevelFaces(h->GetMaxLevel());
   while (!active.empty())
   {
@@ -286,6 +449,83 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
     }
     ++result.Rounds;
     if (!progress(result.Rounds))
+    {
+      result.Aborted = true;
+      break;
+    }
+  }
+  errors.resize(h->GetNumberOfFaces(), std::numeric_limits<double>::quiet_NaN());
+  perInput.resize(h->GetNumberOfFaces() * inputs.size(), std::numeric_limits<double>::quiet_NaN());
+  return result;
+}
+
+Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double epsilon,
+  int maximumLevel, vtkIdType maximumFaces, const std::function<void(vtkIdType, vtkIdType)>& place,
+  const std::function<bool(int)>& progress, std::vector<double>& errors,
+  std::vector<double>& perInput)
+{
+  Result result;
+  result.SoleAsker.assign(inputs.size(), 0);
+  Assignment assigned = AssignAll(h, inputs);
+  std::vector<vtkIdType> leaves = h->GetLevelFaces(h->GetMaxLevel());
+  ComputeErrors(h, inputs, assigned, leaves, errors, perInput);
+  // The worst leaf first (ties: the older face, so that the order does not depend on threads).
+  using Entry = std::pair<double, vtkIdType>;
+  auto later = [](const Entry& x, const Entry& y)
+  { return x.first < y.first || (x.first == y.first && x.second > y.second); };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(later)> worst(later);
+  for (vtkIdType f : leaves)
+  {
+    worst.push({ errors[f], f });
+  }
+  LocalClosure closure(h);
+  while (!worst.empty() && closure.GetNumberOfFaces() < maximumFaces)
+  {
+    const auto [e, f] = worst.top();
+    worst.pop();
+    if (h->GetFaceNumberOfChildren(f) != 0 || h->GetFaceLevel(f) >= maximumLevel)
+    {
+      continue;
+    }
+    if (!(e > epsilon))
+    {
+      break;
+    }
+    const vtkIdType firstVertex = h->GetNumberOfVertices();
+    const vtkIdType firstFace = h->GetNumberOfFaces();
+    const std::vector<vtkIdType> split = closure.Split(f);
+    for (vtkIdType g : split)
+    {
+      Distribute(h, inputs, g, assigned);
+    }
+    ++result.Splits;
+    result.ClosureSplits += static_cast<vtkIdType>(split.size()) - 1;
+    int askers = 0, asker = -1;
+    for (size_t k = 0; k < inputs.size(); ++k)
+    {
+      if (perInput[f * inputs.size() + k] > epsilon)
+      {
+        ++askers;
+        asker = static_cast<int>(k);
+      }
+    }
+    if (askers == 1)
+    {
+      ++result.SoleAsker[asker];
+    }
+    place(firstVertex, h->GetNumberOfVertices());
+    std::vector<vtkIdType> children;
+    for (vtkIdType g = firstFace; g < h->GetNumberOfFaces(); ++g)
+    {
+      children.push_back(g);
+    }
+    ComputeErrors(h, inputs, assigned, children, errors, perInput);
+    for (vtkIdType g : children)
+    {
+      worst.push({ errors[g], g });
+    }
+    ++result.Rounds;
+    if (result.Rounds % 256 == 0 && !progress(result.Rounds / 256))
     {
       result.Aborted = true;
       break;

@@ -74,6 +74,19 @@ Result Refine(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs,
   const std::function<bool(int round)>& progress, std::vector<double>& errors,
   std::vector<double>& perInput);
 
+/**
+ * The face budget (beyond the paper): from `hierarchy` (restricted, placed), splits the leaf
+ * with the largest E(f) first (a priority queue), with the closure its split needs (looking
+ * only at the split faces' neighbours), while the conforming mesh of the leaves has fewer than
+ * `maximumFaces` faces (the leaves, plus one for each leaf the closure bisects) and the worst
+ * leaf below `maximumLevel` is over `epsilon`. The last split, with its closure, may take the
+ * count a few faces past `maximumFaces`. `progress(n)` is called every 256 splits.
+ */
+Result RefineToBudget(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs,
+  double epsilon, int maximumLevel, vtkIdType maximumFaces,
+  const std::function<void(vtkIdType, vtkIdType)>& place, const std::function<bool(int)>& progress,
+  std::vector<double>& errors, std::vector<double>& perInput);
+
 /// The distance from `p` to the triangle (a, b, c): to its closest point (see the file doc).
 MIMESHFILTERSHIERARCHY_EXPORT double PointTriangleDistance(
   const double p[3], const double a[3], const double b[3], const double c[3]);

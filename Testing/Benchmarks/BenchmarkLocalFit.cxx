@@ -10,7 +10,8 @@
 //   build/bin/mimesh_benchmark_local_fit [BASE.json] [RUNS] [EPSILON...]   ("" for the default)
 //
 // Default: the committed quadruped base mesh (cow, bull, triceratops), 3 runs, epsilon 0.01,
-// 0.003, 0.002 and 0.001 (the paper's 0.01 and 0.001 and two between).
+// 0.003, 0.002 and 0.001 (the paper's 0.01 and 0.001 and two between), then face budgets of
+// 1,600 and 6,400 (vtkMIMeshFit::MaximumNumberOfFaces).
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
@@ -28,6 +29,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -116,12 +118,24 @@ int main(int argc, char** argv)
     "faces | RMS %% | max %% | folded | decimation: RMS %% | max %% | local fit s | "
     "uniform fit s |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  // The epsilons, then the face budgets of the comparison with decimation (1,600 and
+  // 6,400 faces, epsilon 1e-12: refined until the budget), as rows "budget N".
+  std::vector<std::pair<double, vtkIdType>> runsOf;
   for (double epsilon : epsilons)
+  {
+    runsOf.emplace_back(epsilon, 0);
+  }
+  runsOf.emplace_back(1e-12, 1600);
+  runsOf.emplace_back(1e-12, 6400);
+  for (const auto& [epsilon, budget] : runsOf)
   {
     fit->SetLevel(0);
     fit->LocalFittingOn();
     fit->SetEpsilon(epsilon);
     fit->SetMaximumLevel(8);
+    fit->SetMaximumNumberOfFaces(budget);
+    const std::string row =
+      budget > 0 ? "budget " + std::to_string(budget) : std::to_string(epsilon).substr(0, 6);
     const double local = Fit(pipeline, runs);
     vtkNew<vtkMIMeshHierarchy> adaptive;
     adaptive->ShallowCopy(fit->GetOutput());
@@ -147,6 +161,7 @@ int main(int argc, char** argv)
       level = a < b ? l : level;
     }
     fit->LocalFittingOff();
+    fit->SetMaximumNumberOfFaces(0);
     fit->SetLevel(level);
     const double uniform = Fit(pipeline, runs);
     extract->LeavesOff();
@@ -165,10 +180,10 @@ int main(int argc, char** argv)
         const Distance d = Decimated(input, faces);
         std::snprintf(decimated, sizeof(decimated), "%.4f | %.4f", d.RMS, d.Max);
       }
-      std::printf("| %g | %d | %lld | %lld | %.4f | %.4f | %lld | %d, %lld | %.4f | %.4f | %lld | "
+      std::printf("| %s | %d | %lld | %lld | %.4f | %.4f | %lld | %d, %lld | %.4f | %.4f | %lld | "
                   "%s | %.3f | %.3f |\n",
-        epsilon, k, static_cast<long long>(faces), static_cast<long long>(closure), a.RMS, a.Max,
-        static_cast<long long>(a.Folded), level,
+        row.c_str(), k, static_cast<long long>(faces), static_cast<long long>(closure), a.RMS,
+        a.Max, static_cast<long long>(a.Folded), level,
         static_cast<long long>(extract->GetOutput()->GetNumberOfCells()), u.RMS, u.Max,
         static_cast<long long>(u.Folded), decimated, local, uniform);
     }

@@ -365,3 +365,59 @@ TEST(LocalFit, DISABLED_SomeEpsilonReachesTheErrorOfM4WithFortyPercentOfItsFaces
   }
   EXPECT_TRUE(reached);
 }
+
+// The face budget: the worst leaf first, one split at a time with its closure, until the
+// conforming mesh has the faces asked for; the hierarchy stays restricted and every cut
+// conforming; a budget under the base mesh's face count is refused.
+TEST(LocalFit, AFaceBudgetGivesAConformingMeshOfAtLeastThatManyFaces)
+{
+  const std::string data = std::string(MIMESH_MESH_DIR) + "/../";
+  for (const std::string& file : { data + "quadrupeds.json", data + "cactus_scaled.base.json" })
+  {
+    SCOPED_TRACE(file);
+    for (vtkIdType budget : { 1600, 6400 })
+    {
+      vtkNew<vtkMIMeshPipeline> pipeline;
+      pipeline->SetBaseFileName(file);
+      vtkMIMeshFit* fit = pipeline->GetFit();
+      fit->SetLevel(0);
+      fit->LocalFittingOn();
+      fit->SetEpsilon(1e-12);
+      fit->SetMaximumNumberOfFaces(budget);
+      pipeline->GetExtract()->LeavesOn();
+      ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+      vtkPolyData* leaves = pipeline->GetExtract()->GetOutput();
+      EXPECT_GE(leaves->GetNumberOfCells(), budget);
+      EXPECT_EQ(Conforming(Triangles(leaves)), "");
+      vtkMIMeshHierarchy* h = fit->GetOutput();
+      for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+      {
+        if (h->GetFaceNumberOfChildren(f) == 0)
+        {
+          vtkIdType m[3];
+          bool gap = true;
+          EXPECT_LE(h->GetFaceTVertices(f, h->GetMaxLevel(), m, &gap), 1) << "leaf " << f;
+          EXPECT_FALSE(gap) << "leaf " << f;
+        }
+      }
+      for (int level = 0; level <= h->GetMaxLevel(); ++level)
+      {
+        pipeline->GetExtract()->LeavesOff();
+        pipeline->GetExtract()->SetLevel(level);
+        ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+        EXPECT_EQ(Conforming(Triangles(pipeline->GetExtract()->GetOutput())), "")
+          << "level " << level;
+      }
+    }
+  }
+  vtkNew<vtkMIMeshPipeline> pipeline;
+  pipeline->SetBaseFileName(data + "cactus_scaled.base.json");
+  pipeline->GetFit()->LocalFittingOn();
+  pipeline->GetFit()->SetLevel(0);
+  pipeline->GetFit()->SetMaximumNumberOfFaces(10);
+  MessageCollector messages(pipeline->GetFit());
+  EXPECT_FALSE(pipeline->UpdateFit());
+  EXPECT_EQ(
+    messages.Errors, std::vector<std::string>{
+                       "the local fitting's face budget 10 is under the base mesh's 84 faces" });
+}

@@ -94,3 +94,22 @@ def test_a_level_that_is_no_number_nor_leaves_is_refused(mimesh, adaptive, tmp_p
     assert r.returncode != 0
     assert "'deepest' is neither a level (0, 1, 2, ...) nor 'leaves'" in r.stderr, r.stderr
     assert not (tmp_path / "never.obj").exists()
+
+
+def test_build_to_a_face_budget(mimesh, build_dir, tmp_path):
+    out = tmp_path / "budget.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--max-faces", 1000,
+               "-o", out, "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["max_faces"] == 1000
+    r = mimesh("error", out, "--level", "leaves", "--json")
+    assert r.returncode == 0, r.stderr
+    assert all(i["faces"] >= 1000 for i in json.loads(r.stdout)["inputs"])
+
+
+def test_build_refuses_a_face_budget_under_the_base_mesh(mimesh, build_dir, tmp_path):
+    out = tmp_path / "never.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--max-faces", 10, "-o", out)
+    assert r.returncode == 1
+    assert "the local fitting's face budget 10 is under the base mesh's 84 faces" in r.stderr, r.stderr
+    assert not out.exists()
