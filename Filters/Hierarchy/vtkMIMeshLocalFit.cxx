@@ -138,6 +138,26 @@ Assignment AssignAll(
   return assigned;
 }
 
+// Counts split face f for the one input over epsilon there, if only one is (Result::SoleAsker).
+void CountSoleAsker(
+  const std::vector<double>& perInput, vtkIdType f, double epsilon, std::vector<vtkIdType>& sole)
+{
+  const size_t K = sole.size();
+  int askers = 0, asker = -1;
+  for (size_t k = 0; k < K; ++k)
+  {
+    if (perInput[f * K + k] > epsilon)
+    {
+      ++askers;
+      asker = static_cast<int>(k);
+    }
+  }
+  if (askers == 1)
+  {
+    ++sole[asker];
+  }
+}
+
 // The leaves of a hierarchy with their edges, for a closure that looks only at the
 // neighbours of what was split (the face budget splits one face at a time), and the exact
 // number of conforming faces: the leaves, plus one for each leaf with one T-vertex (bisected).
@@ -422,19 +442,7 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
     result.SoleAsker.resize(inputs.size(), 0);
     for (vtkIdType f : split)
     {
-      int askers = 0, asker = -1;
-      for (size_t k = 0; k < inputs.size(); ++k)
-      {
-        if (perInput[f * inputs.size() + k] > epsilon)
-        {
-          ++askers;
-          asker = static_cast<int>(k);
-        }
-      }
-      if (askers == 1)
-      {
-        ++result.SoleAsker[asker];
-      }
+      CountSoleAsker(perInput, f, epsilon, result.SoleAsker);
     }
     result.ClosureSplits += static_cast<vtkIdType>(closure.size());
     place(firstVertex, h->GetNumberOfVertices());
@@ -500,19 +508,7 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
     }
     ++result.Splits;
     result.ClosureSplits += static_cast<vtkIdType>(split.size()) - 1;
-    int askers = 0, asker = -1;
-    for (size_t k = 0; k < inputs.size(); ++k)
-    {
-      if (perInput[f * inputs.size() + k] > epsilon)
-      {
-        ++askers;
-        asker = static_cast<int>(k);
-      }
-    }
-    if (askers == 1)
-    {
-      ++result.SoleAsker[asker];
-    }
+    CountSoleAsker(perInput, f, epsilon, result.SoleAsker);
     place(firstVertex, h->GetNumberOfVertices());
     std::vector<vtkIdType> children;
     for (vtkIdType g = firstFace; g < h->GetNumberOfFaces(); ++g)

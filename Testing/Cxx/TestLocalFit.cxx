@@ -60,6 +60,22 @@ std::string Conforming(const std::vector<std::array<vtkIdType, 3>>& triangles)
   return {};
 }
 
+// Restricted (vtkMIMeshHierarchy::Restrict): every leaf has at most one T-vertex and no
+// neighbour two levels finer.
+void ExpectRestricted(vtkMIMeshHierarchy* h)
+{
+  for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+  {
+    if (h->GetFaceNumberOfChildren(f) == 0)
+    {
+      vtkIdType m[3];
+      bool gap = true;
+      EXPECT_LE(h->GetFaceTVertices(f, h->GetMaxLevel(), m, &gap), 1) << "leaf " << f;
+      EXPECT_FALSE(gap) << "leaf " << f;
+    }
+  }
+}
+
 std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
 {
   std::vector<std::array<vtkIdType, 3>> out;
@@ -128,16 +144,7 @@ TEST(LocalFit, ClosureSplitsFacesWithTwoTVerticesOrAGap)
   std::vector<vtkIdType> faceOf;
   h->GetConformingFaces(h->GetMaxLevel(), triangles, faceOf);
   EXPECT_EQ(Conforming(triangles), "");
-  for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
-  {
-    if (h->GetFaceNumberOfChildren(f) == 0)
-    {
-      vtkIdType m[3];
-      bool gap = true;
-      EXPECT_LE(h->GetFaceTVertices(f, h->GetMaxLevel(), m, &gap), 1) << "face " << f;
-      EXPECT_FALSE(gap) << "face " << f;
-    }
-  }
+  ExpectRestricted(h);
 
   // A corner child of face 0 split: its two outer edges lie on face 0's edges, whose
   // neighbours (level 0) then have a neighbour two levels finer.
@@ -390,16 +397,7 @@ TEST(LocalFit, AFaceBudgetGivesAConformingMeshOfAtLeastThatManyFaces)
       EXPECT_GE(leaves->GetNumberOfCells(), budget);
       EXPECT_EQ(Conforming(Triangles(leaves)), "");
       vtkMIMeshHierarchy* h = fit->GetOutput();
-      for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
-      {
-        if (h->GetFaceNumberOfChildren(f) == 0)
-        {
-          vtkIdType m[3];
-          bool gap = true;
-          EXPECT_LE(h->GetFaceTVertices(f, h->GetMaxLevel(), m, &gap), 1) << "leaf " << f;
-          EXPECT_FALSE(gap) << "leaf " << f;
-        }
-      }
+      ExpectRestricted(h);
       for (int level = 0; level <= h->GetMaxLevel(); ++level)
       {
         pipeline->GetExtract()->LeavesOff();
