@@ -1,27 +1,27 @@
 // Benchmark of the local subdivision fitting (paper section 3.3, Table 1's epsilon columns):
 // for each epsilon, the adaptive mesh (the leaves, with the red-green closure) of every input:
-// faces, RMS and max distance to the input (Metro-style, vtkMIMeshSurfaceDistance, % of the
-// input's bounding-box diagonal), folded faces; next to it the peers measured in the same
-// run: the uniform level with the nearest face count, and quadric decimation
-// (vtkQuadricDecimation) of the input to the same face count. Times: the median of RUNS fits
-// (partition and parameterization run once), the local one and the uniform peer's, one
-// thread.
+// faces, RMS and max distance to the input (Metro-style, % of the input's bounding-box
+// diagonal), folded faces; next to it the peers measured in the same run: the uniform level
+// with the nearest face count, and quadric decimation of the input to the same face count
+// (all through vtkMIMeshErrorTable, as `mimesh error` measures them). Times: the median of RUNS
+// fits (partition and parameterization run once), the local one and the uniform peer's, one thread.
 //
 //   build/bin/mimesh_benchmark_local_fit [BASE.json] [RUNS] [EPSILON...]   ("" for the default)
 //
 // Default: the committed quadruped base mesh (cow, bull, triceratops), 3 runs, epsilon 0.01,
 // 0.003, 0.002 and 0.001 (the paper's 0.01 and 0.001 and two between), then face budgets of
 // 1,600 and 6,400 (vtkMIMeshFit::MaximumNumberOfFaces).
+#include "vtkMIMeshErrorTable.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPipeline.h"
-#include "vtkMIMeshSurfaceDistance.h"
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
-#include "vtkQuadricDecimation.h"
 #include "vtkSMPTools.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
 
 #include <algorithm>
 #include <chrono>
@@ -40,31 +40,25 @@ double Median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
-struct Distance
+// The error of the pipeline's MIMesh on every input (vtkMIMeshErrorTable, what `mimesh error`
+// prints): the leaves, or level `level`; with quadric decimation to the same face count.
+vtkSmartPointer<vtkTable> Errors(vtkMIMeshPipeline* pipeline, bool leaves, int level)
 {
-  double RMS = 0.0, Max = 0.0;
-  vtkIdType Folded = 0;
-};
-
-Distance Measure(vtkPolyData* approximation, vtkPolyData* input)
-{
-  vtkNew<vtkMIMeshSurfaceDistance> d;
-  d->SetApproximationData(approximation);
-  d->SetReferenceData(input);
-  d->Update();
-  return { d->GetRMSPercent(), d->GetMaxPercent(), d->GetNumberOfFoldedFaces() };
+  vtkNew<vtkMIMeshErrorTable> errors;
+  errors->SetMIMeshConnection(pipeline->GetHierarchyPort());
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    errors->AddMeshConnection(pipeline->GetInputReader(k)->GetOutputPort());
+  }
+  errors->SetLeaves(leaves);
+  errors->SetLevel(level);
+  errors->Update();
+  return errors->GetOutput();
 }
 
-// The input decimated to about `faces` triangles.
-Distance Decimated(vtkPolyData* input, vtkIdType faces)
+double Number(vtkTable* table, vtkIdType row, const char* column)
 {
-  vtkNew<vtkQuadricDecimation> decimate;
-  decimate->SetInputData(input);
-  decimate->SetTargetReduction(std::max(
-    0.0, 1.0 - static_cast<double>(faces) / static_cast<double>(input->GetNumberOfCells())));
-  decimate->VolumePreservationOn();
-  decimate->Update();
-  return Measure(decimate->GetOutput(), input);
+  return table->GetValueByName(row, column).ToDouble();
 }
 
 double Fit(vtkMIMeshPipeline* pipeline, int runs)
@@ -137,22 +131,14 @@ int main(int argc, char** argv)
     const std::string row =
       budget > 0 ? "budget " + std::to_string(budget) : std::to_string(epsilon).substr(0, 6);
     const double local = Fit(pipeline, runs);
-    vtkNew<vtkMIMeshHierarchy> adaptive;
-    adaptive->ShallowCopy(fit->GetOutput());
-    std::vector<vtkSmartPointer<vtkPolyData>> leaves(K);
-    vtkIdType closure = 0;
+    // The leaves' faces and closure (one extract), and their error on every input.
     extract->LeavesOn();
-    for (int k = 0; k < K; ++k)
-    {
-      extract->SetTarget(k);
-      pipeline->UpdateExtract();
-      leaves[k] = vtkSmartPointer<vtkPolyData>::New();
-      leaves[k]->DeepCopy(extract->GetOutput());
-      closure = extract->GetNumberOfClosureFaces();
-    }
-    const vtkIdType faces = leaves[0]->GetNumberOfCells();
+    pipeline->UpdateExtract();
+    const vtkIdType faces = extract->GetOutput()->GetNumberOfCells();
+    const vtkIdType closure = extract->GetNumberOfClosureFaces();
+    const vtkIdType baseFaces = fit->GetOutput()->GetNumberOfBaseFaces();
+    const vtkSmartPointer<vtkTable> adaptive = Errors(pipeline, true, -1);
     // The uniform peer: the level whose face count is nearest (its fit timed too).
-    const vtkIdType baseFaces = adaptive->GetNumberOfBaseFaces();
     int level = 0;
     for (int l = 1; l <= 8; ++l)
     {
@@ -164,28 +150,27 @@ int main(int argc, char** argv)
     fit->SetMaximumNumberOfFaces(0);
     fit->SetLevel(level);
     const double uniform = Fit(pipeline, runs);
-    extract->LeavesOff();
-    extract->SetLevel(level);
+    const vtkSmartPointer<vtkTable> peer = Errors(pipeline, false, level);
+    using T = vtkMIMeshErrorTable;
     for (int k = 0; k < K; ++k)
     {
-      vtkPolyData* input = pipeline->GetInputReader(k)->GetOutput();
-      const Distance a = Measure(leaves[k], input);
-      extract->SetTarget(k);
-      pipeline->UpdateExtract();
-      const Distance u = Measure(extract->GetOutput(), input);
-      // Decimation has no peer at the input's own face count or more.
+      // Decimation has no peer at the input's own face count or more (the table's 0 faces).
       char decimated[64] = "- | -";
-      if (faces < input->GetNumberOfCells())
+      if (Number(adaptive, k, T::DecimatedFacesColumnName()) > 0)
       {
-        const Distance d = Decimated(input, faces);
-        std::snprintf(decimated, sizeof(decimated), "%.4f | %.4f", d.RMS, d.Max);
+        std::snprintf(decimated, sizeof(decimated), "%.4f | %.4f",
+          Number(adaptive, k, T::DecimatedRMSPercentColumnName()),
+          Number(adaptive, k, T::DecimatedMaxPercentColumnName()));
       }
-      std::printf("| %s | %d | %lld | %lld | %.4f | %.4f | %lld | %d, %lld | %.4f | %.4f | %lld | "
+      std::printf("| %s | %d | %lld | %lld | %.4f | %.4f | %.0f | %d, %.0f | %.4f | %.4f | %.0f | "
                   "%s | %.3f | %.3f |\n",
-        row.c_str(), k, static_cast<long long>(faces), static_cast<long long>(closure), a.RMS,
-        a.Max, static_cast<long long>(a.Folded), level,
-        static_cast<long long>(extract->GetOutput()->GetNumberOfCells()), u.RMS, u.Max,
-        static_cast<long long>(u.Folded), decimated, local, uniform);
+        row.c_str(), k, static_cast<long long>(faces), static_cast<long long>(closure),
+        Number(adaptive, k, T::RMSPercentColumnName()),
+        Number(adaptive, k, T::MaxPercentColumnName()),
+        Number(adaptive, k, T::FoldedFacesColumnName()), level,
+        Number(peer, k, T::FacesColumnName()), Number(peer, k, T::RMSPercentColumnName()),
+        Number(peer, k, T::MaxPercentColumnName()), Number(peer, k, T::FoldedFacesColumnName()),
+        decimated, local, uniform);
     }
   }
   return 0;
