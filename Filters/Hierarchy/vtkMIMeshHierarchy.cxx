@@ -503,6 +503,13 @@ int vtkMIMeshHierarchy::GetFaceTVertices(
   return count;
 }
 
+bool vtkMIMeshHierarchy::NeedsClosureSplit(vtkIdType face) const
+{
+  vtkIdType m[3];
+  bool gap = false;
+  return this->GetFaceTVertices(face, std::numeric_limits<int>::max(), m, &gap) >= 2 || gap;
+}
+
 std::vector<vtkIdType> vtkMIMeshHierarchy::Restrict()
 {
   const Storage& s = *this->Data;
@@ -519,9 +526,7 @@ std::vector<vtkIdType> vtkMIMeshHierarchy::Restrict()
       {
         continue;
       }
-      vtkIdType m[3];
-      bool gap = false;
-      if (this->GetFaceTVertices(f, std::numeric_limits<int>::max(), m, &gap) >= 2 || gap)
+      if (this->NeedsClosureSplit(f))
       {
         this->Subdivide(f);
         split.push_back(f);

@@ -180,6 +180,9 @@ public:
    * faces split, in order.
    */
   VTK_WRAPEXCLUDE std::vector<vtkIdType> Restrict();
+  /// Whether leaf `face` must be split for the hierarchy to be restricted (the rule Restrict
+  /// applies): two or more T-vertices, or a neighbour two levels finer.
+  bool NeedsClosureSplit(vtkIdType face) const;
   /**
    * The conforming triangles of the tree cut at `level` (use GetMaxLevel() for the leaves):
    * each face of GetLevelFaces(level), or its two halves where it has one T-vertex, as vertex

@@ -189,12 +189,7 @@ public:
       {
         continue;
       }
-      vtkIdType m[3];
-      bool gap = false;
-      const bool needed =
-        g == f || this->H->GetFaceTVertices(g, std::numeric_limits<int>::max(), m, &gap) >= 2 ||
-        gap;
-      if (!needed)
+      if (g != f && !this->H->NeedsClosureSplit(g))
       {
         continue;
       }

@@ -76,6 +76,20 @@ void ExpectRestricted(vtkMIMeshHierarchy* h)
   }
 }
 
+std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh);
+
+// Every level 0..deepest of the pipeline's MIMesh extracts conforming (leaves off after).
+void ExpectEveryLevelConforming(vtkMIMeshPipeline* pipeline, int deepest)
+{
+  pipeline->GetExtract()->LeavesOff();
+  for (int level = 0; level <= deepest; ++level)
+  {
+    pipeline->GetExtract()->SetLevel(level);
+    ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
+    EXPECT_EQ(Conforming(Triangles(pipeline->GetExtract()->GetOutput())), "") << "level " << level;
+  }
+}
+
 std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
 {
   std::vector<std::array<vtkIdType, 3>> out;
@@ -236,14 +250,7 @@ TEST(LocalFit, EveryLeafWithinEpsilonAndTheOutputConformingOnTheRealMeshes)
     const vtkIdType uniform = h->GetNumberOfBaseFaces() * (vtkIdType(1) << (2 * h->GetMaxLevel()));
     EXPECT_LT(leaves->GetNumberOfCells(), uniform);
     // Every cut is conforming too.
-    for (int level = 0; level <= h->GetMaxLevel(); ++level)
-    {
-      pipeline->GetExtract()->LeavesOff();
-      pipeline->GetExtract()->SetLevel(level);
-      ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
-      EXPECT_EQ(Conforming(Triangles(pipeline->GetExtract()->GetOutput())), "")
-        << "level " << level;
-    }
+    ExpectEveryLevelConforming(pipeline, h->GetMaxLevel());
   }
 }
 
@@ -398,14 +405,7 @@ TEST(LocalFit, AFaceBudgetGivesAConformingMeshOfAtLeastThatManyFaces)
       EXPECT_EQ(Conforming(Triangles(leaves)), "");
       vtkMIMeshHierarchy* h = fit->GetOutput();
       ExpectRestricted(h);
-      for (int level = 0; level <= h->GetMaxLevel(); ++level)
-      {
-        pipeline->GetExtract()->LeavesOff();
-        pipeline->GetExtract()->SetLevel(level);
-        ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
-        EXPECT_EQ(Conforming(Triangles(pipeline->GetExtract()->GetOutput())), "")
-          << "level " << level;
-      }
+      ExpectEveryLevelConforming(pipeline, h->GetMaxLevel());
     }
   }
   vtkNew<vtkMIMeshPipeline> pipeline;
