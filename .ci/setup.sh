@@ -36,8 +36,16 @@ done
 env -u DISPLAY "$mimesh" render "$out/quadrupeds_eps0.01.mimesh" --level leaves --edges --size 700x500 \
   --weights "1,0,0;0,1,0;0,0,1" -o "$out/adaptive_edges.png"
 
-echo "== main job: error against face count (VTK charts, offscreen)"
-env -u DISPLAY "$mimesh" plot "$out/quadrupeds.mimesh" -o "$out/error_vs_faces.png"
+echo "== main job: error against face count (VTK charts, offscreen): uniform levels, an epsilon sweep, face budgets"
+mkdir -p "$out/sweep"
+for epsilon in 0.02 0.005 0.002; do
+  "$mimesh" build "$build_dir/Data/quadrupeds.json" --epsilon "$epsilon" -o "$out/sweep/eps$epsilon.mimesh" > /dev/null
+done
+for faces in 800 1600 3200 6400 12800; do
+  "$mimesh" build "$build_dir/Data/quadrupeds.json" --max-faces "$faces" -o "$out/sweep/faces$faces.mimesh" > /dev/null
+done
+env -u DISPLAY "$mimesh" plot "$out/quadrupeds.mimesh" "$out"/quadrupeds_eps*.mimesh "$out"/sweep/*.mimesh \
+  -o "$out/error_vs_faces.png"
 
 echo "== main job: in-between shapes at M4 (cow, bull, triceratops, centroid, pairs)"
 third=0.3333333333333333
@@ -54,6 +62,7 @@ echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (ext
 echo "   adaptive_edges.png               the epsilon 0.01 fit's faces on cow, bull, triceratops"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"
-echo "   error_vs_faces.png               RMS error of M0..M4 against face count, next to quadric decimation"
+echo "   error_vs_faces.png               RMS error against face count per input: M0..M4, local fits by epsilon and by face budget, quadric decimation"
+echo "   sweep/                           the local fits of the plot (epsilon 0.02 .. 0.002, budgets 800 .. 12,800 faces)"
 echo "   Command line: $build_dir/bin/mimesh --help"
 echo "   Python: PYTHONPATH=$(cd "$build_dir" && pwd)/lib/python3/dist-packages /usr/bin/python3 -c 'import mimesh'"

@@ -15,6 +15,7 @@
 
 #if MIMESH_CLI_RENDERING
 #include "vtkDoubleArray.h"
+#include "vtkImageAppend.h"
 #include "vtkMIMeshChartImage.h"
 #include "vtkMIMeshPNGWriter.h"
 #endif
@@ -25,6 +26,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <map>
+#include <set>
 #include <sstream>
 
 namespace mimesh_cli
@@ -34,6 +37,7 @@ namespace
 struct FileOptions
 {
   std::string file;
+  std::vector<std::string> files; // plot
   int level = -1;
   bool leaves = false; // --level leaves
   int target = 0;
@@ -209,6 +213,12 @@ struct MeasuredMIMesh
   // one error).
   bool Measure(const std::string& file, int level, bool leaves = false)
   {
+    return this->Read(file) && this->Measure(level, leaves);
+  }
+
+  // Reads the file (Files and Names), then measures what it read.
+  bool Read(const std::string& file)
+  {
     this->Pipeline->SetMIMeshFileName(file);
     if (!this->Pipeline->UpdateFit())
     {
@@ -219,6 +229,10 @@ struct MeasuredMIMesh
     {
       this->Names.push_back(std::filesystem::path(input).stem().string());
     }
+    return true;
+  }
+  bool Measure(int level, bool leaves)
+  {
     this->Errors->SetMIMeshConnection(this->Pipeline->GetHierarchyPort());
     this->Inputs = ConnectReaders(this->Errors, this->Files, 1);
     this->Errors->SetLevel(level);
@@ -306,63 +320,142 @@ int RunError(const FileOptions& options)
 }
 
 #if MIMESH_CLI_RENDERING
-// RMS error against face count for every level and input, and the quadric decimation of
-// each input at the same counts, as a log-log chart.
+// How a .mimesh file's MIMesh was fitted (field data LocalFit), which decides what it adds to
+// the plot: a uniform fit its levels, a local fit its leaves, as a point of the epsilon sweep
+// or of the face-budget curve.
+enum class FitKind
+{
+  Uniform,
+  EpsilonSweep,
+  FaceBudget,
+  Decimation // the peer, at the face counts of all the others
+};
+
+const char* FitKindName(FitKind kind)
+{
+  switch (kind)
+  {
+    case FitKind::Uniform:
+      return "MIMesh, uniform levels";
+    case FitKind::EpsilonSweep:
+      return "MIMesh, local fit (epsilon sweep)";
+    case FitKind::FaceBudget:
+      return "MIMesh, local fit (face budget)";
+    default:
+      return "quadric decimation";
+  }
+}
+
+FitKind KindOf(vtkMIMeshHierarchy* h)
+{
+  auto* settings = vtkDataArray::SafeDownCast(
+    h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::LocalFit()));
+  if (!settings || settings->GetNumberOfTuples() < 1 || settings->GetNumberOfComponents() < 3)
+  {
+    return FitKind::Uniform;
+  }
+  return settings->GetComponent(0, 2) > 0 ? FitKind::FaceBudget : FitKind::EpsilonSweep;
+}
+
+// RMS error against face count, one chart per input side by side: the levels of uniform
+// fits, the leaves of local fits (an epsilon sweep and a face-budget curve when several
+// files are given), and the quadric decimation of the input at all those face counts.
 int RunPlot(const FileOptions& options)
 {
-  MeasuredMIMesh mimesh;
-  if (!mimesh.Measure(options.file, -1))
-  {
-    return 1;
-  }
   using T = vtkMIMeshErrorTable;
-  vtkNew<vtkMIMeshChartImage> chart;
-  chart->SetXColumn("faces");
-  chart->SetTitle("RMS error against face count (Metro-style, % of the bounding-box diagonal)");
-  chart->SetXTitle("faces");
-  chart->SetYTitle("RMS error (%)");
-  chart->LogXOn();
-  chart->LogYOn();
-  chart->SetWidth(900);
-  chart->SetHeight(600);
-  nlohmann::json out = { { "file", options.output }, { "series", nlohmann::json::array() } };
-  // Rows input-major: input k's levels are the rows k * levels .. (k + 1) * levels - 1.
-  const vtkIdType levels =
-    mimesh.Table()->GetNumberOfRows() / std::max<vtkIdType>(mimesh.Files.size(), 1);
-  for (size_t k = 0; k < mimesh.Files.size(); ++k)
+  using Points = std::map<vtkIdType, double>; // faces -> RMS %
+  std::vector<std::string> inputs, names;
+  std::vector<std::map<FitKind, Points>> series; // per input
+  for (const std::string& file : options.files)
   {
-    for (bool decimated : { false, true })
+    MeasuredMIMesh mimesh;
+    if (!mimesh.Read(file))
+    {
+      return 1;
+    }
+    if (inputs.empty())
+    {
+      inputs = mimesh.Files;
+      names = mimesh.Names;
+      series.resize(inputs.size());
+    }
+    else if (mimesh.Files != inputs)
+    {
+      std::cerr << "mimesh: error: " << file << " names other inputs than " << options.files.front()
+                << "; plot files of one set of inputs\n";
+      return 1;
+    }
+    const FitKind kind = KindOf(mimesh.Pipeline->GetMIMeshReader()->GetOutput());
+    if (!mimesh.Measure(kind == FitKind::Uniform ? -1 : 0, kind != FitKind::Uniform))
+    {
+      return 1;
+    }
+    // Rows input-major: input k's rows are k * rows .. (k + 1) * rows - 1.
+    const vtkIdType rows =
+      mimesh.Table()->GetNumberOfRows() / std::max<vtkIdType>(inputs.size(), 1);
+    for (size_t k = 0; k < inputs.size(); ++k)
+    {
+      for (vtkIdType row = k * rows; row < static_cast<vtkIdType>(k + 1) * rows; ++row)
+      {
+        const vtkIdType inputFaces = mimesh.Count(row, T::InputFacesColumnName());
+        const vtkIdType faces = mimesh.Count(row, T::FacesColumnName());
+        series[k][kind][faces] = mimesh.Number(row, T::RMSPercentColumnName());
+        const vtkIdType decimated = mimesh.Count(row, T::DecimatedFacesColumnName());
+        if (faces < inputFaces && decimated < inputFaces) // else nothing to decimate
+        {
+          series[k][FitKind::Decimation][decimated] =
+            mimesh.Number(row, T::DecimatedRMSPercentColumnName());
+        }
+      }
+    }
+  }
+  // The same kinds, in the same order (hence colours), in every chart.
+  std::set<FitKind> kinds;
+  for (const auto& input : series)
+  {
+    for (const auto& kind : input)
+    {
+      kinds.insert(kind.first);
+    }
+  }
+  nlohmann::json out = { { "file", options.output }, { "series", nlohmann::json::array() } };
+  vtkNew<vtkImageAppend> strip;
+  strip->SetAppendAxis(0);
+  for (size_t k = 0; k < inputs.size(); ++k)
+  {
+    vtkNew<vtkMIMeshChartImage> chart;
+    chart->SetXColumn("faces");
+    chart->SetTitle((names[k] + ": RMS error (% of the diagonal) against faces").c_str());
+    chart->SetXTitle("faces");
+    chart->SetYTitle("RMS error (%)");
+    chart->LogXOn();
+    chart->LogYOn();
+    chart->SetWidth(720);
+    chart->SetHeight(540);
+    for (FitKind kind : kinds)
     {
       vtkNew<vtkTable> table;
       vtkNew<vtkDoubleArray> faces, rms;
       faces->SetName("faces");
-      rms->SetName((mimesh.Names[k] + (decimated ? ", quadric decimation" : ", MIMesh")).c_str());
-      nlohmann::json series = { { "name", rms->GetName() }, { "faces", nlohmann::json::array() },
-        { "rms_percent", nlohmann::json::array() } };
-      for (vtkIdType row = k * levels; row < static_cast<vtkIdType>(k + 1) * levels; ++row)
+      rms->SetName(FitKindName(kind));
+      nlohmann::json one = { { "input", names[k] }, { "kind", FitKindName(kind) },
+        { "faces", nlohmann::json::array() }, { "rms_percent", nlohmann::json::array() } };
+      for (const auto& point : series[k][kind])
       {
-        const vtkIdType inputFaces = mimesh.Count(row, T::InputFacesColumnName());
-        const vtkIdType n =
-          mimesh.Count(row, decimated ? T::DecimatedFacesColumnName() : T::FacesColumnName());
-        if (decimated && (mimesh.Count(row, T::FacesColumnName()) >= inputFaces || n >= inputFaces))
-        {
-          break; // as many faces as the input: nothing to decimate
-        }
-        const double r = mimesh.Number(
-          row, decimated ? T::DecimatedRMSPercentColumnName() : T::RMSPercentColumnName());
-        faces->InsertNextValue(static_cast<double>(n));
-        rms->InsertNextValue(r);
-        series["faces"].push_back(n);
-        series["rms_percent"].push_back(r);
+        faces->InsertNextValue(static_cast<double>(point.first));
+        rms->InsertNextValue(point.second);
+        one["faces"].push_back(point.first);
+        one["rms_percent"].push_back(point.second);
       }
       table->AddColumn(faces);
       table->AddColumn(rms);
-      out["series"].push_back(series);
+      out["series"].push_back(one);
       chart->AddInputData(table);
     }
+    strip->AddInputConnection(chart->GetOutputPort());
   }
   vtkNew<vtkMIMeshPNGWriter> writer;
-  writer->SetInputConnection(chart->GetOutputPort());
+  writer->SetInputConnection(strip->GetOutputPort());
   writer->SetFileName(options.output.c_str());
   if (!writer->Write())
   {
@@ -374,8 +467,8 @@ int RunPlot(const FileOptions& options)
   }
   else
   {
-    std::cout << "wrote " << options.output << " (RMS error against face count, "
-              << out["series"].size() << " series)\n";
+    std::cout << "wrote " << options.output << " (RMS error against face count: " << inputs.size()
+              << " inputs, " << out["series"].size() << " series)\n";
   }
   return 0;
 }
@@ -413,9 +506,15 @@ void AddExtractOptions(CLI::App* command, FileOptions& options)
     ->required();
 }
 
-void AddPNGOption(CLI::App* command, FileOptions& options)
+void DeclarePlot(CLI::App* command, FileOptions& options)
 {
+  command
+    ->add_option("files", options.files,
+      ".mimesh files of one set of inputs: uniform fits give their levels, local fits their "
+      "leaves (several local fits: an epsilon sweep, a face-budget curve)")
+    ->required();
   command->add_option("-o,--output", options.output, "PNG file to write")->required();
+  AddJsonFlag(command, options.json);
 }
 }
 
@@ -450,8 +549,8 @@ Subcommand AddPlot(CLI::App& app)
   int (*run)(const FileOptions&) = nullptr;
 #endif
   return Declare<FileOptions>(app, "plot",
-    "Plot the RMS error of every level against its face count, per input, next to quadric "
-    "decimation (log-log, offscreen, PNG)",
-    DeclareFileCommand<AddPNGOption>, run);
+    "Plot RMS error against face count, one chart per input: the levels of uniform fits, the "
+    "leaves of local fits, and quadric decimation at the same counts (log-log, offscreen, PNG)",
+    DeclarePlot, run);
 }
 }

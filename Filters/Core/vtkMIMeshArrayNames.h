@@ -93,6 +93,10 @@ public:
   static const char* Alignment() { return "mimesh.Alignment"; }
   /// Field data, vtkDoubleArray with K values: the weights t_1..t_K of a blend (eq. (6)).
   static const char* BlendWeights() { return "mimesh.BlendWeights"; }
+  /// Field data of a MIMesh hierarchy made by local fitting (vtkMIMeshFit's LocalFitting),
+  /// vtkDoubleArray, 1 tuple of 3 components: the fit's Epsilon, MaximumLevel and
+  /// MaximumNumberOfFaces (0: no face budget). Absent for a uniform fit; kept in the file.
+  static const char* LocalFit() { return "mimesh.LocalFit"; }
   ///@}
 
   ///@{

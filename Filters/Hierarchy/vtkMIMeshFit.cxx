@@ -16,6 +16,7 @@
 #include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -764,6 +765,13 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     {
       std::sort(errors.begin(), errors.end());
     }
+    vtkNew<vtkDoubleArray> settings;
+    settings->SetName(vtkMIMeshArrayNames::LocalFit());
+    settings->SetNumberOfComponents(3);
+    const double values[3] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
+      static_cast<double>(this->MaximumNumberOfFaces) };
+    settings->InsertNextTuple(values);
+    output->GetFieldData()->AddArray(settings);
     this->LocalTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - localStart).count();
   }

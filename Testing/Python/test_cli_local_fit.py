@@ -113,3 +113,38 @@ def test_build_refuses_a_face_budget_under_the_base_mesh(mimesh, build_dir, tmp_
     assert r.returncode == 1
     assert "the local fitting's face budget 10 is under the base mesh's 84 faces" in r.stderr, r.stderr
     assert not out.exists()
+
+
+def test_plot_draws_the_epsilon_sweep_and_the_face_budget_curve(mimesh, build_dir, adaptive, tmp_path):
+    """Uniform levels, local fits by epsilon and by face budget: one series of each kind per
+    input, each local fit one point at its leaves' face count, next to decimation."""
+    base = build_dir / "Data" / "cactus_scaled.base.json"
+    uniform, budget = tmp_path / "uniform.mimesh", tmp_path / "budget.mimesh"
+    assert mimesh("build", base, "--level", 2, "-o", uniform).returncode == 0
+    assert mimesh("build", base, "--max-faces", 500, "-o", budget).returncode == 0
+    eps, _ = adaptive
+    png = tmp_path / "plot.png"
+    r = mimesh("plot", uniform, eps, budget, "-o", png, "--json")
+    assert r.returncode == 0, r.stderr
+    series = {(s["input"], s["kind"]): s for s in json.loads(r.stdout)["series"]}
+    leaves = json.loads(mimesh("error", eps, "--level", "leaves", "--json").stdout)["inputs"]
+    names = {name for name, _ in series}
+    assert len(names) == 2 and len(series) == 2 * 4
+    for name in names:
+        assert series[(name, "MIMesh, uniform levels")]["faces"] == [84, 336, 1344]
+        assert len(series[(name, "MIMesh, local fit (face budget)")]["faces"]) == 1
+        assert series[(name, "MIMesh, local fit (face budget)")]["faces"][0] >= 500
+        assert series[(name, "MIMesh, local fit (epsilon sweep)")]["faces"] == [leaves[0]["faces"]]
+    assert png.exists()
+
+
+def test_plot_refuses_files_of_other_inputs(mimesh, build_dir, adaptive, tmp_path):
+    other = tmp_path / "other.mimesh"
+    r = mimesh("build", build_dir / "Data" / "hand_bent.base.json", "--level", 1, "-o", other)
+    assert r.returncode == 0, r.stderr
+    eps, _ = adaptive
+    png = tmp_path / "never.png"
+    r = mimesh("plot", eps, other, "-o", png)
+    assert r.returncode == 1
+    assert f"{other} names other inputs than {eps}; plot files of one set of inputs" in r.stderr
+    assert not png.exists()

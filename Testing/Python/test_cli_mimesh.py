@@ -138,13 +138,16 @@ def test_plot_error_against_faces(mimesh, built, scratch):
     r = mimesh("plot", out, "-o", png, "--json")
     assert r.returncode == 0, r.stderr
     series = json.loads(r.stdout)["series"]
-    assert [s["name"] for s in series][:2] == ["cow, MIMesh", "cow, quadric decimation"]
+    # One chart per input, each with the uniform levels and the decimation at their counts.
+    assert [(s["input"], s["kind"]) for s in series] == [
+        (name, kind) for name in ("cow", "bull", "triceratops")
+        for kind in ("MIMesh, uniform levels", "quadric decimation")]
     mimesh_cow = series[0]
     assert mimesh_cow["faces"] == [100 * 4**n for n in range(4)]
     assert all(a > b for a, b in zip(mimesh_cow["rms_percent"], mimesh_cow["rms_percent"][1:]))
     with open(png, "rb") as f:
         head = f.read(24)
-    assert struct.unpack(">II", head[16:24]) == (900, 600)
+    assert struct.unpack(">II", head[16:24]) == (3 * 720, 540)
 
 
 def test_writing_into_a_pipe_keeps_the_pipe(mimesh, built, scratch):
