@@ -340,6 +340,7 @@ struct BuildOptions
   bool epsilonGiven = false;
   int maxLevel = 8;
   long long maxFaces = 0; // > 0: the local fitting's face budget
+  double closureAngle = 0.0;
   bool text = false;
   bool full = false;
   int threads = 0;
@@ -365,11 +366,13 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetEpsilon(options.epsilonGiven ? options.epsilon : 1e-12);
   pipeline->GetFit()->SetMaximumLevel(options.maxLevel);
   pipeline->GetFit()->SetMaximumNumberOfFaces(options.maxFaces);
+  pipeline->GetFit()->SetMinimumClosureAngle(options.closureAngle);
   nlohmann::json out = { { "file", options.base }, { "level", level } };
   if (options.local)
   {
     out["epsilon"] = pipeline->GetFit()->GetEpsilon();
     out["max_level"] = options.maxLevel;
+    out["closure_angle"] = options.closureAngle;
     if (options.maxFaces > 0)
     {
       out["max_faces"] = options.maxFaces;
@@ -442,7 +445,8 @@ int RunBuild(const BuildOptions& options)
   {
     out["fit"]["local"] = { { "seconds", fit->GetLocalTime() },
       { "error_splits", fit->GetNumberOfErrorSplits() },
-      { "closure_splits", fit->GetNumberOfClosureSplits() }, { "max_level", h->GetMaxLevel() },
+      { "closure_splits", fit->GetNumberOfClosureSplits() },
+      { "angle_splits", fit->GetNumberOfAngleSplits() }, { "max_level", h->GetMaxLevel() },
       { "inputs", nlohmann::json::array() } };
     // Per input: its error E^k / B(S^k) over the leaves, and the splits it alone asked for.
     for (int k = 0; k < h->GetNumberOfInputs(); ++k)
@@ -475,7 +479,13 @@ int RunBuild(const BuildOptions& options)
                                        : "")
               << ") " << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
               << " faces over epsilon split, " << fit->GetNumberOfClosureSplits()
-              << " by the closure, leaves to level " << h->GetMaxLevel();
+              << " by the closure"
+              << (fit->GetMinimumClosureAngle() > 0
+                     ? " (" + std::to_string(fit->GetNumberOfAngleSplits()) +
+                         " of them instead of a bisection with an angle under " +
+                         std::to_string(fit->GetMinimumClosureAngle()) + " degrees)"
+                     : std::string())
+              << ", leaves to level " << h->GetMaxLevel();
   }
   std::cout << "); " << h->GetNumberOfVertices() << " vertices, " << h->GetNumberOfFaces()
             << " faces in all levels\nwrote " << options.output << " ("
@@ -556,6 +566,13 @@ Subcommand AddBuild(CLI::App& app)
           "last split); with --epsilon, also stop where no face is over it")
         ->check(CLI::PositiveNumber)
         ->each([&options](const std::string&) { options.local = true; });
+      command
+        ->add_option("--closure-angle", options.closureAngle,
+          "Local fitting: the closure splits a face 4-to-1 instead of bisecting it when a half "
+          "would have an angle under this many degrees that the face has not (0: always "
+          "bisect, the paper's closure)")
+        ->check(CLI::Range(0.0, 30.0))
+        ->capture_default_str();
       command
         ->add_option("--max-level", options.maxLevel,
           "With --epsilon: the deepest level the local fitting may split to (0-16, >= --level)")

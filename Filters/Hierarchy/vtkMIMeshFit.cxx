@@ -611,7 +611,7 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->TrianglesTested = 0;
   this->LocatorTime = 0.0;
   this->LevelTimes.assign(this->Level + 1, 0.0);
-  this->ErrorSplits = this->ClosureSplits = 0;
+  this->ErrorSplits = this->ClosureSplits = this->AngleSplits = 0;
   this->LocalTime = 0.0;
   this->FaceErrors.clear();
   this->FaceInputErrors.clear();
@@ -739,18 +739,23 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
       this->UpdateProgress(std::min(0.99, 0.5 + 0.05 * round));
       return !this->GetAbortExecute();
     };
-    const auto result =
-      this->MaximumNumberOfFaces > 0
-        ? vtkMIMeshLocalFit::RefineToBudget(output, samples, this->Epsilon, this->MaximumLevel,
-            this->MaximumNumberOfFaces, place, progress, this->FaceErrors, this->FaceInputErrors)
-        : vtkMIMeshLocalFit::Refine(output, samples, this->Epsilon, this->MaximumLevel, place,
-            progress, this->FaceErrors, this->FaceInputErrors);
+    vtkMIMeshLocalFit::Settings settings;
+    settings.Epsilon = this->Epsilon;
+    settings.MaximumLevel = this->MaximumLevel;
+    settings.MaximumNumberOfFaces = this->MaximumNumberOfFaces;
+    settings.MinimumClosureAngle = this->MinimumClosureAngle;
+    const auto result = this->MaximumNumberOfFaces > 0
+                          ? vtkMIMeshLocalFit::RefineToBudget(output, samples, settings, place,
+                              progress, this->FaceErrors, this->FaceInputErrors)
+                          : vtkMIMeshLocalFit::Refine(output, samples, settings, place, progress,
+                              this->FaceErrors, this->FaceInputErrors);
     if (result.Aborted)
     {
       return abort();
     }
     this->ErrorSplits = result.Splits;
     this->ClosureSplits = result.ClosureSplits;
+    this->AngleSplits = result.AngleSplits;
     this->SoleAskers = result.SoleAsker;
     this->SoleAskers.resize(K, 0);
     this->LeafInputErrors.assign(K, {});
@@ -765,13 +770,13 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     {
       std::sort(errors.begin(), errors.end());
     }
-    vtkNew<vtkDoubleArray> settings;
-    settings->SetName(vtkMIMeshArrayNames::LocalFit());
-    settings->SetNumberOfComponents(3);
-    const double values[3] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
-      static_cast<double>(this->MaximumNumberOfFaces) };
-    settings->InsertNextTuple(values);
-    output->GetFieldData()->AddArray(settings);
+    vtkNew<vtkDoubleArray> record;
+    record->SetName(vtkMIMeshArrayNames::LocalFit());
+    record->SetNumberOfComponents(4);
+    const double values[4] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
+      static_cast<double>(this->MaximumNumberOfFaces), this->MinimumClosureAngle };
+    record->InsertNextTuple(values);
+    output->GetFieldData()->AddArray(record);
     this->LocalTime =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - localStart).count();
   }
@@ -827,6 +832,7 @@ void vtkMIMeshFit::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Epsilon: " << this->Epsilon << "\n";
   os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
   os << indent << "MaximumNumberOfFaces: " << this->MaximumNumberOfFaces << "\n";
+  os << indent << "MinimumClosureAngle: " << this->MinimumClosureAngle << "\n";
   os << indent << "LocateFallbacks: " << this->LocateFallbacks << "\n";
   os << indent << "MeanTrianglesTested: " << this->GetMeanTrianglesTested() << "\n";
   os << indent << "LocatorTime: " << this->LocatorTime << " s\n";

@@ -68,7 +68,8 @@ class vtkMIMeshHierarchy;
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshFit : public vtkDataObjectAlgorithm
 {
 public:
-  /// Level 3, LocalFitting off, Epsilon 0.01, MaximumLevel 8, MaximumNumberOfFaces 0.
+  /// Level 3, LocalFitting off, Epsilon 0.01, MaximumLevel 8, MaximumNumberOfFaces 0,
+  /// MinimumClosureAngle 0.
   static vtkMIMeshFit* New();
   vtkTypeMacro(vtkMIMeshFit, vtkDataObjectAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -106,6 +107,18 @@ public:
   ///@}
 
   ///@{
+  /// Degrees (beyond the paper): the red-green closure bisects a leaf with one T-vertex unless
+  /// the bisection would make a triangle with an angle under this on some input where the leaf
+  /// has none; such a leaf is split 4-to-1 instead, with the closure that needs. 0 bisects
+  /// every such leaf (the paper's closure). Default 0; clamped to [0, 30] (at 30 even an
+  /// equilateral face's halves, 30-60-90, are refused, which refines towards MaximumLevel).
+  /// The guard cascades where the inputs' triangles are thin (a split face's other neighbours
+  /// get T-vertices in turn): Testing/Benchmarks/README.md gives its cost in faces and time.
+  vtkSetClampMacro(MinimumClosureAngle, double, 0.0, 30.0);
+  vtkGetMacro(MinimumClosureAngle, double);
+  ///@}
+
+  ///@{
   /// The deepest level the local fitting may split to. Default 8; 0..16, and at least Level
   /// (the execution refuses less).
   vtkSetClampMacro(MaximumLevel, int, 0, 16);
@@ -140,6 +153,9 @@ public:
   /// Local fitting: faces split because E(f) > Epsilon, and by the closure.
   vtkIdType GetNumberOfErrorSplits() const { return this->ErrorSplits; }
   vtkIdType GetNumberOfClosureSplits() const { return this->ClosureSplits; }
+  /// Local fitting: of the closure's splits, those made instead of a bisection with an angle
+  /// under MinimumClosureAngle.
+  vtkIdType GetNumberOfAngleSplits() const { return this->AngleSplits; }
   /// Local fitting: seconds of step 4 (errors, splits, closure and placing).
   double GetLocalTime() const { return this->LocalTime; }
   /// Local fitting: E(f) of eq. (4) of hierarchy face f, and input k's term E^k(f) / B(S^k)
@@ -172,6 +188,8 @@ protected:
   vtkIdType MaximumNumberOfFaces = 0;
   vtkIdType ErrorSplits = 0;
   vtkIdType ClosureSplits = 0;
+  vtkIdType AngleSplits = 0;
+  double MinimumClosureAngle = 0.0;
   double LocalTime = 0.0;
   std::vector<double> FaceErrors;
   std::vector<double> FaceInputErrors;

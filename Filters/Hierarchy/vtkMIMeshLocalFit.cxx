@@ -31,6 +31,22 @@ double Dot(const Vec3& a, const Vec3& b)
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+// The smallest angle of triangle (a, b, c), in degrees (0 for a degenerate one).
+double SmallestAngle(const double a[3], const double b[3], const double c[3])
+{
+  const double* p[3] = { a, b, c };
+  double smallest = 180.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const Vec3 u = Sub(p[(i + 1) % 3], p[i]);
+    const Vec3 v = Sub(p[(i + 2) % 3], p[i]);
+    const Vec3 n = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    smallest = std::min(smallest, std::atan2(std::sqrt(Dot(n, n)), Dot(u, v)) * 180.0 / M_PI);
+  }
+  return smallest;
+}
+
 // Each sample's face, per input: Assigned[k][face] lists input k's samples in that face.
 using Assignment = std::vector<std::vector<std::vector<vtkIdType>>>;
 
@@ -209,8 +225,13 @@ public:
     {
       this->Recount(g);
     }
+    this->Touched = std::move(touched);
     return split;
   }
+
+  // The faces the last Split changed or looked at: its new leaves and the split faces'
+  // neighbours (some may have been split since).
+  const std::vector<vtkIdType>& GetTouched() const { return this->Touched; }
 
 private:
   static std::uint64_t Key(vtkIdType a, vtkIdType b)
@@ -301,9 +322,31 @@ private:
   vtkMIMeshHierarchy* H;
   std::unordered_map<std::uint64_t, vtkIdType> Owner; // directed edge -> the leaf running it
   std::vector<char> OneT;                             // per face: a leaf with one T-vertex
+  std::vector<vtkIdType> Touched;
   vtkIdType Leaves = 0;
   vtkIdType Bisected = 0;
 };
+
+// The leaves among `faces` whose bisection would make a sliver, each once.
+std::vector<vtkIdType> Slivers(
+  const vtkMIMeshHierarchy* h, const std::vector<vtkIdType>& faces, double degrees)
+{
+  std::vector<vtkIdType> out;
+  if (degrees > 0.0)
+  {
+    for (vtkIdType f : faces)
+    {
+      if (h->GetFaceNumberOfChildren(f) == 0 &&
+          vtkMIMeshLocalFit::BisectionMakesSliver(h, f, degrees))
+      {
+        out.push_back(f);
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
 } // namespace
 
 namespace vtkMIMeshLocalFit
@@ -395,11 +438,38 @@ Samples Gather(vtkPolyData* mesh)
   return s;
 }
 
-Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double epsilon,
-  int maximumLevel, const std::function<void(vtkIdType, vtkIdType)>& place,
-  const std::function<bool(int)>& progress, std::vector<double>& errors,
-  std::vector<double>& perInput)
+bool BisectionMakesSliver(const vtkMIMeshHierarchy* h, vtkIdType face, double degrees)
 {
+  vtkIdType m[3];
+  if (h->GetFaceTVertices(face, std::numeric_limits<int>::max(), m) != 1)
+  {
+    return false;
+  }
+  const int i = m[0] >= 0 ? 0 : (m[1] >= 0 ? 1 : 2);
+  vtkIdType v[3];
+  h->GetFaceVertices(face, v);
+  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  {
+    // Edge i runs from corner i to i + 1; the halves share the T-vertex and corner i + 2.
+    double a[3], b[3], c[3], t[3];
+    h->GetPosition(k, v[i], a);
+    h->GetPosition(k, v[(i + 1) % 3], b);
+    h->GetPosition(k, v[(i + 2) % 3], c);
+    h->GetPosition(k, m[i], t);
+    if (SmallestAngle(a, b, c) >= degrees &&
+        std::min(SmallestAngle(a, t, c), SmallestAngle(t, b, c)) < degrees)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const Settings& settings,
+  const std::function<void(vtkIdType, vtkIdType)>& place, const std::function<bool(int)>& progress,
+  std::vector<double>& errors, std::vector<double>& perInput)
+{
+  const double epsilon = settings.Epsilon;
   Result result;
   // Step 1: every sample in its leaf.
   Assignment assigned = AssignAll(h, inputs);
@@ -411,7 +481,7 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
     std::vector<vtkIdType> split;
     for (vtkIdType f : active)
     {
-      if (errors[f] > epsilon && h->GetFaceLevel(f) < maximumLevel)
+      if (errors[f] > epsilon && h->GetFaceLevel(f) < settings.MaximumLevel)
       {
         split.push_back(f);
       }
@@ -441,6 +511,26 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
     }
     result.ClosureSplits += static_cast<vtkIdType>(closure.size());
     place(firstVertex, h->GetNumberOfVertices());
+    // Bisections that would make slivers: split those leaves instead, close, place, again.
+    for (std::vector<vtkIdType> slivers;
+         !(slivers = Slivers(h, h->GetLevelFaces(h->GetMaxLevel()), settings.MinimumClosureAngle))
+            .empty();)
+    {
+      const vtkIdType placed = h->GetNumberOfVertices();
+      for (vtkIdType f : slivers)
+      {
+        h->Subdivide(f);
+        Distribute(h, inputs, f, assigned);
+      }
+      const std::vector<vtkIdType> more = h->Restrict();
+      for (vtkIdType f : more)
+      {
+        Distribute(h, inputs, f, assigned);
+      }
+      result.AngleSplits += static_cast<vtkIdType>(slivers.size());
+      result.ClosureSplits += static_cast<vtkIdType>(slivers.size() + more.size());
+      place(placed, h->GetNumberOfVertices());
+    }
     // Step 5: again, for the leaves this round made.
     active.clear();
     for (vtkIdType f = firstFace; f < h->GetNumberOfFaces(); ++f)
@@ -462,11 +552,12 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double 
   return result;
 }
 
-Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, double epsilon,
-  int maximumLevel, vtkIdType maximumFaces, const std::function<void(vtkIdType, vtkIdType)>& place,
+Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
+  const Settings& settings, const std::function<void(vtkIdType, vtkIdType)>& place,
   const std::function<bool(int)>& progress, std::vector<double>& errors,
   std::vector<double>& perInput)
 {
+  const double epsilon = settings.Epsilon;
   Result result;
   result.SoleAsker.assign(inputs.size(), 0);
   Assignment assigned = AssignAll(h, inputs);
@@ -482,11 +573,11 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
     worst.push({ errors[f], f });
   }
   LocalClosure closure(h);
-  while (!worst.empty() && closure.GetNumberOfFaces() < maximumFaces)
+  while (!worst.empty() && closure.GetNumberOfFaces() < settings.MaximumNumberOfFaces)
   {
     const auto [e, f] = worst.top();
     worst.pop();
-    if (h->GetFaceNumberOfChildren(f) != 0 || h->GetFaceLevel(f) >= maximumLevel)
+    if (h->GetFaceNumberOfChildren(f) != 0 || h->GetFaceLevel(f) >= settings.MaximumLevel)
     {
       continue;
     }
@@ -505,6 +596,31 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
     result.ClosureSplits += static_cast<vtkIdType>(split.size()) - 1;
     CountSoleAsker(perInput, f, epsilon, result.SoleAsker);
     place(firstVertex, h->GetNumberOfVertices());
+    // Bisections that would make slivers, around what was split: split those leaves instead.
+    for (std::vector<vtkIdType> slivers =
+           Slivers(h, closure.GetTouched(), settings.MinimumClosureAngle);
+         !slivers.empty();)
+    {
+      const vtkIdType g = slivers.back();
+      slivers.pop_back();
+      if (h->GetFaceNumberOfChildren(g) != 0 ||
+          !BisectionMakesSliver(h, g, settings.MinimumClosureAngle))
+      {
+        continue;
+      }
+      const vtkIdType placed = h->GetNumberOfVertices();
+      const std::vector<vtkIdType> more = closure.Split(g);
+      for (vtkIdType s : more)
+      {
+        Distribute(h, inputs, s, assigned);
+      }
+      ++result.AngleSplits;
+      result.ClosureSplits += static_cast<vtkIdType>(more.size());
+      place(placed, h->GetNumberOfVertices());
+      const std::vector<vtkIdType> next =
+        Slivers(h, closure.GetTouched(), settings.MinimumClosureAngle);
+      slivers.insert(slivers.end(), next.begin(), next.end());
+    }
     std::vector<vtkIdType> children;
     for (vtkIdType g = firstFace; g < h->GetNumberOfFaces(); ++g)
     {

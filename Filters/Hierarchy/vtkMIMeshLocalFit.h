@@ -23,6 +23,13 @@
  * the caller's `place`, the uniform fit's point location); the new leaves' errors are
  * computed, and so on until no leaf is over epsilon (or at the maximum level). The closure's
  * bisections are made when a level is extracted (vtkMIMeshHierarchy::GetConformingFaces).
+ *
+ * Slivers (beyond the paper). On the inputs a bisection can be much thinner than its face: the
+ * T-vertex sits on the surface, and the face's angle at the opposite corner is halved. A leaf
+ * whose bisection would make an angle under Settings::MinimumClosureAngle on some input, where
+ * the leaf itself has none, is split 4-to-1 instead (Labsik et al.'s alternative to a bad red
+ * split), and the closure goes on from its neighbours; every cut of the tree then has only
+ * bisections without such new slivers (a T-vertex in a cut is one of the full tree's).
  */
 #ifndef vtkMIMeshLocalFit_h
 #define vtkMIMeshLocalFit_h
@@ -51,11 +58,26 @@ struct Samples
 /// The samples of a parameterized cut mesh (points with BaseFace >= 0); its arrays checked.
 Samples Gather(vtkPolyData* parameterized);
 
+/// What a refinement is asked for (vtkMIMeshFit's settings of the same names).
+struct Settings
+{
+  double Epsilon = 0.01;
+  int MaximumLevel = 8;
+  vtkIdType MaximumNumberOfFaces = 0; ///< RefineToBudget's budget
+  /// Degrees: a leaf with one T-vertex whose bisection would make a triangle with a smaller
+  /// angle on some input, where the leaf itself has none, is split 4-to-1 instead (with the
+  /// closure that split needs). 0: the paper's closure, bisect every such leaf.
+  double MinimumClosureAngle = 0.0;
+};
+
 /// What a refinement did.
 struct Result
 {
   vtkIdType Splits = 0;        ///< faces split because E(f) > epsilon
-  vtkIdType ClosureSplits = 0; ///< faces split by the closure (Restrict)
+  vtkIdType ClosureSplits = 0; ///< faces split by the closure (Restrict), AngleSplits included
+  /// Faces split 4-to-1 because their bisection would have made an angle under
+  /// MinimumClosureAngle (see Settings).
+  vtkIdType AngleSplits = 0;
   /// Per input k: the splits only input k asked for (E^k(f) / B(S^k) over epsilon for k
   /// alone): the "redundantly subdivided faces" of the other inputs the paper admits.
   std::vector<vtkIdType> SoleAsker;
@@ -65,27 +87,36 @@ struct Result
 
 /**
  * Steps 2-5 on `hierarchy`, whose leaves are placed: refines until no leaf below
- * `maximumLevel` has E(f) > `epsilon`. `place(first, last)` places vertices first..last-1;
- * `progress(round)`, called after each round, returns false to abort. `errors` gets E(f) per face
- * (NaN where not computed: split faces keep theirs), `perInput` E^k(f) / B(S^k) per face and input.
+ * MaximumLevel has E(f) > Epsilon. After each round's placing, leaves whose bisection would
+ * make a sliver (Settings::MinimumClosureAngle) are split, closed and placed, until none is
+ * left. `place(first, last)` places vertices first..last-1; `progress(round)`, called after
+ * each round, returns false to abort. `errors` gets E(f) per face (NaN where not computed:
+ * split faces keep theirs), `perInput` E^k(f) / B(S^k) per face and input.
  */
-Result Refine(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs, double epsilon,
-  int maximumLevel, const std::function<void(vtkIdType, vtkIdType)>& place,
+Result Refine(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs,
+  const Settings& settings, const std::function<void(vtkIdType, vtkIdType)>& place,
   const std::function<bool(int round)>& progress, std::vector<double>& errors,
   std::vector<double>& perInput);
 
 /**
  * The face budget (beyond the paper): from `hierarchy` (restricted, placed), splits the leaf
  * with the largest E(f) first (a priority queue), with the closure its split needs (looking
- * only at the split faces' neighbours), while the conforming mesh of the leaves has fewer than
- * `maximumFaces` faces (the leaves, plus one for each leaf the closure bisects) and the worst
- * leaf below `maximumLevel` is over `epsilon`. The last split, with its closure, may take the
- * count a few faces past `maximumFaces`. `progress(n)` is called every 256 splits.
+ * only at the split faces' neighbours, slivers avoided as in Refine), while the conforming
+ * mesh of the leaves has fewer than MaximumNumberOfFaces faces (the leaves, plus one for each
+ * leaf the closure bisects) and the worst leaf below MaximumLevel is over Epsilon. The last
+ * split, with its closure, may take the count a few faces past the budget. `progress(n)` is
+ * called every 256 splits.
  */
 Result RefineToBudget(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs,
-  double epsilon, int maximumLevel, vtkIdType maximumFaces,
-  const std::function<void(vtkIdType, vtkIdType)>& place, const std::function<bool(int)>& progress,
-  std::vector<double>& errors, std::vector<double>& perInput);
+  const Settings& settings, const std::function<void(vtkIdType, vtkIdType)>& place,
+  const std::function<bool(int)>& progress, std::vector<double>& errors,
+  std::vector<double>& perInput);
+
+/// Whether bisecting leaf `face` at its one T-vertex (the closure's red split) would make a
+/// triangle with an angle under `degrees` on an input where the face has none (false for a
+/// leaf without exactly one T-vertex). Its corners and T-vertex must be placed.
+MIMESHFILTERSHIERARCHY_EXPORT bool BisectionMakesSliver(
+  const vtkMIMeshHierarchy* hierarchy, vtkIdType face, double degrees);
 
 /// The distance from `p` to the triangle (a, b, c): to its closest point (see the file doc).
 MIMESHFILTERSHIERARCHY_EXPORT double PointTriangleDistance(

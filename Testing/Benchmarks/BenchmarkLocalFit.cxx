@@ -10,7 +10,8 @@
 //
 // Default: the committed quadruped base mesh (cow, bull, triceratops), 3 runs, epsilon 0.01,
 // 0.003, 0.002 and 0.001 (the paper's 0.01 and 0.001 and two between), then face budgets of
-// 1,600 and 6,400 (vtkMIMeshFit::MaximumNumberOfFaces).
+// 1,600 and 6,400 (vtkMIMeshFit::MaximumNumberOfFaces). MIMESH_BENCH_CLOSURE_ANGLE=DEGREES
+// sets vtkMIMeshFit::MinimumClosureAngle (default 0, the paper's closure).
 #include "vtkMIMeshErrorTable.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
@@ -93,6 +94,7 @@ int main(int argc, char** argv)
   {
     epsilons = { 0.01, 0.003, 0.002, 0.001 };
   }
+  const char* angle = std::getenv("MIMESH_BENCH_CLOSURE_ANGLE");
   vtkSMPTools::Initialize(1);
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(base);
@@ -104,9 +106,10 @@ int main(int argc, char** argv)
   const int K = pipeline->GetNumberOfInputs();
   vtkMIMeshFit* fit = pipeline->GetFit();
   vtkMIMeshExtractLevel* extract = pipeline->GetExtract();
-  std::printf("local fitting of %s, one thread, median of %d runs; distances in %% of each "
-              "input's bounding-box diagonal\n",
-    base.c_str(), runs);
+  fit->SetMinimumClosureAngle(angle ? std::atof(angle) : 0.0);
+  std::printf("local fitting of %s, one thread, median of %d runs, minimum closure angle %g "
+              "degrees; distances in %% of each input's bounding-box diagonal\n",
+    base.c_str(), runs, fit->GetMinimumClosureAngle());
   std::printf(
     "| epsilon | input | faces | closure faces | RMS %% | max %% | folded | uniform M^L: L, "
     "faces | RMS %% | max %% | folded | decimation: RMS %% | max %% | local fit s | "

@@ -419,3 +419,89 @@ TEST(LocalFit, AFaceBudgetGivesAConformingMeshOfAtLeastThatManyFaces)
     messages.Errors, std::vector<std::string>{
                        "the local fitting's face budget 10 is under the base mesh's 84 faces" });
 }
+
+namespace
+{
+// The smallest angle of triangle (a, b, c), in degrees.
+double MinAngleDegrees(const double a[3], const double b[3], const double c[3])
+{
+  const double* p[3] = { a, b, c };
+  double smallest = 180.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* o = p[i];
+    const double* u = p[(i + 1) % 3];
+    const double* v = p[(i + 2) % 3];
+    double du[3], dv[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      du[j] = u[j] - o[j];
+      dv[j] = v[j] - o[j];
+    }
+    const double dot = du[0] * dv[0] + du[1] * dv[1] + du[2] * dv[2];
+    double cross[3] = { du[1] * dv[2] - du[2] * dv[1], du[2] * dv[0] - du[0] * dv[2],
+      du[0] * dv[1] - du[1] * dv[0] };
+    const double sine = std::sqrt(cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]);
+    smallest = std::min(smallest, std::atan2(sine, dot) * 180.0 / M_PI);
+  }
+  return smallest;
+}
+}
+
+// With vtkMIMeshFit::MinimumClosureAngle 10 degrees the closure never makes a sliver of its
+// own: on every input, a bisected face's halves have an angle under 10 degrees only where the
+// face itself has one; in every cut of the tree, by epsilon and by face budget. By default
+// (0) the closure is the paper's: no angle splits.
+TEST(LocalFit, NoClosureTriangleHasAnAngleUnderTenDegreesItsFaceHasNot)
+{
+  const std::string data = std::string(MIMESH_MESH_DIR) + "/../";
+  for (const std::string& file : { data + "quadrupeds.json", data + "cactus_scaled.base.json",
+         data + "hand_bent.base.json", data + "homer_twisted.base.json" })
+  {
+    for (const vtkIdType budget : { 0, 1600 })
+    {
+      SCOPED_TRACE(file + (budget ? ", face budget" : ", epsilon"));
+      vtkNew<vtkMIMeshPipeline> pipeline;
+      pipeline->SetBaseFileName(file);
+      vtkMIMeshFit* fit = pipeline->GetFit();
+      fit->SetLevel(0);
+      fit->LocalFittingOn();
+      fit->SetEpsilon(budget ? 1e-12 : 0.01);
+      fit->SetMaximumNumberOfFaces(budget);
+      ASSERT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
+      EXPECT_EQ(fit->GetNumberOfAngleSplits(), 0);
+      fit->SetMinimumClosureAngle(10.0);
+      ASSERT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
+      vtkMIMeshHierarchy* h = fit->GetOutput();
+      vtkIdType bisected = 0;
+      for (int level = 0; level <= h->GetMaxLevel(); ++level)
+      {
+        std::vector<std::array<vtkIdType, 3>> triangles;
+        std::vector<vtkIdType> faceOf;
+        bisected += h->GetConformingFaces(level, triangles, faceOf);
+        for (size_t t = 0; t < triangles.size(); ++t)
+        {
+          const bool half = (t > 0 && faceOf[t - 1] == faceOf[t]) ||
+                            (t + 1 < triangles.size() && faceOf[t + 1] == faceOf[t]);
+          vtkIdType corners[3];
+          h->GetFaceVertices(faceOf[t], corners);
+          for (int k = 0; half && k < h->GetNumberOfInputs(); ++k)
+          {
+            double p[3][3], q[3][3];
+            for (int i = 0; i < 3; ++i)
+            {
+              h->GetPosition(k, triangles[t][i], p[i]);
+              h->GetPosition(k, corners[i], q[i]);
+            }
+            if (MinAngleDegrees(p[0], p[1], p[2]) < 10.0)
+            {
+              EXPECT_LT(MinAngleDegrees(q[0], q[1], q[2]), 10.0)
+                << "level " << level << ", half of face " << faceOf[t] << ", input " << k;
+            }
+          }
+        }
+      }
+      EXPECT_GT(bisected, 0);
+    }
+  }
+}
