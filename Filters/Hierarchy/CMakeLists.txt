@@ -1,8 +1,10 @@
 set(classes
   vtkMIMeshBlend
+  vtkMIMeshDetails
   vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy)
+
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's).
 vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes}
   PRIVATE_HEADERS vtkMIMeshLocalFit.h
