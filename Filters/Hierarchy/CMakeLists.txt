@@ -3,8 +3,9 @@ set(classes
   vtkMIMeshDetails
   vtkMIMeshExtractLevel
   vtkMIMeshFit
-  vtkMIMeshHierarchy)
-
+  vtkMIMeshHierarchy
+  vtkMIMeshInterpolate
+  vtkMIMeshPathSet)
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's).
 vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes}
   PRIVATE_HEADERS vtkMIMeshLocalFit.h

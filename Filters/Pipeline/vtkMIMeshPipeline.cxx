@@ -13,8 +13,10 @@ vtkMIMeshPipeline::vtkMIMeshPipeline()
   , Fit(vtkSmartPointer<vtkMIMeshFit>::New())
   , MIMeshReader(vtkSmartPointer<vtkMIMeshHierarchyReader>::New())
   , Extract(vtkSmartPointer<vtkMIMeshExtractLevel>::New())
+  , Interpolate(vtkSmartPointer<vtkMIMeshInterpolate>::New())
 {
   this->Fit->SetBaseConnection(this->Base->GetOutputPort());
+  this->Interpolate->SetInputConnection(this->Extract->GetOutputPort());
   this->ConnectHierarchy();
   this->SetNumberOfBlends(1);
 }
@@ -60,6 +62,11 @@ void vtkMIMeshPipeline::ConnectHierarchy()
       this->Extract->GetInputConnection(0, 0) != source)
   {
     this->Extract->SetInputConnection(source);
+  }
+  if (this->Interpolate->GetNumberOfInputConnections(1) != 1 ||
+      this->Interpolate->GetInputConnection(1, 0) != source)
+  {
+    this->Interpolate->SetHierarchyConnection(source);
   }
 }
 
@@ -220,6 +227,16 @@ bool vtkMIMeshPipeline::UpdateBlend(int i)
   }
   this->Blends[i]->Update();
   return this->Succeeded({ this->Blends[i]->GetLastError() });
+}
+
+bool vtkMIMeshPipeline::UpdateInterpolate()
+{
+  if (!this->UpdateExtract())
+  {
+    return false;
+  }
+  this->Interpolate->Update();
+  return this->Succeeded({ this->Interpolate->GetLastError() });
 }
 
 vtkAlgorithmOutput* vtkMIMeshPipeline::GetOutputPort(int k)

@@ -16,6 +16,8 @@
  *                                                   vtkMIMeshExtractLevel
  *                                                                |
  *                                              vtkMIMeshBlend(0) ... vtkMIMeshBlend(N-1)
+ *                                                                |
+ *                                   vtkMIMeshInterpolate (paths; also fed the MIMesh itself)
  *
  * The MIMesh comes from one of two sources: built from a base-mesh file (SetBaseFileName:
  * partition, parameterization and fit of every input) or read from a `.mimesh` file
@@ -53,6 +55,7 @@
 #include "vtkMIMeshExtractLevel.h"    // for the stages
 #include "vtkMIMeshFit.h"             // for the stages
 #include "vtkMIMeshHierarchyReader.h" // for the stages
+#include "vtkMIMeshInterpolate.h"     // for the stages
 #include "vtkMIMeshParameterize.h"    // for the stages
 #include "vtkMIMeshPatchPartition.h"  // for the stages
 #include "vtkMIMeshReader.h"          // for the stages
@@ -122,13 +125,20 @@ public:
   vtkMIMeshBlend* GetBlend(int i = 0) { return this->Blends[i]; }
   ///@}
 
+  /// The interpolation along paths (section 4.2) of the extract's level; it reads the MIMesh
+  /// too (the fit's or the .mimesh reader's, as the source is).
+  vtkMIMeshInterpolate* GetInterpolate() { return this->Interpolate; }
+  /// UpdateExtract(), then the interpolation.
+  bool UpdateInterpolate();
+
   std::string GetLastError() const { return this->LastError; }
 
 protected:
   vtkMIMeshPipeline();
   ~vtkMIMeshPipeline() override;
 
-  /// Feeds the extract from the fit or the .mimesh reader, as the source asks.
+  /// Feeds the extract and the interpolation from the fit or the .mimesh reader, as the source
+  /// asks.
   void ConnectHierarchy();
   /// False with LastError set when a stage has an error.
   bool Succeeded(std::initializer_list<std::string> errors);
@@ -144,6 +154,7 @@ protected:
   vtkSmartPointer<vtkMIMeshHierarchyReader> MIMeshReader;
   vtkSmartPointer<vtkMIMeshExtractLevel> Extract;
   std::vector<vtkSmartPointer<vtkMIMeshBlend>> Blends;
+  vtkSmartPointer<vtkMIMeshInterpolate> Interpolate;
 
 private:
   vtkMIMeshPipeline(const vtkMIMeshPipeline&) = delete;
