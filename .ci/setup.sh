@@ -47,6 +47,13 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --size 400x30
 "$mimesh" extract "$out/quadrupeds.mimesh" --level 4 \
   --weights "$third,$third,0.3333333333333334" -o "$out/centroid_M4.obj"
 
+echo "== main job: interpolation paths (section 4.2, Fig. 10): cow -> bull straight, then the left horn's path edited"
+"$mimesh" paths "$out/quadrupeds.mimesh" -o "$out/paths.json"
+env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --size 240x180 \
+  -o "$out/morph_straight.png"
+env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --size 240x180 \
+  --paths Data/quadrupeds-paths.json -o "$out/morph_horn_path.png"
+
 echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
@@ -54,6 +61,8 @@ echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (ext
 echo "   adaptive_edges.png               the epsilon 0.01 fit's faces on cow, bull, triceratops"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"
+echo "   paths.json                       the default (straight) paths of legs 0 -> 1 -> 2, to edit"
+echo "   morph_straight.png, morph_horn_path.png   cow -> bull at M4, straight and along Data/quadrupeds-paths.json"
 echo "   error_vs_faces.png               RMS error of M0..M4 against face count, next to quadric decimation"
 echo "   Command line: $build_dir/bin/mimesh --help"
 echo "   Python: PYTHONPATH=$(cd "$build_dir" && pwd)/lib/python3/dist-packages /usr/bin/python3 -c 'import mimesh'"

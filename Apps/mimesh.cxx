@@ -45,8 +45,8 @@ private:
 };
 vtkStandardNewMacro(CommandLineOutputWindow);
 
-// `render` and `plot` run in mimesh_render, the same command line linked with the offscreen
-// rendering (OSMesa, whose LLVM alone takes about 0.1 s to load): the other subcommands
+// `render`, `plot` and `morph` run in mimesh_render, the same command line linked with the
+// offscreen rendering (OSMesa, whose LLVM alone takes about 0.1 s to load): the other subcommands
 // start without it.
 int RunInRenderingBinary(char** argv)
 {
@@ -72,7 +72,8 @@ int main(int argc, char** argv)
   app.set_version_flag("--version", "mimesh 0.1.0");
   using namespace mimesh_cli;
   const Subcommand subcommands[] = { AddCheck(app), AddRender(app), AddBuild(app), AddInfo(app),
-    AddExtract(app), AddError(app), AddBase(app), AddPartition(app), AddPlot(app) };
+    AddExtract(app), AddError(app), AddBase(app), AddPartition(app), AddPlot(app), AddPaths(app),
+    AddMorph(app) };
   CLI11_PARSE(app, argc, argv);
   for (const Subcommand& subcommand : subcommands)
   {

@@ -78,6 +78,8 @@ target_include_directories(TestLocalFit PRIVATE "${PROJECT_SOURCE_DIR}/Filters/H
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   nlohmann_json::nlohmann_json VTK::CommonMath)
+mimesh_add_gtest(TestPathFile SOURCES Cxx/TestPathFile.cxx
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx

@@ -8,6 +8,8 @@ set(classes
   vtkMIMeshHierarchyReader
   vtkMIMeshHierarchyWriter
   vtkMIMeshLandmarkReader
+  vtkMIMeshPathReader
+  vtkMIMeshPathWriter
   vtkMIMeshPNGWriter
   vtkMIMeshPolyDataWriter)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}

@@ -43,6 +43,14 @@ json Parse(const std::string& fileName)
     throw Error("not valid JSON at " + LineAndColumn(text.str(), e.byte ? e.byte - 1 : 0) +
                 (colon == std::string::npos ? "" : ": " + what.substr(colon + 2)));
   }
+  catch (const json::out_of_range& e)
+  {
+    // A number beyond double's range (1e999): no finite value to read.
+    const std::string what = e.what();
+    const auto bracket = what.find("] ");
+    throw Error(
+      "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
+  }
 }
 
 void CheckFormat(
