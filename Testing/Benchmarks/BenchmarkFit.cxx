@@ -15,6 +15,8 @@
 //
 // Default: the committed quadruped base mesh (cow, bull, triceratops; 76 faces), level 5,
 // 5 runs.
+#include "BenchmarkTiming.h"
+
 #include "vtkMIMeshBlend.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
@@ -42,48 +44,7 @@
 
 namespace
 {
-double Seconds(const std::function<void()>& f)
-{
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// The fastest of the runs: the machine is shared, and what others do only adds time.
-double Best(const std::vector<double>& v)
-{
-  return *std::min_element(v.begin(), v.end());
-}
-
-double Median(std::vector<double> v)
-{
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
-}
-
-// A filter that times its own RequestData: the work of the execution, without the pipeline's
-// requests around it, measured alike for vtkMIMeshBlend and its peer.
-template <class Filter>
-class Timed : public Filter
-{
-public:
-  static Timed* New()
-  {
-    auto* f = new Timed;
-    f->InitializeObjectBase();
-    return f;
-  }
-  std::vector<double> Times;
-
-protected:
-  int RequestData(
-    vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out) override
-  {
-    int status = 0;
-    this->Times.push_back(Seconds([&] { status = Filter::RequestData(request, in, out); }));
-    return status;
-  }
-};
+using namespace mimesh_benchmark;
 
 // The median times (s) of vtkInterpolateDataSetAttributes and of vtkMIMeshBlend with and without
 // normals on two inputs of `level`, and how many executions each.

@@ -1,7 +1,8 @@
 # Benchmarks print their numbers (medians, with a peer measured in the same run); they are
 # built with the project but not run by ctest: `build/bin/mimesh_benchmark_partition`,
 # `build/bin/mimesh_benchmark_fit`, `build/bin/mimesh_benchmark_foldovers`,
-# `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`
+# `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`,
+# `build/bin/mimesh_benchmark_interpolate`
 # (Testing/Benchmarks/README.md).
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
@@ -28,3 +29,8 @@ add_executable(mimesh_benchmark_local_fit BenchmarkLocalFit.cxx)
 target_link_libraries(mimesh_benchmark_local_fit PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
   MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore VTK::FiltersCore mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_local_fit PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+
+add_executable(mimesh_benchmark_interpolate BenchmarkInterpolate.cxx)
+target_link_libraries(mimesh_benchmark_interpolate PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
+  MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
+target_compile_definitions(mimesh_benchmark_interpolate PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
