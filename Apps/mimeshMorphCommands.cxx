@@ -4,13 +4,16 @@
 // vtkMIMeshInterpolate) as OBJ frames or as a PNG strip.
 #include "mimeshCommandLine.h"
 
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshInBetweenQuality.h"
 #include "vtkMIMeshPathReader.h"
 #include "vtkMIMeshPathSet.h"
 #include "vtkMIMeshPathWriter.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 
 #if MIMESH_CLI_RENDERING
@@ -91,6 +94,7 @@ struct MorphOptions
   bool leaves = false; // --level leaves
   std::string align = "similarity";
   std::string size = "200x150";
+  std::string details = "world";
   bool json = false;
 };
 
@@ -156,6 +160,8 @@ int RunMorph(const MorphOptions& options)
   vtkMIMeshInterpolate* interpolate = pipeline->GetInterpolate();
   const int keys[2] = { options.from, options.to };
   interpolate->SetKeys(2, keys);
+  interpolate->SetDetailsFrame(options.details == "local" ? vtkMIMeshInterpolate::LOCAL_FRAMES
+                                                          : vtkMIMeshInterpolate::WORLD_FRAMES);
   vtkNew<vtkMIMeshPathReader> reader;
   std::vector<vtkIdType> edited;
   if (!options.paths.empty())
@@ -191,7 +197,15 @@ int RunMorph(const MorphOptions& options)
     auto frame = vtkSmartPointer<vtkPolyData>::New();
     frame->DeepCopy(interpolate->GetOutput());
     frames.push_back(frame);
-    nlohmann::json entry = { { "t", t } };
+    // How the frame keeps its shape against the two targets (Position(from), Position(to)).
+    vtkDataArray* a =
+      frame->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(options.from).c_str());
+    vtkDataArray* b =
+      frame->GetPointData()->GetArray(vtkMIMeshArrayNames::Position(options.to).c_str());
+    nlohmann::json entry = {
+      { "t", t }, { "volume_ratio", vtkMIMeshInBetweenQuality::VolumeRatio(frame, a, b) },
+      { "edge_ratio_p05", vtkMIMeshInBetweenQuality::EdgeLengthRatioQuantile(frame, a, b, t, 0.05) }
+    };
     if (!options.framesDir.empty())
     {
       std::filesystem::create_directories(options.framesDir);
@@ -206,6 +220,7 @@ int RunMorph(const MorphOptions& options)
     }
     out["frames"].push_back(entry);
   }
+  out["details"] = options.details;
   out["faces"] = frames.back()->GetNumberOfPolys();
   out["vertices"] = frames.back()->GetNumberOfPoints();
   if (!options.output.empty() && !WriteStrip(frames, options, std::stoi(m[1]), std::stoi(m[2])))
@@ -222,9 +237,15 @@ int RunMorph(const MorphOptions& options)
     return 0;
   }
   std::cout << "wrote " << options.frames << " frames of target " << options.from << " -> "
-            << options.to << " (" << edited.size() << " edited paths, "
-            << frames.back()->GetNumberOfPolys() << " faces) to "
+            << options.to << " (" << edited.size() << " edited paths, " << options.details
+            << " details, " << frames.back()->GetNumberOfPolys() << " faces) to "
             << (options.output.empty() ? options.framesDir : options.output) << "\n";
+  for (const auto& f : out["frames"])
+  {
+    std::cout << "  t = " << f["t"].get<double>() << ": volume / mean of the targets' "
+              << f["volume_ratio"].get<double>() << ", 5th percentile of edge length ratio "
+              << f["edge_ratio_p05"].get<double>() << "\n";
+  }
   return 0;
 }
 #endif
@@ -250,6 +271,11 @@ void DeclareMorph(CLI::App* command, MorphOptions& options)
     ->required();
   command->add_option("--align", options.align, "none, rigid or similarity (onto --from)")
     ->check(CLI::IsMember({ "none", "rigid", "similarity" }))
+    ->capture_default_str();
+  command
+    ->add_option("--details", options.details,
+      "world (eq. (5)) or local: details in the frames of their parent edges")
+    ->check(CLI::IsMember({ "world", "local" }))
     ->capture_default_str();
   command->add_option("--size", options.size, "With -o: each frame's size WIDTHxHEIGHT")
     ->capture_default_str();

@@ -4,6 +4,7 @@ set(classes
   vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy
+  vtkMIMeshInBetweenQuality
   vtkMIMeshInterpolate
   vtkMIMeshPathSet)
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's).

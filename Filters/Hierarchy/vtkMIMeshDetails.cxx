@@ -6,6 +6,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
 
 vtkStandardNewMacro(vtkMIMeshDetails);
 
@@ -92,6 +93,32 @@ vtkMIMeshDetails::Refinement vtkMIMeshDetails::MakeRefinement(
       ++perLevel[level[i] - 1];
     }
   }
+  // The corners opposite each midpoint's edge in the faces that split it.
+  std::vector<std::array<vtkIdType, 2>> opposite(hierarchy->GetNumberOfVertices(), { -1, -1 });
+  for (vtkIdType f = 0; f < hierarchy->GetNumberOfFaces(); ++f)
+  {
+    if (hierarchy->GetFaceNumberOfChildren(f) != 4)
+    {
+      continue;
+    }
+    vtkIdType c[3];
+    hierarchy->GetFaceVertices(f, c);
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType m = hierarchy->FindMidpoint(c[i], c[(i + 1) % 3]);
+      auto& o = opposite[m];
+      o[o[0] < 0 ? 0 : 1] = c[(i + 2) % 3];
+    }
+  }
+  r.Opposite.resize(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const auto& o = opposite[all ? i : vertices[i]];
+    for (int j = 0; j < 2; ++j)
+    {
+      r.Opposite[i][j] = o[j] < 0 || all ? o[j] : local[o[j]];
+    }
+  }
   // A counting sort by level: each level's vertices in the set's order.
   r.LevelStart.assign(perLevel.size() + 1, 0);
   for (size_t l = 0; l < perLevel.size(); ++l)
@@ -130,6 +157,156 @@ void vtkMIMeshDetails::Propagate(
           for (int j = 0; j < components; ++j)
           {
             out[j] = 0.5 * (s[j] + e[j]) + (add ? add[components * v + j] : 0.0);
+          }
+        }
+      });
+  }
+}
+
+namespace
+{
+double Norm(const double a[3])
+{
+  return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+}
+
+void Cross(const double a[3], const double b[3], double out[3])
+{
+  out[0] = a[1] * b[2] - a[2] * b[1];
+  out[1] = a[2] * b[0] - a[0] * b[2];
+  out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+// The frame of vertex v of the refinement on `values`; false when it has none.
+bool VertexFrame(
+  const vtkMIMeshDetails::Refinement& r, const double* values, vtkIdType v, double frame[9])
+{
+  const auto& p = r.Parents[v];
+  const auto& o = r.Opposite[v];
+  if (o[0] < 0)
+  {
+    return false;
+  }
+  return vtkMIMeshDetails::EdgeFrame(values + 3 * p[0], values + 3 * p[1], values + 3 * o[0],
+    o[1] < 0 ? nullptr : values + 3 * o[1], frame);
+}
+}
+
+bool vtkMIMeshDetails::EdgeFrame(
+  const double s[3], const double e[3], const double c[3], const double* d, double frame[9])
+{
+  double t[3], u[3], normal[3];
+  for (int j = 0; j < 3; ++j)
+  {
+    t[j] = e[j] - s[j];
+    u[j] = c[j] - s[j];
+  }
+  Cross(t, u, normal); // face (s, e, c)
+  if (d)
+  {
+    // Face (e, s, d): (s - e) x (d - e) = (d - e) x (e - s), oriented like (s, e, c).
+    double w[3], n2[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      w[j] = d[j] - e[j];
+    }
+    Cross(w, t, n2);
+    for (int j = 0; j < 3; ++j)
+    {
+      normal[j] += n2[j];
+    }
+  }
+  const double length = Norm(t);
+  if (!(length > 0.0))
+  {
+    return false;
+  }
+  double x[3] = { t[0] / length, t[1] / length, t[2] / length };
+  const double along = normal[0] * x[0] + normal[1] * x[1] + normal[2] * x[2];
+  double y[3] = { normal[0] - along * x[0], normal[1] - along * x[1], normal[2] - along * x[2] };
+  const double ny = Norm(y);
+  // A normal shorter than a millionth of the squared edge: the faces are degenerate.
+  if (!(ny > 1e-6 * length * length))
+  {
+    return false;
+  }
+  for (int j = 0; j < 3; ++j)
+  {
+    y[j] /= ny;
+  }
+  double z[3];
+  Cross(x, y, z);
+  for (int j = 0; j < 3; ++j)
+  {
+    frame[j] = x[j];
+    frame[3 + j] = y[j];
+    frame[6 + j] = z[j];
+  }
+  return true;
+}
+
+void vtkMIMeshDetails::ToLocalFrames(const Refinement& r, const double* positions, double* local,
+  double* world, std::vector<char>& valid)
+{
+  const vtkIdType n = static_cast<vtkIdType>(r.Parents.size());
+  valid.assign(n, 0);
+  std::copy(positions, positions + 3 * n, local);
+  std::copy(positions, positions + 3 * n, world);
+  char* ok = valid.data();
+  vtkSMPTools::For(0, n,
+    [&r, positions, local, world, ok](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType v = first; v < last; ++v)
+      {
+        const auto& p = r.Parents[v];
+        if (p[0] < 0)
+        {
+          continue;
+        }
+        double D[3], frame[9];
+        for (int j = 0; j < 3; ++j)
+        {
+          D[j] = positions[3 * v + j] - 0.5 * (positions[3 * p[0] + j] + positions[3 * p[1] + j]);
+          world[3 * v + j] = local[3 * v + j] = D[j];
+        }
+        if (VertexFrame(r, positions, v, frame))
+        {
+          ok[v] = 1;
+          for (int i = 0; i < 3; ++i)
+          {
+            local[3 * v + i] =
+              frame[3 * i] * D[0] + frame[3 * i + 1] * D[1] + frame[3 * i + 2] * D[2];
+          }
+        }
+      }
+    });
+}
+
+void vtkMIMeshDetails::PropagateInLocalFrames(const Refinement& r, double* values,
+  const double* localA, const double* worldA, const std::vector<char>& validA, const double* localB,
+  const double* worldB, const std::vector<char>& validB, double t)
+{
+  for (size_t l = 0; l + 1 < r.LevelStart.size(); ++l)
+  {
+    vtkSMPTools::For(r.LevelStart[l], r.LevelStart[l + 1],
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType i = first; i < last; ++i)
+        {
+          const vtkIdType v = r.Order[i];
+          const auto& p = r.Parents[v];
+          double frame[9], D[3];
+          const bool local = validA[v] && validB[v] && VertexFrame(r, values, v, frame);
+          for (int j = 0; j < 3; ++j)
+          {
+            D[j] = local ? (1.0 - t) * localA[3 * v + j] + t * localB[3 * v + j]
+                         : (1.0 - t) * worldA[3 * v + j] + t * worldB[3 * v + j];
+          }
+          for (int j = 0; j < 3; ++j)
+          {
+            const double offset =
+              local ? frame[j] * D[0] + frame[3 + j] * D[1] + frame[6 + j] * D[2] : D[j];
+            values[3 * v + j] = 0.5 * (values[3 * p[0] + j] + values[3 * p[1] + j]) + offset;
           }
         }
       });

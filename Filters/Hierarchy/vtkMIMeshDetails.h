@@ -70,6 +70,10 @@ public:
     /// level l + 1's.
     std::vector<vtkIdType> Order;
     std::vector<vtkIdType> LevelStart;
+    /// Per vertex of the set: the corners opposite its parent edge in the two faces on that
+    /// edge that were split (-1 where that face was not: an edge on the border of a finer
+    /// region), for the local frames.
+    std::vector<std::array<vtkIdType, 2>> Opposite;
   };
 
   /**
@@ -87,6 +91,34 @@ public:
    */
   VTK_WRAPEXCLUDE static void Propagate(
     const Refinement& refinement, int components, double* values, const double* add);
+
+  /**
+   * The local frame of a parent edge (s, e) with the faces (s, e, c) and, unless d is null,
+   * (e, s, d) on it: the rows of `frame` (3 x 3, row-major) are the unit edge direction, the
+   * unit normal of the faces (their sum) made orthogonal to the edge, and their cross product.
+   * False (frame untouched) where the edge or the normal is degenerate.
+   */
+  VTK_WRAPEXCLUDE static bool EdgeFrame(
+    const double s[3], const double e[3], const double c[3], const double* d, double frame[9]);
+
+  /**
+   * Details in local frames (the option beyond the paper): for each vertex of the refinement
+   * with parents, its detail D (eq. (5), from `positions`, 3 a vertex) in the EdgeFrame of its
+   * parent edge on the same positions, into `local`; `world` gets D itself, and `valid` whether
+   * the frame existed (where not, `local` holds D). The other vertices get their positions.
+   */
+  VTK_WRAPEXCLUDE static void ToLocalFrames(const Refinement& refinement, const double* positions,
+    double* local, double* world, std::vector<char>& valid);
+
+  /**
+   * eq. (5) with details interpolated in local frames between two targets a and b (ToLocalFrames
+   * of each): coarse to fine, p_v = 1/2 (p_s + p_e) + R_v(t) ((1 - t) d^a + t d^b), R_v(t) the
+   * EdgeFrame on `values` at that point; where a frame is missing (on a target or now) the world
+   * details are interpolated instead. `values` holds the vertices without parents already.
+   */
+  VTK_WRAPEXCLUDE static void PropagateInLocalFrames(const Refinement& refinement, double* values,
+    const double* localA, const double* worldA, const std::vector<char>& validA,
+    const double* localB, const double* worldB, const std::vector<char>& validB, double t);
 
 protected:
   vtkMIMeshDetails() = default;

@@ -73,12 +73,42 @@ const T* Values(vtkDataArray* a)
 {
   return vtkAOSDataArrayTemplate<T>::FastDownCast(a)->GetPointer(0);
 }
+// The path set of leg `leg` (from -> to): for this MIMesh's base mesh, this leg's targets,
+// finite offsets. "" (also for no path set) or why not.
+std::string CheckPaths(
+  vtkMIMeshPathSet* paths, vtkMIMeshHierarchy* hierarchy, int leg, int from, int to)
+{
+  if (!paths)
+  {
+    return "";
+  }
+  const std::string where = "the path set of leg " + std::to_string(leg) + " (target " +
+                            std::to_string(from) + " -> " + std::to_string(to) + ")";
+  if (paths->GetNumberOfBaseVertices() != hierarchy->GetNumberOfBaseVertices())
+  {
+    return where + " is for a base mesh of " + std::to_string(paths->GetNumberOfBaseVertices()) +
+           " vertices, the MIMesh's has " + std::to_string(hierarchy->GetNumberOfBaseVertices());
+  }
+  if (paths->GetFrom() != from || paths->GetTo() != to)
+  {
+    return where + " runs from target " + std::to_string(paths->GetFrom()) + " to " +
+           std::to_string(paths->GetTo());
+  }
+  const vtkIdType bad = paths->GetFirstNonFiniteVertex();
+  if (bad >= 0)
+  {
+    return where + ": base vertex " + std::to_string(bad) +
+           " has a control offset that is not a finite number";
+  }
+  return "";
+}
 }
 
 vtkMIMeshInterpolate::vtkMIMeshInterpolate()
   : Keys{ 0, 1 }
   , Paths(1)
   , Time(0.0)
+  , DetailsFrame(WORLD_FRAMES)
 {
   this->SetNumberOfInputPorts(2);
 }
@@ -196,27 +226,10 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
   this->GetLegTime(leg, t);
   const int from = this->Keys[leg], to = this->Keys[leg + 1];
   vtkMIMeshPathSet* paths = this->Paths[leg];
-  if (paths)
+  const std::string pathError = CheckPaths(paths, hierarchy, leg, from, to);
+  if (!pathError.empty())
   {
-    const std::string where = "the path set of leg " + std::to_string(leg) + " (target " +
-                              std::to_string(from) + " -> " + std::to_string(to) + ")";
-    if (paths->GetNumberOfBaseVertices() != hierarchy->GetNumberOfBaseVertices())
-    {
-      return refuse(
-        where + " is for a base mesh of " + std::to_string(paths->GetNumberOfBaseVertices()) +
-        " vertices, the MIMesh's has " + std::to_string(hierarchy->GetNumberOfBaseVertices()));
-    }
-    if (paths->GetFrom() != from || paths->GetTo() != to)
-    {
-      return refuse(where + " runs from target " + std::to_string(paths->GetFrom()) + " to " +
-                    std::to_string(paths->GetTo()));
-    }
-    const vtkIdType bad = paths->GetFirstNonFiniteVertex();
-    if (bad >= 0)
-    {
-      return refuse(where + ": base vertex " + std::to_string(bad) +
-                    " has a control offset that is not a finite number");
-    }
+    return refuse(pathError);
   }
   vtkDataArray* a = TargetPositions(input, from);
   vtkDataArray* b = TargetPositions(input, to);
@@ -226,18 +239,21 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
                   std::to_string(to) + " are not of one type");
   }
 
-  // The base offsets carried down by eq. (5) with no details (see the class doc), when a path
-  // of this leg is edited.
-  std::vector<double> offsets;
-  if (paths && !paths->GetEditedVertices().empty())
+  // The parents of the level's vertices, kept while the level and the hierarchy are the same.
+  const bool edited = paths && !paths->GetEditedVertices().empty();
+  const bool local = this->DetailsFrame == LOCAL_FRAMES;
+  const vtkMTimeType sources = std::max(input->GetMTime(), hierarchy->GetMTime());
+  if ((edited || local) && (this->RefinementTime < sources ||
+                             static_cast<vtkIdType>(this->Refinement.Parents.size()) != n))
   {
-    if (this->RefinementTime < std::max(input->GetMTime(), hierarchy->GetMTime()) ||
-        static_cast<vtkIdType>(this->Refinement.Parents.size()) != n)
-    {
-      const vtkIdType* hv = ids->GetPointer(0);
-      this->Refinement = vtkMIMeshDetails::MakeRefinement(hierarchy, { hv, hv + n });
-      this->RefinementTime = std::max(input->GetMTime(), hierarchy->GetMTime());
-    }
+    const vtkIdType* hv = ids->GetPointer(0);
+    this->Refinement = vtkMIMeshDetails::MakeRefinement(hierarchy, { hv, hv + n });
+    this->RefinementTime = sources;
+  }
+  // The base vertices' offsets from their straight paths at t (0 elsewhere).
+  std::vector<double> offsets;
+  if (edited)
+  {
     offsets.assign(3 * n, 0.0);
     for (vtkIdType i = 0; i < n; ++i)
     {
@@ -247,22 +263,33 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
         paths->EvaluateOffset(v, t, offsets.data() + 3 * i);
       }
     }
-    vtkMIMeshDetails::Propagate(this->Refinement, 3, offsets.data(), nullptr);
   }
 
   auto moved = vtk::TakeSmartPointer(vtkDataArray::CreateDataArray(a->GetDataType()));
   moved->SetNumberOfComponents(3);
   moved->SetNumberOfTuples(n);
-  const double* o = offsets.empty() ? nullptr : offsets.data();
-  if (a->GetDataType() == VTK_FLOAT)
+  if (local)
   {
-    MoveAlongPaths(Values<float>(a), Values<float>(b), t, o, n,
-      vtkFloatArray::FastDownCast(moved)->GetPointer(0));
+    this->MoveWithLocalDetails(a, b, from, to, t, offsets, sources, moved);
   }
   else
   {
-    MoveAlongPaths(Values<double>(a), Values<double>(b), t, o, n,
-      vtkDoubleArray::FastDownCast(moved)->GetPointer(0));
+    // World frames: eq. (6) plus the base offsets carried down with no details.
+    if (edited)
+    {
+      vtkMIMeshDetails::Propagate(this->Refinement, 3, offsets.data(), nullptr);
+    }
+    const double* o = offsets.empty() ? nullptr : offsets.data();
+    if (a->GetDataType() == VTK_FLOAT)
+    {
+      MoveAlongPaths(Values<float>(a), Values<float>(b), t, o, n,
+        vtkFloatArray::FastDownCast(moved)->GetPointer(0));
+    }
+    else
+    {
+      MoveAlongPaths(Values<double>(a), Values<double>(b), t, o, n,
+        vtkDoubleArray::FastDownCast(moved)->GetPointer(0));
+    }
   }
 
   output->CopyStructure(input);
@@ -279,6 +306,61 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
   return 1;
 }
 
+void vtkMIMeshInterpolate::MoveWithLocalDetails(vtkDataArray* a, vtkDataArray* b, int from, int to,
+  double t, const std::vector<double>& offsets, vtkMTimeType sources, vtkDataArray* moved)
+{
+  const vtkIdType n = a->GetNumberOfTuples();
+  LocalDetails& d = this->Local;
+  if (d.Time < sources || d.From != from || d.To != to ||
+      static_cast<vtkIdType>(d.ValidA.size()) != n)
+  {
+    // The two targets' details in the frames of their own parent edges (t does not enter).
+    std::vector<double> positions(3 * n);
+    for (int side = 0; side < 2; ++side)
+    {
+      vtkDataArray* p = side == 0 ? a : b;
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        p->GetTuple(i, positions.data() + 3 * i);
+      }
+      std::vector<double>& l = side == 0 ? d.LocalA : d.LocalB;
+      std::vector<double>& w = side == 0 ? d.WorldA : d.WorldB;
+      l.resize(3 * n);
+      w.resize(3 * n);
+      vtkMIMeshDetails::ToLocalFrames(
+        this->Refinement, positions.data(), l.data(), w.data(), side == 0 ? d.ValidA : d.ValidB);
+    }
+    d.Time = sources;
+    d.From = from;
+    d.To = to;
+  }
+  // The base vertices on their paths (the others' entries are made by the recursion).
+  std::vector<double> values(3 * n, 0.0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (this->Refinement.Parents[i][0] < 0)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        values[3 * i + j] = (1.0 - t) * d.WorldA[3 * i + j] + t * d.WorldB[3 * i + j] +
+                            (offsets.empty() ? 0.0 : offsets[3 * i + j]);
+      }
+    }
+  }
+  vtkMIMeshDetails::PropagateInLocalFrames(this->Refinement, values.data(), d.LocalA.data(),
+    d.WorldA.data(), d.ValidA, d.LocalB.data(), d.WorldB.data(), d.ValidB, t);
+  if (auto* doubles = vtkDoubleArray::FastDownCast(moved))
+  {
+    std::copy(values.begin(), values.end(), doubles->GetPointer(0));
+  }
+  else
+  {
+    float* out = vtkFloatArray::FastDownCast(moved)->GetPointer(0);
+    std::transform(
+      values.begin(), values.end(), out, [](double x) { return static_cast<float>(x); });
+  }
+}
+
 void vtkMIMeshInterpolate::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -288,5 +370,7 @@ void vtkMIMeshInterpolate::PrintSelf(ostream& os, vtkIndent indent)
     os << " " << k;
   }
   os << "\n" << indent << "Time: " << this->Time << "\n";
+  os << indent << "DetailsFrame: " << (this->DetailsFrame == LOCAL_FRAMES ? "local" : "world")
+     << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

@@ -30,6 +30,14 @@
  * vertices (the offsets carried down are the base offsets' barycentric interpolation), with the
  * details carried along at every level.
  *
+ * DetailsFrame LOCAL_FRAMES (beyond the paper) expresses each detail in a frame of its parent
+ * edge (the edge's direction, the normal of the two faces on it, their cross product;
+ * vtkMIMeshDetails::EdgeFrame) on each target, interpolates those coordinates, and turns them
+ * back with the frame of the in-between's parent edge at time t, coarse to fine, so that a part
+ * that rotates between the targets carries its details round instead of shrinking them; the
+ * ends (t = 0, 1) are the targets to rounding, not bit for bit. Where a frame is degenerate the
+ * world details are interpolated for that vertex.
+ *
  * Refusals (one error naming the defect, also GetLastError, and an empty output): no
  * hierarchy; an input that is no extracted level; fewer than 2 keys or a key that is no input
  * of the MIMesh; a Time that is not in [0, 1]; a path set for another base mesh (its number of
@@ -93,6 +101,20 @@ public:
   vtkGetMacro(Time, double);
   ///@}
 
+  enum DetailsFrameType
+  {
+    WORLD_FRAMES = 0, ///< eq. (5) as the paper has it: details in world coordinates
+    LOCAL_FRAMES = 1  ///< details in the frame of their parent edge and its faces' normal
+  };
+
+  ///@{
+  /// The frame the details are interpolated in (see the class doc). Default WORLD_FRAMES.
+  vtkSetClampMacro(DetailsFrame, int, WORLD_FRAMES, LOCAL_FRAMES);
+  vtkGetMacro(DetailsFrame, int);
+  void SetDetailsFrameToWorld() { this->SetDetailsFrame(WORLD_FRAMES); }
+  void SetDetailsFrameToLocal() { this->SetDetailsFrame(LOCAL_FRAMES); }
+  ///@}
+
   /// The leg and the time within it (in [0, 1]) that Time falls on.
   void GetLegTime(int& leg, double& t) const;
 
@@ -109,6 +131,10 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  /// LOCAL_FRAMES: the recursion of eq. (5) with each detail turned by its parent edge's frame.
+  void MoveWithLocalDetails(vtkDataArray* a, vtkDataArray* b, int from, int to, double t,
+    const std::vector<double>& offsets, vtkMTimeType sources, vtkDataArray* moved);
+
   std::vector<int> Keys;
   std::vector<vtkSmartPointer<vtkMIMeshPathSet>> Paths; // one per leg, may be null
   double Time;
@@ -117,6 +143,17 @@ protected:
   // The parents of the level's vertices, and the input and hierarchy they were made from.
   vtkMIMeshDetails::Refinement Refinement;
   vtkMTimeType RefinementTime = 0;
+  int DetailsFrame;
+  // LOCAL_FRAMES: the two targets' details (vtkMIMeshDetails::ToLocalFrames), for the leg and
+  // the input they were made from.
+  struct LocalDetails
+  {
+    std::vector<double> LocalA, WorldA, LocalB, WorldB;
+    std::vector<char> ValidA, ValidB;
+    vtkMTimeType Time = 0;
+    int From = -1, To = -1;
+  };
+  LocalDetails Local;
 
 private:
   vtkMIMeshInterpolate(const vtkMIMeshInterpolate&) = delete;

@@ -2,7 +2,8 @@
 // section 4.2) against the plain blend of eq. (6) (vtkMIMeshBlend, with and without its
 // normals; the interpolation makes none) on the same extracted level, at M4 and M5 of the
 // quadrupeds (Data/quadrupeds.json, cow -> bull): straight paths, and the left horn's path
-// edited (Data/quadrupeds-paths.json's edit: the offsets carried down every level). Each filter
+// edited (Data/quadrupeds-paths.json's edit: the offsets carried down every level), and that in
+// local frames (DetailsFrame LOCAL_FRAMES: the recursion of eq. (5) itself). Each filter
 // executes ROUNDS times with a new t each time, as under a slider, taking turns; the times are
 // their RequestData's, the median. THREADS 0 keeps vtkSMPTools' default.
 //
@@ -52,21 +53,24 @@ int main(int argc, char** argv)
     extract->Update();
     vtkNew<Timed<vtkMIMeshBlend>> blend, blendNoNormals;
     blendNoNormals->ComputeNormalsOff();
-    vtkNew<Timed<vtkMIMeshInterpolate>> straight, edited;
+    vtkNew<Timed<vtkMIMeshInterpolate>> straight, edited, local;
     vtkNew<vtkMIMeshPathSet> paths;
     paths->SetNumberOfBaseVertices(pipeline->GetFit()->GetOutput()->GetNumberOfBaseVertices());
     const double c[3] = { 0.05, 0.12, 0.0 };
     paths->SetControlOffsets(3, c, c);
     edited->SetPaths(0, paths);
-    for (vtkPolyDataAlgorithm* f :
-      { static_cast<vtkPolyDataAlgorithm*>(blend),
-        static_cast<vtkPolyDataAlgorithm*>(blendNoNormals),
-        static_cast<vtkPolyDataAlgorithm*>(straight), static_cast<vtkPolyDataAlgorithm*>(edited) })
+    local->SetPaths(0, paths);
+    local->SetDetailsFrameToLocal();
+    for (vtkPolyDataAlgorithm* f : { static_cast<vtkPolyDataAlgorithm*>(blend),
+           static_cast<vtkPolyDataAlgorithm*>(blendNoNormals),
+           static_cast<vtkPolyDataAlgorithm*>(straight), static_cast<vtkPolyDataAlgorithm*>(edited),
+           static_cast<vtkPolyDataAlgorithm*>(local) })
     {
       f->SetInputConnection(extract->GetOutputPort());
     }
     straight->SetHierarchyConnection(pipeline->GetHierarchyPort());
     edited->SetHierarchyConnection(pipeline->GetHierarchyPort());
+    local->SetHierarchyConnection(pipeline->GetHierarchyPort());
     for (int r = 0; r < rounds; ++r)
     {
       const double t = (r % 50 + 0.5) / 50.0;
@@ -75,17 +79,22 @@ int main(int argc, char** argv)
       blendNoNormals->SetWeights(3, w);
       straight->SetTime(t);
       edited->SetTime(t);
+      local->SetTime(t);
       blend->Update();
       blendNoNormals->Update();
       straight->Update();
       edited->Update();
+      local->Update();
     }
     const double plain = Median(blendNoNormals->Times);
-    std::printf("  M%d (%lld vertices): blend %.3f ms, blend without normals %.3f ms; "
-                "interpolate, straight paths %.3f ms (%.2fx), one edited path %.3f ms (%.2fx)\n",
+    std::printf(
+      "  M%d (%lld vertices): blend %.3f ms, blend without normals %.3f ms; "
+      "interpolate, straight paths %.3f ms (%.2fx), one edited path %.3f ms (%.2fx), the same "
+      "in local frames %.3f ms (%.2fx)\n",
       level, static_cast<long long>(extract->GetOutput()->GetNumberOfPoints()),
       Median(blend->Times) * 1e3, plain * 1e3, Median(straight->Times) * 1e3,
-      Median(straight->Times) / plain, Median(edited->Times) * 1e3, Median(edited->Times) / plain);
+      Median(straight->Times) / plain, Median(edited->Times) * 1e3, Median(edited->Times) / plain,
+      Median(local->Times) * 1e3, Median(local->Times) / plain);
   }
   return 0;
 }

@@ -9,6 +9,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshDetails.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshInBetweenQuality.h"
 #include "vtkMIMeshInterpolate.h"
 #include "vtkMIMeshPathSet.h"
 
@@ -25,6 +26,7 @@
 
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <set>
 #include <vector>
@@ -336,4 +338,61 @@ TEST(Interpolate, RefusesBadTimesKeysAndPathSetsWordForWord)
   EXPECT_EQ(bare->GetExecutive()->Update(), 0);
   EXPECT_EQ(bare->GetLastError(), "the input has no mimesh.HierarchyVertex array: interpolate a "
                                   "level extracted by vtkMIMeshExtractLevel");
+}
+
+// Details in local frames: the targets come back (to rounding), and on a rigid rotation between
+// the targets (input 1 made input 0 turned a quarter round) the in-between's short edges keep
+// more of their length than the straight blend's, which shrinks them by up to cos 45 degrees
+// (the base vertices still run straight, so the coarse shape shrinks either way).
+TEST(Interpolate, LocalFramesKeepTheTargetsAndCarryDetailsRoundARotation)
+{
+  PathMorph m(HandTripleBaseFile(), 3);
+  vtkMIMeshHierarchy* h = m.Hierarchy();
+  for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
+  {
+    double p[3];
+    h->GetPosition(0, v, p);
+    const double turned[3] = { -p[1], p[0], p[2] };
+    h->SetPosition(1, v, turned);
+  }
+  h->Modified();
+  m.Chain.Extract->Update(); // its first execution: the turned positions (no alignment)
+  const double diagonal = Diagonal(m.Chain.Extract->GetOutput());
+  double p05[2];
+  for (double t : { 0.0, 0.5, 1.0 })
+  {
+    m.Interpolate->SetDetailsFrameToLocal();
+    m.Interpolate->SetTime(t);
+    m.Interpolate->Update();
+    ASSERT_EQ(m.Interpolate->GetLastError(), "");
+    vtkPolyData* out = m.Interpolate->GetOutput();
+    vtkDataArray* a = out->GetPointData()->GetArray(Names::Position(0).c_str());
+    vtkDataArray* b = out->GetPointData()->GetArray(Names::Position(1).c_str());
+    if (t != 0.5)
+    {
+      double worst = 0.0;
+      for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+      {
+        double p[3], q[3];
+        out->GetPoint(i, p);
+        (t == 0.0 ? a : b)->GetTuple(i, q);
+        for (int j = 0; j < 3; ++j)
+        {
+          worst = std::max(worst, std::abs(p[j] - q[j]) / diagonal);
+        }
+      }
+      EXPECT_LE(worst, 1e-12) << "t = " << t;
+      continue;
+    }
+    p05[1] = vtkMIMeshInBetweenQuality::EdgeLengthRatioQuantile(out, a, b, t, 0.05);
+    m.Interpolate->SetDetailsFrameToWorld();
+    m.Interpolate->Update();
+    p05[0] =
+      vtkMIMeshInBetweenQuality::EdgeLengthRatioQuantile(m.Interpolate->GetOutput(), a, b, t, 0.05);
+  }
+  EXPECT_GT(p05[0], std::sqrt(0.5) - 1e-9) << "the straight blend of a quarter turn";
+  EXPECT_LT(p05[0], 0.8) << "the straight blend of a quarter turn";
+  EXPECT_GT(p05[1], p05[0]) << "local frames keep the edges' lengths better";
+  std::cout << "quarter turn, 5th percentile of edge length ratio at t = 0.5: world " << p05[0]
+            << ", local " << p05[1] << "\n";
 }

@@ -116,3 +116,25 @@ def test_morph_needs_one_output_and_two_frames(mimesh, built, scratch):
     assert r.returncode != 0
     r = mimesh("morph", built, "--level", 2, "--frames", 1, "--frames-dir", scratch / "f")
     assert r.returncode != 0 and "--frames" in r.stderr
+
+
+def test_morph_reports_the_in_betweens_shape_in_world_and_local_frames(mimesh, built, scratch):
+    reports = {}
+    for details in ("world", "local"):
+        r = mimesh("morph", built, "--level", 2, "--frames", 3, "--frames-dir", scratch / details,
+                   "--details", details, "--json")
+        assert r.returncode == 0, r.stderr
+        reports[details] = json.loads(r.stdout)
+        assert reports[details]["details"] == details
+    for details, report in reports.items():
+        frames = report["frames"]
+        # The ends are the targets: every edge as long as on its target.
+        assert frames[0]["edge_ratio_p05"] == pytest.approx(1.0, abs=1e-9)
+        assert frames[2]["edge_ratio_p05"] == pytest.approx(1.0, abs=1e-9)
+        assert 0 < frames[1]["edge_ratio_p05"] < 1 and frames[1]["volume_ratio"] > 0
+    for i in (0, 2):
+        for va, vb in zip(read_obj_vertices(scratch / "world" / f"frame_00{i}.obj"),
+                          read_obj_vertices(scratch / "local" / f"frame_00{i}.obj")):
+            assert va == pytest.approx(vb, abs=1e-5)
+    r = mimesh("morph", built, "--level", 2, "--frames-dir", scratch / "x", "--details", "polar")
+    assert r.returncode != 0 and "polar" in r.stderr
