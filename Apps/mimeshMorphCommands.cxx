@@ -99,8 +99,9 @@ struct MorphOptions
 };
 
 #if MIMESH_CLI_RENDERING
-// The strip of the frames, side by side, through the renderer.
-bool WriteStrip(const std::vector<vtkSmartPointer<vtkPolyData>>& frames,
+// The strip of the frames, side by side, through the renderer, each with the edited paths
+// drawn as lines (Fig. 10) when there are.
+bool WriteStrip(const std::vector<vtkSmartPointer<vtkPolyData>>& frames, vtkPolyData* paths,
   const MorphOptions& options, int width, int height)
 {
   vtkNew<vtkImageAppend> strip;
@@ -110,6 +111,10 @@ bool WriteStrip(const std::vector<vtkSmartPointer<vtkPolyData>>& frames,
   {
     auto render = vtkSmartPointer<vtkMIMeshRenderImage>::New();
     render->AddInputData(frame);
+    if (paths->GetNumberOfLines() > 0)
+    {
+      render->AddInputData(paths);
+    }
     render->SetWidth(width);
     render->SetHeight(height);
     strip->AddInputConnection(render->GetOutputPort());
@@ -223,7 +228,10 @@ int RunMorph(const MorphOptions& options)
   out["details"] = options.details;
   out["faces"] = frames.back()->GetNumberOfPolys();
   out["vertices"] = frames.back()->GetNumberOfPoints();
-  if (!options.output.empty() && !WriteStrip(frames, options, std::stoi(m[1]), std::stoi(m[2])))
+  vtkNew<vtkPolyData> lines; // the edited paths, the same at every t
+  lines->DeepCopy(interpolate->GetOutput(1));
+  if (!options.output.empty() &&
+      !WriteStrip(frames, lines, options, std::stoi(m[1]), std::stoi(m[2])))
   {
     return 1; // the failing stage has printed its one error
   }

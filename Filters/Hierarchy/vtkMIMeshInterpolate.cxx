@@ -1,5 +1,6 @@
 #include "vtkMIMeshInterpolate.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -102,6 +103,42 @@ std::string CheckPaths(
   }
   return "";
 }
+// The edited base vertices' paths of the leg as polylines of `samples` points each, from their
+// positions on a to those on b (Fig. 10's black lines).
+void EditedPathLines(vtkDataArray* a, vtkDataArray* b, vtkIdTypeArray* ids, vtkMIMeshPathSet* paths,
+  int samples, vtkPolyData* lines)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIdTypeArray> vertex;
+  vertex->SetName(vtkMIMeshArrayNames::HierarchyVertex());
+  const std::vector<vtkIdType> edited = paths->GetEditedVertices();
+  for (vtkIdType i = 0; i < ids->GetNumberOfTuples(); ++i)
+  {
+    const vtkIdType v = ids->GetValue(i);
+    if (!std::binary_search(edited.begin(), edited.end(), v))
+    {
+      continue;
+    }
+    double pa[3], pb[3];
+    a->GetTuple(i, pa);
+    b->GetTuple(i, pb);
+    cells->InsertNextCell(samples);
+    for (int k = 0; k < samples; ++k)
+    {
+      const double s = static_cast<double>(k) / (samples - 1);
+      double o[3];
+      paths->EvaluateOffset(v, s, o);
+      cells->InsertCellPoint(points->InsertNextPoint((1.0 - s) * pa[0] + s * pb[0] + o[0],
+        (1.0 - s) * pa[1] + s * pb[1] + o[1], (1.0 - s) * pa[2] + s * pb[2] + o[2]));
+    }
+    vertex->InsertNextValue(v);
+  }
+  lines->SetPoints(points);
+  lines->SetLines(cells);
+  lines->GetCellData()->AddArray(vertex);
+}
 }
 
 vtkMIMeshInterpolate::vtkMIMeshInterpolate()
@@ -111,6 +148,7 @@ vtkMIMeshInterpolate::vtkMIMeshInterpolate()
   , DetailsFrame(WORLD_FRAMES)
 {
   this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
 }
 
 vtkMIMeshInterpolate::~vtkMIMeshInterpolate() = default;
@@ -187,6 +225,7 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkMIMeshHierarchy* hierarchy = vtkMIMeshHierarchy::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData::GetData(outputVector, 1)->Initialize();
   this->LastError.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
@@ -303,6 +342,10 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
   vtkNew<vtkPoints> points;
   points->SetData(moved);
   output->SetPoints(points);
+  if (edited)
+  {
+    EditedPathLines(a, b, ids, paths, this->PathSamples, vtkPolyData::GetData(outputVector, 1));
+  }
   return 1;
 }
 

@@ -38,6 +38,10 @@
  * ends (t = 0, 1) are the targets to rounding, not bit for bit. Where a frame is degenerate the
  * world details are interpolated for that vertex.
  *
+ * Output 1: the edited paths of the current leg (Fig. 10's black lines), one polyline of
+ * PathSamples points per edited base vertex from its position on a to that on b, cell data
+ * HierarchyVertex naming the vertex; empty when no path of the leg is edited.
+ *
  * Refusals (one error naming the defect, also GetLastError, and an empty output): no
  * hierarchy; an input that is no extracted level; fewer than 2 keys or a key that is no input
  * of the MIMesh; a Time that is not in [0, 1]; a path set for another base mesh (its number of
@@ -115,6 +119,12 @@ public:
   void SetDetailsFrameToLocal() { this->SetDetailsFrame(LOCAL_FRAMES); }
   ///@}
 
+  ///@{
+  /// Points per drawn path on output 1, clamped to [2, 1000]. Default 33.
+  vtkSetClampMacro(PathSamples, int, 2, 1000);
+  vtkGetMacro(PathSamples, int);
+  ///@}
+
   /// The leg and the time within it (in [0, 1]) that Time falls on.
   void GetLegTime(int& leg, double& t) const;
 
@@ -144,6 +154,7 @@ protected:
   vtkMIMeshDetails::Refinement Refinement;
   vtkMTimeType RefinementTime = 0;
   int DetailsFrame;
+  int PathSamples = 33;
   // LOCAL_FRAMES: the two targets' details (vtkMIMeshDetails::ToLocalFrames), for the leg and
   // the input they were made from.
   struct LocalDetails

@@ -134,6 +134,7 @@ TEST(Interpolate, UneditedPathsAreEquationSixExactly)
     }
   }
   EXPECT_EQ(m.Interpolate->GetOutput()->GetPoints()->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(m.Interpolate->GetOutput(1)->GetNumberOfLines(), 0) << "no edited path to draw";
   EXPECT_EQ(
     m.Interpolate->GetOutput()->GetFieldData()->GetAbstractArray(Names::PositionInput()), nullptr);
   EXPECT_NE(
@@ -185,6 +186,21 @@ TEST(Interpolate, EditedPathsMoveOnlyTheInBetweensAroundTheEditedVertices)
     ASSERT_EQ(m.Interpolate->GetLastError(), "");
     vtkPolyData* out = m.Interpolate->GetOutput();
     vtkPolyData* straight = m.Chain.Blend->GetOutput();
+    // Output 1: the two edited paths as lines (Fig. 10), from the vertex on cow to it on bull.
+    vtkPolyData* lines = m.Interpolate->GetOutput(1);
+    ASSERT_EQ(lines->GetNumberOfLines(), 2);
+    EXPECT_EQ(lines->GetNumberOfPoints(), 2 * m.Interpolate->GetPathSamples());
+    double first[3], last[3], onA[3], onB[3];
+    lines->GetPoint(0, first);
+    lines->GetPoint(m.Interpolate->GetPathSamples() - 1, last);
+    const vtkIdType horn = 3; // the first line: base vertices come first, in order
+    out->GetPointData()->GetArray(Names::Position(0).c_str())->GetTuple(horn, onA);
+    out->GetPointData()->GetArray(Names::Position(1).c_str())->GetTuple(horn, onB);
+    for (int j = 0; j < 3; ++j)
+    {
+      EXPECT_EQ(first[j], onA[j]);
+      EXPECT_EQ(last[j], onB[j]);
+    }
     if (t == 0.0 || t == 1.0)
     {
       ExpectSamePoints(out, straight, "the targets do not move");
