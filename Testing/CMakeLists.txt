@@ -62,7 +62,7 @@ add_library(mimesh_fit_test_support STATIC Cxx/TestFitSupport.cxx)
 target_link_libraries(mimesh_fit_test_support PUBLIC mimesh_test_support MIMesh::FiltersPipeline
   MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel
   PRIVATE mimesh_warnings)
-foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline)
+foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline TestDetails TestInterpolate)
   mimesh_add_gtest(${t} SOURCES Cxx/${t}.cxx LIBRARIES mimesh_fit_test_support)
 endforeach()
 target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML
@@ -78,6 +78,8 @@ target_include_directories(TestLocalFit PRIVATE "${PROJECT_SOURCE_DIR}/Filters/H
 mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
   nlohmann_json::nlohmann_json VTK::CommonMath)
+mimesh_add_gtest(TestPathFile SOURCES Cxx/TestPathFile.cxx
+  LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx

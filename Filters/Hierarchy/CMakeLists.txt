@@ -1,8 +1,12 @@
 set(classes
   vtkMIMeshBlend
+  vtkMIMeshDetails
   vtkMIMeshExtractLevel
   vtkMIMeshFit
-  vtkMIMeshHierarchy)
+  vtkMIMeshHierarchy
+  vtkMIMeshInBetweenQuality
+  vtkMIMeshInterpolate
+  vtkMIMeshPathSet)
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's).
 vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes}
   PRIVATE_HEADERS vtkMIMeshLocalFit.h
