@@ -191,24 +191,14 @@ public:
 
   vtkIdType GetNumberOfFaces() const { return this->Leaves + this->Bisected; }
 
-  // Splits leaf f 4-to-1, then every leaf the closure needs around it (two T-vertices or a
-  // neighbour two levels finer), and returns the faces split, f first.
-  std::vector<vtkIdType> Split(vtkIdType f)
+  // Splits the leaves among `forced` 4-to-1, then every leaf the closure needs around them (two
+  // T-vertices or a neighbour two levels finer), and returns the faces split: those of
+  // `forced` first (`forcedSplit` of them), then the closure's.
+  std::vector<vtkIdType> Split(const std::vector<vtkIdType>& forced, vtkIdType& forcedSplit)
   {
-    std::vector<vtkIdType> split, queue{ f };
-    std::vector<vtkIdType> touched;
-    while (!queue.empty())
+    std::vector<vtkIdType> split, queue, touched;
+    const auto splitOne = [&](vtkIdType g)
     {
-      const vtkIdType g = queue.back();
-      queue.pop_back();
-      if (this->H->GetFaceNumberOfChildren(g) != 0)
-      {
-        continue;
-      }
-      if (g != f && !this->H->NeedsClosureSplit(g))
-      {
-        continue;
-      }
       const std::vector<vtkIdType> around = this->Neighbours(g);
       this->RemoveLeaf(g);
       const vtkIdType first = this->H->Subdivide(g);
@@ -220,6 +210,23 @@ public:
       split.push_back(g);
       queue.insert(queue.end(), around.begin(), around.end());
       touched.insert(touched.end(), around.begin(), around.end());
+    };
+    for (vtkIdType g : forced)
+    {
+      if (this->H->GetFaceNumberOfChildren(g) == 0)
+      {
+        splitOne(g);
+      }
+    }
+    forcedSplit = static_cast<vtkIdType>(split.size());
+    while (!queue.empty())
+    {
+      const vtkIdType g = queue.back();
+      queue.pop_back();
+      if (this->H->GetFaceNumberOfChildren(g) == 0 && this->H->NeedsClosureSplit(g))
+      {
+        splitOne(g);
+      }
     }
     for (vtkIdType g : touched)
     {
@@ -327,26 +334,89 @@ private:
   vtkIdType Bisected = 0;
 };
 
-// The leaves among `faces` whose bisection would make a sliver, each once.
-std::vector<vtkIdType> Slivers(
-  const vtkMIMeshHierarchy* h, const std::vector<vtkIdType>& faces, double degrees)
+// Splits with the local closure, handing each split face's samples to its children, and
+// keeps the counts of a Result; then splits, instead of bisecting, the leaves around what it
+// split whose bisection would make a sliver (Settings::MinimumClosureAngle).
+class Splitter
 {
-  std::vector<vtkIdType> out;
-  if (degrees > 0.0)
+public:
+  Splitter(vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit::Samples>& inputs,
+    Assignment& assigned, double minimumAngle, vtkMIMeshLocalFit::Result& result)
+    : H(h)
+    , Inputs(inputs)
+    , Assigned(assigned)
+    , MinimumAngle(minimumAngle)
+    , Out(result)
+    , Closure(h)
   {
-    for (vtkIdType f : faces)
-    {
-      if (h->GetFaceNumberOfChildren(f) == 0 &&
-          vtkMIMeshLocalFit::BisectionMakesSliver(h, f, degrees))
-      {
-        out.push_back(f);
-      }
-    }
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
+
+  vtkIdType GetNumberOfFaces() const { return this->Closure.GetNumberOfFaces(); }
+
+  // Splits the leaves `faces` (over epsilon) with the closure they need; returns the faces of
+  // `faces` split (those still leaves).
+  std::vector<vtkIdType> SplitForError(const std::vector<vtkIdType>& faces)
+  {
+    vtkIdType forced = 0;
+    std::vector<vtkIdType> split = this->Split(faces, forced);
+    this->Out.Splits += forced;
+    this->Out.ClosureSplits += static_cast<vtkIdType>(split.size()) - forced;
+    split.resize(forced);
+    return split;
+  }
+
+  // Once the vertices are placed (`place(first, last)`): the leaves the splits touched whose
+  // bisection would make a sliver are split with their closure, placed, and so on until none.
+  void AvoidSlivers(const std::function<void(vtkIdType, vtkIdType)>& place)
+  {
+    while (this->MinimumAngle > 0.0 && !this->Touched.empty())
+    {
+      std::vector<vtkIdType> slivers;
+      for (vtkIdType g : this->Touched)
+      {
+        if (this->H->GetFaceNumberOfChildren(g) == 0 &&
+            vtkMIMeshLocalFit::BisectionMakesSliver(this->H, g, this->MinimumAngle))
+        {
+          slivers.push_back(g);
+        }
+      }
+      this->Touched.clear();
+      std::sort(slivers.begin(), slivers.end());
+      slivers.erase(std::unique(slivers.begin(), slivers.end()), slivers.end());
+      const vtkIdType placed = this->H->GetNumberOfVertices();
+      vtkIdType forced = 0;
+      const std::vector<vtkIdType> split = this->Split(slivers, forced);
+      this->Out.AngleSplits += forced;
+      this->Out.ClosureSplits += static_cast<vtkIdType>(split.size());
+      place(placed, this->H->GetNumberOfVertices());
+    }
+    this->Touched.clear();
+  }
+
+private:
+  std::vector<vtkIdType> Split(const std::vector<vtkIdType>& faces, vtkIdType& forced)
+  {
+    const std::vector<vtkIdType> split = this->Closure.Split(faces, forced);
+    for (vtkIdType g : split)
+    {
+      Distribute(this->H, this->Inputs, g, this->Assigned);
+    }
+    if (this->MinimumAngle > 0.0)
+    {
+      const std::vector<vtkIdType>& touched = this->Closure.GetTouched();
+      this->Touched.insert(this->Touched.end(), touched.begin(), touched.end());
+    }
+    return split;
+  }
+
+  vtkMIMeshHierarchy* H;
+  const std::vector<vtkMIMeshLocalFit::Samples>& Inputs;
+  Assignment& Assigned;
+  double MinimumAngle;
+  vtkMIMeshLocalFit::Result& Out;
+  LocalClosure Closure;
+  std::vector<vtkIdType> Touched;
+};
 } // namespace
 
 namespace vtkMIMeshLocalFit
@@ -469,10 +539,11 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const S
   const std::function<void(vtkIdType, vtkIdType)>& place, const std::function<bool(int)>& progress,
   std::vector<double>& errors, std::vector<double>& perInput)
 {
-  const double epsilon = settings.Epsilon;
   Result result;
+  result.SoleAsker.assign(inputs.size(), 0);
   // Step 1: every sample in its leaf.
   Assignment assigned = AssignAll(h, inputs);
+  Splitter splitter(h, inputs, assigned, settings.MinimumClosureAngle, result);
   std::vector<vtkIdType> active = h->GetLevelFaces(h->GetMaxLevel());
   while (!active.empty())
   {
@@ -481,7 +552,7 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const S
     std::vector<vtkIdType> split;
     for (vtkIdType f : active)
     {
-      if (errors[f] > epsilon && h->GetFaceLevel(f) < settings.MaximumLevel)
+      if (errors[f] > settings.Epsilon && h->GetFaceLevel(f) < settings.MaximumLevel)
       {
         split.push_back(f);
       }
@@ -490,47 +561,16 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const S
     {
       break;
     }
-    // Step 3: the 4-to-1 splits; step 4: the closure's (red-green) splits.
+    // Step 3: the 4-to-1 splits; step 4: the closure's (red-green) splits around each, then
+    // the placing (and the slivers' splits).
     const vtkIdType firstVertex = h->GetNumberOfVertices();
     const vtkIdType firstFace = h->GetNumberOfFaces();
-    for (vtkIdType f : split)
+    for (vtkIdType f : splitter.SplitForError(split))
     {
-      h->Subdivide(f);
-      Distribute(h, inputs, f, assigned);
+      CountSoleAsker(perInput, f, settings.Epsilon, result.SoleAsker);
     }
-    const std::vector<vtkIdType> closure = h->Restrict();
-    for (vtkIdType f : closure)
-    {
-      Distribute(h, inputs, f, assigned);
-    }
-    result.Splits += static_cast<vtkIdType>(split.size());
-    result.SoleAsker.resize(inputs.size(), 0);
-    for (vtkIdType f : split)
-    {
-      CountSoleAsker(perInput, f, epsilon, result.SoleAsker);
-    }
-    result.ClosureSplits += static_cast<vtkIdType>(closure.size());
     place(firstVertex, h->GetNumberOfVertices());
-    // Bisections that would make slivers: split those leaves instead, close, place, again.
-    for (std::vector<vtkIdType> slivers;
-         !(slivers = Slivers(h, h->GetLevelFaces(h->GetMaxLevel()), settings.MinimumClosureAngle))
-            .empty();)
-    {
-      const vtkIdType placed = h->GetNumberOfVertices();
-      for (vtkIdType f : slivers)
-      {
-        h->Subdivide(f);
-        Distribute(h, inputs, f, assigned);
-      }
-      const std::vector<vtkIdType> more = h->Restrict();
-      for (vtkIdType f : more)
-      {
-        Distribute(h, inputs, f, assigned);
-      }
-      result.AngleSplits += static_cast<vtkIdType>(slivers.size());
-      result.ClosureSplits += static_cast<vtkIdType>(slivers.size() + more.size());
-      place(placed, h->GetNumberOfVertices());
-    }
+    splitter.AvoidSlivers(place);
     // Step 5: again, for the leaves this round made.
     active.clear();
     for (vtkIdType f = firstFace; f < h->GetNumberOfFaces(); ++f)
@@ -572,8 +612,8 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
   {
     worst.push({ errors[f], f });
   }
-  LocalClosure closure(h);
-  while (!worst.empty() && closure.GetNumberOfFaces() < settings.MaximumNumberOfFaces)
+  Splitter splitter(h, inputs, assigned, settings.MinimumClosureAngle, result);
+  while (!worst.empty() && splitter.GetNumberOfFaces() < settings.MaximumNumberOfFaces)
   {
     const auto [e, f] = worst.top();
     worst.pop();
@@ -587,40 +627,10 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
     }
     const vtkIdType firstVertex = h->GetNumberOfVertices();
     const vtkIdType firstFace = h->GetNumberOfFaces();
-    const std::vector<vtkIdType> split = closure.Split(f);
-    for (vtkIdType g : split)
-    {
-      Distribute(h, inputs, g, assigned);
-    }
-    ++result.Splits;
-    result.ClosureSplits += static_cast<vtkIdType>(split.size()) - 1;
+    splitter.SplitForError({ f });
     CountSoleAsker(perInput, f, epsilon, result.SoleAsker);
     place(firstVertex, h->GetNumberOfVertices());
-    // Bisections that would make slivers, around what was split: split those leaves instead.
-    for (std::vector<vtkIdType> slivers =
-           Slivers(h, closure.GetTouched(), settings.MinimumClosureAngle);
-         !slivers.empty();)
-    {
-      const vtkIdType g = slivers.back();
-      slivers.pop_back();
-      if (h->GetFaceNumberOfChildren(g) != 0 ||
-          !BisectionMakesSliver(h, g, settings.MinimumClosureAngle))
-      {
-        continue;
-      }
-      const vtkIdType placed = h->GetNumberOfVertices();
-      const std::vector<vtkIdType> more = closure.Split(g);
-      for (vtkIdType s : more)
-      {
-        Distribute(h, inputs, s, assigned);
-      }
-      ++result.AngleSplits;
-      result.ClosureSplits += static_cast<vtkIdType>(more.size());
-      place(placed, h->GetNumberOfVertices());
-      const std::vector<vtkIdType> next =
-        Slivers(h, closure.GetTouched(), settings.MinimumClosureAngle);
-      slivers.insert(slivers.end(), next.begin(), next.end());
-    }
+    splitter.AvoidSlivers(place);
     std::vector<vtkIdType> children;
     for (vtkIdType g = firstFace; g < h->GetNumberOfFaces(); ++g)
     {

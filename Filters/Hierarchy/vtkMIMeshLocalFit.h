@@ -17,9 +17,12 @@
  * E = 0.
  *
  * Refinement. Steps 2-5: every leaf with E(f) > epsilon below the maximum level is split
- * 4-to-1, its samples handed to its children; then vtkMIMeshHierarchy::Restrict() splits
- * what the red-green closure needs (step 4: a leaf with two T-vertices or a neighbour two
- * levels finer), those splits also handing their samples on; the new vertices are placed (by
+ * 4-to-1, its samples handed to its children; then the leaves around them that the red-green
+ * closure needs split are (step 4: a leaf with two T-vertices or a neighbour two levels finer,
+ * vtkMIMeshHierarchy::NeedsClosureSplit), found from a map of the leaves' edges that looks only
+ * at the split faces' neighbours (the same least restricted refinement as
+ * vtkMIMeshHierarchy::Restrict(), without its passes over every leaf), those splits also
+ * handing their samples on; the new vertices are placed (by
  * the caller's `place`, the uniform fit's point location); the new leaves' errors are
  * computed, and so on until no leaf is over epsilon (or at the maximum level). The closure's
  * bisections are made when a level is extracted (vtkMIMeshHierarchy::GetConformingFaces).
@@ -27,8 +30,8 @@
  * Slivers (beyond the paper). On the inputs a bisection can be much thinner than its face: the
  * T-vertex sits on the surface, and the face's angle at the opposite corner is halved. A leaf
  * whose bisection would make an angle under Settings::MinimumClosureAngle on some input, where
- * the leaf itself has none, is split 4-to-1 instead (Labsik et al.'s alternative to a bad red
- * split), and the closure goes on from its neighbours; every cut of the tree then has only
+ * the leaf itself has none, is split 4-to-1 instead, and the closure goes on from its
+ * neighbours; every cut of the tree then has only
  * bisections without such new slivers (a T-vertex in a cut is one of the full tree's).
  */
 #ifndef vtkMIMeshLocalFit_h
@@ -74,7 +77,7 @@ struct Settings
 struct Result
 {
   vtkIdType Splits = 0;        ///< faces split because E(f) > epsilon
-  vtkIdType ClosureSplits = 0; ///< faces split by the closure (Restrict), AngleSplits included
+  vtkIdType ClosureSplits = 0; ///< faces split by the closure, AngleSplits included
   /// Faces split 4-to-1 because their bisection would have made an angle under
   /// MinimumClosureAngle (see Settings).
   vtkIdType AngleSplits = 0;
