@@ -348,6 +348,57 @@ struct BuildOptions
   bool json = false;
 };
 
+// The local fitting's part of build's report (JSON): splits, and per input the E^k / B(S^k)
+// distribution over the leaves and the splits it alone asked for.
+nlohmann::json LocalFitReport(vtkMIMeshFit* fit, vtkMIMeshHierarchy* h)
+{
+  nlohmann::json local = { { "seconds", fit->GetLocalTime() },
+    { "error_splits", fit->GetNumberOfErrorSplits() },
+    { "closure_splits", fit->GetNumberOfClosureSplits() },
+    { "angle_splits", fit->GetNumberOfAngleSplits() }, { "max_level", h->GetMaxLevel() },
+    { "inputs", nlohmann::json::array() } };
+  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  {
+    local["inputs"].push_back({ { "leaf_error_median", fit->GetLeafInputErrorQuantile(k, 0.5) },
+      { "leaf_error_p90", fit->GetLeafInputErrorQuantile(k, 0.9) },
+      { "leaf_error_max", fit->GetLeafInputErrorQuantile(k, 1.0) },
+      { "splits_asked_by_it_alone", fit->GetNumberOfSplitsAskedByInputAlone(k) } });
+  }
+  return local;
+}
+
+// The local fitting's part of build's line of text.
+void PrintLocalFit(vtkMIMeshFit* fit, vtkMIMeshHierarchy* h)
+{
+  std::cout << ", local fitting (epsilon " << fit->GetEpsilon()
+            << (fit->GetMaximumNumberOfFaces() > 0
+                   ? ", budget " + std::to_string(fit->GetMaximumNumberOfFaces()) + " faces"
+                   : "")
+            << ") " << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
+            << " faces over epsilon split, " << fit->GetNumberOfClosureSplits() << " by the closure"
+            << (fit->GetMinimumClosureAngle() > 0
+                   ? " (" + std::to_string(fit->GetNumberOfAngleSplits()) +
+                       " of them instead of a bisection with an angle under " +
+                       std::to_string(fit->GetMinimumClosureAngle()) + " degrees)"
+                   : std::string())
+            << ", leaves to level " << h->GetMaxLevel();
+}
+
+// The local fitting's lines per input (of LocalFitReport's `local`).
+void PrintLocalFitInputs(vtkMIMeshFit* fit, const nlohmann::json& local)
+{
+  for (size_t k = 0; k < local["inputs"].size(); ++k)
+  {
+    const auto& input = local["inputs"][k];
+    std::cout << "  input " << k << ": leaves' E^k / diagonal median "
+              << input["leaf_error_median"].get<double>() << ", 90% "
+              << input["leaf_error_p90"].get<double>() << ", max "
+              << input["leaf_error_max"].get<double>() << "; "
+              << input["splits_asked_by_it_alone"].get<vtkIdType>() << " of the "
+              << fit->GetNumberOfErrorSplits() << " splits asked by it alone\n";
+  }
+}
+
 int RunBuild(const BuildOptions& options)
 {
   if (options.threads > 0)
@@ -443,20 +494,7 @@ int RunBuild(const BuildOptions& options)
     { "faces", h->GetNumberOfFaces() } };
   if (options.local)
   {
-    out["fit"]["local"] = { { "seconds", fit->GetLocalTime() },
-      { "error_splits", fit->GetNumberOfErrorSplits() },
-      { "closure_splits", fit->GetNumberOfClosureSplits() },
-      { "angle_splits", fit->GetNumberOfAngleSplits() }, { "max_level", h->GetMaxLevel() },
-      { "inputs", nlohmann::json::array() } };
-    // Per input: its error E^k / B(S^k) over the leaves, and the splits it alone asked for.
-    for (int k = 0; k < h->GetNumberOfInputs(); ++k)
-    {
-      out["fit"]["local"]["inputs"].push_back(
-        { { "leaf_error_median", fit->GetLeafInputErrorQuantile(k, 0.5) },
-          { "leaf_error_p90", fit->GetLeafInputErrorQuantile(k, 0.9) },
-          { "leaf_error_max", fit->GetLeafInputErrorQuantile(k, 1.0) },
-          { "splits_asked_by_it_alone", fit->GetNumberOfSplitsAskedByInputAlone(k) } });
-    }
+    out["fit"]["local"] = LocalFitReport(fit, h);
   }
   out["output"] = { { "file", options.output }, { "bytes", writer->GetNumberOfBytesWritten() },
     { "seconds", writeSeconds } };
@@ -474,32 +512,15 @@ int RunBuild(const BuildOptions& options)
   }
   if (options.local)
   {
-    std::cout << ", local fitting (epsilon " << pipeline->GetFit()->GetEpsilon()
-              << (options.maxFaces > 0 ? ", budget " + std::to_string(options.maxFaces) + " faces"
-                                       : "")
-              << ") " << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
-              << " faces over epsilon split, " << fit->GetNumberOfClosureSplits()
-              << " by the closure"
-              << (fit->GetMinimumClosureAngle() > 0
-                     ? " (" + std::to_string(fit->GetNumberOfAngleSplits()) +
-                         " of them instead of a bisection with an angle under " +
-                         std::to_string(fit->GetMinimumClosureAngle()) + " degrees)"
-                     : std::string())
-              << ", leaves to level " << h->GetMaxLevel();
+    PrintLocalFit(fit, h);
   }
   std::cout << "); " << h->GetNumberOfVertices() << " vertices, " << h->GetNumberOfFaces()
             << " faces in all levels\nwrote " << options.output << " ("
             << writer->GetNumberOfBytesWritten() << " bytes, " << 1000.0 * writeSeconds
             << " ms); total " << 1000.0 * total << " ms\n";
-  for (size_t k = 0; options.local && k < out["fit"]["local"]["inputs"].size(); ++k)
+  if (options.local)
   {
-    const auto& input = out["fit"]["local"]["inputs"][k];
-    std::cout << "  input " << k << ": leaves' E^k / diagonal median "
-              << input["leaf_error_median"].get<double>() << ", 90% "
-              << input["leaf_error_p90"].get<double>() << ", max "
-              << input["leaf_error_max"].get<double>() << "; "
-              << input["splits_asked_by_it_alone"].get<vtkIdType>() << " of the "
-              << fit->GetNumberOfErrorSplits() << " splits asked by it alone\n";
+    PrintLocalFitInputs(fit, out["fit"]["local"]);
   }
   return 0;
 }

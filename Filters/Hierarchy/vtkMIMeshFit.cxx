@@ -726,59 +726,9 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
   // 4. Local fitting from there (section 3.3, steps 1-5).
-  if (this->LocalFitting)
+  if (this->LocalFitting && !this->FitLocally(output, meshes, place))
   {
-    const auto localStart = std::chrono::steady_clock::now();
-    std::vector<vtkMIMeshLocalFit::Samples> samples;
-    for (vtkPolyData* mesh : meshes)
-    {
-      samples.push_back(vtkMIMeshLocalFit::Gather(mesh));
-    }
-    const auto progress = [this](int round)
-    {
-      this->UpdateProgress(std::min(0.99, 0.5 + 0.05 * round));
-      return !this->GetAbortExecute();
-    };
-    vtkMIMeshLocalFit::Settings settings;
-    settings.Epsilon = this->Epsilon;
-    settings.MaximumLevel = this->MaximumLevel;
-    settings.MaximumNumberOfFaces = this->MaximumNumberOfFaces;
-    settings.MinimumClosureAngle = this->MinimumClosureAngle;
-    const auto result = this->MaximumNumberOfFaces > 0
-                          ? vtkMIMeshLocalFit::RefineToBudget(output, samples, settings, place,
-                              progress, this->FaceErrors, this->FaceInputErrors)
-                          : vtkMIMeshLocalFit::Refine(output, samples, settings, place, progress,
-                              this->FaceErrors, this->FaceInputErrors);
-    if (result.Aborted)
-    {
-      return abort();
-    }
-    this->ErrorSplits = result.Splits;
-    this->ClosureSplits = result.ClosureSplits;
-    this->AngleSplits = result.AngleSplits;
-    this->SoleAskers = result.SoleAsker;
-    this->SoleAskers.resize(K, 0);
-    this->LeafInputErrors.assign(K, {});
-    for (vtkIdType f = 0; f < output->GetNumberOfFaces(); ++f)
-    {
-      for (int k = 0; k < K && output->GetFaceNumberOfChildren(f) == 0; ++k)
-      {
-        this->LeafInputErrors[k].push_back(this->GetFaceInputError(f, k));
-      }
-    }
-    for (auto& errors : this->LeafInputErrors)
-    {
-      std::sort(errors.begin(), errors.end());
-    }
-    vtkNew<vtkDoubleArray> record;
-    record->SetName(vtkMIMeshArrayNames::LocalFit());
-    record->SetNumberOfComponents(4);
-    const double values[4] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
-      static_cast<double>(this->MaximumNumberOfFaces), this->MinimumClosureAngle };
-    record->InsertNextTuple(values);
-    output->GetFieldData()->AddArray(record);
-    this->LocalTime =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - localStart).count();
+    return abort();
   }
   this->LocateFallbacks = fallbacks;
   this->Locates = locates;
@@ -788,6 +738,66 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     this->UpdateProgress(1.0);
   }
   return 1;
+}
+
+// Step 4 (section 3.3, steps 1-5) on `output`, fitted uniformly to Level and placed; false when
+// aborted.
+bool vtkMIMeshFit::FitLocally(vtkMIMeshHierarchy* output, const std::vector<vtkPolyData*>& meshes,
+  const std::function<void(vtkIdType, vtkIdType)>& place)
+{
+  const auto localStart = std::chrono::steady_clock::now();
+  std::vector<vtkMIMeshLocalFit::Samples> samples;
+  for (vtkPolyData* mesh : meshes)
+  {
+    samples.push_back(vtkMIMeshLocalFit::Gather(mesh));
+  }
+  const auto progress = [this](int round)
+  {
+    this->UpdateProgress(std::min(0.99, 0.5 + 0.05 * round));
+    return !this->GetAbortExecute();
+  };
+  vtkMIMeshLocalFit::Settings settings;
+  settings.Epsilon = this->Epsilon;
+  settings.MaximumLevel = this->MaximumLevel;
+  settings.MaximumNumberOfFaces = this->MaximumNumberOfFaces;
+  settings.MinimumClosureAngle = this->MinimumClosureAngle;
+  const auto result = this->MaximumNumberOfFaces > 0
+                        ? vtkMIMeshLocalFit::RefineToBudget(output, samples, settings, place,
+                            progress, this->FaceErrors, this->FaceInputErrors)
+                        : vtkMIMeshLocalFit::Refine(output, samples, settings, place, progress,
+                            this->FaceErrors, this->FaceInputErrors);
+  if (result.Aborted)
+  {
+    return false;
+  }
+  this->ErrorSplits = result.Splits;
+  this->ClosureSplits = result.ClosureSplits;
+  this->AngleSplits = result.AngleSplits;
+  this->SoleAskers = result.SoleAsker;
+  this->SoleAskers.resize(meshes.size(), 0);
+  this->LeafInputErrors.assign(meshes.size(), {});
+  for (vtkIdType f = 0; f < output->GetNumberOfFaces(); ++f)
+  {
+    for (int k = 0; k < static_cast<int>(meshes.size()) && output->GetFaceNumberOfChildren(f) == 0;
+         ++k)
+    {
+      this->LeafInputErrors[k].push_back(this->GetFaceInputError(f, k));
+    }
+  }
+  for (auto& errors : this->LeafInputErrors)
+  {
+    std::sort(errors.begin(), errors.end());
+  }
+  vtkNew<vtkDoubleArray> record;
+  record->SetName(vtkMIMeshArrayNames::LocalFit());
+  record->SetNumberOfComponents(4);
+  const double values[4] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
+    static_cast<double>(this->MaximumNumberOfFaces), this->MinimumClosureAngle };
+  record->InsertNextTuple(values);
+  output->GetFieldData()->AddArray(record);
+  this->LocalTime =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - localStart).count();
+  return true;
 }
 
 double vtkMIMeshFit::GetFaceError(vtkIdType face) const

@@ -60,10 +60,12 @@
 #include "MIMeshFiltersHierarchyModule.h" // for export macro
 #include "vtkDataObjectAlgorithm.h"
 
-#include <string> // for std::string
-#include <vector> // for std::vector
+#include <functional> // for std::function
+#include <string>     // for std::string
+#include <vector>     // for std::vector
 
 class vtkMIMeshHierarchy;
+class vtkPolyData;
 
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshFit : public vtkDataObjectAlgorithm
 {
@@ -180,6 +182,8 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  bool FitLocally(vtkMIMeshHierarchy* output, const std::vector<vtkPolyData*>& meshes,
+    const std::function<void(vtkIdType, vtkIdType)>& place);
 
   int Level;
   vtkTypeBool LocalFitting;
