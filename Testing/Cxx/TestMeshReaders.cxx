@@ -12,6 +12,7 @@
 #include "vtkOBJWriter.h"
 #include "vtkPLYWriter.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLWriter.h"
 #include "vtkStringArray.h"
@@ -22,6 +23,7 @@
 
 #include <filesystem>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 using namespace mimesh_test;
@@ -162,8 +164,8 @@ TEST(MeshReaders, RefusesUnknownExtensionAndMissingFile)
   EXPECT_EQ(error, "/nonexistent/dir/cow.off: cannot open the file");
   EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
   Read(TestData("Meshes/README.md"), &error);
-  EXPECT_EQ(error,
-    TestData("Meshes/README.md") + ": unknown mesh format 'md', expected .off, .obj, .ply, .stl or .vtp");
+  EXPECT_EQ(error, TestData("Meshes/README.md") +
+                     ": unknown mesh format 'md', expected .off, .obj, .ply, .stl or .vtp");
 }
 
 TEST(MeshReaders, OFFErrorsNameFileLineAndElement)
@@ -177,16 +179,20 @@ TEST(MeshReaders, OFFErrorsNameFileLineAndElement)
   const Case cases[] = {
     { "", "empty file, expected an OFF header" },
     { "PLY\n3 1 0\n", "line 1: expected the keyword OFF (or COFF, NOFF, STOFF), found 'PLY'" },
-    { "4OFF\n", "line 1: the OFF variant '4OFF' is not supported (4OFF and nOFF are not 3D surfaces)" },
+    { "4OFF\n",
+      "line 1: the OFF variant '4OFF' is not supported (4OFF and nOFF are not 3D surfaces)" },
     { "OFF BINARY\n", "line 1: binary OFF is not supported" },
     { "OFF\n", "line 1: the file ends before the vertex and face counts" },
     { "OFF\nthree 1 0\n", "line 2: expected the counts 'vertices faces edges'" },
-    { "OFF\n-3 1 0\n", "line 2: counts of -3 vertices and 1 faces are impossible for a file of 11 bytes" },
+    { "OFF\n-3 1 0\n",
+      "line 2: counts of -3 vertices and 1 faces are impossible for a file of 11 bytes" },
     { "OFF\n999999999 1 0\n0 0 0\n",
       "line 2: counts of 999999999 vertices and 1 faces are impossible for a file of 24 bytes" },
     { "OFF\n3 1 0\n0 0 0\n1 0 0\n", "the file ends after 2 of 3 vertices" },
-    { "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1 needs three finite coordinates" },
-    { "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "line 4: vertex 1 needs three finite coordinates" },
+    { "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n",
+      "line 4: vertex 1 needs three finite coordinates" },
+    { "OFF\n3 1 0\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n",
+      "line 4: vertex 1 needs three finite coordinates" },
     { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n", "the file ends after 0 of 1 faces" },
     { "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
       "line 6: face 0 needs a vertex count of at least 3 and that many ids" },
@@ -264,4 +270,88 @@ TEST(MeshWriters, PolyDataWriterWritesEveryFormatWholeOrRefusesWithOneMessage)
   expectRefusal(dir + "/empty.vtp: no mesh to write (the pipeline above failed)");
   writer->RemoveAllInputConnections(0);
   expectRefusal(dir + "/empty.vtp: no mesh to write");
+}
+
+// One gate for every format (vtkMIMeshReader): ids in range, finite coordinates, PLY counts
+// bounded by the file's size, regular files only; each refusal names file, element and defect,
+// and nothing is output.
+TEST(MeshReaders, EveryFormatPassesOneGateWithOneClearRefusal)
+{
+  const std::string dir = ScratchDirectory();
+  const std::string tetrahedronOBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  const std::string plyHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                                "property float y\nproperty float z\nelement face 1\n"
+                                "property list uchar int vertex_indices\nend_header\n";
+  struct Case
+  {
+    const char* Name;
+    std::string Text;
+    const char* Message; // after "<file>: "
+  };
+  const Case cases[] = {
+    { "zero.obj", tetrahedronOBJ + "f 0 1 2\n",
+      "face 0 refers to vertex -1, but the file has 4 vertices" },
+    { "big.obj", tetrahedronOBJ + "f 1 2 3\nf 1 2 9\n",
+      "face 1 refers to vertex 8, but the file has 4 vertices" },
+    { "nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n",
+      "line 2: vertex 1 needs three finite coordinates" },
+    { "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 1e400\nf 1 2 3\n",
+      "line 3: vertex 2 needs three finite coordinates" },
+    { "negative.ply", plyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 -5\n",
+      "face 0 refers to vertex -5, but the file has 3 vertices" },
+    { "nan.ply", plyHeader + "0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n",
+      "vertex 1 needs three finite coordinates" },
+    { "huge.ply",
+      "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n0 0 0\n",
+      "the PLY header's 2000000000 vertex elements are impossible for a file of 115 bytes" },
+    { "noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\n",
+      "the PLY header has no end_header" },
+    { "format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n",
+      "the PLY format 'binary_middle_endian' is not ascii, binary_little_endian or "
+      "binary_big_endian" },
+  };
+  for (const auto& c : cases)
+  {
+    const std::string file = dir + "/" + c.Name;
+    WriteText(file, c.Text);
+    std::string error;
+    auto mesh = Read(file, &error);
+    EXPECT_EQ(error, file + ": " + c.Message) << "input:\n" << c.Text;
+    EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
+  }
+  // A .vtp (through VTK's XML writer) with an id out of range.
+  {
+    vtkNew<vtkPolyData> bad;
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0, 0, 0);
+    points->InsertNextPoint(1, 0, 0);
+    points->InsertNextPoint(0, 1, 0);
+    bad->SetPoints(points);
+    vtkNew<vtkCellArray> polys;
+    const vtkIdType ids[3] = { 0, 1, 7 };
+    polys->InsertNextCell(3, ids);
+    bad->SetPolys(polys);
+    const std::string file = dir + "/bad.vtp";
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(bad);
+    writer->SetFileName(file.c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    std::string error;
+    auto mesh = Read(file, &error);
+    EXPECT_EQ(error, file + ": face 0 refers to vertex 7, but the file has 3 vertices");
+    EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
+  }
+  // Not a regular file: a directory, a pipe.
+  const std::string directory = dir + "/folder.off";
+  std::filesystem::create_directories(directory);
+  std::string error;
+  Read(directory, &error);
+  EXPECT_EQ(error, directory + ": is a directory, not a mesh file");
+  const std::string fifo = dir + "/pipe.obj";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  Read(fifo, &error);
+  EXPECT_EQ(
+    error, fifo + ": is not a regular file (a pipe, a socket or a device): give a mesh file");
 }
