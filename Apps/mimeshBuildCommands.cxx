@@ -203,6 +203,12 @@ int ReportPartitions(vtkMIMeshPipeline* pipeline, bool json, nlohmann::json& out
 
 int RunBase(const BaseOptions& options)
 {
+  std::vector<std::string> inputs = options.meshes;
+  inputs.push_back(options.landmarks);
+  if (OutputIsAnInput(options.output, inputs))
+  {
+    return 1;
+  }
   vtkNew<vtkMIMeshProposeBaseMesh> propose;
   propose->SetTargetVertices(options.vertices);
   vtkNew<vtkMIMeshLandmarkReader> landmarks;
@@ -434,6 +440,18 @@ int RunBuild(const BuildOptions& options)
   if (pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
+  }
+  std::vector<std::string> inputs{ options.base };
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    if (const char* file = pipeline->GetInputReader(k)->GetFileName())
+    {
+      inputs.push_back(file);
+    }
+  }
+  if (OutputIsAnInput(options.output, inputs))
+  {
+    return 1;
   }
   if (ReportPartitions(pipeline, options.json, out) != 0)
   {

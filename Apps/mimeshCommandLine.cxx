@@ -7,7 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <sstream>
+#include <system_error>
 
 namespace mimesh_cli
 {
@@ -54,6 +57,21 @@ int AlignmentFromName(const std::string& name)
   return name == "rigid"        ? vtkMIMeshExtractLevel::ALIGN_RIGID
          : name == "similarity" ? vtkMIMeshExtractLevel::ALIGN_SIMILARITY
                                 : vtkMIMeshExtractLevel::ALIGN_NONE;
+}
+
+bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& inputs)
+{
+  for (const std::string& input : inputs)
+  {
+    std::error_code error;
+    if (std::filesystem::equivalent(output, input, error) && !error)
+    {
+      std::cerr << "mimesh: error: the output " << output << " is the input " << input
+                << ": writing it would destroy the input; choose another output\n";
+      return true;
+    }
+  }
+  return false;
 }
 
 double SecondsSince(std::chrono::steady_clock::time_point start)

@@ -90,6 +90,10 @@ int AlignmentFromName(const std::string& name);
 /// `leaves`. Anything else is refused by the parser, naming the value.
 CLI::Option* AddLevelOption(CLI::App* command, int& level, bool& leaves, const std::string& help);
 
+/// Whether `output` is the same file as one of `inputs` (same device and inode, whatever the
+/// names; a file that does not exist yet is none). If so prints one error naming both.
+bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& inputs);
+
 /// Seconds since `start` (steady clock).
 double SecondsSince(std::chrono::steady_clock::time_point start);
 }

@@ -165,6 +165,12 @@ int RunExtract(const FileOptions& options)
   {
     return 1; // the failing stage has printed its one error; nothing is written
   }
+  std::vector<std::string> inputs = InputFiles(pipeline->GetMIMeshReader()->GetOutput());
+  inputs.push_back(options.file);
+  if (OutputIsAnInput(options.output, inputs))
+  {
+    return 1;
+  }
   vtkNew<vtkMIMeshPolyDataWriter> writer;
   writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(options.output.c_str());

@@ -1,0 +1,51 @@
+"""An output that is one of the command's inputs is refused (same file by device and inode,
+whatever its name), and the input is left as it was."""
+import json
+import shutil
+
+
+def _unchanged(path, before):
+    return path.read_bytes() == before
+
+
+def test_base_refuses_an_output_that_is_an_input(mimesh, mesh_dir, tmp_path):
+    cow, bull = tmp_path / "cow.off", tmp_path / "bull.off"
+    shutil.copy(mesh_dir / "cow.off", cow)
+    shutil.copy(mesh_dir / "bull.off", bull)
+    before = cow.read_bytes()
+    r = mimesh("base", cow, bull, "-o", tmp_path / "." / "cow.off", "--keep-connectivity")
+    assert r.returncode == 1
+    assert (f"the output {tmp_path / '.' / 'cow.off'} is the input {cow}: writing it would "
+            "destroy the input; choose another output") in r.stderr, r.stderr
+    assert _unchanged(cow, before)
+
+
+def test_build_refuses_the_base_mesh_or_an_input_mesh_as_output(mimesh, build_dir, mesh_dir, tmp_path):
+    base = tmp_path / "cactus.base.json"
+    text = json.loads((build_dir / "Data" / "cactus_scaled.base.json").read_text())
+    text["inputs"] = [str((build_dir / "Data" / i).resolve()) for i in text["inputs"]]
+    base.write_text(json.dumps(text))
+    before = base.read_bytes()
+    r = mimesh("build", base, "--level", 1, "-o", base)
+    assert r.returncode == 1
+    assert f"the output {base} is the input {base}" in r.stderr, r.stderr
+    assert _unchanged(base, before)
+    first = text["inputs"][0]
+    before = open(first, "rb").read()
+    r = mimesh("build", base, "--level", 1, "-o", first)
+    assert r.returncode == 1
+    assert f"the output {first} is the input" in r.stderr, r.stderr
+    assert open(first, "rb").read() == before
+
+
+def test_extract_refuses_the_mimesh_file_or_an_input_as_output(mimesh, build_dir, tmp_path):
+    out = tmp_path / "cactus.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--level", 1, "-o", out)
+    assert r.returncode == 0, r.stderr
+    inputs = json.loads(mimesh("info", out, "--json").stdout)["inputs"]
+    for target in (out, inputs[0]["file"]):
+        before = open(target, "rb").read()
+        r = mimesh("extract", out, "--level", 1, "--target", 0, "-o", target)
+        assert r.returncode == 1
+        assert f"the output {target} is the input" in r.stderr, r.stderr
+        assert open(target, "rb").read() == before
