@@ -12,6 +12,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <unistd.h>
@@ -79,7 +80,22 @@ int main(int argc, char** argv)
   {
     if (subcommand.Command->parsed())
     {
-      return subcommand.Run ? subcommand.Run() : RunInRenderingBinary(argv);
+      if (!subcommand.Run)
+      {
+        return RunInRenderingBinary(argv);
+      }
+      // No exception escapes: what a library or the standard library throws (a number out of
+      // range, a file system error) is one line and a failed exit, never an abort.
+      try
+      {
+        return subcommand.Run();
+      }
+      catch (const std::exception& e)
+      {
+        std::cerr << "mimesh: error: " << subcommand.Command->get_name() << ": " << e.what()
+                  << "\n";
+        return 1;
+      }
     }
   }
   return 1;

@@ -229,7 +229,8 @@ int RunBase(const BaseOptions& options)
     propose->SetLandmarkSource(options.landmarks.c_str());
   }
   const auto readers = ConnectReaders(propose, options.meshes);
-  static const std::regex rotation("([0-9]+):(-?[0-9.]+):(-?[0-9.]+):(-?[0-9.]+)");
+  static const std::regex rotation("([0-9]{1,6}):(-?[0-9]{1,6}(?:\\.[0-9]*)?):(-?[0-9]{1,6}(?:\\.["
+                                   "0-9]*)?):(-?[0-9]{1,6}(?:\\.[0-9]*)?)");
   for (const auto& r : options.rotations)
   {
     std::smatch m;

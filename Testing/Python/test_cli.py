@@ -143,6 +143,12 @@ def test_base_refuses_bad_rotation_and_partition_bad_base(mimesh, mesh_dir, scra
     assert r.returncode == 2
     assert "--rotate '1:y:180' must be INPUT:X:Y:Z (degrees)" in r.stderr
     assert not (scratch / "b.json").exists()
+    for rotation in ("99999999999:0:0:0", "1:1.2.3:0:0", "1:0:1e999:0"):
+        r = mimesh("base", mesh_dir / "cow.off", mesh_dir / "bull.off", "-o", scratch / "b.json",
+                   "--rotate", rotation)
+        assert r.returncode == 2, r.stderr
+        assert f"--rotate '{rotation}' must be INPUT:X:Y:Z (degrees)" in r.stderr
+        assert not (scratch / "b.json").exists()
     bad = scratch / "bad.json"
     bad.write_text('{"format": "mimesh-base", "version": 1, "inputs": ["cow.off"]}')
     r = mimesh("partition", bad, "-o", scratch / "out")
