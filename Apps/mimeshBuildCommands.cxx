@@ -571,7 +571,7 @@ void AddPartitionSettings(CLI::App* command, PartitionSettings& settings)
   command->add_option("--heuristic-weights", settings.heuristicWeights, HeuristicWeightsHelp())
     ->delimiter(',')
     ->expected(2)
-    ->check(CLI::Range(1.0, 2.0));
+    ->check(FiniteNumber() & CLI::Range(1.0, 2.0));
 }
 }
 
@@ -644,7 +644,8 @@ Subcommand AddBase(CLI::App& app)
         ->expected(2, 1000);
       command->add_option("-o,--output", options.output, "Base-mesh file to write (.json)")
         ->required();
-      command->add_option("--vertices", options.vertices, "Base vertices wanted")
+      command->add_option("--vertices", options.vertices, "Base vertices wanted (4 or more)")
+        ->check(CLI::Range(4, 1000000))
         ->capture_default_str();
       command->add_option("--rotate", options.rotations,
         "INPUT:X:Y:Z, degrees about x, y, z applied to that input before matching (repeatable)");

@@ -59,6 +59,27 @@ int AlignmentFromName(const std::string& name)
                                 : vtkMIMeshExtractLevel::ALIGN_NONE;
 }
 
+CLI::Validator NonEmpty()
+{
+  return CLI::Validator([](std::string& text)
+    { return text.empty() ? std::string("the value is empty") : std::string(); },
+    "NOT EMPTY");
+}
+
+CLI::Validator FiniteNumber()
+{
+  return CLI::Validator(
+    [](std::string& text)
+    {
+      char* end = nullptr;
+      const double x = std::strtod(text.c_str(), &end);
+      return text.empty() || *end != '\0' || !std::isfinite(x)
+               ? "'" + text + "' is not a finite number"
+               : std::string();
+    },
+    "NUMBER");
+}
+
 bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& inputs)
 {
   for (const std::string& input : inputs)

@@ -94,6 +94,13 @@ CLI::Option* AddLevelOption(CLI::App* command, int& level, bool& leaves, const s
 /// names; a file that does not exist yet is none). If so prints one error naming both.
 bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& inputs);
 
+///@{
+/// Option checks CLI11 lacks: a value that is not empty, a number that is finite (CLI::Range
+/// lets NaN through, since every comparison with it is false).
+CLI::Validator NonEmpty();
+CLI::Validator FiniteNumber();
+///@}
+
 /// Seconds since `start` (steady clock).
 double SecondsSince(std::chrono::steady_clock::time_point start);
 }

@@ -500,8 +500,10 @@ void AddLevelOption(CLI::App* command, FileOptions& options)
 void AddExtractOptions(CLI::App* command, FileOptions& options)
 {
   AddLevelOption(command, options);
-  auto* target = command->add_option("--target", options.target, "Input whose shape is written");
+  auto* target = command->add_option("--target", options.target, "Input whose shape is written")
+                   ->check(CLI::NonNegativeNumber);
   command->add_option("--weights", options.weights, "Blend weights w1,...,wK (>= 0, sum 1)")
+    ->check(NonEmpty())
     ->excludes(target);
   command
     ->add_option(

@@ -277,10 +277,13 @@ Subcommand AddRender(CLI::App& app)
       command
         ->add_option(
           "--target", options.target, "For a .mimesh file: the input whose shape is drawn")
+        ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-      command->add_option("--weights", options.weights,
-        "For a .mimesh file: blend weights w1,...,wK (>= 0, sum 1); several vectors separated by "
-        "';' make a strip of pictures");
+      command
+        ->add_option("--weights", options.weights,
+          "For a .mimesh file: blend weights w1,...,wK (>= 0, sum 1); several vectors separated "
+          "by ';' make a strip of pictures")
+        ->check(NonEmpty());
       command
         ->add_option(
           "--align", options.align, "With --weights: none, rigid or similarity (onto --target)")
