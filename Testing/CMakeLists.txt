@@ -62,11 +62,12 @@ add_library(mimesh_fit_test_support STATIC Cxx/TestFitSupport.cxx)
 target_link_libraries(mimesh_fit_test_support PUBLIC mimesh_test_support MIMesh::FiltersPipeline
   MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel
   PRIVATE mimesh_warnings)
-foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline)
+foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline TestNormalMap)
   mimesh_add_gtest(${t} SOURCES Cxx/${t}.cxx LIBRARIES mimesh_fit_test_support)
 endforeach()
 target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML
   nlohmann_json::nlohmann_json)
+target_link_libraries(TestNormalMap PRIVATE VTK::FiltersCore)
 # The partition's tracer and straightener are private to MIMesh::FiltersCore: this test alone
 # reads their headers from the module's source directory.
 mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)

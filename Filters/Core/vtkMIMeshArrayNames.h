@@ -96,6 +96,24 @@ public:
   ///@}
 
   ///@{
+  /// Normal maps (paper section 4.1), as vtkMIMeshNormalMapBake writes them, and the texture
+  /// coordinates into their atlas (vtkMIMeshTextureAtlas), as vtkMIMeshExtractLevel writes them.
+  /// Point data of the map (vtkImageData), vtkUnsignedCharArray with 3 components, its scalars:
+  /// each texel's object-space unit normal n quantized as round(255 (n + 1) / 2).
+  static const char* NormalMap() { return "mimesh.NormalMap"; }
+  /// Point data of the map, vtkIntArray: the base face whose triangle a texel's centre lies in
+  /// (a texel the bake interpolated), or -1 (a gutter texel, filled by dilation, or unused).
+  static const char* AtlasFace() { return "mimesh.AtlasFace"; }
+  /// Point data of an extracted level, vtkFloatArray with 2 components, its texture
+  /// coordinates: each vertex's place in the atlas, in [0, 1]^2.
+  static const char* AtlasCoordinates() { return "mimesh.AtlasCoordinates"; }
+  /// Field data of a map and of a level with atlas coordinates, vtkIntArray with 3 values: the
+  /// atlas layout (number of base faces, size in texels, padding in texels), so that a map
+  /// and the coordinates into it can be checked to agree.
+  static const char* AtlasLayout() { return "mimesh.AtlasLayout"; }
+  ///@}
+
+  ///@{
   /// Synthetic ground truth, as vtkMIMeshSyntheticPair writes it on S^2 (a remeshed,
   /// deformed copy of S^1). Point data, vtkDoubleArray with 3 components: each vertex's
   /// position before the deformation, a point on S^1.

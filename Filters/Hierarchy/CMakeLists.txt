@@ -2,10 +2,13 @@ set(classes
   vtkMIMeshBlend
   vtkMIMeshExtractLevel
   vtkMIMeshFit
-  vtkMIMeshHierarchy)
-# vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's).
+  vtkMIMeshHierarchy
+  vtkMIMeshNormalMapBake
+  vtkMIMeshTextureAtlas)
+# vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's);
+# vtkMIMeshPatchTriangles: each patch's triangles in its base face (the fit's and the bake's).
 vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes}
-  PRIVATE_HEADERS vtkMIMeshLocalFit.h
+  PRIVATE_HEADERS vtkMIMeshLocalFit.h vtkMIMeshPatchTriangles.h
   SOURCES vtkMIMeshLocalFit.cxx)
 # Eigen (the alignment's least-squares similarity) stays private to this module.
 vtk_module_link(MIMesh::FiltersHierarchy PRIVATE Eigen3::Eigen)

@@ -15,6 +15,7 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshPatchLayout.h"
+#include "vtkMIMeshPatchTriangles.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -61,10 +62,8 @@ double CornerWeight(
 
 // The triangles of one patch in its base face's parameter domain, binned in a uniform grid
 // over [0, 1]^2 (the domain u, v >= 0, u + v <= 1 fills half of it).
-struct PatchLocator
+struct PatchLocator : mimesh::hierarchy::PatchTriangles
 {
-  std::vector<std::array<vtkIdType, 3>> Triangles; // cut-mesh point ids
-  std::vector<std::array<double, 6>> Uv;           // (u, v) of the three corners
   int Grid = 1;
   std::vector<vtkIdType> CellStart;
   std::vector<vtkIdType> CellTriangles;
@@ -372,42 +371,9 @@ std::string GatherInput(vtkPolyData* mesh, int k, vtkMIMeshBaseTopology* base, I
     }
   }
 
-  // Triangles, each corner's (u, v) in the triangle's own patch: a point kept in another face
-  // (a corner or curve point) has the same barycentric weights on the shared base vertices.
-  in.Patches.assign(numFaces, {});
-  for (vtkIdType f = 0; f < numFaces; ++f)
-  {
-    for (vtkIdType c : layout->GetPatch(f).Cells)
-    {
-      const auto& pts = layout->GetTriangles()[c];
-      std::array<double, 6> uv;
-      for (int j = 0; j < 3; ++j)
-      {
-        const vtkIdType g = faceIds->GetValue(pts[j]);
-        double from[2];
-        coordinates->GetTypedTuple(pts[j], from);
-        if (g == f)
-        {
-          uv[2 * j] = from[0];
-          uv[2 * j + 1] = from[1];
-          continue;
-        }
-        const double wg[3] = { (1.0 - from[0]) - from[1], from[0], from[1] };
-        double w[3];
-        const double mapped = g < 0 ? 0.0 : vtkMIMeshHierarchy::MapWeights(base, g, wg, f, w);
-        if (std::abs(mapped - 1.0) > 1e-9)
-        {
-          return input + ": point " + Id(pts[j]) + " of a triangle of patch " + Id(f) +
-                 " has its parameter in base face " + Id(g) + ", not on that patch's base face";
-        }
-        uv[2 * j] = w[1];
-        uv[2 * j + 1] = w[2];
-      }
-      in.Patches[f].Triangles.push_back(pts);
-      in.Patches[f].Uv.push_back(uv);
-    }
-  }
-  return {};
+  // Triangles, each corner's (u, v) in the triangle's own patch.
+  return mimesh::hierarchy::GatherPatchTriangles(
+    layout, base, faceIds, coordinates, input, in.Patches);
 }
 
 // Step 3: places vertices [first, last) of the hierarchy on every input.

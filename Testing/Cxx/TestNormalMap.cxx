@@ -1,0 +1,400 @@
+// The normal maps of paper section 4.1 (vtkMIMeshNormalMapBake over vtkMIMeshTextureAtlas):
+// the atlas layout, the baked maps' invariants on the quadrupeds (unit normals, the input's
+// normals at sample points, every triangle covered, gutters filled) and the refusals.
+#include "TestFitSupport.h"
+#include "TestSupport.h"
+
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshNormalMapBake.h"
+#include "vtkMIMeshTextureAtlas.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkGenericCell.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+using namespace mimesh_test;
+using Names = vtkMIMeshArrayNames;
+
+namespace
+{
+double TwiceSignedArea(const double t[6])
+{
+  return (t[2] - t[0]) * (t[5] - t[1]) - (t[4] - t[0]) * (t[3] - t[1]);
+}
+
+// The signed distance from (x, y) to the triangle's edges, the smallest: > 0 inside.
+double Inside(const double t[6], double x, double y)
+{
+  double d = VTK_DOUBLE_MAX;
+  for (int i = 0; i < 3; ++i)
+  {
+    const double* a = t + 2 * i;
+    const double* b = t + 2 * ((i + 1) % 3);
+    const double ex = b[0] - a[0], ey = b[1] - a[1];
+    d = std::min(d, (ex * (y - a[1]) - ey * (x - a[0])) / std::hypot(ex, ey));
+  }
+  return d;
+}
+
+// The decoded normal of texel i (components in [-1, 1]).
+std::array<double, 3> Decode(vtkUnsignedCharArray* rgb, vtkIdType i)
+{
+  std::array<double, 3> n;
+  for (int c = 0; c < 3; ++c)
+  {
+    n[c] = rgb->GetTypedComponent(i, c) / 127.5 - 1.0;
+  }
+  return n;
+}
+
+// The bilinear lookup of the decoded map at (x, y) in texel units, as a GPU samples it.
+std::array<double, 3> Sample(vtkImageData* map, double x, double y)
+{
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(map->GetPointData()->GetScalars());
+  const int size = map->GetDimensions()[0];
+  const double fx = x - 0.5, fy = y - 0.5;
+  const int i0 = static_cast<int>(std::floor(fx)), j0 = static_cast<int>(std::floor(fy));
+  const double ax = fx - i0, ay = fy - j0;
+  std::array<double, 3> n{ 0.0, 0.0, 0.0 };
+  for (int dj = 0; dj < 2; ++dj)
+  {
+    for (int di = 0; di < 2; ++di)
+    {
+      const int i = std::min(size - 1, std::max(0, i0 + di));
+      const int j = std::min(size - 1, std::max(0, j0 + dj));
+      const double w = (di ? ax : 1.0 - ax) * (dj ? ay : 1.0 - ay);
+      const auto t = Decode(rgb, vtkIdType(j) * size + i);
+      for (int c = 0; c < 3; ++c)
+      {
+        n[c] += w * t[c];
+      }
+    }
+  }
+  vtkMath::Normalize(n.data());
+  return n;
+}
+
+// The input's own smooth normal at p, computed here from its definition: the faces' unit
+// normals weighted by their corner angles at each vertex, interpolated over the closest
+// triangle.
+struct SurfaceNormals
+{
+  vtkPolyData* Mesh;
+  std::vector<std::array<double, 3>> Normals;
+  vtkNew<vtkStaticCellLocator> Locator;
+  explicit SurfaceNormals(vtkPolyData* mesh)
+    : Mesh(mesh)
+    , Normals(mesh->GetNumberOfPoints(), { 0.0, 0.0, 0.0 })
+  {
+    for (const auto& t : Triangles(mesh))
+    {
+      double p[3][3], e1[3], e2[3], n[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        mesh->GetPoint(t[i], p[i]);
+      }
+      vtkMath::Subtract(p[1], p[0], e1);
+      vtkMath::Subtract(p[2], p[0], e2);
+      vtkMath::Cross(e1, e2, n);
+      if (vtkMath::Normalize(n) == 0.0)
+      {
+        continue;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        double a[3], b[3];
+        vtkMath::Subtract(p[(j + 1) % 3], p[j], a);
+        vtkMath::Subtract(p[(j + 2) % 3], p[j], b);
+        const double angle = vtkMath::AngleBetweenVectors(a, b);
+        for (int c = 0; c < 3; ++c)
+        {
+          this->Normals[t[j]][c] += angle * n[c];
+        }
+      }
+    }
+    for (auto& n : this->Normals)
+    {
+      vtkMath::Normalize(n.data());
+    }
+    this->Locator->SetDataSet(mesh);
+    this->Locator->BuildLocator();
+  }
+  std::array<double, 3> At(const double p[3])
+  {
+    double closest[3], d2, pc[3], w[3];
+    vtkIdType cell;
+    int sub;
+    vtkNew<vtkGenericCell> generic;
+    this->Locator->FindClosestPoint(p, closest, generic, cell, sub, d2);
+    generic->EvaluatePosition(closest, nullptr, sub, pc, d2, w);
+    std::array<double, 3> n{ 0.0, 0.0, 0.0 };
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        n[c] += w[i] * this->Normals[generic->GetPointId(i)][c];
+      }
+    }
+    vtkMath::Normalize(n.data());
+    return n;
+  }
+};
+
+double Quantile(std::vector<double> v, double q)
+{
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * (v.size() - 1))];
+}
+
+// The quadrupeds (Data/quadrupeds.json) fitted to level 3, built once for the suite.
+Fitted& Quadrupeds()
+{
+  static Fitted f = Fit(MainQuadrupedBaseFile(), 3);
+  return f;
+}
+}
+
+TEST(NormalMap, AtlasPairsTheFacesInCellsAndKeepsTheirTrianglesApart)
+{
+  vtkNew<vtkMIMeshTextureAtlas> atlas;
+  atlas->SetNumberOfFaces(100);
+  EXPECT_EQ(atlas->Check(), "");
+  EXPECT_EQ(atlas->GetNumberOfColumns(), 8);
+  EXPECT_EQ(atlas->GetNumberOfRows(), 7);
+  // Every triangle counter-clockwise, inside the image, at least 2 Padding from every other's
+  // corners (the triangles are convex: corners apart and outside each other suffice here,
+  // where they are shrunk copies of disjoint half cells).
+  std::vector<std::array<double, 6>> t(100);
+  for (vtkIdType f = 0; f < 100; ++f)
+  {
+    atlas->GetFaceTriangle(f, t[f].data());
+    EXPECT_GT(TwiceSignedArea(t[f].data()), 0.0) << f;
+    for (double x : t[f])
+    {
+      EXPECT_GE(x, atlas->GetPaddingTexels() - 1e-9);
+      EXPECT_LE(x, 512 - atlas->GetPaddingTexels() + 1e-9);
+    }
+  }
+  for (vtkIdType f = 0; f < 100; ++f)
+  {
+    for (vtkIdType g = 0; g < 100; ++g)
+    {
+      for (int i = 0; i < 3 && f != g; ++i)
+      {
+        EXPECT_LE(Inside(t[f].data(), t[g][2 * i], t[g][2 * i + 1]),
+          -2.0 * atlas->GetPaddingTexels() + 1e-9)
+          << f << " " << g;
+      }
+    }
+  }
+  // The corners map to the triangle's corners; the texture coordinate is texels / Size.
+  const double uv[2] = { 1.0, 0.0 };
+  double xy[2], st[2];
+  atlas->MapToTexel(7, uv, xy);
+  atlas->MapToTextureCoordinate(7, uv, st);
+  EXPECT_DOUBLE_EQ(xy[0], t[7][2]);
+  EXPECT_DOUBLE_EQ(st[1] * 512, t[7][3]);
+  const double covered = atlas->GetCoveredFraction();
+  RecordProperty("covered_percent", std::to_string(100.0 * covered));
+  EXPECT_GT(covered, 0.7);
+  EXPECT_LT(covered, 50.0 / 56.0);
+  atlas->SetSize(63);
+  EXPECT_EQ(
+    atlas->Check(), "a normal map of 63 x 63 texels is refused: the size must be from 64 to 16384");
+  atlas->SetSize(64);
+  atlas->SetNumberOfFaces(2000);
+  EXPECT_EQ(atlas->Check(), "a normal map of 64 x 64 texels is too small for 2000 base faces "
+                            "with a padding of 1 texel: each face's triangle would be under a "
+                            "texel across");
+}
+
+TEST(NormalMap, QuadrupedMapsAreUnitNormalsOfTheInputsCoveringTheirTrianglesWithGutters)
+{
+  Fitted& f = Quadrupeds();
+  auto* hierarchy = vtkMIMeshHierarchy::SafeDownCast(f.Fit->GetOutputDataObject(0));
+  for (int k = 0; k < 3; ++k)
+  {
+    SCOPED_TRACE(Inputs[k]);
+    vtkNew<vtkMIMeshNormalMapBake> bake;
+    bake->SetMIMeshConnection(f.Pipeline->GetHierarchyPort());
+    bake->SetParameterizationConnection(f.Pipeline->GetOutputPort(k));
+    bake->SetInputMeshConnection(f.Pipeline->GetInputReader(k)->GetOutputPort());
+    bake->SetInput(k);
+    std::vector<double> progress;
+    vtkNew<vtkCallbackCommand> onProgress;
+    onProgress->SetClientData(&progress);
+    onProgress->SetCallback([](vtkObject*, unsigned long, void* data, void* call)
+      { static_cast<std::vector<double>*>(data)->push_back(*static_cast<double*>(call)); });
+    bake->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    bake->Update();
+    ASSERT_EQ(bake->GetLastError(), "");
+    EXPECT_GE(progress.size(), 8u);
+    EXPECT_EQ(progress.back(), 1.0);
+    vtkImageData* map = bake->GetOutput();
+    ASSERT_EQ(map->GetDimensions()[0], 512);
+    ASSERT_EQ(map->GetDimensions()[1], 512);
+    auto* rgb = vtkUnsignedCharArray::SafeDownCast(map->GetPointData()->GetScalars());
+    auto* face =
+      vtkIntArray::SafeDownCast(map->GetPointData()->GetAbstractArray(Names::AtlasFace()));
+    ASSERT_TRUE(rgb && face);
+    ASSERT_EQ(rgb->GetNumberOfComponents(), 3);
+
+    // Every interpolated texel decodes to a unit normal (within the quantization), and every
+    // texel whose centre is a texel inside a face's triangle was interpolated from that face.
+    vtkNew<vtkMIMeshTextureAtlas> atlas;
+    atlas->SetNumberOfFaces(hierarchy->GetNumberOfBaseFaces());
+    vtkIdType interpolated = 0, missed = 0, wrongFace = 0;
+    for (vtkIdType i = 0; i < 512 * 512; ++i)
+    {
+      if (face->GetValue(i) >= 0)
+      {
+        ++interpolated;
+        const auto n = Decode(rgb, i);
+        EXPECT_NEAR(vtkMath::Norm(n.data()), 1.0, 0.01) << "texel " << i;
+      }
+    }
+    for (vtkIdType g = 0; g < hierarchy->GetNumberOfBaseFaces(); ++g)
+    {
+      double t[6];
+      atlas->GetFaceTriangle(g, t);
+      for (int j = 0; j < 512; ++j)
+      {
+        for (int i = 0; i < 512; ++i)
+        {
+          if (Inside(t, i + 0.5, j + 0.5) >= 1.0)
+          {
+            const int got = face->GetValue(j * 512 + i);
+            missed += got < 0 ? 1 : 0;
+            wrongFace += got >= 0 && got != g ? 1 : 0;
+          }
+        }
+      }
+    }
+    EXPECT_EQ(missed, 0);
+    EXPECT_EQ(wrongFace, 0);
+    EXPECT_NEAR(double(interpolated) / (512 * 512), bake->GetInterpolatedFraction(), 1e-12);
+    RecordProperty(std::string(Inputs[k]) + "_interpolated_percent",
+      std::to_string(100.0 * bake->GetInterpolatedFraction()));
+
+    // Gutters: every texel within Padding + 1 texels (8-neighbourhood steps) of an
+    // interpolated texel holds a unit normal.
+    const int reach = 2 + 1; // the automatic padding at 512, and one
+    vtkIdType unfilled = 0;
+    for (int j = 0; j < 512; ++j)
+    {
+      for (int i = 0; i < 512; ++i)
+      {
+        if (face->GetValue(j * 512 + i) < 0)
+        {
+          continue;
+        }
+        for (int dj = -reach; dj <= reach; ++dj)
+        {
+          for (int di = -reach; di <= reach; ++di)
+          {
+            const int x = i + di, y = j + dj;
+            if (x >= 0 && y >= 0 && x < 512 && y < 512)
+            {
+              const auto n = Decode(rgb, y * 512 + x);
+              unfilled += std::abs(vtkMath::Norm(n.data()) - 1.0) > 0.01 ? 1 : 0;
+            }
+          }
+        }
+      }
+    }
+    EXPECT_EQ(unfilled, 0);
+    EXPECT_GT(bake->GetGutterFraction(), 0.0);
+
+    // At the MIMesh's vertices inside the patches (each on S^k, eq. (2)), the map looked up
+    // bilinearly at the vertex's atlas point agrees with S^k's own interpolated normal there:
+    // within the quantization (under half a degree) at most of them, and a tail of tens of
+    // degrees at a few percent, where the normal turns within a texel or two.
+    SurfaceNormals surface(f.Pipeline->GetInputReader(k)->GetOutput());
+    std::vector<double> angles;
+    for (vtkIdType v = hierarchy->GetNumberOfBaseVertices(); v < hierarchy->GetNumberOfVertices();
+         ++v)
+    {
+      if (hierarchy->GetVertexBaseKind(v) != vtkMIMeshHierarchy::IN_BASE_FACE)
+      {
+        continue;
+      }
+      double uv[2], xy[2], p[3];
+      hierarchy->GetVertexParameter(v, uv);
+      atlas->MapToTexel(hierarchy->GetVertexBaseFace(v), uv, xy);
+      hierarchy->GetPosition(k, v, p);
+      const auto expected = surface.At(p);
+      const auto got = Sample(map, xy[0], xy[1]);
+      angles.push_back(vtkMath::DegreesFromRadians(
+        std::acos(std::min(1.0, vtkMath::Dot(expected.data(), got.data())))));
+    }
+    ASSERT_GT(angles.size(), 1000u);
+    RecordProperty(
+      std::string(Inputs[k]) + "_median_degrees", std::to_string(Quantile(angles, 0.5)));
+    RecordProperty(std::string(Inputs[k]) + "_p99_degrees", std::to_string(Quantile(angles, 0.99)));
+    EXPECT_LT(Quantile(angles, 0.5), 1.0);
+    EXPECT_LT(Quantile(angles, 0.9), 6.0);
+    EXPECT_LT(Quantile(angles, 0.99), 30.0);
+  }
+}
+
+TEST(NormalMap, BakeRefusesABadSizeAMissingInputAndTheWrongMesh)
+{
+  Fitted& f = Quadrupeds();
+  vtkNew<vtkMIMeshNormalMapBake> bake;
+  bake->SetMIMeshConnection(f.Pipeline->GetHierarchyPort());
+  bake->SetParameterizationConnection(f.Pipeline->GetOutputPort(1));
+  auto expectRefused = [&](const std::string& expected)
+  {
+    MessageCollector messages(bake);
+    bake->Modified();
+    bake->Update();
+    EXPECT_EQ(bake->GetLastError(), expected);
+    ASSERT_EQ(messages.Errors.size(), 1u) << expected;
+    EXPECT_EQ(messages.Errors[0], expected);
+    EXPECT_EQ(bake->GetOutput()->GetNumberOfPoints(), 0);
+  };
+  bake->SetSize(63);
+  bake->SetInput(1);
+  expectRefused("a normal map of 63 x 63 texels is refused: the size must be from 64 to 16384");
+  bake->SetSize(64);
+  bake->SetInput(3);
+  expectRefused("input 3 does not exist: the MIMesh has 3 inputs");
+  bake->SetInput(0); // the bull's parameterization is not input 0 (the cow)
+  bake->Update();
+  const std::string wrong = bake->GetLastError();
+  EXPECT_EQ(
+    wrong.rfind("the parameterized mesh is not input 0 of the MIMesh: base vertex 0 is ", 0), 0u)
+    << wrong;
+  expectRefused(wrong);
+  bake->SetInputData(1, f.Pipeline->GetInputReader(1)->GetOutput());
+  bake->SetInput(1);
+  expectRefused("the mesh on port 1 is not parameterized: it needs the point arrays "
+                "mimesh.BaseFace and mimesh.BaseCoordinates (as vtkMIMeshParameterize writes "
+                "them)");
+  bake->SetParameterizationConnection(f.Pipeline->GetOutputPort(1));
+  bake->SetInputMeshConnection(f.Pipeline->GetInputReader(2)->GetOutputPort());
+  expectRefused("the mesh on port 2 is not the input the cut mesh on port 1 was cut from (point "
+                "0 differs)");
+  bake->SetInputMeshConnection(f.Pipeline->GetInputReader(1)->GetOutputPort());
+  // The smallest size bakes.
+  bake->SetParameterizationConnection(f.Pipeline->GetOutputPort(1));
+  bake->Update();
+  EXPECT_EQ(bake->GetLastError(), "");
+  EXPECT_EQ(bake->GetOutput()->GetDimensions()[0], 64);
+}
