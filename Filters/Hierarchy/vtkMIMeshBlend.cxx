@@ -40,15 +40,18 @@ void WithConnectivity(vtkCellArray* cells, F&& f)
 }
 
 // For vertex v, the other two vertices (b, c) of each face (v, b, c) around it, in the face's
-// order: ring[2 i], ring[2 i + 1] for start[v] <= i < start[v + 1].
+// order: ring[2 i], ring[2 i + 1] for start[v] <= i < start[v + 1]. With `weld` (not empty),
+// a face's corner at v counts for weld[v], the first point of v's hierarchy vertex, whose
+// ring so holds the faces of all of its copies (and the copies' rings none).
 template <typename Id>
-void BuildRing(const Id* ids, vtkIdType n, vtkIdType numFaces, std::vector<vtkIdType>& start,
-  std::vector<vtkIdType>& ring)
+void BuildRing(const Id* ids, vtkIdType n, vtkIdType numFaces, const std::vector<vtkIdType>& weld,
+  std::vector<vtkIdType>& start, std::vector<vtkIdType>& ring)
 {
+  auto centre = [&weld](vtkIdType v) { return weld.empty() ? v : weld[v]; };
   start.assign(n + 1, 0);
   for (vtkIdType j = 0; j < 3 * numFaces; ++j)
   {
-    ++start[ids[j] + 1];
+    ++start[centre(ids[j]) + 1];
   }
   for (vtkIdType v = 0; v < n; ++v)
   {
@@ -60,7 +63,7 @@ void BuildRing(const Id* ids, vtkIdType n, vtkIdType numFaces, std::vector<vtkId
   {
     for (int i = 0; i < 3; ++i)
     {
-      vtkIdType* corner = &ring[2 * fill[ids[3 * f + i]]++];
+      vtkIdType* corner = &ring[2 * fill[centre(ids[3 * f + i])]++];
       corner[0] = ids[3 * f + (i + 1) % 3];
       corner[1] = ids[3 * f + (i + 2) % 3];
     }
@@ -300,17 +303,47 @@ std::string CheckWeights(const std::vector<double>& weights, int K, bool allowEx
   return "";
 }
 
-// The corners around each vertex of `polys` (BuildRing) for n points: "" or why not.
-std::string BuildRings(
-  vtkCellArray* polys, vtkIdType n, std::vector<vtkIdType>& start, std::vector<vtkIdType>& ring)
+// The first point of each point's hierarchy vertex (HierarchyVertex), where some hierarchy
+// vertex has several points (vtkMIMeshExtractLevel's atlas seams); else empty.
+std::vector<vtkIdType> WeldMap(vtkPolyData* input)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(
+    input->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::HierarchyVertex()));
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (!ids || ids->GetNumberOfValues() != n || n == 0)
+  {
+    return {};
+  }
+  const vtkIdType* v = ids->GetPointer(0);
+  const vtkIdType top = *std::max_element(v, v + n);
+  if (*std::min_element(v, v + n) < 0)
+  {
+    return {};
+  }
+  std::vector<vtkIdType> first(top + 1, -1), weld(n);
+  bool copies = false;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    vtkIdType& f = first[v[i]];
+    copies = copies || f >= 0;
+    f = f < 0 ? i : f;
+    weld[i] = f;
+  }
+  return copies ? weld : std::vector<vtkIdType>();
+}
+
+// The corners around each vertex of `polys` (BuildRing) for n points, welded by `weld`: "" or
+// why not.
+std::string BuildRings(vtkCellArray* polys, vtkIdType n, const std::vector<vtkIdType>& weld,
+  std::vector<vtkIdType>& start, std::vector<vtkIdType>& ring)
 {
   const vtkIdType numFaces = polys->GetNumberOfCells();
   if (numFaces > 0 && polys->IsHomogeneous() != 3)
   {
     return "the input's faces are not all triangles";
   }
-  WithConnectivity(
-    polys, [n, numFaces, &start, &ring](auto* ids) { BuildRing(ids, n, numFaces, start, ring); });
+  WithConnectivity(polys, [n, numFaces, &weld, &start, &ring](auto* ids)
+    { BuildRing(ids, n, numFaces, weld, start, ring); });
   return "";
 }
 
@@ -479,7 +512,8 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
       (polys != this->AdjacencyCells || polys->GetMTime() != this->AdjacencyCellsTime ||
         static_cast<vtkIdType>(this->RingStart.size()) != n + 1))
   {
-    if (!(error = BuildRings(polys, n, this->RingStart, this->Ring)).empty())
+    this->Weld = WeldMap(input);
+    if (!(error = BuildRings(polys, n, this->Weld, this->RingStart, this->Ring)).empty())
     {
       return refuse(error);
     }
@@ -523,6 +557,12 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
   {
     normals = BlendedNormals(termsPerVertex ? this->Terms.data() : nullptr, w, K, blended,
       this->RingStart.data(), this->Ring.data());
+    // A copy's ring is empty: it takes its hierarchy vertex's first point's normal.
+    float* nrm = normals->GetPointer(0);
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(this->Weld.size()); ++i)
+    {
+      std::copy_n(nrm + 3 * this->Weld[i], 3, nrm + 3 * i);
+    }
   }
 
   PassInput(input, this->Weights, output);

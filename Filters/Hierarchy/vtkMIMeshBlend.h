@@ -15,6 +15,9 @@
  * for up to 4 inputs the K (K + 1) / 2 vectors N^{kl} of each vertex are computed once per
  * input and each execution only weights them (memory: 3 K (K + 1) / 2 doubles a vertex); with
  * more inputs the faces' cross products are taken from the blended points.
+ * Points that are copies of one MIMesh vertex (one HierarchyVertex: vtkMIMeshExtractLevel's
+ * atlas seams) are welded for the normals: one sum over the faces of all the copies, the same
+ * normal on each, so that the shading is smooth across the seams.
  * Field data BlendWeights holds the weights; PositionInput is dropped.
  *
  * In float the blend is computed in float (the weights rounded to float), the normals' sums in
@@ -95,7 +98,9 @@ protected:
   vtkTypeBool ComputeNormals;
   std::string LastError;
 
-  // The corners around each vertex (CSR), and the cells they were built from.
+  // The corners around each vertex (CSR), and the cells they were built from; the first point
+  // of each point's hierarchy vertex where it has copies (else empty).
+  std::vector<vtkIdType> Weld;
   std::vector<vtkIdType> RingStart;
   std::vector<vtkIdType> Ring;
   vtkMTimeType AdjacencyCellsTime = 0;

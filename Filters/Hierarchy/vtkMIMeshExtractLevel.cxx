@@ -12,6 +12,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshTextureAtlas.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -22,6 +23,7 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <map>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIMeshExtractLevel);
@@ -84,11 +86,11 @@ std::vector<vtkIdType> LevelVertices(vtkMIMeshHierarchy* input,
   return oldId;
 }
 
-// The level's triangles on its own vertices, and the base faces of their hierarchy faces
-// (`faces`) into `patch`.
+// The level's triangles on its own vertices (`local`), and the base faces of their hierarchy
+// faces (`faces`) into `patch`.
 vtkSmartPointer<vtkCellArray> LevelTriangles(vtkMIMeshHierarchy* input,
-  const std::vector<std::array<vtkIdType, 3>>& triangles, const std::vector<vtkIdType>& faces,
-  const std::vector<vtkIdType>& newId, vtkIdTypeArray* patch)
+  const std::vector<std::array<vtkIdType, 3>>& local, const std::vector<vtkIdType>& faces,
+  vtkIdTypeArray* patch)
 {
   vtkNew<vtkIdTypeArray> connectivity;
   connectivity->SetNumberOfValues(3 * static_cast<vtkIdType>(faces.size()));
@@ -99,7 +101,7 @@ vtkSmartPointer<vtkCellArray> LevelTriangles(vtkMIMeshHierarchy* input,
   {
     for (int j = 0; j < 3; ++j)
     {
-      connectivity->SetValue(3 * i + j, newId[triangles[i][j]]);
+      connectivity->SetValue(3 * i + j, local[i][j]);
     }
     offsets->SetValue(i, 3 * i);
     patch->SetValue(i, input->GetFaceBaseFace(faces[i]));
@@ -108,6 +110,62 @@ vtkSmartPointer<vtkCellArray> LevelTriangles(vtkMIMeshHierarchy* input,
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   polys->SetData(offsets, connectivity);
   return polys;
+}
+
+// The atlas coordinates' seams: each corner whose vertex keeps its parameter in another base
+// face than the corner's triangle lies in (a vertex on a base edge or vertex) gets that
+// vertex's copy for the triangle's face, made once per vertex and face and appended to
+// `oldId`; copyFace[i] is the face copy i is for (-1 for the level's own vertices, whose
+// parameter is in their own face). `local` are the triangles on the output's point ids.
+void DuplicateSeamVertices(vtkMIMeshHierarchy* input, const std::vector<vtkIdType>& faces,
+  std::vector<std::array<vtkIdType, 3>>& local, std::vector<vtkIdType>& oldId,
+  std::vector<vtkIdType>& copyFace)
+{
+  copyFace.assign(oldId.size(), -1);
+  std::map<std::pair<vtkIdType, vtkIdType>, vtkIdType> copies; // (vertex, face) -> copy
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    const vtkIdType f = input->GetFaceBaseFace(faces[i]);
+    for (vtkIdType& corner : local[i])
+    {
+      const vtkIdType v = oldId[corner];
+      if (input->GetVertexBaseFace(v) == f)
+      {
+        continue;
+      }
+      const auto inserted = copies.emplace(std::make_pair(v, f), oldId.size());
+      if (inserted.second)
+      {
+        oldId.push_back(v);
+        copyFace.push_back(f);
+      }
+      corner = inserted.first->second;
+    }
+  }
+}
+
+// The atlas coordinates (vtkMIMeshTextureAtlas) of the output's points from their base face
+// and coordinates.
+vtkSmartPointer<vtkFloatArray> AtlasCoordinateArray(
+  vtkMIMeshTextureAtlas* atlas, vtkIdTypeArray* baseFace, vtkDoubleArray* coordinates)
+{
+  auto st = vtkSmartPointer<vtkFloatArray>::New();
+  st->SetName(vtkMIMeshArrayNames::AtlasCoordinates());
+  st->SetNumberOfComponents(2);
+  st->SetNumberOfTuples(baseFace->GetNumberOfValues());
+  vtkSMPTools::For(0, baseFace->GetNumberOfValues(),
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        double uv[2], xy[2];
+        coordinates->GetTypedTuple(i, uv);
+        atlas->MapToTextureCoordinate(baseFace->GetValue(i), uv, xy);
+        st->SetTypedComponent(i, 0, static_cast<float>(xy[0]));
+        st->SetTypedComponent(i, 1, static_cast<float>(xy[1]));
+      }
+    });
+  return st;
 }
 
 // The maps of every input into the target's frame (Umeyama's least squares, rigid or with a
@@ -164,9 +222,9 @@ vtkSmartPointer<vtkDataArray> LevelPositions(const double* from,
 }
 
 // The level's vertices in the hierarchy: their ids, base faces and base coordinates, as point
-// data of `output`.
-void AddHierarchyArrays(
-  vtkMIMeshHierarchy* input, const std::vector<vtkIdType>& oldId, vtkPolyData* output)
+// data of `output`; a seam copy's (copyFace[i] >= 0, DuplicateSeamVertices) in its own face.
+void AddHierarchyArrays(vtkMIMeshHierarchy* input, const std::vector<vtkIdType>& oldId,
+  const std::vector<vtkIdType>& copyFace, vtkPolyData* output)
 {
   const vtkIdType n = static_cast<vtkIdType>(oldId.size());
   vtkNew<vtkIdTypeArray> hierarchyVertex;
@@ -186,9 +244,17 @@ void AddHierarchyArrays(
       {
         const vtkIdType v = oldId[i];
         hierarchyVertex->SetValue(i, v);
-        baseFace->SetValue(i, input->GetVertexBaseFace(v));
         double uv[2];
-        input->GetVertexParameter(v, uv);
+        if (copyFace.empty() || copyFace[i] < 0)
+        {
+          baseFace->SetValue(i, input->GetVertexBaseFace(v));
+          input->GetVertexParameter(v, uv);
+        }
+        else
+        {
+          baseFace->SetValue(i, copyFace[i]);
+          input->GetVertexParameterInFace(v, copyFace[i], uv);
+        }
         coordinates->SetTypedTuple(i, uv);
       }
     });
@@ -265,10 +331,33 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   std::vector<vtkIdType> faces; // the hierarchy face of each triangle
   const vtkIdType closure = input->GetConformingFaces(level, triangles, faces);
   std::vector<vtkIdType> newId;
-  const std::vector<vtkIdType> oldId = LevelVertices(input, triangles, newId);
+  std::vector<vtkIdType> oldId = LevelVertices(input, triangles, newId);
+  std::vector<std::array<vtkIdType, 3>> local(triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      local[i][j] = newId[triangles[i][j]];
+    }
+  }
+  // With atlas coordinates, the vertices on base edges and vertices are copied per face.
+  vtkNew<vtkMIMeshTextureAtlas> atlas;
+  std::vector<vtkIdType> copyFace;
+  if (this->AtlasCoordinates)
+  {
+    atlas->SetNumberOfFaces(input->GetNumberOfBaseFaces());
+    atlas->SetSize(this->AtlasSize);
+    atlas->SetPadding(this->AtlasPadding);
+    const std::string bad = atlas->Check();
+    if (!bad.empty())
+    {
+      return refuse(bad);
+    }
+    DuplicateSeamVertices(input, faces, local, oldId, copyFace);
+  }
   vtkNew<vtkIdTypeArray> patch;
   patch->SetName(vtkMIMeshArrayNames::PatchId());
-  vtkSmartPointer<vtkCellArray> polys = LevelTriangles(input, triangles, faces, newId, patch);
+  vtkSmartPointer<vtkCellArray> polys = LevelTriangles(input, local, faces, patch);
 
   // Every input's positions, in the target's frame when aligned.
   std::vector<const double*> from(K);
@@ -294,7 +383,22 @@ int vtkMIMeshExtractLevel::RequestData(vtkInformation* vtkNotUsed(request),
   {
     output->GetPointData()->AddArray(positions[k]);
   }
-  AddHierarchyArrays(input, oldId, output);
+  AddHierarchyArrays(input, oldId, copyFace, output);
+  if (this->AtlasCoordinates)
+  {
+    vtkPointData* pd = output->GetPointData();
+    pd->SetTCoords(AtlasCoordinateArray(atlas,
+      vtkIdTypeArray::SafeDownCast(pd->GetAbstractArray(vtkMIMeshArrayNames::BaseFace())),
+      vtkDoubleArray::SafeDownCast(pd->GetAbstractArray(vtkMIMeshArrayNames::BaseCoordinates()))));
+    vtkNew<vtkIntArray> layout;
+    layout->SetName(vtkMIMeshArrayNames::AtlasLayout());
+    for (int v : { static_cast<int>(input->GetNumberOfBaseFaces()), this->AtlasSize,
+           atlas->GetPaddingTexels() })
+    {
+      layout->InsertNextValue(v);
+    }
+    output->GetFieldData()->AddArray(layout);
+  }
   output->GetCellData()->AddArray(patch);
   output->GetFieldData()->AddArray(AlignmentArray(transform));
   output->GetFieldData()->AddArray(OneValue(vtkMIMeshArrayNames::Level(), level));
@@ -312,5 +416,7 @@ void vtkMIMeshExtractLevel::PrintSelf(ostream& os, vtkIndent indent)
   const char* alignments[] = { "None", "Rigid", "Similarity" };
   os << indent << "Alignment: " << alignments[this->Alignment] << "\n";
   os << indent << "OutputPointsPrecision: " << this->OutputPointsPrecision << "\n";
+  os << indent << "AtlasCoordinates: " << this->AtlasCoordinates << " (size " << this->AtlasSize
+     << ", padding " << this->AtlasPadding << ")\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

@@ -35,6 +35,18 @@
  * the output is conforming at every level: every edge in exactly two faces. PatchId is the
  * bisected face's. On a uniform hierarchy no face is bisected.
  *
+ * Atlas coordinates (AtlasCoordinates on; paper section 4.1): texture coordinates into the
+ * atlas of the normal maps (vtkMIMeshTextureAtlas with AtlasSize and AtlasPadding, as
+ * vtkMIMeshNormalMapBake bakes them), the active TCoords, named AtlasCoordinates (float, 2
+ * components), and field data AtlasLayout. The atlas is discontinuous across base edges, so
+ * a vertex on a base edge or a base vertex is copied for every base face its triangles lie
+ * in: the level's own vertices come first as without the option (each with its parameter in
+ * its own face), then the copies, each with BaseFace and BaseCoordinates in the face it is
+ * for, the same positions and the same HierarchyVertex. Normals stay smooth across these
+ * seams because the copies keep their hierarchy vertex: vtkMIMeshBlend welds the points with
+ * one HierarchyVertex when it sums the faces around a vertex, so that the copies of one vertex
+ * get one normal, of all its faces. Without the option the output is exactly as before.
+ *
  * Nothing is recomputed to change the level or target: the positions are the fit's.
  * A level beyond the hierarchy's deepest level, or a target that is not one of its
  * inputs, is refused with an error and an empty output.
@@ -53,7 +65,8 @@
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshExtractLevel : public vtkPolyDataAlgorithm
 {
 public:
-  /// Level 0, Target 0, Alignment ALIGN_NONE, OutputPointsPrecision DEFAULT_PRECISION.
+  /// Level 0, Target 0, Alignment ALIGN_NONE, OutputPointsPrecision DEFAULT_PRECISION,
+  /// AtlasCoordinates off (AtlasSize 512, AtlasPadding 0).
   static vtkMIMeshExtractLevel* New();
   vtkTypeMacro(vtkMIMeshExtractLevel, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -110,6 +123,25 @@ public:
   vtkGetMacro(OutputPointsPrecision, int);
   ///@}
 
+  ///@{
+  /// Give the points atlas coordinates, copying the vertices on base edges and vertices per
+  /// face (see the class doc). Default off.
+  vtkSetMacro(AtlasCoordinates, vtkTypeBool);
+  vtkGetMacro(AtlasCoordinates, vtkTypeBool);
+  vtkBooleanMacro(AtlasCoordinates, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The size (texels) and padding (texels; 0 automatic) of the atlas the coordinates are
+  /// for: those of the maps they will look up (vtkMIMeshNormalMapBake's Size and Padding).
+  /// A size the atlas refuses (vtkMIMeshTextureAtlas::Check) is refused at execution.
+  /// Defaults 512 and 0.
+  vtkSetMacro(AtlasSize, int);
+  vtkGetMacro(AtlasSize, int);
+  vtkSetClampMacro(AtlasPadding, int, 0, 16);
+  vtkGetMacro(AtlasPadding, int);
+  ///@}
+
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -125,6 +157,9 @@ protected:
   int Alignment;
   int OutputPointsPrecision;
   vtkTypeBool Leaves;
+  vtkTypeBool AtlasCoordinates = 0;
+  int AtlasSize = 512;
+  int AtlasPadding = 0;
   vtkIdType NumberOfClosureFaces = 0;
   std::string LastError;
 

@@ -10,8 +10,12 @@
 #include "vtkMIMeshTextureAtlas.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
@@ -397,4 +401,170 @@ TEST(NormalMap, BakeRefusesABadSizeAMissingInputAndTheWrongMesh)
   bake->Update();
   EXPECT_EQ(bake->GetLastError(), "");
   EXPECT_EQ(bake->GetOutput()->GetDimensions()[0], 64);
+}
+
+namespace
+{
+// The atlas coordinates of `mesh` (vtkMIMeshExtractLevel with AtlasCoordinates, 512 texels):
+// every triangle's corners have their parameter in the triangle's base face, and their
+// texture coordinate is that parameter's point of the face's atlas triangle (a point of the
+// triangle, within rounding). Returns the number of points that are copies of another's
+// hierarchy vertex.
+vtkIdType ExpectAtlasCoordinates(vtkPolyData* mesh, vtkIdType numBaseFaces)
+{
+  vtkPointData* pd = mesh->GetPointData();
+  auto* st = vtkFloatArray::SafeDownCast(pd->GetTCoords());
+  auto* baseFace = vtkIdTypeArray::SafeDownCast(pd->GetAbstractArray(Names::BaseFace()));
+  auto* uv = vtkDoubleArray::SafeDownCast(pd->GetAbstractArray(Names::BaseCoordinates()));
+  auto* patch = vtkIdTypeArray::SafeDownCast(mesh->GetCellData()->GetArray(Names::PatchId()));
+  auto* vertex = vtkIdTypeArray::SafeDownCast(pd->GetAbstractArray(Names::HierarchyVertex()));
+  EXPECT_TRUE(st && baseFace && uv && patch && vertex);
+  if (!(st && baseFace && uv && patch && vertex))
+  {
+    return -1;
+  }
+  EXPECT_STREQ(st->GetName(), Names::AtlasCoordinates());
+  vtkNew<vtkMIMeshTextureAtlas> atlas;
+  atlas->SetNumberOfFaces(numBaseFaces);
+  vtkIdType wrongFace = 0, outside = 0;
+  const auto triangles = Triangles(mesh);
+  for (size_t c = 0; c < triangles.size(); ++c)
+  {
+    const vtkIdType f = patch->GetValue(c);
+    double t[6];
+    atlas->GetFaceTriangle(f, t);
+    for (vtkIdType p : triangles[c])
+    {
+      wrongFace += baseFace->GetValue(p) != f ? 1 : 0;
+      double x[2], expected[2];
+      st->GetTuple(p, x);
+      atlas->MapToTextureCoordinate(f, uv->GetPointer(2 * p), expected);
+      outside += std::abs(x[0] - expected[0]) > 1e-6 || std::abs(x[1] - expected[1]) > 1e-6 ||
+                     Inside(t, 512 * x[0], 512 * x[1]) < -1e-3
+                   ? 1
+                   : 0;
+    }
+  }
+  EXPECT_EQ(wrongFace, 0);
+  EXPECT_EQ(outside, 0);
+  std::vector<vtkIdType> ids(
+    vertex->GetPointer(0), vertex->GetPointer(0) + vertex->GetNumberOfValues());
+  std::sort(ids.begin(), ids.end());
+  return static_cast<vtkIdType>(ids.size() - (std::unique(ids.begin(), ids.end()) - ids.begin()));
+}
+
+std::array<double, 3> Tuple(vtkDataArray* a, vtkIdType i)
+{
+  std::array<double, 3> t;
+  a->GetTuple(i, t.data());
+  return t;
+}
+}
+
+TEST(NormalMap, ExtractedLevelsGetAtlasCoordinatesWithSeamCopiesWhoseNormalsAreWelded)
+{
+  Fitted& f = Quadrupeds();
+  auto* hierarchy = vtkMIMeshHierarchy::SafeDownCast(f.Fit->GetOutputDataObject(0));
+  vtkNew<vtkMIMeshExtractLevel> plain, atlas;
+  for (vtkMIMeshExtractLevel* e : { plain.Get(), atlas.Get() })
+  {
+    e->SetInputConnection(f.Pipeline->GetHierarchyPort());
+    e->SetLevel(3);
+    e->SetTarget(1);
+  }
+  atlas->AtlasCoordinatesOn();
+  plain->Update();
+  atlas->Update();
+  ASSERT_EQ(atlas->GetLastError(), "");
+  vtkPolyData* p = plain->GetOutput();
+  vtkPolyData* a = atlas->GetOutput();
+  EXPECT_EQ(p->GetPointData()->GetTCoords(), nullptr);
+  EXPECT_EQ(a->GetNumberOfPolys(), p->GetNumberOfPolys());
+  // The level's own vertices first, as without the option, then one copy per vertex on a
+  // base edge for its second face and per base vertex for each further face around it.
+  const vtkIdType V = p->GetNumberOfPoints();
+  const vtkIdType copies = ExpectAtlasCoordinates(a, hierarchy->GetNumberOfBaseFaces());
+  vtkIdType expected = 0;
+  for (vtkIdType v = 0; v < hierarchy->GetNumberOfVertices(); ++v)
+  {
+    if (hierarchy->GetVertexLevel(v) <= 3 &&
+        hierarchy->GetVertexBaseKind(v) == vtkMIMeshHierarchy::ON_BASE_EDGE)
+    {
+      ++expected;
+    }
+  }
+  const vtkIdType valences = 2 * 150; // each base vertex in (valence - 1) further faces: 2E - V
+  expected += valences - hierarchy->GetNumberOfBaseVertices();
+  EXPECT_EQ(copies, expected);
+  EXPECT_EQ(a->GetNumberOfPoints(), V + copies);
+  auto* vertex =
+    vtkIdTypeArray::SafeDownCast(a->GetPointData()->GetAbstractArray(Names::HierarchyVertex()));
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    const vtkIdType own = i < V ? i : -1;
+    double x[3], y[3];
+    a->GetPoint(i, x);
+    hierarchy->GetPosition(1, vertex->GetValue(i), y);
+    ASSERT_EQ(vtkMath::Distance2BetweenPoints(x, y), 0.0) << i;
+    if (own >= 0)
+    {
+      p->GetPoint(i, y);
+      ASSERT_EQ(vtkMath::Distance2BetweenPoints(x, y), 0.0) << i;
+    }
+  }
+
+  // The blend's normals: every copy of a vertex gets the normal the vertex has without the
+  // seams (the sum over all its faces), so the shading is continuous across them.
+  vtkNew<vtkMIMeshBlend> blendPlain, blendAtlas;
+  blendPlain->SetInputConnection(plain->GetOutputPort());
+  blendAtlas->SetInputConnection(atlas->GetOutputPort());
+  const double w[3] = { 0.2, 0.5, 0.3 };
+  blendPlain->SetWeights(3, w);
+  blendAtlas->SetWeights(3, w);
+  blendPlain->Update();
+  blendAtlas->Update();
+  vtkDataArray* np = blendPlain->GetOutput()->GetPointData()->GetNormals();
+  vtkDataArray* na = blendAtlas->GetOutput()->GetPointData()->GetNormals();
+  auto* plainVertex =
+    vtkIdTypeArray::SafeDownCast(p->GetPointData()->GetAbstractArray(Names::HierarchyVertex()));
+  std::vector<vtkIdType> index(hierarchy->GetNumberOfVertices(), -1);
+  for (vtkIdType i = 0; i < V; ++i)
+  {
+    index[plainVertex->GetValue(i)] = i;
+  }
+  double worst = 0.0;
+  for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i)
+  {
+    const auto n1 = Tuple(na, i), n0 = Tuple(np, index[vertex->GetValue(i)]);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(n1.data(), n0.data())));
+  }
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(NormalMap, AdaptiveLeavesGetAtlasCoordinatesToo)
+{
+  Fitted f;
+  f.Pipeline = vtkSmartPointer<vtkMIMeshPipeline>::New();
+  f.Pipeline->SetBaseFileName(HandTripleBaseFile());
+  f.Fit = f.Pipeline->GetFit();
+  f.Fit->SetLevel(1);
+  f.Fit->LocalFittingOn();
+  f.Fit->SetEpsilon(0.01);
+  f.Fit->SetMaximumLevel(4);
+  ASSERT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
+  vtkNew<vtkMIMeshExtractLevel> leaves;
+  leaves->SetInputConnection(f.Pipeline->GetHierarchyPort());
+  leaves->LeavesOn();
+  leaves->AtlasCoordinatesOn();
+  leaves->Update();
+  ASSERT_EQ(leaves->GetLastError(), "");
+  EXPECT_GT(leaves->GetNumberOfClosureFaces(), 0);
+  EXPECT_GT(ExpectAtlasCoordinates(leaves->GetOutput(), 4), 0);
+  // A size the atlas refuses is refused.
+  leaves->SetAtlasSize(32);
+  MessageCollector messages(leaves);
+  leaves->Update();
+  EXPECT_EQ(leaves->GetLastError(),
+    "a normal map of 32 x 32 texels is refused: the size must be from 64 to 16384");
+  EXPECT_EQ(messages.Errors.size(), 1u);
 }
