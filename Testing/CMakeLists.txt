@@ -81,6 +81,8 @@ mimesh_add_gtest(TestGroundTruth SOURCES Cxx/TestGroundTruth.cxx
   nlohmann_json::nlohmann_json VTK::CommonMath)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestImageFiles SOURCES Cxx/TestImageFiles.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel VTK::IOImage)
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
   VTK::FiltersSources VTK::CommonTransforms)
