@@ -8,7 +8,8 @@ set(mimesh_cli_sources
   mimeshCommandLine.cxx
   mimeshMeshCommands.cxx
   mimeshBuildCommands.cxx
-  mimeshFileCommands.cxx)
+  mimeshFileCommands.cxx
+  mimeshBakeCommands.cxx)
 
 add_executable(mimesh_render ${mimesh_cli_sources})
 target_compile_definitions(mimesh_render PRIVATE MIMESH_CLI_RENDERING=1)

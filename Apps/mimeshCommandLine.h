@@ -5,7 +5,8 @@
 //
 // The files: mimesh.cxx (main: the subcommands in the order of the help, and the dispatch),
 // mimeshMeshCommands.cxx (check, render), mimeshBuildCommands.cxx (base, partition, build),
-// mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file). All are compiled
+// mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file),
+// mimeshBakeCommands.cxx (bake: the normal maps). All are compiled
 // twice: with MIMESH_CLI_RENDERING=1 into mimesh_render, with 0 into mimesh, which runs
 // `render` and `plot` by executing mimesh_render.
 #ifndef mimeshCommandLine_h
@@ -46,6 +47,7 @@ Subcommand AddError(CLI::App& app);
 Subcommand AddBase(CLI::App& app);
 Subcommand AddPartition(CLI::App& app);
 Subcommand AddPlot(CLI::App& app);
+Subcommand AddBake(CLI::App& app);
 ///@}
 
 /// Adds subcommand `name` to `app`: `declare` adds its options, `run` (null: run in

@@ -3,9 +3,11 @@
 #include "mimeshCommandLine.h"
 
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshErrorTable.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshImageReader.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkNew.h"
@@ -40,6 +42,7 @@ struct FileOptions
   std::string weights;
   std::string align = "similarity";
   std::string output;
+  std::string normalMap; // extract: the map an OBJ's material names
   bool json = false;
 };
 
@@ -151,6 +154,27 @@ int RunExtract(const FileOptions& options)
   extract->SetTarget(options.target);
   extract->SetAlignment(
     blended ? AlignmentFromName(options.align) : vtkMIMeshExtractLevel::ALIGN_NONE);
+  if (!options.normalMap.empty())
+  {
+    // The atlas coordinates are for the map's size (a square, as the bake makes them).
+    vtkNew<vtkMIMeshImageReader> map;
+    map->SetFileName(options.normalMap.c_str());
+    map->Update();
+    if (!map->GetLastError().empty())
+    {
+      return 1; // the reader has printed its one error
+    }
+    int dims[3];
+    map->GetOutput()->GetDimensions(dims);
+    if (dims[0] != dims[1])
+    {
+      std::cerr << "mimesh: error: " << options.normalMap << ": the map is " << dims[0] << " x "
+                << dims[1] << " texels, not square: not a map baked by `mimesh bake`\n";
+      return 1;
+    }
+    extract->AtlasCoordinatesOn();
+    extract->SetAtlasSize(dims[0]);
+  }
   vtkPolyDataAlgorithm* last = extract;
   if (blended)
   {
@@ -164,6 +188,14 @@ int RunExtract(const FileOptions& options)
   vtkNew<vtkMIMeshPolyDataWriter> writer;
   writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(options.output.c_str());
+  if (!options.normalMap.empty())
+  {
+    // The material names the map relative to the OBJ's directory.
+    namespace fs = std::filesystem;
+    const fs::path map = fs::relative(
+      fs::absolute(options.normalMap), fs::absolute(options.output).parent_path());
+    writer->SetNormalMapFileName(map.string().c_str());
+  }
   if (!writer->Write())
   {
     return 1; // the failing stage has printed its one error
@@ -411,6 +443,9 @@ void AddExtractOptions(CLI::App* command, FileOptions& options)
     ->capture_default_str();
   command->add_option("-o,--output", options.output, "Mesh to write (.obj .ply .stl .vtp .off)")
     ->required();
+  command->add_option("--normal-map", options.normalMap,
+    "A map of `mimesh bake` (the target's): the mesh gets its atlas coordinates (vt in an "
+    "OBJ, vertices copied along the base edges) and an OBJ a material file naming the map");
 }
 
 void AddPNGOption(CLI::App* command, FileOptions& options)

@@ -3,6 +3,7 @@ set(classes
   vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy
+  vtkMIMeshHierarchyBaseMesh
   vtkMIMeshNormalMapBake
   vtkMIMeshTextureAtlas)
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's);

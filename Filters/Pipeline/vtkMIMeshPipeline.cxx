@@ -13,8 +13,10 @@ vtkMIMeshPipeline::vtkMIMeshPipeline()
   , Fit(vtkSmartPointer<vtkMIMeshFit>::New())
   , MIMeshReader(vtkSmartPointer<vtkMIMeshHierarchyReader>::New())
   , Extract(vtkSmartPointer<vtkMIMeshExtractLevel>::New())
+  , MIMeshBase(vtkSmartPointer<vtkMIMeshHierarchyBaseMesh>::New())
 {
   this->Fit->SetBaseConnection(this->Base->GetOutputPort());
+  this->MIMeshBase->SetInputConnection(this->MIMeshReader->GetOutputPort());
   this->ConnectHierarchy();
   this->SetNumberOfBlends(1);
 }
@@ -29,7 +31,12 @@ void vtkMIMeshPipeline::SetBaseFileName(const std::string& name)
   }
   this->BaseFileName = name;
   this->MIMeshFileName.clear();
-  // The branches stay: Build() gives their readers the new base file's inputs.
+  // The branches stay (Build() gives their readers the new base file's inputs), unless they
+  // were made over a MIMesh file's base mesh.
+  if (this->BranchesFromMIMesh)
+  {
+    this->ClearBranches();
+  }
   this->Base->SetFileName(name.c_str());
   this->ConnectHierarchy();
   this->Modified();
@@ -43,11 +50,9 @@ void vtkMIMeshPipeline::SetMIMeshFileName(const std::string& name)
   }
   this->MIMeshFileName = name;
   this->BaseFileName.clear();
-  // The branches belong to a base file: a .mimesh source has none.
-  this->Readers.clear();
-  this->Partitions.clear();
-  this->Parameterizations.clear();
-  this->Fit->RemoveAllInputConnections(1);
+  // The branches belong to a base file: a .mimesh source has none until
+  // BuildInputsFromMIMesh().
+  this->ClearBranches();
   this->MIMeshReader->SetFileName(name.c_str());
   this->ConnectHierarchy();
   this->Modified();
@@ -61,6 +66,23 @@ void vtkMIMeshPipeline::ConnectHierarchy()
   {
     this->Extract->SetInputConnection(source);
   }
+  for (const auto& bake : this->Bakes)
+  {
+    if (bake->GetInputConnection(0, 0) != source)
+    {
+      bake->SetMIMeshConnection(source);
+    }
+  }
+}
+
+void vtkMIMeshPipeline::ClearBranches()
+{
+  this->Readers.clear();
+  this->Partitions.clear();
+  this->Parameterizations.clear();
+  this->Bakes.clear();
+  this->Fit->RemoveAllInputConnections(1);
+  this->BranchesFromMIMesh = false;
 }
 
 vtkAlgorithmOutput* vtkMIMeshPipeline::GetHierarchyPort()
@@ -113,27 +135,40 @@ bool vtkMIMeshPipeline::Build()
   {
     return false;
   }
-  auto* files = vtkStringArray::SafeDownCast(
-    this->Base->GetOutput()->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  this->MakeBranches(this->Base->GetOutputPort(),
+    vtkStringArray::SafeDownCast(this->Base->GetOutput()->GetFieldData()->GetAbstractArray(
+      vtkMIMeshArrayNames::InputFiles())));
+  return true;
+}
+
+void vtkMIMeshPipeline::MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* files)
+{
   const int K = files ? static_cast<int>(files->GetNumberOfValues()) : 0;
   if (K != this->GetNumberOfInputs())
   {
     this->Readers.resize(std::min(K, this->GetNumberOfInputs()));
     this->Partitions.resize(this->Readers.size());
     this->Parameterizations.resize(this->Readers.size());
+    this->Bakes.resize(this->Readers.size());
     for (int k = this->GetNumberOfInputs(); k < K; ++k)
     {
       auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
       auto partition = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
       partition->SetInputConnection(0, reader->GetOutputPort());
-      partition->SetBaseConnection(this->Base->GetOutputPort());
+      partition->SetBaseConnection(base);
       partition->SetInputIndex(k);
       auto parameterize = vtkSmartPointer<vtkMIMeshParameterize>::New();
       parameterize->SetInputConnection(0, partition->GetOutputPort(0));
-      parameterize->SetBaseConnection(this->Base->GetOutputPort());
+      parameterize->SetBaseConnection(base);
+      auto bake = vtkSmartPointer<vtkMIMeshNormalMapBake>::New();
+      bake->SetMIMeshConnection(this->GetHierarchyPort());
+      bake->SetParameterizationConnection(parameterize->GetOutputPort(0));
+      bake->SetInputMeshConnection(reader->GetOutputPort());
+      bake->SetInput(k);
       this->Readers.push_back(reader);
       this->Partitions.push_back(partition);
       this->Parameterizations.push_back(parameterize);
+      this->Bakes.push_back(bake);
     }
     this->Fit->RemoveAllInputConnections(1);
     for (const auto& parameterize : this->Parameterizations)
@@ -146,12 +181,49 @@ bool vtkMIMeshPipeline::Build()
   {
     this->Readers[k]->SetFileName(files->GetValue(k).c_str());
   }
+}
+
+bool vtkMIMeshPipeline::BuildInputsFromMIMesh()
+{
+  if (this->MIMeshFileName.empty())
+  {
+    return this->Build();
+  }
+  this->LastError.clear();
+  this->MIMeshBase->Update();
+  if (!this->Succeeded({ this->MIMeshReader->GetLastError(), this->MIMeshBase->GetLastError() }))
+  {
+    return false;
+  }
+  this->MakeBranches(this->MIMeshBase->GetOutputPort(),
+    vtkStringArray::SafeDownCast(this->MIMeshBase->GetOutput()->GetFieldData()->GetAbstractArray(
+      vtkMIMeshArrayNames::InputFiles())));
+  this->BranchesFromMIMesh = true;
   return true;
+}
+
+bool vtkMIMeshPipeline::UpdateNormalMap(int k)
+{
+  if (!(this->MIMeshFileName.empty() ? this->Build() : this->BuildInputsFromMIMesh()))
+  {
+    return false;
+  }
+  if (k < 0 || k >= this->GetNumberOfInputs())
+  {
+    this->LastError = "input " + std::to_string(k) + " does not exist";
+    return false;
+  }
+  if (!(this->MIMeshFileName.empty() ? this->UpdateFit() : this->UpdateInput(k)))
+  {
+    return false;
+  }
+  this->Bakes[k]->Update();
+  return this->Succeeded({ this->Bakes[k]->GetLastError() });
 }
 
 bool vtkMIMeshPipeline::UpdateInput(int k)
 {
-  if (!this->Build())
+  if (!(this->BranchesFromMIMesh ? this->BuildInputsFromMIMesh() : this->Build()))
   {
     return false;
   }

@@ -31,11 +31,20 @@
  * inputs, only the readers whose file changed read again; when K changes, branches are added
  * or removed at the end.
  *
+ * Normal maps (paper section 4.1): GetNormalMapBake(k) bakes input k's map
+ * (vtkMIMeshNormalMapBake) from the MIMesh and branch k (its parameterized cut mesh and the
+ * input mesh). For a .mimesh source, BuildInputsFromMIMesh() first makes the branches over the
+ * base mesh the MIMesh carries (vtkMIMeshHierarchyBaseMesh): its partition and
+ * parameterization are re-derived with the stages' parameters as set (their defaults unless
+ * changed: set them as the build did), and the bake refuses a cut mesh whose corners are not
+ * where the MIMesh has them.
+ *
  * Errors: every Update* returns false on the first failing stage and GetLastError() is that
  * stage's message (which the stage has also raised through vtkErrorMacro).
  *
  * @sa vtkMIMeshBaseMeshReader vtkMIMeshReader vtkMIMeshPatchPartition vtkMIMeshParameterize
  * vtkMIMeshFit vtkMIMeshHierarchyReader vtkMIMeshExtractLevel vtkMIMeshBlend
+ * vtkMIMeshNormalMapBake vtkMIMeshHierarchyBaseMesh
  */
 #ifndef vtkMIMeshPipeline_h
 #define vtkMIMeshPipeline_h
@@ -48,16 +57,19 @@
 #include <string>           // for std::string
 #include <vector>           // for std::vector
 
-#include "vtkMIMeshBaseMeshReader.h"  // for the stages
-#include "vtkMIMeshBlend.h"           // for the stages
-#include "vtkMIMeshExtractLevel.h"    // for the stages
-#include "vtkMIMeshFit.h"             // for the stages
-#include "vtkMIMeshHierarchyReader.h" // for the stages
-#include "vtkMIMeshParameterize.h"    // for the stages
-#include "vtkMIMeshPatchPartition.h"  // for the stages
-#include "vtkMIMeshReader.h"          // for the stages
+#include "vtkMIMeshBaseMeshReader.h"    // for the stages
+#include "vtkMIMeshBlend.h"             // for the stages
+#include "vtkMIMeshExtractLevel.h"      // for the stages
+#include "vtkMIMeshFit.h"               // for the stages
+#include "vtkMIMeshHierarchyBaseMesh.h" // for the stages
+#include "vtkMIMeshHierarchyReader.h"   // for the stages
+#include "vtkMIMeshNormalMapBake.h"     // for the stages
+#include "vtkMIMeshParameterize.h"      // for the stages
+#include "vtkMIMeshPatchPartition.h"    // for the stages
+#include "vtkMIMeshReader.h"            // for the stages
 
 class vtkAlgorithmOutput;
+class vtkStringArray;
 
 class MIMESHFILTERSPIPELINE_EXPORT vtkMIMeshPipeline : public vtkObject
 {
@@ -86,6 +98,10 @@ public:
   /// Reads the base mesh and wires one branch per input, without running them (nothing to
   /// do for a .mimesh source). False with GetLastError() when the base mesh is refused.
   bool Build();
+  /// For a .mimesh source: reads the file and makes one branch per input over the base mesh
+  /// it carries (see the class doc), without running them; Build() for a base file. False
+  /// with GetLastError() on a refusal.
+  bool BuildInputsFromMIMesh();
   /// Build(), then updates every input's branch (reader, partition, parameterization).
   bool Update();
   /// Build(), then updates only the branch of input k.
@@ -122,14 +138,26 @@ public:
   vtkMIMeshBlend* GetBlend(int i = 0) { return this->Blends[i]; }
   ///@}
 
+  ///@{
+  /// The normal-map bake of input k (its Size and Padding are the bake's parameters), once
+  /// the branches exist (Build() or BuildInputsFromMIMesh()); UpdateNormalMap(k) updates the
+  /// MIMesh, branch k and the bake.
+  vtkMIMeshNormalMapBake* GetNormalMapBake(int k) { return this->Bakes[k]; }
+  bool UpdateNormalMap(int k);
+  ///@}
+
   std::string GetLastError() const { return this->LastError; }
 
 protected:
   vtkMIMeshPipeline();
   ~vtkMIMeshPipeline() override;
 
-  /// Feeds the extract from the fit or the .mimesh reader, as the source asks.
+  /// Feeds the extract and the bakes from the fit or the .mimesh reader, as the source asks.
   void ConnectHierarchy();
+  /// K branches over base mesh `base` for the input files `files`, made or kept (Build()).
+  void MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* files);
+  /// Drops the branches and their parameters.
+  void ClearBranches();
   /// False with LastError set when a stage has an error.
   bool Succeeded(std::initializer_list<std::string> errors);
 
@@ -144,6 +172,9 @@ protected:
   vtkSmartPointer<vtkMIMeshHierarchyReader> MIMeshReader;
   vtkSmartPointer<vtkMIMeshExtractLevel> Extract;
   std::vector<vtkSmartPointer<vtkMIMeshBlend>> Blends;
+  std::vector<vtkSmartPointer<vtkMIMeshNormalMapBake>> Bakes;
+  vtkSmartPointer<vtkMIMeshHierarchyBaseMesh> MIMeshBase;
+  bool BranchesFromMIMesh = false;
 
 private:
   vtkMIMeshPipeline(const vtkMIMeshPipeline&) = delete;

@@ -13,8 +13,10 @@
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 
 vtkStandardNewMacro(vtkMIMeshPolyDataWriter);
 
@@ -54,6 +56,35 @@ vtkMIMeshPolyDataWriter::vtkMIMeshPolyDataWriter()
 {
 }
 
+vtkMIMeshPolyDataWriter::~vtkMIMeshPolyDataWriter()
+{
+  this->SetNormalMapFileName(nullptr);
+}
+
+bool vtkMIMeshPolyDataWriter::AddMaterial(const std::string& temporary)
+{
+  const std::filesystem::path path(this->FileName);
+  const std::string stem = path.stem().string();
+  std::ifstream in(temporary, std::ios::binary);
+  std::ostringstream obj;
+  obj << "mtllib " << stem << ".mtl\nusemtl mimesh_normal_map\n" << in.rdbuf();
+  in.close();
+  const std::string material = "# MIMesh: an object-space normal map in the mesh's frame, "
+                               "RGB = (n + 1) / 2 (vtkMIMeshNormalMapBake)\n"
+                               "newmtl mimesh_normal_map\nKa 0 0 0\nKd 0.8 0.8 0.8\nKs 0 0 0\n"
+                               "norm " +
+                               std::string(this->NormalMapFileName) + "\n";
+  std::string error;
+  if (!vtkMIMeshAtomicFile::WriteText(temporary, obj.str(), &error) ||
+      !vtkMIMeshAtomicFile::WriteText(
+        (path.parent_path() / (stem + ".mtl")).string(), material, &error))
+  {
+    this->Refuse(error);
+    return false;
+  }
+  return true;
+}
+
 void vtkMIMeshPolyDataWriter::WriteData()
 {
   vtkPolyData* mesh = vtkPolyData::SafeDownCast(this->GetInputToWrite());
@@ -83,6 +114,11 @@ void vtkMIMeshPolyDataWriter::WriteData()
   else if (ext == "obj")
   {
     run(vtkSmartPointer<vtkOBJWriter>::New());
+    if (ok && this->NormalMapFileName && *this->NormalMapFileName && !this->AddMaterial(temporary))
+    {
+      vtkMIMeshAtomicFile::Discard(temporary);
+      return;
+    }
   }
   else if (ext == "ply")
   {

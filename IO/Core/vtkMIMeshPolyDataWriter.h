@@ -11,6 +11,14 @@
  * unknown extension is refused: "FILE: unknown mesh format 'EXT', expected .vtp, .obj,
  * .ply, .stl or .off".
  *
+ * An OBJ with a NormalMapFileName: its texture coordinates (the active TCoords, e.g.
+ * vtkMIMeshExtractLevel's atlas coordinates) are written as `vt` lines, as vtkOBJWriter does,
+ * and the OBJ names a material file beside it (`mtllib STEM.mtl`, `usemtl mimesh_normal_map`)
+ * that holds one material whose `norm` map is NormalMapFileName, as given (relative to the
+ * OBJ's directory, or absolute): an object-space normal map in the mesh's frame, RGB =
+ * (n + 1) / 2 (vtkMIMeshNormalMapBake). The material file is written atomically too, before
+ * the OBJ is put in place.
+ *
  * @sa vtkMIMeshFileWriter vtkMIMeshReader vtkMIMeshExtractLevel vtkMIMeshBlend
  */
 #ifndef vtkMIMeshPolyDataWriter_h
@@ -26,11 +34,21 @@ public:
   static vtkMIMeshPolyDataWriter* New();
   vtkTypeMacro(vtkMIMeshPolyDataWriter, vtkMIMeshFileWriter);
 
+  ///@{
+  /// For an OBJ: the normal map its material file names (see the class doc). Default none.
+  vtkSetStringMacro(NormalMapFileName);
+  vtkGetStringMacro(NormalMapFileName);
+  ///@}
+
 protected:
   vtkMIMeshPolyDataWriter();
-  ~vtkMIMeshPolyDataWriter() override = default;
+  ~vtkMIMeshPolyDataWriter() override;
 
   void WriteData() override;
+  /// The OBJ's material: prepends its lines to `temporary` and writes the material file.
+  bool AddMaterial(const std::string& temporary);
+
+  char* NormalMapFileName = nullptr;
 
 private:
   vtkMIMeshPolyDataWriter(const vtkMIMeshPolyDataWriter&) = delete;

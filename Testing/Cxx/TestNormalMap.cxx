@@ -6,6 +6,7 @@
 
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshHierarchyWriter.h"
 #include "vtkMIMeshNormalMapBake.h"
 #include "vtkMIMeshTextureAtlas.h"
 
@@ -567,4 +568,32 @@ TEST(NormalMap, AdaptiveLeavesGetAtlasCoordinatesToo)
   EXPECT_EQ(leaves->GetLastError(),
     "a normal map of 32 x 32 texels is refused: the size must be from 64 to 16384");
   EXPECT_EQ(messages.Errors.size(), 1u);
+}
+
+TEST(NormalMap, AMIMeshFileBakesTheSameMapsAsTheBuildThroughThePipeline)
+{
+  Fitted& f = Quadrupeds();
+  const std::string file = ScratchDirectory() + "/quadrupeds.mimesh";
+  vtkNew<vtkMIMeshHierarchyWriter> writer;
+  writer->SetInputConnection(f.Pipeline->GetHierarchyPort());
+  writer->SetFileName(file.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  vtkNew<vtkMIMeshPipeline> fromFile;
+  fromFile->SetMIMeshFileName(file);
+  ASSERT_TRUE(fromFile->BuildInputsFromMIMesh()) << fromFile->GetLastError();
+  ASSERT_EQ(fromFile->GetNumberOfInputs(), 3);
+  const int k = 2;
+  fromFile->GetNormalMapBake(k)->SetSize(256);
+  f.Pipeline->GetNormalMapBake(k)->SetSize(256);
+  ASSERT_TRUE(fromFile->UpdateNormalMap(k)) << fromFile->GetLastError();
+  ASSERT_TRUE(f.Pipeline->UpdateNormalMap(k)) << f.Pipeline->GetLastError();
+  auto* a = vtkUnsignedCharArray::SafeDownCast(
+    fromFile->GetNormalMapBake(k)->GetOutput()->GetPointData()->GetScalars());
+  auto* b = vtkUnsignedCharArray::SafeDownCast(
+    f.Pipeline->GetNormalMapBake(k)->GetOutput()->GetPointData()->GetScalars());
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->GetNumberOfValues(), 3 * 256 * 256);
+  ASSERT_EQ(b->GetNumberOfValues(), a->GetNumberOfValues());
+  EXPECT_TRUE(
+    std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
 }

@@ -1,0 +1,69 @@
+"""mimesh bake (the normal maps of a .mimesh file) and mimesh extract --normal-map, and their
+refusals."""
+import json
+
+import pytest
+
+
+@pytest.fixture(scope="module")
+def built(mimesh, build_dir, tmp_path_factory):
+    """The authored quadruped base mesh (cow, bull, triceratops) built to M3."""
+    out = tmp_path_factory.mktemp("maps") / "quadrupeds.mimesh"
+    r = mimesh("build", build_dir / "Data" / "quadrupeds.json", "--level", 3, "-o", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    return out
+
+
+@pytest.mark.parametrize("fmt, magic", [("png", b"\x89PNG"), ("tga", None), ("exr", b"\x76\x2f\x31\x01")])
+def test_bake_writes_one_map_per_input(mimesh, built, scratch, fmt, magic):
+    r = mimesh("bake", built, "-o", scratch / "maps", "--size", 128, "--format", fmt, "--json")
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    names = [m["file"].split("/")[-1] for m in report["maps"]]
+    assert names == [f"cow.{fmt}", f"bull.{fmt}", f"triceratops.{fmt}"]
+    assert sorted(p.name for p in (scratch / "maps").iterdir()) == sorted(names)
+    for m in report["maps"]:
+        assert 25 < m["interpolated_percent"] < 100  # 128 texels: the padding takes much
+        assert m["gutter_percent"] > 0
+        if magic:
+            assert (scratch / "maps" / m["file"].split("/")[-1]).read_bytes()[:4] == magic
+
+
+def test_bake_refuses_a_small_size_and_writes_nothing(mimesh, built, scratch):
+    r = mimesh("bake", built, "-o", scratch / "maps", "--size", 63)
+    assert r.returncode == 1
+    assert "a normal map of 63 x 63 texels is refused: the size must be from 64 to 16384" in r.stderr
+    assert not (scratch / "maps").exists()
+    r = mimesh("bake", built, "-o", scratch / "maps", "--size", "big")
+    assert r.returncode != 0 and "big" in r.stderr
+
+
+def test_extract_writes_an_obj_with_texture_coordinates_and_its_material(mimesh, built, scratch):
+    r = mimesh("bake", built, "-o", scratch, "--size", 256)
+    assert r.returncode == 0, r.stderr
+    r = mimesh("extract", built, "--level", 2, "--target", 1, "--normal-map", scratch / "bull.png",
+               "-o", scratch / "bull2.obj", "--json")
+    assert r.returncode == 0, r.stderr
+    obj = (scratch / "bull2.obj").read_text().splitlines()
+    assert obj[:2] == ["mtllib bull2.mtl", "usemtl mimesh_normal_map"]
+    vt = [l for l in obj if l.startswith("vt ")]
+    v = [l for l in obj if l.startswith("v ")]
+    assert len(vt) == len(v) == json.loads(r.stdout)["vertices"]
+    assert all(0 < float(x) < 1 for l in vt for x in l.split()[1:])
+    assert "norm bull.png" in (scratch / "bull2.mtl").read_text().splitlines()
+    # Without the map the same level has fewer vertices: none copied along the base edges.
+    r = mimesh("extract", built, "--level", 2, "--target", 1, "-o", scratch / "plain.obj", "--json")
+    assert json.loads(r.stdout)["vertices"] == 52 + 150 * 3 + 100 * 3
+    assert not any(l.startswith("vt ") for l in (scratch / "plain.obj").read_text().splitlines())
+
+
+def test_extract_refuses_a_missing_or_unreadable_map(mimesh, built, scratch):
+    r = mimesh("extract", built, "--level", 2, "--normal-map", scratch / "none.png",
+               "-o", scratch / "x.obj")
+    assert r.returncode == 1
+    assert f"{scratch / 'none.png'}: no such file" in r.stderr
+    (scratch / "bad.png").write_text("not an image")
+    r = mimesh("extract", built, "--level", 2, "--normal-map", scratch / "bad.png",
+               "-o", scratch / "x.obj")
+    assert r.returncode == 1 and "cannot read the image" in r.stderr
+    assert sorted(p.name for p in scratch.iterdir()) == ["bad.png"]
