@@ -68,6 +68,9 @@ endforeach()
 target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML
   nlohmann_json::nlohmann_json)
 target_link_libraries(TestNormalMap PRIVATE VTK::FiltersCore)
+mimesh_add_gtest(TestNormalMapRendering OFFSCREEN SOURCES Cxx/TestNormalMapRendering.cxx
+  LIBRARIES mimesh_fit_test_support MIMesh::RenderingOffscreen VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
 # The partition's tracer and straightener are private to MIMesh::FiltersCore: this test alone
 # reads their headers from the module's source directory.
 mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)

@@ -5,6 +5,7 @@ set(classes
   vtkMIMeshHierarchy
   vtkMIMeshHierarchyBaseMesh
   vtkMIMeshNormalMapBake
+  vtkMIMeshNormalMapBlend
   vtkMIMeshTextureAtlas)
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's);
 # vtkMIMeshPatchTriangles: each patch's triangles in its base face (the fit's and the bake's).

@@ -271,67 +271,6 @@ std::string GetPositions(vtkPolyData* input, std::vector<vtkDataArray*>& arrays)
   return "";
 }
 
-// The weights of eq. (6): one per input, finite, >= 0 unless extrapolating, with a sum of 1.
-// "" or why not.
-std::string CheckWeights(const std::vector<double>& weights, int K, bool allowExtrapolation)
-{
-  const int given = static_cast<int>(weights.size());
-  if (given != K)
-  {
-    return std::to_string(K) + " weights are needed (one per input), " + std::to_string(given) +
-           (given == 1 ? " was" : " were") + " given";
-  }
-  double sum = 0.0;
-  for (int k = 0; k < K; ++k)
-  {
-    const double t = weights[k];
-    if (!std::isfinite(t))
-    {
-      return "weight " + std::to_string(k) + " is not a finite number (" + Number(t) + ")";
-    }
-    if (t < 0.0 && !allowExtrapolation)
-    {
-      return "weight " + std::to_string(k) + " is negative (" + Number(t) +
-             "): eq. (6) blends with weights >= 0; AllowExtrapolation accepts it";
-    }
-    sum += t;
-  }
-  if (!(std::abs(sum - 1.0) <= 1e-9))
-  {
-    return "the weights sum to " + Number(sum) + ", not 1 (eq. (6) needs a sum of 1 within 1e-9)";
-  }
-  return "";
-}
-
-// The first point of each point's hierarchy vertex (HierarchyVertex), where some hierarchy
-// vertex has several points (vtkMIMeshExtractLevel's atlas seams); else empty.
-std::vector<vtkIdType> WeldMap(vtkPolyData* input)
-{
-  auto* ids = vtkIdTypeArray::SafeDownCast(
-    input->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::HierarchyVertex()));
-  const vtkIdType n = input->GetNumberOfPoints();
-  if (!ids || ids->GetNumberOfValues() != n || n == 0)
-  {
-    return {};
-  }
-  const vtkIdType* v = ids->GetPointer(0);
-  const vtkIdType top = *std::max_element(v, v + n);
-  if (*std::min_element(v, v + n) < 0)
-  {
-    return {};
-  }
-  std::vector<vtkIdType> first(top + 1, -1), weld(n);
-  bool copies = false;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    vtkIdType& f = first[v[i]];
-    copies = copies || f >= 0;
-    f = f < 0 ? i : f;
-    weld[i] = f;
-  }
-  return copies ? weld : std::vector<vtkIdType>();
-}
-
 // The corners around each vertex of `polys` (BuildRing) for n points, welded by `weld`: "" or
 // why not.
 std::string BuildRings(vtkCellArray* polys, vtkIdType n, const std::vector<vtkIdType>& weld,
@@ -425,6 +364,68 @@ void PassInput(vtkPolyData* input, const std::vector<double>& weights, vtkPolyDa
   field->AddArray(array);
   output->SetFieldData(field);
 }
+}
+
+// The weights of eq. (6): one per input, finite, >= 0 unless extrapolating, with a sum of 1.
+// "" or why not.
+std::string vtkMIMeshBlend::CheckWeights(
+  const std::vector<double>& weights, int K, bool allowExtrapolation)
+{
+  const int given = static_cast<int>(weights.size());
+  if (given != K)
+  {
+    return std::to_string(K) + " weights are needed (one per input), " + std::to_string(given) +
+           (given == 1 ? " was" : " were") + " given";
+  }
+  double sum = 0.0;
+  for (int k = 0; k < K; ++k)
+  {
+    const double t = weights[k];
+    if (!std::isfinite(t))
+    {
+      return "weight " + std::to_string(k) + " is not a finite number (" + Number(t) + ")";
+    }
+    if (t < 0.0 && !allowExtrapolation)
+    {
+      return "weight " + std::to_string(k) + " is negative (" + Number(t) +
+             "): eq. (6) blends with weights >= 0; AllowExtrapolation accepts it";
+    }
+    sum += t;
+  }
+  if (!(std::abs(sum - 1.0) <= 1e-9))
+  {
+    return "the weights sum to " + Number(sum) + ", not 1 (eq. (6) needs a sum of 1 within 1e-9)";
+  }
+  return "";
+}
+
+// The first point of each point's hierarchy vertex (HierarchyVertex), where some hierarchy
+// vertex has several points (vtkMIMeshExtractLevel's atlas seams); else empty.
+std::vector<vtkIdType> WeldMap(vtkPolyData* input)
+{
+  auto* ids = vtkIdTypeArray::SafeDownCast(
+    input->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::HierarchyVertex()));
+  const vtkIdType n = input->GetNumberOfPoints();
+  if (!ids || ids->GetNumberOfValues() != n || n == 0)
+  {
+    return {};
+  }
+  const vtkIdType* v = ids->GetPointer(0);
+  const vtkIdType top = *std::max_element(v, v + n);
+  if (*std::min_element(v, v + n) < 0)
+  {
+    return {};
+  }
+  std::vector<vtkIdType> first(top + 1, -1), weld(n);
+  bool copies = false;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    vtkIdType& f = first[v[i]];
+    copies = copies || f >= 0;
+    f = f < 0 ? i : f;
+    weld[i] = f;
+  }
+  return copies ? weld : std::vector<vtkIdType>();
 }
 
 vtkMIMeshBlend::vtkMIMeshBlend()

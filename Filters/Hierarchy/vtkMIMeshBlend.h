@@ -87,6 +87,11 @@ public:
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
 
+  /// The check of the weights (see the class doc) for K inputs: "" or why they are refused.
+  /// vtkMIMeshNormalMapBlend checks its weights with it too.
+  VTK_WRAPEXCLUDE static std::string CheckWeights(
+    const std::vector<double>& weights, int K, bool allowExtrapolation);
+
 protected:
   vtkMIMeshBlend();
   ~vtkMIMeshBlend() override;

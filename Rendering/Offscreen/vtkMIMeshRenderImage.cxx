@@ -18,6 +18,7 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProperty.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTexture.h"
 #include "vtkTransform.h"
@@ -52,6 +53,29 @@ vtkSmartPointer<vtkUnsignedCharArray> PatchColors(vtkIdTypeArray* patches)
   }
   return colors;
 }
+
+// Draws `actor` with the object-space normal map `map` (vtkMIMeshNormalMapBake's encoding),
+// looked up at the points' texture coordinates: each fragment's normal is the map's, taken
+// into view coordinates by the mapper's own normal matrix (normalMatrix, which the fragment
+// shader of a mapper with normals declares), instead of the interpolated vertex
+// normal; the map does not tint the colour.
+void UseNormalMap(vtkActor* actor, vtkImageData* map)
+{
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(map);
+  texture->InterpolateOn();
+  texture->EdgeClampOn();
+  texture->RepeatOff();
+  actor->GetProperty()->SetTexture("mimeshNormalMap", texture);
+  vtkShaderProperty* shaders = actor->GetShaderProperty();
+  shaders->AddFragmentShaderReplacement("//VTK::Normal::Impl", false,
+    "//VTK::Normal::Impl\n"
+    "  normalVCVSOutput = normalize(normalMatrix *\n"
+    "    (texture(mimeshNormalMap, tcoordVCVSOutput).rgb * 2.0 - 1.0));\n"
+    "  if (gl_FrontFacing == false) { normalVCVSOutput = -normalVCVSOutput; }\n",
+    false);
+  shaders->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true, "", false);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -63,17 +87,22 @@ vtkMIMeshRenderImage::vtkMIMeshRenderImage()
   , Color{ 0.82, 0.72, 0.58 }
   , Background{ 1.0, 1.0, 1.0 }
   , LineWidth(3.0)
+  , FrameBounds{ 1.0, -1.0, 1.0, -1.0, 1.0, -1.0 }
 {
-  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
 }
 
 vtkMIMeshRenderImage::~vtkMIMeshRenderImage() = default;
 
-int vtkMIMeshRenderImage::FillInputPortInformation(int, vtkInformation* info)
+int vtkMIMeshRenderImage::FillInputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkPolyData" : "vtkImageData");
   info->Set(vtkAlgorithm::INPUT_IS_REPEATABLE(), 1);
+  if (port == 1)
+  {
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
   return 1;
 }
 
@@ -133,7 +162,11 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
     mapper->SetInputData(copy);
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
-    if (!copy->GetCellData()->GetArray("Colors"))
+    vtkImageData* map = i < inputVector[1]->GetNumberOfInformationObjects()
+                          ? vtkImageData::GetData(inputVector[1], i)
+                          : nullptr;
+    map = map && map->GetNumberOfPoints() > 0 && copy->GetPointData()->GetTCoords() ? map : nullptr;
+    if (!copy->GetCellData()->GetArray("Colors") && this->ColorByPatch)
     {
       if (auto* patches = vtkIdTypeArray::SafeDownCast(
             copy->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId())))
@@ -175,7 +208,14 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
       property->SetEdgeColor(0.15, 0.15, 0.15);
       property->SetSpecularPower(20.0);
     }
-    if (copy->GetPointData()->GetTCoords() && !linesOnly)
+    vtkDataArray* tcoords = copy->GetPointData()->GetTCoords();
+    const bool atlas = tcoords && tcoords->GetName() &&
+                       std::string(tcoords->GetName()) == vtkMIMeshArrayNames::AtlasCoordinates();
+    if (map && !linesOnly)
+    {
+      UseNormalMap(actor, map);
+    }
+    else if (tcoords && !atlas && !linesOnly)
     {
       // A checkerboard, one square per unit of texture coordinate (see
       // vtkMIMeshParameterCheckerboard).
@@ -205,11 +245,23 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   vtkCamera* camera = renderer->GetActiveCamera();
-  renderer->ResetCamera();
+  const bool framed = this->FrameBounds[0] <= this->FrameBounds[1];
+  auto reset = [&]()
+  {
+    if (framed)
+    {
+      renderer->ResetCamera(this->FrameBounds);
+    }
+    else
+    {
+      renderer->ResetCamera();
+    }
+  };
+  reset();
   camera->Azimuth(this->Azimuth);
   camera->Elevation(this->Elevation);
   camera->OrthogonalizeViewUp();
-  renderer->ResetCamera();
+  reset();
   camera->Zoom(1.3); // ResetCamera frames the bounding sphere, which leaves wide margins
   renderer->ResetCameraClippingRange();
 

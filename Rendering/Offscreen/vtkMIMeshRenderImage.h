@@ -4,8 +4,15 @@
  *
  * Input port 0 takes one or more vtkPolyData (repeatable). Each becomes an actor: faces
  * are shaded (with the RGB(A) point or cell scalars "Colors" when present, else one colour
- * per patch when the cells carry vtkMIMeshArrayNames::PatchId(), else Color; with a
- * checkerboard texture, one square per unit, when the points carry texture coordinates);
+ * per patch when the cells carry vtkMIMeshArrayNames::PatchId() and ColorByPatch is on, else
+ * Color; with a checkerboard texture, one square per unit, when the points carry texture
+ * coordinates other than vtkMIMeshExtractLevel's atlas coordinates);
+ * input port 1 (optional, repeatable) takes object-space normal maps (vtkMIMeshNormalMapBake,
+ * or a blend of them, vtkMIMeshNormalMapBlend): map i shades surface i where that surface has
+ * texture coordinates (its atlas coordinates): a shader replacement on VTK's OpenGL mapper
+ * takes each fragment's normal from the map (bilinear lookup, into view coordinates by the
+ * mapper's normal matrix) instead of the interpolated vertex normal (paper section 4.1,
+ * Fig. 9);
  * an input of lines only is drawn as dark lines LineWidth pixels wide. The camera looks at
  * the bounds of all inputs from the direction given by Azimuth and Elevation (degrees, from
  * VTK's default view down -z with y up). The output is a Width x Height RGB vtkImageData,
@@ -16,6 +23,7 @@
  * with that window's one error.
  *
  * @sa vtkMIMeshBlend vtkMIMeshExtractLevel vtkMIMeshParameterCheckerboard (stages before)
+ * vtkMIMeshNormalMapBake vtkMIMeshNormalMapBlend
  * vtkMIMeshPNGWriter (the stage after) vtkMIMeshOffscreenRenderWindow vtkMIMeshImageCompare
  */
 #ifndef vtkMIMeshRenderImage_h
@@ -87,6 +95,22 @@ public:
   vtkBooleanMacro(EdgeVisibility, vtkTypeBool);
   ///@}
 
+  ///@{
+  /// Colour the faces by their PatchId (when they have one). Off: Color, plain shading for
+  /// judging a shape. Default on.
+  vtkSetMacro(ColorByPatch, vtkTypeBool);
+  vtkGetMacro(ColorByPatch, vtkTypeBool);
+  vtkBooleanMacro(ColorByPatch, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The bounds the camera frames (xmin, xmax, ymin, ymax, zmin, zmax, in the data's units),
+  /// so that renderings of different meshes share one camera; an empty box (xmin > xmax)
+  /// frames the inputs' own bounds. Default empty.
+  vtkSetVector6Macro(FrameBounds, double);
+  vtkGetVector6Macro(FrameBounds, double);
+  ///@}
+
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -106,9 +130,11 @@ protected:
   double Azimuth;
   double Elevation;
   vtkTypeBool EdgeVisibility = 0;
+  vtkTypeBool ColorByPatch = 1;
   double Color[3];
   double Background[3];
   double LineWidth;
+  double FrameBounds[6];
   std::string LastError;
   vtkSmartPointer<vtkMIMeshOffscreenRenderWindow> Window;
 
