@@ -8,7 +8,12 @@
 #include "vtkNew.h"
 
 #if MIMESH_CLI_RENDERING
+#include "vtkFieldData.h"
 #include "vtkImageAppend.h"
+#include "vtkImageData.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshImageReader.h"
+#include "vtkMIMeshNormalMapBlend.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshRenderImage.h"
@@ -103,6 +108,8 @@ struct RenderOptions
   std::string weights; // for .mimesh files: "w1,...,wK", several separated by ';'
   std::string align = "similarity";
   bool edges = false;
+  std::string normalMaps; // for .mimesh files: the directory of `mimesh bake`'s maps
+  std::string color = "patch";
   bool json = false;
 };
 
@@ -131,6 +138,38 @@ bool ParseWeightVectors(const std::string& text, std::vector<std::vector<double>
     vectors.emplace_back(); // no weights: one picture
   }
   return true;
+}
+
+// The maps of `mimesh bake` for `pipeline`'s inputs in `directory` (<input stem>.png, .tga or
+// .exr), one reader each; empty (the reader has said why, or the file is missing) on failure.
+std::vector<vtkSmartPointer<vtkMIMeshImageReader>> NormalMapReaders(
+  vtkMIMeshPipeline* pipeline, const std::string& directory)
+{
+  std::vector<vtkSmartPointer<vtkMIMeshImageReader>> maps;
+  if (!pipeline->BuildInputsFromMIMesh())
+  {
+    return {};
+  }
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    const std::string stem =
+      std::filesystem::path(pipeline->GetInputReader(k)->GetFileName()).stem().string();
+    std::string file = (std::filesystem::path(directory) / (stem + ".png")).string();
+    for (const char* ext : { ".tga", ".exr" })
+    {
+      const std::string other = (std::filesystem::path(directory) / (stem + ext)).string();
+      file = std::filesystem::exists(file) || !std::filesystem::exists(other) ? file : other;
+    }
+    auto reader = vtkSmartPointer<vtkMIMeshImageReader>::New();
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    if (!reader->GetLastError().empty())
+    {
+      return {};
+    }
+    maps.push_back(reader);
+  }
+  return maps;
 }
 
 int RunRender(const RenderOptions& options)
@@ -162,6 +201,8 @@ int RunRender(const RenderOptions& options)
   // picture), shared by every picture.
   std::map<std::string, vtkSmartPointer<vtkMIMeshPipeline>> pipelines;
   std::map<std::string, vtkSmartPointer<vtkMIMeshReader>> readers;
+  std::map<std::string, std::vector<vtkSmartPointer<vtkMIMeshImageReader>>> maps;
+  std::vector<vtkSmartPointer<vtkMIMeshNormalMapBlend>> mapBlends;
   for (const auto& file : options.meshes)
   {
     if (IsMIMeshFile(file) && !pipelines.count(file))
@@ -180,6 +221,18 @@ int RunRender(const RenderOptions& options)
           ->SetWeights(static_cast<int>(vectors[i].size()), vectors[i].data());
       }
       pipelines[file] = pipeline;
+      if (!options.normalMaps.empty())
+      {
+        maps[file] = NormalMapReaders(pipeline, options.normalMaps);
+        if (maps[file].empty())
+        {
+          return 1; // the failing stage has printed its one error
+        }
+        int dims[3];
+        maps[file][0]->GetOutput()->GetDimensions(dims);
+        pipeline->GetExtract()->AtlasCoordinatesOn();
+        pipeline->GetExtract()->SetAtlasSize(dims[0]);
+      }
     }
     else if (!IsMIMeshFile(file) && !readers.count(file))
     {
@@ -200,7 +253,38 @@ int RunRender(const RenderOptions& options)
                                  : blended
                                    ? pipeline->GetBlend(static_cast<int>(i))->GetOutputPort()
                                    : pipeline->GetExtract()->GetOutputPort());
+      if (pipeline && maps.count(file))
+      {
+        // The maps blended by the picture's weights (the target's map without weights).
+        auto blend = vtkSmartPointer<vtkMIMeshNormalMapBlend>::New();
+        std::vector<double> w = vectors[i];
+        if (!blended)
+        {
+          w.assign(maps[file].size(), 0.0);
+          w[std::min<size_t>(options.target, w.size() - 1)] = 1.0;
+        }
+        for (const auto& map : maps[file])
+        {
+          blend->AddInputConnection(map->GetOutputPort());
+        }
+        blend->SetWeights(static_cast<int>(w.size()), w.data());
+        if (blended && options.align != "none")
+        {
+          // The maps turned as the geometry was aligned (the transforms depend on the MIMesh
+          // only).
+          if (!pipeline->UpdateExtract())
+          {
+            return 1;
+          }
+          blend->SetAlignment(vtkDataArray::SafeDownCast(
+            pipeline->GetExtract()->GetOutput()->GetFieldData()->GetAbstractArray(
+              vtkMIMeshArrayNames::Alignment())));
+        }
+        render->AddInputConnection(1, blend->GetOutputPort());
+        mapBlends.push_back(blend);
+      }
     }
+    render->SetColorByPatch(options.color == "patch");
     render->SetWidth(std::stoi(m[1]));
     render->SetHeight(std::stoi(m[2]));
     render->SetAzimuth(options.azimuth);
@@ -272,6 +356,13 @@ Subcommand AddRender(CLI::App& app)
       command->add_option("--elevation", options.elevation, "View elevation in degrees")
         ->capture_default_str();
       command->add_flag("--edges", options.edges, "Draw the faces' edges");
+      command
+        ->add_option("--color", options.color,
+          "patch: a colour per base face; plain: one colour (for judging a shape)")
+        ->check(CLI::IsMember({ "patch", "plain" }))
+        ->capture_default_str();
+      command->add_option("--normal-maps", options.normalMaps,
+        "For a .mimesh file: the directory of its maps (`mimesh bake`), blended by --weights");
       AddLevelOption(command, options.level, options.leaves,
         "For a .mimesh file: the level to draw, or 'leaves' (the adaptive mesh of a local fit)");
       command

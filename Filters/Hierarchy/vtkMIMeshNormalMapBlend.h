@@ -9,11 +9,15 @@
  *     n = sum_k t_k n_k / |sum_k t_k n_k|,   n_k = 2 c_k / 255 - 1
  *
  * quantized back to 0..255: object-space normals blend linearly and are normalized after
- * blending. A texel that no map uses (every n_k zero, the empty cells) stays (0, 0, 0). The
- * weights are vtkMIMeshBlend's, checked by the same rule (vtkMIMeshBlend::CheckWeights): K of
- * them, each >= 0, summing to 1. Demand-driven: a change of weights re-executes this filter
- * only, and feeds one texture (vtkMIMeshRenderImage's input port 1). The texel rows are shared
- * among threads (vtkSMPTools).
+ * blending. When the geometry's inputs were aligned onto a target (vtkMIMeshExtractLevel's
+ * Alignment), each map's normals are in its own input's frame: SetAlignment with the level's
+ * field data Alignment turns n_k by the rotation of input k's transform first (the 4 x 4
+ * matrix's upper 3 x 3 over its scale), so that the maps blend in the target's frame too. A texel
+ * that no map uses (every n_k zero, the empty cells) stays (0, 0, 0). The weights are
+ * vtkMIMeshBlend's, checked by the same rule (vtkMIMeshBlend::CheckWeights): K of them, each >= 0,
+ * summing to 1. Demand-driven: a change of weights re-executes this filter only, and feeds one
+ * texture (vtkMIMeshRenderImage's input port 1). The texel rows are shared among threads
+ * (vtkSMPTools).
  *
  * Refusals (one error, GetLastError(), an empty output): no map; weights that vtkMIMeshBlend
  * refuses; a map that is not 8-bit RGB; maps of different sizes, naming both.
@@ -30,6 +34,8 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+class vtkDataArray;
+
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshNormalMapBlend : public vtkImageAlgorithm
 {
 public:
@@ -44,6 +50,10 @@ public:
   int GetNumberOfWeights() const { return static_cast<int>(this->Weights.size()); }
   ///@}
 
+  /// The transforms of vtkMIMeshExtractLevel's field data Alignment (16 components, one tuple
+  /// per map; null: none, every map where it is). Default none.
+  void SetAlignment(vtkDataArray* alignment);
+
   /// The message of the last refusal, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -55,6 +65,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   std::vector<double> Weights;
+  std::vector<double> Rotations; // 9 a map, row-major; empty: none
   std::string LastError;
 
 private:

@@ -67,3 +67,17 @@ def test_extract_refuses_a_missing_or_unreadable_map(mimesh, built, scratch):
                "-o", scratch / "x.obj")
     assert r.returncode == 1 and "cannot read the image" in r.stderr
     assert sorted(p.name for p in scratch.iterdir()) == ["bad.png"]
+
+
+def test_render_a_strip_with_blended_maps_and_refuse_missing_ones(mimesh, built, scratch):
+    r = mimesh("bake", built, "-o", scratch / "maps", "--size", 128)
+    assert r.returncode == 0, r.stderr
+    r = mimesh("render", built, "--level", 2, "--normal-maps", scratch / "maps", "--color", "plain",
+               "--weights", "1,0,0;0.5,0.5,0;0,0,1", "--size", "160x120", "-o", scratch / "strip.png",
+               "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["width"] == 3 * 160
+    r = mimesh("render", built, "--level", 2, "--normal-maps", scratch / "none", "-o", scratch / "x.png")
+    assert r.returncode == 1
+    assert f"{scratch / 'none' / 'cow.png'}: no such file" in r.stderr
+    assert not (scratch / "x.png").exists()
