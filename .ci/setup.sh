@@ -47,6 +47,16 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --size 400x30
 "$mimesh" extract "$out/quadrupeds.mimesh" --level 4 \
   --weights "$third,$third,0.3333333333333334" -o "$out/centroid_M4.obj"
 
+echo "== main job: normal maps (paper section 4.1): bake, then M3 with blended maps next to M3 and M4 alone"
+"$mimesh" bake "$out/quadrupeds.mimesh" -o "$out/normal_maps" --size 512 --format tga
+for level in 3 4; do
+  env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level "$level" --color plain --size 300x240 \
+    --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" -o "$out/morph_M$level.png"
+done
+env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 3 --color plain --size 300x240 \
+  --normal-maps "$out/normal_maps" --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" \
+  -o "$out/morph_M3_normal_maps.png"
+
 echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
@@ -54,6 +64,8 @@ echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (ext
 echo "   adaptive_edges.png               the epsilon 0.01 fit's faces on cow, bull, triceratops"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"
+echo "   normal_maps/{cow,bull,triceratops}.tga   the inputs' normal maps (512 x 512, RLE)"
+echo "   morph_M3.png, morph_M4.png, morph_M3_normal_maps.png   cow -> bull -> triceratops at M3, M4, M3 with blended maps"
 echo "   error_vs_faces.png               RMS error of M0..M4 against face count, next to quadric decimation"
 echo "   Command line: $build_dir/bin/mimesh --help"
 echo "   Python: PYTHONPATH=$(cd "$build_dir" && pwd)/lib/python3/dist-packages /usr/bin/python3 -c 'import mimesh'"
