@@ -62,6 +62,16 @@ env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --s
 env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --size 240x180 \
   --paths Data/quadrupeds-paths.json -o "$out/morph_horn_path.png"
 
+echo "== main job: normal maps (paper section 4.1): bake, then M3 with blended maps next to M3 and M4 alone"
+"$mimesh" bake "$out/quadrupeds.mimesh" -o "$out/normal_maps" --size 512 --format tga
+for level in 3 4; do
+  env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level "$level" --color plain --size 300x240 \
+    --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" -o "$out/morph_M$level.png"
+done
+env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 3 --color plain --size 300x240 \
+  --normal-maps "$out/normal_maps" --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" \
+  -o "$out/morph_M3_normal_maps.png"
+
 echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
@@ -73,5 +83,7 @@ echo "   paths.json                       the default (straight) paths of legs 0
 echo "   morph_straight.png, morph_horn_path.png   cow -> bull at M4, straight and along Data/quadrupeds-paths.json"
 echo "   error_vs_faces.png               RMS error against face count per input: M0..M4, local fits by epsilon and by face budget, quadric decimation"
 echo "   sweep/                           the local fits of the plot (epsilon 0.02 .. 0.002, budgets 800 .. 12,800 faces)"
+echo "   normal_maps/{cow,bull,triceratops}.tga   the inputs' normal maps (512 x 512, RLE)"
+echo "   morph_M3.png, morph_M4.png, morph_M3_normal_maps.png   cow -> bull -> triceratops at M3, M4, M3 with blended maps"
 echo "   Command line: $build_dir/bin/mimesh --help"
 echo "   Python: PYTHONPATH=$(cd "$build_dir" && pwd)/lib/python3/dist-packages /usr/bin/python3 -c 'import mimesh'"

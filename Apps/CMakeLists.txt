@@ -9,7 +9,8 @@ set(mimesh_cli_sources
   mimeshMeshCommands.cxx
   mimeshBuildCommands.cxx
   mimeshFileCommands.cxx
-  mimeshMorphCommands.cxx)
+  mimeshMorphCommands.cxx
+  mimeshBakeCommands.cxx)
 
 add_executable(mimesh_render ${mimesh_cli_sources})
 target_compile_definitions(mimesh_render PRIVATE MIMESH_CLI_RENDERING=1)

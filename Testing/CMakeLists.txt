@@ -62,11 +62,15 @@ add_library(mimesh_fit_test_support STATIC Cxx/TestFitSupport.cxx)
 target_link_libraries(mimesh_fit_test_support PUBLIC mimesh_test_support MIMesh::FiltersPipeline
   MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel
   PRIVATE mimesh_warnings)
-foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline TestDetails TestInterpolate)
+foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline TestDetails TestInterpolate TestNormalMap)
   mimesh_add_gtest(${t} SOURCES Cxx/${t}.cxx LIBRARIES mimesh_fit_test_support)
 endforeach()
 target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML
   nlohmann_json::nlohmann_json)
+target_link_libraries(TestNormalMap PRIVATE VTK::FiltersCore)
+mimesh_add_gtest(TestNormalMapRendering OFFSCREEN SOURCES Cxx/TestNormalMapRendering.cxx
+  LIBRARIES mimesh_fit_test_support MIMesh::RenderingOffscreen VTK::RenderingOpenGL2
+  VTK::InteractionStyle)
 # The partition's tracer and straightener are private to MIMesh::FiltersCore: this test alone
 # reads their headers from the module's source directory.
 mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)
@@ -82,6 +86,8 @@ mimesh_add_gtest(TestPathFile SOURCES Cxx/TestPathFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestHierarchyFile SOURCES Cxx/TestHierarchyFile.cxx
   LIBRARIES MIMesh::FiltersHierarchy MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestImageFiles SOURCES Cxx/TestImageFiles.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel VTK::IOImage)
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
   VTK::FiltersSources VTK::CommonTransforms)
