@@ -26,6 +26,10 @@ for level in 0 2 4; do
   "$mimesh" error "$out/quadrupeds.mimesh" --level "$level"
 done
 
+echo "== main job: the same MIMesh with the correspondence stage (beyond the paper: unfolds faces)"
+"$mimesh" build "$build_dir/Data/quadrupeds.json" --level 4 --correspondence -o "$out/quadrupeds_correspondence.mimesh"
+"$mimesh" error "$out/quadrupeds_correspondence.mimesh" --level 4
+
 echo "== main job: local fitting (paper section 3.3, Table 1's epsilon columns)"
 for epsilon in 0.01 0.001; do
   "$mimesh" build "$build_dir/Data/quadrupeds.json" --epsilon "$epsilon" -o "$out/quadrupeds_eps$epsilon.mimesh"
@@ -50,6 +54,7 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --size 400x30
 echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
+echo "   quadrupeds_correspondence.mimesh the MIMesh with the correspondence stage (--correspondence)"
 echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (extract, error, render: --level leaves)"
 echo "   adaptive_edges.png               the epsilon 0.01 fit's faces on cow, bull, triceratops"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"

@@ -2,6 +2,8 @@
 // the MIMesh; the last two through a vtkMIMeshPipeline built from the base-mesh file.
 #include "mimeshCommandLine.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkCallbackCommand.h"
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshExactGeodesic.h"
@@ -339,7 +341,8 @@ struct BuildOptions
   bool local = false;
   bool epsilonGiven = false;
   int maxLevel = 8;
-  long long maxFaces = 0; // > 0: the local fitting's face budget
+  long long maxFaces = 0;      // > 0: the local fitting's face budget
+  bool correspondence = false; // vtkMIMeshOptimizeCorrespondence after the fit
   bool text = false;
   bool full = false;
   int threads = 0;
@@ -365,6 +368,7 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetEpsilon(options.epsilonGiven ? options.epsilon : 1e-12);
   pipeline->GetFit()->SetMaximumLevel(options.maxLevel);
   pipeline->GetFit()->SetMaximumNumberOfFaces(options.maxFaces);
+  pipeline->SetOptimizeCorrespondence(options.correspondence);
   nlohmann::json out = { { "file", options.base }, { "level", level } };
   if (options.local)
   {
@@ -417,7 +421,7 @@ int RunBuild(const BuildOptions& options)
   }
   vtkMIMeshFit* fit = pipeline->GetFit();
   vtkNew<vtkMIMeshHierarchyWriter> writer;
-  writer->SetInputConnection(fit->GetOutputPort());
+  writer->SetInputConnection(pipeline->GetHierarchyPort());
   writer->SetFileName(options.output.c_str());
   writer->SetEncoding(
     options.text ? vtkMIMeshHierarchyWriter::TEXT : vtkMIMeshHierarchyWriter::BINARY);
@@ -428,7 +432,8 @@ int RunBuild(const BuildOptions& options)
     return 1;
   }
   const double writeSeconds = SecondsSince(writeStart);
-  auto* h = vtkMIMeshHierarchy::SafeDownCast(fit->GetOutputDataObject(0));
+  auto* h = vtkMIMeshHierarchy::SafeDownCast(
+    pipeline->GetHierarchyPort()->GetProducer()->GetOutputDataObject(0));
   const double total = SecondsSince(start);
   nlohmann::json levels = nlohmann::json::array();
   for (int l = 1; l <= level; ++l)
@@ -454,6 +459,12 @@ int RunBuild(const BuildOptions& options)
           { "splits_asked_by_it_alone", fit->GetNumberOfSplitsAskedByInputAlone(k) } });
     }
   }
+  vtkMIMeshOptimizeCorrespondence* correspondence = pipeline->GetCorrespondence();
+  if (options.correspondence)
+  {
+    out["correspondence"] = { { "seconds", correspondence->GetTime() },
+      { "steps", correspondence->GetNumberOfSteps() } };
+  }
   out["output"] = { { "file", options.output }, { "bytes", writer->GetNumberOfBytesWritten() },
     { "seconds", writeSeconds } };
   out["seconds_total"] = total;
@@ -476,6 +487,11 @@ int RunBuild(const BuildOptions& options)
               << ") " << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
               << " faces over epsilon split, " << fit->GetNumberOfClosureSplits()
               << " by the closure, leaves to level " << h->GetMaxLevel();
+  }
+  if (options.correspondence)
+  {
+    std::cout << ", correspondence " << 1000.0 * correspondence->GetTime() << " ms ("
+              << correspondence->GetNumberOfSteps() << " steps)";
   }
   std::cout << "); " << h->GetNumberOfVertices() << " vertices, " << h->GetNumberOfFaces()
             << " faces in all levels\nwrote " << options.output << " ("
@@ -561,6 +577,10 @@ Subcommand AddBuild(CLI::App& app)
           "With --epsilon: the deepest level the local fitting may split to (0-16, >= --level)")
         ->check(CLI::Range(0, 16))
         ->capture_default_str();
+      command->add_flag("--correspondence", options.correspondence,
+        "Beyond the paper: after the fit, move the vertices over each input so that the images "
+        "of every face agree and none folds (vtkMIMeshOptimizeCorrespondence; default: off, "
+        "the paper's method alone)");
       command->add_option("-o,--output", options.output, ".mimesh file to write")->required();
       command->add_flag(
         "--text", options.text, "Write the readable text form (default: compact binary)");

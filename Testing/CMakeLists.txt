@@ -62,7 +62,7 @@ add_library(mimesh_fit_test_support STATIC Cxx/TestFitSupport.cxx)
 target_link_libraries(mimesh_fit_test_support PUBLIC mimesh_test_support MIMesh::FiltersPipeline
   MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel
   PRIVATE mimesh_warnings)
-foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline)
+foreach(t IN ITEMS TestHierarchy TestFit TestExtractLevel TestBlend TestPipeline TestCorrespondence)
   mimesh_add_gtest(${t} SOURCES Cxx/${t}.cxx LIBRARIES mimesh_fit_test_support)
 endforeach()
 target_link_libraries(TestPipeline PRIVATE VTK::CommonTransforms VTK::FiltersGeneral VTK::IOXML

@@ -93,6 +93,13 @@ public:
   static const char* Alignment() { return "mimesh.Alignment"; }
   /// Field data, vtkDoubleArray with K values: the weights t_1..t_K of a blend (eq. (6)).
   static const char* BlendWeights() { return "mimesh.BlendWeights"; }
+  /// Field data of a vtkMIMeshHierarchy (and so of its .mimesh file), vtkDoubleArray with 2
+  /// components, one tuple per vertex, one array per input k, named InputParameter(k) =
+  /// "mimesh.InputParameter0", ...: the vertex's (u, v) on input k, on the vertex's base face
+  /// (vtkMIMeshHierarchy::GetVertexInputParameter), where the correspondence stage moved it
+  /// away from the shared parameter.
+  static const char* InputParameterPrefix() { return "mimesh.InputParameter"; }
+  static std::string InputParameter(int k) { return InputParameterPrefix() + std::to_string(k); }
   ///@}
 
   ///@{

@@ -2,6 +2,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
@@ -11,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <CGAL/AABB_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
@@ -83,7 +85,7 @@ struct Surface
     }
     const auto hit = this->TriangleSearch.closest_point_and_primitive(q);
     if (!this->Slivers.empty() &&
-      this->SliverSearch.squared_distance(q) < CGAL::squared_distance(q, hit.first))
+        this->SliverSearch.squared_distance(q) < CGAL::squared_distance(q, hit.first))
     {
       return { 0.0, 0.0, 0.0 };
     }
@@ -398,6 +400,17 @@ void WriteOutput(vtkPolyData* input, const Direction& d, vtkPolyData* output)
   std::copy(d.PointDistances.begin(), d.PointDistances.end(), distances->GetPointer(0));
   output->GetPointData()->AddArray(distances);
 }
+
+// Output 0's FoldedFace cell array: `folded` holds one flag per triangle of A, and A's polygons
+// are exactly its triangles (step 1), in order.
+void WriteFolded(const std::vector<char>& folded, vtkPolyData* output)
+{
+  vtkNew<vtkUnsignedCharArray> flags;
+  flags->SetName(vtkMIMeshSurfaceDistance::FoldedArrayName());
+  flags->SetNumberOfValues(static_cast<vtkIdType>(folded.size()));
+  std::copy(folded.begin(), folded.end(), flags->GetPointer(0));
+  output->GetCellData()->AddArray(flags);
+}
 }
 
 struct vtkMIMeshSurfaceDistance::Internals
@@ -610,6 +623,7 @@ int vtkMIMeshSurfaceDistance::RequestData(vtkInformation* vtkNotUsed(request),
   // 6. The outputs.
   WriteOutput(inputs[0], r.Forward, outputs[0]);
   WriteOutput(inputs[1], r.Backward, outputs[1]);
+  WriteFolded(folded, outputs[0]);
   r.Forward.PointDistances = std::vector<double>();
   r.Backward.PointDistances = std::vector<double>();
   this->UpdateProgress(1.0);

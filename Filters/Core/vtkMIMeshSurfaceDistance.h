@@ -49,7 +49,8 @@
  *    RMS = the root of the mean of d^2 over the union of both directions' area samples,
  *    sqrt((forward RMS^2 + backward RMS^2) / 2), since both have N of them;
  * 6. writes output 0: A (shallow copy, every array passed) with point data
- *    SurfaceDistance, each point's distance to S, and output 1: S likewise with each
+ *    SurfaceDistance, each point's distance to S, and cell data FoldedFace (1 on the faces
+ *    GetNumberOfFoldedFaces counts, else 0), and output 1: S likewise with each
  *    point's distance to A (points used by no triangle get their distance too).
  *
  * Every *Percent value is 100 * value / GetReferenceDiagonal(), the length of the diagonal of
@@ -99,6 +100,8 @@ public:
 
   /// The point data array of both outputs: distance to the other surface.
   static const char* DistanceArrayName() { return "SurfaceDistance"; }
+  /// Output 0's cell array that marks A's folded faces (GetNumberOfFoldedFaces).
+  static const char* FoldedArrayName() { return "FoldedFace"; }
 
   ///@{
   /// Forward direction A -> S (samples on A, distances to S) of the last execution; NaN

@@ -3,9 +3,11 @@
 #include "vtkNew.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -590,6 +592,61 @@ void vtkMIMeshHierarchy::GetVertexParameter(vtkIdType vertex, double uv[2]) cons
 {
   uv[0] = this->Data->VertexUV[vertex][0];
   uv[1] = this->Data->VertexUV[vertex][1];
+}
+
+namespace
+{
+vtkDoubleArray* InputParameterArray(vtkFieldData* field, int k)
+{
+  auto* a = vtkDoubleArray::SafeDownCast(
+    field->GetAbstractArray(vtkMIMeshArrayNames::InputParameter(k).c_str()));
+  return a && a->GetNumberOfComponents() == 2 ? a : nullptr;
+}
+}
+
+void vtkMIMeshHierarchy::GetVertexInputParameter(int k, vtkIdType vertex, double uv[2]) const
+{
+  vtkDoubleArray* a = InputParameterArray(this->FieldData, k);
+  if (a && vertex < a->GetNumberOfTuples())
+  {
+    a->GetTypedTuple(vertex, uv);
+    return;
+  }
+  this->GetVertexParameter(vertex, uv);
+}
+
+void vtkMIMeshHierarchy::SetVertexInputParameter(int k, vtkIdType vertex, const double uv[2])
+{
+  vtkDoubleArray* a = InputParameterArray(this->FieldData, k);
+  const vtkIdType n = this->GetNumberOfVertices();
+  if (!a || a->GetNumberOfTuples() != n)
+  {
+    vtkNew<vtkDoubleArray> made;
+    made->SetName(vtkMIMeshArrayNames::InputParameter(k).c_str());
+    made->SetNumberOfComponents(2);
+    made->SetNumberOfTuples(n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      double shared[2];
+      this->GetVertexInputParameter(k, v, shared);
+      made->SetTypedTuple(v, shared);
+    }
+    this->FieldData->AddArray(made);
+    a = made;
+  }
+  a->SetTypedTuple(vertex, uv);
+}
+
+bool vtkMIMeshHierarchy::HasInputParameters() const
+{
+  for (int k = 0; k < this->GetNumberOfInputs(); ++k)
+  {
+    if (InputParameterArray(this->FieldData, k))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool vtkMIMeshHierarchy::GetVertexParameterInFace(

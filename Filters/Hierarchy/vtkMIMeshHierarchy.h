@@ -34,7 +34,14 @@
  *   vtkMIMeshBaseTopology) or the inside of a base face;
  * - its level (the level of the faces it was made for; 0 for base vertices) and the two
  *   vertices whose edge it is the midpoint of (eq. (5));
- * - K positions, one on each input S^k (GetPositions(k), NaN until a fit places them).
+ * - K positions, one on each input S^k (GetPositions(k), NaN until a fit places them);
+ * - optionally, one parameter per input (GetVertexInputParameter): the fit places every
+ *   input at the shared (u, v) above; vtkMIMeshOptimizeCorrespondence moves each input's
+ *   parameter on its own (on the same base face, or along the same base edge) so that the K
+ *   images of each face agree. They are kept as field data arrays
+ *   (vtkMIMeshArrayNames::InputParameter(k)), so that the .mimesh file stores them; a
+ *   hierarchy without them (an older file, a fit alone) has the shared parameter on every
+ *   input.
  *
  * ShallowCopy shares the storage (as VTK's arrays are shared): a later Subdivide on either
  * object changes both. DeepCopy copies it.
@@ -204,6 +211,17 @@ public:
   void GetVertexParameter(vtkIdType vertex, double uv[2]) const;
   /// (u, v) on base face `face`; false when the vertex does not lie on that face.
   bool GetVertexParameterInFace(vtkIdType vertex, vtkIdType face, double uv[2]) const;
+  /**
+   * (u, v) of the vertex on input k, on GetVertexBaseFace(vertex): what
+   * SetVertexInputParameter stored, else the shared GetVertexParameter (also for vertices
+   * made after the per-input parameters were stored).
+   */
+  void GetVertexInputParameter(int k, vtkIdType vertex, double uv[2]) const;
+  /// Stores the vertex's parameter on input k (the arrays are made on first use, holding the
+  /// shared parameters). The caller keeps it on the vertex's base element (GetVertexBaseKind).
+  void SetVertexInputParameter(int k, vtkIdType vertex, const double uv[2]);
+  /// Whether some input has parameters of its own (SetVertexInputParameter, or a file).
+  bool HasInputParameters() const;
   /// ON_BASE_VERTEX, ON_BASE_EDGE or IN_BASE_FACE.
   int GetVertexBaseKind(vtkIdType vertex) const;
   /// The base vertex, base edge or base face of GetVertexBaseKind.

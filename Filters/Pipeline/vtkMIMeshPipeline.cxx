@@ -11,10 +11,12 @@ vtkStandardNewMacro(vtkMIMeshPipeline);
 vtkMIMeshPipeline::vtkMIMeshPipeline()
   : Base(vtkSmartPointer<vtkMIMeshBaseMeshReader>::New())
   , Fit(vtkSmartPointer<vtkMIMeshFit>::New())
+  , Correspondence(vtkSmartPointer<vtkMIMeshOptimizeCorrespondence>::New())
   , MIMeshReader(vtkSmartPointer<vtkMIMeshHierarchyReader>::New())
   , Extract(vtkSmartPointer<vtkMIMeshExtractLevel>::New())
 {
   this->Fit->SetBaseConnection(this->Base->GetOutputPort());
+  this->Correspondence->SetHierarchyConnection(this->Fit->GetOutputPort());
   this->ConnectHierarchy();
   this->SetNumberOfBlends(1);
 }
@@ -48,6 +50,7 @@ void vtkMIMeshPipeline::SetMIMeshFileName(const std::string& name)
   this->Partitions.clear();
   this->Parameterizations.clear();
   this->Fit->RemoveAllInputConnections(1);
+  this->Correspondence->RemoveAllInputConnections(1);
   this->MIMeshReader->SetFileName(name.c_str());
   this->ConnectHierarchy();
   this->Modified();
@@ -65,8 +68,22 @@ void vtkMIMeshPipeline::ConnectHierarchy()
 
 vtkAlgorithmOutput* vtkMIMeshPipeline::GetHierarchyPort()
 {
-  return this->MIMeshFileName.empty() ? this->Fit->GetOutputPort()
-                                      : this->MIMeshReader->GetOutputPort();
+  if (!this->MIMeshFileName.empty())
+  {
+    return this->MIMeshReader->GetOutputPort();
+  }
+  return this->OptimizeCorrespondence ? this->Correspondence->GetOutputPort()
+                                      : this->Fit->GetOutputPort();
+}
+
+void vtkMIMeshPipeline::SetOptimizeCorrespondence(bool on)
+{
+  if (on != this->OptimizeCorrespondence)
+  {
+    this->OptimizeCorrespondence = on;
+    this->ConnectHierarchy();
+    this->Modified();
+  }
 }
 
 void vtkMIMeshPipeline::SetNumberOfBlends(int n)
@@ -136,9 +153,11 @@ bool vtkMIMeshPipeline::Build()
       this->Parameterizations.push_back(parameterize);
     }
     this->Fit->RemoveAllInputConnections(1);
+    this->Correspondence->RemoveAllInputConnections(1);
     for (const auto& parameterize : this->Parameterizations)
     {
       this->Fit->AddParameterizationConnection(parameterize->GetOutputPort(0));
+      this->Correspondence->AddParameterizationConnection(parameterize->GetOutputPort(0));
     }
   }
   // A reader whose file name is unchanged is not modified, so it does not read again.
@@ -194,7 +213,16 @@ bool vtkMIMeshPipeline::UpdateFit()
     return false;
   }
   this->Fit->Update();
-  return this->Succeeded({ this->Fit->GetLastError() });
+  if (!this->Succeeded({ this->Fit->GetLastError() }))
+  {
+    return false;
+  }
+  if (!this->OptimizeCorrespondence)
+  {
+    return true;
+  }
+  this->Correspondence->Update();
+  return this->Succeeded({ this->Correspondence->GetLastError() });
 }
 
 bool vtkMIMeshPipeline::UpdateExtract()
@@ -234,4 +262,5 @@ void vtkMIMeshPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MIMeshFileName: " << this->MIMeshFileName << "\n";
   os << indent << "NumberOfInputs: " << this->GetNumberOfInputs() << "\n";
   os << indent << "NumberOfBlends: " << this->GetNumberOfBlends() << "\n";
+  os << indent << "OptimizeCorrespondence: " << this->OptimizeCorrespondence << "\n";
 }

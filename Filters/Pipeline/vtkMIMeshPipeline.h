@@ -11,6 +11,8 @@
  *                                                                |  K connections
  *                                                                v
  *                                                          vtkMIMeshFit
+ *                                                                |
+ *                                          vtkMIMeshOptimizeCorrespondence (optional)
  *     vtkMIMeshHierarchyReader (.mimesh) ......................  |  (either source)
  *                                                                v
  *                                                   vtkMIMeshExtractLevel
@@ -48,14 +50,15 @@
 #include <string>           // for std::string
 #include <vector>           // for std::vector
 
-#include "vtkMIMeshBaseMeshReader.h"  // for the stages
-#include "vtkMIMeshBlend.h"           // for the stages
-#include "vtkMIMeshExtractLevel.h"    // for the stages
-#include "vtkMIMeshFit.h"             // for the stages
-#include "vtkMIMeshHierarchyReader.h" // for the stages
-#include "vtkMIMeshParameterize.h"    // for the stages
-#include "vtkMIMeshPatchPartition.h"  // for the stages
-#include "vtkMIMeshReader.h"          // for the stages
+#include "vtkMIMeshBaseMeshReader.h"         // for the stages
+#include "vtkMIMeshBlend.h"                  // for the stages
+#include "vtkMIMeshExtractLevel.h"           // for the stages
+#include "vtkMIMeshFit.h"                    // for the stages
+#include "vtkMIMeshHierarchyReader.h"        // for the stages
+#include "vtkMIMeshOptimizeCorrespondence.h" // for the stages
+#include "vtkMIMeshParameterize.h"           // for the stages
+#include "vtkMIMeshPatchPartition.h"         // for the stages
+#include "vtkMIMeshReader.h"                 // for the stages
 
 class vtkAlgorithmOutput;
 
@@ -107,9 +110,19 @@ public:
   vtkAlgorithmOutput* GetOutputPort(int k);
   /// The fit over all branches (its Level is the fit's parameter).
   vtkMIMeshFit* GetFit() { return this->Fit; }
+  ///@{
+  /// Whether the correspondence stage (vtkMIMeshOptimizeCorrespondence, beyond the paper)
+  /// runs between the fit and what follows, for a MIMesh built from a base file. Default off
+  /// (the paper's method alone).
+  void SetOptimizeCorrespondence(bool on);
+  bool GetOptimizeCorrespondence() const { return this->OptimizeCorrespondence; }
+  /// The correspondence stage (its parameters; it runs only when turned on).
+  vtkMIMeshOptimizeCorrespondence* GetCorrespondence() { return this->Correspondence; }
+  ///@}
   /// The reader of a .mimesh source.
   vtkMIMeshHierarchyReader* GetMIMeshReader() { return this->MIMeshReader; }
-  /// The MIMesh: the fit's output port, or the .mimesh reader's.
+  /// The MIMesh: the fit's output port (the correspondence stage's when it is on), or the
+  /// .mimesh reader's.
   vtkAlgorithmOutput* GetHierarchyPort();
   /// One level of the MIMesh (its Level, Target, Alignment are the extract's parameters).
   vtkMIMeshExtractLevel* GetExtract() { return this->Extract; }
@@ -141,6 +154,8 @@ protected:
   std::vector<vtkSmartPointer<vtkMIMeshPatchPartition>> Partitions;
   std::vector<vtkSmartPointer<vtkMIMeshParameterize>> Parameterizations;
   vtkSmartPointer<vtkMIMeshFit> Fit;
+  vtkSmartPointer<vtkMIMeshOptimizeCorrespondence> Correspondence;
+  bool OptimizeCorrespondence = false;
   vtkSmartPointer<vtkMIMeshHierarchyReader> MIMeshReader;
   vtkSmartPointer<vtkMIMeshExtractLevel> Extract;
   std::vector<vtkSmartPointer<vtkMIMeshBlend>> Blends;

@@ -18,8 +18,11 @@ target_compile_definitions(mimesh_benchmark_fit PRIVATE MIMESH_MESH_DIR="${MIMES
 
 add_executable(mimesh_benchmark_foldovers BenchmarkFoldOvers.cxx)
 target_link_libraries(mimesh_benchmark_foldovers PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
-  MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
+  MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore VTK::CommonMath
+  nlohmann_json::nlohmann_json mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_foldovers PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+# The known map of the synthetic pairs, as TestGroundTruth measures it (GroundTruthSupport.h).
+target_include_directories(mimesh_benchmark_foldovers PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 add_executable(mimesh_benchmark_parameterize BenchmarkParameterize.cxx)
 target_link_libraries(mimesh_benchmark_parameterize PRIVATE mimesh_parameterize_fixture mimesh_warnings)

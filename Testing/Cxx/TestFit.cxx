@@ -330,17 +330,20 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
   std::cout << "wrote the levels and the centroid blend to " << dir << "\n";
 }
 
-// The target: no folded face at M^3 and M^4 on any input of the main job's MIMesh
-// (Data/quadrupeds.json, 100 base faces), as `mimesh error` counts them. A known gap until
-// the correspondence issue (#13) makes it pass: every vertex is at the surface point of its
-// parameter (eq. (2); QuadrupedsEveryVertexOnItsInput...), and the folded faces are slivers
-// where the parameterization bends sharply within one face, mostly where the tail, the legs
-// and the neck meet the body. Today's counts are a table of mimesh_benchmark_foldovers
-// (Testing/Benchmarks/README.md, "Fold-overs").
-TEST(Hierarchy, DISABLED_QuadrupedsNoFoldOversAtM3AndM4)
+// The target: no folded face at M^1..M^4 on any input of the main job's MIMesh
+// (Data/quadrupeds.json, 100 base faces), as `mimesh error` counts them, with the
+// correspondence stage (vtkMIMeshOptimizeCorrespondence, issue 13). A known gap: without the
+// stage every vertex is at the surface point of its shared parameter (eq. (2);
+// QuadrupedsEveryVertexOnItsInput...), and the folded faces are slivers where one input's
+// parameterization shears within a face; the stage removes part of them (about 40% at M^4),
+// none of it adding a fold at any level. The counts with and without it are a table of
+// mimesh_benchmark_foldovers (Testing/Benchmarks/README.md, "Fold-overs").
+TEST(Hierarchy, DISABLED_QuadrupedsNoFoldOversAtM1ToM4)
 {
   constexpr int n = 4;
   Fitted f = Fit(MainQuadrupedBaseFile(), n);
+  f.Pipeline->SetOptimizeCorrespondence(true);
+  ASSERT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
   vtkMIMeshExtractLevel* extract = f.Pipeline->GetExtract();
   vtkNew<vtkMIMeshSurfaceDistance> distance;
   distance->SetSamplesFactor(0.01); // the count needs no samples
@@ -349,7 +352,7 @@ TEST(Hierarchy, DISABLED_QuadrupedsNoFoldOversAtM3AndM4)
   {
     extract->SetTarget(k);
     distance->SetReferenceData(f.Pipeline->GetInputReader(k)->GetOutput());
-    for (int L = 3; L <= n; ++L)
+    for (int L = 1; L <= n; ++L)
     {
       extract->SetLevel(L);
       distance->Update();

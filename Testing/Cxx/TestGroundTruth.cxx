@@ -1,11 +1,14 @@
 // The MIMesh of each synthetic pair against the known map D (Data/Synthetic.md): for every
 // MIMesh vertex, how far its second shape lies from D applied to its first shape.
+#include "GroundTruthSupport.h"
 #include "TestSupport.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshSyntheticPair.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
 #include "vtkDoubleArray.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMath.h"
@@ -48,56 +51,33 @@ double MeanEdgeLength(vtkPolyData* mesh)
 
 // How far the MIMesh's second shapes lie from the known map D applied to its first, in % of
 // the second input's bounding-box diagonal: over every vertex, and over the base vertices.
-struct GroundTruthError
-{
-  double Max = 0.0, RMS = 0.0, CornerMax = 0.0;
-};
+using GroundTruthError = mimesh_ground_truth::Error;
 
 // The synthetic pair `name` fitted to each of `levels` through the one pipeline, measured.
-std::vector<GroundTruthError> Measure(const std::string& name, const std::vector<int>& levels)
+std::vector<GroundTruthError> Measure(
+  const std::string& name, const std::vector<int>& levels, bool optimizeCorrespondence = false)
 {
   std::vector<GroundTruthError> errors;
-  std::ifstream in(std::string(MIMESH_MESH_DIR) + "/" + name + ".json");
-  const nlohmann::json sidecar = nlohmann::json::parse(in, nullptr, false);
-  EXPECT_FALSE(sidecar.is_discarded()) << name;
-  if (sidecar.is_discarded())
+  const mimesh_ground_truth::KnownMap map =
+    mimesh_ground_truth::ReadSidecar(std::string(MIMESH_MESH_DIR) + "/" + name + ".json");
+  EXPECT_TRUE(map.Valid) << name;
+  if (!map.Valid)
   {
     return errors;
   }
-  const int deformation = vtkMIMeshSyntheticPair::GetDeformationFromName(
-    sidecar["deformation"].get<std::string>().c_str());
-  const double amount = sidecar["amount"].get<double>();
-  double bounds[6];
-  for (int i = 0; i < 6; ++i)
-  {
-    bounds[i] = sidecar["reference_bounds"][i].get<double>();
-  }
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
+  pipeline->SetOptimizeCorrespondence(optimizeCorrespondence);
   for (int level : levels)
   {
     pipeline->GetFit()->SetLevel(level);
     EXPECT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
-    vtkMIMeshHierarchy* h = pipeline->GetFit()->GetOutput();
+    vtkMIMeshHierarchy* h = vtkMIMeshHierarchy::SafeDownCast(
+      pipeline->GetHierarchyPort()->GetProducer()->GetOutputDataObject(0));
     vtkPolyData* second = pipeline->GetInputReader(1)->GetOutput();
     const double percent = 100.0 / second->GetLength();
-    GroundTruthError e;
-    double sum2 = 0.0;
-    for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
-    {
-      double p0[3], p1[3], image[3];
-      h->GetPosition(0, v, p0);
-      h->GetPosition(1, v, p1);
-      EXPECT_TRUE(vtkMIMeshSyntheticPair::ApplyDeformation(deformation, amount, bounds, p0, image));
-      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(image, p1)) * percent;
-      e.Max = std::max(e.Max, d);
-      sum2 += d * d;
-      if (v < h->GetNumberOfBaseVertices())
-      {
-        e.CornerMax = std::max(e.CornerMax, d);
-      }
-    }
-    e.RMS = std::sqrt(sum2 / static_cast<double>(h->GetNumberOfVertices()));
+    const GroundTruthError e = mimesh_ground_truth::Measure(h, second, map);
+    EXPECT_FALSE(e.Failed) << name;
     std::cout << name << ", M" << level << " (" << h->GetNumberOfVertices()
               << " vertices): |x2 - D(x1)| max " << e.Max << "%, RMS " << e.RMS
               << "% of the diagonal; corners max " << e.CornerMax << "% ("
@@ -137,12 +117,14 @@ TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
 }
 
 // The target: every M4 vertex's second shape within 0.5% of the diagonal of where the known
-// map puts it. A known gap until the correspondence issue (#13) makes the K maps agree.
+// map puts it, with the correspondence stage (vtkMIMeshOptimizeCorrespondence). A known gap:
+// the stage's first step (issue 13) keeps vertices on their patches, whose boundaries differ
+// from the known map's; mimesh_benchmark_foldovers prints the numbers with and without it.
 TEST(GroundTruth, DISABLED_EveryVertexWithinHalfAPercentOfTheKnownMap)
 {
   for (const char* name : Pairs)
   {
-    const auto errors = Measure(name, { 4 });
+    const auto errors = Measure(name, { 4 }, true);
     ASSERT_EQ(errors.size(), 1u) << name;
     EXPECT_LE(errors[0].Max, 0.5) << name;
   }

@@ -1,0 +1,152 @@
+/**
+ * @class   vtkMIMeshOptimizeCorrespondence
+ * @brief   moves MIMesh vertices over each input, in its parameter domain, to unfold the faces
+ *          whose image folds over (beyond the paper; issue 13, a first step)
+ *
+ * Input port 0 is the MIMesh (vtkMIMeshFit's output); input port 1 (repeatable) takes the K
+ * parameterized cut meshes the fit took, in the order k. The output is a copy of the MIMesh
+ * whose vertices have one parameter per input (vtkMIMeshHierarchy::GetVertexInputParameter)
+ * and their positions there.
+ *
+ * The fit places every vertex at one (u, v) on M^0, shared by all inputs. Where an input's
+ * parameterization shears within one MIMesh face, the face's image on that input is a sliver
+ * that can turn over (a fold). For every level l = 1..L of the tree cut
+ * (vtkMIMeshHierarchy::GetConformingFaces), coarse to fine (or the deepest level L only,
+ * RepairCoarseLevels off), the stage:
+ *
+ * 1. counts, per input, the faces of each cut that violate: a face whose parameter triangle is
+ *    not counter-clockwise on its base face, or whose image's normal is at 90 degrees or more
+ *    from the normal of the input's triangle that holds one of its corners (stricter than
+ *    `mimesh error`'s count, vtkMIMeshSurfaceDistance, which asks all three corners or the
+ *    centre and one);
+ * 2. colours level l's vertices so that no two of a colour share a face, and for Iterations
+ *    rounds moves each colour's vertices in parallel (vtkSMPTools), each vertex v on each
+ *    input k where one of its faces violates: towards the target q = sum_i lambda_i p^k(n_i)
+ *    of its ring n_i, lambda = (1 - Regularity) mean_j lambda^j + Regularity / (ring size),
+ *    lambda^j the mean value weights (Floater 2003, with the ring's 3D angles) of v in its ring
+ *    on input j, so that v goes where the other inputs have it in its ring; the step is taken
+ *    in k's parameter domain through the least-squares inverse of the Jacobian of the
+ *    parameter triangle that holds v, at most half way to v's nearest neighbour there, inside
+ *    v's base face (for a vertex inside one) or along its curve (on a base edge); v is located
+ *    again (eq. (2)), so that it stays exactly on its input;
+ * 3. takes the shortest of the steps 1/8, 1/4, 1/2, 1 that lowers the violations among v's
+ *    faces on that input, summed over the cuts l..L (v is a vertex of each: a step at a coarse
+ *    level moves v in every finer one), keeps v inside a parameter triangle, and leaves the
+ *    largest and the sum of squares of the chord errors around v, in cut l and in cut L (the
+ *    distance from each of v's edges' middles and faces' centres to the surface point of
+ *    their parameters' middle), no more than ChordGrowth times what they were, so that
+ *    unfolding a face does not cut through the surface next to it. Where no step towards the
+ *    target does, the same steps in eight directions, the one leaving the fewest violations,
+ *    then the smallest chord errors. No count of any level ever goes up.
+ *
+ * Base vertices stay at their corners; vertices stay on their base face or base edge (they do
+ * not cross patch boundaries yet); vertices without a violating face stay where the fit put
+ * them. GetNumberOfViolations(l, k) is step 1's count left at level l on input k.
+ * Measurements (folds per level and input, surface errors, the synthetic pairs' known map,
+ * time, with and without the stage): mimesh_benchmark_foldovers, Testing/Benchmarks/README.md.
+ *
+ * @sa vtkMIMeshFit (the stage before) vtkMIMeshExtractLevel (the stage after)
+ * vtkMIMeshHierarchy vtkMIMeshPipeline
+ */
+#ifndef vtkMIMeshOptimizeCorrespondence_h
+#define vtkMIMeshOptimizeCorrespondence_h
+
+#include "MIMeshFiltersHierarchyModule.h" // for export macro
+#include "vtkDataObjectAlgorithm.h"
+
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkMIMeshHierarchy;
+
+class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshOptimizeCorrespondence : public vtkDataObjectAlgorithm
+{
+public:
+  /// Iterations 8, Regularity 0.5, ChordGrowth 1, RepairCoarseLevels on.
+  static vtkMIMeshOptimizeCorrespondence* New();
+  vtkTypeMacro(vtkMIMeshOptimizeCorrespondence, vtkDataObjectAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Rounds of step 2 at each level moved. Clamped to [0, 100]; default 8 (0 leaves the fit's
+  /// positions).
+  vtkSetClampMacro(Iterations, int, 0, 100);
+  vtkGetMacro(Iterations, int);
+  ///@}
+
+  ///@{
+  /// The share of the uniform weights in the target of step 2: 0 follows the other inputs
+  /// only, 1 is Laplacian smoothing on each input alone. Clamped to [0, 1]; default 0.5.
+  vtkSetClampMacro(Regularity, double, 0.0, 1.0);
+  vtkGetMacro(Regularity, double);
+  ///@}
+
+  ///@{
+  /// A step must not make the largest, nor the sum of squares, of the chord errors around the
+  /// vertex (step 3) more than this many times (squared for the sum) what they were. Clamped to
+  /// [1, 1000]; default 1.
+  vtkSetClampMacro(ChordGrowth, double, 1.0, 1000.0);
+  vtkGetMacro(ChordGrowth, double);
+  ///@}
+
+  ///@{
+  /// Move the vertices of every level, coarse to fine (on), or of the deepest level only (off).
+  /// Vertices are shared across levels, so a coarse vertex's step also moves it in every finer
+  /// level (step 3 counts them all). Default on.
+  vtkSetMacro(RepairCoarseLevels, vtkTypeBool);
+  vtkGetMacro(RepairCoarseLevels, vtkTypeBool);
+  vtkBooleanMacro(RepairCoarseLevels, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// The MIMesh on port 0; the parameterized inputs on port 1, in the order k.
+  void SetHierarchyConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void AddParameterizationConnection(vtkAlgorithmOutput* output)
+  {
+    this->AddInputConnection(1, output);
+  }
+  ///@}
+
+  /// The output, the MIMesh with per-input parameters.
+  vtkMIMeshHierarchy* GetOutput();
+
+  ///@{
+  /// The results of the last execution (empty after a refusal).
+  /// Faces of the cut at `level` (1..max) violating step 3's rules on input k afterwards.
+  vtkIdType GetNumberOfViolations(int level, int k) const;
+  /// The same before any step was taken (the fit's).
+  vtkIdType GetNumberOfInitialViolations(int level, int k) const;
+  /// Steps taken, over all levels, vertices, inputs and rounds.
+  vtkIdType GetNumberOfSteps() const { return this->Steps; }
+  /// Seconds of the execution.
+  double GetTime() const { return this->Time; }
+  /// The message of the last refusal, or empty.
+  std::string GetLastError() const { return this->LastError; }
+  ///@}
+
+protected:
+  vtkMIMeshOptimizeCorrespondence();
+  ~vtkMIMeshOptimizeCorrespondence() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Iterations = 8;
+  double Regularity = 0.5;
+  double ChordGrowth = 1.0;
+  vtkTypeBool RepairCoarseLevels = 1;
+  int K = 0;
+  std::vector<vtkIdType> Violations;        // (level - 1) * K + k
+  std::vector<vtkIdType> InitialViolations; // the same
+  vtkIdType Steps = 0;
+  double Time = 0.0;
+  std::string LastError;
+
+private:
+  vtkMIMeshOptimizeCorrespondence(const vtkMIMeshOptimizeCorrespondence&) = delete;
+  void operator=(const vtkMIMeshOptimizeCorrespondence&) = delete;
+};
+
+#endif

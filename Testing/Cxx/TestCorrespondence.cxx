@@ -1,0 +1,171 @@
+// The correspondence stage (vtkMIMeshOptimizeCorrespondence, issue 13): vertices stay on their
+// inputs, base vertices stay fixed, parameters stay on their base face or edge, the stage's
+// violations only go down, the per-input parameters survive the .mimesh file (and a file
+// without them reads the shared ones), the refusal, and the pipeline's switch.
+#include "TestFitSupport.h"
+#include "TestSupport.h"
+
+#include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshHierarchyReader.h"
+#include "vtkMIMeshHierarchyWriter.h"
+#include "vtkMIMeshOptimizeCorrespondence.h"
+#include "vtkMIMeshReader.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkStaticCellLocator.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using namespace mimesh_test;
+
+namespace
+{
+// The hand triple fitted to level 3, with the stage on.
+Fitted Optimized()
+{
+  Fitted f = Fit(HandTripleBaseFile(), 3);
+  f.Pipeline->SetOptimizeCorrespondence(true);
+  EXPECT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
+  return f;
+}
+
+// The barycentric weights of the vertex's parameter on input k, on its base face.
+std::array<double, 3> Weights(vtkMIMeshHierarchy* h, int k, vtkIdType v)
+{
+  double uv[2];
+  h->GetVertexInputParameter(k, v, uv);
+  return { 1.0 - uv[0] - uv[1], uv[0], uv[1] };
+}
+}
+
+TEST(Correspondence, VerticesStayOnTheirInputsAndInsideTheirBaseElements)
+{
+  Fitted f = Optimized();
+  vtkMIMeshHierarchy* fitted = f.Fit->GetOutput();
+  vtkMIMeshOptimizeCorrespondence* stage = f.Pipeline->GetCorrespondence();
+  vtkMIMeshHierarchy* h = stage->GetOutput();
+  ASSERT_EQ(h->GetNumberOfVertices(), fitted->GetNumberOfVertices());
+  ASSERT_TRUE(h->HasInputParameters());
+  EXPECT_GT(stage->GetNumberOfSteps(), 0);
+  const vtkMIMeshBaseTopology& base = *h->GetBaseTopology();
+  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  {
+    vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(input);
+    locator->BuildLocator();
+    const double tolerance = 1e-9 * Diagonal(input);
+    vtkIdType moved = 0;
+    for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
+    {
+      double p[3], q[3];
+      h->GetPosition(k, v, p);
+      fitted->GetPosition(k, v, q);
+      if (v < h->GetNumberOfBaseVertices())
+      {
+        EXPECT_EQ(p[0], q[0]) << "base vertex " << v;
+        EXPECT_EQ(p[1], q[1]) << "base vertex " << v;
+        EXPECT_EQ(p[2], q[2]) << "base vertex " << v;
+        continue;
+      }
+      moved += p[0] != q[0] || p[1] != q[1] || p[2] != q[2];
+      ASSERT_LE(std::sqrt(Distance2(locator, p)), tolerance) << "input " << k << ", vertex " << v;
+      const auto w = Weights(h, k, v);
+      const auto& corners = base.Face(h->GetVertexBaseFace(v));
+      for (int i = 0; i < 3; ++i)
+      {
+        if (h->GetVertexBaseKind(v) == vtkMIMeshHierarchy::IN_BASE_FACE)
+        {
+          EXPECT_GT(w[i], 0.0) << "vertex " << v << " left its base face on input " << k;
+        }
+        else
+        {
+          const auto edge = base.Edge(h->GetVertexBaseElement(v));
+          const bool onEdge = corners[i] == edge.first || corners[i] == edge.second;
+          EXPECT_TRUE(onEdge ? w[i] > 0.0 : w[i] == 0.0)
+            << "vertex " << v << " left its base edge on input " << k;
+        }
+      }
+    }
+    EXPECT_GT(moved, 0) << "input " << k;
+    for (int level = 1; level <= h->GetMaxLevel(); ++level)
+    {
+      EXPECT_LE(
+        stage->GetNumberOfViolations(level, k), stage->GetNumberOfInitialViolations(level, k))
+        << "input " << k << ", level " << level;
+    }
+  }
+}
+
+TEST(Correspondence, ParametersSurviveTheFileAndAFileWithoutThemReadsTheSharedOnes)
+{
+  Fitted f = Optimized();
+  const std::string dir = ScratchDirectory();
+  for (bool optimized : { true, false })
+  {
+    vtkMIMeshHierarchy* h =
+      optimized ? f.Pipeline->GetCorrespondence()->GetOutput() : f.Fit->GetOutput();
+    const std::string file = dir + (optimized ? "/optimized.mimesh" : "/paper.mimesh");
+    vtkNew<vtkMIMeshHierarchyWriter> writer;
+    writer->SetInputData(h);
+    writer->SetFileName(file.c_str());
+    ASSERT_EQ(writer->Write(), 1);
+    vtkNew<vtkMIMeshHierarchyReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->SetCheckInputFiles(false);
+    reader->Update();
+    ASSERT_EQ(reader->GetLastError(), "");
+    vtkMIMeshHierarchy* back = reader->GetOutput();
+    EXPECT_EQ(back->HasInputParameters(), optimized);
+    for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+    {
+      for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
+      {
+        double a[2], b[2], shared[2];
+        h->GetVertexInputParameter(k, v, a);
+        back->GetVertexInputParameter(k, v, b);
+        back->GetVertexParameter(v, shared);
+        ASSERT_EQ(a[0], b[0]) << "vertex " << v;
+        ASSERT_EQ(a[1], b[1]) << "vertex " << v;
+        if (!optimized)
+        {
+          ASSERT_EQ(b[0], shared[0]) << "vertex " << v;
+          ASSERT_EQ(b[1], shared[1]) << "vertex " << v;
+        }
+      }
+    }
+  }
+}
+
+TEST(Correspondence, RefusesAnotherNumberOfInputsThanTheMIMeshHas)
+{
+  Fitted f = Fit(HandTripleBaseFile(), 1);
+  vtkNew<vtkMIMeshOptimizeCorrespondence> stage;
+  stage->SetHierarchyConnection(f.Fit->GetOutputPort());
+  stage->AddParameterizationConnection(f.Pipeline->GetOutputPort(0));
+  MessageCollector messages(stage);
+  stage->Update();
+  EXPECT_EQ(stage->GetLastError(), "the MIMesh has 3 inputs, 1 parameterized inputs are connected");
+  EXPECT_EQ(stage->GetOutput()->GetNumberOfVertices(), 0);
+}
+
+TEST(Correspondence, ThePipelineRunsTheStageOnlyWhenAsked)
+{
+  Fitted f = Fit(HandTripleBaseFile(), 1);
+  EXPECT_FALSE(f.Pipeline->GetOptimizeCorrespondence());
+  EXPECT_EQ(f.Pipeline->GetHierarchyPort(), f.Fit->GetOutputPort());
+  EXPECT_EQ(f.Pipeline->GetExtract()->GetInputConnection(0, 0), f.Fit->GetOutputPort());
+  ExecutionCounter runs(f.Pipeline->GetCorrespondence());
+  ASSERT_TRUE(f.Pipeline->UpdateExtract());
+  EXPECT_EQ(runs.Count, 0);
+  f.Pipeline->SetOptimizeCorrespondence(true);
+  EXPECT_EQ(f.Pipeline->GetHierarchyPort(), f.Pipeline->GetCorrespondence()->GetOutputPort());
+  ASSERT_TRUE(f.Pipeline->UpdateExtract()) << f.Pipeline->GetLastError();
+  EXPECT_EQ(runs.Count, 1);
+  EXPECT_TRUE(f.Pipeline->GetCorrespondence()->GetOutput()->HasInputParameters());
+}
