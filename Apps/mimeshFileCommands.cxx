@@ -6,6 +6,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshErrorTable.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshMapDistortion.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkNew.h"
@@ -245,7 +246,12 @@ struct MeasuredMIMesh
   }
 };
 
-// The error table of one level (paper Table 1), with the quadric decimation as reference.
+constexpr const char* DistortionConvention =
+  "map distortion: sigma1 / sigma2 (>= 1) of the affine map from each face's image on one input "
+  "to its image on the other, over the faces of the level";
+
+// The error table of one level (paper Table 1), with the quadric decimation as reference, and
+// the inter-surface map's distortion per pair of inputs.
 int RunError(const FileOptions& options)
 {
   MeasuredMIMesh mimesh;
@@ -289,6 +295,25 @@ int RunError(const FileOptions& options)
     rows.push_back(line.str());
     out["inputs"].push_back(entry);
   }
+  // The inter-surface map's distortion, per pair of inputs (vtkMIMeshMapDistortion).
+  vtkMIMeshHierarchy* h = mimesh.Pipeline->GetMIMeshReader()->GetOutput();
+  const int level = options.leaves ? h->GetMaxLevel() : options.level;
+  out["distortion"] = { { "convention", DistortionConvention },
+    { "pairs", nlohmann::json::array() } };
+  std::vector<std::string> pairs;
+  for (int i = 0; i < h->GetNumberOfInputs(); ++i)
+  {
+    for (int j = i + 1; j < h->GetNumberOfInputs(); ++j)
+    {
+      const auto q = vtkMIMeshMapDistortion::Quantiles(h, level, i, j);
+      out["distortion"]["pairs"].push_back(
+        { { "inputs", { i, j } }, { "median", q[0] }, { "p90", q[1] }, { "max", q[2] } });
+      std::ostringstream line;
+      line << std::fixed << std::setprecision(3) << "| " << mimesh.Names[i] << " -> "
+           << mimesh.Names[j] << " | " << q[0] << " | " << q[1] << " | " << q[2] << " |";
+      pairs.push_back(line.str());
+    }
+  }
   if (options.json)
   {
     std::cout << out.dump(2) << "\n";
@@ -299,6 +324,11 @@ int RunError(const FileOptions& options)
                "% | max % |\n"
             << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : rows)
+  {
+    std::cout << row << "\n";
+  }
+  std::cout << DistortionConvention << "\n| inputs | median | 90% | max |\n|---|---|---|---|\n";
+  for (const auto& row : pairs)
   {
     std::cout << row << "\n";
   }

@@ -3,6 +3,7 @@ set(classes
   vtkMIMeshExtractLevel
   vtkMIMeshFit
   vtkMIMeshHierarchy
+  vtkMIMeshMapDistortion
   vtkMIMeshOptimizeCorrespondence)
 # vtkMIMeshLocalFit: the local fitting's error and refinement (private: vtkMIMeshFit's);
 # vtkMIMeshInputLocator: each input's point location in the parameter domain (the fit's and

@@ -228,6 +228,18 @@ bool Violates(const Context& c, const vtkMIMeshLevelCut& m, int k, vtkIdType t, 
     return true;
   }
   const Vec3 normal = Cross(Sub(p[1], p[0]), Sub(p[2], p[0]));
+  // A flat image violates too (doubled area at most 1e-10 times the longest edge squared, as
+  // vtkMIMeshParameterize judges flat triangles): it has no normal, and no map to the others.
+  double longest = 0.0;
+  for (int i = 0; i < 3; ++i)
+  {
+    const Vec3 e = Sub(p[(i + 1) % 3], p[i]);
+    longest = std::max(longest, Dot(e, e));
+  }
+  if (!(std::sqrt(Dot(normal, normal)) > 1e-10 * longest))
+  {
+    return true;
+  }
   return !(Dot(normal, n[0]) > 0.0 && Dot(normal, n[1]) > 0.0 && Dot(normal, n[2]) > 0.0);
 }
 
@@ -288,17 +300,6 @@ bool WithinChord(
   const std::array<double, 2>& after, const std::array<double, 2>& before, double growth)
 {
   return after[0] <= growth * before[0] && after[1] <= growth * growth * before[1];
-}
-
-int CountViolations(const Context& c, const vtkMIMeshLevelCut& m, int k, vtkIdType v,
-  const Place& place, const Uv& uv)
-{
-  int count = 0;
-  for (vtkIdType i = m.Start[v]; i < m.Start[v + 1]; ++i)
-  {
-    count += Violates(c, m, k, m.Incident[i], v, place, uv) ? 1 : 0;
-  }
-  return count;
 }
 
 // Floater 2003's mean value weights of the centre p in its ring, with the ring's 3D angles.
@@ -400,15 +401,34 @@ double FeasibleFraction(const Uv& uv, const Uv& step)
 // Step 2-3 for one vertex on every input; returns the steps taken.
 // Violations of v's faces on input k, summed over the cuts from `level` to the deepest (v is
 // a vertex of each of them), with v at (place, uv).
+// `flags` gets one flag per face, in the order of the cuts and their incidences.
 int CountAllViolations(const Context& c, const std::vector<vtkMIMeshLevelCut>& levels, int level,
-  int k, vtkIdType v, const Place& place, const Uv& uv)
+  int k, vtkIdType v, const Place& place, const Uv& uv, std::vector<char>& flags)
 {
-  int count = 0;
+  flags.clear();
   for (size_t l = static_cast<size_t>(level); l < levels.size(); ++l)
   {
-    count += CountViolations(c, levels[l], k, v, place, uv);
+    const vtkMIMeshLevelCut& m = levels[l];
+    for (vtkIdType i = m.Start[v]; i < m.Start[v + 1]; ++i)
+    {
+      flags.push_back(Violates(c, m, k, m.Incident[i], v, place, uv) ? 1 : 0);
+    }
   }
-  return count;
+  return static_cast<int>(std::count(flags.begin(), flags.end(), 1));
+}
+
+// Whether every face violating in `after` violated in `before` (a step may not trade a new
+// fold for old ones).
+bool NoNewViolation(const std::vector<char>& before, const std::vector<char>& after)
+{
+  for (size_t i = 0; i < before.size() && i < after.size(); ++i)
+  {
+    if (after[i] && !before[i])
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 // The chord errors around v on its own level's cut and on the deepest one.
@@ -440,6 +460,8 @@ int MoveVertex(Context& c, const std::vector<vtkMIMeshLevelCut>& levels, int lev
   // Most vertices have no violation: they are counted from what is stored, and only those with
   // one are located and given a target.
   std::vector<int> before(K);
+  std::vector<std::vector<char>> beforeFlags(K);
+  std::vector<char> afterFlags;
   bool any = false;
   for (int k = 0; k < K; ++k)
   {
@@ -447,7 +469,7 @@ int MoveVertex(Context& c, const std::vector<vtkMIMeshLevelCut>& levels, int lev
     Place stored;
     std::copy_n(s.Positions + 3 * v, 3, stored.P.begin());
     stored.N = s.Normals[v];
-    before[k] = CountAllViolations(c, levels, level, k, v, stored, s.Params[v]);
+    before[k] = CountAllViolations(c, levels, level, k, v, stored, s.Params[v], beforeFlags[k]);
     any = any || before[k] > 0;
   }
   if (!any)
@@ -524,10 +546,11 @@ int MoveVertex(Context& c, const std::vector<vtkMIMeshLevelCut>& levels, int lev
         {
           continue;
         }
-        const int after = CountAllViolations(c, levels, level, k, v, there, candidate);
+        const int after = CountAllViolations(c, levels, level, k, v, there, candidate, afterFlags);
         double chordThere = 0.0;
-        if (after < before[k] && ChordsWithin(c, levels, level, k, v, here, uv, there, candidate,
-                                   chordGrowth, chordThere))
+        if (after < before[k] && NoNewViolation(beforeFlags[k], afterFlags) &&
+            ChordsWithin(
+              c, levels, level, k, v, here, uv, there, candidate, chordGrowth, chordThere))
         {
           if (!found || after < bestViolations ||
               (after == bestViolations && chordThere < bestChord))

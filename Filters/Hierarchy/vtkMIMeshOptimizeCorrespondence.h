@@ -15,7 +15,8 @@
  * RepairCoarseLevels off), the stage:
  *
  * 1. counts, per input, the faces of each cut that violate: a face whose parameter triangle is
- *    not counter-clockwise on its base face, or whose image's normal is at 90 degrees or more
+ *    not counter-clockwise on its base face, whose image is flat (doubled area at most 1e-10
+ *    times its longest edge squared), or whose image's normal is at 90 degrees or more
  *    from the normal of the input's triangle that holds one of its corners (stricter than
  *    `mimesh error`'s count, vtkMIMeshSurfaceDistance, which asks all three corners or the
  *    centre and one);
@@ -31,7 +32,8 @@
  *    again (eq. (2)), so that it stays exactly on its input;
  * 3. takes the shortest of the steps 1/8, 1/4, 1/2, 1 that lowers the violations among v's
  *    faces on that input, summed over the cuts l..L (v is a vertex of each: a step at a coarse
- *    level moves v in every finer one), keeps v inside a parameter triangle, and leaves the
+ *    level moves v in every finer one), with no face violating that did not before, keeps v
+ *    inside a parameter triangle, and leaves the
  *    largest and the sum of squares of the chord errors around v, in cut l and in cut L (the
  *    distance from each of v's edges' middles and faces' centres to the surface point of
  *    their parameters' middle), no more than ChordGrowth times what they were, so that

@@ -9,6 +9,7 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshHierarchyReader.h"
 #include "vtkMIMeshHierarchyWriter.h"
+#include "vtkMIMeshMapDistortion.h"
 #include "vtkMIMeshOptimizeCorrespondence.h"
 #include "vtkMIMeshReader.h"
 
@@ -168,4 +169,32 @@ TEST(Correspondence, ThePipelineRunsTheStageOnlyWhenAsked)
   ASSERT_TRUE(f.Pipeline->UpdateExtract()) << f.Pipeline->GetLastError();
   EXPECT_EQ(runs.Count, 1);
   EXPECT_TRUE(f.Pipeline->GetCorrespondence()->GetOutput()->HasInputParameters());
+}
+
+TEST(MapDistortion, IsTheRatioOfTheAffineMapsSingularValues)
+{
+  const double a[3][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  // A similar copy (rotated, scaled by 3, moved): 1. Stretched by 2 along x: 2.
+  const double similar[3][3] = { { 5, 5, 5 }, { 5, 5, 8 }, { 5, 8, 5 } };
+  const double stretched[3][3] = { { 0, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 } };
+  const double flat[3][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
+  EXPECT_NEAR(vtkMIMeshMapDistortion::ConformalDistortion(a, similar), 1.0, 1e-12);
+  EXPECT_NEAR(vtkMIMeshMapDistortion::ConformalDistortion(a, stretched), 2.0, 1e-12);
+  EXPECT_NEAR(vtkMIMeshMapDistortion::ConformalDistortion(stretched, a), 2.0, 1e-12);
+  EXPECT_TRUE(std::isinf(vtkMIMeshMapDistortion::ConformalDistortion(a, flat)));
+}
+
+TEST(MapDistortion, TheSameInputTwiceHasNone)
+{
+  // The hand triple's inputs 0 and 2 are the same hand: the same partition and positions, so
+  // every face's two images are the same triangle.
+  Fitted f = Fit(HandTripleBaseFile(), 2);
+  vtkMIMeshHierarchy* h = f.Fit->GetOutput();
+  const auto same = vtkMIMeshMapDistortion::Quantiles(h, 2, 0, 2);
+  EXPECT_NEAR(same[2], 1.0, 1e-9);
+  const auto bent = vtkMIMeshMapDistortion::Quantiles(h, 2, 0, 1);
+  EXPECT_GT(bent[2], bent[1]);
+  EXPECT_GE(bent[1], bent[0]);
+  EXPECT_GE(bent[0], 1.0);
+  EXPECT_TRUE(std::isnan(vtkMIMeshMapDistortion::Quantiles(h, 3, 0, 1)[0]));
 }
