@@ -116,6 +116,13 @@ public:
   /// atlas layout (number of base faces, size in texels, padding in texels), so that a map
   /// and the coordinates into it can be checked to agree.
   static const char* AtlasLayout() { return "mimesh.AtlasLayout"; }
+  /// Field data of a vtkMIMeshHierarchy (and so of its .mimesh file), vtkDoubleArray with 2
+  /// components, one tuple per vertex, one array per input k, named InputParameter(k) =
+  /// "mimesh.InputParameter0", ...: the vertex's (u, v) on input k, on the vertex's base face
+  /// (vtkMIMeshHierarchy::GetVertexInputParameter), where the correspondence stage moved it
+  /// away from the shared parameter.
+  static const char* InputParameterPrefix() { return "mimesh.InputParameter"; }
+  static std::string InputParameter(int k) { return InputParameterPrefix() + std::to_string(k); }
   ///@}
 
   ///@{

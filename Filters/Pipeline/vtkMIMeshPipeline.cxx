@@ -11,6 +11,7 @@ vtkStandardNewMacro(vtkMIMeshPipeline);
 vtkMIMeshPipeline::vtkMIMeshPipeline()
   : Base(vtkSmartPointer<vtkMIMeshBaseMeshReader>::New())
   , Fit(vtkSmartPointer<vtkMIMeshFit>::New())
+  , Correspondence(vtkSmartPointer<vtkMIMeshOptimizeCorrespondence>::New())
   , MIMeshReader(vtkSmartPointer<vtkMIMeshHierarchyReader>::New())
   , Extract(vtkSmartPointer<vtkMIMeshExtractLevel>::New())
   , Interpolate(vtkSmartPointer<vtkMIMeshInterpolate>::New())
@@ -19,6 +20,7 @@ vtkMIMeshPipeline::vtkMIMeshPipeline()
   this->Fit->SetBaseConnection(this->Base->GetOutputPort());
   this->Interpolate->SetInputConnection(this->Extract->GetOutputPort());
   this->MIMeshBase->SetInputConnection(this->MIMeshReader->GetOutputPort());
+  this->Correspondence->SetHierarchyConnection(this->Fit->GetOutputPort());
   this->ConnectHierarchy();
   this->SetNumberOfBlends(1);
 }
@@ -89,13 +91,28 @@ void vtkMIMeshPipeline::ClearBranches()
   this->Parameterizations.clear();
   this->Bakes.clear();
   this->Fit->RemoveAllInputConnections(1);
+  this->Correspondence->RemoveAllInputConnections(1);
   this->BranchesFromMIMesh = false;
 }
 
 vtkAlgorithmOutput* vtkMIMeshPipeline::GetHierarchyPort()
 {
-  return this->MIMeshFileName.empty() ? this->Fit->GetOutputPort()
-                                      : this->MIMeshReader->GetOutputPort();
+  if (!this->MIMeshFileName.empty())
+  {
+    return this->MIMeshReader->GetOutputPort();
+  }
+  return this->OptimizeCorrespondence ? this->Correspondence->GetOutputPort()
+                                      : this->Fit->GetOutputPort();
+}
+
+void vtkMIMeshPipeline::SetOptimizeCorrespondence(bool on)
+{
+  if (on != this->OptimizeCorrespondence)
+  {
+    this->OptimizeCorrespondence = on;
+    this->ConnectHierarchy();
+    this->Modified();
+  }
 }
 
 void vtkMIMeshPipeline::SetNumberOfBlends(int n)
@@ -178,9 +195,11 @@ void vtkMIMeshPipeline::MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* f
       this->Bakes.push_back(bake);
     }
     this->Fit->RemoveAllInputConnections(1);
+    this->Correspondence->RemoveAllInputConnections(1);
     for (const auto& parameterize : this->Parameterizations)
     {
       this->Fit->AddParameterizationConnection(parameterize->GetOutputPort(0));
+      this->Correspondence->AddParameterizationConnection(parameterize->GetOutputPort(0));
     }
   }
   // A reader whose file name is unchanged is not modified, so it does not read again.
@@ -273,7 +292,16 @@ bool vtkMIMeshPipeline::UpdateFit()
     return false;
   }
   this->Fit->Update();
-  return this->Succeeded({ this->Fit->GetLastError() });
+  if (!this->Succeeded({ this->Fit->GetLastError() }))
+  {
+    return false;
+  }
+  if (!this->OptimizeCorrespondence)
+  {
+    return true;
+  }
+  this->Correspondence->Update();
+  return this->Succeeded({ this->Correspondence->GetLastError() });
 }
 
 bool vtkMIMeshPipeline::UpdateExtract()
@@ -323,4 +351,5 @@ void vtkMIMeshPipeline::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MIMeshFileName: " << this->MIMeshFileName << "\n";
   os << indent << "NumberOfInputs: " << this->GetNumberOfInputs() << "\n";
   os << indent << "NumberOfBlends: " << this->GetNumberOfBlends() << "\n";
+  os << indent << "OptimizeCorrespondence: " << this->OptimizeCorrespondence << "\n";
 }
