@@ -66,6 +66,14 @@ env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --s
 env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --size 240x180 \
   --paths Data/quadrupeds-paths.json -o "$out/morph_horn_path.png"
 
+echo "== main job: close-ups at M4 of thin parts, cow -> bull -> triceratops (tail, left horn)"
+tail_box=$(python3 Data/frame_around.py "$build_dir/Data/quadrupeds.json" tail_tip 0 0.15)
+env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --color plain --size 300x300 --azimuth 180 \
+  --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" --frame "$tail_box" -o "$out/closeup_tail_M4.png"
+horn_box=$(python3 Data/frame_around.py "$build_dir/Data/quadrupeds.json" horn_left 0 0.12)
+env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --color plain --size 300x300 --azimuth 60 \
+  --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" --frame "$horn_box" -o "$out/closeup_horn_M4.png"
+
 echo "== main job: normal maps (paper section 4.1): bake, then M3 with blended maps next to M3 and M4 alone"
 "$mimesh" bake "$out/quadrupeds.mimesh" -o "$out/normal_maps" --size 512 --format tga
 for level in 3 4; do
@@ -88,6 +96,7 @@ echo "   paths.json                       the default (straight) paths of legs 0
 echo "   morph_straight.png, morph_horn_path.png   cow -> bull at M4, straight and along Data/quadrupeds-paths.json"
 echo "   error_vs_faces.png               RMS error against face count per input: M0..M4, local fits by epsilon and by face budget, quadric decimation"
 echo "   sweep/                           the local fits of the plot (epsilon 0.02 .. 0.002, budgets 800 .. 12,800 faces)"
+echo "   closeup_tail_M4.png, closeup_horn_M4.png   close-ups (render --frame) of the tail and left horn along the morph"
 echo "   normal_maps/{cow,bull,triceratops}.tga   the inputs' normal maps (512 x 512, RLE)"
 echo "   morph_M3.png, morph_M4.png, morph_M3_normal_maps.png   cow -> bull -> triceratops at M3, M4, M3 with blended maps"
 echo "   Command line: $build_dir/bin/mimesh --help"

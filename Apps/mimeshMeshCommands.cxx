@@ -110,6 +110,7 @@ struct RenderOptions
   bool edges = false;
   std::string normalMaps; // for .mimesh files: the directory of `mimesh bake`'s maps
   std::string color = "patch";
+  std::vector<double> frame; // empty, or the box xmin,xmax,ymin,ymax,zmin,zmax to frame
   bool json = false;
 };
 
@@ -182,6 +183,17 @@ int RunRender(const RenderOptions& options)
     std::cerr << "mimesh: error: --size '" << options.size
               << "' must be WIDTHxHEIGHT, each 1 to 8192, for example 800x600\n";
     return 2;
+  }
+  for (size_t i = 0; i + 1 < options.frame.size(); i += 2)
+  {
+    if (!(options.frame[i] < options.frame[i + 1]))
+    {
+      std::cerr
+        << "mimesh: error: --frame: the box's "
+        << "xyz"[i / 2] << " range " << options.frame[i] << ", " << options.frame[i + 1]
+        << " is empty (give XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX, each minimum under its maximum)\n";
+      return 2;
+    }
   }
   // One picture per weight vector, side by side; a .mimesh file is drawn at --level, as
   // --target or blended with the vector's weights.
@@ -290,6 +302,10 @@ int RunRender(const RenderOptions& options)
     render->SetAzimuth(options.azimuth);
     render->SetElevation(options.elevation);
     render->SetEdgeVisibility(options.edges);
+    if (options.frame.size() == 6)
+    {
+      render->SetFrameBounds(options.frame.data());
+    }
     strip->AddInputConnection(render->GetOutputPort());
     renders.push_back(render);
   }
@@ -356,6 +372,13 @@ Subcommand AddRender(CLI::App& app)
       command->add_option("--elevation", options.elevation, "View elevation in degrees")
         ->capture_default_str();
       command->add_flag("--edges", options.edges, "Draw the faces' edges");
+      command
+        ->add_option("--frame", options.frame,
+          "Close-up: the camera frames this box, XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX in the meshes' "
+          "units (default: the meshes' bounds)")
+        ->delimiter(',')
+        ->expected(6)
+        ->check(FiniteNumber());
       command
         ->add_option("--color", options.color,
           "patch: a colour per base face; plain: one colour (for judging a shape)")

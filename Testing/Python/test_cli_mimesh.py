@@ -107,6 +107,30 @@ def test_render_a_strip_of_blends(mimesh, built, scratch):
     assert struct.unpack(">II", head[16:24]) == (600, 150)
 
 
+def test_render_a_close_up_frames_the_box_given(mimesh, built, build_dir, scratch):
+    """--frame: the camera frames a box (Data/frame_around.py gives one around a named base
+    vertex), a different picture from the whole body; an empty range is refused."""
+    import pathlib
+    import subprocess
+    import sys
+
+    out, _ = built
+    box = subprocess.run([sys.executable, pathlib.Path(__file__).resolve().parents[2] / "Data" / "frame_around.py",
+                          build_dir / "Data" / "quadrupeds.json", "tail_tip", "0", "0.1"],
+                         capture_output=True, text=True, check=True).stdout.strip()
+    assert len(box.split(",")) == 6
+    whole, close = scratch / "whole.png", scratch / "close.png"
+    for png, more in ((whole, []), (close, ["--frame", box])):
+        r = mimesh("render", out, "--level", 3, "--target", 0, "--size", "160x120", "-o", png, *more)
+        assert r.returncode == 0, r.stderr
+    assert whole.read_bytes() != close.read_bytes()
+    never = scratch / "never.png"
+    r = mimesh("render", out, "--level", 3, "--frame", "0,1,1,0,0,1", "-o", never)
+    assert r.returncode == 2
+    assert "--frame: the box's y range 1, 0 is empty" in r.stderr, r.stderr
+    assert not never.exists()
+
+
 def test_corrupt_truncated_and_orphaned_files_are_refused(mimesh, built, scratch):
     out, _ = built
     data = out.read_bytes()
