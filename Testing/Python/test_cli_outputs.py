@@ -49,3 +49,28 @@ def test_extract_refuses_the_mimesh_file_or_an_input_as_output(mimesh, build_dir
         assert r.returncode == 1
         assert f"the output {target} is the input" in r.stderr, r.stderr
         assert open(target, "rb").read() == before
+
+
+def test_option_values_that_were_clamped_are_refused(mimesh, mesh_dir, build_dir, tmp_path):
+    """Each gets CLI11's one line and exit status 105 (a parse error), and writes nothing."""
+    never = tmp_path / "never.out"
+    base = build_dir / "Data" / "cactus_scaled.base.json"
+    cases = [
+        (("partition", base, "-o", never, "--heuristic-weights", "nan,nan"),
+         "--heuristic-weights: 'nan' is not a finite number"),
+        (("base", mesh_dir / "cow.off", mesh_dir / "bull.off", "-o", never, "--vertices", 0),
+         "--vertices: Value 0 not in range 4 to 1000000"),
+    ]
+    for args, message in cases:
+        r = mimesh(*args)
+        assert r.returncode == 105, r.stderr
+        assert message in r.stderr, r.stderr
+        assert not never.exists()
+    out = tmp_path / "cactus.mimesh"
+    assert mimesh("build", base, "--level", 1, "-o", out).returncode == 0
+    for args, message in [(("--target", -1), "--target: Value -1 not in range"),
+                          (("--weights", ""), "--weights: the value is empty")]:
+        r = mimesh("extract", out, "--level", 1, *args, "-o", never)
+        assert r.returncode == 105, r.stderr
+        assert message in r.stderr, r.stderr
+        assert not never.exists()
