@@ -10,6 +10,7 @@
 #if MIMESH_CLI_RENDERING
 #include "vtkFieldData.h"
 #include "vtkImageAppend.h"
+#include "vtkImageConstantPad.h"
 #include "vtkImageData.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshImageReader.h"
@@ -110,7 +111,9 @@ struct RenderOptions
   bool edges = false;
   std::string normalMaps; // for .mimesh files: the directory of `mimesh bake`'s maps
   std::string color = "patch";
-  std::vector<double> frame; // empty, or the box xmin,xmax,ymin,ymax,zmin,zmax to frame
+  std::vector<double> frame;  // empty, or the box xmin,xmax,ymin,ymax,zmin,zmax to frame
+  std::vector<double> viewUp; // empty, or the picture's up direction
+  int columns = 0;            // > 0: pictures per row of the strip
   bool json = false;
 };
 
@@ -254,7 +257,6 @@ int RunRender(const RenderOptions& options)
   }
   std::vector<vtkSmartPointer<vtkMIMeshRenderImage>> renders;
   vtkNew<vtkImageAppend> strip;
-  strip->SetAppendAxis(0);
   for (size_t i = 0; i < vectors.size(); ++i)
   {
     auto render = vtkSmartPointer<vtkMIMeshRenderImage>::New();
@@ -306,31 +308,56 @@ int RunRender(const RenderOptions& options)
     {
       render->SetFrameBounds(options.frame.data());
     }
-    strip->AddInputConnection(render->GetOutputPort());
+    if (options.viewUp.size() == 3)
+    {
+      render->SetViewUp(options.viewUp.data());
+    }
     renders.push_back(render);
   }
+  // The pictures in rows of --columns (all in one row by default), the first row on top; the
+  // last row is padded with the background.
+  const int count = static_cast<int>(renders.size());
+  const int columns = options.columns > 0 ? std::min(options.columns, count) : count;
+  const int rows = (count + columns - 1) / columns;
   vtkMIMeshRenderImage* render = renders.front();
+  const int width = render->GetWidth() * columns;
+  std::vector<vtkSmartPointer<vtkAlgorithm>> rowImages;
+  strip->SetAppendAxis(1);
+  for (int r = rows - 1; r >= 0; --r) // VTK's image rows run bottom to top
+  {
+    vtkNew<vtkImageAppend> row;
+    row->SetAppendAxis(0);
+    for (int c = r * columns; c < std::min(count, (r + 1) * columns); ++c)
+    {
+      row->AddInputConnection(renders[c]->GetOutputPort());
+    }
+    vtkNew<vtkImageConstantPad> pad;
+    pad->SetInputConnection(row->GetOutputPort());
+    pad->SetOutputWholeExtent(0, width - 1, 0, render->GetHeight() - 1, 0, 0);
+    pad->SetConstant(255.0 * render->GetBackground()[0]);
+    strip->AddInputConnection(pad->GetOutputPort());
+    rowImages.push_back(row);
+    rowImages.push_back(pad);
+  }
   vtkNew<vtkMIMeshPNGWriter> writer;
-  writer->SetInputConnection(
-    renders.size() == 1 ? render->GetOutputPort() : strip->GetOutputPort());
+  writer->SetInputConnection(count == 1 ? render->GetOutputPort() : strip->GetOutputPort());
   writer->SetFileName(options.output.c_str());
   if (!writer->Write())
   {
     return 1; // the failing stage has printed its one error
   }
-  const int width = render->GetWidth() * static_cast<int>(renders.size());
   const std::string renderer = render->GetRenderWindow()->GetRendererString();
   if (options.json)
   {
     std::cout << nlohmann::json{
-      { "file", options.output }, { "width", width }, { "height", render->GetHeight() },
+      { "file", options.output }, { "width", width }, { "height", render->GetHeight() * rows },
       { "pictures", renders.size() }, { "renderer", renderer }
     }.dump(2) << "\n";
   }
   else
   {
-    std::cout << "wrote " << options.output << " (" << width << "x" << render->GetHeight() << ", "
-              << renderer << ")\n";
+    std::cout << "wrote " << options.output << " (" << width << "x" << render->GetHeight() * rows
+              << ", " << renderer << ")\n";
   }
   return 0;
 }
@@ -372,6 +399,15 @@ Subcommand AddRender(CLI::App& app)
       command->add_option("--elevation", options.elevation, "View elevation in degrees")
         ->capture_default_str();
       command->add_flag("--edges", options.edges, "Draw the faces' edges");
+      command
+        ->add_option("--view-up", options.viewUp,
+          "X,Y,Z: the direction that is up in the picture (default 0,1,0; 0,0,1 for a z-up mesh)")
+        ->delimiter(',')
+        ->expected(3)
+        ->check(FiniteNumber());
+      command
+        ->add_option("--columns", options.columns, "Pictures per row of a strip (default: one row)")
+        ->check(CLI::PositiveNumber);
       command
         ->add_option("--frame", options.frame,
           "Close-up: the camera frames this box, XMIN,XMAX,YMIN,YMAX,ZMIN,ZMAX in the meshes' "

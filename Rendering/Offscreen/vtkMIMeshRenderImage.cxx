@@ -25,6 +25,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
+#include <string>
 
 vtkStandardNewMacro(vtkMIMeshRenderImage);
 
@@ -245,6 +246,35 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   vtkCamera* camera = renderer->GetActiveCamera();
+  {
+    // Looking from the axis most nearly perpendicular to ViewUp (VTK's default camera, from +z,
+    // for the default ViewUp), made perpendicular.
+    const double* up = this->ViewUp;
+    const double norm = std::sqrt(up[0] * up[0] + up[1] * up[1] + up[2] * up[2]);
+    if (!(norm > 1e-12) || !std::isfinite(norm))
+    {
+      return vtkMIMeshRefusal::Refuse(this, this->LastError, output,
+        "the view-up vector (" + std::to_string(up[0]) + ", " + std::to_string(up[1]) + ", " +
+          std::to_string(up[2]) + ") has no direction");
+    }
+    const double u[3] = { up[0] / norm, up[1] / norm, up[2] / norm };
+    const double axes[3][3] = { { 0, 0, 1 }, { 1, 0, 0 }, { 0, 1, 0 } };
+    int best = 0;
+    for (int a = 1; a < 3; ++a)
+    {
+      const double da = std::abs(u[0] * axes[a][0] + u[1] * axes[a][1] + u[2] * axes[a][2]);
+      const double db =
+        std::abs(u[0] * axes[best][0] + u[1] * axes[best][1] + u[2] * axes[best][2]);
+      best = da < db ? a : best;
+    }
+    const double* c = axes[best];
+    const double d = u[0] * c[0] + u[1] * c[1] + u[2] * c[2];
+    double from[3] = { c[0] - d * u[0], c[1] - d * u[1], c[2] - d * u[2] };
+    const double length = std::sqrt(from[0] * from[0] + from[1] * from[1] + from[2] * from[2]);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(from[0] / length, from[1] / length, from[2] / length);
+    camera->SetViewUp(u);
+  }
   const bool framed = this->FrameBounds[0] <= this->FrameBounds[1];
   auto reset = [&]()
   {
@@ -279,5 +309,7 @@ void vtkMIMeshRenderImage::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Size: " << this->Width << " x " << this->Height << "\n";
   os << indent << "Azimuth, Elevation: " << this->Azimuth << ", " << this->Elevation << "\n";
+  os << indent << "ViewUp: " << this->ViewUp[0] << ", " << this->ViewUp[1] << ", "
+     << this->ViewUp[2] << "\n";
   os << indent << "EdgeVisibility: " << this->EdgeVisibility << "\n";
 }

@@ -104,6 +104,15 @@ public:
   ///@}
 
   ///@{
+  /// The direction that is up in the picture (any non-zero vector, in the data's frame), about
+  /// which Azimuth turns; the camera starts looking at the data from the axis most nearly
+  /// perpendicular to it (+z for the default). A z-up mesh stands with (0, 0, 1). Default
+  /// (0, 1, 0), VTK's.
+  vtkSetVector3Macro(ViewUp, double);
+  vtkGetVector3Macro(ViewUp, double);
+  ///@}
+
+  ///@{
   /// The bounds the camera frames (xmin, xmax, ymin, ymax, zmin, zmax, in the data's units),
   /// so that renderings of different meshes share one camera; an empty box (xmin > xmax)
   /// frames the inputs' own bounds. Default empty.
@@ -135,6 +144,7 @@ protected:
   double Background[3];
   double LineWidth;
   double FrameBounds[6];
+  double ViewUp[3] = { 0.0, 1.0, 0.0 };
   std::string LastError;
   vtkSmartPointer<vtkMIMeshOffscreenRenderWindow> Window;
 

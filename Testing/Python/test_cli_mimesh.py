@@ -107,6 +107,29 @@ def test_render_a_strip_of_blends(mimesh, built, scratch):
     assert struct.unpack(">II", head[16:24]) == (600, 150)
 
 
+def test_render_columns_and_view_up(mimesh, built, mesh_dir, scratch):
+    """--columns N wraps a strip into rows (the last padded); --view-up turns the picture, and a
+    vector without a direction is refused."""
+    out, _ = built
+    png = scratch / "rows.png"
+    r = mimesh("render", out, "--level", 2, "--size", "100x80", "--columns", 2, "--json",
+               "--weights", "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1", "-o", png)
+    assert r.returncode == 0, r.stderr
+    assert (json.loads(r.stdout)["width"], json.loads(r.stdout)["height"]) == (200, 240)
+    with open(png, "rb") as f:
+        assert struct.unpack(">II", f.read(24)[16:24]) == (200, 240)
+    y_up, z_up = scratch / "y.png", scratch / "z.png"
+    for png, up in ((y_up, "0,1,0"), (z_up, "0,0,1")):
+        r = mimesh("render", mesh_dir / "cow.off", "--size", "120x90", "--view-up", up, "-o", png)
+        assert r.returncode == 0, r.stderr
+    assert y_up.read_bytes() != z_up.read_bytes()
+    never = scratch / "never.png"
+    r = mimesh("render", mesh_dir / "cow.off", "--view-up", "0,0,0", "-o", never)
+    assert r.returncode == 1
+    assert "the view-up vector (0.000000, 0.000000, 0.000000) has no direction" in r.stderr, r.stderr
+    assert not never.exists()
+
+
 def test_render_a_close_up_frames_the_box_given(mimesh, built, build_dir, scratch):
     """--frame: the camera frames a box (Data/frame_around.py gives one around a named base
     vertex), a different picture from the whole body; an empty range is refused."""
