@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <regex>
 #include <sstream>
 #include <system_error>
 
@@ -50,6 +51,19 @@ bool ParseWeights(const std::string& text, std::vector<double>& weights, std::st
     return false;
   }
   return true;
+}
+
+bool ParseImageSize(const std::string& text, int& width, int& height)
+{
+  static const std::regex pattern("([0-9]{1,4})x([0-9]{1,4})");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern))
+  {
+    return false;
+  }
+  width = std::stoi(m[1]);
+  height = std::stoi(m[2]);
+  return width >= 1 && height >= 1 && width <= 8192 && height <= 8192;
 }
 
 int AlignmentFromName(const std::string& name)

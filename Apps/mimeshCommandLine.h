@@ -83,6 +83,10 @@ std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
 /// "0.2,0.3,0.5" -> weights; false (with a message) for anything that is not numbers.
 bool ParseWeights(const std::string& text, std::vector<double>& weights, std::string& error);
 
+/// "800x600" -> 800, 600: WIDTHxHEIGHT, each 1 to 8192 (vtkMIMeshRenderImage's range); false
+/// for anything else.
+bool ParseImageSize(const std::string& text, int& width, int& height);
+
 /// "none", "rigid" or "similarity" -> vtkMIMeshExtractLevel's Alignment.
 int AlignmentFromName(const std::string& name);
 

@@ -26,7 +26,6 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 namespace mimesh_cli
@@ -178,10 +177,8 @@ std::vector<vtkSmartPointer<vtkMIMeshImageReader>> NormalMapReaders(
 
 int RunRender(const RenderOptions& options)
 {
-  std::smatch m;
-  static const std::regex sizePattern("([0-9]{1,4})x([0-9]{1,4})");
-  if (!std::regex_match(options.size, m, sizePattern) || std::stoi(m[1]) < 1 ||
-      std::stoi(m[2]) < 1 || std::stoi(m[1]) > 8192 || std::stoi(m[2]) > 8192)
+  int width = 0, height = 0;
+  if (!ParseImageSize(options.size, width, height))
   {
     std::cerr << "mimesh: error: --size '" << options.size
               << "' must be WIDTHxHEIGHT, each 1 to 8192, for example 800x600\n";
@@ -299,8 +296,8 @@ int RunRender(const RenderOptions& options)
       }
     }
     render->SetColorByPatch(options.color == "patch");
-    render->SetWidth(std::stoi(m[1]));
-    render->SetHeight(std::stoi(m[2]));
+    render->SetWidth(width);
+    render->SetHeight(height);
     render->SetAzimuth(options.azimuth);
     render->SetElevation(options.elevation);
     render->SetEdgeVisibility(options.edges);
@@ -320,7 +317,7 @@ int RunRender(const RenderOptions& options)
   const int columns = options.columns > 0 ? std::min(options.columns, count) : count;
   const int rows = (count + columns - 1) / columns;
   vtkMIMeshRenderImage* render = renders.front();
-  const int width = render->GetWidth() * columns;
+  const int stripWidth = width * columns;
   std::vector<vtkSmartPointer<vtkAlgorithm>> rowImages;
   strip->SetAppendAxis(1);
   for (int r = rows - 1; r >= 0; --r) // VTK's image rows run bottom to top
@@ -333,7 +330,7 @@ int RunRender(const RenderOptions& options)
     }
     vtkNew<vtkImageConstantPad> pad;
     pad->SetInputConnection(row->GetOutputPort());
-    pad->SetOutputWholeExtent(0, width - 1, 0, render->GetHeight() - 1, 0, 0);
+    pad->SetOutputWholeExtent(0, stripWidth - 1, 0, height - 1, 0, 0);
     pad->SetConstant(255.0 * render->GetBackground()[0]);
     strip->AddInputConnection(pad->GetOutputPort());
     rowImages.push_back(row);
@@ -350,14 +347,14 @@ int RunRender(const RenderOptions& options)
   if (options.json)
   {
     std::cout << nlohmann::json{
-      { "file", options.output }, { "width", width }, { "height", render->GetHeight() * rows },
+      { "file", options.output }, { "width", stripWidth }, { "height", height * rows },
       { "pictures", renders.size() }, { "renderer", renderer }
     }.dump(2) << "\n";
   }
   else
   {
-    std::cout << "wrote " << options.output << " (" << width << "x" << render->GetHeight() * rows
-              << ", " << renderer << ")\n";
+    std::cout << "wrote " << options.output << " (" << stripWidth << "x" << height * rows << ", "
+              << renderer << ")\n";
   }
   return 0;
 }

@@ -28,7 +28,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 
 namespace mimesh_cli
 {
@@ -136,9 +135,8 @@ std::string FrameName(const std::string& dir, int i)
 
 int RunMorph(const MorphOptions& options)
 {
-  std::smatch m;
-  static const std::regex sizePattern("([0-9]{1,4})x([0-9]{1,4})");
-  if (!std::regex_match(options.size, m, sizePattern) || std::stoi(m[1]) < 1 || std::stoi(m[2]) < 1)
+  int width = 0, height = 0;
+  if (!ParseImageSize(options.size, width, height))
   {
     std::cerr << "mimesh: error: --size '" << options.size
               << "' must be WIDTHxHEIGHT, each 1 to 8192, for example 200x150\n";
@@ -230,8 +228,7 @@ int RunMorph(const MorphOptions& options)
   out["vertices"] = frames.back()->GetNumberOfPoints();
   vtkNew<vtkPolyData> lines; // the edited paths, the same at every t
   lines->DeepCopy(interpolate->GetOutput(1));
-  if (!options.output.empty() &&
-      !WriteStrip(frames, lines, options, std::stoi(m[1]), std::stoi(m[2])))
+  if (!options.output.empty() && !WriteStrip(frames, lines, options, width, height))
   {
     return 1; // the failing stage has printed its one error
   }

@@ -381,6 +381,10 @@ public:
         }
       }
       this->Touched.clear();
+      if (slivers.empty())
+      {
+        break;
+      }
       std::sort(slivers.begin(), slivers.end());
       slivers.erase(std::unique(slivers.begin(), slivers.end()), slivers.end());
       const vtkIdType placed = this->H->GetNumberOfVertices();
