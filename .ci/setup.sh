@@ -65,6 +65,8 @@ env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --s
   -o "$out/morph_straight.png"
 env -u DISPLAY "$mimesh" morph "$out/quadrupeds.mimesh" --level 4 --frames 5 --size 240x180 \
   --paths Data/quadrupeds-paths.json -o "$out/morph_horn_path.png"
+echo "== main job: how the in-betweens keep their shape (linear, local frames, the edited path)"
+"$mimesh" inspect "$out/quadrupeds.mimesh" --level 4 --paths Data/quadrupeds-paths.json
 
 echo "== main job: close-ups at M4 of thin parts, cow -> bull -> triceratops (tail, left horn)"
 tail_box=$(python3 Data/frame_around.py "$build_dir/Data/quadrupeds.json" tail_tip 0 0.15)

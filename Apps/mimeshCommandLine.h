@@ -6,7 +6,7 @@
 // The files: mimesh.cxx (main: the subcommands in the order of the help, and the dispatch),
 // mimeshMeshCommands.cxx (check, render), mimeshBuildCommands.cxx (base, partition, build),
 // mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file), mimeshMorphCommands.cxx
-// (paths, morph), mimeshBakeCommands.cxx (bake: the normal maps). All are compiled
+// (paths, morph, inspect), mimeshBakeCommands.cxx (bake: the normal maps). All are compiled
 // twice: with MIMESH_CLI_RENDERING=1 into mimesh_render, with 0 into mimesh, which runs
 // `render` and `plot` by executing mimesh_render.
 #ifndef mimeshCommandLine_h
@@ -49,6 +49,7 @@ Subcommand AddPartition(CLI::App& app);
 Subcommand AddPlot(CLI::App& app);
 Subcommand AddPaths(CLI::App& app);
 Subcommand AddMorph(CLI::App& app);
+Subcommand AddInspect(CLI::App& app);
 Subcommand AddBake(CLI::App& app);
 ///@}
 

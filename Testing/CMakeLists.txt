@@ -91,6 +91,8 @@ mimesh_add_gtest(TestImageFiles SOURCES Cxx/TestImageFiles.cxx
 mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersCore VTK::FiltersGeneral
   VTK::FiltersSources VTK::CommonTransforms)
+mimesh_add_gtest(TestSelfIntersections SOURCES Cxx/TestSelfIntersections.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::FiltersSources)
 mimesh_add_gtest(TestErrorTable SOURCES Cxx/TestErrorTable.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel)
 

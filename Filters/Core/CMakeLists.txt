@@ -8,6 +8,7 @@ set(classes
   vtkMIMeshPatchLayout
   vtkMIMeshPatchPartition
   vtkMIMeshProposeBaseMesh
+  vtkMIMeshSelfIntersections
   vtkMIMeshSurfaceDistance
   vtkMIMeshUntangleBaseMesh)
 # Private helpers (not wrapped, not installed; one topic a file pair): the parameterization's
@@ -32,7 +33,8 @@ vtk_module_add_module(MIMesh::FiltersCore CLASSES ${classes} HEADERS vtkMIMeshRe
   PRIVATE_HEADERS ${private_headers} SOURCES ${private_sources})
 # Eigen and CGAL stay private to this module; CGAL's exact predicates need -frounding-math.
 vtk_module_link(MIMesh::FiltersCore PRIVATE Eigen3::Eigen CGAL::CGAL)
-set(cgal_sources vtkMIMeshExactGeodesic.cxx vtkMIMeshSurfaceDistance.cxx)
+set(cgal_sources vtkMIMeshExactGeodesic.cxx vtkMIMeshSelfIntersections.cxx
+  vtkMIMeshSurfaceDistance.cxx)
 set_source_files_properties(${cgal_sources} PROPERTIES COMPILE_OPTIONS -frounding-math)
 # CGAL::CGAL's usage requirements give -frounding-math to every source of the module, which
 # makes GCC treat each floating-point operation as depending on the rounding mode: no

@@ -29,7 +29,8 @@ public:
   /// Base interpolation mesh (paper section 3.1), as written by vtkMIMeshBaseMeshReader.
   /// Point data, vtkIdTypeArray with K components: the corresponding vertex on each input.
   static const char* CorrespondingVertex() { return "mimesh.CorrespondingVertex"; }
-  /// Point data, vtkStringArray: an optional label per base vertex ("nose"), may be empty.
+  /// Point data of a base mesh, vtkStringArray: an optional label per base vertex ("nose"), may
+  /// be empty; a MIMesh keeps it in its field data (one value per base vertex).
   static const char* VertexName() { return "mimesh.VertexName"; }
   /// Field data, vtkStringArray with K values: absolute paths of the input meshes.
   static const char* InputFiles() { return "mimesh.InputFiles"; }

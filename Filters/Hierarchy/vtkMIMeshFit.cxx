@@ -124,7 +124,8 @@ std::string ConnectInputs(vtkInformationVector* port1, vtkPolyData* baseMesh,
     return output->GetLastError();
   }
   // What the base mesh knows of the inputs goes with the MIMesh (and into its file): the
-  // input file names, the mid-points, and each base vertex's vertex on every input.
+  // input file names, the mid-points, each base vertex's vertex on every input, and the base
+  // vertices' names (which a path file's names are checked against).
   for (const char* name :
     { vtkMIMeshArrayNames::InputFiles(), vtkMIMeshArrayNames::EdgeMidPoints() })
   {
@@ -133,10 +134,13 @@ std::string ConnectInputs(vtkInformationVector* port1, vtkPolyData* baseMesh,
       output->GetFieldData()->AddArray(array);
     }
   }
-  if (vtkAbstractArray* ids =
-        baseMesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex()))
+  for (const char* name :
+    { vtkMIMeshArrayNames::CorrespondingVertex(), vtkMIMeshArrayNames::VertexName() })
   {
-    output->GetFieldData()->AddArray(ids);
+    if (vtkAbstractArray* array = baseMesh->GetPointData()->GetAbstractArray(name))
+    {
+      output->GetFieldData()->AddArray(array);
+    }
   }
   return {};
 }

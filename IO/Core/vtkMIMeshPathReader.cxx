@@ -52,7 +52,32 @@ int ReadTarget(const json& leg, const char* key, const std::string& where, int i
   return static_cast<int>(k);
 }
 
-vtkSmartPointer<vtkMIMeshPathSet> ReadLeg(const json& leg, size_t l, vtkIdType nv, int inputs)
+// A path's optional name: a string, and the name the MIMesh gives its base vertex `v` if it
+// gives one (`names`: one per base vertex, or none).
+void CheckName(
+  const json& path, vtkIdType v, const std::vector<std::string>& names, const std::string& where)
+{
+  if (!path.contains("name"))
+  {
+    return;
+  }
+  const json& name = path["name"];
+  if (!name.is_string())
+  {
+    throw PathError(where + ": 'name' must be a string, found " + name.dump());
+  }
+  const std::string expected =
+    v < static_cast<vtkIdType>(names.size()) ? names[static_cast<size_t>(v)] : std::string();
+  if (!expected.empty() && name.get<std::string>() != expected)
+  {
+    throw PathError(where + ": base vertex " + std::to_string(v) + " is '" +
+                    name.get<std::string>() + "' in the path file but '" + expected +
+                    "' in the MIMesh (a path file of another base mesh)");
+  }
+}
+
+vtkSmartPointer<vtkMIMeshPathSet> ReadLeg(
+  const json& leg, size_t l, vtkIdType nv, int inputs, const std::vector<std::string>& names)
 {
   const std::string where = "leg " + std::to_string(l);
   if (!leg.is_object())
@@ -91,6 +116,7 @@ vtkSmartPointer<vtkMIMeshPathSet> ReadLeg(const json& leg, size_t l, vtkIdType n
       throw PathError(
         at + ": base vertex " + std::to_string(v) + " has a path already in this leg");
     }
+    CheckName(list[i], v, names, at);
     double c1[3], c2[3];
     ReadOffset(list[i], "c1", at + " (base vertex " + std::to_string(v) + ")", c1);
     ReadOffset(list[i], "c2", at + " (base vertex " + std::to_string(v) + ")", c2);
@@ -144,7 +170,7 @@ bool vtkMIMeshPathReader::Read()
     }
     for (size_t l = 0; l < legs.size(); ++l)
     {
-      auto paths = ReadLeg(legs[l], l, nv, this->NumberOfInputs);
+      auto paths = ReadLeg(legs[l], l, nv, this->NumberOfInputs, this->VertexNames);
       for (size_t m = 0; m < l; ++m)
       {
         if (this->Legs[m]->GetFrom() == paths->GetFrom() &&
@@ -192,5 +218,6 @@ void vtkMIMeshPathReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "NumberOfBaseVertices: " << this->NumberOfBaseVertices << "\n";
   os << indent << "NumberOfInputs: " << this->NumberOfInputs << "\n";
+  os << indent << "VertexNames: " << this->VertexNames.size() << "\n";
   os << indent << "Legs: " << this->GetNumberOfLegs() << "\n";
 }

@@ -15,7 +15,7 @@
  *   "legs": [
  *     {"from": 0, "to": 1,                   // targets (input indices)
  *      "paths": [
- *        {"vertex": 7, "name": "ear_left",   // name optional, not checked
+ *        {"vertex": 7, "name": "ear_left",   // name optional
  *         "c1": [0.0, 0.08, 0.02],           // the inner control points' offsets from the
  *         "c2": [0.0, 0.06, -0.02]}          // straight path's thirds
  *      ]}
@@ -26,7 +26,9 @@
  * Read() checks the format and version, then, in the file's order, that 'base_vertices' is
  * the MIMesh's (NumberOfBaseVertices, when set), that each leg's 'from' and 'to' are targets
  * of the MIMesh (below NumberOfInputs, when set) and differ, and that each path names a base
- * vertex once per leg and has offsets of 3 finite numbers each. The first defect fails the
+ * vertex once per leg, with the name the MIMesh gives that vertex if the path has a name and
+ * the MIMesh one (VertexNames, when set: the base mesh's names, which the MIMesh keeps), and
+ * has offsets of 3 finite numbers each. The first defect fails the
  * read with one error (vtkErrorMacro, and GetLastError) naming the file, the leg and path, and
  * the defect; nothing is kept then.
  *
@@ -67,6 +69,13 @@ public:
   vtkGetMacro(NumberOfInputs, int);
   ///@}
 
+  ///@{
+  /// The MIMesh's base vertex names (one per base vertex, "" for a vertex without one), which
+  /// a path's optional name must match. Empty (default): names not checked.
+  void SetVertexNames(const std::vector<std::string>& names) { this->VertexNames = names; }
+  const std::vector<std::string>& GetVertexNames() const { return this->VertexNames; }
+  ///@}
+
   /// Reads the file; false (one error, GetLastError) on the first defect.
   bool Read();
 
@@ -89,6 +98,7 @@ protected:
   vtkIdType NumberOfBaseVertices;
   int NumberOfInputs;
   std::vector<vtkSmartPointer<vtkMIMeshPathSet>> Legs;
+  std::vector<std::string> VertexNames;
   std::string LastError;
 
 private:

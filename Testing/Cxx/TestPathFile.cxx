@@ -69,6 +69,7 @@ TEST(PathFile, RefusesEachDefectNamingTheFileTheElementAndTheDefect)
     reader->SetFileName(file.c_str());
     reader->SetNumberOfBaseVertices(4);
     reader->SetNumberOfInputs(3);
+    reader->SetVertexNames({ "nose", "", "ear_left", "tail" });
     MessageCollector messages(reader);
     if (reader->Read())
     {
@@ -85,6 +86,18 @@ TEST(PathFile, RefusesEachDefectNamingTheFileTheElementAndTheDefect)
   EXPECT_EQ(refusal(ok, 52),
     "the paths are for a base mesh of 52 vertices, the MIMesh's has 4 (a path file of another "
     "base mesh)");
+  // A path's name must be the MIMesh's name of its vertex, where both have one.
+  const auto named = [](int vertex, const std::string& name)
+  {
+    return "[{\"from\": 0, \"to\": 1, \"paths\": [{\"vertex\": " + std::to_string(vertex) +
+           ", \"name\": " + name + ", \"c1\": [0, 0, 1], \"c2\": [0, 0, 0]}]}]";
+  };
+  EXPECT_EQ(refusal(named(2, "\"ear_left\"")), "");
+  EXPECT_EQ(refusal(named(1, "\"ear_right\"")), "") << "vertex 1 has no name in the MIMesh";
+  EXPECT_EQ(refusal(named(3, "\"ear_left\"")),
+    "leg 0, path 0: base vertex 3 is 'ear_left' in the path file but 'tail' in the MIMesh (a "
+    "path file of another base mesh)");
+  EXPECT_EQ(refusal(named(3, "7")), "leg 0, path 0: 'name' must be a string, found 7");
   EXPECT_EQ(refusal("[{\"from\": 0, \"to\": 3, \"paths\": []}]"),
     "leg 0: 'to' is target 3, which does not exist: the MIMesh has 3 inputs (0..2)");
   EXPECT_EQ(

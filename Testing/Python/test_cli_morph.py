@@ -1,5 +1,5 @@
-"""mimesh paths and morph: the default path file, in-betweens as OBJ frames and a PNG strip,
-an edited path that moves the in-betweens only, and the refusals."""
+"""mimesh paths, morph and inspect: the default path file, in-betweens as OBJ frames and a PNG
+strip, an edited path that moves the in-betweens only, the in-between report, and the refusals."""
 import json
 import struct
 
@@ -29,6 +29,8 @@ def test_paths_writes_a_straight_set_for_every_leg(mimesh, built, scratch):
     assert [(leg["from"], leg["to"]) for leg in doc["legs"]] == [(0, 1), (1, 2)]
     assert all(p["c1"] == [0, 0, 0] and p["c2"] == [0, 0, 0] for leg in doc["legs"] for p in leg["paths"])
     assert [p["vertex"] for p in doc["legs"][0]["paths"]] == list(range(52))
+    # The base mesh's names, which the MIMesh keeps, go with the paths.
+    assert doc["legs"][0]["paths"][3]["name"] == "horn_left"
 
 
 def test_morph_frames_follow_an_edited_path_and_keep_the_targets(mimesh, built, scratch):
@@ -105,6 +107,11 @@ def test_morph_refuses_bad_path_files(mimesh, built, scratch):
     leg["to"] = 7
     assert refusal(doc) == (f"mimesh: error: {paths}: leg 0: 'to' is target 7, which does not exist: the MIMesh "
                             "has 3 inputs (0..2)")
+    leg["to"] = 1
+    leg["paths"][0]["name"] = "ear_left"
+    assert refusal(doc) == (f"mimesh: error: {paths}: leg 0, path 0: base vertex 3 is 'ear_left' in the path "
+                            "file but 'horn_left' in the MIMesh (a path file of another base mesh)")
+    leg["paths"][0]["name"] = "horn_left"
     leg["to"] = 2
     assert refusal(doc) == f"mimesh: error: {paths} has no leg from target 0 to 1"
 
@@ -138,3 +145,50 @@ def test_morph_reports_the_in_betweens_shape_in_world_and_local_frames(mimesh, b
             assert va == pytest.approx(vb, abs=1e-5)
     r = mimesh("morph", built, "--level", 2, "--frames-dir", scratch / "x", "--details", "polar")
     assert r.returncode != 0 and "polar" in r.stderr
+
+
+def test_inspect_reports_every_mode_at_every_time(mimesh, built, build_dir, scratch):
+    r = mimesh("inspect", built, "--level", 2, "--json")
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    assert [(m["from"], m["to"]) for m in report["morphs"]] == [(0, 1), (1, 2)]
+    for morph in report["morphs"]:
+        assert morph["faces"] == 100 * 16
+        assert [m["mode"] for m in morph["modes"]] == ["linear", "local frames"]
+        for mode in morph["modes"]:
+            frames = mode["frames"]
+            assert [f["t"] for f in frames] == [0, 0.25, 0.5, 0.75, 1]
+            for f in (frames[0], frames[-1]):  # the targets themselves
+                assert f["edge_ratio_p05"] == pytest.approx(1.0, abs=1e-9)
+            assert all(f["volume_ratio"] > 0 and f["self_intersecting_triangles"] >= 0 for f in frames)
+        # Both modes have the same targets, so the same counts at t = 0 and 1.
+        linear, local = morph["modes"]
+        for i in (0, -1):
+            assert linear["frames"][i]["self_intersecting_triangles"] == local["frames"][i]["self_intersecting_triangles"]
+    # The repository's edited paths add their two modes on the morph they edit.
+    paths = build_dir / "Data" / "quadrupeds-paths.json"
+    r = mimesh("inspect", built, "--level", 2, "--paths", paths, "--morphs", "0:1,2:1", "--times", "0.5", "--json")
+    assert r.returncode == 0, r.stderr
+    morphs = json.loads(r.stdout)["morphs"]
+    assert [m["mode"] for m in morphs[0]["modes"]] == ["linear", "local frames", "paths, world frames",
+                                                       "paths, local frames"]
+    assert [m["mode"] for m in morphs[1]["modes"]] == ["linear", "local frames"]
+    r = mimesh("inspect", built, "--level", 2, "--times", "0,0.5")
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.count("linear") == 2 * 2 and "self-intersecting" in r.stdout
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--morphs", "0:3"], "--morphs: '0:3' is not a morph between two targets of this MIMesh (0..2)"),
+        (["--morphs", "1:1"], "--morphs: '1:1' is not a morph between two targets of this MIMesh (0..2)"),
+        (["--morphs", "0-1"], "--morphs: '0-1' is not FROM:TO (two target indices, for example 0:1)"),
+        (["--times", "0,1.5"], "--times '0,1.5' must be times in [0, 1] separated by commas, for example 0,0.5,1"),
+        (["--times", "nan"], "--times 'nan' must be times in [0, 1] separated by commas, for example 0,0.5,1"),
+    ],
+)
+def test_inspect_refuses_bad_morphs_and_times(mimesh, built, args, message):
+    r = mimesh("inspect", built, "--level", 2, *args)
+    assert r.returncode == 2
+    assert r.stderr.strip() == f"mimesh: error: {message}"
