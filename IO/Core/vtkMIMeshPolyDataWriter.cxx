@@ -98,7 +98,7 @@ void vtkMIMeshPolyDataWriter::WriteData()
   std::transform(ext.begin(), ext.end(), ext.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   // The temporary keeps the extension: some VTK writers append theirs otherwise.
-  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path) + "." + ext;
+  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path, "." + ext);
   bool ok = false;
   auto run = [&](auto writer)
   {
