@@ -96,7 +96,7 @@ int RunBake(const BakeOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
   }
   return 0;
 }

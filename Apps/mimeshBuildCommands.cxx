@@ -296,7 +296,7 @@ int RunBase(const BaseOptions& options)
   status = ReportPartitions(pipeline, options.json, out);
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
   }
   return status;
 }
@@ -333,7 +333,7 @@ int RunPartition(const PartitionOptions& options)
     ReportPartitions(pipeline, options.json, out, options.output, options.checkGeodesic);
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
   }
   return status;
 }
@@ -462,7 +462,7 @@ int RunBuild(const BuildOptions& options)
   {
     if (options.json)
     {
-      std::cout << out.dump(2) << "\n";
+      std::cout << JsonText(out) << "\n";
     }
     return 1;
   }
@@ -531,7 +531,7 @@ int RunBuild(const BuildOptions& options)
   out["seconds_total"] = total;
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
     return 0;
   }
   std::cout << "fit to level " << level << ": " << 1000.0 * fitSeconds << " ms (locators "

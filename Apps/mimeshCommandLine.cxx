@@ -4,8 +4,11 @@
 #include "vtkAlgorithm.h"
 #include "vtkMIMeshExtractLevel.h"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -13,8 +16,104 @@
 #include <sstream>
 #include <system_error>
 
+namespace
+{
+// The length of the valid UTF-8 sequence at text[i], or 0 if none starts there.
+size_t SequenceLength(const std::string& text, size_t i)
+{
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char b = byte(i);
+  size_t n = 0;
+  unsigned char low = 0x80, high = 0xBF; // the second byte's range
+  if (b < 0x80)
+  {
+    return 1;
+  }
+  if (b >= 0xC2 && b <= 0xDF)
+  {
+    n = 2;
+  }
+  else if (b >= 0xE0 && b <= 0xEF)
+  {
+    n = 3;
+    low = b == 0xE0 ? 0xA0 : 0x80;  // no overlong forms
+    high = b == 0xED ? 0x9F : 0xBF; // no surrogates
+  }
+  else if (b >= 0xF0 && b <= 0xF4)
+  {
+    n = 4;
+    low = b == 0xF0 ? 0x90 : 0x80;
+    high = b == 0xF4 ? 0x8F : 0xBF; // nothing above U+10FFFF
+  }
+  if (n == 0 || i + n > text.size() || byte(i + 1) < low || byte(i + 1) > high)
+  {
+    return 0;
+  }
+  for (size_t k = 2; k < n; ++k)
+  {
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF)
+    {
+      return 0;
+    }
+  }
+  return n;
+}
+
+std::string EscapeInvalidUtf8(const std::string& text)
+{
+  std::string out;
+  for (size_t i = 0; i < text.size();)
+  {
+    const size_t n = SequenceLength(text, i);
+    if (n == 0)
+    {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\x%02X", static_cast<unsigned char>(text[i]));
+      out += escaped;
+      ++i;
+      continue;
+    }
+    out.append(text, i, n);
+    i += n;
+  }
+  return out;
+}
+
+nlohmann::json WithValidStrings(const nlohmann::json& value)
+{
+  if (value.is_string())
+  {
+    return EscapeInvalidUtf8(value.get_ref<const std::string&>());
+  }
+  if (value.is_array())
+  {
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto& item : value)
+    {
+      out.push_back(WithValidStrings(item));
+    }
+    return out;
+  }
+  if (value.is_object())
+  {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [key, item] : value.items())
+    {
+      out[EscapeInvalidUtf8(key)] = WithValidStrings(item);
+    }
+    return out;
+  }
+  return value;
+}
+}
+
 namespace mimesh_cli
 {
+std::string JsonText(const nlohmann::json& value)
+{
+  return WithValidStrings(value).dump(2);
+}
+
 std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
   vtkAlgorithm* consumer, const std::vector<std::string>& files, int port)
 {

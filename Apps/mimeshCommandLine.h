@@ -16,6 +16,7 @@
 #include "vtkSmartPointer.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include <chrono>
 #include <functional>
@@ -106,6 +107,11 @@ bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& 
 CLI::Validator NonEmpty();
 CLI::Validator FiniteNumber();
 ///@}
+
+/// `value` as JSON text (indented by 2) for --json: always valid UTF-8, since every byte of its
+/// strings (file names, echoed file contents) that is not part of valid UTF-8 is written as the
+/// four characters \xHH instead (a file name in another encoding stays readable).
+std::string JsonText(const nlohmann::json& value);
 
 /// Seconds since `start` (steady clock).
 double SecondsSince(std::chrono::steady_clock::time_point start);

@@ -111,7 +111,7 @@ int RunInfo(const FileOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
     return 0;
   }
   std::cout << options.file << ": " << out["encoding"].get<std::string>() << ", "
@@ -226,7 +226,7 @@ int RunExtract(const FileOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
   }
   else
   {
@@ -368,7 +368,7 @@ int RunError(const FileOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
     return 0;
   }
   std::cout << out["convention"].get<std::string>() << "\n"
@@ -531,7 +531,7 @@ int RunPlot(const FileOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
   }
   else
   {

@@ -90,7 +90,7 @@ int RunCheck(const CheckOptions& options)
   }
   if (options.json)
   {
-    std::cout << results.dump(2) << "\n";
+    std::cout << JsonText(results) << "\n";
   }
   return status;
 }
@@ -346,10 +346,10 @@ int RunRender(const RenderOptions& options)
   const std::string renderer = render->GetRenderWindow()->GetRendererString();
   if (options.json)
   {
-    std::cout << nlohmann::json{
-      { "file", options.output }, { "width", stripWidth }, { "height", height * rows },
-      { "pictures", renders.size() }, { "renderer", renderer }
-    }.dump(2) << "\n";
+    std::cout << JsonText(nlohmann::json{ { "file", options.output }, { "width", stripWidth },
+                   { "height", height * rows }, { "pictures", renders.size() },
+                   { "renderer", renderer } })
+              << "\n";
   }
   else
   {

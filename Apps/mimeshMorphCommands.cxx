@@ -133,10 +133,9 @@ int RunPaths(const PathsOptions& options)
   const int legs = h->GetNumberOfInputs() - 1;
   if (options.json)
   {
-    std::cout << nlohmann::json{
-      { "file", options.output }, { "legs", legs },
-      { "base_vertices", h->GetNumberOfBaseVertices() }
-    }.dump(2) << "\n";
+    std::cout << JsonText(nlohmann::json{ { "file", options.output }, { "legs", legs },
+                   { "base_vertices", h->GetNumberOfBaseVertices() } })
+              << "\n";
   }
   else
   {
@@ -289,7 +288,7 @@ int RunMorph(const MorphOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
     return 0;
   }
   std::cout << "wrote " << options.frames << " frames of target " << options.from << " -> "
@@ -439,7 +438,7 @@ int RunInspect(const InspectOptions& options)
   }
   if (options.json)
   {
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out) << "\n";
     return 0;
   }
   std::cout << "in-betweens of " << options.file << " at "

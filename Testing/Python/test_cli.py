@@ -2,6 +2,7 @@
 import json
 import os
 import re
+import shutil
 import struct
 import subprocess
 
@@ -56,6 +57,20 @@ def test_check_json(mimesh, mesh_dir):
     assert [d["ok"] for d in data] == [False, True]
     assert data[0]["genus"] == 1 and data[0]["euler_characteristic"] == 0
     assert data[1]["vertices"] == 1197 and data[1]["triangles"] == 2390
+
+
+def test_json_output_is_valid_utf8_whatever_the_file_names(build_dir, mesh_dir, scratch):
+    """A byte that is not UTF-8 in a file name is written as \\xHH in --json output."""
+    name = os.fsencode(str(scratch)) + b"/caf\xe9.off"  # Latin-1, not UTF-8
+    shutil.copy(mesh_dir / "hand.off", name)
+    missing = os.fsencode(str(scratch)) + b"/\xff.off"
+    r = subprocess.run([os.fsencode(str(build_dir / "bin" / "mimesh")), b"check", b"--json", name, missing],
+                       capture_output=True)
+    assert r.returncode == 1
+    data = json.loads(r.stdout.decode("utf-8"))  # strict: fails on any byte that is not UTF-8
+    assert data[0]["file"] == f"{scratch}/caf\\xE9.off" and data[0]["ok"] is True
+    assert data[1]["file"] == f"{scratch}/\\xFF.off" and data[1]["ok"] is False
+    assert data[1]["error"] == f"{scratch}/\\xFF.off: cannot open the file"
 
 
 def test_check_missing_and_unknown_files(mimesh, scratch):
