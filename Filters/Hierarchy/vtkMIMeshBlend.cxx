@@ -1,5 +1,7 @@
 #include "vtkMIMeshBlend.h"
 
+#include "vtkMIMeshHierarchy.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -436,8 +438,27 @@ vtkMIMeshBlend::vtkMIMeshBlend()
 
 vtkMIMeshBlend::~vtkMIMeshBlend() = default;
 
+namespace
+{
+// Whether n weights can be a MIMesh's (one per input); if not, says so through `blend`.
+bool WeightsFit(vtkMIMeshBlend* blend, long long n, const std::string& what)
+{
+  if (n <= vtkMIMeshHierarchy::GetMaximumNumberOfInputs())
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(blend, << what << ": a MIMesh has at most "
+                                 << vtkMIMeshHierarchy::GetMaximumNumberOfInputs() << " inputs");
+  return false;
+}
+}
+
 void vtkMIMeshBlend::SetWeights(int n, const double* weights)
 {
+  if (!WeightsFit(this, n, std::to_string(n) + " weights"))
+  {
+    return;
+  }
   std::vector<double> w(weights, weights + std::max(0, n));
   if (w != this->Weights)
   {
@@ -448,6 +469,10 @@ void vtkMIMeshBlend::SetWeights(int n, const double* weights)
 
 void vtkMIMeshBlend::SetNumberOfWeights(int n)
 {
+  if (!WeightsFit(this, n, std::to_string(n) + " weights"))
+  {
+    return;
+  }
   if (n >= 0 && n != this->GetNumberOfWeights())
   {
     this->Weights.resize(n, 0.0);
@@ -460,6 +485,10 @@ void vtkMIMeshBlend::SetWeight(int i, double t)
   if (i < 0)
   {
     vtkErrorMacro(<< "weight index " << i << " is negative");
+    return;
+  }
+  if (!WeightsFit(this, static_cast<long long>(i) + 1, "weight index " + std::to_string(i)))
+  {
     return;
   }
   if (i >= this->GetNumberOfWeights())

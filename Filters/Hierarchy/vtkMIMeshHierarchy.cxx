@@ -222,10 +222,10 @@ unsigned long vtkMIMeshHierarchy::GetActualMemorySize()
 bool vtkMIMeshHierarchy::InitializeBase(vtkPolyData* base, int numberOfInputs)
 {
   this->Initialize();
-  if (numberOfInputs < 1)
+  if (numberOfInputs < 1 || numberOfInputs > GetMaximumNumberOfInputs())
   {
-    this->LastError =
-      "a MIMesh needs at least one input, " + std::to_string(numberOfInputs) + " were given";
+    this->LastError = "a MIMesh needs 1 to " + std::to_string(GetMaximumNumberOfInputs()) +
+                      " inputs, " + std::to_string(numberOfInputs) + " were given";
     return false;
   }
   // The topology every stage fed by this base mesh reads (Get keeps it with the mesh).
@@ -328,25 +328,47 @@ vtkIdType vtkMIMeshHierarchy::Subdivide(vtkIdType face)
   return first;
 }
 
-void vtkMIMeshHierarchy::Reserve(vtkIdType numberOfVertices, vtkIdType numberOfFaces)
+bool vtkMIMeshHierarchy::Reserve(vtkIdType numberOfVertices, vtkIdType numberOfFaces)
 {
+  this->LastError.clear();
+  if (numberOfVertices < 0 || numberOfFaces < 0)
+  {
+    this->LastError = "Reserve: negative counts (" + std::to_string(numberOfVertices) +
+                      " vertices, " + std::to_string(numberOfFaces) + " faces)";
+    vtkErrorMacro(<< this->LastError);
+    return false;
+  }
   Storage& s = *this->Data;
-  const auto v = static_cast<size_t>(std::max<vtkIdType>(0, numberOfVertices));
-  const auto f = static_cast<size_t>(std::max<vtkIdType>(0, numberOfFaces));
-  auto reserve = [](size_t n, auto&... vectors) { (vectors.reserve(n), ...); };
-  reserve(
-    f, s.FaceVertices, s.FaceParent, s.FaceFirstChild, s.FaceBase, s.FaceLevel, s.FaceChildren);
-  reserve(
-    v, s.VertexFace, s.VertexUV, s.VertexParents, s.VertexLevel, s.VertexKind, s.VertexElement);
-  s.Midpoints.reserve(v);
+  const auto v = static_cast<size_t>(numberOfVertices);
+  const auto f = static_cast<size_t>(numberOfFaces);
+  try
+  {
+    auto reserve = [](size_t n, auto&... vectors) { (vectors.reserve(n), ...); };
+    reserve(
+      f, s.FaceVertices, s.FaceParent, s.FaceFirstChild, s.FaceBase, s.FaceLevel, s.FaceChildren);
+    reserve(
+      v, s.VertexFace, s.VertexUV, s.VertexParents, s.VertexLevel, s.VertexKind, s.VertexElement);
+    s.Midpoints.reserve(v);
+  }
+  catch (const std::exception&)
+  {
+    this->LastError = "Reserve: cannot allocate room for " + std::to_string(numberOfVertices) +
+                      " vertices and " + std::to_string(numberOfFaces) + " faces";
+    vtkErrorMacro(<< this->LastError);
+    return false;
+  }
   for (auto& positions : s.Positions)
   {
     // Resize keeps the tuples there are (and the count) when it grows the array.
-    if (numberOfVertices > positions->GetNumberOfTuples())
+    if (numberOfVertices > positions->GetNumberOfTuples() && !positions->Resize(numberOfVertices))
     {
-      positions->Resize(numberOfVertices);
+      this->LastError =
+        "Reserve: cannot allocate positions for " + std::to_string(numberOfVertices) + " vertices";
+      vtkErrorMacro(<< this->LastError);
+      return false;
     }
   }
+  return true;
 }
 
 int vtkMIMeshHierarchy::GetNumberOfInputs() const
@@ -403,35 +425,78 @@ vtkMIMeshBaseTopology* vtkMIMeshHierarchy::GetBaseTopology() const
   return this->Data->Base;
 }
 
+bool vtkMIMeshHierarchy::IsFace(vtkIdType face, const char* method) const
+{
+  if (face >= 0 && face < this->GetNumberOfFaces())
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(const_cast<vtkMIMeshHierarchy*>(this),
+    << method << ": face " << face << " does not exist (the MIMesh has " << this->GetNumberOfFaces()
+    << ")");
+  return false;
+}
+
+bool vtkMIMeshHierarchy::IsVertex(vtkIdType vertex, const char* method) const
+{
+  if (vertex >= 0 && vertex < this->GetNumberOfVertices())
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(const_cast<vtkMIMeshHierarchy*>(this),
+    << method << ": vertex " << vertex << " does not exist (the MIMesh has "
+    << this->GetNumberOfVertices() << ")");
+  return false;
+}
+
+bool vtkMIMeshHierarchy::IsInputVertex(int k, vtkIdType vertex, const char* method) const
+{
+  if (k < 0 || k >= this->GetNumberOfInputs())
+  {
+    vtkErrorWithObjectMacro(const_cast<vtkMIMeshHierarchy*>(this),
+      << method << ": input " << k << " does not exist (the MIMesh has "
+      << this->GetNumberOfInputs() << ")");
+    return false;
+  }
+  return this->IsVertex(vertex, method);
+}
+
 void vtkMIMeshHierarchy::GetFaceVertices(vtkIdType face, vtkIdType vertices[3]) const
 {
+  if (!this->IsFace(face, "GetFaceVertices"))
+  {
+    std::fill_n(vertices, 3, -1);
+    return;
+  }
   std::copy_n(this->Data->FaceVertices[face].begin(), 3, vertices);
 }
 
 int vtkMIMeshHierarchy::GetFaceLevel(vtkIdType face) const
 {
-  return this->Data->FaceLevel[face];
+  return this->IsFace(face, "GetFaceLevel") ? this->Data->FaceLevel[face] : -1;
 }
 
 vtkIdType vtkMIMeshHierarchy::GetFaceParent(vtkIdType face) const
 {
-  return this->Data->FaceParent[face];
+  return this->IsFace(face, "GetFaceParent") ? this->Data->FaceParent[face] : -1;
 }
 
 vtkIdType vtkMIMeshHierarchy::GetFaceBaseFace(vtkIdType face) const
 {
-  return this->Data->FaceBase[face];
+  return this->IsFace(face, "GetFaceBaseFace") ? this->Data->FaceBase[face] : -1;
 }
 
 int vtkMIMeshHierarchy::GetFaceNumberOfChildren(vtkIdType face) const
 {
-  return this->Data->FaceChildren[face];
+  return this->IsFace(face, "GetFaceNumberOfChildren") ? this->Data->FaceChildren[face] : -1;
 }
 
 vtkIdType vtkMIMeshHierarchy::GetFaceChild(vtkIdType face, int i) const
 {
   const Storage& s = *this->Data;
-  return i >= 0 && i < s.FaceChildren[face] ? s.FaceFirstChild[face] + i : -1;
+  return this->IsFace(face, "GetFaceChild") && i >= 0 && i < s.FaceChildren[face]
+           ? s.FaceFirstChild[face] + i
+           : -1;
 }
 
 std::vector<vtkIdType> vtkMIMeshHierarchy::GetLevelFaces(int level) const
@@ -471,6 +536,11 @@ int vtkMIMeshHierarchy::GetFaceTVertices(
   vtkIdType face, int level, vtkIdType midpoints[3], bool* gap) const
 {
   const Storage& s = *this->Data;
+  if (!this->IsFace(face, "GetFaceTVertices"))
+  {
+    std::fill_n(midpoints, 3, -1);
+    return 0;
+  }
   const auto& v = s.FaceVertices[face];
   int count = 0;
   bool finer = false;
@@ -507,6 +577,10 @@ int vtkMIMeshHierarchy::GetFaceTVertices(
 
 bool vtkMIMeshHierarchy::NeedsClosureSplit(vtkIdType face) const
 {
+  if (!this->IsFace(face, "NeedsClosureSplit"))
+  {
+    return false;
+  }
   vtkIdType m[3];
   bool gap = false;
   return this->GetFaceTVertices(face, std::numeric_limits<int>::max(), m, &gap) >= 2 || gap;
@@ -574,24 +648,26 @@ vtkIdType vtkMIMeshHierarchy::GetConformingFaces(
 
 int vtkMIMeshHierarchy::GetVertexLevel(vtkIdType vertex) const
 {
-  return this->Data->VertexLevel[vertex];
+  return this->IsVertex(vertex, "GetVertexLevel") ? this->Data->VertexLevel[vertex] : -1;
 }
 
 void vtkMIMeshHierarchy::GetVertexParents(vtkIdType vertex, vtkIdType parents[2]) const
 {
-  parents[0] = this->Data->VertexParents[vertex][0];
-  parents[1] = this->Data->VertexParents[vertex][1];
+  const bool ok = this->IsVertex(vertex, "GetVertexParents");
+  parents[0] = ok ? this->Data->VertexParents[vertex][0] : -1;
+  parents[1] = ok ? this->Data->VertexParents[vertex][1] : -1;
 }
 
 vtkIdType vtkMIMeshHierarchy::GetVertexBaseFace(vtkIdType vertex) const
 {
-  return this->Data->VertexFace[vertex];
+  return this->IsVertex(vertex, "GetVertexBaseFace") ? this->Data->VertexFace[vertex] : -1;
 }
 
 void vtkMIMeshHierarchy::GetVertexParameter(vtkIdType vertex, double uv[2]) const
 {
-  uv[0] = this->Data->VertexUV[vertex][0];
-  uv[1] = this->Data->VertexUV[vertex][1];
+  const bool ok = this->IsVertex(vertex, "GetVertexParameter");
+  uv[0] = ok ? this->Data->VertexUV[vertex][0] : std::numeric_limits<double>::quiet_NaN();
+  uv[1] = ok ? this->Data->VertexUV[vertex][1] : std::numeric_limits<double>::quiet_NaN();
 }
 
 namespace
@@ -606,6 +682,11 @@ vtkDoubleArray* InputParameterArray(vtkFieldData* field, int k)
 
 void vtkMIMeshHierarchy::GetVertexInputParameter(int k, vtkIdType vertex, double uv[2]) const
 {
+  if (!this->IsInputVertex(k, vertex, "GetVertexInputParameter"))
+  {
+    uv[0] = uv[1] = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   vtkDoubleArray* a = InputParameterArray(this->FieldData, k);
   if (a && vertex < a->GetNumberOfTuples())
   {
@@ -617,6 +698,10 @@ void vtkMIMeshHierarchy::GetVertexInputParameter(int k, vtkIdType vertex, double
 
 void vtkMIMeshHierarchy::SetVertexInputParameter(int k, vtkIdType vertex, const double uv[2])
 {
+  if (!this->IsInputVertex(k, vertex, "SetVertexInputParameter"))
+  {
+    return;
+  }
   vtkDoubleArray* a = InputParameterArray(this->FieldData, k);
   const vtkIdType n = this->GetNumberOfVertices();
   if (!a || a->GetNumberOfTuples() != n)
@@ -653,7 +738,8 @@ bool vtkMIMeshHierarchy::GetVertexParameterInFace(
   vtkIdType vertex, vtkIdType face, double uv[2]) const
 {
   double w[3];
-  if (face < 0 || face >= this->GetNumberOfBaseFaces() || !this->Data->WeightsIn(vertex, face, w))
+  if (!this->IsVertex(vertex, "GetVertexParameterInFace") || face < 0 ||
+      face >= this->GetNumberOfBaseFaces() || !this->Data->WeightsIn(vertex, face, w))
   {
     return false;
   }
@@ -664,12 +750,12 @@ bool vtkMIMeshHierarchy::GetVertexParameterInFace(
 
 int vtkMIMeshHierarchy::GetVertexBaseKind(vtkIdType vertex) const
 {
-  return this->Data->VertexKind[vertex];
+  return this->IsVertex(vertex, "GetVertexBaseKind") ? this->Data->VertexKind[vertex] : -1;
 }
 
 vtkIdType vtkMIMeshHierarchy::GetVertexBaseElement(vtkIdType vertex) const
 {
-  return this->Data->VertexElement[vertex];
+  return this->IsVertex(vertex, "GetVertexBaseElement") ? this->Data->VertexElement[vertex] : -1;
 }
 
 vtkIdType vtkMIMeshHierarchy::FindMidpoint(vtkIdType a, vtkIdType b) const
@@ -685,12 +771,20 @@ vtkDoubleArray* vtkMIMeshHierarchy::GetPositions(int k) const
 
 void vtkMIMeshHierarchy::GetPosition(int k, vtkIdType vertex, double p[3]) const
 {
+  if (!this->IsInputVertex(k, vertex, "GetPosition"))
+  {
+    std::fill_n(p, 3, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   this->Data->Positions[k]->GetTypedTuple(vertex, p);
 }
 
 void vtkMIMeshHierarchy::SetPosition(int k, vtkIdType vertex, const double p[3])
 {
-  this->Data->Positions[k]->SetTypedTuple(vertex, p);
+  if (this->IsInputVertex(k, vertex, "SetPosition"))
+  {
+    this->Data->Positions[k]->SetTypedTuple(vertex, p);
+  }
 }
 
 void vtkMIMeshHierarchy::PrintSelf(ostream& os, vtkIndent indent)

@@ -101,9 +101,12 @@ public:
   /**
    * Starts the hierarchy over `base` (the base mesh M^0) for `numberOfInputs` inputs: level
    * 0, its vertices and faces. False, with GetLastError, when `base` is not a closed,
-   * consistently oriented manifold triangle mesh or numberOfInputs < 1.
+   * consistently oriented manifold triangle mesh or numberOfInputs is not 1 to
+   * GetMaximumNumberOfInputs().
    */
   bool InitializeBase(vtkPolyData* base, int numberOfInputs);
+  /// The most inputs a MIMesh may have (each has a position array per vertex): 65,536.
+  static int GetMaximumNumberOfInputs() { return 65536; }
   /**
    * The 4-to-1 split of leaf `face`: makes the midpoints its edges do not have yet (with
    * NaN positions) and its four children. Returns the first child's id (the others follow),
@@ -111,8 +114,9 @@ public:
    */
   vtkIdType Subdivide(vtkIdType face);
   /// Makes room for this many vertices and faces in all (a builder that knows them saves the
-  /// copies of growing).
-  void Reserve(vtkIdType numberOfVertices, vtkIdType numberOfFaces);
+  /// copies of growing). False, with GetLastError and the contents unchanged, for a negative
+  /// count or more than this machine can allocate.
+  bool Reserve(vtkIdType numberOfVertices, vtkIdType numberOfFaces);
   std::string GetLastError() const { return this->LastError; }
   ///@}
 
@@ -142,7 +146,8 @@ public:
   ///@}
 
   ///@{
-  /// Faces.
+  /// Faces. An id that does not exist is an error (vtkErrorMacro), never a read out of bounds:
+  /// the answer is then -1 (vertex ids, levels, counts), false or NaN.
   void GetFaceVertices(vtkIdType face, vtkIdType vertices[3]) const;
   int GetFaceLevel(vtkIdType face) const;
   /// -1 for a base face.
@@ -201,7 +206,8 @@ public:
   ///@}
 
   ///@{
-  /// Vertices.
+  /// Vertices. An id (or input) that does not exist is an error, as for faces: -1, false or
+  /// NaN answers, and nothing set.
   int GetVertexLevel(vtkIdType vertex) const;
   /// The ends of the edge the vertex is the midpoint of; -1, -1 for a base vertex.
   void GetVertexParents(vtkIdType vertex, vtkIdType parents[2]) const;
@@ -243,6 +249,11 @@ protected:
   std::string LastError;
 
 private:
+  // Whether the id exists; if not, an error naming `method` (the accessors' bounds checks).
+  bool IsFace(vtkIdType face, const char* method) const;
+  bool IsVertex(vtkIdType vertex, const char* method) const;
+  bool IsInputVertex(int k, vtkIdType vertex, const char* method) const;
+
   vtkMIMeshHierarchy(const vtkMIMeshHierarchy&) = delete;
   void operator=(const vtkMIMeshHierarchy&) = delete;
 };

@@ -339,9 +339,55 @@ bool vtkMIMeshPipeline::UpdateInterpolate()
   return this->Succeeded({ this->Interpolate->GetLastError() });
 }
 
+namespace
+{
+// Element i of `stages`, or null with an error naming what does not exist (a Python user's bad
+// index is an error, never a crash).
+template <typename Stage>
+Stage* Checked(vtkMIMeshPipeline* self, const std::vector<vtkSmartPointer<Stage>>& stages, int i,
+  const char* what, const char* made)
+{
+  if (i >= 0 && i < static_cast<int>(stages.size()))
+  {
+    return stages[i];
+  }
+  vtkErrorWithObjectMacro(self, << what << " " << i << " does not exist: the pipeline has "
+                                << stages.size() << " (" << made << ")");
+  return nullptr;
+}
+
+constexpr const char* Branches = "Build() makes one branch per input of the base mesh";
+}
+
+vtkMIMeshReader* vtkMIMeshPipeline::GetInputReader(int k)
+{
+  return Checked(this, this->Readers, k, "input", Branches);
+}
+
+vtkMIMeshPatchPartition* vtkMIMeshPipeline::GetPartition(int k)
+{
+  return Checked(this, this->Partitions, k, "input", Branches);
+}
+
+vtkMIMeshParameterize* vtkMIMeshPipeline::GetParameterization(int k)
+{
+  return Checked(this, this->Parameterizations, k, "input", Branches);
+}
+
+vtkMIMeshBlend* vtkMIMeshPipeline::GetBlend(int i)
+{
+  return Checked(this, this->Blends, i, "blend", "SetNumberOfBlends sets how many");
+}
+
+vtkMIMeshNormalMapBake* vtkMIMeshPipeline::GetNormalMapBake(int k)
+{
+  return Checked(this, this->Bakes, k, "input", Branches);
+}
+
 vtkAlgorithmOutput* vtkMIMeshPipeline::GetOutputPort(int k)
 {
-  return this->Parameterizations[k]->GetOutputPort(0);
+  vtkMIMeshParameterize* end = this->GetParameterization(k);
+  return end ? end->GetOutputPort(0) : nullptr;
 }
 
 void vtkMIMeshPipeline::PrintSelf(ostream& os, vtkIndent indent)

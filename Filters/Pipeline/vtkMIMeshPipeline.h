@@ -122,10 +122,14 @@ public:
   /// K, once Build() has read the base mesh (0 before, and for a .mimesh source).
   int GetNumberOfInputs() const { return static_cast<int>(this->Partitions.size()); }
   vtkMIMeshBaseMeshReader* GetBaseReader() { return this->Base; }
-  vtkMIMeshReader* GetInputReader(int k) { return this->Readers[k]; }
-  vtkMIMeshPatchPartition* GetPartition(int k) { return this->Partitions[k]; }
-  vtkMIMeshParameterize* GetParameterization(int k) { return this->Parameterizations[k]; }
-  /// The end of branch k: the parameterized cut mesh.
+  ///@{
+  /// Branch k's stages (null, with an error, for an input that does not exist).
+  vtkMIMeshReader* GetInputReader(int k);
+  vtkMIMeshPatchPartition* GetPartition(int k);
+  vtkMIMeshParameterize* GetParameterization(int k);
+  ///@}
+  /// The end of branch k: the parameterized cut mesh (null, with an error, for an input that
+  /// does not exist).
   vtkAlgorithmOutput* GetOutputPort(int k);
   /// The fit over all branches (its Level is the fit's parameter).
   vtkMIMeshFit* GetFit() { return this->Fit; }
@@ -151,7 +155,7 @@ public:
   /// level share the extract). Default 1; at least 1.
   void SetNumberOfBlends(int n);
   int GetNumberOfBlends() const { return static_cast<int>(this->Blends.size()); }
-  vtkMIMeshBlend* GetBlend(int i = 0) { return this->Blends[i]; }
+  vtkMIMeshBlend* GetBlend(int i = 0); // null, with an error, for a blend that does not exist
   ///@}
 
   /// The interpolation along paths (section 4.2) of the extract's level; it reads the MIMesh
@@ -164,7 +168,7 @@ public:
   /// The normal-map bake of input k (its Size and Padding are the bake's parameters), once
   /// the branches exist (Build() or BuildInputsFromMIMesh()); UpdateNormalMap(k) updates the
   /// MIMesh, branch k and the bake.
-  vtkMIMeshNormalMapBake* GetNormalMapBake(int k) { return this->Bakes[k]; }
+  vtkMIMeshNormalMapBake* GetNormalMapBake(int k); // null, with an error, as GetPartition
   bool UpdateNormalMap(int k);
   ///@}
 

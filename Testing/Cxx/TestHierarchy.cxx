@@ -37,7 +37,7 @@ TEST(Hierarchy, QuadTreesSharedVerticesAndLeavesAtDifferentLevels)
   vtkNew<vtkMIMeshHierarchy> h;
   EXPECT_EQ(h->GetCompleteLevel(), -1);
   EXPECT_FALSE(h->InitializeBase(OctahedronMesh(), 0));
-  EXPECT_EQ(h->GetLastError(), "a MIMesh needs at least one input, 0 were given");
+  EXPECT_EQ(h->GetLastError(), "a MIMesh needs 1 to 65536 inputs, 0 were given");
   ASSERT_TRUE(h->InitializeBase(OctahedronMesh(), 2)) << h->GetLastError();
   EXPECT_EQ(h->GetNumberOfVertices(), 6);
   EXPECT_EQ(h->GetNumberOfFaces(), 8);
