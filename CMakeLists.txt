@@ -45,6 +45,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # The normal maps' files (IOCore). Through pkg-config: Debian's OpenImageIOConfig.cmake names
 # the command-line tools (/usr/bin/iconvert...), which libopenimageio-dev does not ship.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
+# glTF 2.0 files (IOCore's vtkMIMeshGLTFWriter): Debian's libtinygltf-dev.
+find_package(TinyGLTF REQUIRED)
 # CGAL's package declares option(BUILD_TESTING ... OFF), which would switch the tests off in
 # a fresh build directory: CTest declares it first (ON).
 include(CTest)

@@ -93,6 +93,13 @@ mimesh_add_gtest(TestSurfaceDistance SOURCES Cxx/TestSurfaceDistance.cxx
   VTK::FiltersSources VTK::CommonTransforms)
 mimesh_add_gtest(TestErrorTable SOURCES Cxx/TestErrorTable.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore VTK::CommonDataModel)
+# glTF export: read back through VTK's reader, and every file it writes checked by the Khronos
+# validator (node, and the validator .ci/build.sh installs into build/tools).
+mimesh_add_gtest(TestGLTFExport SOURCES Cxx/TestGLTFExport.cxx
+  LIBRARIES mimesh_fit_test_support MIMesh::IOCore VTK::IOGeometry nlohmann_json::nlohmann_json)
+target_compile_definitions(TestGLTFExport PRIVATE
+  MIMESH_NODE_MODULES="${CMAKE_BINARY_DIR}/tools/node_modules"
+  MIMESH_VALIDATE_GLTF="${CMAKE_CURRENT_SOURCE_DIR}/Scripts/validate_gltf.js")
 
 # Python suites: one ctest entry per file; pytest's own summary appears in the log.
 file(GLOB mimesh_python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")

@@ -5,6 +5,7 @@ set(classes
   vtkMIMeshBaseMeshReader
   vtkMIMeshBaseMeshWriter
   vtkMIMeshFileWriter
+  vtkMIMeshGLTFWriter
   vtkMIMeshHierarchyReader
   vtkMIMeshHierarchyWriter
   vtkMIMeshImageReader
@@ -16,6 +17,8 @@ set(classes
   vtkMIMeshPolyDataWriter)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
   PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h vtkMIMeshHierarchyParser.h vtkMIMeshJSONSupport.h
-  SOURCES vtkMIMeshHierarchyParser.cxx vtkMIMeshJSONSupport.cxx)
-# JSON and OpenImageIO (the normal maps' files) stay private to this module.
-vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json PkgConfig::OIIO)
+    vtkMIMeshGLTFModel.h
+  SOURCES vtkMIMeshHierarchyParser.cxx vtkMIMeshJSONSupport.cxx vtkMIMeshGLTFModel.cxx)
+# JSON, OpenImageIO (the normal maps' files) and tinygltf (Debian's shared library, so that
+# its implementation is not compiled here) stay private to this module.
+vtk_module_link(MIMesh::IOCore PRIVATE nlohmann_json::nlohmann_json PkgConfig::OIIO TinyGLTF::TinyGLTF)

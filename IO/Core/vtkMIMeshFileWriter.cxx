@@ -48,10 +48,15 @@ int vtkMIMeshFileWriter::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-vtkDataSet* vtkMIMeshFileWriter::GetInputToWrite()
+vtkDataObject* vtkMIMeshFileWriter::GetInputObjectToWrite()
 {
   this->InputChecked = true;
-  vtkDataSet* input = vtkDataSet::SafeDownCast(this->GetInput());
+  return this->GetInput();
+}
+
+vtkDataSet* vtkMIMeshFileWriter::GetInputToWrite()
+{
+  vtkDataSet* input = vtkDataSet::SafeDownCast(this->GetInputObjectToWrite());
   if (!input || input->GetNumberOfPoints() == 0)
   {
     this->RefuseMissingInput();

@@ -25,6 +25,7 @@
 
 #include <string> // for std::string
 
+class vtkDataObject;
 class vtkDataSet;
 
 class MIMESHIOCORE_EXPORT vtkMIMeshFileWriter : public vtkWriter
@@ -55,6 +56,11 @@ protected:
 
   /// For WriteData: the input, or null, after refusing, when it is missing or has no points.
   vtkDataSet* GetInputToWrite();
+  /// For WriteData of a subclass whose input is no vtkDataSet: the input (null when missing:
+  /// the subclass refuses, e.g. with RefuseMissingInput).
+  vtkDataObject* GetInputObjectToWrite();
+  /// Refuses with "FILE: no NOUN to write (the pipeline above failed)".
+  void RefuseMissingInput();
   /// For WriteData: silences `formatWriter`'s errors (its complaint becomes this writer's
   /// one message).
   static void Silence(vtkObject* formatWriter);
@@ -68,8 +74,6 @@ protected:
   std::string LastError;
 
 private:
-  void RefuseMissingInput();
-
   const std::string DataType;
   const std::string Noun;
   bool InputChecked = false;

@@ -274,18 +274,6 @@ TEST(Hierarchy, BlendInFloatGivesTheDoublePointsWithinFloatPrecision)
   extractFloat->SetOutputPointsPrecision(vtkAlgorithm::SINGLE_PRECISION);
   vtkNew<vtkMIMeshBlend> blendFloat;
   blendFloat->SetInputConnection(extractFloat->GetOutputPort());
-  auto farthest = [](vtkPolyData* a, vtkPolyData* b)
-  {
-    double worst = 0.0;
-    for (vtkIdType v = 0; v < a->GetNumberOfPoints(); ++v)
-    {
-      double p[3], q[3];
-      a->GetPoint(v, p);
-      b->GetPoint(v, q);
-      worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
-    }
-    return worst;
-  };
   for (const auto& w : { std::vector<double>{ 1.0, 0.0, 0.0 }, std::vector<double>{ 0.2, 0.3, 0.5 },
          std::vector<double>{ 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0 } })
   {
@@ -300,7 +288,7 @@ TEST(Hierarchy, BlendInFloatGivesTheDoublePointsWithinFloatPrecision)
     EXPECT_EQ(doubles->GetPoints()->GetDataType(), VTK_DOUBLE);
     ASSERT_EQ(floats->GetPoints()->GetDataType(), VTK_FLOAT);
     ASSERT_EQ(floats->GetNumberOfPoints(), doubles->GetNumberOfPoints());
-    EXPECT_LT(farthest(floats, doubles), 1e-6 * Diagonal(doubles)) << w[0] << " " << w[1];
+    EXPECT_LT(MaxPointDistance(floats, doubles), 1e-6 * Diagonal(doubles)) << w[0] << " " << w[1];
     EXPECT_LT(WorstNormalAngle(floats), 1e-3) << w[0] << " " << w[1];
   }
 
@@ -326,6 +314,6 @@ TEST(Hierarchy, BlendInFloatGivesTheDoublePointsWithinFloatPrecision)
   const double three[3] = { 0.3, 0.4, 0.3 };
   blendFloat->SetWeights(3, three);
   blendFloat->Update();
-  EXPECT_LT(
-    farthest(many->GetOutput(), blendFloat->GetOutput()), 1e-6 * Diagonal(blendFloat->GetOutput()));
+  EXPECT_LT(MaxPointDistance(many->GetOutput(), blendFloat->GetOutput()),
+    1e-6 * Diagonal(blendFloat->GetOutput()));
 }

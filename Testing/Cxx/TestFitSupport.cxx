@@ -6,6 +6,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkGenericCell.h"
+#include "vtkMath.h"
 #include "vtkPolyData.h"
 #include "vtkStaticCellLocator.h"
 
@@ -66,6 +67,19 @@ double Diagonal(vtkPolyData* mesh)
   mesh->GetBounds(b);
   return std::sqrt(
     (b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+}
+
+double MaxPointDistance(vtkPolyData* a, vtkPolyData* b)
+{
+  double worst = 0.0;
+  for (vtkIdType v = 0; v < a->GetNumberOfPoints(); ++v)
+  {
+    double p[3], q[3];
+    a->GetPoint(v, p);
+    b->GetPoint(v, q);
+    worst = std::max(worst, std::sqrt(vtkMath::Distance2BetweenPoints(p, q)));
+  }
+  return worst;
 }
 
 double Distance2(vtkStaticCellLocator* locator, const double p[3], vtkIdType* cellId)

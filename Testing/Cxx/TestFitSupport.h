@@ -53,6 +53,9 @@ Morph MorphChain(const std::string& baseFile, int level);
 
 /// The length of a mesh's bounding-box diagonal.
 double Diagonal(vtkPolyData* mesh);
+/// The largest distance between point v of `a` and point v of `b`, over a's points (b has at
+/// least as many).
+double MaxPointDistance(vtkPolyData* a, vtkPolyData* b);
 /// The squared distance from p to the cells of `locator`'s data set (and the closest cell).
 double Distance2(vtkStaticCellLocator* locator, const double p[3], vtkIdType* cellId = nullptr);
 /// A triangle mesh's faces (a test failure for any other cell).
