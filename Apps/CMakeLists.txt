@@ -10,7 +10,8 @@ set(mimesh_cli_sources
   mimeshBuildCommands.cxx
   mimeshFileCommands.cxx
   mimeshMorphCommands.cxx
-  mimeshBakeCommands.cxx)
+  mimeshBakeCommands.cxx
+  mimeshExportCommands.cxx)
 
 add_executable(mimesh_render ${mimesh_cli_sources})
 target_compile_definitions(mimesh_render PRIVATE MIMESH_CLI_RENDERING=1)

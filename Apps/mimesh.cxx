@@ -74,7 +74,7 @@ int main(int argc, char** argv)
   using namespace mimesh_cli;
   const Subcommand subcommands[] = { AddCheck(app), AddRender(app), AddBuild(app), AddInfo(app),
     AddExtract(app), AddError(app), AddBase(app), AddPartition(app), AddPlot(app), AddPaths(app),
-    AddMorph(app), AddBake(app) };
+    AddMorph(app), AddBake(app), AddExport(app) };
   CLI11_PARSE(app, argc, argv);
   for (const Subcommand& subcommand : subcommands)
   {

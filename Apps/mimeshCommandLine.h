@@ -6,7 +6,8 @@
 // The files: mimesh.cxx (main: the subcommands in the order of the help, and the dispatch),
 // mimeshMeshCommands.cxx (check, render), mimeshBuildCommands.cxx (base, partition, build),
 // mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file), mimeshMorphCommands.cxx
-// (paths, morph), mimeshBakeCommands.cxx (bake: the normal maps). All are compiled
+// (paths, morph), mimeshBakeCommands.cxx (bake: the normal maps), mimeshExportCommands.cxx
+// (export: glTF 2.0 with morph targets). All are compiled
 // twice: with MIMESH_CLI_RENDERING=1 into mimesh_render, with 0 into mimesh, which runs
 // `render` and `plot` by executing mimesh_render.
 #ifndef mimeshCommandLine_h
@@ -50,6 +51,7 @@ Subcommand AddPlot(CLI::App& app);
 Subcommand AddPaths(CLI::App& app);
 Subcommand AddMorph(CLI::App& app);
 Subcommand AddBake(CLI::App& app);
+Subcommand AddExport(CLI::App& app);
 ///@}
 
 /// Adds subcommand `name` to `app`: `declare` adds its options, `run` (null: run in
