@@ -87,6 +87,15 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 3 --color plain
 echo "== main job: glTF 2.0 export at M4 (cow as the mesh, bull and triceratops as morph targets; animated cow -> bull -> triceratops)"
 "$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.glb" --animate 0,1,2,0 --seconds 6
 "$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.gltf"
+NODE_PATH="$build_dir/tools/node_modules" node Testing/Scripts/validate_gltf.js "$out/quadrupeds_M4.glb" "$out/quadrupeds_M4.gltf"
+# Blender's import (its shape keys named bull, triceratops) when Blender is installed: it is not
+# in .ci/packages.txt (50 packages, 311 MB; apt-get install --no-install-recommends blender).
+if command -v blender > /dev/null; then
+  blender -b --factory-startup --python-exit-code 1 --python Testing/Scripts/blender_shape_keys.py \
+    -- "$out/quadrupeds_M4.glb" bull triceratops 2>&1 | grep -E "^$out|Error" || exit 1
+else
+  echo "blender is not installed: the shape-key check (Testing/Scripts/blender_shape_keys.py) is skipped"
+fi
 
 echo "== done. Files in $(cd "$out" && pwd):"
 echo "   {cow,bull,triceratops}.png       the inputs"

@@ -2,7 +2,7 @@
 # built with the project but not run by ctest: `build/bin/mimesh_benchmark_partition`,
 # `build/bin/mimesh_benchmark_fit`, `build/bin/mimesh_benchmark_foldovers`,
 # `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`,
-# `build/bin/mimesh_benchmark_interpolate`
+# `build/bin/mimesh_benchmark_interpolate`, `build/bin/mimesh_benchmark_export`
 # (Testing/Benchmarks/README.md).
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
@@ -37,3 +37,8 @@ add_executable(mimesh_benchmark_interpolate BenchmarkInterpolate.cxx)
 target_link_libraries(mimesh_benchmark_interpolate PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
   MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_interpolate PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+
+add_executable(mimesh_benchmark_export BenchmarkExport.cxx)
+target_link_libraries(mimesh_benchmark_export PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
+  MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
+target_compile_definitions(mimesh_benchmark_export PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
