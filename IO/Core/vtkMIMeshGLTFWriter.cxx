@@ -263,7 +263,7 @@ void vtkMIMeshGLTFWriter::WriteData()
   auto position = [pd](int k) { return pd->GetArray(vtkMIMeshArrayNames::Position(k).c_str()); };
 
   vtkMIMeshGLTFModel::MorphMesh mesh;
-  mesh.Name = "mimesh";
+  mesh.Name = InputName(h, targets[0]); // the base's name: the morph targets have theirs
   mesh.Generator = "MIMesh for VTK (vtkMIMeshGLTFWriter, tinygltf)";
   mesh.Sparse = this->SparseAccessors != 0;
   mesh.Positions = ToFloats(position(targets[0]));

@@ -18,7 +18,8 @@
  *    surface's normals);
  * 3. min and max on every POSITION accessor, the DefaultWeights as mesh.weights, and the
  *    targets' names in mesh.extras.targetNames: the stems of the input files the MIMesh
- *    records (field data InputFiles: "cow", "bull", ...);
+ *    records (field data InputFiles: "cow", "bull", ...); the mesh and its node are named
+ *    after the base;
  * 4. with TextureCoordinates, the atlas coordinates of the normal maps as TEXCOORD_0
  *    (vtkMIMeshExtractLevel's AtlasCoordinates for AtlasSize, v flipped to glTF's top-left
  *    origin; the vertices on base edges are copied per face as the extract does). The maps
