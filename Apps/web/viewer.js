@@ -64,8 +64,9 @@ function resetCamera(box) {
   const normal = camera.position.clone().sub(controls.target).normalize();
   controls.target.copy(center);
   camera.position.copy(center).addScaledVector(normal, distance);
-  camera.near = Math.max(distance - radius * 1.01, distance * 0.001);
-  camera.far = distance + radius * 1.01;
+  // Wide clipping planes: the blends' boxes differ, and the controls move the camera.
+  camera.near = distance * 0.01;
+  camera.far = distance * 100;
   camera.lookAt(center);
 }
 
@@ -173,7 +174,10 @@ function drawPicker() {
   g.stroke();
   g.fillStyle = "#000";
   g.font = "12px sans-serif";
-  corners.forEach(([x, y], j) => g.fillText(state.names[j], x - 14, j === 0 ? y - 2 : y + 12));
+  corners.forEach(([x, y], j) => {
+    g.textAlign = ["center", "left", "right"][j];
+    g.fillText(state.names[j], x, j === 0 ? y - 2 : y + 12);
+  });
   const [px, py] = corners.reduce(([sx, sy], [x, y], j) => [sx + state.weights[j] * x, sy + state.weights[j] * y], [0, 0]);
   g.beginPath();
   g.arc(px, py, 4, 0, 2 * Math.PI);
