@@ -150,6 +150,28 @@ std::vector<float> TexCoords(vtkPolyData* level)
   return uv;
 }
 
+// Writes the .bin (for a .gltf) and then the main file, each atomically; "" or the error (which
+// names the file). The .bin first, so that a .gltf in place always has its buffer; it is
+// removed again when the .gltf fails.
+std::string WriteFiles(const std::string& path, bool binary, const std::string& bin,
+  const vtkMIMeshGLTFModel::Files& files)
+{
+  std::string error;
+  if (!binary && !vtkMIMeshAtomicFile::WriteText(bin, files.Buffer, &error))
+  {
+    return error;
+  }
+  if (!vtkMIMeshAtomicFile::WriteText(path, files.Main, &error))
+  {
+    if (!binary)
+    {
+      vtkMIMeshAtomicFile::Discard(bin);
+    }
+    return error;
+  }
+  return "";
+}
+
 std::string LegName(const std::string& a, const std::string& b, double t)
 {
   std::ostringstream name;
@@ -330,19 +352,9 @@ void vtkMIMeshGLTFWriter::WriteData()
   {
     return refuse(error);
   }
-  // The .bin first, so that a .gltf in place always has its buffer.
-  if (!binary && !vtkMIMeshAtomicFile::WriteText(bin.string(), files.Buffer, &error))
+  if (!(error = WriteFiles(path, binary, bin.string(), files)).empty())
   {
-    this->Refuse(error);
-    return;
-  }
-  if (!vtkMIMeshAtomicFile::WriteText(path, files.Main, &error))
-  {
-    if (!binary)
-    {
-      vtkMIMeshAtomicFile::Discard(bin.string());
-    }
-    this->Refuse(error);
+    this->Refuse(error); // the message names the file
     return;
   }
   this->WrittenVertices = level->GetNumberOfPoints();
