@@ -259,7 +259,7 @@ struct MeasuredMIMesh
   bool Read(const std::string& file)
   {
     this->Pipeline->SetMIMeshFileName(file);
-    if (!this->Pipeline->UpdateFit())
+    if (!this->Pipeline->UpdateFit() || !this->Pipeline->CheckMIMeshInputs())
     {
       return false;
     }

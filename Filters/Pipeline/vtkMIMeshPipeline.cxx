@@ -58,6 +58,9 @@ void vtkMIMeshPipeline::SetMIMeshFileName(const std::string& name)
   // BuildInputsFromMIMesh().
   this->ClearBranches();
   this->MIMeshReader->SetFileName(name.c_str());
+  // The MIMesh alone needs no input (a level, a blend, a path); the inputs are checked when
+  // their branches are made (BuildInputsFromMIMesh).
+  this->MIMeshReader->CheckInputFilesOff();
   this->ConnectHierarchy();
   this->Modified();
 }
@@ -209,6 +212,19 @@ void vtkMIMeshPipeline::MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* f
   }
 }
 
+bool vtkMIMeshPipeline::CheckMIMeshInputs()
+{
+  const std::string changed =
+    vtkMIMeshHierarchyReader::CheckInputs(this->MIMeshReader->GetOutput());
+  if (!changed.empty())
+  {
+    this->LastError = this->MIMeshFileName + ": " + changed;
+    vtkErrorMacro(<< this->LastError);
+    return false;
+  }
+  return true;
+}
+
 bool vtkMIMeshPipeline::BuildInputsFromMIMesh()
 {
   if (this->MIMeshFileName.empty())
@@ -218,6 +234,10 @@ bool vtkMIMeshPipeline::BuildInputsFromMIMesh()
   this->LastError.clear();
   this->MIMeshBase->Update();
   if (!this->Succeeded({ this->MIMeshReader->GetLastError(), this->MIMeshBase->GetLastError() }))
+  {
+    return false;
+  }
+  if (!this->CheckMIMeshInputs())
   {
     return false;
   }

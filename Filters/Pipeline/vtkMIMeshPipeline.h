@@ -108,6 +108,13 @@ public:
   /// it carries (see the class doc), without running them; Build() for a base file. False
   /// with GetLastError() on a refusal.
   bool BuildInputsFromMIMesh();
+  /**
+   * For a .mimesh source read (UpdateFit), whether its inputs are there and are the files it
+   * was built from (vtkMIMeshHierarchyReader::CheckInputs; a .mimesh source alone is read
+   * without its inputs): false with one error naming the file, the input and what changed.
+   * BuildInputsFromMIMesh checks this first; a caller reading the inputs itself calls it.
+   */
+  bool CheckMIMeshInputs();
   /// Build(), then updates every input's branch (reader, partition, parameterization).
   bool Update();
   /// Build(), then updates only the branch of input k.

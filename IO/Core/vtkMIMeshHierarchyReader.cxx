@@ -217,8 +217,62 @@ void AddAttributes(
     throw FormatError(
       std::string("no input file names (attribute ") + vtkMIMeshArrayNames::InputFiles() + ")");
   }
+  const std::string changed = checkInputFiles ? vtkMIMeshHierarchyReader::CheckInputs(h) : "";
+  if (!changed.empty())
+  {
+    throw FormatError(changed);
+  }
 }
 } // namespace
+
+std::string vtkMIMeshHierarchyReader::CheckInputs(vtkMIMeshHierarchy* h)
+{
+  vtkFieldData* field = h ? h->GetFieldData() : nullptr;
+  auto* files =
+    field ? vtkStringArray::SafeDownCast(field->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()))
+          : nullptr;
+  if (!files)
+  {
+    return std::string("no input file names (attribute ") + vtkMIMeshArrayNames::InputFiles() + ")";
+  }
+  auto* sizes = vtkDataArray::SafeDownCast(field->GetAbstractArray(format::InputSizes));
+  auto* hashes = vtkStringArray::SafeDownCast(field->GetAbstractArray(format::InputHashes));
+  const vtkIdType K = files->GetNumberOfValues();
+  const bool recorded =
+    sizes && hashes && sizes->GetNumberOfTuples() == K && hashes->GetNumberOfValues() == K;
+  for (vtkIdType k = 0; k < K; ++k)
+  {
+    const std::string file = files->GetValue(k);
+    const std::string input = "input " + std::to_string(k) + ", " + file + ",";
+    if (!fs::exists(file))
+    {
+      return input + " is missing";
+    }
+    std::uint64_t size = 0;
+    std::string hash;
+    if (!recorded)
+    {
+      continue; // written before the inputs' sizes and hashes were recorded
+    }
+    const std::string remedy = ": rebuild the MIMesh, or restore the input";
+    const auto then = static_cast<std::uint64_t>(sizes->GetComponent(k, 0));
+    if (!format::Fingerprint(file, size, hash))
+    {
+      return input + " cannot be read";
+    }
+    if (size != then)
+    {
+      return input + " has changed since the MIMesh was built (" + std::to_string(then) +
+             " bytes then, " + std::to_string(size) + " now)" + remedy;
+    }
+    if (hash != hashes->GetValue(k))
+    {
+      return input + " has changed since the MIMesh was built (same size, content hash " +
+             hashes->GetValue(k) + " then, " + hash + " now)" + remedy;
+    }
+  }
+  return std::string();
+}
 
 //------------------------------------------------------------------------------
 vtkMIMeshHierarchyReader::vtkMIMeshHierarchyReader()

@@ -28,8 +28,11 @@
  *   splits make equals V;
  * - every position finite;
  * - attributes: a known type, tuples x components values; InputFiles has K names;
- * - the input files exist (names relative to the .mimesh file's directory), unless
- *   CheckInputFiles is off.
+ * - the input files exist (names relative to the .mimesh file's directory) and, where the
+ *   file records their sizes and content hashes (mimesh.InputSizes, mimesh.InputHashes, which
+ *   vtkMIMeshHierarchyWriter writes), are the files the MIMesh was built from, unless
+ *   CheckInputFiles is off (what reads only the MIMesh, such as extracting a level, needs no
+ *   input).
  *
  * Output: the vtkMIMeshHierarchy, with every attribute as a field array (InputFiles with the
  * resolved paths).
@@ -61,7 +64,15 @@ public:
   ///@}
 
   ///@{
-  /// Refuse a file whose input meshes are missing. Default on.
+  /**
+   * Whether the inputs of MIMesh `h` (its InputFiles) are there and, where its file recorded
+   * their sizes and content hashes, are the files it was built from: an empty string, or the
+   * first defect ("input 1, /x/bull.off, has changed since the MIMesh was built (...)").
+   */
+  static std::string CheckInputs(vtkMIMeshHierarchy* h);
+
+  /// Refuse a file whose input meshes are missing or changed since it was written (CheckInputs).
+  /// Default on.
   vtkSetMacro(CheckInputFiles, vtkTypeBool);
   vtkGetMacro(CheckInputFiles, vtkTypeBool);
   vtkBooleanMacro(CheckInputFiles, vtkTypeBool);

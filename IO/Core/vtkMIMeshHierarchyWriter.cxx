@@ -206,6 +206,36 @@ bool GatherAttributes(vtkFieldData* field, const fs::path& dir, Content& c)
   return haveInputs;
 }
 
+// The inputs' sizes and content hashes (format::InputSizes, InputHashes), unless the MIMesh
+// has them already (it was read from a file: they describe the inputs it was built from) or an
+// input cannot be read now.
+void RecordProvenance(vtkFieldData* field, Content& c)
+{
+  auto* files =
+    vtkStringArray::SafeDownCast(field->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  if (!files || field->GetAbstractArray(format::InputHashes))
+  {
+    return;
+  }
+  Content::Attribute sizes{ format::InputSizes, format::IntegerArray, 1, files->GetNumberOfValues(),
+    {}, {}, {} };
+  Content::Attribute hashes{ format::InputHashes, format::StringArray, 1,
+    files->GetNumberOfValues(), {}, {}, {} };
+  for (vtkIdType k = 0; k < files->GetNumberOfValues(); ++k)
+  {
+    std::uint64_t size = 0;
+    std::string hash;
+    if (!format::Fingerprint(files->GetValue(k), size, hash))
+    {
+      return;
+    }
+    sizes.Integers.push_back(static_cast<std::int64_t>(size));
+    hashes.Strings.push_back(hash);
+  }
+  c.Attributes.push_back(std::move(sizes));
+  c.Attributes.push_back(std::move(hashes));
+}
+
 // BINARY: the header line, the payload's size and checksum, then the payload (all
 // little-endian; the caller has checked this machine is).
 std::string EncodeBinary(const Content& c, bool full)
@@ -403,6 +433,7 @@ void vtkMIMeshHierarchyWriter::WriteData()
                 vtkMIMeshArrayNames::InputFiles() +
                 ", which vtkMIMeshFit copies from the base mesh)");
   }
+  RecordProvenance(h->GetFieldData(), c);
   const bool full = this->DoublePrecision != 0;
   const std::string bytes = this->Encoding == BINARY ? EncodeBinary(c, full) : EncodeText(c, full);
 

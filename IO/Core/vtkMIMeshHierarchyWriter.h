@@ -12,7 +12,12 @@
  * - the K position sets, 3 numbers per vertex each (float, or double with DoublePrecision);
  * - every field array of the MIMesh as a named attribute (numbers as doubles or 64-bit
  *   integers, or strings): among them the input file names (InputFiles, written relative to
- *   the file's directory) and the base vertices' CorrespondingVertex ids.
+ *   the file's directory) and the base vertices' CorrespondingVertex ids;
+ * - the inputs' provenance: the size in bytes (mimesh.InputSizes) and a content hash
+ *   (mimesh.InputHashes: 64-bit FNV-1a of the file, 16 hex digits) of each input file as it
+ *   is when the MIMesh is written, or, for a MIMesh read from a file, as that file recorded
+ *   them (re-writing never blesses an input that changed); not written when an input cannot
+ *   be read. vtkMIMeshHierarchyReader::CheckInputs compares them with the files.
  *
  * BINARY (the default) is little-endian: after the header line, the payload's size and a
  * 64-bit FNV-1a checksum of it, then the payload; a truncated or corrupt file is refused by
