@@ -24,3 +24,6 @@ vtk_module_add_module(MIMesh::FiltersHierarchy CLASSES ${classes}
   SOURCES vtkMIMeshLocalFit.cxx vtkMIMeshInputLocator.cxx vtkMIMeshLevelCut.cxx)
 # Eigen (the alignment's least-squares similarity) stays private to this module.
 vtk_module_link(MIMesh::FiltersHierarchy PRIVATE Eigen3::Eigen)
+# The map blend's normalization loop calls sqrt on values >= 0 only: without errno to set, the
+# compiler vectorizes it (Testing/Benchmarks/README.md, the normal maps' speed).
+set_source_files_properties(vtkMIMeshNormalMapBlend.cxx PROPERTIES COMPILE_OPTIONS -fno-math-errno)

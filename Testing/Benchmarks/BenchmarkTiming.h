@@ -1,10 +1,12 @@
 // What the benchmarks that time a filter's executions share: wall time of a call, the best
-// and the median of a series, and a filter that times its own RequestData.
+// and the median of a series, and a filter that times its own RequestData (wall time, and the
+// process's CPU time over all its threads, which a busy machine inflates less).
 #ifndef BenchmarkTiming_h
 #define BenchmarkTiming_h
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <vector>
 
@@ -45,13 +47,16 @@ public:
     return f;
   }
   std::vector<double> Times;
+  std::vector<double> CpuTimes;
 
 protected:
   int RequestData(
     vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out) override
   {
     int status = 0;
+    const std::clock_t cpu = std::clock();
     this->Times.push_back(Seconds([&] { status = Filter::RequestData(request, in, out); }));
+    this->CpuTimes.push_back(double(std::clock() - cpu) / CLOCKS_PER_SEC);
     return status;
   }
 };

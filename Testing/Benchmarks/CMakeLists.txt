@@ -2,7 +2,7 @@
 # built with the project but not run by ctest: `build/bin/mimesh_benchmark_partition`,
 # `build/bin/mimesh_benchmark_fit`, `build/bin/mimesh_benchmark_foldovers`,
 # `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`,
-# `build/bin/mimesh_benchmark_interpolate`
+# `build/bin/mimesh_benchmark_interpolate`, `build/bin/mimesh_benchmark_normal_maps`
 # (Testing/Benchmarks/README.md).
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
@@ -37,3 +37,11 @@ add_executable(mimesh_benchmark_interpolate BenchmarkInterpolate.cxx)
 target_link_libraries(mimesh_benchmark_interpolate PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
   MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_interpolate PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+
+add_executable(mimesh_benchmark_normal_maps BenchmarkNormalMaps.cxx)
+mimesh_link_offscreen(mimesh_benchmark_normal_maps)
+target_link_libraries(mimesh_benchmark_normal_maps PRIVATE MIMesh::RenderingOffscreen MIMesh::FiltersHierarchy
+  MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore VTK::RenderingOpenGL2
+  VTK::InteractionStyle mimesh_warnings)
+vtk_module_autoinit(TARGETS mimesh_benchmark_normal_maps MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_compile_definitions(mimesh_benchmark_normal_maps PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
