@@ -74,8 +74,8 @@ horn_box=$(python3 Data/frame_around.py "$build_dir/Data/quadrupeds.json" horn_l
 env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 4 --color plain --size 300x300 --azimuth 60 \
   --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" --frame "$horn_box" -o "$out/closeup_horn_M4.png"
 
-echo "== main job: normal maps (paper section 4.1): bake, then M3 with blended maps next to M3 and M4 alone"
-"$mimesh" bake "$out/quadrupeds.mimesh" -o "$out/normal_maps" --size 512 --format tga
+echo "== main job: normal maps (paper section 4.1): bake and print the storage (Table 2), then M3 with blended maps next to M3 and M4 alone"
+"$mimesh" bake "$out/quadrupeds.mimesh" -o "$out/normal_maps" --size 512 --format tga --storage
 for level in 3 4; do
   env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level "$level" --color plain --size 300x240 \
     --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" -o "$out/morph_M$level.png"

@@ -4,13 +4,19 @@
 #include "mimeshCommandLine.h"
 
 #include "vtkImageData.h"
+#include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshImageWriter.h"
 #include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshStorageTable.h"
 #include "vtkNew.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkTypeInt64Array.h"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 
 namespace mimesh_cli
@@ -24,6 +30,7 @@ struct BakeOptions
   int size = 512;
   std::string format = "png";
   int bits = 8;
+  bool storage = false; // print the paper's Table 2 after the bake
   bool json = false;
 };
 
@@ -33,6 +40,63 @@ std::string MapFile(const BakeOptions& options, vtkMIMeshPipeline* pipeline, int
   const std::string stem =
     std::filesystem::path(pipeline->GetInputReader(k)->GetFileName()).stem().string();
   return (std::filesystem::path(options.output) / (stem + "." + options.format)).string();
+}
+
+// The paper's Table 2 for the MIMesh file and the maps just written: printed (one row a file,
+// the totals and the ratio) or added to the JSON report. False (the table has said why) on a
+// refusal.
+bool PrintStorage(const BakeOptions& options, vtkMIMeshPipeline* pipeline,
+  const std::vector<std::string>& maps, nlohmann::json& report)
+{
+  vtkNew<vtkMIMeshStorageTable> storage;
+  storage->SetMIMeshFileName(options.file);
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    storage->AddMapFileName(maps[k]);
+    storage->AddInput(
+      pipeline->GetInputReader(k)->GetFileName(), pipeline->GetInputReader(k)->GetOutput());
+  }
+  if (!storage->Measure())
+  {
+    return false;
+  }
+  vtkTable* table = storage->GetTable();
+  auto* part = vtkStringArray::SafeDownCast(table->GetColumnByName("Part"));
+  auto* file = vtkStringArray::SafeDownCast(table->GetColumnByName("File"));
+  auto* bytes = vtkTypeInt64Array::SafeDownCast(table->GetColumnByName("Bytes"));
+  const int levels = pipeline->GetMIMeshReader()->GetOutput()->GetMaxLevel();
+  const int K = pipeline->GetNumberOfInputs();
+  if (options.json)
+  {
+    nlohmann::json rows = nlohmann::json::array();
+    for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    {
+      rows.push_back({ { "part", part->GetValue(r) }, { "file", file->GetValue(r) },
+        { "bytes", bytes->GetValue(r) } });
+    }
+    report["storage"] = { { "rows", rows }, { "max_level", levels },
+      { "stored_bytes", storage->GetStoredBytes() }, { "input_bytes", storage->GetInputBytes() },
+      { "ratio", storage->GetRatio() } };
+    return true;
+  }
+  std::cout << "storage (paper Table 2), bytes:\n";
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    std::cout << "  " << std::left << std::setw(13) << part->GetValue(r) << std::right
+              << std::setw(12) << bytes->GetValue(r) << "  " << file->GetValue(r) << "\n";
+    if (r == K)
+    {
+      std::cout << "  " << std::left << std::setw(13) << "stored" << std::right << std::setw(12)
+                << storage->GetStoredBytes() << "  the MIMesh (to M" << levels << ") and " << K
+                << " maps\n";
+    }
+  }
+  std::cout << "  " << std::left << std::setw(13) << "inputs" << std::right << std::setw(12)
+            << storage->GetInputBytes() << "  the " << K << " inputs as OBJ\n";
+  std::cout << "  ratio " << std::fixed << std::setprecision(3) << storage->GetRatio()
+            << std::defaultfloat
+            << " (stored / inputs; the paper's Table 2: 0.75, 811 of 1,078 kB)\n";
+  return true;
 }
 
 int RunBake(const BakeOptions& options)
@@ -71,6 +135,7 @@ int RunBake(const BakeOptions& options)
   }
   nlohmann::json out = { { "file", options.file }, { "size", options.size },
     { "format", options.format }, { "maps", nlohmann::json::array() } };
+  std::vector<std::string> paths;
   for (int k = 0; k < K; ++k)
   {
     vtkMIMeshNormalMapBake* bake = pipeline->GetNormalMapBake(k);
@@ -78,6 +143,7 @@ int RunBake(const BakeOptions& options)
     writer->SetInputConnection(bake->GetOutputPort());
     writer->SetBitsPerChannel(options.bits);
     const std::string path = MapFile(options, pipeline, k);
+    paths.push_back(path);
     writer->SetFileName(path.c_str());
     if (!writer->Write())
     {
@@ -93,6 +159,10 @@ int RunBake(const BakeOptions& options)
                 << 100.0 * bake->GetGutterFraction() << "% gutters; bake " << 1000.0 * seconds[k]
                 << " ms\n";
     }
+  }
+  if (options.storage && !PrintStorage(options, pipeline, paths, out))
+  {
+    return 1;
   }
   if (options.json)
   {
@@ -115,6 +185,9 @@ void DeclareBake(CLI::App* command, BakeOptions& options)
   command->add_option("--bits", options.bits, "Bits a channel of a PNG: 8 or 16")
     ->check(CLI::IsMember({ 8, 16 }))
     ->capture_default_str();
+  command->add_flag("--storage", options.storage,
+    "Then print the bytes stored, the MIMesh file and the maps, against the inputs written as "
+    "OBJ (paper Table 2)");
   AddJsonFlag(command, options.json);
 }
 }

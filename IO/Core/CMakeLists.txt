@@ -13,7 +13,8 @@ set(classes
   vtkMIMeshPathReader
   vtkMIMeshPathWriter
   vtkMIMeshPNGWriter
-  vtkMIMeshPolyDataWriter)
+  vtkMIMeshPolyDataWriter
+  vtkMIMeshStorageTable)
 vtk_module_add_module(MIMesh::IOCore CLASSES ${classes}
   PRIVATE_HEADERS vtkMIMeshHierarchyFormat.h vtkMIMeshHierarchyParser.h vtkMIMeshJSONSupport.h
   SOURCES vtkMIMeshHierarchyParser.cxx vtkMIMeshJSONSupport.cxx)

@@ -1,6 +1,7 @@
 """mimesh bake (the normal maps of a .mimesh file) and mimesh extract --normal-map, and their
 refusals."""
 import json
+import re
 
 import pytest
 
@@ -81,3 +82,38 @@ def test_render_a_strip_with_blended_maps_and_refuse_missing_ones(mimesh, built,
     assert r.returncode == 1
     assert f"{scratch / 'none' / 'cow.png'}: no such file" in r.stderr
     assert not (scratch / "x.png").exists()
+
+
+def test_bake_prints_the_storage_table(mimesh, built, scratch):
+    """Paper Table 2: the MIMesh file and the K maps against the K inputs as OBJ, in bytes."""
+    r = mimesh("bake", built, "-o", scratch / "maps", "--size", 128, "--storage")
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.splitlines()
+    start = lines.index("storage (paper Table 2), bytes:")
+    rows = [re.fullmatch(r"  (.{13})\s*(\d+)  (.*)", l) for l in lines[start + 1:-1]]
+    assert all(rows), lines[start:]
+    parts = [m.group(1).strip() for m in rows]
+    sizes = [int(m.group(2)) for m in rows]
+    names = [m.group(3) for m in rows]
+    assert parts == ["MIMesh", "normal map", "normal map", "normal map", "stored",
+                     "input as OBJ", "input as OBJ", "input as OBJ", "inputs"]
+    # Each file's row is its size on disk; the totals add up; the ratio is theirs.
+    assert names[0] == str(built) and sizes[0] == built.stat().st_size
+    for i, name in enumerate(["cow", "bull", "triceratops"]):
+        assert names[1 + i] == str(scratch / "maps" / f"{name}.png")
+        assert sizes[1 + i] == (scratch / "maps" / f"{name}.png").stat().st_size
+        assert names[5 + i].endswith(f"/{name}.off")
+        assert sizes[5 + i] > 100_000  # thousands of `v` and `f` lines
+    assert sizes[4] == sum(sizes[:4]) and names[4] == "the MIMesh (to M3) and 3 maps"
+    assert sizes[8] == sum(sizes[5:8]) and names[8] == "the 3 inputs as OBJ"
+    assert lines[-1].startswith(f"  ratio {sizes[4] / sizes[8]:.3f} (stored / inputs")
+    # The same in the JSON report; nothing is left beside the maps.
+    r = mimesh("bake", built, "-o", scratch / "maps", "--size", 128, "--storage", "--json")
+    assert r.returncode == 0, r.stderr
+    storage = json.loads(r.stdout)["storage"]
+    assert [row["part"] for row in storage["rows"]] == parts[:4] + parts[5:8]
+    assert [row["bytes"] for row in storage["rows"]] == sizes[:4] + sizes[5:8]
+    assert (storage["stored_bytes"], storage["input_bytes"]) == (sizes[4], sizes[8])
+    assert storage["max_level"] == 3
+    assert storage["ratio"] == pytest.approx(sizes[4] / sizes[8], rel=1e-12)
+    assert sorted(p.name for p in (scratch / "maps").iterdir()) == ["bull.png", "cow.png", "triceratops.png"]
