@@ -2,7 +2,8 @@
 // the normal map (vtkMIMeshNormalMapBake, vtkMIMeshExtractLevel's atlas coordinates,
 // vtkMIMeshRenderImage's normal-mapped shading); over the input's silhouette, each level with
 // its map is closer to the input than without (the paper's M3 + map against M4 alone is a known
-// gap, DISABLED_), on each quadruped. And the blend of the maps (vtkMIMeshNormalMapBlend).
+// gap, DISABLED_), on each quadruped; close-ups across the atlas seams show no dark line (the
+// gutters); and the blend of the maps (vtkMIMeshNormalMapBlend).
 #include "TestFitSupport.h"
 #include "TestSupport.h"
 
@@ -11,15 +12,20 @@
 #include "vtkMIMeshNormalMapBlend.h"
 #include "vtkMIMeshRenderImage.h"
 
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkMIMeshBlend.h"
 #include "vtkMIMeshExtractLevel.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <set>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -30,6 +36,20 @@ using namespace mimesh_test;
 
 namespace
 {
+// The picture of `render`, also written to MIMESH_TEST_OUTPUT/`name`.png to be looked at.
+vtkSmartPointer<vtkImageData> Rendered(vtkMIMeshRenderImage* render, const std::string& name)
+{
+  render->Update();
+  EXPECT_EQ(render->GetLastError(), "");
+  vtkNew<vtkMIMeshImageWriter> writer;
+  writer->SetInputConnection(render->GetOutputPort());
+  writer->SetFileName((std::string(MIMESH_TEST_OUTPUT) + "/" + name + ".png").c_str());
+  writer->Write();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(render->GetOutput());
+  return image;
+}
+
 // Renders `mesh` (with `map` if not null) plainly, the camera framing `bounds`.
 vtkSmartPointer<vtkImageData> Render(vtkAlgorithmOutput* mesh, vtkAlgorithmOutput* map,
   const double bounds[6], const std::string& name)
@@ -44,15 +64,7 @@ vtkSmartPointer<vtkImageData> Render(vtkAlgorithmOutput* mesh, vtkAlgorithmOutpu
   render->SetHeight(300);
   render->ColorByPatchOff();
   render->SetFrameBounds(bounds);
-  render->Update();
-  EXPECT_EQ(render->GetLastError(), "");
-  vtkNew<vtkMIMeshImageWriter> writer;
-  writer->SetInputConnection(render->GetOutputPort());
-  writer->SetFileName((std::string(MIMESH_TEST_OUTPUT) + "/fig9_" + name + ".png").c_str());
-  writer->Write();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(render->GetOutput());
-  return image;
+  return Rendered(render, "fig9_" + name);
 }
 
 bool Background(vtkUnsignedCharArray* rgb, vtkIdType i)
@@ -172,6 +184,225 @@ TEST(NormalMapRendering, DISABLED_Figure9M3WithItsMapIsCloserToTheInputThanM4Alo
     const Figure9Errors e = Figure9(Quadrupeds(), k);
     EXPECT_LT(e.Mapped[3], e.Geometry[4]);
   }
+}
+
+namespace
+{
+// A close-up (300 x 300) of `mesh` with `map` (if not null), coloured by patch or plainly, looking
+// down `normal` at the box of half-size `h` around `centre`: azimuth and elevation from VTK's
+// default view (down -z, y up).
+vtkSmartPointer<vtkImageData> CloseUp(vtkAlgorithmOutput* mesh, vtkImageData* map, bool patches,
+  const double centre[3], const double normal[3], double h, const std::string& name)
+{
+  vtkNew<vtkMIMeshRenderImage> render;
+  render->SetInputConnection(0, mesh);
+  if (map)
+  {
+    render->SetInputData(1, map);
+  }
+  render->SetWidth(300);
+  render->SetHeight(300);
+  render->SetColorByPatch(patches);
+  const double box[6] = { centre[0] - h, centre[0] + h, centre[1] - h, centre[1] + h, centre[2] - h,
+    centre[2] + h };
+  render->SetFrameBounds(box);
+  render->SetAzimuth(vtkMath::DegreesFromRadians(std::atan2(normal[0], normal[2])));
+  render->SetElevation(
+    vtkMath::DegreesFromRadians(std::asin(std::max(-1.0, std::min(1.0, normal[1])))));
+  return Rendered(render, "seam_" + name);
+}
+
+// The seam in a close-up coloured by patch: the pixels within 2 of one whose neighbour on the
+// right or above has another patch's colour (chromaticity R / sum or G / sum 0.03 apart, the
+// shading changes the brightness, not the hue), both on the surface, within 80 pixels of the
+// picture's centre: the base edge the close-up is centred on, seen face-on, and not the
+// patches' outlines where one part of the surface passes behind another.
+std::vector<bool> SeamPixels(vtkImageData* patches)
+{
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(patches->GetPointData()->GetScalars());
+  const int w = patches->GetDimensions()[0], hgt = patches->GetDimensions()[1];
+  auto chroma = [&](vtkIdType t, int c)
+  {
+    const double sum =
+      1.0 + rgb->GetValue(3 * t) + rgb->GetValue(3 * t + 1) + rgb->GetValue(3 * t + 2);
+    return rgb->GetValue(3 * t + c) / sum;
+  };
+  std::vector<bool> seam(size_t(w) * hgt, false);
+  for (int j = 0; j + 1 < hgt; ++j)
+  {
+    for (int i = 0; i + 1 < w; ++i)
+    {
+      const vtkIdType t = vtkIdType(j) * w + i;
+      if (std::hypot(i - 0.5 * w, j - 0.5 * hgt) > 80.0)
+      {
+        continue;
+      }
+      for (vtkIdType u : { t + 1, t + w })
+      {
+        if (Background(rgb, t) || Background(rgb, u) ||
+            (std::abs(chroma(t, 0) - chroma(u, 0)) < 0.03 &&
+              std::abs(chroma(t, 1) - chroma(u, 1)) < 0.03))
+        {
+          continue;
+        }
+        for (int dj = -2; dj <= 2; ++dj)
+        {
+          for (int di = -2; di <= 2; ++di)
+          {
+            const int x = i + di, y = j + dj;
+            if (x >= 0 && y >= 0 && x < w && y < hgt)
+            {
+              seam[size_t(y) * w + x] = true;
+            }
+          }
+        }
+      }
+    }
+  }
+  return seam;
+}
+
+// The pixels of the surface (their 15 x 15 neighbourhood free of background) darker (mean of
+// R, G, B) than `factor` times both pixels D = 2 to 6 away on one axis, and by `levels` (of
+// 255) at least: narrow valleys, those of the dark, grazing parts too (where a few levels are
+// a large fraction).
+std::vector<bool> Valleys(vtkImageData* image, double factor, double levels)
+{
+  auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int w = image->GetDimensions()[0], hgt = image->GetDimensions()[1];
+  auto L = [&](int i, int j)
+  {
+    const vtkIdType t = vtkIdType(j) * w + i;
+    return (rgb->GetValue(3 * t) + rgb->GetValue(3 * t + 1) + rgb->GetValue(3 * t + 2)) / 3.0;
+  };
+  std::vector<bool> valleys(size_t(w) * hgt, false);
+  for (int j = 7; j < hgt - 7; ++j)
+  {
+    for (int i = 7; i < w - 7; ++i)
+    {
+      bool surface = true;
+      for (int dj = -7; dj <= 7 && surface; ++dj)
+      {
+        for (int di = -7; di <= 7 && surface; ++di)
+        {
+          surface = !Background(rgb, vtkIdType(j + dj) * w + i + di);
+        }
+      }
+      bool valley = false;
+      for (int d = 2; d <= 6 && surface && !valley; ++d)
+      {
+        const double l = L(i, j);
+        for (const double side :
+          { std::min(L(i - d, j), L(i + d, j)), std::min(L(i, j - d), L(i, j + d)) })
+        {
+          valley = valley || (l < factor * side && l < side - levels);
+        }
+      }
+      valleys[size_t(j) * w + i] = valley;
+    }
+  }
+  return valleys;
+}
+
+// The seam's pixels (SeamPixels) that are valleys (Valleys) of `image`.
+vtkIdType SeamValleys(
+  vtkImageData* image, const std::vector<bool>& seam, double factor, double levels)
+{
+  const std::vector<bool> valleys = Valleys(image, factor, levels);
+  vtkIdType count = 0;
+  for (size_t t = 0; t < seam.size(); ++t)
+  {
+    count += seam[t] && valleys[t] ? 1 : 0;
+  }
+  return count;
+}
+}
+
+// Gutters (issue 14, item 1): close-ups across base edges of the cow's M3 with its map, drawn
+// with bilinear lookups (the renderer's; no mipmaps), show no dark line along the seam. The
+// measure: no pixel of the seam (SeamPixels) is 15% and 10 levels darker than both pixels 2
+// to 6 away on one axis (Valleys). The close-ups are those where the geometry's own shading
+// (the same close-up without a map) has no valley of 5% and 3 levels on the seam, so that
+// what the measure finds is the map's; the same map with its gutters emptied ((0, 0, 0), as
+// before the dilation) shows a line on each: the measure sees what it is meant to find.
+TEST(NormalMapRendering, SeamsAcrossBaseEdgesShowNoDarkLine)
+{
+  Fitted& f = Quadrupeds();
+  vtkMIMeshPipeline* p = f.Pipeline;
+  const int k = 0;
+  p->GetNormalMapBake(k)->SetSize(512);
+  ASSERT_TRUE(p->UpdateNormalMap(k)) << p->GetLastError();
+  vtkImageData* map = p->GetNormalMapBake(k)->GetOutput();
+  vtkNew<vtkImageData> empty; // the gutters emptied
+  empty->DeepCopy(map);
+  auto* face = vtkIntArray::SafeDownCast(
+    empty->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::AtlasFace()));
+  auto* texels = vtkUnsignedCharArray::SafeDownCast(empty->GetPointData()->GetScalars());
+  ASSERT_TRUE(face && texels);
+  for (vtkIdType t = 0; t < face->GetNumberOfValues(); ++t)
+  {
+    if (face->GetValue(t) < 0)
+    {
+      texels->SetTypedTuple(t, std::array<unsigned char, 3>{ 0, 0, 0 }.data());
+    }
+  }
+  vtkNew<vtkMIMeshExtractLevel> atlas;
+  atlas->SetInputConnection(p->GetHierarchyPort());
+  atlas->SetLevel(3);
+  atlas->SetTarget(k);
+  atlas->AtlasCoordinatesOn();
+  vtkNew<vtkMIMeshBlend> own;
+  own->SetInputConnection(atlas->GetOutputPort());
+  const double e[3] = { 1.0, 0.0, 0.0 };
+  own->SetWeights(3, e);
+  own->Update();
+  vtkPolyData* mesh = own->GetOutput();
+  auto* vertex = vtkIdTypeArray::SafeDownCast(
+    mesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::HierarchyVertex()));
+  auto* hierarchy = vtkMIMeshHierarchy::SafeDownCast(f.Fit->GetOutputDataObject(0));
+  ASSERT_TRUE(vertex && hierarchy);
+  const double h = 0.03 * mesh->GetLength();
+  int closeUps = 0, skipped = 0;
+  std::set<vtkIdType> seen; // a vertex on a base edge has a copy for each face
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints() && closeUps < 6; ++i)
+  {
+    // The mid-points of base edges (level 1), every 10th vertex: spread over the cow.
+    const vtkIdType v = vertex->GetValue(i);
+    if (hierarchy->GetVertexLevel(v) != 1 ||
+        hierarchy->GetVertexBaseKind(v) != vtkMIMeshHierarchy::ON_BASE_EDGE || v % 10 != 0 ||
+        !seen.insert(v).second)
+    {
+      continue;
+    }
+    double x[3], n[3];
+    mesh->GetPoint(i, x);
+    mesh->GetPointData()->GetNormals()->GetTuple(i, n);
+    const std::string name = "v" + std::to_string(v);
+    SCOPED_TRACE(name);
+    auto closeUp = [&](vtkImageData* m, bool patches, const std::string& suffix)
+    { return CloseUp(own->GetOutputPort(), m, patches, x, n, h, name + suffix); };
+    const auto seam = SeamPixels(closeUp(nullptr, true, "_patches"));
+    const vtkIdType seamPixels = std::count(seam.begin(), seam.end(), true);
+    EXPECT_GT(seamPixels, 200); // the close-up is across a seam
+    if (SeamValleys(closeUp(nullptr, false, "_plain"), seam, 0.95, 3.0) > 0)
+    {
+      ++skipped; // the geometry's own shading has a feature on the seam
+      continue;
+    }
+    const vtkIdType withGutters = SeamValleys(closeUp(map, false, ""), seam, 0.85, 10.0);
+    const vtkIdType without = SeamValleys(closeUp(empty, false, "_no_gutters"), seam, 0.85, 10.0);
+    RecordProperty(name + "_dark_pixels", std::to_string(withGutters) + " of " +
+                                            std::to_string(seamPixels) +
+                                            " (no gutters: " + std::to_string(without) + ")");
+    std::printf("%s: %lld seam pixels, %lld dark-line pixels, %lld without gutters\n", name.c_str(),
+      (long long)seamPixels, (long long)withGutters, (long long)without);
+    EXPECT_EQ(withGutters, 0);
+    EXPECT_GT(without, 20);
+    ++closeUps;
+  }
+  EXPECT_EQ(closeUps, 6);
+  RecordProperty("skipped_close_ups", skipped);
+  std::printf("%d close-ups skipped\n", skipped);
 }
 
 TEST(NormalMapRendering, MapsBlendByTheGeometrysWeightsAndRefuseMismatches)
