@@ -30,6 +30,8 @@ struct BakeOptions
   int size = 512;
   std::string format = "png";
   int bits = 8;
+  std::string space = "object";
+  int level = -1;       // for --space tangent
   bool storage = false; // print the paper's Table 2 after the bake
   bool json = false;
 };
@@ -101,6 +103,17 @@ bool PrintStorage(const BakeOptions& options, vtkMIMeshPipeline* pipeline,
 
 int RunBake(const BakeOptions& options)
 {
+  const bool tangent = options.space == "tangent";
+  if (tangent != (options.level >= 0))
+  {
+    std::cerr << "mimesh: error: "
+              << (tangent ? "--space tangent needs --level L, the level whose normals and "
+                            "tangents the maps are relative to"
+                          : "--level is for --space tangent (an object-space map serves every "
+                            "level)")
+              << "\n";
+    return 2;
+  }
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetMIMeshFileName(options.file);
   if (!pipeline->BuildInputsFromMIMesh())
@@ -114,6 +127,8 @@ int RunBake(const BakeOptions& options)
   {
     vtkMIMeshNormalMapBake* bake = pipeline->GetNormalMapBake(k);
     bake->SetSize(options.size);
+    bake->SetSpace(tangent ? vtkMIMeshNormalMapBake::TANGENT : vtkMIMeshNormalMapBake::OBJECT);
+    bake->SetLevel(std::max(0, options.level));
     if (!pipeline->UpdateInput(k))
     {
       return 1;
@@ -134,7 +149,11 @@ int RunBake(const BakeOptions& options)
     return 1;
   }
   nlohmann::json out = { { "file", options.file }, { "size", options.size },
-    { "format", options.format }, { "maps", nlohmann::json::array() } };
+    { "format", options.format }, { "space", options.space }, { "maps", nlohmann::json::array() } };
+  if (tangent)
+  {
+    out["level"] = options.level;
+  }
   std::vector<std::string> paths;
   for (int k = 0; k < K; ++k)
   {
@@ -155,6 +174,7 @@ int RunBake(const BakeOptions& options)
     if (!options.json)
     {
       std::cout << "wrote " << path << ": " << options.size << " x " << options.size << ", "
+                << (tangent ? "tangent space of M" + std::to_string(options.level) + ", " : "")
                 << 100.0 * bake->GetInterpolatedFraction() << "% of the texels interpolated, "
                 << 100.0 * bake->GetGutterFraction() << "% gutters; bake " << 1000.0 * seconds[k]
                 << " ms\n";
@@ -185,6 +205,14 @@ void DeclareBake(CLI::App* command, BakeOptions& options)
   command->add_option("--bits", options.bits, "Bits a channel of a PNG: 8 or 16")
     ->check(CLI::IsMember({ 8, 16 }))
     ->capture_default_str();
+  command
+    ->add_option("--space", options.space,
+      "object (one map for every level, blendable) or tangent (relative to --level's normals "
+      "and tangents, glTF's normalTexture convention)")
+    ->check(CLI::IsMember({ "object", "tangent" }))
+    ->capture_default_str();
+  command->add_option("--level", options.level, "For --space tangent: the level L (M^L)")
+    ->check(CLI::NonNegativeNumber);
   command->add_flag("--storage", options.storage,
     "Then print the bytes stored, the MIMesh file and the maps, against the inputs written as "
     "OBJ (paper Table 2)");
@@ -195,9 +223,10 @@ void DeclareBake(CLI::App* command, BakeOptions& options)
 Subcommand AddBake(CLI::App& app)
 {
   return Declare<BakeOptions>(app, "bake",
-    "Bake one object-space normal map per input of a .mimesh file (paper section 4.1), over "
-    "the atlas of its base faces; the inputs' partitions and parameterizations are derived "
-    "again with the defaults of `mimesh build`",
+    "Bake one normal map per input of a .mimesh file (paper section 4.1), over the atlas of "
+    "its base faces, in object space or (--space tangent --level L) relative to level L; the "
+    "inputs' partitions and parameterizations are derived again with the defaults of `mimesh "
+    "build`",
     DeclareBake, RunBake);
 }
 }

@@ -116,6 +116,9 @@ public:
   /// atlas layout (number of base faces, size in texels, padding in texels), so that a map
   /// and the coordinates into it can be checked to agree.
   static const char* AtlasLayout() { return "mimesh.AtlasLayout"; }
+  /// Field data of a tangent-space normal map (vtkMIMeshNormalMapBake, Space TANGENT),
+  /// vtkIntArray with 1 value: the level whose frames the map's normals are relative to.
+  static const char* TangentSpaceLevel() { return "mimesh.TangentSpaceLevel"; }
   /// Field data of a vtkMIMeshHierarchy (and so of its .mimesh file), vtkDoubleArray with 2
   /// components, one tuple per vertex, one array per input k, named InputParameter(k) =
   /// "mimesh.InputParameter0", ...: the vertex's (u, v) on input k, on the vertex's base face

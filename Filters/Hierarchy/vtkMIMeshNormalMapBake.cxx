@@ -1,5 +1,8 @@
+// Over 800 lines for one reason: the five steps share one rasterizer (AtlasTriangle, Texels,
+// RasterizeRows, BucketRows), which step 5 (the tangent-space frames) runs over the level too.
 #include "vtkMIMeshNormalMapBake.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -13,6 +16,8 @@
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshBlend.h"
+#include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshPatchTriangles.h"
@@ -23,6 +28,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataTangents.h"
 #include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -196,6 +202,15 @@ struct AtlasTriangle
   std::array<Vec3, 3> Normals;
   int Face;
   double InverseArea2; // 1 / twice the signed area
+
+  // Sets InverseArea2 from the corners; false for a triangle without area (left out).
+  bool SetArea()
+  {
+    const double* x = this->X;
+    const double area2 = (x[2] - x[0]) * (x[5] - x[1]) - (x[4] - x[0]) * (x[3] - x[1]);
+    this->InverseArea2 = area2 != 0.0 ? 1.0 / area2 : 0.0;
+    return area2 != 0.0;
+  }
 
   double YMin() const { return std::min({ this->X[1], this->X[3], this->X[5] }); }
   double YMax() const { return std::max({ this->X[1], this->X[3], this->X[5] }); }
@@ -442,11 +457,8 @@ std::vector<AtlasTriangle> AtlasTriangles(vtkPolyData* mesh, vtkPolyData* input,
         atlas->MapToTexel(f, &patch.Uv[t][2 * j], a.X + 2 * j);
         a.Normals[j] = normals[patch.Triangles[t][j]];
       }
-      const double area2 =
-        (a.X[2] - a.X[0]) * (a.X[5] - a.X[1]) - (a.X[4] - a.X[0]) * (a.X[3] - a.X[1]);
-      if (area2 != 0.0)
+      if (a.SetArea())
       {
-        a.InverseArea2 = 1.0 / area2;
         triangles.push_back(a);
       }
     }
@@ -488,6 +500,138 @@ void BucketRows(const std::vector<AtlasTriangle>& triangles, int size,
       rows[fill[j]++] = t;
     }
   }
+}
+
+// Level L of `hierarchy` on input k with what a tangent-space map is relative to (step 5):
+// atlas coordinates for `atlas`, the normals of vtkMIMeshBlend at e_k (welded across the
+// seams) and vtkPolyDataTangents' tangents. Null with `error` set on a refusal (the inner
+// filters' own messages, not raised twice).
+vtkSmartPointer<vtkPolyData> MakeTangentLevel(
+  vtkMIMeshHierarchy* hierarchy, int k, int level, vtkMIMeshTextureAtlas* atlas, std::string& error)
+{
+  vtkNew<vtkCallbackCommand> quiet;
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputData(hierarchy);
+  extract->SetLevel(level);
+  extract->SetTarget(k);
+  extract->AtlasCoordinatesOn();
+  extract->SetAtlasSize(atlas->GetSize());
+  extract->SetAtlasPadding(atlas->GetPadding());
+  vtkNew<vtkMIMeshBlend> own;
+  own->SetInputConnection(extract->GetOutputPort());
+  std::vector<double> e(hierarchy->GetNumberOfInputs(), 0.0);
+  e[k] = 1.0;
+  own->SetWeights(static_cast<int>(e.size()), e.data());
+  vtkNew<vtkPolyDataTangents> tangents;
+  tangents->SetInputConnection(own->GetOutputPort());
+  for (vtkAlgorithm* a : std::initializer_list<vtkAlgorithm*>{ extract, own, tangents })
+  {
+    a->AddObserver(vtkCommand::ErrorEvent, quiet);
+    a->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
+  tangents->Update();
+  error = !extract->GetLastError().empty() ? extract->GetLastError() : own->GetLastError();
+  vtkPolyData* out = tangents->GetOutput();
+  if (error.empty() && (!out->GetPointData()->GetTangents() || !out->GetPointData()->GetNormals()))
+  {
+    error = "level " + std::to_string(level) + " has no tangents for a tangent-space map";
+  }
+  if (!error.empty())
+  {
+    return nullptr;
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(out);
+  return mesh;
+}
+
+// The level's triangles in the atlas, carrying per corner the point array `vectors` (its
+// normals or its tangents), for RasterizeRows.
+std::vector<AtlasTriangle> LevelTriangles(vtkPolyData* level, vtkDataArray* vectors, int size)
+{
+  vtkDataArray* st = level->GetPointData()->GetTCoords();
+  std::vector<AtlasTriangle> triangles;
+  for (const auto& t : Triangles(level))
+  {
+    AtlasTriangle a;
+    a.Face = 0;
+    for (int j = 0; j < 3; ++j)
+    {
+      a.X[2 * j] = size * st->GetComponent(t[j], 0);
+      a.X[2 * j + 1] = size * st->GetComponent(t[j], 1);
+      vectors->GetTuple(t[j], a.Normals[j].data());
+    }
+    if (a.SetArea())
+    {
+      triangles.push_back(a);
+    }
+  }
+  return triangles;
+}
+
+// Step 5: every interpolated texel's object-space normal n into the frame of the level at
+// that texel, N (its interpolated normal), T (its tangent, made perpendicular to N) and
+// B = N x T: (n . T, n . B, n . N). A texel that no triangle of the level covers (a sliver
+// at an edge) gets (0, 0, 1), the level's own normal. Returns the texels so filled.
+vtkIdType ToTangentSpace(vtkPolyData* level, Texels& texels)
+{
+  Texels normals(texels.Size), tangents(texels.Size);
+  for (auto* frame : { &normals, &tangents })
+  {
+    vtkDataArray* vectors = frame == &normals ? level->GetPointData()->GetNormals()
+                                              : level->GetPointData()->GetTangents();
+    const std::vector<AtlasTriangle> triangles = LevelTriangles(level, vectors, texels.Size);
+    std::vector<vtkIdType> start, rows;
+    BucketRows(triangles, texels.Size, start, rows);
+    RasterizeRows(triangles, start, rows, 0, texels.Size, *frame);
+  }
+  std::vector<vtkIdType> uncovered(texels.Size, 0);
+  vtkSMPTools::For(0, texels.Size,
+    [&](int begin, int end)
+    {
+      for (size_t t = size_t(begin) * texels.Size; t < size_t(end) * texels.Size; ++t)
+      {
+        float* n = &texels.Normal[3 * t];
+        if (texels.Filled[t] != 1)
+        {
+          continue;
+        }
+        if (!normals.Filled[t] || !tangents.Filled[t])
+        {
+          n[0] = n[1] = 0.0f;
+          n[2] = 1.0f;
+          ++uncovered[t / texels.Size];
+          continue;
+        }
+        const Vec3 N{ normals.Normal[3 * t], normals.Normal[3 * t + 1], normals.Normal[3 * t + 2] };
+        Vec3 T{ tangents.Normal[3 * t], tangents.Normal[3 * t + 1], tangents.Normal[3 * t + 2] };
+        const double d = T[0] * N[0] + T[1] * N[1] + T[2] * N[2];
+        for (int c = 0; c < 3; ++c)
+        {
+          T[c] -= d * N[c];
+        }
+        const double length = Norm(T);
+        for (double& c : T)
+        {
+          c = length > 0.0 ? c / length : 0.0;
+        }
+        const Vec3 B = Cross(N, T);
+        const Vec3 object{ n[0], n[1], n[2] };
+        auto dot = [&object](const Vec3& a)
+        { return static_cast<float>(a[0] * object[0] + a[1] * object[1] + a[2] * object[2]); };
+        const float x = dot(T), y = dot(B), z = dot(N);
+        const float scale = 1.0f / std::sqrt(std::max(1e-30f, x * x + y * y + z * z));
+        n[0] = x * scale;
+        n[1] = y * scale;
+        n[2] = z * scale;
+      }
+    });
+  vtkIdType total = 0;
+  for (vtkIdType c : uncovered)
+  {
+    total += c;
+  }
+  return total;
 }
 
 vtkSmartPointer<vtkIntArray> IntValues(const char* name, std::initializer_list<int> values)
@@ -552,6 +696,12 @@ int vtkMIMeshNormalMapBake::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return refuse("input " + std::to_string(this->Input) + " does not exist: the MIMesh has " +
                   std::to_string(K) + (K == 1 ? " input" : " inputs"));
+  }
+  if (this->Space == TANGENT && this->Level > hierarchy->GetMaxLevel())
+  {
+    return refuse("level " + std::to_string(this->Level) +
+                  " was not built: the MIMesh has levels 0.." +
+                  std::to_string(hierarchy->GetMaxLevel()) + " (for a tangent-space map)");
   }
   vtkNew<vtkMIMeshTextureAtlas> atlas;
   atlas->SetNumberOfFaces(hierarchy->GetNumberOfBaseFaces());
@@ -618,6 +768,19 @@ int vtkMIMeshNormalMapBake::RequestData(vtkInformation* vtkNotUsed(request),
   const double total = double(this->Size) * this->Size;
   this->InterpolatedFraction = std::count(texels.Filled.begin(), texels.Filled.end(), 1) / total;
 
+  // Step 5: relative to the level's frames.
+  this->TangentLevel = nullptr;
+  this->UncoveredFraction = 0.0;
+  if (this->Space == TANGENT)
+  {
+    this->TangentLevel = MakeTangentLevel(hierarchy, this->Input, this->Level, atlas, error);
+    if (!this->TangentLevel)
+    {
+      return refuse(error);
+    }
+    this->UncoveredFraction = ToTangentSpace(this->TangentLevel, texels) / total;
+  }
+
   // Step 4: the gutters.
   vtkIdType gutter = 0;
   for (int pass = 1; pass <= passes; ++pass)
@@ -632,6 +795,11 @@ int vtkMIMeshNormalMapBake::RequestData(vtkInformation* vtkNotUsed(request),
   output->GetFieldData()->AddArray(IntValues(
     vtkMIMeshArrayNames::AtlasLayout(), { static_cast<int>(hierarchy->GetNumberOfBaseFaces()),
                                           this->Size, atlas->GetPaddingTexels() }));
+  if (this->Space == TANGENT)
+  {
+    output->GetFieldData()->AddArray(
+      IntValues(vtkMIMeshArrayNames::TangentSpaceLevel(), { this->Level }));
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -642,5 +810,7 @@ void vtkMIMeshNormalMapBake::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Size: " << this->Size << "\n";
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "Input: " << this->Input << "\n";
+  os << indent << "Space: " << (this->Space == TANGENT ? "tangent" : "object") << "\n";
+  os << indent << "Level: " << this->Level << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

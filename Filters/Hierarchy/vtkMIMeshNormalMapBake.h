@@ -34,11 +34,26 @@
  *    that the 2 P texels between neighbouring triangles are filled from both sides and
  *    bilinear lookups near a seam read their own face's normals.
  *
+ * 5. (Space TANGENT only, before step 4) turns every interpolated texel's normal n into the
+ *    frame of level Level of the MIMesh on input k at that texel: the level as
+ *    vtkMIMeshExtractLevel extracts it (Level, Target k, AtlasCoordinates for this Size and
+ *    Padding), its normals those of vtkMIMeshBlend at the weights e_k (welded across the
+ *    seams, as vtkMIMeshRenderImage draws it), its tangents vtkPolyDataTangents' (dP/ds
+ *    averaged at each point); both are interpolated over the level's triangles in the atlas
+ *    and normalized, T made perpendicular to N, and the bitangent B = N x T (the atlas keeps
+ *    the faces' orientation, so glTF's tangent w is +1). The texel stores (n . T, n . B,
+ *    n . N), encoded as in step 3: glTF's normalTexture convention (MikkTSpace-like: +X along
+ *    increasing s, +Y along increasing t, up in the image as VTK stores it with row 0 at the
+ *    bottom, RGB = (n + 1) / 2; a viewer decodes n = x T + y B + z N). A texel that no
+ *    triangle of the level covers gets (0, 0, 1) (GetUncoveredFraction). GetTangentLevel()
+ *    is that level with its Normals, Tangents and TCoords: the mesh to export with the map.
+ *    Field data TangentSpaceLevel holds Level.
+ *
  * Unused texels (empty cells, beyond the gutters) stay (0, 0, 0). Field data: InputIndex (k)
  * and AtlasLayout. Progress is reported every 64 rows and GetAbortExecute honoured (an
  * aborted bake has an empty output and no error).
  *
- * Object space: one map serves every level of the MIMesh (vtkMIMeshExtractLevel's
+ * Object space (the default): one map serves every level of the MIMesh (vtkMIMeshExtractLevel's
  * atlas coordinates), and the maps of the K inputs blend linearly (normalize after
  * blending).
  *
@@ -46,7 +61,8 @@
  * of its inputs; no mesh on port 1 or one that is not parameterized over the MIMesh's base
  * mesh; a corner elsewhere than the MIMesh's; a mesh on port 2 whose points are not the cut
  * mesh's first points; a Size the atlas refuses
- * (vtkMIMeshTextureAtlas::Check: under 64, or too small for the base faces).
+ * (vtkMIMeshTextureAtlas::Check: under 64, or too small for the base faces); for a
+ * tangent-space map, a Level the MIMesh does not have.
  *
  * @sa vtkMIMeshTextureAtlas vtkMIMeshParameterize vtkMIMeshFit vtkMIMeshExtractLevel
  * vtkMIMeshArrayNames
@@ -56,13 +72,15 @@
 
 #include "MIMeshFiltersHierarchyModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkPolyData.h"     // for the tangent-space level
+#include "vtkSmartPointer.h" // for the tangent-space level
 
 #include <string> // for std::string
 
 class MIMESHFILTERSHIERARCHY_EXPORT vtkMIMeshNormalMapBake : public vtkImageAlgorithm
 {
 public:
-  /// Size 512, Padding 0 (automatic), Input 0.
+  /// Size 512, Padding 0 (automatic), Input 0, Space OBJECT, Level 0.
   static vtkMIMeshNormalMapBake* New();
   vtkTypeMacro(vtkMIMeshNormalMapBake, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -98,11 +116,41 @@ public:
   vtkGetMacro(Input, int);
   ///@}
 
+  /// What the map's normals are relative to: object space (one map serves every level and the
+  /// maps blend) or the tangent space of one level (step 5; what glTF's normalTexture and
+  /// VTK's PBR normal texture expect).
+  enum Spaces
+  {
+    OBJECT = 0,
+    TANGENT = 1
+  };
+
+  ///@{
+  /// OBJECT or TANGENT. Default OBJECT.
+  vtkSetClampMacro(Space, int, OBJECT, TANGENT);
+  vtkGetMacro(Space, int);
+  void SetSpaceToObject() { this->SetSpace(OBJECT); }
+  void SetSpaceToTangent() { this->SetSpace(TANGENT); }
+  ///@}
+
+  ///@{
+  /// For Space TANGENT: the level L whose frames the normals are relative to (a level the
+  /// MIMesh has; else refused at execution). Default 0.
+  vtkSetClampMacro(Level, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Level, int);
+  ///@}
+
+  /// Of the last tangent-space bake: level Level on input k with its Normals, Tangents and
+  /// atlas TCoords (step 5); null after an object-space bake.
+  vtkPolyData* GetTangentLevel() { return this->TangentLevel; }
+
   ///@{
   /// Of the last bake: the fraction of the texels interpolated from a triangle, and of those
-  /// the gutters filled.
+  /// the gutters filled; of a tangent-space bake, the fraction of the texels interpolated that
+  /// no triangle of the level covers (step 5).
   double GetInterpolatedFraction() const { return this->InterpolatedFraction; }
   double GetGutterFraction() const { return this->GutterFraction; }
+  double GetUncoveredFraction() const { return this->UncoveredFraction; }
   ///@}
 
   /// The message of the last refusal, or empty.
@@ -119,8 +167,12 @@ protected:
   int Size = 512;
   int Padding = 0;
   int Input = 0;
+  int Space = OBJECT;
+  int Level = 0;
   double InterpolatedFraction = 0.0;
   double GutterFraction = 0.0;
+  double UncoveredFraction = 0.0;
+  vtkSmartPointer<vtkPolyData> TangentLevel;
   std::string LastError;
 
 private:

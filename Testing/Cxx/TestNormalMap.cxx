@@ -14,6 +14,7 @@
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
@@ -596,4 +597,94 @@ TEST(NormalMap, AMIMeshFileBakesTheSameMapsAsTheBuildThroughThePipeline)
   ASSERT_EQ(b->GetNumberOfValues(), a->GetNumberOfValues());
   EXPECT_TRUE(
     std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
+}
+
+// Beyond the paper: a tangent-space map relative to level L (Space TANGENT), decoded with that
+// level's interpolated frames as a glTF viewer decodes it (n = x T + y B + z N, B = N x T),
+// gives back the object-space map's normals: at the centroid of every triangle of the level,
+// both maps looked up bilinearly, the median angle under 1 degree and the 90th percentile
+// under 3 (the two lookups mix four texels whose frames differ a little).
+TEST(NormalMap, TangentSpaceMapDecodedWithTheLevelsFramesIsTheObjectSpaceMap)
+{
+  Fitted& f = Quadrupeds();
+  const int k = 1, L = 2;
+  vtkNew<vtkMIMeshNormalMapBake> object, tangent;
+  for (vtkMIMeshNormalMapBake* bake : { object.Get(), tangent.Get() })
+  {
+    bake->SetMIMeshConnection(f.Pipeline->GetHierarchyPort());
+    bake->SetParameterizationConnection(f.Pipeline->GetOutputPort(k));
+    bake->SetInputMeshConnection(f.Pipeline->GetInputReader(k)->GetOutputPort());
+    bake->SetInput(k);
+  }
+  tangent->SetSpaceToTangent();
+  tangent->SetLevel(L);
+  object->Update();
+  tangent->Update();
+  ASSERT_EQ(tangent->GetLastError(), "");
+  EXPECT_EQ(object->GetTangentLevel(), nullptr);
+  vtkPolyData* level = tangent->GetTangentLevel();
+  ASSERT_NE(level, nullptr);
+  auto* layer = vtkIntArray::SafeDownCast(
+    tangent->GetOutput()->GetFieldData()->GetArray(Names::TangentSpaceLevel()));
+  ASSERT_TRUE(layer);
+  EXPECT_EQ(layer->GetValue(0), L);
+  EXPECT_EQ(level->GetNumberOfPolys(), 100 * (1 << (2 * L)));
+  EXPECT_LT(tangent->GetUncoveredFraction(), 1e-3);
+  vtkDataArray* st = level->GetPointData()->GetTCoords();
+  vtkDataArray* normals = level->GetPointData()->GetNormals();
+  vtkDataArray* tangents = level->GetPointData()->GetTangents();
+  ASSERT_TRUE(st && normals && tangents);
+  std::vector<double> angles, up;
+  for (const auto& t : Triangles(level))
+  {
+    double x = 0.0, y = 0.0, N[3] = { 0.0, 0.0, 0.0 }, T[3] = { 0.0, 0.0, 0.0 };
+    for (vtkIdType p : t)
+    {
+      x += 512.0 * st->GetComponent(p, 0) / 3.0;
+      y += 512.0 * st->GetComponent(p, 1) / 3.0;
+      for (int c = 0; c < 3; ++c)
+      {
+        N[c] += normals->GetComponent(p, c);
+        T[c] += tangents->GetComponent(p, c);
+      }
+    }
+    vtkMath::Normalize(N);
+    const double d = vtkMath::Dot(T, N);
+    for (int c = 0; c < 3; ++c)
+    {
+      T[c] -= d * N[c];
+    }
+    vtkMath::Normalize(T);
+    double B[3];
+    vtkMath::Cross(N, T, B);
+    const auto expected = Sample(object->GetOutput(), x, y);
+    const auto m = Sample(tangent->GetOutput(), x, y);
+    double n[3];
+    for (int c = 0; c < 3; ++c)
+    {
+      n[c] = m[0] * T[c] + m[1] * B[c] + m[2] * N[c];
+    }
+    vtkMath::Normalize(n);
+    angles.push_back(
+      vtkMath::DegreesFromRadians(std::acos(std::min(1.0, vtkMath::Dot(expected.data(), n)))));
+    up.push_back(m[2]);
+  }
+  RecordProperty("median_degrees", std::to_string(Quantile(angles, 0.5)));
+  RecordProperty("p90_degrees", std::to_string(Quantile(angles, 0.9)));
+  std::printf("tangent-space map decoded against the object-space map at %zu centroids of M%d: "
+              "median %.3f, 90th percentile %.3f, max %.3f degrees\n",
+    angles.size(), L, Quantile(angles, 0.5), Quantile(angles, 0.9), Quantile(angles, 1.0));
+  EXPECT_LT(Quantile(angles, 0.5), 1.0);
+  EXPECT_LT(Quantile(angles, 0.9), 3.0);
+  // Mostly the level's own normal: a bluish map, as tangent-space maps are.
+  EXPECT_GT(Quantile(up, 0.5), 0.95);
+
+  // A level the MIMesh does not have is refused, once.
+  MessageCollector messages(tangent);
+  tangent->SetLevel(9);
+  tangent->Update();
+  EXPECT_EQ(messages.Errors.size(), 1u);
+  EXPECT_EQ(tangent->GetLastError(),
+    "level 9 was not built: the MIMesh has levels 0..3 (for a tangent-space map)");
+  EXPECT_EQ(tangent->GetOutput()->GetNumberOfPoints(), 0);
 }

@@ -117,3 +117,31 @@ def test_bake_prints_the_storage_table(mimesh, built, scratch):
     assert storage["max_level"] == 3
     assert storage["ratio"] == pytest.approx(sizes[4] / sizes[8], rel=1e-12)
     assert sorted(p.name for p in (scratch / "maps").iterdir()) == ["bull.png", "cow.png", "triceratops.png"]
+
+
+def test_bake_a_tangent_space_map_and_refuse_a_missing_level(mimesh, built, scratch):
+    """--space tangent --level L: maps relative to M^L's frames, mostly its own normal (blue)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    r = mimesh("bake", built, "-o", scratch / "tangent", "--size", 128, "--space", "tangent",
+               "--level", 2, "--json")
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    assert (report["space"], report["level"]) == ("tangent", 2)
+    reader = vtkPNGReader()
+    reader.SetFileName(str(scratch / "tangent" / "bull.png"))
+    reader.Update()
+    rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+    used = rgb[(rgb != 0).any(axis=1)]
+    assert len(used) > 0.5 * len(rgb)
+    assert sorted(used[:, 2])[len(used) // 2] > 240  # z = n . N near 1: (z + 1) / 2 near 255
+    for args, message in [
+        (["--space", "tangent"], "--space tangent needs --level L"),
+        (["--level", "2"], "--level is for --space tangent"),
+        (["--space", "tangent", "--level", "9"],
+         "level 9 was not built: the MIMesh has levels 0..3 (for a tangent-space map)"),
+    ]:
+        r = mimesh("bake", built, "-o", scratch / "none", *args)
+        assert r.returncode != 0 and message in r.stderr, r.stderr
+        assert r.stderr.count("error") == 1, r.stderr
+        assert not (scratch / "none").exists()
