@@ -170,6 +170,25 @@ std::vector<vtkSmartPointer<vtkMIMeshImageReader>> NormalMapReaders(
     {
       return {};
     }
+    // One atlas size for the MIMesh: square maps, all of one size, as `mimesh bake` makes them.
+    int dims[3], first[3];
+    reader->GetOutput()->GetDimensions(dims);
+    if (!maps.empty())
+    {
+      maps.front()->GetOutput()->GetDimensions(first);
+    }
+    if (dims[0] != dims[1] || (!maps.empty() && dims[0] != first[0]))
+    {
+      std::cerr << "mimesh: error: " << file << ": the map is " << dims[0] << " x " << dims[1]
+                << " texels"
+                << (dims[0] != dims[1]
+                       ? ", not square: not a map baked by `mimesh bake`"
+                       : ", " + std::string(maps.front()->GetFileName()) + " " +
+                           std::to_string(first[0]) + " x " + std::to_string(first[1]) +
+                           ": the maps of one MIMesh are of one size")
+                << "\n";
+      return {};
+    }
     maps.push_back(reader);
   }
   return maps;

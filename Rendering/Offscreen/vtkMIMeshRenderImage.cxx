@@ -127,6 +127,23 @@ int vtkMIMeshRenderImage::RequestInformation(vtkInformation* vtkNotUsed(request)
   return 1;
 }
 
+int vtkMIMeshRenderImage::RequestUpdateExtent(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* vtkNotUsed(outputVector))
+{
+  // Without this the pipeline asks the maps for the picture's extent (an error where the
+  // picture is larger than a map).
+  for (int i = 0; i < inputVector[1]->GetNumberOfInformationObjects(); ++i)
+  {
+    vtkInformation* info = inputVector[1]->GetInformationObject(i);
+    if (info->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
+  }
+  return 1;
+}
+
 int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {

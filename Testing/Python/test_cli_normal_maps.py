@@ -145,3 +145,35 @@ def test_bake_a_tangent_space_map_and_refuse_a_missing_level(mimesh, built, scra
         assert r.returncode != 0 and message in r.stderr, r.stderr
         assert r.stderr.count("error") == 1, r.stderr
         assert not (scratch / "none").exists()
+
+
+def test_render_refuses_maps_of_two_sizes_an_unreadable_map_and_one_not_rgb(mimesh, built, scratch):
+    """The issue's bad input for --normal-maps: one error each, no picture written."""
+    import shutil
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    for size in (128, 256):
+        r = mimesh("bake", built, "-o", scratch / str(size), "--size", size)
+        assert r.returncode == 0, r.stderr
+    shutil.copy(scratch / "256" / "bull.png", scratch / "128" / "bull.png")
+    render = ["render", built, "--level", 2, "--weights", "0.5,0.5,0", "-o", scratch / "x.png",
+              "--normal-maps", scratch / "128"]
+    r = mimesh(*render)
+    assert r.returncode == 1
+    assert r.stderr == (f"mimesh: error: {scratch / '128' / 'bull.png'}: the map is 256 x 256 texels, "
+                        f"{scratch / '128' / 'cow.png'} 128 x 128: the maps of one MIMesh are of one size\n")
+    (scratch / "128" / "bull.png").write_text("not an image")
+    r = mimesh(*render)
+    assert r.returncode == 1 and r.stderr.count("error") == 1 and "cannot read the image" in r.stderr
+    rgba = vtkImageData()
+    rgba.SetDimensions(128, 128, 1)
+    rgba.AllocateScalars(3, 4)  # VTK_UNSIGNED_CHAR, RGBA
+    writer = vtkPNGWriter()
+    writer.SetInputData(rgba)
+    writer.SetFileName(str(scratch / "128" / "bull.png"))
+    writer.Write()
+    r = mimesh(*render)
+    assert r.returncode == 1
+    assert r.stderr == (f"mimesh: error: {scratch / '128' / 'bull.png'}: the image has 4 channels, "
+                        "a normal map has 3 (RGB)\n")
+    assert not (scratch / "x.png").exists()
