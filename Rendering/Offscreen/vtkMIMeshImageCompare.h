@@ -3,7 +3,9 @@
  * @brief   compares a rendering with a baseline PNG, for image-regression tests
  *
  * Compare(image, name) reads BaselineDirectory/name.png and counts the pixels where any
- * channel differs by more than PixelTolerance (0..255). The test passes when the fraction
+ * of the R, G, B channels differs by more than PixelTolerance (0..255), through OpenImageIO
+ * (ImageBufAlgo::compare, its fail threshold half a level above PixelTolerance, so that the
+ * count is that of the integer rule; the difference image is ImageBufAlgo::absdiff's). The test passes when the fraction
  * of such pixels is at most Threshold and the sizes agree. On failure it writes
  * OutputDirectory/name.png (the rendering) and OutputDirectory/name.diff.png (the
  * difference, amplified 4 times), and the message gives both paths.
