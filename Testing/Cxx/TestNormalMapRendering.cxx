@@ -105,11 +105,84 @@ double SilhouetteRMSE(vtkImageData* a, vtkImageData* reference, double& missed)
   return n ? std::sqrt(sum / n) : 0.0;
 }
 
+// The mean SSIM (Wang et al. 2004: luminance, the mean of R, G, B; a Gaussian window of sigma
+// 1.5 pixels cut at 5; C1 = (0.01 * 255)^2, C2 = (0.03 * 255)^2) of `a` against `reference`
+// over the reference's silhouette (its pixels that are not the white background). 1 is equal.
+double SilhouetteSSIM(vtkImageData* a, vtkImageData* reference)
+{
+  const int w = reference->GetDimensions()[0], h = reference->GetDimensions()[1];
+  auto luminance = [w, h](vtkImageData* image)
+  {
+    auto* rgb = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+    std::vector<double> l(size_t(w) * h);
+    for (size_t t = 0; t < l.size(); ++t)
+    {
+      l[t] = (rgb->GetValue(3 * t) + rgb->GetValue(3 * t + 1) + rgb->GetValue(3 * t + 2)) / 3.0;
+    }
+    return l;
+  };
+  double g[11], total = 0.0;
+  for (int i = -5; i <= 5; ++i)
+  {
+    total += g[i + 5] = std::exp(-i * i / (2.0 * 1.5 * 1.5));
+  }
+  auto blur = [&](std::vector<double> v)
+  {
+    for (int axis = 0; axis < 2; ++axis)
+    {
+      std::vector<double> out(v.size(), 0.0);
+      for (int j = 0; j < h; ++j)
+      {
+        for (int i = 0; i < w; ++i)
+        {
+          for (int d = -5; d <= 5; ++d)
+          {
+            const int x = axis == 0 ? i + d : i, y = axis == 0 ? j : j + d;
+            if (x >= 0 && y >= 0 && x < w && y < h) // zero outside, as numpy's 'same'
+            {
+              out[size_t(j) * w + i] += g[d + 5] / total * v[size_t(y) * w + x];
+            }
+          }
+        }
+      }
+      v.swap(out);
+    }
+    return v;
+  };
+  const std::vector<double> x = luminance(a), y = luminance(reference);
+  std::vector<double> xx(x.size()), yy(x.size()), xy(x.size());
+  for (size_t t = 0; t < x.size(); ++t)
+  {
+    xx[t] = x[t] * x[t];
+    yy[t] = y[t] * y[t];
+    xy[t] = x[t] * y[t];
+  }
+  const auto mx = blur(x), my = blur(y), sxx = blur(xx), syy = blur(yy), sxy = blur(xy);
+  const double C1 = std::pow(0.01 * 255, 2), C2 = std::pow(0.03 * 255, 2);
+  auto* q = vtkUnsignedCharArray::SafeDownCast(reference->GetPointData()->GetScalars());
+  double sum = 0.0;
+  vtkIdType n = 0;
+  for (size_t t = 0; t < x.size(); ++t)
+  {
+    if (Background(q, static_cast<vtkIdType>(t)))
+    {
+      continue;
+    }
+    const double vx = sxx[t] - mx[t] * mx[t], vy = syy[t] - my[t] * my[t];
+    const double cov = sxy[t] - mx[t] * my[t];
+    sum += (2 * mx[t] * my[t] + C1) * (2 * cov + C2) /
+           ((mx[t] * mx[t] + my[t] * my[t] + C1) * (vx + vy + C2));
+    ++n;
+  }
+  return n ? sum / n : 0.0;
+}
+
 // The image errors of Fig. 9 for input k (SilhouetteRMSE against the input, one camera):
-// level L's geometry alone and with input k's map, for L = 3 and 4.
+// level L's geometry alone and with input k's map, for L = 3 and 4; and their SSIM.
 struct Figure9Errors
 {
   double Geometry[5] = {}, Mapped[5] = {};
+  double GeometrySSIM[5] = {}, MappedSSIM[5] = {};
 };
 
 Figure9Errors Figure9(Fitted& f, int k)
@@ -140,13 +213,18 @@ Figure9Errors Figure9(Fitted& f, int k)
     e[k] = 1.0;
     own->SetWeights(3, e.data());
     double missed;
-    errors.Geometry[level] =
-      SilhouetteRMSE(Render(plain->GetOutputPort(), nullptr, bounds, name + M), input, missed);
+    const auto geometry = Render(plain->GetOutputPort(), nullptr, bounds, name + M);
+    errors.Geometry[level] = SilhouetteRMSE(geometry, input, missed);
     ::testing::Test::RecordProperty(name + M + "_missed_percent", std::to_string(100.0 * missed));
-    errors.Mapped[level] =
-      SilhouetteRMSE(Render(own->GetOutputPort(), p->GetNormalMapBake(k)->GetOutputPort(), bounds,
-                       name + M + "_map"),
-        input, missed);
+    const auto mapped = Render(
+      own->GetOutputPort(), p->GetNormalMapBake(k)->GetOutputPort(), bounds, name + M + "_map");
+    errors.Mapped[level] = SilhouetteRMSE(mapped, input, missed);
+    errors.GeometrySSIM[level] = SilhouetteSSIM(geometry, input);
+    errors.MappedSSIM[level] = SilhouetteSSIM(mapped, input);
+    std::printf("%s M%d over the input's silhouette: RMSE %.2f alone, %.2f with the map; SSIM "
+                "%.4f alone, %.4f with the map\n",
+      name.c_str(), level, errors.Geometry[level], errors.Mapped[level], errors.GeometrySSIM[level],
+      errors.MappedSSIM[level]);
     ::testing::Test::RecordProperty(name + M + "_rmse", std::to_string(errors.Geometry[level]));
     ::testing::Test::RecordProperty(name + M + "_map_rmse", std::to_string(errors.Mapped[level]));
   }
@@ -169,20 +247,26 @@ TEST(NormalMapRendering, EachLevelWithItsMapIsCloserToTheInputThanWithout)
     const Figure9Errors e = Figure9(Quadrupeds(), k);
     EXPECT_LT(e.Mapped[3], e.Geometry[3]);
     EXPECT_LT(e.Mapped[4], e.Geometry[4]);
+    EXPECT_GT(e.MappedSSIM[3], e.GeometrySSIM[3]);
+    EXPECT_GT(e.MappedSSIM[4], e.GeometrySSIM[4]);
   }
 }
 
-// The paper's Fig. 9: M3 with its map looks more like the input than M4 alone. A known gap by
-// this measure: the map's shading is right (M4 with it beats M4 alone, above), but M3's coarser
-// geometry puts the shading's features a few pixels off the input's, which a pixel-wise RMSE
-// counts twice (on the quadrupeds: 17.0 against 14.1, 21.5 against 19.5, 17.8 against 14.2).
+// The paper's Fig. 9: M3 with its map looks more like the input than M4 alone. A known gap,
+// measured by SSIM over the input's silhouette (SilhouetteSSIM): it holds on the cow (0.904
+// against 0.886) and the bull (0.815 against 0.757), not on the triceratops (0.881 against
+// 0.885); by RMSE it holds on none (17.0 against 14.1, 21.5 against 19.5, 17.8 against 14.2).
+// The map's shading is right (each level with its map beats the level alone by both measures,
+// above, and M4 with it is the closest of all): what is left is M3's geometry, whose outline
+// and features lie a few pixels off the input's (the legs, the horns, the frill), which the
+// map cannot move.
 TEST(NormalMapRendering, DISABLED_Figure9M3WithItsMapIsCloserToTheInputThanM4Alone)
 {
   for (int k = 0; k < 3; ++k)
   {
     SCOPED_TRACE(Inputs[k]);
     const Figure9Errors e = Figure9(Quadrupeds(), k);
-    EXPECT_LT(e.Mapped[3], e.Geometry[4]);
+    EXPECT_GT(e.MappedSSIM[3], e.GeometrySSIM[4]);
   }
 }
 
