@@ -88,7 +88,7 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 3 --color plain
 
 echo "== main job: glTF 2.0 export at M4 (cow as the mesh, bull and triceratops as morph targets; animated cow -> bull -> triceratops)"
 "$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.glb" --animate 0,1,2,0 --seconds 6
-"$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.gltf"
+"$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.gltf" --normal-map 512
 NODE_PATH="$build_dir/tools/node_modules" node Testing/Scripts/validate_gltf.js "$out/quadrupeds_M4.glb" "$out/quadrupeds_M4.gltf"
 # Blender's import (its shape keys named bull, triceratops) when Blender is installed: it is not
 # in .ci/packages.txt (50 packages, 311 MB; apt-get install --no-install-recommends blender).

@@ -1,11 +1,13 @@
 // mimesh export: one level of a .mimesh file as a glTF 2.0 mesh with morph targets (.glb, or
 // .gltf + .bin) through vtkMIMeshGLTFWriter, for Blender shape keys, three.js and game
 // engines; optionally with an animation of the weights along a key sequence (straight, or
-// along a path file's paths, sampled).
+// along a path file's paths, sampled); optionally with the base target's tangent-space normal
+// map of the level, baked from the inputs, as normalTexture (--normal-map SIZE).
 #include "mimeshCommandLine.h"
 
 #include "vtkMIMeshGLTFWriter.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshNormalMapBake.h"
 #include "vtkMIMeshPathReader.h"
 #include "vtkMIMeshPathSet.h"
 #include "vtkMIMeshPipeline.h"
@@ -29,6 +31,7 @@ struct ExportOptions
   std::string align = "similarity";
   bool noNormals = false;
   int texcoords = 0;
+  int normalMap = 0; // --normal-map SIZE; 0: none
   std::string weights;
   std::vector<int> animate;
   double seconds = 2.0;
@@ -57,6 +60,33 @@ bool ReadPaths(const ExportOptions& options, vtkMIMeshHierarchy* h, vtkMIMeshPat
   return true;
 }
 
+// Bakes the base target's tangent-space normal map of the level (--normal-map SIZE) through
+// the pipeline's bake and hands it to the writer; false when the pipeline refuses (an input of
+// the MIMesh missing or changed, a size the atlas refuses: it has printed its one error).
+bool BakeNormalMap(const ExportOptions& options, vtkMIMeshHierarchy* h, vtkMIMeshPipeline* pipeline,
+  vtkMIMeshGLTFWriter* writer)
+{
+  const int k = options.targets.empty() ? 0 : options.targets[0];
+  if (k < 0 || k >= h->GetNumberOfInputs())
+  {
+    return true; // the writer refuses the target
+  }
+  if (!pipeline->BuildInputsFromMIMesh())
+  {
+    return false;
+  }
+  vtkMIMeshNormalMapBake* bake = pipeline->GetNormalMapBake(k);
+  bake->SetSize(options.normalMap);
+  bake->SetSpace(vtkMIMeshNormalMapBake::TANGENT);
+  bake->SetLevel(std::max(options.level, 0));
+  if (!pipeline->UpdateInput(k) || !pipeline->UpdateNormalMap(k))
+  {
+    return false;
+  }
+  writer->SetNormalMap(bake->GetOutput(), bake->GetTangentLevel());
+  return true;
+}
+
 int RunExport(const ExportOptions& options)
 {
   std::vector<double> weights;
@@ -64,6 +94,15 @@ int RunExport(const ExportOptions& options)
   if (!options.weights.empty() && !ParseWeights(options.weights, weights, error))
   {
     std::cerr << "mimesh: error: " << error << "\n";
+    return 2;
+  }
+  if (options.normalMap != 0 && (options.normalMap < 64 || options.leaves))
+  {
+    std::cerr << "mimesh: error: --normal-map "
+              << (options.leaves ? "needs a level L, not leaves (the map is baked against L)"
+                                 : std::to_string(options.normalMap) +
+                                     ": the map's size must be at least 64 texels")
+              << "\n";
     return 2;
   }
   vtkNew<vtkMIMeshPipeline> pipeline;
@@ -97,6 +136,10 @@ int RunExport(const ExportOptions& options)
   {
     return 1;
   }
+  if (options.normalMap > 0 && !BakeNormalMap(options, h, pipeline, writer))
+  {
+    return 1;
+  }
   const auto start = std::chrono::steady_clock::now();
   if (!writer->Write())
   {
@@ -108,7 +151,8 @@ int RunExport(const ExportOptions& options)
     { "vertices", writer->GetNumberOfVertices() }, { "faces", writer->GetNumberOfFaces() },
     { "morph_targets", writer->GetNumberOfMorphTargets() },
     { "sparse_accessors", writer->GetNumberOfSparseAccessors() },
-    { "bytes", writer->GetNumberOfBytesWritten() }, { "seconds", seconds } };
+    { "normal_map", options.normalMap }, { "bytes", writer->GetNumberOfBytesWritten() },
+    { "seconds", seconds } };
   if (options.json)
   {
     std::cout << JsonText(out) << "\n";
@@ -117,6 +161,9 @@ int RunExport(const ExportOptions& options)
   std::cout << "wrote " << options.output << ": " << writer->GetNumberOfVertices() << " vertices, "
             << writer->GetNumberOfFaces() << " faces, " << writer->GetNumberOfMorphTargets()
             << " morph targets (" << writer->GetNumberOfSparseAccessors() << " sparse accessors), "
+            << (options.normalMap > 0 ? "normal map " + std::to_string(options.normalMap) + " x " +
+                                          std::to_string(options.normalMap) + ", "
+                                      : std::string())
             << writer->GetNumberOfBytesWritten() << " bytes; " << 1000.0 * seconds << " ms\n";
   return 0;
 }
@@ -139,6 +186,9 @@ void DeclareExport(CLI::App* command, ExportOptions& options)
   command->add_flag("--no-normals", options.noNormals, "Write no NORMAL attributes");
   command->add_option("--texcoords", options.texcoords,
     "Write the atlas coordinates of maps of this size (texels; `mimesh bake --size`)");
+  command->add_option("--normal-map", options.normalMap,
+    "Bake the base target's tangent-space normal map of the level at this size (texels, >= 64) "
+    "and write it as the material's normalTexture, with TEXCOORD_0 and TANGENT");
   command
     ->add_option(
       "--weights", options.weights, "Default morph weights, one per morph target (default all 0)")

@@ -42,7 +42,7 @@ public:
     return static_cast<int>(this->Model.bufferViews.size() - 1);
   }
 
-  // A dense float accessor of `components` (1, 2 or 3) a tuple; min and max when asked.
+  // A dense float accessor of `components` (1 to 4) a tuple; min and max when asked.
   int AddFloats(const std::vector<float>& values, int components, int target, bool bounds)
   {
     tinygltf::Accessor accessor = FloatAccessor(values.size() / components, components);
@@ -143,8 +143,9 @@ private:
     tinygltf::Accessor accessor;
     accessor.componentType = TINYGLTF_COMPONENT_TYPE_FLOAT;
     accessor.count = count;
-    accessor.type = components == 1 ? TINYGLTF_TYPE_SCALAR
-                                    : (components == 2 ? TINYGLTF_TYPE_VEC2 : TINYGLTF_TYPE_VEC3);
+    const int types[4] = { TINYGLTF_TYPE_SCALAR, TINYGLTF_TYPE_VEC2, TINYGLTF_TYPE_VEC3,
+      TINYGLTF_TYPE_VEC4 };
+    accessor.type = types[components - 1];
     return accessor;
   }
 
@@ -179,6 +180,28 @@ tinygltf::Value TargetNames(const std::vector<Target>& targets)
   tinygltf::Value::Object extras;
   extras["targetNames"] = tinygltf::Value(names);
   return tinygltf::Value(extras);
+}
+
+// The normal map: its PNG in a view of the buffer, an image, a sampler and a texture; the
+// texture's index.
+int AddNormalTexture(const std::string& png, BufferBuilder& buffer, tinygltf::Model& model)
+{
+  tinygltf::Image image;
+  image.name = "normal map";
+  image.mimeType = "image/png";
+  image.bufferView = buffer.AddView(png.data(), png.size(), 0);
+  model.images.push_back(image);
+  tinygltf::Sampler sampler;
+  sampler.magFilter = TINYGLTF_TEXTURE_FILTER_LINEAR;
+  sampler.minFilter = TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR;
+  sampler.wrapS = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  sampler.wrapT = TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE;
+  model.samplers.push_back(sampler);
+  tinygltf::Texture texture;
+  texture.sampler = 0;
+  texture.source = 0;
+  model.textures.push_back(texture);
+  return 0;
 }
 
 void AddAnimation(const WeightAnimation& animation, BufferBuilder& buffer, tinygltf::Model& model)
@@ -217,6 +240,10 @@ tinygltf::Model MakeModel(const MorphMesh& mesh, int& sparseCount)
   {
     primitive.attributes["TEXCOORD_0"] = buffer.AddFloats(mesh.TexCoords, 2, ArrayBuffer, false);
   }
+  if (!mesh.Tangents.empty())
+  {
+    primitive.attributes["TANGENT"] = buffer.AddFloats(mesh.Tangents, 4, ArrayBuffer, false);
+  }
   primitive.indices = buffer.AddIndices(mesh.Triangles, vertices);
   sparseCount = 0;
   for (const Target& target : mesh.Targets)
@@ -235,6 +262,10 @@ tinygltf::Model MakeModel(const MorphMesh& mesh, int& sparseCount)
   material.pbrMetallicRoughness.baseColorFactor = { 0.8, 0.8, 0.8, 1.0 };
   material.pbrMetallicRoughness.metallicFactor = 0.0;
   material.pbrMetallicRoughness.roughnessFactor = 0.7;
+  if (!mesh.NormalTexturePNG.empty())
+  {
+    material.normalTexture.index = AddNormalTexture(mesh.NormalTexturePNG, buffer, model);
+  }
   model.materials.push_back(material);
   primitive.material = 0;
 

@@ -5,7 +5,10 @@
  *
  * The document it makes: one buffer; one scene with one node holding one mesh of one
  * triangle primitive (POSITION, NORMAL and TEXCOORD_0 when given, unsigned short or int
- * indices, one grey PBR material); one morph target per Target with POSITION and, when the
+ * indices, one grey PBR material); with a normal map, TANGENT on the primitive and the
+ * material's normalTexture: a texture (clamped, linear, mipmapped sampler) of one PNG image
+ * stored in a view of the buffer (in the .glb's, or the .gltf's .bin: no image file of its own);
+ * one morph target per Target with POSITION and, when the
  * base has normals, NORMAL deltas, each a sparse accessor (indices and values of the rows
  * that are not zero) when that is smaller than the dense one; min and max on every POSITION
  * accessor (the sparse ones' over the values they produce, zeros included); mesh.weights the
@@ -50,6 +53,8 @@ struct MorphMesh
   std::vector<float> Positions;         // 3 a vertex
   std::vector<float> Normals;           // 3 a vertex (unit), or empty
   std::vector<float> TexCoords;         // 2 a vertex (glTF's: v down), or empty
+  std::vector<float> Tangents;          // 4 a vertex (unit xyz, w = +-1), or empty
+  std::string NormalTexturePNG;         // a tangent-space normal map's PNG bytes, or empty
   std::vector<std::uint32_t> Triangles; // 3 a face
   std::vector<Target> Targets;
   std::vector<double> DefaultWeights; // one per target

@@ -5,6 +5,7 @@
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshAtomicFile.h"
 #include "vtkMIMeshBlend.h"
@@ -19,6 +20,10 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTrivialProducer.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -150,6 +155,72 @@ std::vector<float> TexCoords(vtkPolyData* level)
   return uv;
 }
 
+// The unit tangents of `level` (vtkPolyDataTangents': 3 components, or 4 with the handedness)
+// as glTF's TANGENT: xyz normalized, w = +-1 (+1 without a fourth component). A zero tangent
+// becomes a unit vector orthogonal to the normal, since glTF requires unit tangents.
+std::vector<float> UnitTangents(vtkPolyData* level)
+{
+  vtkDataArray* t = level->GetPointData()->GetTangents();
+  vtkDataArray* n = level->GetPointData()->GetNormals();
+  std::vector<float> out(static_cast<size_t>(4 * t->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
+  {
+    double v[3] = { t->GetComponent(i, 0), t->GetComponent(i, 1), t->GetComponent(i, 2) };
+    double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(length > 1e-12) && n)
+    {
+      // Any unit vector orthogonal to the normal: normal x (the axis it is least along).
+      double a[3] = { n->GetComponent(i, 0), n->GetComponent(i, 1), n->GetComponent(i, 2) };
+      const int axis = std::fabs(a[0]) < 0.5 ? 0 : (std::fabs(a[1]) < 0.5 ? 1 : 2);
+      double e[3] = { 0, 0, 0 };
+      e[axis] = 1.0;
+      v[0] = a[1] * e[2] - a[2] * e[1];
+      v[1] = a[2] * e[0] - a[0] * e[2];
+      v[2] = a[0] * e[1] - a[1] * e[0];
+      length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    }
+    if (!(length > 1e-12))
+    {
+      v[0] = length = 1.0, v[1] = v[2] = 0.0;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      out[4 * i + c] = static_cast<float>(v[c] / length);
+    }
+    out[4 * i + 3] = t->GetNumberOfComponents() > 3 && t->GetComponent(i, 3) < 0 ? -1.0f : 1.0f;
+  }
+  return out;
+}
+
+// `map` (8-bit RGB, VTK's row 0 at the bottom) as PNG bytes, top row first, through
+// OpenImageIO into memory; "" with `error` set when OIIO fails.
+std::string EncodePNG(vtkImageData* map, std::string& error)
+{
+  int dims[3];
+  map->GetDimensions(dims);
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(map->GetPointData()->GetScalars());
+  std::vector<unsigned char> bytes;
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  auto out = OIIO::ImageOutput::create("png");
+  if (!out)
+  {
+    error = "OpenImageIO cannot write PNG (" + OIIO::geterror() + ")";
+    return "";
+  }
+  OIIO::ImageSpec spec(dims[0], dims[1], 3, OIIO::TypeDesc::UINT8);
+  void* proxy = &memory;
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+  const OIIO::stride_t row = 3 * static_cast<OIIO::stride_t>(dims[0]);
+  const unsigned char* last = pixels->GetPointer(0) + row * (dims[1] - 1);
+  if (!(out->open("normal_map.png", spec) &&
+        out->write_image(OIIO::TypeDesc::UINT8, last, OIIO::AutoStride, -row) && out->close()))
+  {
+    error = "cannot encode the normal map as PNG (" + out->geterror() + ")";
+    return "";
+  }
+  return std::string(bytes.begin(), bytes.end());
+}
+
 // Writes the .bin (for a .gltf) and then the main file, each atomically; "" or the error (which
 // names the file). The .bin first, so that a .gltf in place always has its buffer; it is
 // removed again when the .gltf fails.
@@ -197,6 +268,18 @@ void vtkMIMeshGLTFWriter::SetDefaultWeights(int n, const double* weights)
 {
   this->DefaultWeights.assign(weights, weights + std::max(n, 0));
   this->Modified();
+}
+
+void vtkMIMeshGLTFWriter::SetNormalMap(vtkImageData* map, vtkPolyData* tangentLevel)
+{
+  this->NormalMap = map;
+  this->TangentLevel = tangentLevel;
+  this->Modified();
+}
+
+vtkImageData* vtkMIMeshGLTFWriter::GetNormalMap() const
+{
+  return this->NormalMap;
 }
 
 void vtkMIMeshGLTFWriter::SetAnimationKeys(int n, const int* keys)
@@ -254,6 +337,21 @@ void vtkMIMeshGLTFWriter::WriteData()
   }
   bool binary = true;
   std::string error = CheckFile(path, binary);
+  if (error.empty() && this->NormalMap)
+  {
+    int dims[3];
+    this->NormalMap->GetDimensions(dims);
+    vtkDataArray* rgb = this->NormalMap->GetPointData()->GetScalars();
+    if (!vtkUnsignedCharArray::SafeDownCast(rgb) || rgb->GetNumberOfComponents() != 3 ||
+        dims[0] != dims[1] || dims[2] != 1 || dims[0] < 64)
+    {
+      error = "the normal map is not a square 8-bit RGB image of at least 64 texels";
+    }
+    else if (this->Leaves)
+    {
+      error = "a normal map is baked against a level, not the leaves";
+    }
+  }
   if (!error.empty())
   {
     return refuse(error);
@@ -273,8 +371,8 @@ void vtkMIMeshGLTFWriter::WriteData()
   extract->SetLeaves(this->Leaves);
   extract->SetTarget(targets[0]);
   extract->SetAlignment(this->Alignment);
-  extract->SetAtlasCoordinates(this->TextureCoordinates);
-  extract->SetAtlasSize(this->AtlasSize);
+  extract->SetAtlasCoordinates(this->TextureCoordinates || this->NormalMap);
+  extract->SetAtlasSize(this->NormalMap ? this->NormalMap->GetDimensions()[0] : this->AtlasSize);
   extract->Update();
   if (!extract->GetLastError().empty())
   {
@@ -296,7 +394,14 @@ void vtkMIMeshGLTFWriter::WriteData()
   {
     mesh.Normals = SurfaceNormals(level, position(targets[0]), blend);
   }
-  if (this->TextureCoordinates)
+  if (this->NormalMap)
+  {
+    if (!(error = this->AddNormalMap(level, mesh)).empty())
+    {
+      return refuse(error);
+    }
+  }
+  else if (this->TextureCoordinates)
   {
     mesh.TexCoords = TexCoords(level);
   }
@@ -456,6 +561,44 @@ std::string vtkMIMeshGLTFWriter::CheckRequest(
   return "";
 }
 
+std::string vtkMIMeshGLTFWriter::AddNormalMap(
+  vtkPolyData* level, vtkMIMeshGLTFModel::MorphMesh& mesh) const
+{
+  vtkPolyData* tangent = this->TangentLevel;
+  if (!tangent || !tangent->GetPointData()->GetTangents() || !tangent->GetPointData()->GetTCoords())
+  {
+    return "the normal map has no tangent level with tangents and texture coordinates";
+  }
+  const std::string notThis =
+    "the normal map was not baked against level " + std::to_string(this->Level) + " (";
+  if (tangent->GetNumberOfPoints() != level->GetNumberOfPoints())
+  {
+    return notThis + std::to_string(tangent->GetNumberOfPoints()) + " vertices, not " +
+           std::to_string(level->GetNumberOfPoints()) + ")";
+  }
+  vtkDataArray* ours = level->GetPointData()->GetTCoords();
+  vtkDataArray* theirs = tangent->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < ours->GetNumberOfTuples(); ++i)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      if (std::fabs(ours->GetComponent(i, c) - theirs->GetComponent(i, c)) > 1e-6)
+      {
+        return notThis + "vertex " + std::to_string(i) + "'s atlas coordinates differ)";
+      }
+    }
+  }
+  std::string error;
+  mesh.NormalTexturePNG = EncodePNG(this->NormalMap, error);
+  if (!error.empty())
+  {
+    return error;
+  }
+  mesh.TexCoords = TexCoords(tangent);
+  mesh.Tangents = UnitTangents(tangent);
+  return "";
+}
+
 std::string vtkMIMeshGLTFWriter::SampleAnimation(vtkMIMeshHierarchy* h, vtkPolyData* level,
   const std::vector<int>& morphIndex, int morphTargets, std::vector<Keyframe>& keyframes,
   Samples& samples) const
@@ -517,6 +660,7 @@ void vtkMIMeshGLTFWriter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Normals: " << this->Normals << "\n";
   os << indent << "TextureCoordinates: " << this->TextureCoordinates << " (atlas "
      << this->AtlasSize << ")\n";
+  os << indent << "NormalMap: " << (this->NormalMap ? "set" : "none") << "\n";
   os << indent << "SparseAccessors: " << this->SparseAccessors << "\n";
   os << indent << "AnimationKeys: " << this->AnimationKeys.size() << ", " << this->AnimationSeconds
      << " s, " << this->AnimationSamples << " samples a path\n";

@@ -22,9 +22,18 @@
  *    after the base;
  * 4. with TextureCoordinates, the atlas coordinates of the normal maps as TEXCOORD_0
  *    (vtkMIMeshExtractLevel's AtlasCoordinates for AtlasSize, v flipped to glTF's top-left
- *    origin; the vertices on base edges are copied per face as the extract does). The maps
- *    themselves are object-space (vtkMIMeshNormalMapBake): glTF's normalTexture is
- *    tangent-space, so none is written until a tangent-space bake exists;
+ *    origin; the vertices on base edges are copied per face as the extract does);
+ * 4b. with a normal map (SetNormalMap: a tangent-space vtkMIMeshNormalMapBake of the base
+ *    target at Level, and its GetTangentLevel()), the map as the material's normalTexture: one
+ *    PNG image (8-bit RGB, Size x Size, top row first) stored in the buffer (in the .glb, or in
+ *    the .gltf's .bin: no image file of its own), a texture with a clamped, linearly filtered
+ *    sampler, TEXCOORD_0 the atlas coordinates the bake used (the tangent level's, which must
+ *    be those of the level written: the same vertices, seams copied per face, and the same
+ *    coordinates to 1e-6, else a refusal) and TANGENT (VEC4 float) on the base: the tangent
+ *    level's tangents (vtkPolyDataTangents'), normalized, w = +1 (the bake's bitangent is
+ *    N x T, glTF's convention; `mimesh export --normal-map SIZE` bakes and sets both). The morph
+ * targets keep POSITION and NORMAL deltas only: the in-betweens are shaded with the base target's
+ * map in the base's tangent frames, morphed (glTF has no per-target maps);
  * 5. with AnimationKeys a -> b -> c ... (targets among Targets) and AnimationSeconds S, an
  *    animation of the node's weights: a keyframe at each key, S / (keys - 1) seconds apart,
  *    linear in between, which is the straight path of eq. (6) on every leg. A leg with a path
@@ -43,7 +52,9 @@
  * exist; no MIMesh; a level that was not built; a target, or an animation key, that is not an
  * input of the MIMesh (or, for a key, not among Targets); a target named twice; DefaultWeights
  * not one a morph target or not finite; fewer than 2 keys or a key twice in a row; seconds
- * not > 0; a path set for another leg or another base mesh.
+ * not > 0; a path set for another leg or another base mesh; a normal map that is not a square
+ * 8-bit RGB image of at least 64 texels, or whose tangent level has no tangents or texture
+ * coordinates, or is not the level written (with Leaves too).
  *
  * @sa vtkMIMeshExtractLevel vtkMIMeshBlend vtkMIMeshInterpolate vtkMIMeshPathSet
  * vtkMIMeshPolyDataWriter vtkMIMeshAtomicFile vtkGLTFReader
@@ -61,9 +72,14 @@
 #include <vector>  // for std::vector
 
 class vtkDataArray;
+class vtkImageData;
 class vtkMIMeshHierarchy;
 class vtkMIMeshPathSet;
 class vtkPolyData;
+namespace vtkMIMeshGLTFModel
+{
+struct MorphMesh; // the private model (vtkMIMeshGLTFModel.h)
+}
 
 class MIMESHIOCORE_EXPORT vtkMIMeshGLTFWriter : public vtkMIMeshFileWriter
 {
@@ -118,6 +134,15 @@ public:
   vtkBooleanMacro(TextureCoordinates, vtkTypeBool);
   vtkSetMacro(AtlasSize, int);
   vtkGetMacro(AtlasSize, int);
+  ///@}
+
+  ///@{
+  /// The tangent-space normal map to write as normalTexture (vtkMIMeshNormalMapBake's output
+  /// with Space TANGENT, Level this Level and Input the base target) and the level it was baked
+  /// against (its GetTangentLevel(): Normals, Tangents, TCoords). The atlas coordinates are
+  /// then written as TEXCOORD_0 whatever TextureCoordinates is. Default none (null, null).
+  void SetNormalMap(vtkImageData* map, vtkPolyData* tangentLevel);
+  vtkImageData* GetNormalMap() const;
   ///@}
 
   ///@{
@@ -183,6 +208,9 @@ protected:
     vtkMIMeshHierarchy* h, std::vector<int>& targets, std::vector<int>& morphIndex) const;
   /// For WriteData: the animation's keyframes over `level` (numbering the samples' morph
   /// targets from `morphTargets` on), or the refusal of vtkMIMeshInterpolate.
+  /// For WriteData: the normal map's checks against `level` ("" or the refusal), then its
+  /// PNG bytes, TEXCOORD_0 and TANGENT into `mesh` (the model's MorphMesh).
+  std::string AddNormalMap(vtkPolyData* level, vtkMIMeshGLTFModel::MorphMesh& mesh) const;
   std::string SampleAnimation(vtkMIMeshHierarchy* h, vtkPolyData* level,
     const std::vector<int>& morphIndex, int morphTargets, std::vector<Keyframe>& keyframes,
     Samples& samples) const;
@@ -200,6 +228,8 @@ protected:
   double AnimationSeconds = 2.0;
   int AnimationSamples = 8;
   std::vector<vtkSmartPointer<vtkMIMeshPathSet>> AnimationPaths;
+  vtkSmartPointer<vtkImageData> NormalMap;
+  vtkSmartPointer<vtkPolyData> TangentLevel;
 
   vtkIdType WrittenVertices = 0;
   vtkIdType WrittenFaces = 0;

@@ -1,8 +1,9 @@
 // vtkMIMeshGLTFWriter: VTK's own glTF reader (vtkGLTFReader, which applies mesh.weights to the
 // morph targets) gives back our blend (vtkMIMeshBlend, eq. (6)) for several weights; the
 // Khronos validator finds no error and no warning in any file written here; the document's
-// names, bounds, sparse accessors and animation; the refusals, word for word, with no file
-// left behind.
+// names, bounds, sparse accessors and animation; the tangent-space normal map as
+// normalTexture (read back as the blend too, on the atlas's vertices); the refusals, word for word,
+// with no file left behind.
 #include "TestFitSupport.h"
 #include "TestSupport.h"
 
@@ -10,12 +11,16 @@
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshGLTFWriter.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshNormalMapBake.h"
 #include "vtkMIMeshPathSet.h"
+#include "vtkMIMeshPipeline.h"
 
 #include "vtkCompositeDataIterator.h"
 #include "vtkGLTFReader.h"
+#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
@@ -386,4 +391,99 @@ TEST(GLTFExport, RefusalsNameTheDefectAndLeaveNoFile)
   writer->SetAnimationSeconds(1);
   ASSERT_EQ(writer->Write(), 1) << writer->GetLastError();
   EXPECT_EQ(Listing(dir), (std::vector<std::string>{ "out.glb" }));
+}
+
+// The tangent-space map of target 0 at M2 as normalTexture: VTK's reader reads the file, with
+// weights its geometry is the blend on the atlas's vertices (seams copied per face, as the bake's
+// tangent level has them) to 1e-5 of the diagonal, with TEXCOORD_0 the bake's and unit TANGENT;
+// the validator finds nothing in the .glb or the .gltf; a map baked against another level, or
+// too small, is refused with no file.
+TEST(GLTFExport, TheTangentSpaceNormalMapIsTheNormalTexture)
+{
+  const int L = 2, size = 128;
+  Morph chain = MorphChain(MainQuadrupedBaseFile(), L);
+  vtkMIMeshHierarchy* h = HierarchyOf(chain);
+  vtkMIMeshPipeline* p = chain.Fit.Pipeline;
+  vtkNew<vtkMIMeshNormalMapBake> bake;
+  bake->SetMIMeshConnection(p->GetHierarchyPort());
+  bake->SetParameterizationConnection(p->GetOutputPort(0));
+  bake->SetInputMeshConnection(p->GetInputReader(0)->GetOutputPort());
+  bake->SetInput(0);
+  bake->SetSize(size);
+  bake->SetSpaceToTangent();
+  bake->SetLevel(L);
+  bake->Update();
+  ASSERT_EQ(bake->GetLastError(), "");
+  vtkPolyData* tangentLevel = bake->GetTangentLevel();
+  const std::string dir = ScratchDirectory();
+  const std::vector<double> w = { 0.25, 0.5 };
+  for (const std::string name : { "nm.glb", "nm.gltf" })
+  {
+    auto writer = NewWriter(h, dir + "/" + name, L);
+    writer->SetNormalMap(bake->GetOutput(), tangentLevel);
+    writer->SetDefaultWeights(2, w.data());
+    ASSERT_EQ(writer->Write(), 1) << writer->GetLastError();
+    EXPECT_EQ(writer->GetNumberOfVertices(), tangentLevel->GetNumberOfPoints());
+    ExpectValid(dir + "/" + name);
+  }
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputData(h);
+  extract->SetLevel(L);
+  extract->AtlasCoordinatesOn();
+  extract->SetAtlasSize(size);
+  vtkNew<vtkMIMeshBlend> blend;
+  blend->SetInputConnection(extract->GetOutputPort());
+  const double t[3] = { 0.25, 0.25, 0.5 };
+  blend->SetWeights(3, t);
+  blend->Update();
+  vtkPolyData* blended = blend->GetOutput();
+  vtkSmartPointer<vtkPolyData> read = ReadBack(dir + "/nm.glb");
+  ASSERT_NE(read, nullptr);
+  ASSERT_EQ(read->GetNumberOfPoints(), blended->GetNumberOfPoints());
+  EXPECT_EQ(read->GetNumberOfPolys(), blended->GetNumberOfPolys());
+  EXPECT_LT(MaxPointDistance(read, blended), 1e-5 * Diagonal(blended));
+
+  // The .gltf's document: one image in the .bin, the normalTexture, TEXCOORD_0 the bake's
+  // (v flipped), TANGENT unit with w = +-1.
+  const nlohmann::json doc = GltfJson(dir + "/nm.gltf");
+  const std::string bin = ReadFile(dir + "/nm.bin");
+  ASSERT_EQ(doc["images"].size(), 1u);
+  EXPECT_FALSE(doc["images"][0].contains("uri"));
+  EXPECT_EQ(doc["materials"][0]["normalTexture"]["index"], 0);
+  const nlohmann::json& attributes = doc["meshes"][0]["primitives"][0]["attributes"];
+  const std::vector<float> uv = AccessorFloats(doc, bin, attributes["TEXCOORD_0"]);
+  vtkDataArray* st = tangentLevel->GetPointData()->GetTCoords();
+  ASSERT_EQ(uv.size(), 2u * st->GetNumberOfTuples());
+  const nlohmann::json& tangents = doc["accessors"][attributes["TANGENT"].get<int>()];
+  ASSERT_EQ(tangents["type"], "VEC4");
+  ASSERT_EQ(tangents["count"], st->GetNumberOfTuples());
+  std::vector<float> xyzw(4 * st->GetNumberOfTuples());
+  std::memcpy(xyzw.data(),
+    bin.data() + doc["bufferViews"][tangents["bufferView"].get<int>()].value("byteOffset", 0),
+    4 * xyzw.size());
+  for (vtkIdType i = 0; i < st->GetNumberOfTuples(); ++i)
+  {
+    EXPECT_NEAR(uv[2 * i], st->GetComponent(i, 0), 1e-6);
+    EXPECT_NEAR(uv[2 * i + 1], 1.0 - st->GetComponent(i, 1), 1e-6);
+    const float* q = &xyzw[4 * i];
+    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2], 1.0, 1e-5);
+    EXPECT_EQ(std::fabs(q[3]), 1.0f);
+  }
+
+  // Another level than the bake's, and a map under 64 texels: refused, no file.
+  const std::string other = dir + "/other.glb";
+  auto writer = NewWriter(h, other, 1);
+  writer->SetNormalMap(bake->GetOutput(), tangentLevel);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_EQ(
+    writer->GetLastError().rfind(other + ": the normal map was not baked against level 1 (", 0), 0u)
+    << writer->GetLastError();
+  vtkNew<vtkImageData> small;
+  small->SetDimensions(32, 32, 1);
+  small->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  writer->SetNormalMap(small, tangentLevel);
+  EXPECT_EQ(writer->Write(), 0);
+  EXPECT_EQ(writer->GetLastError(),
+    other + ": the normal map is not a square 8-bit RGB image of at least 64 texels");
+  EXPECT_EQ(Listing(dir), (std::vector<std::string>{ "nm.bin", "nm.glb", "nm.gltf" }));
 }
