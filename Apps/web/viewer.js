@@ -233,12 +233,18 @@ async function load(url) {
   // VTK's Phong specular (0.2, power 20) in three's normalized Blinn-Phong: the half-vector
   // exponent 4 times the power, the colour divided by its normalization (n + 2) / 8.
   const specular = (0.2 * 8) / (4 * 20 + 2);
+  // The file's tangent-space normal map (mimesh export --normal-map) shades it, as glTF says.
+  const original = mesh.material;
   mesh.material = new THREE.MeshPhongMaterial({
     color: colour,
     specular: new THREE.Color().setRGB(specular, specular, specular, THREE.LinearSRGBColorSpace),
     shininess: 4 * 20,
     side: THREE.DoubleSide,
+    normalMap: (original && original.normalMap) || null,
   });
+  if (original && original.normalMap && original.normalScale) {
+    mesh.material.normalScale.copy(original.normalScale);
+  }
   scene.add(gltf.scene);
   const targets = (mesh.geometry.userData.targetNames || mesh.userData.targetNames ||
     Object.keys(mesh.morphTargetDictionary || {}));
