@@ -4,7 +4,6 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
-#include "vtkCallbackCommand.h"
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshHierarchy.h"
@@ -28,7 +27,6 @@
 #include <regex>
 #include <sstream>
 
-#include <unistd.h>
 
 namespace mimesh_cli
 {
@@ -467,27 +465,14 @@ int RunBuild(const BuildOptions& options)
     return 1;
   }
   // Progress: a bar on a terminal, nothing between the plain lines otherwise.
-  vtkNew<vtkCallbackCommand> progress;
-  const bool terminal = !options.json && isatty(STDERR_FILENO);
-  progress->SetCallback(
-    [](vtkObject*, unsigned long, void*, void* data)
-    {
-      const double p = *static_cast<double*>(data);
-      const int filled = static_cast<int>(std::lround(30.0 * p));
-      std::cerr << "\rfit [" << std::string(filled, '#') << std::string(30 - filled, ' ') << "] "
-                << std::setw(3) << static_cast<int>(std::lround(100.0 * p)) << "%" << std::flush;
-    });
-  if (terminal)
-  {
-    pipeline->GetFit()->AddObserver(vtkCommand::ProgressEvent, progress);
-  }
   const auto fitStart = std::chrono::steady_clock::now();
-  const bool fitted = pipeline->UpdateFit();
-  const double fitSeconds = SecondsSince(fitStart);
-  if (terminal)
+  bool fitted = false;
   {
-    std::cerr << "\n";
+    ProgressBar bar("fit", !options.json);
+    bar.Watch(pipeline->GetFit());
+    fitted = pipeline->UpdateFit();
   }
+  const double fitSeconds = SecondsSince(fitStart);
   if (!fitted)
   {
     return 1; // the fit has printed its one error

@@ -2,6 +2,8 @@
 #include "mimeshCommandLine.h"
 
 #include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkMIMeshExtractLevel.h"
 
 #include <nlohmann/json.hpp>
@@ -11,10 +13,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <regex>
 #include <sstream>
 #include <system_error>
+#include <unistd.h>
 
 namespace
 {
@@ -109,6 +113,43 @@ nlohmann::json WithValidStrings(const nlohmann::json& value)
 
 namespace mimesh_cli
 {
+ProgressBar::ProgressBar(const std::string& label, bool enabled)
+  : Label(label)
+  , Terminal(enabled && isatty(STDERR_FILENO))
+{
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(this);
+  callback->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void* data)
+    {
+      auto* bar = static_cast<ProgressBar*>(self);
+      const double p = std::clamp(*static_cast<double*>(data), 0.0, 1.0);
+      const int filled = static_cast<int>(std::lround(30.0 * p));
+      std::cerr << "\r" << bar->Label << " [" << std::string(filled, '#')
+                << std::string(30 - filled, ' ') << "] " << std::setw(3)
+                << static_cast<int>(std::lround(100.0 * p)) << "%" << std::flush;
+      bar->Drawn = true;
+    });
+  this->Callback = callback;
+}
+
+ProgressBar::~ProgressBar()
+{
+  if (this->Drawn)
+  {
+    std::cerr << "\n";
+  }
+}
+
+void ProgressBar::Watch(vtkObject* algorithm)
+{
+  if (this->Terminal && algorithm)
+  {
+    algorithm->AddObserver(
+      vtkCommand::ProgressEvent, static_cast<vtkCommand*>(this->Callback.Get()));
+  }
+}
+
 std::string JsonText(const nlohmann::json& value)
 {
   return WithValidStrings(value).dump(2);

@@ -26,6 +26,8 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkCommand;
+class vtkObject;
 
 namespace mimesh_cli
 {
@@ -114,6 +116,27 @@ CLI::Validator FiniteNumber();
 /// strings (file names, echoed file contents) that is not part of valid UTF-8 is written as the
 /// four characters \xHH instead (a file name in another encoding stays readable).
 std::string JsonText(const nlohmann::json& value);
+
+/**
+ * A progress bar on stderr for the algorithms it watches (their ProgressEvent), drawn only
+ * when stderr is a terminal and `enabled` (--json output has none): "LABEL [####    ]  42%".
+ * The line is ended when the bar goes out of scope.
+ */
+class ProgressBar
+{
+public:
+  ProgressBar(const std::string& label, bool enabled);
+  ~ProgressBar();
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  void Watch(vtkObject* algorithm);
+
+private:
+  std::string Label;
+  bool Terminal;
+  bool Drawn = false;
+  vtkSmartPointer<vtkCommand> Callback; // a vtkCallbackCommand
+};
 
 /// Seconds since `start` (steady clock).
 double SecondsSince(std::chrono::steady_clock::time_point start);

@@ -247,6 +247,7 @@ struct MeasuredMIMesh
   vtkNew<vtkMIMeshErrorTable> Errors;
   std::vector<std::string> Files;
   std::vector<std::string> Names; // the files' stems
+  bool ShowProgress = true;       // a bar on a terminal (not with --json)
 
   // `level`: one level, or -1 for every level. False when a stage refused (it has printed its
   // one error).
@@ -276,7 +277,13 @@ struct MeasuredMIMesh
     this->Inputs = ConnectReaders(this->Errors, this->Files, 1);
     this->Errors->SetLevel(level);
     this->Errors->SetLeaves(leaves);
-    this->Errors->Update();
+    {
+      ProgressBar bar(
+        "measure " + std::filesystem::path(this->Pipeline->GetMIMeshFileName()).filename().string(),
+        this->ShowProgress);
+      bar.Watch(this->Errors);
+      this->Errors->Update();
+    }
     for (const auto& input : this->Inputs)
     {
       if (!input->GetLastError().empty())
@@ -307,6 +314,7 @@ constexpr const char* DistortionConvention =
 int RunError(const FileOptions& options)
 {
   MeasuredMIMesh mimesh;
+  mimesh.ShowProgress = !options.json;
   if (!mimesh.Measure(options.file, std::max(options.level, 0), options.leaves))
   {
     return 1;
