@@ -61,14 +61,25 @@ target_compile_options(mimesh_warnings INTERFACE -Wall -Wextra)
 # libOSMesa first in an executable's link order so that OSMesa's gl* entry points win.
 add_subdirectory(Rendering/Offscreen/GLShim)
 
+# The fuzz build (Testing/Fuzz/README.md; off by default, and then nothing below changes):
+# clang 14, ASan + UBSan + libFuzzer's coverage on the project's sources, and only the
+# modules the readers need.
+option(MIMESH_FUZZ "Build the libFuzzer targets (Testing/Fuzz), instrumented; clang++-14" OFF)
+set(mimesh_request_modules MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
+  MIMesh::FiltersSynthetic MIMesh::IOCore MIMesh::RenderingOffscreen)
+set(mimesh_want_by_default ON)
+if(MIMESH_FUZZ)
+  include(Testing/Fuzz/FuzzFlags.cmake)
+  set(mimesh_request_modules MIMesh::IOCore)
+  set(mimesh_want_by_default OFF)
+endif()
+
 vtk_module_find_modules(mimesh_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES ${mimesh_module_files}
-  REQUEST_MODULES MIMesh::FiltersCore MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
-    MIMesh::FiltersSynthetic MIMesh::IOCore
-    MIMesh::RenderingOffscreen
+  REQUEST_MODULES ${mimesh_request_modules}
   PROVIDES_MODULES mimesh_modules
-  WANT_BY_DEFAULT ON
+  WANT_BY_DEFAULT ${mimesh_want_by_default}
   ENABLE_TESTS OFF)
 vtk_module_build(
   MODULES ${mimesh_modules}
@@ -79,6 +90,10 @@ vtk_module_build(
 foreach(m IN LISTS mimesh_modules)
   vtk_module_compile_options(${m} PRIVATE -Wall -Wextra)
 endforeach()
+if(MIMESH_FUZZ)
+  add_subdirectory(Testing/Fuzz)
+  return() # no Python, command line, data or test suites in the fuzz build
+endif()
 
 # Python: every module wrapped into one package, `mimesh`, beside vtkmodules.
 vtk_module_python_default_destination(MIMESH_PYTHON_DESTINATION)

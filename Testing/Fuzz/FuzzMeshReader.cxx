@@ -1,0 +1,11 @@
+// libFuzzer target: the bytes as an input mesh with the extension MIMESH_FUZZ_EXTENSION (obj,
+// ply or vtp: one target each), read through the mesh gate, vtkMIMeshReader (IO/Core), which
+// hands the file to VTK's reader (not instrumented) and checks what it returns.
+#include "vtkMIMeshFuzzSupport.h"
+#include "vtkMIMeshReader.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  return vtkMIMeshFuzz::ReadBytes<vtkMIMeshReader>(
+    "input." MIMESH_FUZZ_EXTENSION, data, size, [](vtkMIMeshReader* reader) { reader->Update(); });
+}
