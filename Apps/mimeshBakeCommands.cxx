@@ -140,12 +140,8 @@ int RunBake(const BakeOptions& options)
     }
     seconds[k] = SecondsSince(start);
   }
-  std::error_code ec;
-  std::filesystem::create_directories(options.output, ec);
-  if (ec)
+  if (!MakeDirectory(options.output))
   {
-    std::cerr << "mimesh: error: " << options.output << ": cannot create the directory ("
-              << ec.message() << ")\n";
     return 1;
   }
   nlohmann::json out = { { "file", options.file }, { "size", options.size },

@@ -27,7 +27,6 @@
 #include <regex>
 #include <sstream>
 
-
 namespace mimesh_cli
 {
 namespace
@@ -310,12 +309,8 @@ struct PartitionOptions
 
 int RunPartition(const PartitionOptions& options)
 {
-  std::error_code ec;
-  std::filesystem::create_directories(options.output, ec);
-  if (ec)
+  if (!MakeDirectory(options.output))
   {
-    std::cerr << "mimesh: error: " << options.output << ": cannot create the directory ("
-              << ec.message() << ")\n";
     return 1;
   }
   vtkNew<vtkMIMeshPipeline> pipeline;

@@ -113,6 +113,19 @@ nlohmann::json WithValidStrings(const nlohmann::json& value)
 
 namespace mimesh_cli
 {
+bool MakeDirectory(const std::string& dir)
+{
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec)
+  {
+    std::cerr << "mimesh: error: " << dir << ": cannot create the directory (" << ec.message()
+              << ")\n";
+    return false;
+  }
+  return true;
+}
+
 ProgressBar::ProgressBar(const std::string& label, bool enabled)
   : Label(label)
   , Terminal(enabled && isatty(STDERR_FILENO))

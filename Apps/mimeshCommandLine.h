@@ -138,6 +138,10 @@ private:
   vtkSmartPointer<vtkCommand> Callback; // a vtkCallbackCommand
 };
 
+/// Creates directory `dir` (and its parents) unless it exists; false, with one error naming it
+/// and the reason, when it cannot.
+bool MakeDirectory(const std::string& dir);
+
 /// Seconds since `start` (steady clock).
 double SecondsSince(std::chrono::steady_clock::time_point start);
 }

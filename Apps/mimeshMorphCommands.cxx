@@ -261,7 +261,11 @@ int RunMorph(const MorphOptions& options)
     nlohmann::json entry = InBetweenQuality(frame, options.from, options.to, t);
     if (!options.framesDir.empty())
     {
-      std::filesystem::create_directories(options.framesDir);
+      // Made once the first frame exists, so that a refused morph leaves no directory.
+      if (i == 0 && !MakeDirectory(options.framesDir))
+      {
+        return 1;
+      }
       vtkNew<vtkMIMeshPolyDataWriter> writer;
       writer->SetInputData(frame);
       writer->SetFileName(FrameName(options.framesDir, i).c_str());

@@ -138,9 +138,9 @@ void SetPositions(const Parsed& p, vtkMIMeshHierarchy* h)
 }
 
 // A string attribute as a field array. The input file names (one per input) are resolved
-// against the file's directory and, with checkInputFiles, must exist.
+// against the file's directory (CheckInputs says whether they exist).
 vtkSmartPointer<vtkStringArray> StringArray(
-  const Attribute& a, std::uint64_t K, const fs::path& dir, bool checkInputFiles)
+  const Attribute& a, std::uint64_t K, const fs::path& dir)
 {
   auto array = vtkSmartPointer<vtkStringArray>::New();
   array->SetName(a.Name.c_str());
@@ -158,10 +158,6 @@ vtkSmartPointer<vtkStringArray> StringArray(
     {
       const fs::path given(value);
       const fs::path resolved = (given.is_absolute() ? given : dir / given).lexically_normal();
-      if (checkInputFiles && !fs::exists(resolved))
-      {
-        throw FormatError("input " + std::to_string(k) + ", " + resolved.string() + ", is missing");
-      }
       value = resolved.string();
     }
     array->InsertNextValue(value);
@@ -204,7 +200,7 @@ void AddAttributes(
   {
     if (a.Type == format::StringArray)
     {
-      h->GetFieldData()->AddArray(StringArray(a, p.K, dir, checkInputFiles));
+      h->GetFieldData()->AddArray(StringArray(a, p.K, dir));
       haveInputs = haveInputs || a.Name == vtkMIMeshArrayNames::InputFiles();
     }
     else
