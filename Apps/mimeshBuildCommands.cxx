@@ -341,9 +341,10 @@ struct BuildOptions
   bool local = false;
   bool epsilonGiven = false;
   int maxLevel = 8;
-  long long maxFaces = 0;      // > 0: the local fitting's face budget
-  double closureAngle = 0.0;   // vtkMIMeshFit::MinimumClosureAngle
-  bool correspondence = false; // vtkMIMeshOptimizeCorrespondence after the fit
+  long long maxFaces = 0;           // > 0: the local fitting's face budget
+  double closureAngle = 0.0;        // vtkMIMeshFit::MinimumClosureAngle
+  bool correspondence = false;      // vtkMIMeshOptimizeCorrespondence after the fit
+  std::string objective = "unfold"; // its objective
   bool text = false;
   bool full = false;
   int threads = 0;
@@ -422,6 +423,9 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetMaximumNumberOfFaces(options.maxFaces);
   pipeline->GetFit()->SetMinimumClosureAngle(options.closureAngle);
   pipeline->SetOptimizeCorrespondence(options.correspondence);
+  pipeline->GetCorrespondence()->SetObjective(options.objective == "unfold"
+                                                ? vtkMIMeshOptimizeCorrespondence::UNFOLD
+                                                : vtkMIMeshOptimizeCorrespondence::AGREE);
   nlohmann::json out = { { "file", options.base }, { "level", level } };
   if (options.local)
   {
@@ -618,6 +622,12 @@ Subcommand AddBuild(CLI::App& app)
         "Beyond the paper: after the fit, move the vertices over each input so that the images "
         "of every face agree and none folds (vtkMIMeshOptimizeCorrespondence; default: off, "
         "the paper's method alone)");
+      command
+        ->add_option("--correspondence-objective", options.objective,
+          "With --correspondence: agree (the maps between the inputs have the least distortion, "
+          "vertices cross patch boundaries) or unfold (each input's folded faces only)")
+        ->check(CLI::IsMember({ "agree", "unfold" }))
+        ->capture_default_str();
       command->add_option("-o,--output", options.output, ".mimesh file to write")->required();
       command->add_flag(
         "--text", options.text, "Write the readable text form (default: compact binary)");

@@ -127,6 +127,12 @@ public:
   /// away from the shared parameter.
   static const char* InputParameterPrefix() { return "mimesh.InputParameter"; }
   static std::string InputParameter(int k) { return InputParameterPrefix() + std::to_string(k); }
+  /// Field data of a vtkMIMeshHierarchy, vtkIdTypeArray, one value per vertex, one array per
+  /// input k, named InputParameterFace(k) = "mimesh.InputFace0", ...: the base face that
+  /// InputParameter(k)'s (u, v) is on, where the correspondence stage's agreement mode moved
+  /// the vertex across a patch boundary (vtkMIMeshHierarchy::GetVertexInputFace). Without it,
+  /// the vertex's own base face.
+  static std::string InputParameterFace(int k) { return "mimesh.InputFace" + std::to_string(k); }
   ///@}
 
   ///@{

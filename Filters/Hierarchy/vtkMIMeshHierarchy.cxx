@@ -5,6 +5,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
@@ -694,6 +695,25 @@ void vtkMIMeshHierarchy::GetVertexInputParameter(int k, vtkIdType vertex, double
     return;
   }
   this->GetVertexParameter(vertex, uv);
+}
+
+vtkIdType vtkMIMeshHierarchy::GetVertexInputFace(int k, vtkIdType vertex) const
+{
+  if (!this->IsInputVertex(k, vertex, "GetVertexInputFace"))
+  {
+    return -1;
+  }
+  auto* a = vtkIdTypeArray::SafeDownCast(
+    this->FieldData->GetAbstractArray(vtkMIMeshArrayNames::InputParameterFace(k).c_str()));
+  if (a && a->GetNumberOfComponents() == 1 && vertex < a->GetNumberOfTuples())
+  {
+    const vtkIdType f = a->GetValue(vertex);
+    if (f >= 0 && f < this->GetNumberOfBaseFaces())
+    {
+      return f;
+    }
+  }
+  return this->GetVertexBaseFace(vertex);
 }
 
 void vtkMIMeshHierarchy::SetVertexInputParameter(int k, vtkIdType vertex, const double uv[2])

@@ -37,8 +37,8 @@
  * - K positions, one on each input S^k (GetPositions(k), NaN until a fit places them);
  * - optionally, one parameter per input (GetVertexInputParameter): the fit places every
  *   input at the shared (u, v) above; vtkMIMeshOptimizeCorrespondence moves each input's
- *   parameter on its own (on the same base face, or along the same base edge) so that the K
- *   images of each face agree. They are kept as field data arrays
+ *   parameter on its own: UNFOLD on the same base face or along the same base edge, AGREE
+ *   anywhere on the input (GetVertexInputFace names the base face it ends on). They are kept as field data arrays
  *   (vtkMIMeshArrayNames::InputParameter(k)), so that the .mimesh file stores them; a
  *   hierarchy without them (an older file, a fit alone) has the shared parameter on every
  *   input.
@@ -218,11 +218,15 @@ public:
   /// (u, v) on base face `face`; false when the vertex does not lie on that face.
   bool GetVertexParameterInFace(vtkIdType vertex, vtkIdType face, double uv[2]) const;
   /**
-   * (u, v) of the vertex on input k, on GetVertexBaseFace(vertex): what
+   * (u, v) of the vertex on input k, on GetVertexInputFace(k, vertex): what
    * SetVertexInputParameter stored, else the shared GetVertexParameter (also for vertices
    * made after the per-input parameters were stored).
    */
   void GetVertexInputParameter(int k, vtkIdType vertex, double uv[2]) const;
+  /// The base face GetVertexInputParameter's (u, v) is on: the vertex's own base face unless
+  /// the correspondence stage moved it across a patch boundary on input k (field array
+  /// vtkMIMeshArrayNames::InputParameterFace(k)); -1 for a bad k or vertex.
+  vtkIdType GetVertexInputFace(int k, vtkIdType vertex) const;
   /// Stores the vertex's parameter on input k (the arrays are made on first use, holding the
   /// shared parameters). The caller keeps it on the vertex's base element (GetVertexBaseKind).
   void SetVertexInputParameter(int k, vtkIdType vertex, const double uv[2]);

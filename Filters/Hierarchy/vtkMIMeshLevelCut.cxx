@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <utility>
 
-void vtkMIMeshLevelCut::Build(vtkMIMeshHierarchy* h, int level)
+void vtkMIMeshLevelCut::Build(vtkMIMeshHierarchy* h, int level, bool coarser)
 {
   std::vector<vtkIdType> faceOf;
   h->GetConformingFaces(level, this->Triangles, faceOf);
@@ -41,7 +41,8 @@ void vtkMIMeshLevelCut::Build(vtkMIMeshHierarchy* h, int level)
   for (vtkIdType v = 0; v < V; ++v)
   {
     std::vector<vtkIdType> ring;
-    if (h->GetVertexLevel(v) == level &&
+    const int made = h->GetVertexLevel(v);
+    if ((made == level || (coarser && made < level)) &&
         h->GetVertexBaseKind(v) != vtkMIMeshHierarchy::ON_BASE_VERTEX && this->Ring(v, ring))
     {
       this->Movable.push_back(v);

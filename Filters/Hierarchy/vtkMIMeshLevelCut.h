@@ -22,8 +22,9 @@ struct vtkMIMeshLevelCut
   std::vector<std::vector<vtkIdType>> Rings;   // counter-clockwise, per Movable
   std::vector<std::vector<vtkIdType>> Colours; // indices into Movable
 
-  /// Fills everything for the cut of `h` at `level`.
-  void Build(vtkMIMeshHierarchy* h, int level);
+  /// Fills everything for the cut of `h` at `level`; Movable holds the vertices made at that
+  /// level, or with `coarser` also those of the levels above it.
+  void Build(vtkMIMeshHierarchy* h, int level, bool coarser = false);
   /// v's neighbours in counter-clockwise order; false when its triangles do not close a fan.
   bool Ring(vtkIdType v, std::vector<vtkIdType>& ring) const;
 

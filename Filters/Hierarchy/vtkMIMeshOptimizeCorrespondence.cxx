@@ -4,12 +4,14 @@
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMIMeshAgreeMaps.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshInputLocator.h"
 #include "vtkMIMeshLevelCut.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshSurfaceWalk.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -29,22 +31,12 @@ using vtkMIMeshInputLocator::InputLocator;
 using Vec3 = vtkMIMeshInputLocator::Vec3;
 using Uv = std::array<double, 2>;
 
-Vec3 Sub(const Vec3& a, const Vec3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
+using vtkMIMeshSurfaceWalk::Cross;
+using vtkMIMeshSurfaceWalk::Dot;
+using vtkMIMeshSurfaceWalk::Sub;
 Vec3 Normalized(const Vec3& a)
 {
-  const double n = std::sqrt(Dot(a, a));
-  return n > 0.0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : Vec3{ 0.0, 0.0, 0.0 };
+  return vtkMIMeshSurfaceWalk::Unit(a);
 }
 
 // Parameters stay this far inside their base face or base edge.
@@ -227,20 +219,7 @@ bool Violates(const Context& c, const vtkMIMeshLevelCut& m, int k, vtkIdType t, 
   {
     return true;
   }
-  const Vec3 normal = Cross(Sub(p[1], p[0]), Sub(p[2], p[0]));
-  // A flat image violates too (doubled area at most 1e-10 times the longest edge squared, as
-  // vtkMIMeshParameterize judges flat triangles): it has no normal, and no map to the others.
-  double longest = 0.0;
-  for (int i = 0; i < 3; ++i)
-  {
-    const Vec3 e = Sub(p[(i + 1) % 3], p[i]);
-    longest = std::max(longest, Dot(e, e));
-  }
-  if (!(std::sqrt(Dot(normal, normal)) > 1e-10 * longest))
-  {
-    return true;
-  }
-  return !(Dot(normal, n[0]) > 0.0 && Dot(normal, n[1]) > 0.0 && Dot(normal, n[2]) > 0.0);
+  return vtkMIMeshSurfaceWalk::ImageFolds(p, n);
 }
 
 // The largest chord error of v's edges on input k with v at (place, uv): the distance from
@@ -300,40 +279,6 @@ bool WithinChord(
   const std::array<double, 2>& after, const std::array<double, 2>& before, double growth)
 {
   return after[0] <= growth * before[0] && after[1] <= growth * growth * before[1];
-}
-
-// Floater 2003's mean value weights of the centre p in its ring, with the ring's 3D angles.
-void MeanValueWeights(
-  const InputState& s, vtkIdType v, const std::vector<vtkIdType>& ring, std::vector<double>& w)
-{
-  const size_t n = ring.size();
-  const Vec3 centre{ s.Positions[3 * v], s.Positions[3 * v + 1], s.Positions[3 * v + 2] };
-  std::vector<Vec3> e(n);
-  std::vector<double> r(n), tanHalf(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    const double* q = s.Positions + 3 * ring[i];
-    e[i] = Sub(Vec3{ q[0], q[1], q[2] }, centre);
-    r[i] = std::sqrt(Dot(e[i], e[i]));
-  }
-  for (size_t i = 0; i < n; ++i)
-  {
-    const size_t j = (i + 1) % n;
-    const double sine = std::sqrt(Dot(Cross(e[i], e[j]), Cross(e[i], e[j])));
-    const double denominator = r[i] * r[j] + Dot(e[i], e[j]);
-    tanHalf[i] = denominator > 0.0 ? sine / denominator : 1e6;
-  }
-  double sum = 0.0;
-  w.resize(n);
-  for (size_t i = 0; i < n; ++i)
-  {
-    w[i] = r[i] > 0.0 ? (tanHalf[(i + n - 1) % n] + tanHalf[i]) / r[i] : 0.0;
-    sum += w[i];
-  }
-  for (double& x : w)
-  {
-    x = sum > 0.0 ? x / sum : 1.0 / static_cast<double>(n);
-  }
 }
 
 // The parameter step for displacement d at `place`: the least-squares inverse of the
@@ -479,7 +424,7 @@ int MoveVertex(Context& c, const std::vector<vtkMIMeshLevelCut>& levels, int lev
   std::vector<double> consensus(n, regularity / static_cast<double>(n)), w;
   for (int j = 0; j < K; ++j)
   {
-    MeanValueWeights(c.Inputs[j], v, ring, w);
+    vtkMIMeshSurfaceWalk::MeanValueWeights(c.Inputs[j].Positions, v, ring, w);
     for (size_t i = 0; i < n; ++i)
     {
       consensus[i] += (1.0 - regularity) * w[i] / K;
@@ -710,7 +655,41 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
   std::vector<vtkMIMeshLevelCut> levels(std::max(maxLevel, 0) + 1);
   for (int level = 1; level <= maxLevel; ++level)
   {
-    levels[level].Build(output, level);
+    // AGREE moves every vertex of each cut, UNFOLD the level's own.
+    levels[level].Build(output, level, this->Objective == AGREE);
+  }
+  if (this->Objective == AGREE)
+  {
+    vtkMIMeshAgreeMaps::Counts counts;
+    const std::string failed = vtkMIMeshAgreeMaps::Run(output, locators, levels, this->Iterations,
+      std::min(this->Reference, K - 1), counts,
+      [this](double done)
+      {
+        this->UpdateProgress(done);
+        return !this->GetAbortExecute();
+      });
+    if (!failed.empty())
+    {
+      return refuse(failed);
+    }
+    if (this->GetAbortExecute())
+    {
+      output->Initialize();
+      return 1;
+    }
+    this->InitialViolations = counts.Initial;
+    this->Violations = counts.Final;
+    this->Steps = counts.Steps;
+    this->Time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return 1;
+  }
+  for (int k = 0; k < K; ++k)
+  {
+    // This mode keeps every parameter on its vertex's base face.
+    output->GetFieldData()->RemoveArray(vtkMIMeshArrayNames::InputParameterFace(k).c_str());
+  }
+  for (int level = 1; level <= maxLevel; ++level)
+  {
     for (int k = 0; k < K; ++k)
     {
       this->InitialViolations.push_back(CountLevelViolations(c, levels[level], k));
@@ -778,6 +757,8 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
 void vtkMIMeshOptimizeCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Objective: " << (this->Objective == AGREE ? "AGREE" : "UNFOLD") << "\n";
+  os << indent << "Reference: " << this->Reference << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "Regularity: " << this->Regularity << "\n";
   os << indent << "Steps: " << this->Steps << "\n";

@@ -1,7 +1,7 @@
 /**
  * @class   vtkMIMeshOptimizeCorrespondence
- * @brief   moves MIMesh vertices over each input, in its parameter domain, to unfold the faces
- *          whose image folds over (beyond the paper; issue 13, a first step)
+ * @brief   moves MIMesh vertices over each input: to unfold the faces whose image folds over,
+ *          or so that the K images of every face agree (beyond the paper; issue 13)
  *
  * Input port 0 is the MIMesh (vtkMIMeshFit's output); input port 1 (repeatable) takes the K
  * parameterized cut meshes the fit took, in the order k. The output is a copy of the MIMesh
@@ -42,8 +42,42 @@
  *    then the smallest chord errors. No count of any level ever goes up.
  *
  * Base vertices stay at their corners; vertices stay on their base face or base edge (they do
- * not cross patch boundaries yet); vertices without a violating face stay where the fit put
+ * not cross patch boundaries); vertices without a violating face stay where the fit put
  * them. GetNumberOfViolations(l, k) is step 1's count left at level l on input k.
+ *
+ * That is the UNFOLD objective (the default). The AGREE objective (SetObjective) moves the
+ * vertices so that the map between the inputs has little distortion, measured on the MIMesh's
+ * own triangles (issue 13, after Schreiner et al. 2004, "Inter-surface mapping": symmetric
+ * distortion, coarse to fine):
+ *
+ * - the energy of vertex v on input k is the symmetric Dirichlet energy sum_f sum_(j != k)
+ *   A_j(f) (|J|_F^2 + |J^-1|_F^2) of the affine maps J from face f's image on input j to its
+ *   image on input k, over v's faces f in the cut, each image scaled by 1 / sqrt(area of its
+ *   input) (inputs of any size compare), A_j(f) the area of the scaled image on j; infinite when
+ *   a face turns over in k's tangent plane at v (a barrier against folds);
+ * - the Reference input (default 0) keeps the fit's sampling: its vertices move only to unfold
+ *   a folded face; every other input's vertices move to lower the energy: Newton's method on v's
+ *   offset in the tangent plane at v (derivatives by central differences, a backtracking line
+ *   search, in all at most half way to v's nearest ring vertex), then back onto the surface by
+ *   walking from v's triangle to the closest point (vtkMIMeshSurfaceWalk, private): vertices
+ *   move over the surface, not in a patch's parameter domain, so they cross patch boundaries
+ *   (the curves are one valid layout, not the correspondence); the step is taken (1, 1/2, 1/4
+ *   of it) where the energy on the surface is lower and none of v's faces folds on k;
+ * - a vertex with a folded face on input k (any input) moves instead towards the place the
+ *   other inputs give it in its ring (their mean value weights, Floater 2003), the first of the
+ *   fractions 1, 1/2, ... 1/8 that folds fewer of its faces and none that did not fold;
+ * - coarse to fine: for l = 1..L, the vertices made at level l first follow their parents (the
+ *   mean of the parents' displacements since the fit, then back onto the surface), then every
+ *   vertex of cut l but the base vertices moves, colour by colour (vtkSMPTools), for Iterations
+ *   rounds or until a round takes no step;
+ * - each vertex's parameter on input k is read back from the triangle it lands in: its patch's
+ *   base face (GetVertexInputFace) and (u, v) there.
+ *
+ * Folds are counted as in step 1 without the parameter-domain rule (a face's image with a
+ * normal at 90 degrees or more from the input's triangle under a corner, or flat). What AGREE
+ * does and does not reach (the map's distortion, the synthetic pairs' known maps, the surface
+ * error, folds and time, with UNFOLD and without the stage): mimesh_benchmark_foldovers,
+ * Testing/Benchmarks/README.md.
  * Measurements (folds per level and input, surface errors, the synthetic pairs' known map,
  * time, with and without the stage): mimesh_benchmark_foldovers, Testing/Benchmarks/README.md.
  *
@@ -69,9 +103,29 @@ public:
   vtkTypeMacro(vtkMIMeshOptimizeCorrespondence, vtkDataObjectAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// What the stage optimizes (SetObjective).
+  enum ObjectiveType
+  {
+    UNFOLD = 0, ///< each input's folded faces, on its own (steps 1-3 above)
+    AGREE = 1   ///< the K images agree, crossing patch boundaries (below)
+  };
+
   ///@{
-  /// Rounds of step 2 at each level moved. Clamped to [0, 100]; default 8 (0 leaves the fit's
-  /// positions).
+  /// UNFOLD or AGREE. Default UNFOLD.
+  vtkSetClampMacro(Objective, int, UNFOLD, AGREE);
+  vtkGetMacro(Objective, int);
+  ///@}
+
+  ///@{
+  /// AGREE: the input whose vertices move only to unfold a face (the others move to agree
+  /// with it). Clamped to [0, 65535] (the last input when it is past it); default 0.
+  vtkSetClampMacro(Reference, int, 0, 65535);
+  vtkGetMacro(Reference, int);
+  ///@}
+
+  ///@{
+  /// Rounds of step 2 (AGREE: of moves) at each level moved. Clamped to [0, 100]; default 8 (0
+  /// leaves the fit's positions).
   vtkSetClampMacro(Iterations, int, 0, 100);
   vtkGetMacro(Iterations, int);
   ///@}
@@ -135,6 +189,8 @@ protected:
   int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  int Objective = UNFOLD;
+  int Reference = 0;
   int Iterations = 8;
   double Regularity = 0.5;
   double ChordGrowth = 1.0;

@@ -23,6 +23,7 @@
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshMapDistortion.h"
 #include "vtkMIMeshOptimizeCorrespondence.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshReader.h"
@@ -229,9 +230,29 @@ std::pair<double, double> GroundTruth(vtkMIMeshPipeline* pipeline, const std::st
   return { e.Max, e.RMS };
 }
 
-bool Run(vtkMIMeshPipeline* pipeline, bool on, bool coarse = true)
+// The stage off (-1), or on with this objective.
+// sigma1 / sigma2 of the map between every pair of inputs at `level` (what `mimesh error`
+// prints): median, 90th percentile, max.
+void PrintDistortion(vtkMIMeshPipeline* pipeline, int level)
 {
-  pipeline->SetOptimizeCorrespondence(on);
+  auto* h = vtkMIMeshHierarchy::SafeDownCast(
+    pipeline->GetHierarchyPort()->GetProducer()->GetOutputDataObject(0));
+  std::printf("map distortion at M^%d (median / 90th percentile / max):", level);
+  for (int i = 0; i < h->GetNumberOfInputs(); ++i)
+  {
+    for (int j = i + 1; j < h->GetNumberOfInputs(); ++j)
+    {
+      const auto q = vtkMIMeshMapDistortion::Quantiles(h, level, i, j);
+      std::printf(" %d -> %d %.3f / %.3f / %.1f;", i, j, q[0], q[1], q[2]);
+    }
+  }
+  std::printf("\n");
+}
+
+bool Run(vtkMIMeshPipeline* pipeline, int objective, bool coarse = true)
+{
+  pipeline->SetOptimizeCorrespondence(objective >= 0);
+  pipeline->GetCorrespondence()->SetObjective(std::max(objective, 0));
   pipeline->GetCorrespondence()->SetRepairCoarseLevels(coarse);
   if (!pipeline->UpdateFit())
   {
@@ -252,7 +273,7 @@ int main(int argc, char* argv[])
   pipeline->SetBaseFileName(base);
   pipeline->GetFit()->SetLevel(maxLevel);
   std::printf("%s, level %d\n", base.c_str(), maxLevel);
-  if (!Run(pipeline, false))
+  if (!Run(pipeline, -1))
   {
     return 1;
   }
@@ -260,18 +281,25 @@ int main(int argc, char* argv[])
   const auto paperErrors = MeasureErrors(pipeline, maxLevel);
   Classify(pipeline, paper, maxLevel);
   PrintFolds("folded faces of M^L on each input, without the stage", paper);
-  for (bool coarse : { true, false })
+  PrintDistortion(pipeline, maxLevel);
+  const int unfold = vtkMIMeshOptimizeCorrespondence::UNFOLD;
+  const int agree = vtkMIMeshOptimizeCorrespondence::AGREE;
+  for (const auto& [objective, coarse] :
+    std::vector<std::pair<int, bool>>{ { agree, true }, { unfold, true }, { unfold, false } })
   {
-    if (!Run(pipeline, true, coarse))
+    if (!Run(pipeline, objective, coarse))
     {
       return 1;
     }
     const Folds optimized = MeasureFolds(pipeline, maxLevel);
     const auto optimizedErrors = MeasureErrors(pipeline, maxLevel);
-    const std::string title =
-      std::string("folded faces of M^L on each input, with the stage (") +
-      (coarse ? "its defaults: every level" : "RepairCoarseLevels off: the deepest level") + ")";
+    const std::string title = std::string("folded faces of M^L on each input, with the stage (") +
+                              (objective == agree ? "AGREE"
+                                : coarse          ? "UNFOLD, every level"
+                                         : "UNFOLD, RepairCoarseLevels off: the deepest level") +
+                              ")";
     PrintFolds(title.c_str(), optimized);
+    PrintDistortion(pipeline, maxLevel);
     vtkMIMeshOptimizeCorrespondence* stage = pipeline->GetCorrespondence();
     std::printf("the stage: %.3f s, %lld steps; its own count of violations at M^%d, before -> "
                 "after:",
@@ -296,29 +324,30 @@ int main(int argc, char* argv[])
     return 0;
   }
   std::printf("synthetic pairs at M^%d: |x2 - D(x1)| max / RMS %% of the diagonal, folds on "
-              "each input; without -> with the stage (stage time)\n",
+              "each input; without the stage | UNFOLD | AGREE (stage time)\n",
     maxLevel);
   for (const char* name : { "hand_bent", "cactus_scaled", "homer_twisted" })
   {
     vtkNew<vtkMIMeshPipeline> pair;
     pair->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
     pair->GetFit()->SetLevel(maxLevel);
-    std::pair<double, double> e[2];
-    long long folded[2][2] = { { 0, 0 }, { 0, 0 } };
-    for (int on = 0; on < 2; ++on)
+    std::printf("%s:", name);
+    for (int objective : { -1, unfold, agree })
     {
-      if (!Run(pair, on != 0))
+      if (!Run(pair, objective))
       {
         return 1;
       }
-      e[on] = GroundTruth(pair, name);
+      const std::pair<double, double> e = GroundTruth(pair, name);
       const Folds f = MeasureFolds(pair, maxLevel);
-      folded[on][0] = Count(f[maxLevel][0]);
-      folded[on][1] = Count(f[maxLevel][1]);
+      std::printf(" %s %.3f / %.3f, folds %lld, %lld", objective < 0 ? "" : "|", e.first, e.second,
+        Count(f[maxLevel][0]), Count(f[maxLevel][1]));
+      if (objective >= 0)
+      {
+        std::printf(" (%.3f s)", pair->GetCorrespondence()->GetTime());
+      }
     }
-    std::printf("%s: %.3f / %.3f, folds %lld, %lld -> %.3f / %.3f, folds %lld, %lld (%.3f s)\n",
-      name, e[0].first, e[0].second, folded[0][0], folded[0][1], e[1].first, e[1].second,
-      folded[1][0], folded[1][1], pair->GetCorrespondence()->GetTime());
+    std::printf("\n");
   }
   return 0;
 }

@@ -35,6 +35,21 @@ Fitted Optimized()
   return f;
 }
 
+// `h` written to `file` and read back (its inputs not checked).
+vtkSmartPointer<vtkMIMeshHierarchy> WriteAndRead(vtkMIMeshHierarchy* h, const std::string& file)
+{
+  vtkNew<vtkMIMeshHierarchyWriter> writer;
+  writer->SetInputData(h);
+  writer->SetFileName(file.c_str());
+  EXPECT_EQ(writer->Write(), 1);
+  vtkNew<vtkMIMeshHierarchyReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->SetCheckInputFiles(false);
+  reader->Update();
+  EXPECT_EQ(reader->GetLastError(), "");
+  return reader->GetOutput();
+}
+
 // The barycentric weights of the vertex's parameter on input k, on its base face.
 std::array<double, 3> Weights(vtkMIMeshHierarchy* h, int k, vtkIdType v)
 {
@@ -111,17 +126,7 @@ TEST(Correspondence, ParametersSurviveTheFileAndAFileWithoutThemReadsTheSharedOn
   {
     vtkMIMeshHierarchy* h =
       optimized ? f.Pipeline->GetCorrespondence()->GetOutput() : f.Fit->GetOutput();
-    const std::string file = dir + (optimized ? "/optimized.mimesh" : "/paper.mimesh");
-    vtkNew<vtkMIMeshHierarchyWriter> writer;
-    writer->SetInputData(h);
-    writer->SetFileName(file.c_str());
-    ASSERT_EQ(writer->Write(), 1);
-    vtkNew<vtkMIMeshHierarchyReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->SetCheckInputFiles(false);
-    reader->Update();
-    ASSERT_EQ(reader->GetLastError(), "");
-    vtkMIMeshHierarchy* back = reader->GetOutput();
+    const auto back = WriteAndRead(h, dir + (optimized ? "/optimized.mimesh" : "/paper.mimesh"));
     EXPECT_EQ(back->HasInputParameters(), optimized);
     for (int k = 0; k < h->GetNumberOfInputs(); ++k)
     {
@@ -169,6 +174,89 @@ TEST(Correspondence, ThePipelineRunsTheStageOnlyWhenAsked)
   ASSERT_TRUE(f.Pipeline->UpdateExtract()) << f.Pipeline->GetLastError();
   EXPECT_EQ(runs.Count, 1);
   EXPECT_TRUE(f.Pipeline->GetCorrespondence()->GetOutput()->HasInputParameters());
+}
+
+// AGREE: vertices stay exactly on their inputs, base vertices stay fixed, vertices cross patch
+// boundaries (their parameters name another base face), and the faces and parameters survive
+// the .mimesh file.
+TEST(Correspondence, AgreeKeepsVerticesOnTheirInputsAndCrossesPatchBoundaries)
+{
+  Fitted f = Fit(HandTripleBaseFile(), 3);
+  f.Pipeline->SetOptimizeCorrespondence(true);
+  f.Pipeline->GetCorrespondence()->SetObjective(vtkMIMeshOptimizeCorrespondence::AGREE);
+  ASSERT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
+  vtkMIMeshHierarchy* fitted = f.Fit->GetOutput();
+  vtkMIMeshHierarchy* h = f.Pipeline->GetCorrespondence()->GetOutput();
+  ASSERT_EQ(h->GetNumberOfVertices(), fitted->GetNumberOfVertices());
+  EXPECT_GT(f.Pipeline->GetCorrespondence()->GetNumberOfSteps(), 0);
+  const auto back = WriteAndRead(h, ScratchDirectory() + "/agree.mimesh");
+  vtkIdType crossed = 0;
+  for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+  {
+    vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
+    vtkNew<vtkStaticCellLocator> locator;
+    locator->SetDataSet(input);
+    locator->BuildLocator();
+    const double tolerance = 1e-9 * Diagonal(input);
+    for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
+    {
+      double p[3], q[3];
+      h->GetPosition(k, v, p);
+      fitted->GetPosition(k, v, q);
+      const vtkIdType face = h->GetVertexInputFace(k, v);
+      ASSERT_GE(face, 0);
+      ASSERT_LT(face, h->GetNumberOfBaseFaces());
+      ASSERT_EQ(back->GetVertexInputFace(k, v), face) << "input " << k << ", vertex " << v;
+      double a[2], b[2];
+      h->GetVertexInputParameter(k, v, a);
+      back->GetVertexInputParameter(k, v, b);
+      ASSERT_EQ(a[0], b[0]);
+      ASSERT_EQ(a[1], b[1]);
+      if (v < h->GetNumberOfBaseVertices())
+      {
+        EXPECT_EQ(p[0], q[0]) << "base vertex " << v;
+        EXPECT_EQ(p[1], q[1]) << "base vertex " << v;
+        EXPECT_EQ(p[2], q[2]) << "base vertex " << v;
+        continue;
+      }
+      ASSERT_LE(std::sqrt(Distance2(locator, p)), tolerance) << "input " << k << ", vertex " << v;
+      const int kind = h->GetVertexBaseKind(v);
+      if (kind == vtkMIMeshHierarchy::IN_BASE_FACE && face != h->GetVertexBaseFace(v))
+      {
+        ++crossed;
+      }
+    }
+  }
+  EXPECT_GT(crossed, 0);
+}
+
+// AGREE lowers the 90th percentile of the map's distortion (sigma1 / sigma2, what `mimesh
+// error` prints) between every pair of inputs, on the quadrupeds and the synthetic pairs.
+TEST(Correspondence, AgreeLowersTheMapsDistortionBetweenEveryPairOfInputs)
+{
+  const int level = 3;
+  for (const std::string& base :
+    { MainQuadrupedBaseFile(), std::string(MIMESH_MESH_DIR) + "/../hand_bent.base.json",
+      std::string(MIMESH_MESH_DIR) + "/../cactus_scaled.base.json",
+      std::string(MIMESH_MESH_DIR) + "/../homer_twisted.base.json" })
+  {
+    Fitted f = Fit(base, level);
+    f.Pipeline->SetOptimizeCorrespondence(true);
+    f.Pipeline->GetCorrespondence()->SetObjective(vtkMIMeshOptimizeCorrespondence::AGREE);
+    ASSERT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
+    vtkMIMeshHierarchy* paper = f.Fit->GetOutput();
+    vtkMIMeshHierarchy* agree = f.Pipeline->GetCorrespondence()->GetOutput();
+    for (int i = 0; i < paper->GetNumberOfInputs(); ++i)
+    {
+      for (int j = i + 1; j < paper->GetNumberOfInputs(); ++j)
+      {
+        const auto before = vtkMIMeshMapDistortion::Quantiles(paper, level, i, j);
+        const auto after = vtkMIMeshMapDistortion::Quantiles(agree, level, i, j);
+        EXPECT_LT(after[1], before[1]) << base << ", inputs " << i << " and " << j;
+        EXPECT_LE(after[0], before[0]) << base << ", inputs " << i << " and " << j;
+      }
+    }
+  }
 }
 
 TEST(MapDistortion, IsTheRatioOfTheAffineMapsSingularValues)

@@ -4,6 +4,7 @@
 #include "TestSupport.h"
 #include "vtkMIMeshFit.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshOptimizeCorrespondence.h"
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshSyntheticPair.h"
 
@@ -16,8 +17,10 @@
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -54,8 +57,10 @@ double MeanEdgeLength(vtkPolyData* mesh)
 using GroundTruthError = mimesh_ground_truth::Error;
 
 // The synthetic pair `name` fitted to each of `levels` through the one pipeline, measured.
+// `objective`: the correspondence stage's (vtkMIMeshOptimizeCorrespondence::AGREE, ...), or -1
+// without the stage.
 std::vector<GroundTruthError> Measure(
-  const std::string& name, const std::vector<int>& levels, bool optimizeCorrespondence = false)
+  const std::string& name, const std::vector<int>& levels, int objective = -1)
 {
   std::vector<GroundTruthError> errors;
   const mimesh_ground_truth::KnownMap map =
@@ -67,7 +72,8 @@ std::vector<GroundTruthError> Measure(
   }
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
-  pipeline->SetOptimizeCorrespondence(optimizeCorrespondence);
+  pipeline->SetOptimizeCorrespondence(objective >= 0);
+  pipeline->GetCorrespondence()->SetObjective(std::max(objective, 0));
   for (int level : levels)
   {
     pipeline->GetFit()->SetLevel(level);
@@ -117,14 +123,15 @@ TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
 }
 
 // The target: every M4 vertex's second shape within 0.5% of the diagonal of where the known
-// map puts it, with the correspondence stage (vtkMIMeshOptimizeCorrespondence). A known gap:
-// the stage's first step (issue 13) keeps vertices on their patches, whose boundaries differ
-// from the known map's; mimesh_benchmark_foldovers prints the numbers with and without it.
+// map puts it, with the correspondence stage's AGREE objective (vtkMIMeshOptimizeCorrespondence).
+// A known gap (issue 13): the map of least distortion is not the known one (a bend, a twist
+// and an anisotropic scale are not isometries); mimesh_benchmark_foldovers prints the numbers
+// without the stage and with each objective.
 TEST(GroundTruth, DISABLED_EveryVertexWithinHalfAPercentOfTheKnownMap)
 {
   for (const char* name : Pairs)
   {
-    const auto errors = Measure(name, { 4 }, true);
+    const auto errors = Measure(name, { 4 }, vtkMIMeshOptimizeCorrespondence::AGREE);
     ASSERT_EQ(errors.size(), 1u) << name;
     EXPECT_LE(errors[0].Max, 0.5) << name;
   }

@@ -1,0 +1,277 @@
+#include "vtkMIMeshSurfaceWalk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+
+namespace vtkMIMeshSurfaceWalk
+{
+namespace
+{
+// The closest point of triangle (a, b, c) to p, as barycentric weights (Ericson, "Real-Time
+// Collision Detection", 5.1.5: the Voronoi regions of the corners, then of the edges).
+void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, double w[3])
+{
+  const Vec3 ab = Sub(b, a), ac = Sub(c, a), ap = Sub(p, a);
+  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
+  auto set = [w](double x, double y, double z)
+  {
+    w[0] = x;
+    w[1] = y;
+    w[2] = z;
+  };
+  if (d1 <= 0.0 && d2 <= 0.0)
+  {
+    return set(1.0, 0.0, 0.0);
+  }
+  const Vec3 bp = Sub(p, b);
+  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3)
+  {
+    return set(0.0, 1.0, 0.0);
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
+  {
+    const double t = d1 / (d1 - d3);
+    return set(1.0 - t, t, 0.0);
+  }
+  const Vec3 cp = Sub(p, c);
+  const double d5 = Dot(ab, cp), d6 = Dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6)
+  {
+    return set(0.0, 0.0, 1.0);
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
+  {
+    const double t = d2 / (d2 - d6);
+    return set(1.0 - t, 0.0, t);
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
+  {
+    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return set(0.0, 1.0 - t, t);
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0.0)) // a flat triangle: its corners
+  {
+    return set(1.0, 0.0, 0.0);
+  }
+  set(va / sum, vb / sum, vc / sum);
+}
+} // namespace
+
+void MeanValueWeights(
+  const double* positions, vtkIdType v, const std::vector<vtkIdType>& ring, std::vector<double>& w)
+{
+  auto at = [positions](vtkIdType i) {
+    return Vec3{ positions[3 * i], positions[3 * i + 1], positions[3 * i + 2] };
+  };
+  const size_t n = ring.size();
+  const Vec3 centre = at(v);
+  std::vector<Vec3> e(n);
+  std::vector<double> r(n), tanHalf(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    e[i] = Sub(at(ring[i]), centre);
+    r[i] = std::sqrt(Dot(e[i], e[i]));
+  }
+  for (size_t i = 0; i < n; ++i)
+  {
+    const size_t j = (i + 1) % n;
+    const Vec3 c = Cross(e[i], e[j]);
+    const double denominator = r[i] * r[j] + Dot(e[i], e[j]);
+    tanHalf[i] = denominator > 0.0 ? std::sqrt(Dot(c, c)) / denominator : 1e6;
+  }
+  double sum = 0.0;
+  w.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    w[i] = r[i] > 0.0 ? (tanHalf[(i + n - 1) % n] + tanHalf[i]) / r[i] : 0.0;
+    sum += w[i];
+  }
+  for (double& x : w)
+  {
+    x = sum > 0.0 ? x / sum : 1.0 / static_cast<double>(n);
+  }
+}
+
+std::string Surface::Build(const vtkMIMeshInputLocator::InputLocator& in, const std::string& name)
+{
+  this->In = &in;
+  this->Triangles.clear();
+  this->PatchStart.assign(1, 0);
+  for (const auto& patch : in.Patches)
+  {
+    this->Triangles.insert(this->Triangles.end(), patch.Triangles.begin(), patch.Triangles.end());
+    this->PatchStart.push_back(static_cast<vtkIdType>(this->Triangles.size()));
+  }
+  const vtkIdType P = static_cast<vtkIdType>(in.Points.size());
+  this->PointStart.assign(P + 1, 0);
+  for (const auto& t : this->Triangles)
+  {
+    for (vtkIdType p : t)
+    {
+      ++this->PointStart[p + 1];
+    }
+  }
+  for (vtkIdType p = 0; p < P; ++p)
+  {
+    this->PointStart[p + 1] += this->PointStart[p];
+  }
+  this->PointTriangles.resize(this->PointStart[P]);
+  std::vector<vtkIdType> fill(this->PointStart.begin(), this->PointStart.end() - 1);
+  this->TriangleNormals.resize(this->Triangles.size());
+  this->PointNormals.assign(P, Vec3{ 0.0, 0.0, 0.0 });
+  this->Area = 0.0;
+  std::unordered_map<std::uint64_t, int> edges; // (a, b) with a < b -> triangles seen
+  for (size_t t = 0; t < this->Triangles.size(); ++t)
+  {
+    const auto& tri = this->Triangles[t];
+    const Vec3 n =
+      Cross(Sub(in.Points[tri[1]], in.Points[tri[0]]), Sub(in.Points[tri[2]], in.Points[tri[0]]));
+    this->TriangleNormals[t] = Unit(n);
+    this->Area += 0.5 * std::sqrt(Dot(n, n));
+    for (int i = 0; i < 3; ++i)
+    {
+      this->PointTriangles[fill[tri[i]]++] = static_cast<vtkIdType>(t);
+      for (int j = 0; j < 3; ++j)
+      {
+        this->PointNormals[tri[i]][j] += n[j];
+      }
+      const auto a = static_cast<std::uint64_t>(std::min(tri[i], tri[(i + 1) % 3]));
+      const auto b = static_cast<std::uint64_t>(std::max(tri[i], tri[(i + 1) % 3]));
+      ++edges[(b << 32) | a];
+    }
+  }
+  for (auto& n : this->PointNormals)
+  {
+    n = Unit(n);
+  }
+  for (const auto& [key, count] : edges)
+  {
+    if (count != 2)
+    {
+      return name + ": the edge of cut-mesh points " + std::to_string(key & 0xffffffffu) + " and " +
+             std::to_string(key >> 32) + " is in " + std::to_string(count) +
+             " triangles of the patches (2 expected)";
+    }
+  }
+  return {};
+}
+
+vtkIdType Surface::PatchOf(vtkIdType t, vtkIdType& local) const
+{
+  const auto at = std::upper_bound(this->PatchStart.begin(), this->PatchStart.end(), t);
+  const vtkIdType f = static_cast<vtkIdType>(at - this->PatchStart.begin()) - 1;
+  local = t - this->PatchStart[f];
+  return f;
+}
+
+Hit Surface::Closest(vtkIdType t, const Vec3& y) const
+{
+  const auto& tri = this->Triangles[t];
+  const auto& p = this->In->Points;
+  Hit h;
+  h.Triangle = t;
+  ClosestWeights(p[tri[0]], p[tri[1]], p[tri[2]], y, h.B);
+  for (int j = 0; j < 3; ++j)
+  {
+    h.P[j] = h.B[0] * p[tri[0]][j] + h.B[1] * p[tri[1]][j] + h.B[2] * p[tri[2]][j];
+  }
+  return h;
+}
+
+Hit Surface::Project(const Vec3& y, vtkIdType start) const
+{
+  Hit best = this->Closest(start, y);
+  Vec3 d = Sub(best.P, y);
+  double distance = Dot(d, d);
+  // Each move strictly shortens the distance, so the walk ends; the cap guards against rounding.
+  for (int step = 0; step < 100000; ++step)
+  {
+    if (best.B[0] > 0.0 && best.B[1] > 0.0 && best.B[2] > 0.0)
+    {
+      break; // inside the triangle: a local minimum
+    }
+    const auto& tri = this->Triangles[best.Triangle];
+    Hit next = best;
+    double shortest = distance;
+    for (int i = 0; i < 3; ++i)
+    {
+      if (!(best.B[i] > 0.0))
+      {
+        continue;
+      }
+      for (vtkIdType j = this->PointStart[tri[i]]; j < this->PointStart[tri[i] + 1]; ++j)
+      {
+        const vtkIdType t = this->PointTriangles[j];
+        if (t == best.Triangle)
+        {
+          continue;
+        }
+        const Hit h = this->Closest(t, y);
+        const Vec3 e = Sub(h.P, y);
+        const double de = Dot(e, e);
+        if (de < shortest * (1.0 - 1e-12))
+        {
+          shortest = de;
+          next = h;
+        }
+      }
+    }
+    if (next.Triangle == best.Triangle)
+    {
+      break;
+    }
+    best = next;
+    distance = shortest;
+  }
+  return best;
+}
+
+Vec3 Surface::Normal(const Hit& h) const
+{
+  const auto& tri = this->Triangles[h.Triangle];
+  Vec3 n{ 0.0, 0.0, 0.0 };
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      n[j] += h.B[i] * this->PointNormals[tri[i]][j];
+    }
+  }
+  n = Unit(n);
+  return Dot(n, n) > 0.0 ? n : this->TriangleNormals[h.Triangle];
+}
+
+vtkIdType Surface::Parameter(const Hit& h, double uv[2]) const
+{
+  vtkIdType local;
+  const vtkIdType f = this->PatchOf(h.Triangle, local);
+  const auto& q = this->In->Patches[f].Uv[local];
+  uv[0] = h.B[0] * q[0] + h.B[1] * q[2] + h.B[2] * q[4];
+  uv[1] = h.B[0] * q[1] + h.B[1] * q[3] + h.B[2] * q[5];
+  return f;
+}
+
+Hit Surface::Locate(vtkIdType f, const double uv[2]) const
+{
+  const auto& patch = this->In->Patches[f];
+  Hit h;
+  bool fallback = false;
+  vtkIdType tested = 0;
+  const vtkIdType local = patch.Locate(uv[0], uv[1], h.B, fallback, tested);
+  h.Triangle = this->PatchStart[f] + local;
+  const auto& tri = this->Triangles[h.Triangle];
+  const auto& p = this->In->Points;
+  for (int j = 0; j < 3; ++j)
+  {
+    h.P[j] = h.B[0] * p[tri[0]][j] + h.B[1] * p[tri[1]][j] + h.B[2] * p[tri[2]][j];
+  }
+  return h;
+}
+} // namespace vtkMIMeshSurfaceWalk
