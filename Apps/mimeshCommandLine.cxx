@@ -4,7 +4,11 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
+#include "vtkFieldData.h"
+#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshExtractLevel.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkStringArray.h"
 
 #include <nlohmann/json.hpp>
 
@@ -180,6 +184,18 @@ std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
     readers.push_back(reader);
   }
   return readers;
+}
+
+std::vector<std::string> InputFiles(vtkMIMeshHierarchy* h)
+{
+  std::vector<std::string> files;
+  auto* names = vtkStringArray::SafeDownCast(
+    h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+  for (vtkIdType k = 0; names && k < names->GetNumberOfValues(); ++k)
+  {
+    files.push_back(names->GetValue(k));
+  }
+  return files;
 }
 
 bool ParseWeights(const std::string& text, std::vector<double>& weights, std::string& error)

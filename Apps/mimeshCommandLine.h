@@ -27,6 +27,7 @@
 
 class vtkAlgorithm;
 class vtkCommand;
+class vtkMIMeshHierarchy;
 class vtkObject;
 
 namespace mimesh_cli
@@ -85,6 +86,9 @@ inline void AddJsonFlag(CLI::App* command, bool& json)
 /// long as the returned vector.
 std::vector<vtkSmartPointer<vtkMIMeshReader>> ConnectReaders(
   vtkAlgorithm* consumer, const std::vector<std::string>& files, int port = 0);
+
+/// The input files a MIMesh names (field data vtkMIMeshArrayNames::InputFiles()), in the order k.
+std::vector<std::string> InputFiles(vtkMIMeshHierarchy* h);
 
 /// "0.2,0.3,0.5" -> weights; false (with a message) for anything that is not numbers.
 bool ParseWeights(const std::string& text, std::vector<double>& weights, std::string& error);

@@ -51,19 +51,6 @@ struct FileOptions
   bool json = false;
 };
 
-// The input files a MIMesh names (field data InputFiles).
-std::vector<std::string> InputFiles(vtkMIMeshHierarchy* h)
-{
-  std::vector<std::string> files;
-  auto* names = vtkStringArray::SafeDownCast(
-    h->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
-  for (vtkIdType k = 0; names && k < names->GetNumberOfValues(); ++k)
-  {
-    files.push_back(names->GetValue(k));
-  }
-  return files;
-}
-
 int RunInfo(const FileOptions& options)
 {
   vtkNew<vtkMIMeshPipeline> pipeline;

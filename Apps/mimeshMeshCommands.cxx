@@ -18,6 +18,7 @@
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshRenderImage.h"
+#include "vtkMIMeshSurfaceDistance.h"
 #endif
 
 #include <nlohmann/json.hpp>
@@ -271,6 +272,38 @@ int RunRender(const RenderOptions& options)
       readers[file]->SetFileName(file.c_str());
     }
   }
+  // --color folds: each .mimesh file's level against its target input (vtkMIMeshSurfaceDistance
+  // marks the folded faces), drawn instead of the extract.
+  std::map<std::string, vtkSmartPointer<vtkMIMeshSurfaceDistance>> folds;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> foldInputs;
+  if (options.color == "folds")
+  {
+    if (blended)
+    {
+      std::cerr << "mimesh: error: --color folds draws one input's shape (--target), not a "
+                   "blend: drop --weights\n";
+      return 2;
+    }
+    for (auto& [file, pipeline] : pipelines)
+    {
+      if (!pipeline->UpdateFit() || !pipeline->CheckMIMeshInputs())
+      {
+        return 1;
+      }
+      const auto inputs = InputFiles(pipeline->GetMIMeshReader()->GetOutput());
+      if (options.target < 0 || options.target >= static_cast<int>(inputs.size()))
+      {
+        std::cerr << "mimesh: error: " << file << ": --target " << options.target
+                  << " is not one of its " << inputs.size() << " inputs\n";
+        return 2;
+      }
+      auto distance = vtkSmartPointer<vtkMIMeshSurfaceDistance>::New();
+      distance->SetApproximationConnection(pipeline->GetExtract()->GetOutputPort());
+      foldInputs.push_back(
+        ConnectReaders(distance, { inputs[static_cast<size_t>(options.target)] }, 1).front());
+      folds[file] = distance;
+    }
+  }
   std::vector<vtkSmartPointer<vtkMIMeshRenderImage>> renders;
   vtkNew<vtkImageAppend> strip;
   for (size_t i = 0; i < vectors.size(); ++i)
@@ -279,7 +312,8 @@ int RunRender(const RenderOptions& options)
     for (const auto& file : options.meshes)
     {
       vtkMIMeshPipeline* pipeline = IsMIMeshFile(file) ? pipelines[file].Get() : nullptr;
-      render->AddInputConnection(!pipeline ? readers[file]->GetOutputPort()
+      render->AddInputConnection(!pipeline           ? readers[file]->GetOutputPort()
+                                 : folds.count(file) ? folds[file]->GetOutputPort(0)
                                  : blended
                                    ? pipeline->GetBlend(static_cast<int>(i))->GetOutputPort()
                                    : pipeline->GetExtract()->GetOutputPort());
@@ -315,6 +349,7 @@ int RunRender(const RenderOptions& options)
       }
     }
     render->SetColorByPatch(options.color == "patch");
+    render->SetColorByFolds(options.color == "folds");
     render->SetWidth(width);
     render->SetHeight(height);
     render->SetAzimuth(options.azimuth);
@@ -433,8 +468,10 @@ Subcommand AddRender(CLI::App& app)
         ->check(FiniteNumber());
       command
         ->add_option("--color", options.color,
-          "patch: a colour per base face; plain: one colour (for judging a shape)")
-        ->check(CLI::IsMember({ "patch", "plain" }))
+          "patch: a colour per base face; plain: one colour (for judging a shape); folds: "
+          "plain with the faces folded over on --target's input in red (a .mimesh file, "
+          "without --weights; reads that input)")
+        ->check(CLI::IsMember({ "patch", "plain", "folds" }))
         ->capture_default_str();
       command->add_option("--normal-maps", options.normalMaps,
         "For a .mimesh file: the directory of its maps (`mimesh bake`), blended by --weights");

@@ -55,6 +55,25 @@ vtkSmartPointer<vtkUnsignedCharArray> PatchColors(vtkIdTypeArray* patches)
   return colors;
 }
 
+// Red on the faces `folded` marks (non-zero), `color` on the others.
+vtkSmartPointer<vtkUnsignedCharArray> FoldColors(vtkDataArray* folded, const double color[3])
+{
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  colors->SetNumberOfTuples(folded->GetNumberOfTuples());
+  const double red[3] = { 0.9, 0.05, 0.05 };
+  for (vtkIdType c = 0; c < folded->GetNumberOfTuples(); ++c)
+  {
+    const double* rgb = folded->GetTuple1(c) != 0.0 ? red : color;
+    for (int k = 0; k < 3; ++k)
+    {
+      colors->SetTypedComponent(c, k, static_cast<unsigned char>(255.0 * rgb[k]));
+    }
+  }
+  return colors;
+}
+
 // Draws `actor` with the object-space normal map `map` (vtkMIMeshNormalMapBake's encoding),
 // looked up at the points' texture coordinates: each fragment's normal is the map's, taken
 // into view coordinates by the mapper's own normal matrix (normalMatrix, which the fragment
@@ -184,7 +203,12 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
                           ? vtkImageData::GetData(inputVector[1], i)
                           : nullptr;
     map = map && map->GetNumberOfPoints() > 0 && copy->GetPointData()->GetTCoords() ? map : nullptr;
-    if (!copy->GetCellData()->GetArray("Colors") && this->ColorByPatch)
+    vtkDataArray* folded = copy->GetCellData()->GetArray("FoldedFace");
+    if (!copy->GetCellData()->GetArray("Colors") && this->ColorByFolds && folded)
+    {
+      copy->GetCellData()->AddArray(FoldColors(folded, this->Color));
+    }
+    else if (!copy->GetCellData()->GetArray("Colors") && this->ColorByPatch)
     {
       if (auto* patches = vtkIdTypeArray::SafeDownCast(
             copy->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId())))
@@ -329,4 +353,6 @@ void vtkMIMeshRenderImage::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ViewUp: " << this->ViewUp[0] << ", " << this->ViewUp[1] << ", "
      << this->ViewUp[2] << "\n";
   os << indent << "EdgeVisibility: " << this->EdgeVisibility << "\n";
+  os << indent << "ColorByPatch, ColorByFolds: " << this->ColorByPatch << ", " << this->ColorByFolds
+     << "\n";
 }

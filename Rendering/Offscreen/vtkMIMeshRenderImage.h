@@ -104,6 +104,15 @@ public:
   ///@}
 
   ///@{
+  /// Colour the faces marked in the cell array vtkMIMeshSurfaceDistance::FoldedArrayName()
+  /// ("FoldedFace", 1 on a face folded over on its input) red, the others Color; takes
+  /// precedence over ColorByPatch for an input with that array. Default off.
+  vtkSetMacro(ColorByFolds, vtkTypeBool);
+  vtkGetMacro(ColorByFolds, vtkTypeBool);
+  vtkBooleanMacro(ColorByFolds, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// The direction that is up in the picture (any non-zero vector, in the data's frame), about
   /// which Azimuth turns; the camera starts looking at the data from the axis most nearly
   /// perpendicular to it (+z for the default). A z-up mesh stands with (0, 0, 1). Default
@@ -142,6 +151,7 @@ protected:
   double Elevation;
   vtkTypeBool EdgeVisibility = 0;
   vtkTypeBool ColorByPatch = 1;
+  vtkTypeBool ColorByFolds = 0;
   double Color[3];
   double Background[3];
   double LineWidth;

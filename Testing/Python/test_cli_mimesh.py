@@ -213,3 +213,25 @@ def test_writing_into_a_pipe_keeps_the_pipe(mimesh, built, scratch):
     assert r.returncode == 0, r.stderr
     assert fifo.is_fifo()
     assert received and received[0].count(b"\nf ") == 100 * 4
+
+
+def test_render_marks_the_folded_faces(mimesh, built, scratch):
+    """--color folds draws --target's shape with its folded faces red: another picture than
+    --color plain (M3 folds faces on every input); a blend is refused, nothing written."""
+    out, _ = built
+    pictures = {}
+    for color in ("plain", "folds"):
+        png = scratch / f"bull_{color}.png"
+        r = mimesh("render", out, "--level", 3, "--target", 1, "--color", color, "--size", "160x120", "-o", png)
+        assert r.returncode == 0, r.stderr
+        pictures[color] = png.read_bytes()
+    assert pictures["plain"] != pictures["folds"]
+    never = scratch / "never_folds.png"
+    r = mimesh("render", out, "--level", 3, "--color", "folds", "--weights", "0.5,0.5,0", "-o", never)
+    assert r.returncode == 2
+    assert "--color folds draws one input's shape (--target), not a blend: drop --weights" in r.stderr
+    assert not never.exists()
+    r = mimesh("render", out, "--level", 3, "--color", "folds", "--target", 3, "-o", never)
+    assert r.returncode == 2
+    assert f"{out}: --target 3 is not one of its 3 inputs" in r.stderr, r.stderr
+    assert not never.exists()
