@@ -39,6 +39,8 @@ mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestLandmarks SOURCES Cxx/TestLandmarks.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestCheckLandmarks SOURCES Cxx/TestCheckLandmarks.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 # The octahedron fixtures of the parameterization's suites and benchmark.
 add_library(mimesh_parameterize_fixture STATIC Cxx/TestParameterizeFixture.cxx)
 target_link_libraries(mimesh_parameterize_fixture PUBLIC mimesh_test_support MIMesh::FiltersCore

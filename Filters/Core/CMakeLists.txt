@@ -2,6 +2,7 @@ set(classes
   vtkMIMeshArrayNames
   vtkMIMeshBaseTopology
   vtkMIMeshCheck
+  vtkMIMeshCheckLandmarks
   vtkMIMeshExactGeodesic
   vtkMIMeshMessage
   vtkMIMeshParameterize

@@ -10,6 +10,7 @@
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshCheck.h"
+#include "vtkMIMeshCheckLandmarks.h"
 #include "vtkMIMeshJSONSupport.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshRefusal.h"
@@ -364,6 +365,31 @@ vtkSmartPointer<vtkIdTypeArray> ReadMidPoints(const json& doc,
   return midpoints;
 }
 
+// The corresponding vertices checked for sense across the inputs (vtkMIMeshCheckLandmarks):
+// its refusal becomes this reader's one error, its warnings are returned.
+std::vector<std::string> CheckCorrespondence(vtkPolyData* base, const Inputs& inputs)
+{
+  vtkNew<vtkMIMeshCheckLandmarks> check;
+  check->SetInputData(0, base);
+  for (const auto& mesh : inputs.Meshes)
+  {
+    check->AddInputData(1, mesh);
+  }
+  vtkNew<vtkCallbackCommand> quiet;
+  for (vtkObject* o :
+    { static_cast<vtkObject*>(check), static_cast<vtkObject*>(check->GetExecutive()) })
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, quiet);
+    o->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
+  check->Update();
+  if (!check->GetLastError().empty())
+  {
+    throw BaseMeshError(check->GetLastError());
+  }
+  return check->GetWarnings();
+}
+
 // The base mesh's points are its vertices' positions on the input PositionInput.
 vtkSmartPointer<vtkPoints> PositionsOn(const BaseVertices& vertices, vtkPolyData* input, int k)
 {
@@ -407,6 +433,7 @@ void AddFieldArrays(vtkFieldData* field, const std::string& fileName, const Inpu
 vtkMIMeshBaseMeshReader::vtkMIMeshBaseMeshReader()
   : FileName(nullptr)
   , PositionInput(0)
+  , CheckLandmarks(1)
 {
   this->SetNumberOfInputPorts(0);
 }
@@ -456,6 +483,13 @@ int vtkMIMeshBaseMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
     base->GetPointData()->AddArray(vertices.Corresponding);
     base->GetPointData()->AddArray(vertices.Names);
     AddFieldArrays(base->GetFieldData(), fileName, inputs, midpoints, this->PositionInput);
+    if (this->CheckLandmarks)
+    {
+      for (const std::string& warning : CheckCorrespondence(base, inputs))
+      {
+        vtkWarningMacro(<< fileName << ": " << warning);
+      }
+    }
     output->ShallowCopy(base);
   }
   catch (const BaseMeshError& e)
@@ -471,4 +505,5 @@ void vtkMIMeshBaseMeshReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "PositionInput: " << this->PositionInput << "\n";
+  os << indent << "CheckLandmarks: " << this->CheckLandmarks << "\n";
 }

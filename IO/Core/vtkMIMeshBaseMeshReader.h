@@ -28,7 +28,10 @@
  * a closed, manifold, connected genus-0 surface using every base vertex, and that each
  * mid-point lies on a base edge, on an existing input vertex that is no base corner. The
  * first problem fails the execution with one error naming the file and the vertex, triangle,
- * edge or input concerned.
+ * edge or input concerned. Last, unless CheckLandmarks is off, vtkMIMeshCheckLandmarks
+ * compares the corresponding vertices across the inputs: a mirrored input, a swapped pair or a
+ * base edge that is clearly implausible (a landmark on another limb) is refused the same way,
+ * and stretched base edges are warned about (one warning each, the file name first).
  *
  * Output: a vtkPolyData of the base triangles whose points are the corresponding vertices'
  * positions on input PositionInput, with the arrays named in vtkMIMeshArrayNames:
@@ -36,7 +39,7 @@
  * PositionInput (field data).
  *
  * @sa vtkMIMeshBaseMeshWriter vtkMIMeshReader vtkMIMeshCheck vtkMIMeshBaseTopology
- * vtkMIMeshPatchPartition (the stage after) vtkMIMeshProposeBaseMesh
+ * vtkMIMeshPatchPartition (the stage after) vtkMIMeshProposeBaseMesh vtkMIMeshCheckLandmarks
  */
 #ifndef vtkMIMeshBaseMeshReader_h
 #define vtkMIMeshBaseMeshReader_h
@@ -49,7 +52,7 @@
 class MIMESHIOCORE_EXPORT vtkMIMeshBaseMeshReader : public vtkPolyDataAlgorithm
 {
 public:
-  /// No file name, PositionInput 0.
+  /// No file name, PositionInput 0, CheckLandmarks on.
   static vtkMIMeshBaseMeshReader* New();
   vtkTypeMacro(vtkMIMeshBaseMeshReader, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -66,6 +69,14 @@ public:
   vtkGetMacro(PositionInput, int);
   ///@}
 
+  ///@{
+  /// Whether the corresponding vertices are checked for sense across the inputs
+  /// (vtkMIMeshCheckLandmarks) after the file itself. Default on.
+  vtkSetMacro(CheckLandmarks, vtkTypeBool);
+  vtkGetMacro(CheckLandmarks, vtkTypeBool);
+  vtkBooleanMacro(CheckLandmarks, vtkTypeBool);
+  ///@}
+
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -77,6 +88,7 @@ protected:
 
   char* FileName;
   int PositionInput;
+  vtkTypeBool CheckLandmarks;
   std::string LastError;
 
 private:

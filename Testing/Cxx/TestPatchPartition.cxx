@@ -76,13 +76,14 @@ struct Partitioned
 // independent shortest paths, as the validation tests construct their invalid cases with.
 // `straighten` off: the search graphs' paths as they are (StraightenCurves off).
 Partitioned Partition(const std::string& baseFile, const std::string& mesh, int k, bool construct = true,
-  bool defaultWeights = false, bool straighten = true)
+  bool defaultWeights = false, bool straighten = true, bool checkLandmarks = true)
 {
   Partitioned p;
   p.Reader = vtkSmartPointer<vtkMIMeshReader>::New();
   p.Reader->SetFileName(Mesh(mesh).c_str());
   p.Base = vtkSmartPointer<vtkMIMeshBaseMeshReader>::New();
   p.Base->SetFileName(baseFile.c_str());
+  p.Base->SetCheckLandmarks(checkLandmarks);
   p.Filter = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
   p.Filter->SetInputConnection(0, p.Reader->GetOutputPort());
   p.Filter->SetBaseConnection(p.Base->GetOutputPort());
@@ -376,7 +377,12 @@ TEST(PatchPartition, EveryKindOfInvalidityIsReported)
   // Independent shortest paths (construction off) for the tangled correspondence: the
   // validation finds every kind of problem, each naming base edges or vertices and input 1.
   const std::string base = SwappedBase();
-  Partitioned p = Partition(base, "cow", 1, /*construct=*/false);
+  // The base-mesh reader refuses it by name (vtkMIMeshCheckLandmarks); the partition's own
+  // validation is what this test is about, so the reader's check is off from here on.
+  Partitioned refused = Partition(base, "cow", 1);
+  EXPECT_EQ(refused.Base->GetLastError().rfind(base + ": base vertex 0 and base vertex 1 are swapped on input 1 (", 0), 0u)
+    << refused.Base->GetLastError();
+  Partitioned p = Partition(base, "cow", 1, /*construct=*/false, false, true, /*checkLandmarks=*/false);
   EXPECT_EQ(p.Status, 0);
   const std::string report = p.Filter->GetValidationReport();
   for (const char* kind : {
@@ -397,7 +403,7 @@ TEST(PatchPartition, EveryKindOfInvalidityIsReported)
   EXPECT_EQ(p.Filter->GetOutput(0)->GetNumberOfPoints(), 0);
 
   // The same correspondence with the construction on: a valid partition.
-  Partitioned q = Partition(base, "cow", 1);
+  Partitioned q = Partition(base, "cow", 1, true, false, true, /*checkLandmarks=*/false);
   EXPECT_EQ(q.Status, 1) << q.Filter->GetLastError();
   EXPECT_EQ(q.Filter->GetNumberOfPatches(), 76);
   EXPECT_EQ(q.Filter->GetNumberOfProblems(), 0);

@@ -1,0 +1,233 @@
+// vtkMIMeshCheckLandmarks: a mirrored input, a swapped pair and a landmark moved to another
+// limb are refused by name before anything is built; the repository's base meshes pass.
+#include "TestSupport.h"
+
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseMeshReader.h"
+#include "vtkMIMeshCheckLandmarks.h"
+#include "vtkMIMeshReader.h"
+
+#include "vtkExecutive.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+
+using namespace mimesh_test;
+
+namespace
+{
+std::string DataFile(const std::string& name)
+{
+  return std::string(MIMESH_MESH_DIR) + "/../" + name;
+}
+
+// The quadruped base mesh and its three inputs, read once.
+struct Quadrupeds
+{
+  vtkNew<vtkMIMeshBaseMeshReader> Base;
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> Inputs;
+  std::map<std::string, vtkIdType> Index; // base vertex name -> index
+
+  Quadrupeds()
+  {
+    this->Base->SetFileName(DataFile("quadrupeds.json").c_str());
+    this->Base->Update();
+    for (const char* name : { "cow", "bull", "triceratops" })
+    {
+      auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+      reader->SetFileName(Mesh(name).c_str());
+      reader->Update();
+      this->Inputs.push_back(reader);
+    }
+    auto* names = vtkStringArray::SafeDownCast(
+      this->Base->GetOutput()->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::VertexName()));
+    for (vtkIdType v = 0; names && v < names->GetNumberOfValues(); ++v)
+    {
+      this->Index[names->GetValue(v)] = v;
+    }
+  }
+
+  // A copy of the base mesh whose ids can be edited.
+  vtkSmartPointer<vtkPolyData> Copy() const
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(this->Base->GetOutput());
+    return copy;
+  }
+  static vtkIdTypeArray* Ids(vtkPolyData* base)
+  {
+    return vtkIdTypeArray::SafeDownCast(
+      base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()));
+  }
+  void Swap(vtkPolyData* base, const std::string& a, const std::string& b, int k) const
+  {
+    vtkIdTypeArray* ids = Ids(base);
+    const vtkIdType ia = this->Index.at(a), ib = this->Index.at(b);
+    const vtkIdType va = ids->GetTypedComponent(ia, k);
+    ids->SetTypedComponent(ia, k, ids->GetTypedComponent(ib, k));
+    ids->SetTypedComponent(ib, k, va);
+  }
+};
+
+struct Result
+{
+  int Status;
+  std::string Error;
+  size_t Errors;
+  std::vector<std::string> Warnings;
+  vtkSmartPointer<vtkMIMeshCheckLandmarks> Check;
+};
+
+Result RunCheck(const Quadrupeds& q, vtkPolyData* base, const char* source = "lm.json")
+{
+  auto check = vtkSmartPointer<vtkMIMeshCheckLandmarks>::New();
+  check->SetInputData(0, base);
+  for (const auto& reader : q.Inputs)
+  {
+    check->AddInputConnection(1, reader->GetOutputPort());
+  }
+  check->SetSource(source);
+  MessageCollector messages(check);
+  const int status = check->GetExecutive()->Update();
+  return { status, check->GetLastError(), messages.Errors.size(), check->GetWarnings(), check };
+}
+} // namespace
+
+// The repository's base meshes pass: the hand-made quadrupeds, the unedited proposal and the
+// synthetic pairs (whose correspondence is known). Only the proposal is warned about: one edge
+// of its bull's legs, which matching by position put on the wrong features (Data/README.md).
+TEST(CheckLandmarks, RepositoryBaseMeshesPass)
+{
+  for (const char* file : { "quadrupeds.json", "quadrupeds-proposed.json", "hand_bent.base.json",
+         "homer_twisted.base.json", "cactus_scaled.base.json" })
+  {
+    vtkNew<vtkMIMeshBaseMeshReader> reader;
+    reader->SetFileName(DataFile(file).c_str());
+    reader->CheckLandmarksOff();
+    reader->Update();
+    ASSERT_EQ(reader->GetLastError(), "") << file;
+    auto* names = vtkStringArray::SafeDownCast(
+      reader->GetOutput()->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::InputFiles()));
+    ASSERT_TRUE(names);
+    vtkNew<vtkMIMeshCheckLandmarks> check;
+    check->SetInputConnection(0, reader->GetOutputPort());
+    std::vector<vtkSmartPointer<vtkMIMeshReader>> inputs;
+    for (vtkIdType k = 0; k < names->GetNumberOfValues(); ++k)
+    {
+      auto input = vtkSmartPointer<vtkMIMeshReader>::New();
+      input->SetFileName(names->GetValue(k).c_str());
+      check->AddInputConnection(1, input->GetOutputPort());
+      inputs.push_back(input);
+    }
+    MessageCollector messages(check);
+    EXPECT_EQ(check->GetExecutive()->Update(), 1) << file << ": " << check->GetLastError();
+    EXPECT_TRUE(messages.Errors.empty()) << file;
+    const size_t warnings = std::string(file) == "quadrupeds-proposed.json" ? 1 : 0;
+    ASSERT_EQ(check->GetWarnings().size(), warnings) << file;
+    EXPECT_EQ(messages.Warnings.size(), warnings) << file;
+    for (vtkIdType k = 1; k < names->GetNumberOfValues(); ++k)
+    {
+      EXPECT_GT(check->GetNumberOfAgreeingTriangles(k), 2 * check->GetNumberOfFlippedTriangles(k))
+        << file << ", input " << k;
+    }
+    EXPECT_EQ(check->GetOutput()->GetNumberOfPolys(), reader->GetOutput()->GetNumberOfPolys());
+  }
+}
+
+// Left and right swapped over the whole set on one input: nearly every triangle turns the other
+// way; refused, naming the file and the input.
+TEST(CheckLandmarks, MirroredInputIsRefused)
+{
+  Quadrupeds q;
+  for (int k = 1; k < 3; ++k)
+  {
+    auto base = q.Copy();
+    for (const auto& [name, v] : q.Index)
+    {
+      (void)v;
+      const size_t left = name.find("left");
+      if (left != std::string::npos)
+      {
+        const std::string right = name.substr(0, left) + "right" + name.substr(left + 4);
+        if (q.Index.count(right))
+        {
+          q.Swap(base, name, right, k);
+        }
+      }
+    }
+    const Result r = RunCheck(q, base);
+    EXPECT_EQ(r.Status, 0);
+    EXPECT_EQ(r.Errors, 1u);
+    const std::string prefix = "lm.json: input " + std::to_string(k) + " (" +
+                               Mesh(k == 1 ? "bull" : "triceratops") +
+                               ") is mirrored against input 0 (" + Mesh("cow") + "): ";
+    EXPECT_EQ(r.Error.rfind(prefix, 0), 0u) << r.Error;
+    EXPECT_NE(r.Error.find("(left and right swapped?)"), std::string::npos) << r.Error;
+    EXPECT_GT(
+      r.Check->GetNumberOfFlippedTriangles(k), 4 * r.Check->GetNumberOfAgreeingTriangles(k));
+    EXPECT_EQ(r.Check->GetOutput()->GetNumberOfPoints(), 0) << "nothing passes a refusal";
+  }
+}
+
+// One left/right pair swapped on one input (the front hooves): refused, naming the file, the
+// input and the pair.
+TEST(CheckLandmarks, SwappedPairIsRefusedByName)
+{
+  Quadrupeds q;
+  for (int k = 1; k < 3; ++k)
+  {
+    auto base = q.Copy();
+    q.Swap(base, "front_left_hoof", "front_right_hoof", k);
+    const Result r = RunCheck(q, base);
+    EXPECT_EQ(r.Status, 0);
+    EXPECT_EQ(r.Errors, 1u);
+    EXPECT_EQ(r.Error.rfind("lm.json: front_left_hoof and front_right_hoof are swapped on input " +
+                              std::to_string(k) + " (" + Mesh(k == 1 ? "bull" : "triceratops") +
+                              "): each sits where the other is on input 0 (" + Mesh("cow") + ")",
+                0),
+      0u)
+      << r.Error;
+  }
+}
+
+// One landmark moved to another limb (the front left leg's outer ring landmark to the hind
+// left leg's) on one input: its edges run across the body there; refused, naming the edge and
+// both inputs.
+TEST(CheckLandmarks, LandmarkOnAnotherLimbIsRefused)
+{
+  Quadrupeds q;
+  auto base = q.Copy();
+  vtkIdTypeArray* ids = Quadrupeds::Ids(base);
+  // A vertex next to hind_left_outer on the bull that is no base vertex.
+  const vtkIdType target = ids->GetTypedComponent(q.Index.at("hind_left_outer"), 1);
+  vtkPolyData* bull = q.Inputs[1]->GetOutput();
+  bull->BuildLinks();
+  vtkIdType ncells;
+  vtkIdType* cells;
+  bull->GetPointCells(target, ncells, cells);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  bull->GetCellPoints(cells[0], npts, pts);
+  const vtkIdType moved = pts[0] == target ? pts[1] : pts[0];
+  ids->SetTypedComponent(q.Index.at("front_left_outer"), 1, moved);
+  const Result r = RunCheck(q, base);
+  EXPECT_EQ(r.Status, 0);
+  EXPECT_EQ(r.Errors, 1u);
+  EXPECT_EQ(
+    r.Error.rfind("lm.json: base edge front_left_front - front_left_outer: its corners are ", 0),
+    0u)
+    << r.Error;
+  EXPECT_NE(
+    r.Error.find("of the diagonal apart on input 1 (" + Mesh("bull") + ") but "), std::string::npos)
+    << r.Error;
+  EXPECT_NE(r.Error.find("is one of them on another part (limb) there?"), std::string::npos)
+    << r.Error;
+}
+
