@@ -4,7 +4,9 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
+#include "vtkExecutive.h"
 #include "vtkMIMeshBaseMeshWriter.h"
+#include "vtkMIMeshCheckLandmarks.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshHierarchyWriter.h"
@@ -31,6 +33,13 @@ namespace mimesh_cli
 {
 namespace
 {
+// The untangling's own cap of flips, the default of `base --max-flips`.
+int DefaultMaximumFlips()
+{
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  return untangle->GetMaximumFlips();
+}
+
 struct BaseOptions
 {
   std::vector<std::string> meshes;
@@ -39,6 +48,7 @@ struct BaseOptions
   std::vector<std::string> rotations;
   std::string landmarks;
   bool keepConnectivity = false;
+  int maxFlips = DefaultMaximumFlips();
   bool json = false;
 };
 
@@ -202,6 +212,12 @@ int ReportPartitions(vtkMIMeshPipeline* pipeline, bool json, nlohmann::json& out
 
 int RunBase(const BaseOptions& options)
 {
+  if (options.meshes.size() > 1000)
+  {
+    std::cerr << "mimesh: error: base takes at most 1000 mesh files, got " << options.meshes.size()
+              << "\n";
+    return 2;
+  }
   std::vector<std::string> inputs = options.meshes;
   inputs.push_back(options.landmarks);
   if (OutputIsAnInput(options.output, inputs))
@@ -241,14 +257,38 @@ int RunBase(const BaseOptions& options)
     }
     propose->SetRotation(std::stoi(m[1]), std::stod(m[2]), std::stod(m[3]), std::stod(m[4]));
   }
-  // Then flip base edges whose curves would detour on some input (unless told not to).
+  // Then check the correspondences for sense (a mirrored input, a swapped pair, a landmark on
+  // another limb) before anything is built from them, and flip base edges whose curves would
+  // detour on some input (unless told not to).
+  vtkNew<vtkMIMeshCheckLandmarks> check;
+  check->SetBaseConnection(propose->GetOutputPort());
+  check->SetSource(options.landmarks.empty() ? nullptr : options.landmarks.c_str());
   vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
-  untangle->SetBaseConnection(propose->GetOutputPort());
+  untangle->SetBaseConnection(check->GetOutputPort());
+  untangle->SetMaximumFlips(options.maxFlips);
   for (const auto& reader : readers)
   {
+    check->AddMeshConnection(reader->GetOutputPort());
     untangle->AddMeshConnection(reader->GetOutputPort());
   }
-  vtkAlgorithm* last = options.keepConnectivity ? static_cast<vtkAlgorithm*>(propose) : untangle;
+  // Each stage runs under its own progress bar (on a terminal), and is timed.
+  const auto start = std::chrono::steady_clock::now();
+  nlohmann::json seconds = nlohmann::json::object();
+  auto run = [&](const char* stage, vtkAlgorithm* algorithm)
+  {
+    const auto stageStart = std::chrono::steady_clock::now();
+    ProgressBar bar(stage, !options.json);
+    bar.Watch(algorithm);
+    const bool ok = algorithm->GetExecutive()->Update() != 0;
+    seconds[stage] = SecondsSince(stageStart);
+    return ok;
+  };
+  if (!run("propose", propose) || !run("check", check) ||
+      (!options.keepConnectivity && !run("untangle", untangle)))
+  {
+    return 1; // the failing stage has printed its one error
+  }
+  vtkAlgorithm* last = options.keepConnectivity ? static_cast<vtkAlgorithm*>(check) : untangle;
   vtkNew<vtkMIMeshBaseMeshWriter> writer;
   writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(options.output.c_str());
@@ -283,17 +323,37 @@ int RunBase(const BaseOptions& options)
     }
     std::cout << "checking its partition of each input:\n";
   }
+  out["warnings"] = check->GetWarnings();
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.output);
+  pipeline->GetBaseReader()->CheckLandmarksOff(); // checked above, before it was written
   int status = 0;
+  const auto partitionStart = std::chrono::steady_clock::now();
   if (!pipeline->Update() && pipeline->GetNumberOfInputs() == 0)
   {
     return 1; // the base reader has printed its one error
   }
   status = ReportPartitions(pipeline, options.json, out);
+  seconds["partition"] = SecondsSince(partitionStart);
+  seconds["total"] = SecondsSince(start);
+  out["seconds"] = seconds;
   if (options.json)
   {
     std::cout << JsonText(out) << "\n";
+  }
+  else
+  {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(2) << "base: propose "
+         << seconds["propose"].get<double>() << " s, check " << seconds["check"].get<double>()
+         << " s";
+    if (!options.keepConnectivity)
+    {
+      line << ", untangle " << seconds["untangle"].get<double>() << " s";
+    }
+    line << ", partition of every input " << seconds["partition"].get<double>() << " s; total "
+         << seconds["total"].get<double>() << " s\n";
+    std::cout << line.str();
   }
   return status;
 }
@@ -635,25 +695,38 @@ Subcommand AddBase(CLI::App& app)
 {
   return Declare<BaseOptions>(
     app, "base",
-    "Propose a base interpolation mesh for K inputs (simplify the first, match the others by "
-    "normalised position), write it, and check its partition of every input",
+    "Propose a base interpolation mesh for K >= 2 inputs (simplify the first, match the others "
+    "by normalised position, or keep a landmark file's landmarks), check it for sense, untangle "
+    "it, write it, and check its partition of every input",
     [](CLI::App* command, BaseOptions& options)
     {
-      command->add_option("meshes", options.meshes, "K >= 2 mesh files")
+      command
+        ->add_option("meshes", options.meshes,
+          "K >= 2 mesh files (at most 1000), in the order of the landmark file's inputs; the "
+          "first is simplified into the base mesh")
         ->required()
-        ->expected(2, 1000);
+        ->expected(2, CLI::detail::expected_max_vector_size);
       command->add_option("-o,--output", options.output, "Base-mesh file to write (.json)")
         ->required();
       command->add_option("--vertices", options.vertices, "Base vertices wanted (4 or more)")
         ->check(CLI::Range(4, 1000000))
         ->capture_default_str();
       command->add_option("--rotate", options.rotations,
-        "INPUT:X:Y:Z, degrees about x, y, z applied to that input before matching (repeatable)");
+        "INPUT:X:Y:Z: before matching, turn input INPUT (0-based) by X degrees about the x "
+        "axis, then Y about the y axis, then Z about the z axis (fixed axes, right-handed: "
+        "counter-clockwise seen from the axis' positive end; repeatable)");
       command->add_option("--landmarks", options.landmarks,
         "Landmark file (.json): the base vertices are exactly its landmarks, with their ids on "
         "every input (--vertices and --rotate are then not used)");
       command->add_flag("--keep-connectivity", options.keepConnectivity,
         "Do not flip base edges whose curves would detour around each other on some input");
+      command
+        ->add_option("--max-flips", options.maxFlips,
+          "The untangling's cap: at most this many base edges flipped "
+          "(vtkMIMeshUntangleBaseMesh::MaximumFlips; each flip is tried by partitioning every "
+          "input, so a larger cap can take much longer; 0: check the detours, flip none)")
+        ->check(CLI::Range(0, 100000))
+        ->capture_default_str();
       AddJsonFlag(command, options.json);
     },
     RunBase);

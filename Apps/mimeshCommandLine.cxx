@@ -133,14 +133,18 @@ ProgressBar::ProgressBar(const std::string& label, bool enabled)
   vtkNew<vtkCallbackCommand> callback;
   callback->SetClientData(this);
   callback->SetCallback(
-    [](vtkObject*, unsigned long, void* self, void* data)
+    [](vtkObject* caller, unsigned long, void* self, void* data)
     {
       auto* bar = static_cast<ProgressBar*>(self);
       const double p = std::clamp(*static_cast<double*>(data), 0.0, 1.0);
       const int filled = static_cast<int>(std::lround(30.0 * p));
+      auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
+      const char* text = algorithm ? algorithm->GetProgressText() : nullptr;
       std::cerr << "\r" << bar->Label << " [" << std::string(filled, '#')
                 << std::string(30 - filled, ' ') << "] " << std::setw(3)
-                << static_cast<int>(std::lround(100.0 * p)) << "%" << std::flush;
+                << static_cast<int>(std::lround(100.0 * p)) << "%"
+                << (text && *text ? std::string(" ") + text : std::string()) << "\033[K"
+                << std::flush;
       bar->Drawn = true;
     });
   this->Callback = callback;

@@ -119,7 +119,8 @@ std::string JsonText(const nlohmann::json& value);
 
 /**
  * A progress bar on stderr for the algorithms it watches (their ProgressEvent), drawn only
- * when stderr is a terminal and `enabled` (--json output has none): "LABEL [####    ]  42%".
+ * when stderr is a terminal and `enabled` (--json output has none): "LABEL [####    ]  42%",
+ * followed by the algorithm's progress text when it sets one.
  * The line is ended when the bar goes out of scope.
  */
 class ProgressBar

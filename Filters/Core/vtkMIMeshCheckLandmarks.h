@@ -11,13 +11,13 @@
  *
  * 1. Orientation (a mirrored input): for each base triangle (a, b, c) and input k, the sign of
  *    ((b - a) x (c - a)) . (n_a + n_b + n_c), n the area-weighted vertex normals of input k
- *    (pointing out: the sign of each input's volume is taken into account). Only triangles whose
- *    three corner normals lie on the same side of the triangle's plane on both inputs vote
- *    (nearby corners, on a part of the surface the triangle spans: larger triangles, across a
- *    leg, have no reliable sign). When more of them turn the other way on input k than the
- *    same way (and at least a quarter of all base triangles vote), input k is mirrored (left and
- * right swapped over the whole set): refused, with the counts and the pair of base vertices whose
- * swap turns the most triangles back.
+ *    (pointing out: the sign of each input's volume is taken into account). Only triangles
+ *    whose three corner normals lie on the same side of the triangle's plane on both inputs
+ *    vote: their corners are near on the surface; a triangle across a leg has no reliable
+ *    sign. When more voters turn the other way on input k than the same way (and at least a
+ *    quarter of all base triangles vote), input k is mirrored (left and right swapped over
+ *    the whole set): refused, with the counts and the pair of base vertices whose swap turns
+ *    the most triangles back.
  * 2. A swapped pair: a single swapped pair (two hooves) leaves too few triangles of reliable
  *    sign to outvote the rest, and its triangles mostly lose their sign instead of flipping.
  *    Its stars do change: base vertex a's star cost on input k, put at the place of base

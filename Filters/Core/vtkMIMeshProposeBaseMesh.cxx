@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <set>
@@ -410,8 +411,10 @@ struct Candidate
 // last, if each collapse left would turn a face by more than 90 degrees, with that test off
 // (the partition uses only the connectivity; a folded base face is a poor picture, not an
 // error).
-vtkIdType Simplify(
-  Simplifier& s, vtkIdType target, const std::vector<std::vector<vtkIdType>>& landmarkIds)
+// `progress` is told the fraction of the collapses done, every 1024 collapses.
+vtkIdType Simplify(Simplifier& s, vtkIdType target,
+  const std::vector<std::vector<vtkIdType>>& landmarkIds,
+  const std::function<void(double)>& progress)
 {
   const vtkIdType n = static_cast<vtkIdType>(s.P.size());
   const bool landmarks = !landmarkIds.empty();
@@ -463,6 +466,10 @@ vtkIdType Simplify(
     }
     s.Collapse(c.U, c.V);
     --alive;
+    if ((n - alive) % 1024 == 0)
+    {
+      progress(double(n - alive) / double(std::max<vtkIdType>(1, n - target)));
+    }
     for (vtkIdType w : s.Neighbours(c.V))
     {
       push(w, c.V);
@@ -743,7 +750,9 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
     return fail(error);
   }
   const vtkIdType target = byLandmarks ? landmarks.Size() : this->TargetVertices;
-  const vtkIdType alive = Simplify(s, target, this->Landmarks);
+  this->UpdateProgress(0.0);
+  const vtkIdType alive = Simplify(s, target, this->Landmarks,
+    [this](double done) { this->UpdateProgress(std::min(0.99, done)); });
   if (alive > target)
   {
     return fail(SimplificationFailure(s, alive, landmarks, InputName(inputs[0], 0)));
@@ -783,5 +792,6 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   BuildBaseMesh(s, kept, baseIndex, output);
   output->GetPointData()->AddArray(corresponding);
   AddNames(this->LandmarkNames, nb, inputs, output);
+  this->UpdateProgress(1.0);
   return 1;
 }

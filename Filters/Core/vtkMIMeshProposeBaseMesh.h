@@ -36,6 +36,8 @@
  * 4, when their number of ids is not K, when an id is out of range, or when two landmarks
  * share a vertex of one input.
  *
+ * Progress: the fraction of the collapses of step 1 made (the matching of step 2 is quick).
+ *
  * Input port 0 (repeatable): the K inputs, each a closed genus-0 triangle mesh with the
  * SourceFile field array vtkMIMeshReader writes. Output: a base mesh as
  * vtkMIMeshBaseMeshReader makes it (write it with vtkMIMeshBaseMeshWriter).

@@ -433,6 +433,7 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   this->Detours.clear();
   this->DetoursBefore = 0;
   this->LastError.clear();
+  this->SetProgressText(nullptr); // the last execution's
   auto fail = [&](const std::string& m)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
   const int K = inputVector[1]->GetNumberOfInformationObjects();
@@ -477,12 +478,26 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   }
   this->DetoursBefore = static_cast<int>(search.Current.Detours.size());
   search.Seen.insert(search.Tris);
+  // Progress: the first scoring, then the flips made (of MaximumFlips) or the detours removed,
+  // whichever is further; the text says how many of each.
+  auto progress = [&]()
+  {
+    const double flips = double(this->Flips.size()) / double(std::max(1, this->MaximumFlips));
+    const double removed = this->DetoursBefore > 0 ? 1.0 - double(search.Current.Detours.size()) /
+                                                             double(this->DetoursBefore)
+                                                   : 1.0;
+    const std::string text = std::to_string(this->Flips.size()) +
+                             (this->Flips.size() == 1 ? " flip, " : " flips, ") +
+                             std::to_string(search.Current.Detours.size()) + " curves detour";
+    this->SetProgressText(text.c_str());
+    this->UpdateProgress(0.05 + 0.95 * std::min(1.0, std::max(flips, removed)));
+  };
+  progress();
   while (
     !search.Current.Detours.empty() && static_cast<int>(this->Flips.size()) < this->MaximumFlips)
   {
     const bool flipped = search.FlipOnce(scorer, names, this->Flips);
-    this->UpdateProgress(
-      std::min(1.0, double(this->Flips.size()) / double(std::max(1, this->MaximumFlips))));
+    progress();
     if (!flipped || this->GetAbortExecute())
     {
       break;

@@ -22,6 +22,10 @@
  * three neighbours or makes an edge twice. A flip of edge (a, b) between the triangles
  * (a, b, c) and (b, a, d) gives (a, d, c) and (d, b, c): the orientation is kept.
  *
+ * Progress: after the first scoring, the flips made (of MaximumFlips) or the detours removed,
+ * whichever is further; the progress text says how many flips were made and how many curves
+ * still detour.
+ *
  * Input port 0: a base mesh, as vtkMIMeshBaseMeshReader or vtkMIMeshProposeBaseMesh make it.
  * Input port 1 (repeatable): the K inputs S^1..S^K, in order. Output: the base mesh with the
  * flipped triangles (points, point data and field data unchanged). The execution fails with
@@ -60,7 +64,12 @@ public:
   ///@}
 
   ///@{
-  /// At most this many flips (a count, clamped to [0, 100000]). Default 40.
+  /**
+   * At most this many flips (a count, clamped to [0, 100000]; `mimesh base --max-flips`).
+   * Default 40. Each flip is chosen by partitioning every input with candidate connectivities,
+   * so the untangling's time grows with the flips made; when the cap stops it, the curves that
+   * still detour are listed (GetDetours). 0: measure the detours, flip nothing.
+   */
   vtkSetClampMacro(MaximumFlips, int, 0, 100000);
   vtkGetMacro(MaximumFlips, int);
   ///@}

@@ -5,8 +5,13 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshCheckLandmarks.h"
+#include "vtkMIMeshLandmarkReader.h"
+#include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
+#include "vtkMIMeshUntangleBaseMesh.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkExecutive.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -16,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <iostream>
 #include <map>
 
@@ -231,3 +237,64 @@ TEST(CheckLandmarks, LandmarkOnAnotherLimbIsRefused)
     << r.Error;
 }
 
+// `mimesh base` draws a progress bar per stage: propose, check and untangle each report
+// progress, ending at 1; the untangling says what it has done in its progress text, and with
+// MaximumFlips 0 it measures the detours but flips nothing.
+TEST(CheckLandmarks, EveryStageOfBaseReportsProgress)
+{
+  Quadrupeds q;
+  vtkNew<vtkMIMeshLandmarkReader> landmarks;
+  landmarks->SetFileName(DataFile("quadrupeds-landmarks.json").c_str());
+  ASSERT_TRUE(landmarks->Read()) << landmarks->GetLastError();
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  vtkNew<vtkMIMeshCheckLandmarks> check;
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  propose->SetLandmarks(landmarks->GetIds(), landmarks->GetNames());
+  check->SetBaseConnection(propose->GetOutputPort());
+  untangle->SetBaseConnection(check->GetOutputPort());
+  untangle->SetMaximumFlips(0);
+  for (const auto& reader : q.Inputs)
+  {
+    propose->AddInputConnection(reader->GetOutputPort());
+    check->AddMeshConnection(reader->GetOutputPort());
+    untangle->AddMeshConnection(reader->GetOutputPort());
+  }
+  struct Seen
+  {
+    std::vector<double> Progress;
+    std::string Text;
+  };
+  std::map<vtkObject*, Seen> seen;
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(&seen);
+  callback->SetCallback(
+    [](vtkObject* caller, unsigned long, void* client, void* data)
+    {
+      auto& s = (*static_cast<std::map<vtkObject*, Seen>*>(client))[caller];
+      s.Progress.push_back(*static_cast<double*>(data));
+      if (const char* text = vtkAlgorithm::SafeDownCast(caller)->GetProgressText())
+      {
+        s.Text = text;
+      }
+    });
+  for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(propose), static_cast<vtkAlgorithm*>(check),
+         static_cast<vtkAlgorithm*>(untangle) })
+  {
+    a->AddObserver(vtkCommand::ProgressEvent, callback);
+  }
+  untangle->Update();
+  ASSERT_EQ(untangle->GetLastError(), "");
+  for (vtkAlgorithm* a : { static_cast<vtkAlgorithm*>(propose), static_cast<vtkAlgorithm*>(check),
+         static_cast<vtkAlgorithm*>(untangle) })
+  {
+    const Seen& s = seen[a];
+    ASSERT_GE(s.Progress.size(), 3u) << a->GetClassName();
+    EXPECT_TRUE(std::is_sorted(s.Progress.begin(), s.Progress.end())) << a->GetClassName();
+    EXPECT_EQ(s.Progress.back(), 1.0) << a->GetClassName();
+  }
+  EXPECT_TRUE(untangle->GetFlips().empty());
+  EXPECT_EQ(static_cast<int>(untangle->GetDetours().size()), untangle->GetNumberOfDetoursBefore());
+  EXPECT_GT(untangle->GetNumberOfDetoursBefore(), 0);
+  EXPECT_EQ(seen[untangle].Text,
+    "0 flips, " + std::to_string(untangle->GetNumberOfDetoursBefore()) + " curves detour");
+}
