@@ -321,15 +321,22 @@ std::string CheckOrientation(const Base& base, const std::vector<Surface>& surfa
     // Fewer than a quarter of the triangles with a clear sign on both tell nothing.
     if (flipped[k] > agreeing[k] && 4 * (agreeing[k] + flipped[k]) >= static_cast<int>(all.size()))
     {
+      // One pair whose swap makes the input agree again is named; a set mirrored as a whole
+      // has none (its best single swap turns only a few triangles back).
       const auto swap = BestSwap(base, reference, surfaces[k], k);
+      bool onePair = false;
+      if (swap.second > 0)
+      {
+        std::swap(ids[swap.first.first], ids[swap.first.second]);
+        const auto after = Vote(base, reference, surfaces[k], ids, all);
+        onePair = after.first >= after.second;
+      }
       return surfaces[k].Name + " is mirrored against " + surfaces[0].Name + ": " +
              std::to_string(flipped[k]) + " of the " + std::to_string(agreeing[k] + flipped[k]) +
-             " base triangles whose sign is clear on both turn the other way (left and right "
-             "swapped?)" +
-             (swap.second > 0 ? "; swapping " + base.Name(swap.first.first) + " and " +
-                                  base.Name(swap.first.second) + " turns the most back (" +
-                                  std::to_string(swap.second) + ")"
-                              : std::string());
+             " base triangles whose sign is clear on both turn the other way " +
+             (onePair ? "(swapping " + base.Name(swap.first.first) + " and " +
+                          base.Name(swap.first.second) + " turns them back)"
+                      : std::string("(left and right swapped?)"));
     }
   }
   return "";

@@ -16,8 +16,8 @@
  *    vote: their corners are near on the surface; a triangle across a leg has no reliable
  *    sign. When more voters turn the other way on input k than the same way (and at least a
  *    quarter of all base triangles vote), input k is mirrored (left and right swapped over
- *    the whole set): refused, with the counts and the pair of base vertices whose swap turns
- *    the most triangles back.
+ *    the whole set): refused, with the counts, and with the pair of base vertices whose
+ *    swap would make input k agree again if there is one.
  * 2. A swapped pair: a single swapped pair (two hooves) leaves too few triangles of reliable
  *    sign to outvote the rest, and its triangles mostly lose their sign instead of flipping.
  *    Its stars do change: base vertex a's star cost on input k, put at the place of base
