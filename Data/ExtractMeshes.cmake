@@ -10,28 +10,40 @@ if(NOT EXISTS "${MIMESH_CGAL_DATA_ARCHIVE}")
   message(FATAL_ERROR "${MIMESH_CGAL_DATA_ARCHIVE} not found: install the Debian package "
     "libcgal-demo (the README's first command does).")
 endif()
-set(_missing "")
-foreach(m IN LISTS MIMESH_MESHES)
-  if(NOT EXISTS "${MIMESH_MESH_DIR}/${m}.off")
-    list(APPEND _missing "data/meshes/${m}.off")
+# Extracts the archive's files `paths` (as the archive names them, data/...) that are not yet
+# in `destination` into it, each under its own file name.
+function(mimesh_extract_from_archive destination)
+  set(_missing "")
+  foreach(f IN LISTS ARGN)
+    get_filename_component(_name "${f}" NAME)
+    if(NOT EXISTS "${destination}/${_name}")
+      list(APPEND _missing "${f}")
+    endif()
+  endforeach()
+  if(NOT _missing)
+    return()
   endif()
-endforeach()
-if(_missing)
   set(_tmp "${CMAKE_BINARY_DIR}/Data/extract.tmp")
   file(REMOVE_RECURSE "${_tmp}")
   file(ARCHIVE_EXTRACT INPUT "${MIMESH_CGAL_DATA_ARCHIVE}" DESTINATION "${_tmp}"
     PATTERNS ${_missing})
-  file(MAKE_DIRECTORY "${MIMESH_MESH_DIR}")
+  file(MAKE_DIRECTORY "${destination}")
   foreach(f IN LISTS _missing)
     if(NOT EXISTS "${_tmp}/${f}")
       message(FATAL_ERROR "${MIMESH_CGAL_DATA_ARCHIVE} has no ${f}")
     endif()
     get_filename_component(_name "${f}" NAME)
-    file(RENAME "${_tmp}/${f}" "${MIMESH_MESH_DIR}/${_name}")
+    file(RENAME "${_tmp}/${f}" "${destination}/${_name}")
   endforeach()
   file(REMOVE_RECURSE "${_tmp}")
-  message(STATUS "Extracted ${_missing} into ${MIMESH_MESH_DIR}")
-endif()
+  message(STATUS "Extracted ${_missing} into ${destination}")
+endfunction()
+
+set(_paths "")
+foreach(m IN LISTS MIMESH_MESHES)
+  list(APPEND _paths "data/meshes/${m}.off")
+endforeach()
+mimesh_extract_from_archive("${MIMESH_MESH_DIR}" ${_paths})
 
 # Base-mesh files authored here name their inputs as meshes/NAME.off, relative to the file:
 # copies beside the extracted meshes make them usable as they are.
@@ -40,3 +52,13 @@ foreach(f IN LISTS MIMESH_BASE_FILES)
   get_filename_component(_name "${f}" NAME)
   configure_file("${f}" "${CMAKE_BINARY_DIR}/Data/${_name}" COPYONLY)
 endforeach()
+
+# The archive's PLY files (meshes and point clouds, ascii and binary) for the test that reads
+# each with our PLY parser and with VTK's vtkPLYReader and compares (TestOwnMeshReaders).
+set(MIMESH_PLY_DIR "${CMAKE_BINARY_DIR}/Data/ply")
+mimesh_extract_from_archive("${MIMESH_PLY_DIR}"
+  data/meshes/b9.ply data/meshes/colored_tetra.ply data/meshes/sphere.ply
+  data/points_3/b9_training.ply data/points_3/ball.ply data/points_3/building.ply
+  data/points_3/circles.ply data/points_3/colors.ply data/points_3/example.ply
+  data/points_3/hippo1.ply data/points_3/hippo2.ply data/points_3/oni.ply
+  data/points_3/spheres.ply)

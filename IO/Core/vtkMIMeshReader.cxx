@@ -6,13 +6,14 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshMeshParsing.h"
 #include "vtkMIMeshMessage.h"
+#include "vtkMIMeshOBJParser.h"
 #include "vtkMIMeshOFFReader.h"
+#include "vtkMIMeshPLYParser.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
-#include "vtkOBJReader.h"
 #include "vtkObjectFactory.h"
-#include "vtkPLYReader.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
@@ -73,131 +74,42 @@ std::string NotARegularFile(const std::string& fileName)
   return {};
 }
 
-// The PLY header's element counts against the file's size, before VTK's PLY reader allocates
-// for them: every element takes at least its properties' bytes (binary: the scalars' sizes and
-// each list's count; ASCII: two characters per value). Empty, or the defect.
-std::string CheckPLYHeader(const std::string& fileName)
+// The whole file, read once for our own parsers; false when it cannot be read.
+bool ReadWholeFile(const std::string& fileName, std::string& bytes)
 {
   std::ifstream in(fileName, std::ios::binary);
   std::error_code error;
-  const auto size = static_cast<double>(std::filesystem::file_size(fileName, error));
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0)
+  const auto size = std::filesystem::file_size(fileName, error);
+  if (!in || error)
   {
-    return "not a PLY file: the first line is not 'ply'";
+    return false;
   }
-  bool ascii = true;
-  struct Element
-  {
-    std::string Name;
-    double Count = 0;
-    double MinimumBytes = 0;
-  };
-  std::vector<Element> elements;
-  const auto scalarBytes = [](const std::string& type) -> int
-  {
-    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
-      return 1;
-    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
-      return 2;
-    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
-        type == "float32")
-      return 4;
-    if (type == "double" || type == "float64")
-      return 8;
-    return 0;
-  };
-  // The header is text lines up to end_header; 1 MB of it is more than any real file has.
-  for (std::streamoff read = 0; std::getline(in, line); read += line.size() + 1)
-  {
-    if (read > (1 << 20))
-    {
-      return "the PLY header has no end_header in its first megabyte";
-    }
-    std::istringstream words(line);
-    std::string keyword;
-    words >> keyword;
-    if (keyword == "end_header")
-    {
-      double least = static_cast<double>(in.tellg());
-      for (const Element& e : elements)
-      {
-        least += e.Count * e.MinimumBytes;
-        if (least > size)
-        {
-          return "the PLY header's " + std::to_string(static_cast<long long>(e.Count)) + " " +
-                 e.Name + " elements are impossible for a file of " +
-                 std::to_string(static_cast<long long>(size)) + " bytes";
-        }
-      }
-      return {};
-    }
-    if (keyword == "format")
-    {
-      std::string format;
-      words >> format;
-      ascii = format == "ascii";
-      if (!ascii && format != "binary_little_endian" && format != "binary_big_endian")
-      {
-        return "the PLY format '" + format +
-               "' is not ascii, binary_little_endian or binary_big_endian";
-      }
-    }
-    else if (keyword == "element")
-    {
-      Element e;
-      words >> e.Name >> e.Count;
-      if (!words || !(e.Count >= 0) || e.Count != std::floor(e.Count))
-      {
-        return "the PLY header line '" + line + "' has no element count";
-      }
-      elements.push_back(e);
-    }
-    else if (keyword == "property" && !elements.empty())
-    {
-      std::string type;
-      words >> type;
-      if (type == "list")
-      {
-        words >> type; // the count's type: a list has at least its count
-      }
-      const int bytes = scalarBytes(type);
-      if (bytes == 0)
-      {
-        return "the PLY header line '" + line + "' has an unknown property type '" + type + "'";
-      }
-      elements.back().MinimumBytes += ascii ? 2 : bytes;
-    }
-  }
-  return "the PLY header has no end_header";
+  bytes.resize(static_cast<size_t>(size));
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  bytes.resize(static_cast<size_t>(in.gcount()));
+  return !in.bad();
 }
 
-// The coordinates of an OBJ's vertex lines ("v x y z"), which vtkOBJReader reads as 0 where
-// they are no numbers ("nan", "inf", "x"). Empty, or the line and vertex.
-std::string CheckOBJVertices(const std::string& fileName)
+// Runs `use` on the file's bytes. Empty, or the defect `use` threw.
+template <typename Use>
+std::string OnFileBytes(const std::string& fileName, Use use)
 {
-  std::ifstream in(fileName);
-  std::string line;
-  long long vertex = 0;
-  for (long long number = 1; std::getline(in, line); ++number)
+  std::string bytes;
+  if (!ReadWholeFile(fileName, bytes))
   {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t'))
-    {
-      continue;
-    }
-    const char* at = line.c_str() + 1;
-    for (int i = 0; i < 3; ++i)
-    {
-      char* end = nullptr;
-      const double x = std::strtod(at, &end);
-      if (end == at || !std::isfinite(x))
-      {
-        return "line " + std::to_string(number) + ": vertex " + std::to_string(vertex) +
-               " needs three finite coordinates";
-      }
-      at = end;
-    }
-    ++vertex;
+    return "cannot read the file";
+  }
+  try
+  {
+    use(bytes);
+  }
+  catch (const vtkMIMeshMeshParsing::FormatError& e)
+  {
+    return e.what();
+  }
+  catch (const std::bad_alloc&)
+  {
+    return "not enough memory to read the file";
   }
   return {};
 }
@@ -258,6 +170,44 @@ void CollectMessage(vtkObject*, unsigned long, void* clientData, void* callData)
     *messages = text;
   }
 }
+// OFF (our own reader), STL and VTP (VTK's) as an algorithm whose error is collected. Empty,
+// or the defect.
+std::string RunVTKReader(
+  const std::string& fileName, const std::string& ext, vtkSmartPointer<vtkPolyData>& mesh)
+{
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (ext == "off")
+  {
+    auto r = vtkSmartPointer<vtkMIMeshOFFReader>::New();
+    r->SetFileName(fileName.c_str());
+    reader = r;
+  }
+  else if (ext == "stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(fileName.c_str());
+    r->MergingOn();
+    reader = r;
+  }
+  else
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(fileName.c_str());
+    reader = r;
+  }
+  std::string innerError;
+  vtkNew<vtkCallbackCommand> collect;
+  collect->SetCallback(CollectMessage);
+  collect->SetClientData(&innerError);
+  reader->AddObserver(vtkCommand::ErrorEvent, collect);
+  reader->Update();
+  if (!innerError.empty())
+  {
+    return innerError;
+  }
+  mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  return {};
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -305,61 +255,25 @@ int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return fail(fileName + ": cannot open the file");
   }
-  if (ext == "ply" || ext == "obj")
+  vtkSmartPointer<vtkPolyData> mesh;
+  std::string defect;
+  if (ext == "obj" || ext == "ply")
   {
-    if (const std::string defect =
-          ext == "ply" ? CheckPLYHeader(fileName) : CheckOBJVertices(fileName);
-        !defect.empty())
-    {
-      return fail(fileName + ": " + defect);
-    }
+    // Our own parsers: VTK 9.1's OBJ and PLY readers crash on malformed files.
+    defect = OnFileBytes(fileName,
+      [&](const std::string& bytes) {
+        mesh = ext == "obj" ? vtkMIMeshOBJParser::Parse(bytes) : vtkMIMeshPLYParser::Parse(bytes);
+      });
   }
-
-  vtkSmartPointer<vtkAlgorithm> reader;
-  if (ext == "off")
+  if (defect.empty())
   {
-    auto r = vtkSmartPointer<vtkMIMeshOFFReader>::New();
-    r->SetFileName(fileName.c_str());
-    reader = r;
+    defect = mesh ? "" : RunVTKReader(fileName, ext, mesh);
   }
-  else if (ext == "obj")
-  {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(fileName.c_str());
-    reader = r;
-  }
-  else if (ext == "ply")
-  {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(fileName.c_str());
-    reader = r;
-  }
-  else if (ext == "stl")
-  {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(fileName.c_str());
-    r->MergingOn();
-    reader = r;
-  }
-  else
-  {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(fileName.c_str());
-    reader = r;
-  }
-
-  std::string innerError;
-  vtkNew<vtkCallbackCommand> collect;
-  collect->SetCallback(CollectMessage);
-  collect->SetClientData(&innerError);
-  reader->AddObserver(vtkCommand::ErrorEvent, collect);
-  reader->Update();
-  if (reader->GetExecutive() && !innerError.empty())
+  if (!defect.empty())
   {
     // vtkMIMeshOFFReader's messages already start with the file name.
-    return fail(innerError.rfind(fileName, 0) == 0 ? innerError : fileName + ": " + innerError);
+    return fail(defect.rfind(fileName, 0) == 0 ? defect : fileName + ": " + defect);
   }
-  vtkPolyData* mesh = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
   if (!mesh || mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() + mesh->GetNumberOfLines() == 0)
   {
     return fail(fileName + ": the file holds no faces");

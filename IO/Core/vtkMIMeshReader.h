@@ -2,15 +2,22 @@
  * @class   vtkMIMeshReader
  * @brief   reads a surface mesh from OFF, OBJ, PLY, STL or VTP, chosen by file extension
  *
- * The one entry point for input meshes. The extension (case-insensitive) picks
- * vtkMIMeshOFFReader (.off), vtkOBJReader (.obj), vtkPLYReader (.ply), vtkSTLReader (.stl)
- * or vtkXMLPolyDataReader (.vtp). Vertex ids are those of the file (base meshes refer to
- * them), so nothing is merged or cleaned here; STL, which stores no shared vertices, is read
- * with VTK's point merging. The output carries the file name in the field data array
+ * The one entry point for input meshes. The extension (case-insensitive) picks the reader:
+ * .off vtkMIMeshOFFReader, .obj and .ply parsers of our own (private to this module:
+ * vtkMIMeshOBJParser.h, vtkMIMeshPLYParser.h; VTK 9.1's vtkOBJReader and vtkPLYReader crash
+ * on malformed files, which cannot be guarded against from outside them), .stl vtkSTLReader,
+ * .vtp vtkXMLPolyDataReader. Vertex ids are those of the file (base meshes refer to them), so
+ * nothing is merged or cleaned here; STL, which stores no shared vertices, is read with VTK's
+ * point merging. The output carries the file name in the field data array
  * vtkMIMeshArrayNames::SourceFile(), which vtkMIMeshCheck uses in its messages.
  *
- * Errors (unknown extension, missing file, the format reader's own complaint, a file
- * with no faces) are reported once, prefixed with the file name, and fail the execution.
+ * One gate for every format: the file must be a regular file (not a directory, pipe or
+ * device); our parsers bound every count by the file's size before allocating and refuse
+ * every defect with the line or element; and whatever reader read it, the mesh must have
+ * finite coordinates and every cell's ids in range. Errors
+ * (unknown extension, missing file, the format reader's own complaint, a file with no faces,
+ * a defect of the gate) are reported once, prefixed with the file name, and fail the
+ * execution with an empty output.
  *
  * @sa vtkMIMeshOFFReader vtkMIMeshCheck (the stage after) vtkMIMeshPolyDataWriter
  */

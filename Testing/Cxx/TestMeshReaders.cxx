@@ -272,54 +272,12 @@ TEST(MeshWriters, PolyDataWriterWritesEveryFormatWholeOrRefusesWithOneMessage)
   expectRefusal(dir + "/empty.vtp: no mesh to write");
 }
 
-// One gate for every format (vtkMIMeshReader): ids in range, finite coordinates, PLY counts
-// bounded by the file's size, regular files only; each refusal names file, element and defect,
-// and nothing is output.
+// One gate for every format (vtkMIMeshReader): ids in range, finite coordinates, regular files
+// only; each refusal names file, element and defect, and nothing is output.
 TEST(MeshReaders, EveryFormatPassesOneGateWithOneClearRefusal)
 {
+  // OBJ and PLY refusals: TestOwnMeshReaders.cxx (our own parsers of those formats).
   const std::string dir = ScratchDirectory();
-  const std::string tetrahedronOBJ = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
-  const std::string plyHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
-                                "property float y\nproperty float z\nelement face 1\n"
-                                "property list uchar int vertex_indices\nend_header\n";
-  struct Case
-  {
-    const char* Name;
-    std::string Text;
-    const char* Message; // after "<file>: "
-  };
-  const Case cases[] = {
-    { "zero.obj", tetrahedronOBJ + "f 0 1 2\n",
-      "face 0 refers to vertex -1, but the file has 4 vertices" },
-    { "big.obj", tetrahedronOBJ + "f 1 2 3\nf 1 2 9\n",
-      "face 1 refers to vertex 8, but the file has 4 vertices" },
-    { "nan.obj", "v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n",
-      "line 2: vertex 1 needs three finite coordinates" },
-    { "inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 1e400\nf 1 2 3\n",
-      "line 3: vertex 2 needs three finite coordinates" },
-    { "negative.ply", plyHeader + "0 0 0\n1 0 0\n0 1 0\n3 0 1 -5\n",
-      "face 0 refers to vertex -5, but the file has 3 vertices" },
-    { "nan.ply", plyHeader + "0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n",
-      "vertex 1 needs three finite coordinates" },
-    { "huge.ply",
-      "ply\nformat ascii 1.0\nelement vertex 2000000000\nproperty float x\nproperty float y\n"
-      "property float z\nend_header\n0 0 0\n",
-      "the PLY header's 2000000000 vertex elements are impossible for a file of 115 bytes" },
-    { "noend.ply", "ply\nformat ascii 1.0\nelement vertex 3\n",
-      "the PLY header has no end_header" },
-    { "format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n",
-      "the PLY format 'binary_middle_endian' is not ascii, binary_little_endian or "
-      "binary_big_endian" },
-  };
-  for (const auto& c : cases)
-  {
-    const std::string file = dir + "/" + c.Name;
-    WriteText(file, c.Text);
-    std::string error;
-    auto mesh = Read(file, &error);
-    EXPECT_EQ(error, file + ": " + c.Message) << "input:\n" << c.Text;
-    EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
-  }
   // A .vtp (through VTK's XML writer) with an id out of range.
   {
     vtkNew<vtkPolyData> bad;
