@@ -34,11 +34,12 @@ endfunction()
 mimesh_add_gtest(TestMeshReaders SOURCES Cxx/TestMeshReaders.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
 # Our own OBJ and PLY parsers (private to MIMesh::IOCore, headers read from its source
-# directory) against VTK's readers.
+# directory) against VTK's readers, and every fuzz reproducer replayed through the mesh gate.
 mimesh_add_gtest(TestOwnMeshReaders SOURCES Cxx/TestOwnMeshReaders.cxx
-  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::IOGeometry VTK::IOPLY)
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore VTK::IOGeometry VTK::IOPLY VTK::IOXML)
 target_include_directories(TestOwnMeshReaders PRIVATE "${PROJECT_SOURCE_DIR}/IO/Core")
-target_compile_definitions(TestOwnMeshReaders PRIVATE MIMESH_PLY_DIR="${MIMESH_PLY_DIR}")
+target_compile_definitions(TestOwnMeshReaders PRIVATE MIMESH_PLY_DIR="${MIMESH_PLY_DIR}"
+  MIMESH_FUZZ_REPRODUCERS="${CMAKE_CURRENT_SOURCE_DIR}/Fuzz/reproducers")
 mimesh_add_gtest(TestMeshCheck SOURCES Cxx/TestMeshCheck.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx

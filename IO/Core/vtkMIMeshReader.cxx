@@ -12,6 +12,7 @@
 #include "vtkMIMeshOFFReader.h"
 #include "vtkMIMeshPLYParser.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshVTPCheck.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
@@ -264,6 +265,11 @@ int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
       [&](const std::string& bytes) {
         mesh = ext == "obj" ? vtkMIMeshOBJParser::Parse(bytes) : vtkMIMeshPLYParser::Parse(bytes);
       });
+  }
+  else if (ext == "vtp")
+  {
+    // What vtkXMLPolyDataReader will allocate, bounded by the file's size first.
+    defect = OnFileBytes(fileName, vtkMIMeshVTPCheck::Check);
   }
   if (defect.empty())
   {

@@ -13,8 +13,9 @@
  *
  * One gate for every format: the file must be a regular file (not a directory, pipe or
  * device); our parsers bound every count by the file's size before allocating and refuse
- * every defect with the line or element; and whatever reader read it, the mesh must have
- * finite coordinates and every cell's ids in range. Errors
+ * every defect with the line or element; a .vtp file first passes vtkMIMeshVTPCheck.h, which
+ * bounds what vtkXMLPolyDataReader will allocate by the file's size; and whatever reader
+ * read it, the mesh must have finite coordinates and every cell's ids in range. Errors
  * (unknown extension, missing file, the format reader's own complaint, a file with no faces,
  * a defect of the gate) are reported once, prefixed with the file name, and fail the
  * execution with an empty output.

@@ -1,13 +1,16 @@
 // Our own OBJ and PLY parsers (private to MIMesh::IOCore), which replace VTK 9.1's readers in
 // the mesh gate: on good files they read the same points and faces as vtkOBJReader and
 // vtkPLYReader (every PLY file of the libcgal-demo archive, the cow written by VTK's writers,
-// each OBJ face form); every defect is one refusal naming file, element and defect.
+// each OBJ face form); every defect is one refusal naming file, element and defect; and every
+// fuzz reproducer (Testing/Fuzz/reproducers) and every input case of issue 16 for these formats
+// is one clear refusal, never a crash.
 #include "TestSupport.h"
 
 #include "vtkMIMeshMeshParsing.h"
 #include "vtkMIMeshOBJParser.h"
 #include "vtkMIMeshPLYParser.h"
 #include "vtkMIMeshReader.h"
+#include "vtkMIMeshVTPCheck.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -18,6 +21,8 @@
 #include "vtkPLYWriter.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
 
 #include <gtest/gtest.h>
 
@@ -28,6 +33,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <vector>
 
 using namespace mimesh_test;
@@ -369,5 +375,174 @@ TEST(OwnMeshReaders, PLYRefusalsNameElementAndDefect)
     { "nanbinary.ply", nanBinary, "vertex 1 needs three finite coordinates" },
     { "points.ply", "ply\nformat ascii 1.0\n" + vertex3 + "end_header\n" + points,
       "the file holds no faces" },
+  });
+}
+
+// Every reproducer the fuzzers found (Testing/Fuzz/reproducers: crashes and out-of-memory
+// inside VTK 9.1's readers) is one refusal through the gate: the file named, a reason given,
+// an empty output.
+TEST(MeshGate, ReplaysEveryFuzzReproducerAsOneRefusal)
+{
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(MIMESH_FUZZ_REPRODUCERS))
+  {
+    if (!entry.is_regular_file())
+    {
+      continue;
+    }
+    const std::string file = entry.path().string();
+    std::string error;
+    auto mesh = Read(file, error);
+    ASSERT_EQ(error.rfind(file + ": ", 0), 0u) << file << ": " << error;
+    EXPECT_GT(error.size(), file.size() + 10) << "a reason: " << error;
+    EXPECT_EQ(mesh->GetNumberOfPoints(), 0) << file;
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 3);
+}
+
+// The input cases of issue 16's "Why" for mesh files that the tables above do not hold: a
+// device and a FIFO named as meshes, the PLY garbage VTK's reader crashed on, a NaN in a .vtp.
+TEST(MeshGate, IssueCasesForMeshFilesAreOneRefusalEach)
+{
+  const std::string dir = ScratchDirectory();
+  std::string error;
+  const std::string zero = dir + "/zero.ply";
+  std::filesystem::create_symlink("/dev/zero", zero);
+  Read(zero, error);
+  EXPECT_EQ(
+    error, zero + ": is not a regular file (a pipe, a socket or a device): give a mesh file");
+  const std::string fifo = dir + "/fifo.ply";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  Read(fifo, error);
+  EXPECT_EQ(
+    error, fifo + ": is not a regular file (a pipe, a socket or a device): give a mesh file");
+  // Binary garbage after a PLY header, and a header whose element count is not a number.
+  std::string garbage = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
+                        "property float x\nproperty float y\nproperty float z\nelement face 2\n"
+                        "property list uchar int vertex_indices\nend_header\n";
+  for (int i = 0; i < 64; ++i)
+  {
+    garbage.push_back(static_cast<char>(0x9d * i + 0x41));
+  }
+  ExpectRefusals({
+    { "garbage.ply", garbage, "the file ends in face 0 (of 2)" },
+  });
+  // A NaN coordinate in a .vtp (VTK's reader takes it; the gate does not).
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, std::numeric_limits<double>::quiet_NaN(), 0);
+  points->InsertNextPoint(0, 1, 0);
+  vtkNew<vtkCellArray> polys;
+  const vtkIdType ids[3] = { 0, 1, 2 };
+  polys->InsertNextCell(3, ids);
+  vtkNew<vtkPolyData> nan;
+  nan->SetPoints(points);
+  nan->SetPolys(polys);
+  const std::string vtp = dir + "/nan.vtp";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(nan);
+  writer->SetFileName(vtp.c_str());
+  ASSERT_EQ(writer->Write(), 1);
+  auto mesh = Read(vtp, error);
+  EXPECT_EQ(error, vtp + ": vertex 1 needs three finite coordinates");
+  EXPECT_EQ(mesh->GetNumberOfPoints(), 0);
+}
+
+// Every way VTK writes a .vtp (ascii, inline base64, appended raw or base64; no compression,
+// zlib, LZ4, LZMA; 32- or 64-bit headers) passes the pre-check and reads as VTK reads it.
+TEST(VTPCheck, EveryEncodingVTKWritesPasses)
+{
+  const std::string dir = ScratchDirectory();
+  std::string error;
+  auto cow = Read(Mesh("cow"), error);
+  ASSERT_EQ(error, "");
+  int written = 0;
+  for (int mode : { vtkXMLWriter::Ascii, vtkXMLWriter::Binary, vtkXMLWriter::Appended })
+  {
+    for (int compressor :
+      { vtkXMLWriter::NONE, vtkXMLWriter::ZLIB, vtkXMLWriter::LZ4, vtkXMLWriter::LZMA })
+    {
+      for (bool encode : { false, true })
+      {
+        for (int header : { vtkXMLWriter::UInt32, vtkXMLWriter::UInt64 })
+        {
+          const std::string file = dir + "/cow" + std::to_string(written++) + ".vtp";
+          vtkNew<vtkXMLPolyDataWriter> w;
+          w->SetInputData(cow);
+          w->SetDataMode(mode);
+          w->SetCompressorType(compressor);
+          w->SetEncodeAppendedData(encode);
+          w->SetHeaderType(header);
+          w->SetFileName(file.c_str());
+          ASSERT_EQ(w->Write(), 1);
+          EXPECT_NO_THROW(vtkMIMeshVTPCheck::Check(ReadBytes(file))) << file;
+          auto mesh = Read(file, error);
+          EXPECT_EQ(error, "") << file;
+          ExpectSameMesh(mesh, ReadWithVTK<vtkXMLPolyDataReader>(file), file);
+        }
+      }
+    }
+  }
+}
+
+TEST(VTPCheck, ClaimsBeyondTheFileAreRefusedBeforeVTKAllocates)
+{
+  const std::string head = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" "
+                           "byte_order=\"LittleEndian\" header_type=\"UInt32\"";
+  auto piece = [](const std::string& points, const std::string& polys)
+  { return "<PolyData><Piece NumberOfPoints=\"" + points + "\" NumberOfPolys=\"" + polys + "\">"; };
+  const std::string ascii3 =
+    "<Points><DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" "
+    "format=\"ascii\">0 0 0 1 0 0 0 1 0</DataArray></Points>";
+  auto polys = [](const std::string& offsets)
+  {
+    return "<Polys><DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">0 1 2"
+           "</DataArray><DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">" +
+           offsets + "</DataArray></Polys>";
+  };
+  const std::string tail = "</Piece></PolyData></VTKFile>\n";
+  // "AQAAAACAAAD/////RAAAAA==": 1 block of 32768 bytes, the last of 4294967295.
+  const std::string compressedHead = head + " compressor=\"vtkZLibDataCompressor\">";
+  ExpectRefusals({
+    { "points.vtp", head + ">" + piece("1000000000", "1") + ascii3 + polys("3") + tail,
+      "piece 0, Points array 'Points' claims 3000000000 values, more than its data can hold "
+      "(9)" },
+    { "connectivity.vtp", head + ">" + piece("3", "1") + ascii3 + polys("4000000000") + tail,
+      "piece 0, Polys array 'connectivity' claims 4000000000 values, more than its data can "
+      "hold (3)" },
+    { "header.vtp",
+      head + ">" + piece("3", "1") +
+        "<Points><DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" "
+        "format=\"binary\">/////wAAAAAAAAAAAAAAAA==</DataArray></Points>" +
+        polys("3") + tail,
+      "piece 0, Points array 'Points': its header claims 4294967295 bytes, more than the 12 left "
+      "in the file" },
+    { "blocks.vtp",
+      compressedHead + piece("3", "1") +
+        "<Points><DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" "
+        "format=\"binary\">/////wCAAAAAAAAA</DataArray></Points>" +
+        polys("3") + tail,
+      "piece 0, Points array 'Points': the compression header claims 4294967295 blocks, more "
+      "than the 12 bytes left can hold" },
+    { "ratio.vtp",
+      compressedHead + piece("3", "1") +
+        "<Points><DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" "
+        "format=\"binary\">AQAAAACAAAD/////RAAAAA==eJw7e0bHgQEBwGxjY2P7tLRl9ljE94Pos2h6QOpBDHQ9"
+        "IPVAtQeQxA4gmb8fizhIrAFJTwNIDmp+A5IemPh+AK6KH5k=</DataArray></Points>" +
+        polys("3") + tail,
+      "piece 0, Points array 'Points': its compression header claims 4294967295 bytes (blocks "
+      "of 32768) from 68 compressed: more than 1032 to 1" },
+    { "appended.vtp",
+      head + ">" + piece("3", "1") +
+        "<Points><DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"3\" "
+        "format=\"appended\" offset=\"5000\"/></Points>" +
+        polys("3") +
+        "</Piece></PolyData><AppendedData encoding=\"raw\">_abc</AppendedData>"
+        "</VTKFile>\n",
+      "piece 0, Points array 'Points': its offset 5000 is beyond the end of the file" },
+    { "compressor.vtp", head + " compressor=\"vtkZstdDataCompressor\">" + tail,
+      "the compressor 'vtkZstdDataCompressor' is not vtkZLibDataCompressor, "
+      "vtkLZ4DataCompressor or vtkLZMADataCompressor" },
   });
 }

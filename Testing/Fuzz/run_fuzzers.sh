@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Usage: Testing/Fuzz/run_fuzzers.sh [SECONDS_PER_TARGET]   (default 60)
+# Usage: [MIMESH_FUZZ_TARGETS="obj ply"] Testing/Fuzz/run_fuzzers.sh [SECONDS_PER_TARGET]
+#        (default: every target, 60 s each)
 # Configures and builds the fuzz build (MIMESH_FUZZ: clang 14, ASan + UBSan, libFuzzer) into
 # ${MIMESH_FUZZ_DIR:-build-fuzz}, seeds each target's corpus (corpus/TARGET) from the test
 # data, runs each target for the given time and prints per target the executions, seconds and
@@ -12,7 +13,8 @@ seconds=${1:-60}
 fuzz=${MIMESH_FUZZ_DIR:-build-fuzz}
 normal=${MIMESH_BUILD_DIR:-build}
 seeds=Testing/Fuzz/seeds
-targets=(off obj ply vtp base landmarks mimesh)
+# MIMESH_FUZZ_TARGETS picks some of them (e.g. "obj ply vtp", the mesh gate's).
+read -r -a targets <<< "${MIMESH_FUZZ_TARGETS:-off obj ply vtp base landmarks mimesh}"
 # -max_len per format: meshes up to 80 kB (the seeds' size), JSON and .mimesh files smaller.
 declare -A max_len=([off]=80000 [obj]=32768 [ply]=32768 [vtp]=32768 [base]=4096
   [landmarks]=4096 [mimesh]=8192)
@@ -32,7 +34,7 @@ echo "   built in $(($(date +%s) - start)) s"
 echo "== seeding $fuzz/corpus"
 corpus="$fuzz/corpus"
 mkdir -p "$fuzz/crashes" "$fuzz/logs"
-for t in "${targets[@]}"; do mkdir -p "$corpus/$t" "$fuzz/crashes/$t"; done
+for t in off obj ply vtp base landmarks mimesh; do mkdir -p "$corpus/$t" "$fuzz/crashes/$t"; done
 small_meshes=(Testing/Data/Meshes/*.off "$seeds"/off/*.off)
 for m in pig cactus hand; do
   [ -f "$normal/Data/meshes/$m.off" ] && small_meshes+=("$normal/Data/meshes/$m.off")
