@@ -514,6 +514,12 @@ Array ReadDataArrayTag(const std::string& bytes, const Tag& tag,
   {
     Fail(what + " has NumberOfComponents=\"0\"");
   }
+  // vtkPoints takes 3 components only; VTK's reader reports another count through the output
+  // window and then leaks the array it was reading.
+  if (a.Section == "Points" && a.Components != 3)
+  {
+    Fail(what + " has NumberOfComponents=\"" + Number(a.Components) + "\", not 3");
+  }
   if (tag.Attributes.count("NumberOfTuples"))
   {
     a.Tuples = Count(tag, "NumberOfTuples", what);

@@ -12,7 +12,9 @@
 // - compressed data: the block table must fit in the bytes left, the compressed blocks too,
 //   the uncompressed size must hold the array's values, and no compressor turns a byte into
 //   more than 1032 (zlib's limit; an LZ4 or LZMA file compressing better is refused);
-// - all arrays together: at most 1032 times the file's size (8 times without compression).
+// - all arrays together: at most 1032 times the file's size (8 times without compression);
+// - the points: 3 components (VTK's reader otherwise reports through the output window, so a
+//   second message, and leaks the array).
 // It does not validate the rest (VTK's reader still reports malformed XML, wrong types and
 // short data itself); it only makes what VTK allocates bounded by the file's size.
 #ifndef vtkMIMeshVTPCheck_h

@@ -541,6 +541,12 @@ TEST(VTPCheck, ClaimsBeyondTheFileAreRefusedBeforeVTKAllocates)
         "</Piece></PolyData><AppendedData encoding=\"raw\">_abc</AppendedData>"
         "</VTKFile>\n",
       "piece 0, Points array 'Points': its offset 5000 is beyond the end of the file" },
+    { "components.vtp",
+      head + ">" + piece("3", "1") +
+        "<Points><DataArray type=\"Float32\" Name=\"Points\" NumberOfComponents=\"2\" "
+        "format=\"ascii\">0 0 1 0 0 1</DataArray></Points>" +
+        polys("3") + tail,
+      "piece 0, Points array 'Points' has NumberOfComponents=\"2\", not 3" },
     { "compressor.vtp", head + " compressor=\"vtkZstdDataCompressor\">" + tail,
       "the compressor 'vtkZstdDataCompressor' is not vtkZLibDataCompressor, "
       "vtkLZ4DataCompressor or vtkLZMADataCompressor" },
