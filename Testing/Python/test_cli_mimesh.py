@@ -216,16 +216,22 @@ def test_writing_into_a_pipe_keeps_the_pipe(mimesh, built, scratch):
 
 
 def test_render_marks_the_folded_faces(mimesh, built, scratch):
-    """--color folds draws --target's shape with its folded faces red: another picture than
-    --color plain (M3 folds faces on every input); a blend is refused, nothing written."""
+    """--color folds draws --target's shape with its folded faces red (M3 folds faces on every
+    input: some red pixels, none in the plain picture); a blend is refused, nothing written."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from mimesh import vtkMIMeshImageReader
     out, _ = built
-    pictures = {}
+    red = {}
     for color in ("plain", "folds"):
         png = scratch / f"bull_{color}.png"
-        r = mimesh("render", out, "--level", 3, "--target", 1, "--color", color, "--size", "160x120", "-o", png)
+        r = mimesh("render", out, "--level", 3, "--target", 1, "--color", color, "--size", "800x600", "-o", png)
         assert r.returncode == 0, r.stderr
-        pictures[color] = png.read_bytes()
-    assert pictures["plain"] != pictures["folds"]
+        reader = vtkMIMeshImageReader()
+        reader.SetFileName(str(png))
+        reader.Update()
+        rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(int)
+        red[color] = int(((rgb[:, 0] > 150) & (rgb[:, 1] < 90) & (rgb[:, 2] < 90)).sum())
+    assert red["plain"] == 0 and red["folds"] > 0, red
     never = scratch / "never_folds.png"
     r = mimesh("render", out, "--level", 3, "--color", "folds", "--weights", "0.5,0.5,0", "-o", never)
     assert r.returncode == 2
