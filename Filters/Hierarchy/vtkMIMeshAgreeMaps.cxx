@@ -149,11 +149,10 @@ double Energy(
   return sum;
 }
 
-// The ring's edges of v at hit h on input k, in the frame at h.
+// The ring's edges of v at hit h on input k, in `frame` (the tangent frame at h).
 std::vector<std::array<Vec2, 2>> Edges(
-  const Input& in, const std::vector<RingFace>& faces, const Hit& h)
+  const Input& in, const std::vector<RingFace>& faces, const Hit& h, const Frame& frame)
 {
-  const Frame frame(in.S.Normal(h));
   std::vector<std::array<Vec2, 2>> e(faces.size());
   for (size_t f = 0; f < faces.size(); ++f)
   {
@@ -290,15 +289,16 @@ struct Agreement
   // The energy of v's faces on input k with v at h (infinite when one turns over).
   double EnergyAt(const std::vector<RingFace>& faces, int k, const Hit& h) const
   {
-    return Energy(faces, Edges(this->Inputs[k], faces, h), { 0.0, 0.0 });
+    const Input& in = this->Inputs[k];
+    return Energy(faces, Edges(in, faces, h, Frame(in.S.Normal(h))), { 0.0, 0.0 });
   }
 
-  // The surface point of v moved by offset p (scaled, in the frame at its place) on input k.
-  Hit Moved(int k, vtkIdType v, const Vec2& p, double fraction) const
+  // The surface point of v moved by `fraction` of offset p (scaled, in `frame`, the tangent
+  // frame at v's place) on input k.
+  Hit Moved(int k, vtkIdType v, const Frame& frame, const Vec2& p, double fraction) const
   {
     const Input& in = this->Inputs[k];
     const Hit& from = in.At[v];
-    const Frame frame(in.S.Normal(from));
     Vec3 y = from.P;
     for (int j = 0; j < 3; ++j)
     {
@@ -350,7 +350,7 @@ struct Agreement
     std::vector<char> after;
     for (double fraction = 1.0; fraction > 0.1; fraction *= 0.5)
     {
-      const Hit h = this->Moved(k, v, p, fraction);
+      const Hit h = this->Moved(k, v, frame, p, fraction);
       if (FoldFlags(in, m, v, h, after) < folded && NoNewFold(before, after))
       {
         in.Set(v, h);
@@ -377,7 +377,8 @@ struct Agreement
       return 0;
     }
     const std::vector<RingFace> faces = this->Ring(m, v, k);
-    const auto e = Edges(in, faces, in.At[v]);
+    const Frame frame(in.S.Normal(in.At[v]));
+    const auto e = Edges(in, faces, in.At[v], frame);
     const double current = Energy(faces, e, { 0.0, 0.0 });
     if (!std::isfinite(current))
     {
@@ -390,7 +391,7 @@ struct Agreement
     }
     for (double fraction = 1.0; fraction > 0.1; fraction *= 0.5)
     {
-      const Hit h = this->Moved(k, v, p, fraction);
+      const Hit h = this->Moved(k, v, frame, p, fraction);
       if (this->EnergyAt(faces, k, h) < current && FoldFlags(in, m, v, h, after) == 0)
       {
         in.Set(v, h);

@@ -34,10 +34,7 @@ using Uv = std::array<double, 2>;
 using vtkMIMeshSurfaceWalk::Cross;
 using vtkMIMeshSurfaceWalk::Dot;
 using vtkMIMeshSurfaceWalk::Sub;
-Vec3 Normalized(const Vec3& a)
-{
-  return vtkMIMeshSurfaceWalk::Unit(a);
-}
+using vtkMIMeshSurfaceWalk::Unit;
 
 // Parameters stay this far inside their base face or base edge.
 constexpr double Inside = 1e-9;
@@ -63,30 +60,6 @@ struct InputState
   std::vector<Uv> Params; // on the vertex's base face
   std::vector<Vec3> Normals;
   double* Positions = nullptr;
-
-  void ComputePointNormals()
-  {
-    this->PointNormals.assign(this->In->Points.size(), Vec3{ 0.0, 0.0, 0.0 });
-    for (const auto& patch : this->In->Patches)
-    {
-      for (const auto& t : patch.Triangles)
-      {
-        const auto& p = this->In->Points;
-        const Vec3 n = Cross(Sub(p[t[1]], p[t[0]]), Sub(p[t[2]], p[t[0]]));
-        for (vtkIdType i : t)
-        {
-          for (int j = 0; j < 3; ++j)
-          {
-            this->PointNormals[i][j] += n[j];
-          }
-        }
-      }
-    }
-    for (auto& n : this->PointNormals)
-    {
-      n = Normalized(n);
-    }
-  }
 };
 
 // What every step reads: the hierarchy and the inputs.
@@ -159,7 +132,7 @@ struct Context
         r.N[j] = (1.0 - a) * s.PointNormals[p0][j] + a * s.PointNormals[p1][j];
         r.Du[j] = span > 0.0 ? (in.Points[p1][j] - in.Points[p0][j]) / span : 0.0;
       }
-      r.N = Normalized(r.N);
+      r.N = Unit(r.N);
       r.OnSurface = span > 0.0;
       return r;
     }
@@ -179,7 +152,7 @@ struct Context
     }
     // The normal of the triangle that holds the vertex (the one `mimesh error` compares with,
     // vtkMIMeshSurfaceDistance: the closest triangle's).
-    r.N = Normalized(
+    r.N = Unit(
       Cross(Sub(in.Points[tri[1]], in.Points[tri[0]]), Sub(in.Points[tri[2]], in.Points[tri[0]])));
     // J = [P1 - P0, P2 - P0] D^-1 with D = [uv1 - uv0, uv2 - uv0] (columns).
     const double a11 = q[2] - q[0], a21 = q[3] - q[1], a12 = q[4] - q[0], a22 = q[5] - q[1];
@@ -631,25 +604,6 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
     return refuse(error);
   }
   output->DeepCopy(input);
-  Context c;
-  c.H = output;
-  c.Base = output->GetBaseTopology();
-  c.Inputs.resize(K);
-  const vtkIdType V = output->GetNumberOfVertices();
-  for (int k = 0; k < K; ++k)
-  {
-    InputState& s = c.Inputs[k];
-    s.In = &locators[k];
-    s.ComputePointNormals();
-    s.Positions = output->GetPositions(k)->GetPointer(0);
-    s.Params.resize(V);
-    s.Normals.resize(V);
-    for (vtkIdType v = 0; v < V; ++v)
-    {
-      output->GetVertexInputParameter(k, v, s.Params[v].data());
-      s.Normals[v] = c.Locate(k, v, s.Params[v]).N;
-    }
-  }
   this->K = K;
   const int maxLevel = output->GetMaxLevel();
   std::vector<vtkMIMeshLevelCut> levels(std::max(maxLevel, 0) + 1);
@@ -682,6 +636,25 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
     this->Steps = counts.Steps;
     this->Time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return 1;
+  }
+  Context c;
+  c.H = output;
+  c.Base = output->GetBaseTopology();
+  c.Inputs.resize(K);
+  const vtkIdType V = output->GetNumberOfVertices();
+  for (int k = 0; k < K; ++k)
+  {
+    InputState& s = c.Inputs[k];
+    s.In = &locators[k];
+    s.PointNormals = vtkMIMeshSurfaceWalk::PointNormals(*s.In);
+    s.Positions = output->GetPositions(k)->GetPointer(0);
+    s.Params.resize(V);
+    s.Normals.resize(V);
+    for (vtkIdType v = 0; v < V; ++v)
+    {
+      output->GetVertexInputParameter(k, v, s.Params[v].data());
+      s.Normals[v] = c.Locate(k, v, s.Params[v]).N;
+    }
   }
   for (int k = 0; k < K; ++k)
   {

@@ -99,6 +99,31 @@ void MeanValueWeights(
   }
 }
 
+std::vector<Vec3> PointNormals(const vtkMIMeshInputLocator::InputLocator& in)
+{
+  std::vector<Vec3> normals(in.Points.size(), Vec3{ 0.0, 0.0, 0.0 });
+  for (const auto& patch : in.Patches)
+  {
+    for (const auto& t : patch.Triangles)
+    {
+      const auto& p = in.Points;
+      const Vec3 n = Cross(Sub(p[t[1]], p[t[0]]), Sub(p[t[2]], p[t[0]]));
+      for (vtkIdType i : t)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          normals[i][j] += n[j];
+        }
+      }
+    }
+  }
+  for (auto& n : normals)
+  {
+    n = Unit(n);
+  }
+  return normals;
+}
+
 std::string Surface::Build(const vtkMIMeshInputLocator::InputLocator& in, const std::string& name)
 {
   this->In = &in;
@@ -125,7 +150,7 @@ std::string Surface::Build(const vtkMIMeshInputLocator::InputLocator& in, const 
   this->PointTriangles.resize(this->PointStart[P]);
   std::vector<vtkIdType> fill(this->PointStart.begin(), this->PointStart.end() - 1);
   this->TriangleNormals.resize(this->Triangles.size());
-  this->PointNormals.assign(P, Vec3{ 0.0, 0.0, 0.0 });
+  this->PointNormals = vtkMIMeshSurfaceWalk::PointNormals(in);
   this->Area = 0.0;
   std::unordered_map<std::uint64_t, int> edges; // (a, b) with a < b -> triangles seen
   for (size_t t = 0; t < this->Triangles.size(); ++t)
@@ -138,18 +163,10 @@ std::string Surface::Build(const vtkMIMeshInputLocator::InputLocator& in, const 
     for (int i = 0; i < 3; ++i)
     {
       this->PointTriangles[fill[tri[i]]++] = static_cast<vtkIdType>(t);
-      for (int j = 0; j < 3; ++j)
-      {
-        this->PointNormals[tri[i]][j] += n[j];
-      }
       const auto a = static_cast<std::uint64_t>(std::min(tri[i], tri[(i + 1) % 3]));
       const auto b = static_cast<std::uint64_t>(std::max(tri[i], tri[(i + 1) % 3]));
       ++edges[(b << 32) | a];
     }
-  }
-  for (auto& n : this->PointNormals)
-  {
-    n = Unit(n);
   }
   for (const auto& [key, count] : edges)
   {

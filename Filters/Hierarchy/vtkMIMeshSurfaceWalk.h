@@ -58,6 +58,10 @@ inline bool ImageFolds(const Vec3 p[3], const Vec3 n[3])
   return !(Dot(normal, n[0]) > 0.0 && Dot(normal, n[1]) > 0.0 && Dot(normal, n[2]) > 0.0);
 }
 
+/// Each point's normal on `in`: the sum of the cross products of its patch triangles' edges
+/// (area-weighted), made unit (0 for a point of no triangle).
+std::vector<Vec3> PointNormals(const vtkMIMeshInputLocator::InputLocator& in);
+
 /// Floater 2003's mean value weights of vertex v in its ring (counter-clockwise), with the
 /// ring's 3D angles, from `positions` (x, y, z per vertex), into w (summing to 1).
 void MeanValueWeights(
