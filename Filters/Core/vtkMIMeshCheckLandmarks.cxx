@@ -121,11 +121,7 @@ struct Surface
       }
       this->Start.push_back(static_cast<vtkIdType>(this->Next.size()));
     }
-    double bounds[6];
-    mesh->GetBounds(bounds);
-    this->Diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-                               (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-                               (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    this->Diagonal = mesh->GetLength(); // the bounding box's diagonal
     if (!(this->Diagonal > 0.0))
     {
       this->Diagonal = 1.0;
