@@ -679,9 +679,10 @@ Subcommand AddBuild(CLI::App& app)
         ->check(CLI::Range(0, 16))
         ->capture_default_str();
       command->add_flag("--correspondence", options.correspondence,
-        "Beyond the paper: after the fit, move the vertices over each input so that the images "
-        "of every face agree and none folds (vtkMIMeshOptimizeCorrespondence; default: off, "
-        "the paper's method alone)");
+        "Beyond the paper: after the fit, move the vertices over each input, to unfold the "
+        "folded faces or so that the maps between the inputs agree "
+        "(--correspondence-objective; vtkMIMeshOptimizeCorrespondence; default: off, the "
+        "paper's method alone)");
       command
         ->add_option("--correspondence-objective", options.objective,
           "With --correspondence: agree (the maps between the inputs have the least distortion, "

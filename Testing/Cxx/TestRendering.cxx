@@ -11,6 +11,7 @@
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshRenderImage.h"
 
+#include "vtkCellData.h"
 #include "vtkExtractEdges.h"
 #include "vtkImageAppend.h"
 #include "vtkImageData.h"
@@ -19,6 +20,7 @@
 #include "vtkOutputWindow.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <gtest/gtest.h>
@@ -332,4 +334,49 @@ TEST(Rendering, MorphStripAtM3)
   EXPECT_EQ(dims[0], 720);
   EXPECT_EQ(dims[1], 180);
   ExpectImageMatchesBaseline(strip->GetOutput(), "morph_strip_m3");
+}
+
+// ColorByFolds: the faces that FoldedFace marks are drawn red (all marked: nearly every pixel
+// of the cow is red), the others in Color; without the flag, or without the array, or with no
+// face marked, no pixel is red.
+TEST(Rendering, ColorByFoldsDrawsTheMarkedFacesRed)
+{
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(Mesh("cow").c_str());
+  reader->Update();
+  // The share of the cow's pixels (those not background) that are red.
+  auto redShare = [&](bool flag, int marked)
+  {
+    vtkNew<vtkPolyData> cow;
+    cow->ShallowCopy(reader->GetOutput());
+    if (marked >= 0)
+    {
+      vtkNew<vtkUnsignedCharArray> folded;
+      folded->SetName("FoldedFace");
+      folded->SetNumberOfTuples(cow->GetNumberOfCells());
+      folded->Fill(static_cast<double>(marked));
+      cow->GetCellData()->AddArray(folded);
+    }
+    vtkNew<vtkMIMeshRenderImage> render;
+    render->SetInputData(cow);
+    render->SetColorByFolds(flag);
+    render->SetWidth(200);
+    render->SetHeight(150);
+    render->Update();
+    EXPECT_EQ(render->GetLastError(), "");
+    vtkImageData* image = render->GetOutput();
+    auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+    vtkIdType red = 0;
+    for (vtkIdType i = 0; i < pixels->GetNumberOfTuples(); ++i)
+    {
+      const int r = pixels->GetTypedComponent(i, 0), g = pixels->GetTypedComponent(i, 1),
+                b = pixels->GetTypedComponent(i, 2);
+      red += r > 2 * g + 20 && r > 2 * b + 20 ? 1 : 0;
+    }
+    return double(red) / (NonBackgroundFraction(image) * double(pixels->GetNumberOfTuples()));
+  };
+  EXPECT_GT(redShare(true, 1), 0.9);
+  EXPECT_EQ(redShare(true, 0), 0.0);
+  EXPECT_EQ(redShare(false, 1), 0.0);
+  EXPECT_EQ(redShare(true, -1), 0.0);
 }

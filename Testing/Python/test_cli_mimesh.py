@@ -216,11 +216,15 @@ def test_writing_into_a_pipe_keeps_the_pipe(mimesh, built, scratch):
 
 
 def test_render_marks_the_folded_faces(mimesh, built, scratch):
-    """--color folds draws --target's shape with its folded faces red (M3 folds faces on every
-    input: some red pixels, none in the plain picture); a blend is refused, nothing written."""
+    """--color folds draws --target's shape with the faces `mimesh error` counts as folded in
+    red: red pixels when it counts some (none in the plain picture); a blend is refused,
+    nothing written. (Rendering.ColorByFoldsDrawsTheMarkedFacesRed checks the colouring.)"""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from mimesh import vtkMIMeshImageReader
     out, _ = built
+    r = mimesh("error", out, "--level", 3, "--json")
+    assert r.returncode == 0, r.stderr
+    folded = json.loads(r.stdout)["inputs"][1]["folded_faces"]
     red = {}
     for color in ("plain", "folds"):
         png = scratch / f"bull_{color}.png"
@@ -231,7 +235,8 @@ def test_render_marks_the_folded_faces(mimesh, built, scratch):
         reader.Update()
         rgb = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(int)
         red[color] = int(((rgb[:, 0] > 150) & (rgb[:, 1] < 90) & (rgb[:, 2] < 90)).sum())
-    assert red["plain"] == 0 and red["folds"] > 0, red
+    assert red["plain"] == 0, red
+    assert (red["folds"] > 0) == (folded > 0), (red, folded)
     never = scratch / "never_folds.png"
     r = mimesh("render", out, "--level", 3, "--color", "folds", "--weights", "0.5,0.5,0", "-o", never)
     assert r.returncode == 2
