@@ -484,8 +484,9 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetMinimumClosureAngle(options.closureAngle);
   pipeline->SetOptimizeCorrespondence(options.correspondence);
   pipeline->GetCorrespondence()->SetObjective(options.objective == "unfold"
-                                                ? vtkMIMeshOptimizeCorrespondence::UNFOLD
-                                                : vtkMIMeshOptimizeCorrespondence::AGREE);
+      ? vtkMIMeshOptimizeCorrespondence::UNFOLD
+      : (options.objective == "approximate" ? vtkMIMeshOptimizeCorrespondence::APPROXIMATE
+                                            : vtkMIMeshOptimizeCorrespondence::AGREE));
   nlohmann::json out = { { "file", options.base }, { "level", level } };
   if (options.local)
   {
@@ -680,14 +681,17 @@ Subcommand AddBuild(CLI::App& app)
         ->capture_default_str();
       command->add_flag("--correspondence", options.correspondence,
         "Beyond the paper: after the fit, move the vertices over each input, to unfold the "
-        "folded faces or so that the maps between the inputs agree "
+        "folded faces, so that the maps between the inputs agree, or so that the mesh lies "
+        "closer to each input "
         "(--correspondence-objective; vtkMIMeshOptimizeCorrespondence; default: off, the "
         "paper's method alone)");
       command
         ->add_option("--correspondence-objective", options.objective,
           "With --correspondence: agree (the maps between the inputs have the least distortion, "
-          "vertices cross patch boundaries) or unfold (each input's folded faces only)")
-        ->check(CLI::IsMember({ "agree", "unfold" }))
+          "vertices cross patch boundaries), approximate (each input's vertices move over it so "
+          "that the mesh lies closer to it: a lower surface error, a more distorted map) or "
+          "unfold (each input's folded faces only)")
+        ->check(CLI::IsMember({ "agree", "approximate", "unfold" }))
         ->capture_default_str();
       command->add_option("-o,--output", options.output, ".mimesh file to write")->required();
       command->add_flag(

@@ -7,6 +7,7 @@
 #define vtkMIMeshAgreeMaps_h
 
 #include "vtkMIMeshInputLocator.h" // for InputLocator
+#include "vtkMIMeshSurfaceWalk.h"  // for Moving, Frame
 #include "vtkType.h"
 
 #include <functional>
@@ -18,13 +19,43 @@ struct vtkMIMeshLevelCut;
 
 namespace vtkMIMeshAgreeMaps
 {
-/// What a run did: per level l (1..L) and input k, at (l - 1) * K + k, the faces of cut l that
-/// fold on input k (the stage's criterion) before and after; the steps taken.
-struct Counts
+/// One face (v, a, b) around a moving vertex v: on each other input j its flattened image's
+/// inverse edge matrix and area (scaled), the source of the map to the moving input.
+struct Source
 {
-  std::vector<vtkIdType> Initial, Final;
-  vtkIdType Steps = 0;
+  double Inverse[4]; // S^-1, row major
+  double Area;
 };
+struct RingFace
+{
+  vtkIdType A, B, Face;
+  std::vector<Source> Sources;
+};
+
+/// The faces of cut m around v with each other input's flattened image (scaled).
+std::vector<RingFace> Ring(const std::vector<vtkMIMeshSurfaceWalk::Moving>& inputs,
+  const vtkMIMeshLevelCut& m, vtkIdType v, int k);
+
+/// The agreement energy of vertex v on input k (the symmetric Dirichlet energy of the maps
+/// from the other inputs' images of v's faces) as a function of v's offset in a tangent frame
+/// at its place, in the input's scaled units (Moving::Scale); infinite where a face turns over.
+struct Distortion
+{
+  std::vector<RingFace> Faces;
+  std::vector<std::array<vtkMIMeshSurfaceWalk::Vec2, 2>> E;
+  double operator()(const vtkMIMeshSurfaceWalk::Vec2& p) const;
+};
+Distortion MakeDistortion(const std::vector<vtkMIMeshSurfaceWalk::Moving>& inputs,
+  const vtkMIMeshLevelCut& m, vtkIdType v, int k, const vtkMIMeshSurfaceWalk::Frame& frame);
+
+/// Unfolds v's faces on input k (`before` their fold flags, `folded` how many): towards the
+/// place the other inputs give v in its ring (the mean of their mean value weights), the first
+/// of the fractions 1, 1/2, ... 1/8 of the way that folds fewer of v's faces and none that did
+/// not fold. Returns 1 when v moved.
+int Unfold(std::vector<vtkMIMeshSurfaceWalk::Moving>& inputs, const vtkMIMeshLevelCut& m,
+  vtkIdType v, const std::vector<vtkIdType>& ring, int k, const std::vector<char>& before,
+  int folded);
+
 
 /**
  * Runs the agreement mode on `h` (its positions and per-input parameters are changed in
@@ -35,7 +66,7 @@ struct Counts
  */
 std::string Run(vtkMIMeshHierarchy* h,
   const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,
-  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, int reference, Counts& counts,
+  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, int reference, vtkMIMeshSurfaceWalk::MoveCounts& counts,
   const std::function<bool(double)>& progress);
 } // namespace vtkMIMeshAgreeMaps
 

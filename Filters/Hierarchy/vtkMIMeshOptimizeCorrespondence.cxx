@@ -5,6 +5,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshAgreeMaps.h"
+#include "vtkMIMeshApproximateInputs.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
@@ -609,19 +610,22 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
   std::vector<vtkMIMeshLevelCut> levels(std::max(maxLevel, 0) + 1);
   for (int level = 1; level <= maxLevel; ++level)
   {
-    // AGREE moves every vertex of each cut, UNFOLD the level's own.
-    levels[level].Build(output, level, this->Objective == AGREE);
+    // AGREE and APPROXIMATE move every vertex of each cut, UNFOLD the level's own.
+    levels[level].Build(output, level, this->Objective != UNFOLD);
   }
-  if (this->Objective == AGREE)
+  if (this->Objective != UNFOLD)
   {
-    vtkMIMeshAgreeMaps::Counts counts;
-    const std::string failed = vtkMIMeshAgreeMaps::Run(output, locators, levels, this->Iterations,
-      std::min(this->Reference, K - 1), counts,
-      [this](double done)
-      {
-        this->UpdateProgress(done);
-        return !this->GetAbortExecute();
-      });
+    vtkMIMeshSurfaceWalk::MoveCounts counts;
+    const auto progress = [this](double done)
+    {
+      this->UpdateProgress(done);
+      return !this->GetAbortExecute();
+    };
+    const std::string failed = this->Objective == AGREE
+      ? vtkMIMeshAgreeMaps::Run(output, locators, levels, this->Iterations,
+          std::min(this->Reference, K - 1), counts, progress)
+      : vtkMIMeshApproximateInputs::Run(
+          output, locators, levels, this->Iterations, this->AgreementWeight, counts, progress);
     if (!failed.empty())
     {
       return refuse(failed);
@@ -730,7 +734,10 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
 void vtkMIMeshOptimizeCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Objective: " << (this->Objective == AGREE ? "AGREE" : "UNFOLD") << "\n";
+  os << indent << "Objective: "
+     << (this->Objective == AGREE ? "AGREE" : (this->Objective == APPROXIMATE ? "APPROXIMATE" : "UNFOLD"))
+     << "\n";
+  os << indent << "AgreementWeight: " << this->AgreementWeight << "\n";
   os << indent << "Reference: " << this->Reference << "\n";
   os << indent << "Iterations: " << this->Iterations << "\n";
   os << indent << "Regularity: " << this->Regularity << "\n";

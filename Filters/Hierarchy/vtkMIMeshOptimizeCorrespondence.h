@@ -1,7 +1,8 @@
 /**
  * @class   vtkMIMeshOptimizeCorrespondence
  * @brief   moves MIMesh vertices over each input: to unfold the faces whose image folds over,
- *          or so that the K images of every face agree (beyond the paper; issue 13)
+ *          so that the K images of every face agree, or so that each image lies closer to its
+ *          input (beyond the paper; issue 13)
  *
  * Input port 0 is the MIMesh (vtkMIMeshFit's output); input port 1 (repeatable) takes the K
  * parameterized cut meshes the fit took, in the order k. The output is a copy of the MIMesh
@@ -73,6 +74,27 @@
  * - each vertex's parameter on input k is read back from the triangle it lands in: its patch's
  *   base face (GetVertexInputFace) and (u, v) there.
  *
+ * The APPROXIMATE objective (beyond the paper) moves the vertices so that each input's image
+ * of the MIMesh lies closer to that input, keeping the maps' agreement:
+ *
+ * - the distance energy of vertex v on input k is sum_s w_s d(s, t_s)^2 over points s spread
+ *   over S^k (each input triangle split r x r, r from its share of the area so that a triangle
+ *   of the cut gets about 8, one point at the centre of each small triangle, w_s its area),
+ *   t_s the triangle of the cut closest to s (found again at each round, vtkStaticCellLocator)
+ *   where t_s is one of v's triangles: the least squares fit of the cut to S^k;
+ * - v minimizes D / D_0 + AgreementWeight A / A_0, D the distance energy, A the AGREE energy
+ *   above (no sliver, little drift of the map between the inputs), each relative to its value
+ *   where v is (so that neither's units matter): Newton's method on v's offset in the tangent
+ *   plane (derivatives by central differences), at most half way to v's nearest ring vertex,
+ *   then back onto the surface by the closest-point walk; the step (1, 1/2, 1/4 of it) is taken
+ *   where the sum on the surface is lower and no face of v folds that did not (nor more);
+ * - every input moves, base vertices stay; coarse to fine as AGREE (new vertices follow their
+ *   parents, then every vertex of cut l moves, colour by colour, for Iterations rounds or until
+ *   a round takes no step); per-input parameters are read back as AGREE's.
+ *
+ * What it gains and costs (the surface error, folds by `mimesh error`'s criterion, the map's
+ * distortion, time): mimesh_benchmark_foldovers, Testing/Benchmarks/README.md.
+ *
  * Folds are counted as in step 1 without the parameter-domain rule (a face's image with a
  * normal at 90 degrees or more from the input's triangle under a corner, or flat). What AGREE
  * does and does not reach (the map's distortion, the synthetic pairs' known maps, the surface
@@ -107,12 +129,13 @@ public:
   enum ObjectiveType
   {
     UNFOLD = 0, ///< each input's folded faces, on its own (steps 1-3 above)
-    AGREE = 1   ///< the K images agree, crossing patch boundaries (below)
+    AGREE = 1,      ///< the K images agree, crossing patch boundaries (below)
+    APPROXIMATE = 2 ///< each input's images lie close to it, crossing patch boundaries (below)
   };
 
   ///@{
-  /// UNFOLD or AGREE. Default UNFOLD.
-  vtkSetClampMacro(Objective, int, UNFOLD, AGREE);
+  /// UNFOLD, AGREE or APPROXIMATE. Default UNFOLD.
+  vtkSetClampMacro(Objective, int, UNFOLD, APPROXIMATE);
   vtkGetMacro(Objective, int);
   ///@}
 
@@ -124,7 +147,15 @@ public:
   ///@}
 
   ///@{
-  /// Rounds of step 2 (AGREE: of moves) at each level moved. Clamped to [0, 100]; default 8 (0
+  /// APPROXIMATE: the weight of the agreement energy's relative change against the distance
+  /// energy's (0: the distance alone, which lowers the error most and distorts the map most).
+  /// Clamped to [0, 1000]; default 1 (equal).
+  vtkSetClampMacro(AgreementWeight, double, 0.0, 1000.0);
+  vtkGetMacro(AgreementWeight, double);
+  ///@}
+
+  ///@{
+  /// Rounds of step 2 (AGREE, APPROXIMATE: of moves) at each level moved. Clamped to [0, 100]; default 8 (0
   /// leaves the fit's positions).
   vtkSetClampMacro(Iterations, int, 0, 100);
   vtkGetMacro(Iterations, int);
@@ -192,6 +223,7 @@ protected:
   int Objective = UNFOLD;
   int Reference = 0;
   int Iterations = 8;
+  double AgreementWeight = 1.0;
   double Regularity = 0.5;
   double ChordGrowth = 1.0;
   vtkTypeBool RepairCoarseLevels = 1;

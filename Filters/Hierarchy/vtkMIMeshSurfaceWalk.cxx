@@ -1,6 +1,15 @@
 #include "vtkMIMeshSurfaceWalk.h"
 
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkNew.h"
+#include "vtkSMPTools.h"
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -290,5 +299,165 @@ Hit Surface::Locate(vtkIdType f, const double uv[2]) const
     h.P[j] = h.B[0] * p[tri[0]][j] + h.B[1] * p[tri[1]][j] + h.B[2] * p[tri[2]][j];
   }
   return h;
+}
+
+std::string Moving::Build(
+  vtkMIMeshHierarchy* h, int k, const vtkMIMeshInputLocator::InputLocator& in)
+{
+  const std::string error = this->S.Build(in, "input " + std::to_string(k));
+  if (!error.empty())
+  {
+    return error;
+  }
+  const vtkIdType V = h->GetNumberOfVertices();
+  this->Scale = this->S.Area > 0.0 ? 1.0 / std::sqrt(this->S.Area) : 1.0;
+  this->Positions = h->GetPositions(k)->GetPointer(0);
+  this->At.resize(V);
+  this->Fit.resize(V);
+  for (vtkIdType v = 0; v < V; ++v)
+  {
+    double uv[2];
+    h->GetVertexInputParameter(k, v, uv);
+    this->At[v] = this->S.Locate(h->GetVertexInputFace(k, v), uv);
+    this->At[v].P = this->P(v); // the fit's exact place (a corner, a curve point)
+    this->Fit[v] = this->P(v);
+  }
+  return {};
+}
+
+void Moving::StoreParameters(vtkMIMeshHierarchy* h, int k) const
+{
+  const vtkIdType V = h->GetNumberOfVertices();
+  vtkNew<vtkDoubleArray> params;
+  params->SetName(vtkMIMeshArrayNames::InputParameter(k).c_str());
+  params->SetNumberOfComponents(2);
+  params->SetNumberOfTuples(V);
+  vtkNew<vtkIdTypeArray> faces;
+  faces->SetName(vtkMIMeshArrayNames::InputParameterFace(k).c_str());
+  faces->SetNumberOfTuples(V);
+  for (vtkIdType v = 0; v < V; ++v)
+  {
+    double uv[2];
+    vtkIdType f = h->GetVertexBaseFace(v);
+    if (h->GetVertexBaseKind(v) == vtkMIMeshHierarchy::ON_BASE_VERTEX)
+    {
+      h->GetVertexParameter(v, uv);
+    }
+    else
+    {
+      f = this->S.Parameter(this->At[v], uv);
+    }
+    params->SetTypedTuple(v, uv);
+    faces->SetValue(v, f);
+  }
+  h->GetFieldData()->AddArray(params);
+  h->GetFieldData()->AddArray(faces);
+  h->GetPositions(k)->Modified();
+}
+
+void Moving::Carry(const vtkMIMeshHierarchy* h, const vtkMIMeshLevelCut& m, int level)
+{
+  vtkSMPTools::For(0, static_cast<vtkIdType>(m.Movable.size()),
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        const vtkIdType v = m.Movable[i];
+        vtkIdType parents[2];
+        h->GetVertexParents(v, parents);
+        if (h->GetVertexLevel(v) != level || parents[0] < 0 || parents[1] < 0)
+        {
+          continue;
+        }
+        Vec3 y = this->P(v);
+        double moved = 0.0;
+        for (vtkIdType a : parents)
+        {
+          const Vec3 d = Sub(this->P(a), this->Fit[a]);
+          moved += Dot(d, d);
+          for (int j = 0; j < 3; ++j)
+          {
+            y[j] += 0.5 * d[j];
+          }
+        }
+        if (moved > 0.0)
+        {
+          this->Set(v, this->S.Project(y, this->At[v].Triangle));
+        }
+      }
+    });
+}
+
+bool Folds(const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType t, vtkIdType moved, const Hit* h)
+{
+  const auto& tri = m.Triangles[t];
+  Vec3 p[3], n[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    const bool is = h && tri[i] == moved;
+    p[i] = is ? h->P : in.P(tri[i]);
+    n[i] = in.S.TriangleNormals[is ? h->Triangle : in.At[tri[i]].Triangle];
+  }
+  return ImageFolds(p, n);
+}
+
+int FoldFlags(
+  const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType v, const Hit& h, std::vector<char>& flags)
+{
+  flags.clear();
+  for (vtkIdType i = m.Start[v]; i < m.Start[v + 1]; ++i)
+  {
+    flags.push_back(Folds(in, m, m.Incident[i], v, &h) ? 1 : 0);
+  }
+  return static_cast<int>(std::count(flags.begin(), flags.end(), 1));
+}
+
+bool NoNewFold(const std::vector<char>& before, const std::vector<char>& after)
+{
+  for (size_t i = 0; i < before.size(); ++i)
+  {
+    if (after[i] && !before[i])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+vtkIdType MoveByColour(const vtkMIMeshLevelCut& m, const std::function<int(size_t)>& move)
+{
+  std::atomic<vtkIdType> steps(0);
+  for (const auto& colour : m.Colours)
+  {
+    vtkSMPTools::For(0, static_cast<vtkIdType>(colour.size()),
+      [&](vtkIdType first, vtkIdType last)
+      {
+        vtkIdType local = 0;
+        for (vtkIdType i = first; i < last; ++i)
+        {
+          local += move(static_cast<size_t>(colour[i]));
+        }
+        steps += local;
+      });
+  }
+  return steps;
+}
+
+void CountFolds(const std::vector<Moving>& inputs, const std::vector<vtkMIMeshLevelCut>& levels,
+  std::vector<vtkIdType>& out)
+{
+  for (size_t level = 1; level < levels.size(); ++level)
+  {
+    const vtkMIMeshLevelCut& m = levels[level];
+    for (const Moving& in : inputs)
+    {
+      vtkIdType n = 0;
+      for (size_t t = 0; t < m.Triangles.size(); ++t)
+      {
+        n += Folds(in, m, static_cast<vtkIdType>(t), -1, nullptr);
+      }
+      out.push_back(n);
+    }
+  }
 }
 } // namespace vtkMIMeshSurfaceWalk

@@ -8,13 +8,18 @@
 #define vtkMIMeshSurfaceWalk_h
 
 #include "vtkMIMeshInputLocator.h" // for InputLocator
+#include "vtkMIMeshLevelCut.h"     // for vtkMIMeshLevelCut
 #include "vtkType.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
+
+class vtkMIMeshHierarchy;
 
 namespace vtkMIMeshSurfaceWalk
 {
@@ -113,6 +118,155 @@ struct Surface
   /// The hit of the parameter (u, v) on base face f (eq. (2) in f's patch).
   Hit Locate(vtkIdType f, const double uv[2]) const;
 };
+
+/// The MIMesh's vertices on one input while a stage moves them over it (the agreement and the
+/// approximation modes of the correspondence stage): the surface, the input's scale
+/// (1 / sqrt(area), so that inputs of any size compare), and per hierarchy vertex where it is
+/// and where the fit put it.
+struct Moving
+{
+  Surface S;
+  double Scale = 1.0;
+  double* Positions = nullptr;
+  std::vector<Hit> At;
+  std::vector<Vec3> Fit;
+
+  /// Input k of `h` on the surface of `in`: every vertex at its parameter on input k, at the
+  /// fit's exact position. Returns the refusal, or empty.
+  std::string Build(vtkMIMeshHierarchy* h, int k, const vtkMIMeshInputLocator::InputLocator& in);
+  /// Stores every vertex's parameter on input k, read back from the triangle it is on (base
+  /// vertices keep their corner), as the hierarchy's per-input parameters.
+  void StoreParameters(vtkMIMeshHierarchy* h, int k) const;
+  /// The vertices of cut m made at `level` follow their parents: moved by the mean of the
+  /// parents' displacements since the fit, then back onto the surface (in parallel).
+  void Carry(const vtkMIMeshHierarchy* h, const vtkMIMeshLevelCut& m, int level);
+
+  Vec3 P(vtkIdType v) const
+  {
+    return { this->Positions[3 * v], this->Positions[3 * v + 1], this->Positions[3 * v + 2] };
+  }
+  void Set(vtkIdType v, const Hit& h)
+  {
+    this->At[v] = h;
+    std::copy(h.P.begin(), h.P.end(), this->Positions + 3 * v);
+  }
+};
+
+using Vec2 = std::array<double, 2>;
+
+/// A tangent frame (t1, t2) at a point of normal n.
+struct Frame
+{
+  Vec3 T1, T2;
+  explicit Frame(const Vec3& n)
+  {
+    const Vec3 a = std::abs(n[0]) < 0.6 ? Vec3{ 1.0, 0.0, 0.0 } : Vec3{ 0.0, 1.0, 0.0 };
+    this->T1 = Unit(Cross(n, a));
+    this->T2 = Cross(n, this->T1);
+  }
+  /// d's coordinates in the frame, times `scale`.
+  Vec2 Of(const Vec3& d, double scale) const
+  {
+    return { scale * Dot(d, this->T1), scale * Dot(d, this->T2) };
+  }
+};
+
+/// Whether triangle t of cut m folds on the input of `in` (ImageFolds against the normals of
+/// the input's triangles under its corners), with vertex `moved` at `h` (if given).
+bool Folds(const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType t, vtkIdType moved, const Hit* h);
+/// Flags of v's triangles in cut m folding with v at h; returns how many fold.
+int FoldFlags(
+  const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType v, const Hit& h, std::vector<char>& flags);
+/// Whether `after` flags no triangle that `before` did not.
+bool NoNewFold(const std::vector<char>& before, const std::vector<char>& after);
+
+/// What a run of a moving mode did: per level l (1..L) and input k, at (l - 1) * K + k, the
+/// triangles of cut l that fold on input k (Folds) before and after; the steps taken.
+struct MoveCounts
+{
+  std::vector<vtkIdType> Initial, Final;
+  vtkIdType Steps = 0;
+};
+
+/// Runs `move(index)` (index into m.Movable; returns the steps taken) for every movable vertex
+/// of cut m, colour by colour, each colour in parallel (vtkSMPTools: no two vertices of a colour
+/// share a triangle); returns the steps.
+vtkIdType MoveByColour(const vtkMIMeshLevelCut& m, const std::function<int(size_t)>& move);
+
+/// Appends to `out` the folding triangles of cut l on input k, for l = 1..L and every k
+/// (`levels[l]` the cut of level l; entry 0 unused).
+void CountFolds(const std::vector<Moving>& inputs, const std::vector<vtkMIMeshLevelCut>& levels,
+  std::vector<vtkIdType>& out);
+
+/**
+ * The offset p of least `energy(p)` (a function of a 2D offset, infinite where not allowed)
+ * near 0: Newton's method, the derivatives by central differences (step 1e-4 `reach`), a
+ * backtracking line search, at most `iterations` steps of at most half `reach` each, and in
+ * all at most half `reach` from 0 (where a tangent plane still describes the surface).
+ */
+template <typename Energy>
+Vec2 Minimize(const Energy& energy, double reach, int iterations = 4)
+{
+  const double h = 1e-4 * reach;
+  Vec2 p{ 0.0, 0.0 };
+  double value = energy(p);
+  for (int iteration = 0; iteration < iterations; ++iteration)
+  {
+    auto at = [&](double dx, double dy) { return energy(Vec2{ p[0] + dx, p[1] + dy }); };
+    const double xp = at(h, 0), xm = at(-h, 0), yp = at(0, h), ym = at(0, -h);
+    const double pp = at(h, h), pm = at(h, -h), mp = at(-h, h), mm = at(-h, -h);
+    if (!std::isfinite(xp + xm + yp + ym + pp + pm + mp + mm))
+    {
+      break;
+    }
+    const double gx = (xp - xm) / (2 * h), gy = (yp - ym) / (2 * h);
+    const double g = std::hypot(gx, gy);
+    if (!(g > 0.0))
+    {
+      break;
+    }
+    const double hxx = (xp - 2 * value + xm) / (h * h), hyy = (yp - 2 * value + ym) / (h * h);
+    const double hxy = (pp - pm - mp + mm) / (4 * h * h);
+    const double det = hxx * hyy - hxy * hxy;
+    Vec2 d;
+    if (hxx > 0.0 && det > 0.0)
+    {
+      d = { -(hyy * gx - hxy * gy) / det, -(hxx * gy - hxy * gx) / det };
+    }
+    else
+    {
+      d = { -0.25 * reach * gx / g, -0.25 * reach * gy / g };
+    }
+    const double length = std::hypot(d[0], d[1]);
+    if (length > 0.5 * reach)
+    {
+      d = { d[0] * 0.5 * reach / length, d[1] * 0.5 * reach / length };
+    }
+    bool lowered = false;
+    for (double a = 1.0; a > 1e-3; a *= 0.5)
+    {
+      const Vec2 q{ p[0] + a * d[0], p[1] + a * d[1] };
+      const double trial = energy(q);
+      if (trial < value)
+      {
+        p = q;
+        value = trial;
+        lowered = true;
+        break;
+      }
+    }
+    if (!lowered || std::hypot(d[0], d[1]) < 1e-6 * reach)
+    {
+      break;
+    }
+  }
+  const double length = std::hypot(p[0], p[1]);
+  if (length > 0.5 * reach)
+  {
+    p = { p[0] * 0.5 * reach / length, p[1] * 0.5 * reach / length };
+  }
+  return p;
+}
 } // namespace vtkMIMeshSurfaceWalk
 
 #endif

@@ -284,8 +284,9 @@ int main(int argc, char* argv[])
   PrintDistortion(pipeline, maxLevel);
   const int unfold = vtkMIMeshOptimizeCorrespondence::UNFOLD;
   const int agree = vtkMIMeshOptimizeCorrespondence::AGREE;
-  for (const auto& [objective, coarse] :
-    std::vector<std::pair<int, bool>>{ { agree, true }, { unfold, true }, { unfold, false } })
+  const int approximate = vtkMIMeshOptimizeCorrespondence::APPROXIMATE;
+  for (const auto& [objective, coarse] : std::vector<std::pair<int, bool>>{
+         { approximate, true }, { agree, true }, { unfold, true }, { unfold, false } })
   {
     if (!Run(pipeline, objective, coarse))
     {
@@ -294,8 +295,9 @@ int main(int argc, char* argv[])
     const Folds optimized = MeasureFolds(pipeline, maxLevel);
     const auto optimizedErrors = MeasureErrors(pipeline, maxLevel);
     const std::string title = std::string("folded faces of M^L on each input, with the stage (") +
-                              (objective == agree ? "AGREE"
-                                : coarse          ? "UNFOLD, every level"
+                              (objective == agree         ? "AGREE"
+                                : objective == approximate ? "APPROXIMATE"
+                                : coarse                   ? "UNFOLD, every level"
                                          : "UNFOLD, RepairCoarseLevels off: the deepest level") +
                               ")";
     PrintFolds(title.c_str(), optimized);
@@ -324,7 +326,8 @@ int main(int argc, char* argv[])
     return 0;
   }
   std::printf("synthetic pairs at M^%d: |x2 - D(x1)| max / RMS %% of the diagonal, folds on "
-              "each input; without the stage | UNFOLD | AGREE (stage time)\n",
+              "each input; without the stage | UNFOLD | AGREE | APPROXIMATE (stage time), then "
+              "the map's distortion (90th percentile) without the stage and with APPROXIMATE\n",
     maxLevel);
   for (const char* name : { "hand_bent", "cactus_scaled", "homer_twisted" })
   {
@@ -332,7 +335,8 @@ int main(int argc, char* argv[])
     pair->SetBaseFileName(std::string(MIMESH_MESH_DIR) + "/../" + name + ".base.json");
     pair->GetFit()->SetLevel(maxLevel);
     std::printf("%s:", name);
-    for (int objective : { -1, unfold, agree })
+    double distortion[2] = { 0.0, 0.0 };
+    for (int objective : { -1, unfold, agree, approximate })
     {
       if (!Run(pair, objective))
       {
@@ -346,8 +350,14 @@ int main(int argc, char* argv[])
       {
         std::printf(" (%.3f s)", pair->GetCorrespondence()->GetTime());
       }
+      if (objective < 0 || objective == approximate)
+      {
+        vtkMIMeshHierarchy* h = objective < 0 ? pair->GetFit()->GetOutput()
+                                              : pair->GetCorrespondence()->GetOutput();
+        distortion[objective < 0 ? 0 : 1] = vtkMIMeshMapDistortion::Quantiles(h, maxLevel, 0, 1)[1];
+      }
     }
-    std::printf("\n");
+    std::printf("; distortion %.3f -> %.3f\n", distortion[0], distortion[1]);
   }
   return 0;
 }

@@ -6,12 +6,14 @@
 #include "TestSupport.h"
 
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshHierarchyReader.h"
 #include "vtkMIMeshHierarchyWriter.h"
 #include "vtkMIMeshMapDistortion.h"
 #include "vtkMIMeshOptimizeCorrespondence.h"
 #include "vtkMIMeshReader.h"
+#include "vtkMIMeshSurfaceDistance.h"
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -254,6 +256,68 @@ TEST(Correspondence, AgreeLowersTheMapsDistortionBetweenEveryPairOfInputs)
         const auto after = vtkMIMeshMapDistortion::Quantiles(agree, level, i, j);
         EXPECT_LT(after[1], before[1]) << base << ", inputs " << i << " and " << j;
         EXPECT_LE(after[0], before[0]) << base << ", inputs " << i << " and " << j;
+      }
+    }
+  }
+}
+
+namespace
+{
+// The RMS distance (Metro-style, % of the input's diagonal) of level L of `h` to input k.
+double LevelRMS(Fitted& f, vtkMIMeshHierarchy* h, int level, int k)
+{
+  vtkNew<vtkMIMeshExtractLevel> extract;
+  extract->SetInputData(h);
+  extract->SetLevel(level);
+  extract->SetTarget(k);
+  vtkNew<vtkMIMeshSurfaceDistance> distance;
+  distance->SetApproximationConnection(extract->GetOutputPort());
+  distance->SetReferenceConnection(f.Pipeline->GetInputReader(k)->GetOutputPort());
+  distance->Update();
+  return distance->GetRMSPercent();
+}
+}
+
+// APPROXIMATE lowers the surface error on every input (its purpose), keeps every vertex on its
+// input and the base vertices where they are, on the quadrupeds and the synthetic pairs. (What
+// it costs the maps' agreement is measured, not asserted: mimesh_benchmark_foldovers.)
+TEST(Correspondence, ApproximateLowersTheSurfaceErrorOnEveryInputAndKeepsVerticesOnThem)
+{
+  const int level = 3;
+  for (const std::string& base :
+    { MainQuadrupedBaseFile(), std::string(MIMESH_MESH_DIR) + "/../hand_bent.base.json",
+      std::string(MIMESH_MESH_DIR) + "/../cactus_scaled.base.json",
+      std::string(MIMESH_MESH_DIR) + "/../homer_twisted.base.json" })
+  {
+    SCOPED_TRACE(base);
+    Fitted f = Fit(base, level);
+    f.Pipeline->SetOptimizeCorrespondence(true);
+    f.Pipeline->GetCorrespondence()->SetObjective(vtkMIMeshOptimizeCorrespondence::APPROXIMATE);
+    ASSERT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
+    EXPECT_GT(f.Pipeline->GetCorrespondence()->GetNumberOfSteps(), 0);
+    vtkMIMeshHierarchy* paper = f.Fit->GetOutput();
+    vtkMIMeshHierarchy* moved = f.Pipeline->GetCorrespondence()->GetOutput();
+    for (int k = 0; k < paper->GetNumberOfInputs(); ++k)
+    {
+      const double before = LevelRMS(f, paper, level, k), after = LevelRMS(f, moved, level, k);
+      EXPECT_LT(after, before) << "input " << k;
+      vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
+      vtkNew<vtkStaticCellLocator> locator;
+      locator->SetDataSet(input);
+      locator->BuildLocator();
+      const double tolerance = 1e-9 * Diagonal(input);
+      for (vtkIdType v = 0; v < moved->GetNumberOfVertices(); ++v)
+      {
+        double p[3], q[3];
+        moved->GetPosition(k, v, p);
+        paper->GetPosition(k, v, q);
+        if (v < moved->GetNumberOfBaseVertices())
+        {
+          ASSERT_EQ(p[0], q[0]) << "base vertex " << v;
+          ASSERT_EQ(p[1], q[1]) << "base vertex " << v;
+          ASSERT_EQ(p[2], q[2]) << "base vertex " << v;
+        }
+        ASSERT_LE(std::sqrt(Distance2(locator, p)), tolerance) << "input " << k << ", vertex " << v;
       }
     }
   }

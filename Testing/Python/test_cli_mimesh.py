@@ -246,3 +246,26 @@ def test_render_marks_the_folded_faces(mimesh, built, scratch):
     assert r.returncode == 2
     assert f"{out}: --target 3 is not one of its 3 inputs" in r.stderr, r.stderr
     assert not never.exists()
+
+
+def test_approximate_objective_lowers_the_error_on_every_input(mimesh, built, build_dir, scratch):
+    """build --correspondence --correspondence-objective approximate: M2 closer to each input."""
+    out = scratch / "approximate.mimesh"
+    r = mimesh("build", build_dir / "Data" / "quadrupeds.json", "--level", 2, "--correspondence",
+               "--correspondence-objective", "approximate", "-o", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    rms = []
+    for f in (built[0], out):
+        r = mimesh("error", f, "--level", 2, "--json")
+        assert r.returncode == 0, r.stderr
+        rms.append([i["rms_percent"] for i in json.loads(r.stdout)["inputs"]])
+    assert all(a < p for p, a in zip(*rms)), rms
+
+
+def test_an_unknown_correspondence_objective_is_refused(mimesh, build_dir, scratch):
+    out = scratch / "never.mimesh"
+    r = mimesh("build", build_dir / "Data" / "quadrupeds.json", "--level", 1, "--correspondence",
+               "--correspondence-objective", "closest", "-o", out)
+    assert r.returncode != 0
+    assert "--correspondence-objective: closest not in {agree,approximate,unfold}" in r.stderr
+    assert not out.exists()

@@ -1,0 +1,326 @@
+#include "vtkMIMeshApproximateInputs.h"
+
+#include "vtkMIMeshAgreeMaps.h"
+
+#include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
+#include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshLevelCut.h"
+#include "vtkMIMeshLocalFit.h"
+#include "vtkMIMeshSurfaceWalk.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+namespace vtkMIMeshApproximateInputs
+{
+namespace
+{
+using vtkMIMeshSurfaceWalk::Frame;
+using vtkMIMeshSurfaceWalk::Hit;
+using vtkMIMeshSurfaceWalk::Moving;
+using vtkMIMeshSurfaceWalk::Vec2;
+using vtkMIMeshSurfaceWalk::Vec3;
+
+// Points spread over S^k, each standing for an equal share of its triangle's area: triangle t
+// split r x r (r from its share of the area, so that the cut's triangles get about
+// `PerTriangle` each), one sample at the centre of each small triangle (r = 1: t's centroid).
+struct Samples
+{
+  std::vector<Vec3> P;
+  std::vector<double> W;
+};
+
+constexpr double PerTriangle = 4.0;
+
+Samples Spread(const vtkMIMeshSurfaceWalk::Surface& s, vtkIdType cutTriangles)
+{
+  Samples out;
+  const double wanted = PerTriangle * static_cast<double>(cutTriangles);
+  const auto& p = s.In->Points;
+  for (const auto& tri : s.Triangles)
+  {
+    const Vec3& a = p[tri[0]];
+    const Vec3& b = p[tri[1]];
+    const Vec3& c = p[tri[2]];
+    const Vec3 n = vtkMIMeshSurfaceWalk::Cross(
+      vtkMIMeshSurfaceWalk::Sub(b, a), vtkMIMeshSurfaceWalk::Sub(c, a));
+    const double area = 0.5 * std::sqrt(vtkMIMeshSurfaceWalk::Dot(n, n));
+    if (!(area > 0.0))
+    {
+      continue;
+    }
+    const int r = std::max(1, static_cast<int>(std::ceil(std::sqrt(wanted * area / s.Area))));
+    const double w = area / (r * r);
+    auto add = [&](double u, double v)
+    {
+      const double t = 1.0 - u - v;
+      out.P.push_back({ t * a[0] + u * b[0] + v * c[0], t * a[1] + u * b[1] + v * c[1],
+        t * a[2] + u * b[2] + v * c[2] });
+      out.W.push_back(w);
+    };
+    for (int i = 0; i < r; ++i)
+    {
+      for (int j = 0; i + j < r; ++j)
+      {
+        add((i + 1.0 / 3.0) / r, (j + 1.0 / 3.0) / r);
+        if (i + j + 2 <= r)
+        {
+          add((i + 2.0 / 3.0) / r, (j + 2.0 / 3.0) / r);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// Each sample's closest triangle of cut m on input k, as lists per triangle (CSR).
+struct Assignment
+{
+  std::vector<vtkIdType> Start, Samples;
+};
+
+Assignment Assign(const Samples& s, const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType V)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(V);
+  for (vtkIdType v = 0; v < V; ++v)
+  {
+    points->SetPoint(v, in.Positions + 3 * v);
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : m.Triangles)
+  {
+    polys->InsertNextCell({ t[0], t[1], t[2] });
+  }
+  vtkNew<vtkPolyData> cut;
+  cut->SetPoints(points);
+  cut->SetPolys(polys);
+  cut->BuildCells();
+  const vtkIdType n = static_cast<vtkIdType>(s.P.size());
+  std::vector<vtkIdType> of(n);
+  std::vector<double> d2(n);
+  // One locator per chunk: VTK does not promise that one locator answers threads at once.
+  const vtkIdType chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  vtkSMPTools::For(0, chunks, 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType c = first; c < last; ++c)
+      {
+        vtkNew<vtkStaticCellLocator> locator;
+        locator->SetDataSet(cut);
+        locator->BuildLocator();
+        vtkNew<vtkGenericCell> cell;
+        for (vtkIdType i = c * n / chunks; i < (c + 1) * n / chunks; ++i)
+        {
+          double closest[3];
+          int sub;
+          locator->FindClosestPoint(s.P[i].data(), closest, cell, of[i], sub, d2[i]);
+        }
+      }
+    });
+  Assignment a;
+  a.Start.assign(m.Triangles.size() + 1, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    ++a.Start[of[i] + 1];
+  }
+  for (size_t t = 0; t < m.Triangles.size(); ++t)
+  {
+    a.Start[t + 1] += a.Start[t];
+  }
+  a.Samples.resize(n);
+  std::vector<vtkIdType> fill(a.Start.begin(), a.Start.end() - 1);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    a.Samples[fill[of[i]]++] = i;
+  }
+  return a;
+}
+
+struct Approximation
+{
+  std::vector<Moving> Inputs;
+  double Weight = 1.0; // of the agreement energy's relative change
+
+  // The weighted squared distances from the samples of v's triangles to them, v at y.
+  static double Energy(const Samples& s, const Assignment& a, const Moving& in,
+    const vtkMIMeshLevelCut& m, vtkIdType v, const Vec3& y)
+  {
+    double sum = 0.0;
+    for (vtkIdType i = m.Start[v]; i < m.Start[v + 1]; ++i)
+    {
+      const vtkIdType t = m.Incident[i];
+      Vec3 c[3];
+      for (int j = 0; j < 3; ++j)
+      {
+        c[j] = m.Triangles[t][j] == v ? y : in.P(m.Triangles[t][j]);
+      }
+      for (vtkIdType j = a.Start[t]; j < a.Start[t + 1]; ++j)
+      {
+        const vtkIdType q = a.Samples[j];
+        const double d =
+          vtkMIMeshLocalFit::PointTriangleDistance(s.P[q].data(), c[0].data(), c[1].data(), c[2].data());
+        sum += s.W[q] * d * d;
+      }
+    }
+    return sum;
+  }
+
+  // One vertex on input k: the step of least energy that lowers it on the surface and folds no
+  // face of v that did not fold (nor more of them).
+  int Move(const Samples& s, const Assignment& a, const vtkMIMeshLevelCut& m, size_t index, int k)
+  {
+    const vtkIdType v = m.Movable[index];
+    Moving& in = this->Inputs[k];
+    const Hit from = in.At[v];
+    std::vector<char> before, after;
+    const int folded = vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, from, before);
+    const double current = Energy(s, a, in, m, v, from.P);
+    if (!(current > 0.0))
+    {
+      return 0;
+    }
+    double reach = std::numeric_limits<double>::infinity();
+    for (vtkIdType n : m.Rings[index])
+    {
+      const Vec3 d = vtkMIMeshSurfaceWalk::Sub(in.P(n), from.P);
+      reach = std::min(reach, std::sqrt(vtkMIMeshSurfaceWalk::Dot(d, d)));
+    }
+    const Frame frame(in.S.Normal(from));
+    auto at = [&](const Vec2& p, double fraction)
+    {
+      Vec3 y = from.P;
+      for (int j = 0; j < 3; ++j)
+      {
+        y[j] += fraction * (p[0] * frame.T1[j] + p[1] * frame.T2[j]);
+      }
+      return y;
+    };
+    // Both energies relative to their value here, so that neither's units matter: a step
+    // must gain more closeness than it costs agreement (the AGREE energy: no sliver, no
+    // drift of the map).
+    const vtkMIMeshAgreeMaps::Distortion distortion =
+      vtkMIMeshAgreeMaps::MakeDistortion(this->Inputs, m, v, k, frame);
+    const double agree0 = distortion({ 0.0, 0.0 });
+    const bool useAgree = std::isfinite(agree0) && agree0 > 0.0 && this->Weight > 0.0;
+    auto total = [&](const Vec2& q, const Vec3& y)
+    {
+      const double e = Energy(s, a, in, m, v, y) / current;
+      return useAgree ? e + this->Weight * distortion({ q[0] * in.Scale, q[1] * in.Scale }) / agree0 : e;
+    };
+    const Vec2 p = vtkMIMeshSurfaceWalk::Minimize(
+      [&](const Vec2& q) { return total(q, at(q, 1.0)); }, reach, 2);
+    if (p[0] == 0.0 && p[1] == 0.0)
+    {
+      return 0;
+    }
+    const double here = useAgree ? 1.0 + this->Weight : 1.0;
+
+    for (double fraction = 1.0; fraction > 0.2; fraction *= 0.5)
+    {
+      const Hit h = in.S.Project(at(p, fraction), from.Triangle);
+      const Vec2 q = frame.Of(vtkMIMeshSurfaceWalk::Sub(h.P, from.P), 1.0);
+      if (total(q, h.P) < here &&
+        vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, h, after) <= folded &&
+        vtkMIMeshSurfaceWalk::NoNewFold(before, after))
+      {
+        in.Set(v, h);
+        return 1;
+      }
+    }
+    return 0;
+  }
+};
+} // namespace
+
+std::string Run(vtkMIMeshHierarchy* h,
+  const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,
+  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, double agreement,
+  vtkMIMeshSurfaceWalk::MoveCounts& counts, const std::function<bool(double)>& progress)
+{
+  Approximation r;
+  r.Weight = agreement;
+  const int K = static_cast<int>(inputs.size());
+  const vtkIdType V = h->GetNumberOfVertices();
+  r.Inputs.resize(K);
+  for (int k = 0; k < K; ++k)
+  {
+    const std::string error = r.Inputs[k].Build(h, k, inputs[k]);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  const int maxLevel = static_cast<int>(levels.size()) - 1;
+  vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Initial);
+  std::vector<Samples> samples(K);
+  for (int level = 1; level <= maxLevel; ++level)
+  {
+    const vtkMIMeshLevelCut& m = levels[level];
+    for (int k = 0; k < K; ++k)
+    {
+      Moving& in = r.Inputs[k];
+      std::vector<Hit> fit(in.At);
+      in.Carry(h, m, level);
+      // A vertex keeps the fit's place where following its parents folds more of its faces
+      // (judged with every other new vertex carried, then applied, so that the result does
+      // not depend on the order).
+      std::vector<char> back(m.Movable.size(), 0);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(m.Movable.size()),
+        [&](vtkIdType first, vtkIdType last)
+        {
+          std::vector<char> a, b;
+          for (vtkIdType i = first; i < last; ++i)
+          {
+            const vtkIdType v = m.Movable[i];
+            back[i] = h->GetVertexLevel(v) == level &&
+              vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, in.At[v], a) >
+                vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, fit[v], b);
+          }
+        });
+      for (size_t i = 0; i < back.size(); ++i)
+      {
+        if (back[i])
+        {
+          in.Set(m.Movable[i], fit[m.Movable[i]]);
+        }
+      }
+      samples[k] = Spread(r.Inputs[k].S, static_cast<vtkIdType>(m.Triangles.size()));
+    }
+    for (int round = 0; round < iterations; ++round)
+    {
+      vtkIdType steps = 0;
+      for (int k = 0; k < K; ++k)
+      {
+        const Assignment a = Assign(samples[k], r.Inputs[k], m, V);
+        steps += vtkMIMeshSurfaceWalk::MoveByColour(
+          m, [&](size_t index) { return r.Move(samples[k], a, m, index, k); });
+      }
+      counts.Steps += steps;
+      if (steps == 0)
+      {
+        break;
+      }
+    }
+    if (!progress(static_cast<double>(level) / maxLevel))
+    {
+      return {};
+    }
+  }
+  vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Final);
+  for (int k = 0; k < K; ++k)
+  {
+    r.Inputs[k].StoreParameters(h, k);
+  }
+  return {};
+}
+} // namespace vtkMIMeshApproximateInputs
