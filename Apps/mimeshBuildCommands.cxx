@@ -483,7 +483,8 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetMaximumNumberOfFaces(options.maxFaces);
   pipeline->GetFit()->SetMinimumClosureAngle(options.closureAngle);
   pipeline->SetOptimizeCorrespondence(options.correspondence);
-  pipeline->GetCorrespondence()->SetObjective(options.objective == "unfold"
+  pipeline->GetCorrespondence()->SetObjective(
+    options.objective == "unfold"
       ? vtkMIMeshOptimizeCorrespondence::UNFOLD
       : (options.objective == "approximate" ? vtkMIMeshOptimizeCorrespondence::APPROXIMATE
                                             : vtkMIMeshOptimizeCorrespondence::AGREE));

@@ -29,8 +29,8 @@ using vtkMIMeshSurfaceWalk::Vec2;
 constexpr double Infinite = std::numeric_limits<double>::infinity();
 
 using Input = vtkMIMeshSurfaceWalk::Moving;
-using vtkMIMeshSurfaceWalk::Frame;
 using vtkMIMeshSurfaceWalk::FoldFlags;
+using vtkMIMeshSurfaceWalk::Frame;
 using vtkMIMeshSurfaceWalk::NoNewFold;
 
 // The symmetric Dirichlet energy (||J||^2 + ||J^-1||^2, weighted by the source's area) of the
@@ -87,15 +87,14 @@ Vec2 Minimize(const std::vector<RingFace>& faces, const std::vector<std::array<V
       reach = std::min(reach, std::hypot(x[0], x[1]));
     }
   }
-  return vtkMIMeshSurfaceWalk::Minimize(
-    [&](const Vec2& p) { return Energy(faces, e, p); }, reach);
+  return vtkMIMeshSurfaceWalk::Minimize([&](const Vec2& p) { return Energy(faces, e, p); }, reach);
 }
 
 } // namespace
 
 // The faces of cut m around v with each other input's flattened image.
 std::vector<RingFace> Ring(
-const std::vector<Input>& inputs, const vtkMIMeshLevelCut& m, vtkIdType v, int k)
+  const std::vector<Input>& inputs, const vtkMIMeshLevelCut& m, vtkIdType v, int k)
 {
   std::vector<RingFace> faces;
   for (vtkIdType i = m.Start[v]; i < m.Start[v + 1]; ++i)
@@ -139,7 +138,6 @@ const std::vector<Input>& inputs, const vtkMIMeshLevelCut& m, vtkIdType v, int k
   return faces;
 }
 
-
 double Distortion::operator()(const Vec2& p) const
 {
   return Energy(this->Faces, this->E, p);
@@ -171,7 +169,8 @@ Hit Moved(const Input& in, vtkIdType v, const Frame& frame, const Vec2& p, doubl
 
 // Where the other inputs have v in its ring (the mean of their mean value weights), on
 // input k.
-Vec3 Target(const std::vector<Input>& inputs, vtkIdType v, const std::vector<vtkIdType>& ring, int k)
+Vec3 Target(
+  const std::vector<Input>& inputs, vtkIdType v, const std::vector<vtkIdType>& ring, int k)
 {
   const Input& in = inputs[k];
   std::vector<double> lambda(ring.size(), 0.0), w;
@@ -220,7 +219,6 @@ int Unfold(std::vector<Input>& inputs, const vtkMIMeshLevelCut& m, vtkIdType v,
   }
   return 0;
 }
-
 
 namespace
 {
@@ -294,8 +292,8 @@ struct Agreement
 
 std::string Run(vtkMIMeshHierarchy* h,
   const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,
-  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, int reference, vtkMIMeshSurfaceWalk::MoveCounts& counts,
-  const std::function<bool(double)>& progress)
+  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, int reference,
+  vtkMIMeshSurfaceWalk::MoveCounts& counts, const std::function<bool(double)>& progress)
 {
   Agreement r;
   r.H = h;

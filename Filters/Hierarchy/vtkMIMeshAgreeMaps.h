@@ -56,7 +56,6 @@ int Unfold(std::vector<vtkMIMeshSurfaceWalk::Moving>& inputs, const vtkMIMeshLev
   vtkIdType v, const std::vector<vtkIdType>& ring, int k, const std::vector<char>& before,
   int folded);
 
-
 /**
  * Runs the agreement mode on `h` (its positions and per-input parameters are changed in
  * place) with `inputs[k]` each input's locator and `levels[l]` the cut of level l (1..L; entry
@@ -66,8 +65,8 @@ int Unfold(std::vector<vtkMIMeshSurfaceWalk::Moving>& inputs, const vtkMIMeshLev
  */
 std::string Run(vtkMIMeshHierarchy* h,
   const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,
-  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, int reference, vtkMIMeshSurfaceWalk::MoveCounts& counts,
-  const std::function<bool(double)>& progress);
+  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, int reference,
+  vtkMIMeshSurfaceWalk::MoveCounts& counts, const std::function<bool(double)>& progress);
 } // namespace vtkMIMeshAgreeMaps
 
 #endif

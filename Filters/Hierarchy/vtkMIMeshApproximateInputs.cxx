@@ -50,8 +50,8 @@ Samples Spread(const vtkMIMeshSurfaceWalk::Surface& s, vtkIdType cutTriangles)
     const Vec3& a = p[tri[0]];
     const Vec3& b = p[tri[1]];
     const Vec3& c = p[tri[2]];
-    const Vec3 n = vtkMIMeshSurfaceWalk::Cross(
-      vtkMIMeshSurfaceWalk::Sub(b, a), vtkMIMeshSurfaceWalk::Sub(c, a));
+    const Vec3 n =
+      vtkMIMeshSurfaceWalk::Cross(vtkMIMeshSurfaceWalk::Sub(b, a), vtkMIMeshSurfaceWalk::Sub(c, a));
     const double area = 0.5 * std::sqrt(vtkMIMeshSurfaceWalk::Dot(n, n));
     if (!(area > 0.0))
     {
@@ -167,8 +167,8 @@ struct Approximation
       for (vtkIdType j = a.Start[t]; j < a.Start[t + 1]; ++j)
       {
         const vtkIdType q = a.Samples[j];
-        const double d =
-          vtkMIMeshLocalFit::PointTriangleDistance(s.P[q].data(), c[0].data(), c[1].data(), c[2].data());
+        const double d = vtkMIMeshLocalFit::PointTriangleDistance(
+          s.P[q].data(), c[0].data(), c[1].data(), c[2].data());
         sum += s.W[q] * d * d;
       }
     }
@@ -215,10 +215,11 @@ struct Approximation
     auto total = [&](const Vec2& q, const Vec3& y)
     {
       const double e = Energy(s, a, in, m, v, y) / current;
-      return useAgree ? e + this->Weight * distortion({ q[0] * in.Scale, q[1] * in.Scale }) / agree0 : e;
+      return useAgree ? e + this->Weight * distortion({ q[0] * in.Scale, q[1] * in.Scale }) / agree0
+                      : e;
     };
-    const Vec2 p = vtkMIMeshSurfaceWalk::Minimize(
-      [&](const Vec2& q) { return total(q, at(q, 1.0)); }, reach, 2);
+    const Vec2 p =
+      vtkMIMeshSurfaceWalk::Minimize([&](const Vec2& q) { return total(q, at(q, 1.0)); }, reach, 2);
     if (p[0] == 0.0 && p[1] == 0.0)
     {
       return 0;
@@ -229,9 +230,8 @@ struct Approximation
     {
       const Hit h = in.S.Project(at(p, fraction), from.Triangle);
       const Vec2 q = frame.Of(vtkMIMeshSurfaceWalk::Sub(h.P, from.P), 1.0);
-      if (total(q, h.P) < here &&
-        vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, h, after) <= folded &&
-        vtkMIMeshSurfaceWalk::NoNewFold(before, after))
+      if (total(q, h.P) < here && vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, h, after) <= folded &&
+          vtkMIMeshSurfaceWalk::NoNewFold(before, after))
       {
         in.Set(v, h);
         return 1;
@@ -283,8 +283,8 @@ std::string Run(vtkMIMeshHierarchy* h,
           {
             const vtkIdType v = m.Movable[i];
             back[i] = h->GetVertexLevel(v) == level &&
-              vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, in.At[v], a) >
-                vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, fit[v], b);
+                      vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, in.At[v], a) >
+                        vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, fit[v], b);
           }
         });
       for (size_t i = 0; i < back.size(); ++i)

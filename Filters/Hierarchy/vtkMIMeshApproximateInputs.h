@@ -24,8 +24,8 @@ namespace vtkMIMeshApproximateInputs
  * Runs the approximation mode on `h` (its positions and per-input parameters are changed in
  * place) with `inputs[k]` each input's locator and `levels[l]` the cut of level l (1..L; entry 0
  * unused), each with its movable vertices. `agreement` weighs the relative change of the
- * agreement energy against that of the distance (0: the distance alone). `progress` gets the share done after each level and
- * returns false to stop. Returns the refusal, or empty.
+ * agreement energy against that of the distance (0: the distance alone). `progress` gets the share
+ * done after each level and returns false to stop. Returns the refusal, or empty.
  */
 std::string Run(vtkMIMeshHierarchy* h,
   const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,

@@ -45,8 +45,78 @@ struct vtkMIMeshHierarchy::Storage
   std::vector<vtkIdType> VertexElement;
   std::vector<vtkSmartPointer<vtkDoubleArray>> Positions;
 
-  // Edge (smaller vertex, larger vertex) -> its midpoint.
-  std::unordered_map<std::uint64_t, vtkIdType> Midpoints;
+  // Edge (smaller vertex, larger vertex) -> its midpoint: open addressing with linear probing
+  // (key 0, the edge (0, 0), marks an empty slot), half full at most. Faster than
+  // std::unordered_map's node per entry on the fit's and the closure's many look-ups.
+  struct EdgeMap
+  {
+    std::vector<std::pair<std::uint64_t, vtkIdType>> Slots;
+    size_t Count = 0;
+
+    size_t size() const { return this->Count; }
+    size_t Slot(std::uint64_t key) const
+    {
+      return static_cast<size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & (this->Slots.size() - 1);
+    }
+    vtkIdType Find(std::uint64_t key) const
+    {
+      if (this->Slots.empty())
+      {
+        return -1;
+      }
+      for (size_t i = this->Slot(key);; i = (i + 1) & (this->Slots.size() - 1))
+      {
+        if (this->Slots[i].first == key)
+        {
+          return this->Slots[i].second;
+        }
+        if (this->Slots[i].first == 0)
+        {
+          return -1;
+        }
+      }
+    }
+    void Insert(std::uint64_t key, vtkIdType value)
+    {
+      if (2 * (this->Count + 1) > this->Slots.size())
+      {
+        this->Rehash(std::max<size_t>(64, 2 * this->Slots.size()));
+      }
+      size_t i = this->Slot(key);
+      while (this->Slots[i].first != 0 && this->Slots[i].first != key)
+      {
+        i = (i + 1) & (this->Slots.size() - 1);
+      }
+      this->Count += this->Slots[i].first == 0 ? 1 : 0;
+      this->Slots[i] = { key, value };
+    }
+    void reserve(size_t n)
+    {
+      size_t capacity = 64;
+      while (capacity < 2 * n)
+      {
+        capacity *= 2;
+      }
+      if (capacity > this->Slots.size())
+      {
+        this->Rehash(capacity);
+      }
+    }
+    void Rehash(size_t capacity)
+    {
+      std::vector<std::pair<std::uint64_t, vtkIdType>> old(capacity, { 0, -1 });
+      old.swap(this->Slots);
+      this->Count = 0;
+      for (const auto& e : old)
+      {
+        if (e.first != 0)
+        {
+          this->Insert(e.first, e.second);
+        }
+      }
+    }
+  };
+  EdgeMap Midpoints;
 
   static std::uint64_t Key(vtkIdType a, vtkIdType b)
   {
@@ -108,9 +178,10 @@ struct vtkMIMeshHierarchy::Storage
     this->VertexKind.push_back(kind);
     this->VertexElement.push_back(element);
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double none[3] = { nan, nan, nan };
     for (auto& positions : this->Positions)
     {
-      positions->InsertNextTuple3(nan, nan, nan);
+      positions->InsertNextTypedTuple(none);
     }
     return id;
   }
@@ -210,7 +281,7 @@ unsigned long vtkMIMeshHierarchy::GetActualMemorySize()
   std::size_t bytes =
     s.FaceVertices.size() * (sizeof(s.FaceVertices[0]) + 3 * sizeof(vtkIdType) + 2);
   bytes += s.VertexFace.size() * (sizeof(vtkIdType) * 4 + sizeof(double) * 2 + 2);
-  bytes += s.Midpoints.size() * (sizeof(std::uint64_t) + sizeof(vtkIdType) + 2 * sizeof(void*));
+  bytes += s.Midpoints.Slots.size() * (sizeof(std::uint64_t) + sizeof(vtkIdType));
   unsigned long kib =
     this->Superclass::GetActualMemorySize() + static_cast<unsigned long>(bytes / 1024);
   for (const auto& positions : s.Positions)
@@ -295,10 +366,10 @@ vtkIdType vtkMIMeshHierarchy::Subdivide(vtkIdType face)
   for (int i = 0; i < 3; ++i)
   {
     const vtkIdType a = v[i], b = v[(i + 1) % 3];
-    const auto found = s.Midpoints.find(Storage::Key(a, b));
-    if (found != s.Midpoints.end())
+    const vtkIdType found = s.Midpoints.Find(Storage::Key(a, b));
+    if (found >= 0)
     {
-      m[i] = found->second;
+      m[i] = found;
       continue;
     }
     double wa[3], wb[3], w[3];
@@ -309,7 +380,7 @@ vtkIdType vtkMIMeshHierarchy::Subdivide(vtkIdType face)
       w[j] = 0.5 * (wa[j] + wb[j]); // section 3.3: the midpoint of the edge's two parameters
     }
     m[i] = s.AddVertex(f, w, { a, b }, level);
-    s.Midpoints.emplace(Storage::Key(a, b), m[i]);
+    s.Midpoints.Insert(Storage::Key(a, b), m[i]);
   }
   const vtkIdType first = this->GetNumberOfFaces();
   const std::array<vtkIdType, 3> children[4] = { { v[0], m[0], m[2] }, { m[0], v[1], m[1] },
@@ -780,8 +851,7 @@ vtkIdType vtkMIMeshHierarchy::GetVertexBaseElement(vtkIdType vertex) const
 
 vtkIdType vtkMIMeshHierarchy::FindMidpoint(vtkIdType a, vtkIdType b) const
 {
-  const auto found = this->Data->Midpoints.find(Storage::Key(a, b));
-  return found == this->Data->Midpoints.end() ? -1 : found->second;
+  return this->Data->Midpoints.Find(Storage::Key(a, b));
 }
 
 vtkDoubleArray* vtkMIMeshHierarchy::GetPositions(int k) const

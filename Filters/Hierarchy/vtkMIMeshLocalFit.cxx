@@ -11,10 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <utility>
 
 namespace
@@ -47,52 +45,106 @@ double SmallestAngle(const double a[3], const double b[3], const double c[3])
   return smallest;
 }
 
-// Each sample's face, per input: Assigned[k][face] lists input k's samples in that face.
-using Assignment = std::vector<std::vector<std::vector<vtkIdType>>>;
-
-// The child of split face `face` holding parameter `uv` (of base face `baseFace`): child i
-// where its corner's weight is at least 1/2, else the middle one (Fig. 4).
-int ChildHolding(const vtkMIMeshHierarchy* h, vtkIdType face, const std::array<double, 2>& uv)
+// Each sample's face, per input: input k's samples ordered so that each leaf's are contiguous,
+// Order[k][Begin[k][f] .. End[k][f]) those in leaf f (no list per face: a split partitions its
+// face's range in place).
+struct Assignment
 {
-  vtkIdType v[3];
-  h->GetFaceVertices(face, v);
-  const vtkIdType base = h->GetFaceBaseFace(face);
-  double c[3][2];
-  for (int i = 0; i < 3; ++i)
-  {
-    h->GetVertexParameterInFace(v[i], base, c[i]);
-  }
-  const double e1[2] = { c[1][0] - c[0][0], c[1][1] - c[0][1] };
-  const double e2[2] = { c[2][0] - c[0][0], c[2][1] - c[0][1] };
-  const double d[2] = { uv[0] - c[0][0], uv[1] - c[0][1] };
-  const double area = e1[0] * e2[1] - e1[1] * e2[0];
-  const double w1 = (d[0] * e2[1] - d[1] * e2[0]) / area;
-  const double w2 = (e1[0] * d[1] - e1[1] * d[0]) / area;
-  const double w[3] = { 1.0 - w1 - w2, w1, w2 };
-  for (int i = 0; i < 3; ++i)
-  {
-    if (w[i] >= 0.5)
-    {
-      return i;
-    }
-  }
-  return 3;
-}
+  std::vector<std::vector<vtkIdType>> Order;
+  std::vector<std::vector<vtkIdType>> Begin, End;
 
-// Hands split face f's samples to its four children.
+  const vtkIdType* begin(size_t k, vtkIdType f) const
+  {
+    return this->Order[k].data() + this->Begin[k][f];
+  }
+  const vtkIdType* end(size_t k, vtkIdType f) const
+  {
+    return this->Order[k].data() + this->End[k][f];
+  }
+};
+
+// The parameter triangle of face `face` on its base face, for ChildHolding.
+struct ParameterTriangle
+{
+  double C[2], E1[2], E2[2], Area;
+  ParameterTriangle(const vtkMIMeshHierarchy* h, vtkIdType face)
+  {
+    vtkIdType v[3];
+    h->GetFaceVertices(face, v);
+    const vtkIdType base = h->GetFaceBaseFace(face);
+    double c[3][2];
+    for (int i = 0; i < 3; ++i)
+    {
+      h->GetVertexParameterInFace(v[i], base, c[i]);
+    }
+    this->C[0] = c[0][0];
+    this->C[1] = c[0][1];
+    this->E1[0] = c[1][0] - c[0][0];
+    this->E1[1] = c[1][1] - c[0][1];
+    this->E2[0] = c[2][0] - c[0][0];
+    this->E2[1] = c[2][1] - c[0][1];
+    this->Area = this->E1[0] * this->E2[1] - this->E1[1] * this->E2[0];
+  }
+
+  // The child of the split face holding parameter `uv` (of its base face): child i where its
+  // corner's weight is at least 1/2, else the middle one (Fig. 4).
+  int ChildHolding(const std::array<double, 2>& uv) const
+  {
+    const double d[2] = { uv[0] - this->C[0], uv[1] - this->C[1] };
+    const double w1 = (d[0] * this->E2[1] - d[1] * this->E2[0]) / this->Area;
+    const double w2 = (this->E1[0] * d[1] - this->E1[1] * d[0]) / this->Area;
+    const double w[3] = { 1.0 - w1 - w2, w1, w2 };
+    for (int i = 0; i < 3; ++i)
+    {
+      if (w[i] >= 0.5)
+      {
+        return i;
+      }
+    }
+    return 3;
+  }
+};
+
+// Hands split face f's samples to its four children: its range split in four, in child order.
 void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit::Samples>& inputs,
   vtkIdType f, Assignment& assigned)
 {
   const vtkIdType first = h->GetFaceChild(f, 0);
+  const ParameterTriangle triangle(h, f);
+  std::vector<vtkIdType> kept;
+  std::vector<char> child;
   for (size_t k = 0; k < inputs.size(); ++k)
   {
-    auto& lists = assigned[k];
-    lists.resize(h->GetNumberOfFaces());
-    for (vtkIdType s : lists[f])
+    auto& begin = assigned.Begin[k];
+    auto& end = assigned.End[k];
+    begin.resize(h->GetNumberOfFaces(), 0);
+    end.resize(h->GetNumberOfFaces(), 0);
+    vtkIdType* order = assigned.Order[k].data();
+    const vtkIdType b = begin[f], e = end[f];
+    vtkIdType count[4] = { 0, 0, 0, 0 };
+    child.resize(e - b);
+    for (vtkIdType i = b; i < e; ++i)
     {
-      lists[first + ChildHolding(h, f, inputs[k].Uv[s])].push_back(s);
+      child[i - b] = static_cast<char>(triangle.ChildHolding(inputs[k].Uv[order[i]]));
+      ++count[static_cast<int>(child[i - b])];
     }
-    std::vector<vtkIdType>().swap(lists[f]);
+    kept.assign(order + b, order + e);
+    vtkIdType at[4];
+    at[0] = b;
+    for (int c = 1; c < 4; ++c)
+    {
+      at[c] = at[c - 1] + count[c - 1];
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      begin[first + c] = at[c];
+      end[first + c] = at[c] + count[c];
+    }
+    for (vtkIdType i = b; i < e; ++i)
+    {
+      order[at[static_cast<int>(child[i - b])]++] = kept[i - b];
+    }
+    end[f] = begin[f]; // a split face keeps no sample
   }
 }
 
@@ -121,8 +173,9 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
             h->GetPosition(static_cast<int>(k), v[j], corner[j]);
           }
           double ek = 0.0; // eq. (3)
-          for (vtkIdType s : assigned[k][f])
+          for (const vtkIdType* q = assigned.begin(k, f); q != assigned.end(k, f); ++q)
           {
+            const vtkIdType s = *q;
             ek = std::max(ek, vtkMIMeshLocalFit::PointTriangleDistance(
                                 inputs[k].Points[s].data(), corner[0], corner[1], corner[2]));
           }
@@ -137,18 +190,38 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
 Assignment AssignAll(
   const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit::Samples>& inputs)
 {
-  Assignment assigned(inputs.size());
-  for (size_t k = 0; k < inputs.size(); ++k)
+  Assignment assigned;
+  const size_t K = inputs.size();
+  const vtkIdType F = h->GetNumberOfFaces();
+  assigned.Order.resize(K);
+  assigned.Begin.assign(K, std::vector<vtkIdType>(F, 0));
+  assigned.End.assign(K, std::vector<vtkIdType>(F, 0));
+  for (size_t k = 0; k < K; ++k)
   {
-    assigned[k].resize(h->GetNumberOfFaces());
-    for (vtkIdType s = 0; s < static_cast<vtkIdType>(inputs[k].Face.size()); ++s)
+    const vtkIdType n = static_cast<vtkIdType>(inputs[k].Face.size());
+    std::vector<vtkIdType> leaf(n);
+    for (vtkIdType s = 0; s < n; ++s)
     {
       vtkIdType f = inputs[k].Face[s];
       while (h->GetFaceNumberOfChildren(f) == 4)
       {
-        f = h->GetFaceChild(f, ChildHolding(h, f, inputs[k].Uv[s]));
+        f = h->GetFaceChild(f, ParameterTriangle(h, f).ChildHolding(inputs[k].Uv[s]));
       }
-      assigned[k][f].push_back(s);
+      leaf[s] = f;
+      ++assigned.End[k][f];
+    }
+    // Counting sort by leaf, in sample order within a leaf.
+    vtkIdType at = 0;
+    for (vtkIdType f = 0; f < F; ++f)
+    {
+      assigned.Begin[k][f] = at;
+      at += assigned.End[k][f];
+      assigned.End[k][f] = assigned.Begin[k][f];
+    }
+    assigned.Order[k].resize(n);
+    for (vtkIdType s = 0; s < n; ++s)
+    {
+      assigned.Order[k][assigned.End[k][leaf[s]]++] = s;
     }
   }
   return assigned;
@@ -204,7 +277,7 @@ public:
       const vtkIdType first = this->H->Subdivide(g);
       for (int i = 0; i < 4; ++i)
       {
-        this->AddLeaf(first + i);
+        this->AddLeaf(first + i, false);
         touched.push_back(first + i);
       }
       split.push_back(g);
@@ -241,22 +314,34 @@ public:
   const std::vector<vtkIdType>& GetTouched() const { return this->Touched; }
 
 private:
-  static std::uint64_t Key(vtkIdType a, vtkIdType b)
-  {
-    return (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint64_t>(b);
-  }
-
-  void AddLeaf(vtkIdType f)
+  // `count`: keep the bisected count now (Split recounts what it touched at its end instead).
+  void AddLeaf(vtkIdType f, bool count = true)
   {
     vtkIdType v[3];
     this->H->GetFaceVertices(f, v);
+    const size_t needed = static_cast<size_t>(std::max({ v[0], v[1], v[2] })) + 1;
+    if (this->Owner.size() < needed)
+    {
+      this->Owner.resize(std::max(needed, 2 * this->Owner.size()));
+    }
     for (int i = 0; i < 3; ++i)
     {
-      this->Owner[Key(v[i], v[(i + 1) % 3])] = f;
+      auto& out = this->Owner[v[i]];
+      if (out.capacity() == 0)
+      {
+        out.reserve(8); // about six edges leave a vertex
+      }
+      out.push_back({ v[(i + 1) % 3], f });
     }
     ++this->Leaves;
-    this->OneT.resize(std::max<size_t>(this->OneT.size(), f + 1), 0);
-    this->Recount(f);
+    if (this->OneT.size() <= static_cast<size_t>(f))
+    {
+      this->OneT.resize(std::max<size_t>(f + 1, 2 * this->OneT.size()), 0);
+    }
+    if (count)
+    {
+      this->Recount(f);
+    }
   }
 
   void RemoveLeaf(vtkIdType f)
@@ -265,7 +350,15 @@ private:
     this->H->GetFaceVertices(f, v);
     for (int i = 0; i < 3; ++i)
     {
-      this->Owner.erase(Key(v[i], v[(i + 1) % 3]));
+      auto& out = this->Owner[v[i]];
+      const vtkIdType b = v[(i + 1) % 3];
+      const auto at =
+        std::find_if(out.begin(), out.end(), [b](const HalfEdge& e) { return e.first == b; });
+      if (at != out.end())
+      {
+        *at = out.back();
+        out.pop_back();
+      }
     }
     --this->Leaves;
     this->Bisected -= this->OneT[f];
@@ -317,18 +410,25 @@ private:
 
   bool Find(vtkIdType a, vtkIdType b, std::vector<vtkIdType>& out) const
   {
-    const auto found = this->Owner.find(Key(a, b));
-    if (found == this->Owner.end())
+    if (a < 0 || static_cast<size_t>(a) >= this->Owner.size())
     {
       return false;
     }
-    out.push_back(found->second);
-    return true;
+    for (const HalfEdge& e : this->Owner[a])
+    {
+      if (e.first == b)
+      {
+        out.push_back(e.second);
+        return true;
+      }
+    }
+    return false;
   }
 
   vtkMIMeshHierarchy* H;
-  std::unordered_map<std::uint64_t, vtkIdType> Owner; // directed edge -> the leaf running it
-  std::vector<char> OneT;                             // per face: a leaf with one T-vertex
+  using HalfEdge = std::pair<vtkIdType, vtkIdType>; // (b, the leaf running edge a -> b)
+  std::vector<std::vector<HalfEdge>> Owner;         // per vertex a: its directed edges a -> b
+  std::vector<char> OneT;                           // per face: a leaf with one T-vertex
   std::vector<vtkIdType> Touched;
   vtkIdType Leaves = 0;
   vtkIdType Bisected = 0;

@@ -621,11 +621,11 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
       this->UpdateProgress(done);
       return !this->GetAbortExecute();
     };
-    const std::string failed = this->Objective == AGREE
-      ? vtkMIMeshAgreeMaps::Run(output, locators, levels, this->Iterations,
-          std::min(this->Reference, K - 1), counts, progress)
-      : vtkMIMeshApproximateInputs::Run(
-          output, locators, levels, this->Iterations, this->AgreementWeight, counts, progress);
+    const std::string failed =
+      this->Objective == AGREE ? vtkMIMeshAgreeMaps::Run(output, locators, levels, this->Iterations,
+                                   std::min(this->Reference, K - 1), counts, progress)
+                               : vtkMIMeshApproximateInputs::Run(output, locators, levels,
+                                   this->Iterations, this->AgreementWeight, counts, progress);
     if (!failed.empty())
     {
       return refuse(failed);
@@ -735,7 +735,8 @@ void vtkMIMeshOptimizeCorrespondence::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Objective: "
-     << (this->Objective == AGREE ? "AGREE" : (this->Objective == APPROXIMATE ? "APPROXIMATE" : "UNFOLD"))
+     << (this->Objective == AGREE ? "AGREE"
+                                  : (this->Objective == APPROXIMATE ? "APPROXIMATE" : "UNFOLD"))
      << "\n";
   os << indent << "AgreementWeight: " << this->AgreementWeight << "\n";
   os << indent << "Reference: " << this->Reference << "\n";

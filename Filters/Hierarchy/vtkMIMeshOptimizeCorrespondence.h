@@ -128,7 +128,7 @@ public:
   /// What the stage optimizes (SetObjective).
   enum ObjectiveType
   {
-    UNFOLD = 0, ///< each input's folded faces, on its own (steps 1-3 above)
+    UNFOLD = 0,     ///< each input's folded faces, on its own (steps 1-3 above)
     AGREE = 1,      ///< the K images agree, crossing patch boundaries (below)
     APPROXIMATE = 2 ///< each input's images lie close to it, crossing patch boundaries (below)
   };
@@ -155,8 +155,8 @@ public:
   ///@}
 
   ///@{
-  /// Rounds of step 2 (AGREE, APPROXIMATE: of moves) at each level moved. Clamped to [0, 100]; default 8 (0
-  /// leaves the fit's positions).
+  /// Rounds of step 2 (AGREE, APPROXIMATE: of moves) at each level moved. Clamped to [0, 100];
+  /// default 8 (0 leaves the fit's positions).
   vtkSetClampMacro(Iterations, int, 0, 100);
   vtkGetMacro(Iterations, int);
   ///@}

@@ -173,10 +173,11 @@ struct Frame
 
 /// Whether triangle t of cut m folds on the input of `in` (ImageFolds against the normals of
 /// the input's triangles under its corners), with vertex `moved` at `h` (if given).
-bool Folds(const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType t, vtkIdType moved, const Hit* h);
+bool Folds(
+  const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType t, vtkIdType moved, const Hit* h);
 /// Flags of v's triangles in cut m folding with v at h; returns how many fold.
-int FoldFlags(
-  const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType v, const Hit& h, std::vector<char>& flags);
+int FoldFlags(const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType v, const Hit& h,
+  std::vector<char>& flags);
 /// Whether `after` flags no triangle that `before` did not.
 bool NoNewFold(const std::vector<char>& before, const std::vector<char>& after);
 

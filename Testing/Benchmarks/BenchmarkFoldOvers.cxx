@@ -295,7 +295,7 @@ int main(int argc, char* argv[])
     const Folds optimized = MeasureFolds(pipeline, maxLevel);
     const auto optimizedErrors = MeasureErrors(pipeline, maxLevel);
     const std::string title = std::string("folded faces of M^L on each input, with the stage (") +
-                              (objective == agree         ? "AGREE"
+                              (objective == agree          ? "AGREE"
                                 : objective == approximate ? "APPROXIMATE"
                                 : coarse                   ? "UNFOLD, every level"
                                          : "UNFOLD, RepairCoarseLevels off: the deepest level") +
@@ -352,8 +352,8 @@ int main(int argc, char* argv[])
       }
       if (objective < 0 || objective == approximate)
       {
-        vtkMIMeshHierarchy* h = objective < 0 ? pair->GetFit()->GetOutput()
-                                              : pair->GetCorrespondence()->GetOutput();
+        vtkMIMeshHierarchy* h =
+          objective < 0 ? pair->GetFit()->GetOutput() : pair->GetCorrespondence()->GetOutput();
         distortion[objective < 0 ? 0 : 1] = vtkMIMeshMapDistortion::Quantiles(h, maxLevel, 0, 1)[1];
       }
     }
