@@ -177,13 +177,48 @@ struct Approximation
 
   // One vertex on input k: the step of least energy that lowers it on the surface and folds no
   // face of v that did not fold (nor more of them).
-  int Move(const Samples& s, const Assignment& a, const vtkMIMeshLevelCut& m, size_t index, int k)
+  int Move(const Samples& s, const Assignment& a, const vtkMIMeshLevelCut& m,
+    const std::vector<char>& fitFolds, size_t index, int k)
   {
     const vtkIdType v = m.Movable[index];
     Moving& in = this->Inputs[k];
     const Hit from = in.At[v];
     std::vector<char> before, after;
     const int folded = vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, from, before);
+    bool introduced = false; // a face of v folds that did not in the fit
+    for (vtkIdType i = m.Start[v]; i < m.Start[v + 1]; ++i)
+    {
+      introduced = introduced || (before[i - m.Start[v]] && !fitFolds[m.Incident[i]]);
+    }
+    if (introduced)
+    {
+      // Unfold first: towards the centre of v's ring on this input (Laplacian smoothing), the
+      // first of 1, 1/2, ... 1/8 of the way that folds fewer of v's faces and none that did not.
+      Vec3 centre{ 0.0, 0.0, 0.0 };
+      for (vtkIdType n : m.Rings[index])
+      {
+        const Vec3 q = in.P(n);
+        for (int j = 0; j < 3; ++j)
+        {
+          centre[j] += q[j] / static_cast<double>(m.Rings[index].size());
+        }
+      }
+      for (double fraction = 1.0; fraction > 0.1; fraction *= 0.5)
+      {
+        Vec3 y;
+        for (int j = 0; j < 3; ++j)
+        {
+          y[j] = from.P[j] + fraction * (centre[j] - from.P[j]);
+        }
+        const Hit h = in.S.Project(y, from.Triangle);
+        if (vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, h, after) < folded &&
+            vtkMIMeshSurfaceWalk::NoNewFold(before, after))
+        {
+          in.Set(v, h);
+          return 1;
+        }
+      }
+    }
     const double current = Energy(s, a, in, m, v, from.P);
     if (!(current > 0.0))
     {
@@ -262,6 +297,22 @@ std::string Run(vtkMIMeshHierarchy* h,
   }
   const int maxLevel = static_cast<int>(levels.size()) - 1;
   vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Initial);
+  // Which triangles of each cut fold in the fit: the stage unfolds only those it folds.
+  std::vector<std::vector<std::vector<char>>> fitFolds(levels.size());
+  for (size_t level = 1; level < levels.size(); ++level)
+  {
+    fitFolds[level].resize(K);
+    for (int k = 0; k < K; ++k)
+    {
+      auto& flags = fitFolds[level][k];
+      flags.resize(levels[level].Triangles.size());
+      for (size_t t = 0; t < flags.size(); ++t)
+      {
+        flags[t] = vtkMIMeshSurfaceWalk::Folds(
+          r.Inputs[k], levels[level], static_cast<vtkIdType>(t), -1, nullptr);
+      }
+    }
+  }
   std::vector<Samples> samples(K);
   for (int level = 1; level <= maxLevel; ++level)
   {
@@ -303,7 +354,7 @@ std::string Run(vtkMIMeshHierarchy* h,
       {
         const Assignment a = Assign(samples[k], r.Inputs[k], m, V);
         steps += vtkMIMeshSurfaceWalk::MoveByColour(
-          m, [&](size_t index) { return r.Move(samples[k], a, m, index, k); });
+          m, [&](size_t index) { return r.Move(samples[k], a, m, fitFolds[level][k], index, k); });
       }
       counts.Steps += steps;
       if (steps == 0)

@@ -88,9 +88,13 @@
  *   plane (derivatives by central differences), at most half way to v's nearest ring vertex,
  *   then back onto the surface by the closest-point walk; the step (1, 1/2, 1/4 of it) is taken
  *   where the sum on the surface is lower and no face of v folds that did not (nor more);
+ * - a vertex with a face folded that did not fold in the fit (coarser vertices' moves fold faces
+ *   of the finer cuts) first moves towards the centre of its ring on that input, the first of
+ *   1, 1/2, ... 1/8 of the way that folds fewer of its faces and none that did not;
  * - every input moves, base vertices stay; coarse to fine as AGREE (new vertices follow their
- *   parents, then every vertex of cut l moves, colour by colour, for Iterations rounds or until
- *   a round takes no step); per-input parameters are read back as AGREE's.
+ *   parents unless that folds more of their faces, then every vertex of cut l moves, colour by
+ *   colour, for Iterations rounds or until a round takes no step); per-input parameters are
+ *   read back as AGREE's.
  *
  * What it gains and costs (the surface error, folds by `mimesh error`'s criterion, the map's
  * distortion, time): mimesh_benchmark_foldovers, Testing/Benchmarks/README.md.
