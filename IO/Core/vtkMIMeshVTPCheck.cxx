@@ -247,8 +247,10 @@ public:
       {
         return false;
       }
-      const int bits = (sextets[0] << 18) | (sextets[1] << 12) | (std::max(sextets[2], 0) << 6) |
-                       std::max(sextets[3], 0);
+      // Only sextets index and index + 1 make this byte (checked above); the others may be
+      // padding or not base64 at all, and count as 0 (never a negative value shifted).
+      const int bits = (std::max(sextets[0], 0) << 18) | (std::max(sextets[1], 0) << 12) |
+                       (std::max(sextets[2], 0) << 6) | std::max(sextets[3], 0);
       out[k] = static_cast<unsigned char>((bits >> (16 - 8 * index)) & 0xff);
     }
     return true;
@@ -335,7 +337,10 @@ Blocks ReadBlocks(const Stored& data, const FileLayout& layout, const std::strin
   double compressed = 0;
   for (std::uint64_t k = 0; k < values[0]; ++k)
   {
-    data.Get((3 + k) * w, w, word);
+    if (!data.Get((3 + k) * w, w, word))
+    {
+      Fail(what + ": its compression header is not valid base64");
+    }
     blocks.Compressed.push_back(Word(word, w, layout.BigEndian));
     compressed += static_cast<double>(blocks.Compressed.back());
   }
