@@ -222,10 +222,9 @@ int Unfold(std::vector<Input>& inputs, const vtkMIMeshLevelCut& m, vtkIdType v,
 
 namespace
 {
-struct Agreement
+struct Agreement : vtkMIMeshSurfaceWalk::Mode
 {
   vtkMIMeshHierarchy* H = nullptr;
-  std::vector<Input> Inputs;
   int Reference = 0;
 
   // The energy of v's faces on input k with v at h (infinite when one turns over).
@@ -277,7 +276,7 @@ struct Agreement
   }
 
   // Level l's vertices follow their parents on each input but the reference.
-  void Carry(const vtkMIMeshLevelCut& m, int level)
+  void StartLevel(const vtkMIMeshLevelCut& m, int level) override
   {
     for (int k = 0; k < static_cast<int>(this->Inputs.size()); ++k)
     {
@@ -286,6 +285,21 @@ struct Agreement
         this->Inputs[k].Carry(this->H, m, level);
       }
     }
+  }
+
+  // Every movable vertex of cut m on every input.
+  vtkIdType Round(const vtkMIMeshLevelCut& m, int) override
+  {
+    return vtkMIMeshSurfaceWalk::MoveByColour(m,
+      [&](size_t index)
+      {
+        int moved = 0;
+        for (int k = 0; k < static_cast<int>(this->Inputs.size()); ++k)
+        {
+          moved += this->Move(m, index, k);
+        }
+        return moved;
+      });
   }
 };
 } // namespace
@@ -298,50 +312,6 @@ std::string Run(vtkMIMeshHierarchy* h,
   Agreement r;
   r.H = h;
   r.Reference = reference;
-  const int K = static_cast<int>(inputs.size());
-  r.Inputs.resize(K);
-  for (int k = 0; k < K; ++k)
-  {
-    const std::string error = r.Inputs[k].Build(h, k, inputs[k]);
-    if (!error.empty())
-    {
-      return error;
-    }
-  }
-  const int maxLevel = static_cast<int>(levels.size()) - 1;
-  vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Initial);
-  for (int level = 1; level <= maxLevel; ++level)
-  {
-    const vtkMIMeshLevelCut& m = levels[level];
-    r.Carry(m, level);
-    for (int round = 0; round < iterations; ++round)
-    {
-      const vtkIdType steps = vtkMIMeshSurfaceWalk::MoveByColour(m,
-        [&](size_t index)
-        {
-          int moved = 0;
-          for (int k = 0; k < K; ++k)
-          {
-            moved += r.Move(m, index, k);
-          }
-          return moved;
-        });
-      counts.Steps += steps;
-      if (steps == 0)
-      {
-        break;
-      }
-    }
-    if (!progress(static_cast<double>(level) / maxLevel))
-    {
-      return {};
-    }
-  }
-  vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Final);
-  for (int k = 0; k < K; ++k)
-  {
-    r.Inputs[k].StoreParameters(h, k);
-  }
-  return {};
+  return r.Run(h, inputs, levels, iterations, counts, progress);
 }
 } // namespace vtkMIMeshAgreeMaps

@@ -146,10 +146,14 @@ Assignment Assign(const Samples& s, const Moving& in, const vtkMIMeshLevelCut& m
   return a;
 }
 
-struct Approximation
+struct Approximation : vtkMIMeshSurfaceWalk::Mode
 {
-  std::vector<Moving> Inputs;
+  vtkMIMeshHierarchy* H = nullptr;
   double Weight = 1.0; // of the agreement energy's relative change
+  // Per level and input, which triangles of the cut fold in the fit: the stage unfolds only
+  // those it folds.
+  std::vector<std::vector<std::vector<char>>> FitFolds;
+  std::vector<Samples> Points; // per input, spread for the current level's cut
 
   // The weighted squared distances from the samples of v's triangles to them, v at y.
   static double Energy(const Samples& s, const Assignment& a, const Moving& in,
@@ -274,57 +278,38 @@ struct Approximation
     }
     return 0;
   }
-};
-} // namespace
 
-std::string Run(vtkMIMeshHierarchy* h,
-  const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,
-  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, double agreement,
-  vtkMIMeshSurfaceWalk::MoveCounts& counts, const std::function<bool(double)>& progress)
-{
-  Approximation r;
-  r.Weight = agreement;
-  const int K = static_cast<int>(inputs.size());
-  const vtkIdType V = h->GetNumberOfVertices();
-  r.Inputs.resize(K);
-  for (int k = 0; k < K; ++k)
+  void Begin(const std::vector<vtkMIMeshLevelCut>& levels) override
   {
-    const std::string error = r.Inputs[k].Build(h, k, inputs[k]);
-    if (!error.empty())
+    const int K = static_cast<int>(this->Inputs.size());
+    this->FitFolds.assign(levels.size(), {});
+    for (size_t level = 1; level < levels.size(); ++level)
     {
-      return error;
-    }
-  }
-  const int maxLevel = static_cast<int>(levels.size()) - 1;
-  vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Initial);
-  // Which triangles of each cut fold in the fit: the stage unfolds only those it folds.
-  std::vector<std::vector<std::vector<char>>> fitFolds(levels.size());
-  for (size_t level = 1; level < levels.size(); ++level)
-  {
-    fitFolds[level].resize(K);
-    for (int k = 0; k < K; ++k)
-    {
-      auto& flags = fitFolds[level][k];
-      flags.resize(levels[level].Triangles.size());
-      for (size_t t = 0; t < flags.size(); ++t)
+      this->FitFolds[level].resize(K);
+      for (int k = 0; k < K; ++k)
       {
-        flags[t] = vtkMIMeshSurfaceWalk::Folds(
-          r.Inputs[k], levels[level], static_cast<vtkIdType>(t), -1, nullptr);
+        auto& flags = this->FitFolds[level][k];
+        flags.resize(levels[level].Triangles.size());
+        for (size_t t = 0; t < flags.size(); ++t)
+        {
+          flags[t] = vtkMIMeshSurfaceWalk::Folds(
+            this->Inputs[k], levels[level], static_cast<vtkIdType>(t), -1, nullptr);
+        }
       }
     }
+    this->Points.resize(K);
   }
-  std::vector<Samples> samples(K);
-  for (int level = 1; level <= maxLevel; ++level)
+
+  // Level l's new vertices follow their parents, each keeping the fit's place where that folds
+  // more of its faces (judged with every other new vertex carried, then applied, so that the
+  // result does not depend on the order); the points spread for cut m.
+  void StartLevel(const vtkMIMeshLevelCut& m, int level) override
   {
-    const vtkMIMeshLevelCut& m = levels[level];
-    for (int k = 0; k < K; ++k)
+    for (size_t k = 0; k < this->Inputs.size(); ++k)
     {
-      Moving& in = r.Inputs[k];
+      Moving& in = this->Inputs[k];
       std::vector<Hit> fit(in.At);
-      in.Carry(h, m, level);
-      // A vertex keeps the fit's place where following its parents folds more of its faces
-      // (judged with every other new vertex carried, then applied, so that the result does
-      // not depend on the order).
+      in.Carry(this->H, m, level);
       std::vector<char> back(m.Movable.size(), 0);
       vtkSMPTools::For(0, static_cast<vtkIdType>(m.Movable.size()),
         [&](vtkIdType first, vtkIdType last)
@@ -333,7 +318,7 @@ std::string Run(vtkMIMeshHierarchy* h,
           for (vtkIdType i = first; i < last; ++i)
           {
             const vtkIdType v = m.Movable[i];
-            back[i] = h->GetVertexLevel(v) == level &&
+            back[i] = this->H->GetVertexLevel(v) == level &&
                       vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, in.At[v], a) >
                         vtkMIMeshSurfaceWalk::FoldFlags(in, m, v, fit[v], b);
           }
@@ -345,33 +330,34 @@ std::string Run(vtkMIMeshHierarchy* h,
           in.Set(m.Movable[i], fit[m.Movable[i]]);
         }
       }
-      samples[k] = Spread(r.Inputs[k].S, static_cast<vtkIdType>(m.Triangles.size()));
-    }
-    for (int round = 0; round < iterations; ++round)
-    {
-      vtkIdType steps = 0;
-      for (int k = 0; k < K; ++k)
-      {
-        const Assignment a = Assign(samples[k], r.Inputs[k], m, V);
-        steps += vtkMIMeshSurfaceWalk::MoveByColour(
-          m, [&](size_t index) { return r.Move(samples[k], a, m, fitFolds[level][k], index, k); });
-      }
-      counts.Steps += steps;
-      if (steps == 0)
-      {
-        break;
-      }
-    }
-    if (!progress(static_cast<double>(level) / maxLevel))
-    {
-      return {};
+      this->Points[k] = Spread(in.S, static_cast<vtkIdType>(m.Triangles.size()));
     }
   }
-  vtkMIMeshSurfaceWalk::CountFolds(r.Inputs, levels, counts.Final);
-  for (int k = 0; k < K; ++k)
+
+  // Each input in turn: its points assigned to the cut's triangles, then every movable vertex.
+  vtkIdType Round(const vtkMIMeshLevelCut& m, int level) override
   {
-    r.Inputs[k].StoreParameters(h, k);
+    vtkIdType steps = 0;
+    const vtkIdType V = this->H->GetNumberOfVertices();
+    for (int k = 0; k < static_cast<int>(this->Inputs.size()); ++k)
+    {
+      const Assignment a = Assign(this->Points[k], this->Inputs[k], m, V);
+      steps += vtkMIMeshSurfaceWalk::MoveByColour(m, [&](size_t index)
+        { return this->Move(this->Points[k], a, m, this->FitFolds[level][k], index, k); });
+    }
+    return steps;
   }
-  return {};
+};
+} // namespace
+
+std::string Run(vtkMIMeshHierarchy* h,
+  const std::vector<vtkMIMeshInputLocator::InputLocator>& inputs,
+  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, double agreement,
+  vtkMIMeshSurfaceWalk::MoveCounts& counts, const std::function<bool(double)>& progress)
+{
+  Approximation r;
+  r.H = h;
+  r.Weight = agreement;
+  return r.Run(h, inputs, levels, iterations, counts, progress);
 }
 } // namespace vtkMIMeshApproximateInputs

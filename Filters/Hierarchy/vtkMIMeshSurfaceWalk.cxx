@@ -71,6 +71,7 @@ void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, 
   }
   set(va / sum, vb / sum, vc / sum);
 }
+
 } // namespace
 
 void MeanValueWeights(
@@ -422,6 +423,50 @@ bool NoNewFold(const std::vector<char>& before, const std::vector<char>& after)
     }
   }
   return true;
+}
+
+std::string Mode::Run(vtkMIMeshHierarchy* h,
+  const std::vector<vtkMIMeshInputLocator::InputLocator>& locators,
+  const std::vector<vtkMIMeshLevelCut>& levels, int iterations, MoveCounts& counts,
+  const std::function<bool(double)>& progress)
+{
+  const int K = static_cast<int>(locators.size());
+  this->Inputs.resize(K);
+  for (int k = 0; k < K; ++k)
+  {
+    const std::string error = this->Inputs[k].Build(h, k, locators[k]);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  CountFolds(this->Inputs, levels, counts.Initial);
+  this->Begin(levels);
+  const int maxLevel = static_cast<int>(levels.size()) - 1;
+  for (int level = 1; level <= maxLevel; ++level)
+  {
+    const vtkMIMeshLevelCut& m = levels[level];
+    this->StartLevel(m, level);
+    for (int round = 0; round < iterations; ++round)
+    {
+      const vtkIdType steps = this->Round(m, level);
+      counts.Steps += steps;
+      if (steps == 0)
+      {
+        break;
+      }
+    }
+    if (!progress(static_cast<double>(level) / maxLevel))
+    {
+      return {};
+    }
+  }
+  CountFolds(this->Inputs, levels, counts.Final);
+  for (int k = 0; k < K; ++k)
+  {
+    this->Inputs[k].StoreParameters(h, k);
+  }
+  return {};
 }
 
 vtkIdType MoveByColour(const vtkMIMeshLevelCut& m, const std::function<int(size_t)>& move)

@@ -194,6 +194,31 @@ struct MoveCounts
 /// share a triangle); returns the steps.
 vtkIdType MoveByColour(const vtkMIMeshLevelCut& m, const std::function<int(size_t)>& move);
 
+/**
+ * A mode of the correspondence stage that moves the vertices over the inputs (AGREE,
+ * APPROXIMATE), run by Mode::Run: Begin once the inputs are on their surfaces, then per level
+ * l = 1..L StartLevel and Round after Round (each returns the steps it took) until one takes no
+ * step or `iterations` were done.
+ */
+struct Mode
+{
+  std::vector<Moving> Inputs;
+
+  virtual ~Mode() = default;
+  virtual void Begin(const std::vector<vtkMIMeshLevelCut>& levels) { (void)levels; }
+  virtual void StartLevel(const vtkMIMeshLevelCut& m, int level) = 0;
+  virtual vtkIdType Round(const vtkMIMeshLevelCut& m, int level) = 0;
+
+  /// Puts every input's vertices on its surface (Moving::Build), runs the levels of `levels`
+  /// (entry 0 unused) as above, counts the folds before and after, and stores the per-input
+  /// parameters. `progress` gets the share done after each level and returns false to stop.
+  /// Returns the refusal, or empty.
+  std::string Run(vtkMIMeshHierarchy* h,
+    const std::vector<vtkMIMeshInputLocator::InputLocator>& locators,
+    const std::vector<vtkMIMeshLevelCut>& levels, int iterations, MoveCounts& counts,
+    const std::function<bool(double)>& progress);
+};
+
 /// Appends to `out` the folding triangles of cut l on input k, for l = 1..L and every k
 /// (`levels[l]` the cut of level l; entry 0 unused).
 void CountFolds(const std::vector<Moving>& inputs, const std::vector<vtkMIMeshLevelCut>& levels,
