@@ -52,6 +52,31 @@ vtkSmartPointer<vtkMIMeshHierarchy> WriteAndRead(vtkMIMeshHierarchy* h, const st
   return reader->GetOutput();
 }
 
+// Every vertex of `moved` on input k lies on that input (within 1e-9 of its diagonal), and the
+// base vertices where the fit put them.
+void ExpectOnTheInputWithBaseVerticesFixed(
+  Fitted& f, vtkMIMeshHierarchy* fitted, vtkMIMeshHierarchy* moved, int k)
+{
+  vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(input);
+  locator->BuildLocator();
+  const double tolerance = 1e-9 * Diagonal(input);
+  for (vtkIdType v = 0; v < moved->GetNumberOfVertices(); ++v)
+  {
+    double p[3], q[3];
+    moved->GetPosition(k, v, p);
+    fitted->GetPosition(k, v, q);
+    if (v < moved->GetNumberOfBaseVertices())
+    {
+      ASSERT_EQ(p[0], q[0]) << "input " << k << ", base vertex " << v;
+      ASSERT_EQ(p[1], q[1]) << "input " << k << ", base vertex " << v;
+      ASSERT_EQ(p[2], q[2]) << "input " << k << ", base vertex " << v;
+    }
+    ASSERT_LE(std::sqrt(Distance2(locator, p)), tolerance) << "input " << k << ", vertex " << v;
+  }
+}
+
 // The barycentric weights of the vertex's parameter on input k, on its base face.
 std::array<double, 3> Weights(vtkMIMeshHierarchy* h, int k, vtkIdType v)
 {
@@ -195,16 +220,9 @@ TEST(Correspondence, AgreeKeepsVerticesOnTheirInputsAndCrossesPatchBoundaries)
   vtkIdType crossed = 0;
   for (int k = 0; k < h->GetNumberOfInputs(); ++k)
   {
-    vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
-    vtkNew<vtkStaticCellLocator> locator;
-    locator->SetDataSet(input);
-    locator->BuildLocator();
-    const double tolerance = 1e-9 * Diagonal(input);
+    ASSERT_NO_FATAL_FAILURE(ExpectOnTheInputWithBaseVerticesFixed(f, fitted, h, k));
     for (vtkIdType v = 0; v < h->GetNumberOfVertices(); ++v)
     {
-      double p[3], q[3];
-      h->GetPosition(k, v, p);
-      fitted->GetPosition(k, v, q);
       const vtkIdType face = h->GetVertexInputFace(k, v);
       ASSERT_GE(face, 0);
       ASSERT_LT(face, h->GetNumberOfBaseFaces());
@@ -214,14 +232,6 @@ TEST(Correspondence, AgreeKeepsVerticesOnTheirInputsAndCrossesPatchBoundaries)
       back->GetVertexInputParameter(k, v, b);
       ASSERT_EQ(a[0], b[0]);
       ASSERT_EQ(a[1], b[1]);
-      if (v < h->GetNumberOfBaseVertices())
-      {
-        EXPECT_EQ(p[0], q[0]) << "base vertex " << v;
-        EXPECT_EQ(p[1], q[1]) << "base vertex " << v;
-        EXPECT_EQ(p[2], q[2]) << "base vertex " << v;
-        continue;
-      }
-      ASSERT_LE(std::sqrt(Distance2(locator, p)), tolerance) << "input " << k << ", vertex " << v;
       const int kind = h->GetVertexBaseKind(v);
       if (kind == vtkMIMeshHierarchy::IN_BASE_FACE && face != h->GetVertexBaseFace(v))
       {
@@ -301,24 +311,7 @@ TEST(Correspondence, ApproximateLowersTheSurfaceErrorOnEveryInputAndKeepsVertice
     {
       const double before = LevelRMS(f, paper, level, k), after = LevelRMS(f, moved, level, k);
       EXPECT_LT(after, before) << "input " << k;
-      vtkPolyData* input = f.Pipeline->GetInputReader(k)->GetOutput();
-      vtkNew<vtkStaticCellLocator> locator;
-      locator->SetDataSet(input);
-      locator->BuildLocator();
-      const double tolerance = 1e-9 * Diagonal(input);
-      for (vtkIdType v = 0; v < moved->GetNumberOfVertices(); ++v)
-      {
-        double p[3], q[3];
-        moved->GetPosition(k, v, p);
-        paper->GetPosition(k, v, q);
-        if (v < moved->GetNumberOfBaseVertices())
-        {
-          ASSERT_EQ(p[0], q[0]) << "base vertex " << v;
-          ASSERT_EQ(p[1], q[1]) << "base vertex " << v;
-          ASSERT_EQ(p[2], q[2]) << "base vertex " << v;
-        }
-        ASSERT_LE(std::sqrt(Distance2(locator, p)), tolerance) << "input " << k << ", vertex " << v;
-      }
+      ASSERT_NO_FATAL_FAILURE(ExpectOnTheInputWithBaseVerticesFixed(f, paper, moved, k));
     }
   }
 }
