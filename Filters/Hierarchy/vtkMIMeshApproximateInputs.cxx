@@ -7,7 +7,6 @@
 #include "vtkGenericCell.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshLevelCut.h"
-#include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshSurfaceWalk.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
@@ -171,9 +170,7 @@ struct Approximation : vtkMIMeshSurfaceWalk::Mode
       for (vtkIdType j = a.Start[t]; j < a.Start[t + 1]; ++j)
       {
         const vtkIdType q = a.Samples[j];
-        const double d = vtkMIMeshLocalFit::PointTriangleDistance(
-          s.P[q].data(), c[0].data(), c[1].data(), c[2].data());
-        sum += s.W[q] * d * d;
+        sum += s.W[q] * vtkMIMeshSurfaceWalk::SquaredDistance(s.P[q], c[0], c[1], c[2]);
       }
     }
     return sum;

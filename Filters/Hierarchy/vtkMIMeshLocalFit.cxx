@@ -5,6 +5,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshSurfaceWalk.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
@@ -528,55 +529,8 @@ namespace vtkMIMeshLocalFit
 double PointTriangleDistance(
   const double p[3], const double a[3], const double b[3], const double c[3])
 {
-  // Ericson 2005, 5.1.5: which Voronoi region of the triangle holds p.
-  const Vec3 ab = Sub(b, a), ac = Sub(c, a), ap = Sub(p, a);
-  Vec3 closest;
-  auto at = [&](double v, double w)
-  {
-    for (int i = 0; i < 3; ++i)
-    {
-      closest[i] = a[i] + v * ab[i] + w * ac[i];
-    }
-  };
-  const double d1 = Dot(ab, ap), d2 = Dot(ac, ap);
-  const Vec3 bp = Sub(p, b), cp = Sub(p, c);
-  const double d3 = Dot(ab, bp), d4 = Dot(ac, bp), d5 = Dot(ab, cp), d6 = Dot(ac, cp);
-  const double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
-  if (d1 <= 0.0 && d2 <= 0.0)
-  {
-    at(0.0, 0.0); // corner a
-  }
-  else if (d3 >= 0.0 && d4 <= d3)
-  {
-    at(1.0, 0.0); // corner b
-  }
-  else if (d6 >= 0.0 && d5 <= d6)
-  {
-    at(0.0, 1.0); // corner c
-  }
-  else if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-  {
-    at(d1 / (d1 - d3), 0.0); // edge ab
-  }
-  else if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-  {
-    at(0.0, d2 / (d2 - d6)); // edge ac
-  }
-  else if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-  {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6)); // edge bc
-    for (int i = 0; i < 3; ++i)
-    {
-      closest[i] = b[i] + w * (c[i] - b[i]);
-    }
-  }
-  else
-  {
-    const double denom = va + vb + vc;
-    at(vb / denom, vc / denom); // inside
-  }
-  const Vec3 d = Sub(p, closest.data());
-  return std::sqrt(Dot(d, d));
+  const auto vec = [](const double* x) { return Vec3{ x[0], x[1], x[2] }; };
+  return std::sqrt(vtkMIMeshSurfaceWalk::SquaredDistance(vec(p), vec(a), vec(b), vec(c)));
 }
 
 Samples Gather(vtkPolyData* mesh)

@@ -121,7 +121,8 @@ Result RefineToBudget(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>&
 MIMESHFILTERSHIERARCHY_EXPORT bool BisectionMakesSliver(
   const vtkMIMeshHierarchy* hierarchy, vtkIdType face, double degrees);
 
-/// The distance from `p` to the triangle (a, b, c): to its closest point (see the file doc).
+/// The distance from `p` to the triangle (a, b, c): to its closest point (see the file doc;
+/// vtkMIMeshSurfaceWalk::ClosestWeights, shared with the correspondence stage).
 MIMESHFILTERSHIERARCHY_EXPORT double PointTriangleDistance(
   const double p[3], const double a[3], const double b[3], const double c[3]);
 }

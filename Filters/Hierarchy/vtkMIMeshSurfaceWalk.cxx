@@ -16,10 +16,6 @@
 
 namespace vtkMIMeshSurfaceWalk
 {
-namespace
-{
-// The closest point of triangle (a, b, c) to p, as barycentric weights (Ericson, "Real-Time
-// Collision Detection", 5.1.5: the Voronoi regions of the corners, then of the edges).
 void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, double w[3])
 {
   const Vec3 ab = Sub(b, a), ac = Sub(c, a), ap = Sub(p, a);
@@ -72,7 +68,15 @@ void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, 
   set(va / sum, vb / sum, vc / sum);
 }
 
-} // namespace
+double SquaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  double w[3];
+  ClosestWeights(a, b, c, p, w);
+  const Vec3 d{ p[0] - (w[0] * a[0] + w[1] * b[0] + w[2] * c[0]),
+    p[1] - (w[0] * a[1] + w[1] * b[1] + w[2] * c[1]),
+    p[2] - (w[0] * a[2] + w[1] * b[2] + w[2] * c[2]) };
+  return Dot(d, d);
+}
 
 void MeanValueWeights(
   const double* positions, vtkIdType v, const std::vector<vtkIdType>& ring, std::vector<double>& w)

@@ -43,6 +43,13 @@ inline Vec3 Unit(const Vec3& a)
   return n > 0.0 ? Vec3{ a[0] / n, a[1] / n, a[2] / n } : Vec3{ 0.0, 0.0, 0.0 };
 }
 
+/// The closest point of triangle (a, b, c) to p, as barycentric weights w (Ericson, "Real-Time
+/// Collision Detection", 5.1.5: the Voronoi regions of the corners, then of the edges; a flat
+/// triangle's corner a when p is in none of them).
+void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, double w[3]);
+/// The squared distance from p to triangle (a, b, c): to its closest point (ClosestWeights).
+double SquaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
 /// Whether the triangle (p0, p1, p2) folds over against the surface normals n0, n1, n2 under
 /// its corners: its normal at 90 degrees or more from one of them, or the triangle flat (doubled
 /// area at most 1e-10 times its longest edge squared, as vtkMIMeshParameterize judges flat
