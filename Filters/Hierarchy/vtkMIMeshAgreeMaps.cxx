@@ -1,17 +1,10 @@
 #include "vtkMIMeshAgreeMaps.h"
 
-#include "vtkDoubleArray.h"
-#include "vtkFieldData.h"
-#include "vtkIdTypeArray.h"
-#include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshLevelCut.h"
 #include "vtkMIMeshSurfaceWalk.h"
-#include "vtkNew.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <limits>
 

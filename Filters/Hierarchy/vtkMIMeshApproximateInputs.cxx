@@ -3,7 +3,6 @@
 #include "vtkMIMeshAgreeMaps.h"
 
 #include "vtkCellArray.h"
-#include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshLevelCut.h"
@@ -15,8 +14,8 @@
 #include "vtkStaticCellLocator.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace vtkMIMeshApproximateInputs
 {
