@@ -11,6 +11,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
 
 #include <algorithm>
@@ -85,24 +86,27 @@ struct Assignment
   std::vector<vtkIdType> Start, Samples;
 };
 
-Assignment Assign(const Samples& s, const Moving& in, const vtkMIMeshLevelCut& m, vtkIdType V)
+// Cut m as a vtkPolyData over input k's positions of `h` (shared, not copied: the moves show).
+vtkSmartPointer<vtkPolyData> CutMesh(vtkMIMeshHierarchy* h, int k, const vtkMIMeshLevelCut& m)
 {
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(V);
-  for (vtkIdType v = 0; v < V; ++v)
-  {
-    points->SetPoint(v, in.Positions + 3 * v);
-  }
+  points->SetData(h->GetPositions(k));
   vtkNew<vtkCellArray> polys;
   for (const auto& t : m.Triangles)
   {
     polys->InsertNextCell({ t[0], t[1], t[2] });
   }
-  vtkNew<vtkPolyData> cut;
+  auto cut = vtkSmartPointer<vtkPolyData>::New();
   cut->SetPoints(points);
   cut->SetPolys(polys);
   cut->BuildCells();
+  return cut;
+}
+
+// Each sample's closest triangle of `cut` (CutMesh of cut m, its positions as they are now).
+Assignment Assign(const Samples& s, vtkPolyData* cut, const vtkMIMeshLevelCut& m)
+{
+  cut->GetPoints()->Modified(); // the vertices moved since the last round
   const vtkIdType n = static_cast<vtkIdType>(s.P.size());
   std::vector<vtkIdType> of(n);
   std::vector<double> d2(n);
@@ -151,7 +155,8 @@ struct Approximation : vtkMIMeshSurfaceWalk::Mode
   // Per level and input, which triangles of the cut fold in the fit: the stage unfolds only
   // those it folds.
   std::vector<std::vector<std::vector<char>>> FitFolds;
-  std::vector<Samples> Points; // per input, spread for the current level's cut
+  std::vector<Samples> Points;                    // per input, spread for the current level's cut
+  std::vector<vtkSmartPointer<vtkPolyData>> Cuts; // per input, the current level's cut
 
   // The weighted squared distances from the samples of v's triangles to them, v at y.
   static double Energy(const Samples& s, const Assignment& a, const Moving& in,
@@ -294,6 +299,7 @@ struct Approximation : vtkMIMeshSurfaceWalk::Mode
       }
     }
     this->Points.resize(K);
+    this->Cuts.resize(K);
   }
 
   // Level l's new vertices follow their parents, each keeping the fit's place where that folds
@@ -327,6 +333,7 @@ struct Approximation : vtkMIMeshSurfaceWalk::Mode
         }
       }
       this->Points[k] = Spread(in.S, static_cast<vtkIdType>(m.Triangles.size()));
+      this->Cuts[k] = CutMesh(this->H, static_cast<int>(k), m);
     }
   }
 
@@ -334,10 +341,9 @@ struct Approximation : vtkMIMeshSurfaceWalk::Mode
   vtkIdType Round(const vtkMIMeshLevelCut& m, int level) override
   {
     vtkIdType steps = 0;
-    const vtkIdType V = this->H->GetNumberOfVertices();
     for (int k = 0; k < static_cast<int>(this->Inputs.size()); ++k)
     {
-      const Assignment a = Assign(this->Points[k], this->Inputs[k], m, V);
+      const Assignment a = Assign(this->Points[k], this->Cuts[k], m);
       steps += vtkMIMeshSurfaceWalk::MoveByColour(m, [&](size_t index)
         { return this->Move(this->Points[k], a, m, this->FitFolds[level][k], index, k); });
     }
