@@ -7,6 +7,7 @@
 #include "vtkExecutive.h"
 #include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshCheckLandmarks.h"
+#include "vtkMIMeshCompleteBaseMesh.h"
 #include "vtkMIMeshExactGeodesic.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshHierarchyWriter.h"
@@ -44,7 +45,7 @@ struct BaseOptions
 {
   std::vector<std::string> meshes;
   std::string output;
-  int vertices = 40;
+  int vertices = 0; // not given: 40, or the landmarks alone
   std::vector<std::string> rotations;
   std::string landmarks;
   bool keepConnectivity = false;
@@ -225,7 +226,7 @@ int RunBase(const BaseOptions& options)
     return 1;
   }
   vtkNew<vtkMIMeshProposeBaseMesh> propose;
-  propose->SetTargetVertices(options.vertices);
+  propose->SetTargetVertices(options.vertices > 0 ? options.vertices : 40);
   vtkNew<vtkMIMeshLandmarkReader> landmarks;
   if (!options.landmarks.empty())
   {
@@ -259,23 +260,43 @@ int RunBase(const BaseOptions& options)
   }
   // Then check the correspondences for sense (a mirrored input, a swapped pair, a landmark on
   // another limb) before anything is built from them, and flip base edges whose curves would
-  // detour on some input (unless told not to).
+  // detour on some input (unless told not to). With landmarks and --vertices, the landmarks'
+  // base mesh is completed (its map carries the added vertices to every input), and the
+  // result checked and untangled again.
+  const bool complete = !options.landmarks.empty() && options.vertices > 0;
   vtkNew<vtkMIMeshCheckLandmarks> check;
   check->SetBaseConnection(propose->GetOutputPort());
   check->SetSource(options.landmarks.empty() ? nullptr : options.landmarks.c_str());
   vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
   untangle->SetBaseConnection(check->GetOutputPort());
   untangle->SetMaximumFlips(options.maxFlips);
+  vtkAlgorithm* checked = options.keepConnectivity ? static_cast<vtkAlgorithm*>(check) : untangle;
+  vtkNew<vtkMIMeshCompleteBaseMesh> completion;
+  completion->SetBaseConnection(checked->GetOutputPort());
+  completion->SetTargetVertices(std::max(4, options.vertices));
+  vtkNew<vtkMIMeshCheckLandmarks> checkCompleted;
+  checkCompleted->SetBaseConnection(completion->GetOutputPort());
+  checkCompleted->SetSource(options.landmarks.c_str());
+  checkCompleted->SetPlacedVertices(
+    landmarks->GetIds() ? landmarks->GetIds()->GetNumberOfTuples() : 0);
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangleCompleted;
+  untangleCompleted->SetBaseConnection(checkCompleted->GetOutputPort());
+  untangleCompleted->SetMaximumFlips(options.maxFlips);
   for (const auto& reader : readers)
   {
     check->AddMeshConnection(reader->GetOutputPort());
     untangle->AddMeshConnection(reader->GetOutputPort());
+    completion->AddMeshConnection(reader->GetOutputPort());
+    checkCompleted->AddMeshConnection(reader->GetOutputPort());
+    untangleCompleted->AddMeshConnection(reader->GetOutputPort());
   }
   // Each stage runs under its own progress bar (on a terminal), and is timed.
   const auto start = std::chrono::steady_clock::now();
   nlohmann::json seconds = nlohmann::json::object();
+  std::vector<std::string> stages; // in the order they ran
   auto run = [&](const char* stage, vtkAlgorithm* algorithm)
   {
+    stages.push_back(stage);
     const auto stageStart = std::chrono::steady_clock::now();
     ProgressBar bar(stage, !options.json);
     bar.Watch(algorithm);
@@ -288,7 +309,17 @@ int RunBase(const BaseOptions& options)
   {
     return 1; // the failing stage has printed its one error
   }
-  vtkAlgorithm* last = options.keepConnectivity ? static_cast<vtkAlgorithm*>(check) : untangle;
+  if (complete && (!run("complete", completion) || !run("check completed", checkCompleted) ||
+                    (!options.keepConnectivity && !run("untangle completed", untangleCompleted))))
+  {
+    return 1;
+  }
+  // What the last untangling and check did is what is reported.
+  vtkMIMeshUntangleBaseMesh* untangled = complete ? untangleCompleted.Get() : untangle.Get();
+  vtkAlgorithm* last =
+    complete
+      ? (options.keepConnectivity ? static_cast<vtkAlgorithm*>(checkCompleted) : untangleCompleted)
+      : checked;
   vtkNew<vtkMIMeshBaseMeshWriter> writer;
   writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(options.output.c_str());
@@ -299,8 +330,8 @@ int RunBase(const BaseOptions& options)
   nlohmann::json out = { { "file", options.output } };
   if (!options.keepConnectivity)
   {
-    out["untangle"] = { { "detours_before", untangle->GetNumberOfDetoursBefore() },
-      { "flips", untangle->GetFlips() }, { "detours_after", untangle->GetDetours() } };
+    out["untangle"] = { { "detours_before", untangled->GetNumberOfDetoursBefore() },
+      { "flips", untangled->GetFlips() }, { "detours_after", untangled->GetDetours() } };
   }
   if (!options.json)
   {
@@ -309,14 +340,14 @@ int RunBase(const BaseOptions& options)
               << " base vertices, " << written->GetNumberOfPolys() << " triangles)\n";
     if (!options.keepConnectivity)
     {
-      std::cout << untangle->GetNumberOfDetoursBefore() << " curves detoured; "
-                << untangle->GetFlips().size() << " base edges flipped, "
-                << untangle->GetDetours().size() << " curves still detour\n";
-      for (const auto& line : untangle->GetFlips())
+      std::cout << untangled->GetNumberOfDetoursBefore() << " curves detoured; "
+                << untangled->GetFlips().size() << " base edges flipped, "
+                << untangled->GetDetours().size() << " curves still detour\n";
+      for (const auto& line : untangled->GetFlips())
       {
         std::cout << "  " << line << "\n";
       }
-      for (const auto& line : untangle->GetDetours())
+      for (const auto& line : untangled->GetDetours())
       {
         std::cout << "  still: " << line << "\n";
       }
@@ -324,6 +355,13 @@ int RunBase(const BaseOptions& options)
     std::cout << "checking its partition of each input:\n";
   }
   out["warnings"] = check->GetWarnings();
+  if (complete)
+  {
+    for (const auto& warning : checkCompleted->GetWarnings())
+    {
+      out["warnings"].push_back(warning);
+    }
+  }
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.output);
   pipeline->GetBaseReader()->CheckLandmarksOff(); // checked above, before it was written
@@ -344,14 +382,12 @@ int RunBase(const BaseOptions& options)
   else
   {
     std::ostringstream line;
-    line << std::fixed << std::setprecision(2) << "base: propose "
-         << seconds["propose"].get<double>() << " s, check " << seconds["check"].get<double>()
-         << " s";
-    if (!options.keepConnectivity)
+    line << std::fixed << std::setprecision(2) << "base:";
+    for (const auto& stage : stages)
     {
-      line << ", untangle " << seconds["untangle"].get<double>() << " s";
+      line << " " << stage << " " << seconds[stage].get<double>() << " s,";
     }
-    line << ", partition of every input " << seconds["partition"].get<double>() << " s; total "
+    line << " partition of every input " << seconds["partition"].get<double>() << " s; total "
          << seconds["total"].get<double>() << " s\n";
     std::cout << line.str();
   }
@@ -724,16 +760,19 @@ Subcommand AddBase(CLI::App& app)
         ->expected(2, CLI::detail::expected_max_vector_size);
       command->add_option("-o,--output", options.output, "Base-mesh file to write (.json)")
         ->required();
-      command->add_option("--vertices", options.vertices, "Base vertices wanted (4 or more)")
-        ->check(CLI::Range(4, 1000000))
-        ->capture_default_str();
+      command
+        ->add_option("--vertices", options.vertices,
+          "Base vertices wanted (4 or more; default 40). With --landmarks: the landmarks and "
+          "more vertices, carried to every input through the landmarks' own base mesh "
+          "(vtkMIMeshCompleteBaseMesh), up to this many; default: the landmarks alone")
+        ->check(CLI::Range(4, 1000000));
       command->add_option("--rotate", options.rotations,
         "INPUT:X:Y:Z: before matching, turn input INPUT (0-based) by X degrees about the x "
         "axis, then Y about the y axis, then Z about the z axis (fixed axes, right-handed: "
         "counter-clockwise seen from the axis' positive end; repeatable)");
       command->add_option("--landmarks", options.landmarks,
-        "Landmark file (.json): the base vertices are exactly its landmarks, with their ids on "
-        "every input (--vertices and --rotate are then not used)");
+        "Landmark file (.json): the base vertices are its landmarks, with their ids on every "
+        "input, and with --vertices more (--rotate is then not used)");
       command->add_flag("--keep-connectivity", options.keepConnectivity,
         "Do not flip base edges whose curves would detour around each other on some input");
       command

@@ -36,7 +36,7 @@ def main():
     k = int(sys.argv[3]) if len(sys.argv) > 3 else 0
     fraction = float(sys.argv[4]) if len(sys.argv) > 4 else 0.12
     data = json.loads(base.read_text())
-    ids = [v["ids"][k] for v in data["vertices"] if v.get("name") == name]
+    ids = [v["ids"][k] for v in data["vertices"] if isinstance(v, dict) and v.get("name") == name]
     if not ids:
         sys.exit(f"{base}: no base vertex named '{name}'")
     points = off_points(base.parent / data["inputs"][k])

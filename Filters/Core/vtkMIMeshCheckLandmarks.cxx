@@ -341,7 +341,7 @@ std::string CheckOrientation(const Base& base, const std::vector<Surface>& surfa
 // Step 2: "" or why the pair that gains most by an exchange, on the first input with one, is
 // refused.
 std::string CheckSwaps(const Base& base, const std::vector<Surface>& surfaces, const Distances& g,
-  double factor, double minimum)
+  double factor, double minimum, vtkIdType placed)
 {
   std::vector<std::vector<vtkIdType>> rings(base.Size());
   for (const auto& [a, b] : base.Edges)
@@ -355,7 +355,7 @@ std::string CheckSwaps(const Base& base, const std::vector<Surface>& surfaces, c
     auto cost = [&](vtkIdType a, vtkIdType x) { return StarCost(g, k, rings[a], a, x); };
     double bestGain = 0.0;
     vtkIdType ba = -1, bb = -1;
-    for (vtkIdType a = 0; a < base.Size(); ++a)
+    for (vtkIdType a = 0; a < std::min(placed, base.Size()); ++a)
     {
       for (vtkIdType b = a + 1; b < base.Size(); ++b)
       {
@@ -567,7 +567,9 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
       }
     }
   }
-  if (!(error = CheckSwaps(base, surfaces, g, this->SwapFactor, this->MinimumSwapCost)).empty())
+  if (!(error = CheckSwaps(base, surfaces, g, this->SwapFactor, this->MinimumSwapCost,
+          this->PlacedVertices < 0 ? base.Size() : this->PlacedVertices))
+         .empty())
   {
     return fail(error);
   }
@@ -604,6 +606,7 @@ void vtkMIMeshCheckLandmarks::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FarDistance: " << this->FarDistance << "\n";
   os << indent << "SwapFactor: " << this->SwapFactor << "\n";
   os << indent << "MinimumSwapCost: " << this->MinimumSwapCost << "\n";
+  os << indent << "PlacedVertices: " << this->PlacedVertices << "\n";
   os << indent << "MinimumBaseVertices: " << this->MinimumBaseVertices << "\n";
   os << indent << "Source: " << (this->Source ? this->Source : "(none)") << "\n";
 }

@@ -98,6 +98,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Step 2 judges only pairs with one of the first PlacedVertices base vertices (placed by
+   * hand: the landmarks); the others, added and matched through a map by
+   * vtkMIMeshCompleteBaseMesh, cannot be swapped by a slip of the hand, and where the map
+   * distorts (unlike heads) their stars can favour an exchange without a fault. -1 (default):
+   * every vertex.
+   */
+  vtkSetClampMacro(PlacedVertices, vtkIdType, -1, VTK_ID_MAX);
+  vtkGetMacro(PlacedVertices, vtkIdType);
+  ///@}
+
+  ///@{
   /// Step 2: a pair is swapped when exchanging it makes its two stars this many times cheaper
   /// (a ratio, clamped to [1, 1000]; default 3) ...
   vtkSetClampMacro(SwapFactor, double, 1.0, 1000.0);
@@ -145,6 +157,7 @@ protected:
   double FarDistance;
   double SwapFactor;
   double MinimumSwapCost;
+  vtkIdType PlacedVertices = -1;
   int MinimumBaseVertices;
   char* Source;
   std::vector<std::string> Warnings;

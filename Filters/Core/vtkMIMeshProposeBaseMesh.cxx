@@ -184,21 +184,18 @@ public:
   }
 };
 
-// For every vertex, the landmark (its vertex on input 0) nearest along the mesh's edges:
-// Dijkstra from all landmarks at once.
-std::vector<vtkIdType> NearestLandmark(
-  const Simplifier& s, const std::vector<std::vector<vtkIdType>>& landmarks)
+// Dijkstra along the mesh's edges from `sources` (distance 0) over the distances already in
+// `distance`: every vertex that gets nearer takes its new source's `nearest`.
+void Grow(const Simplifier& s, const std::vector<vtkIdType>& sources, std::vector<double>& distance,
+  std::vector<vtkIdType>& nearest)
 {
-  const size_t n = s.P.size();
-  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  std::vector<vtkIdType> nearest(n, -1);
   using Item = std::pair<double, vtkIdType>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
-  for (const auto& landmark : landmarks)
+  for (vtkIdType v : sources)
   {
-    distance[landmark[0]] = 0.0;
-    nearest[landmark[0]] = landmark[0];
-    front.push({ 0.0, landmark[0] });
+    distance[v] = 0.0;
+    nearest[v] = v;
+    front.push({ 0.0, v });
   }
   while (!front.empty())
   {
@@ -220,7 +217,58 @@ std::vector<vtkIdType> NearestLandmark(
       }
     }
   }
+}
+
+std::vector<vtkIdType> FirstIds(const std::vector<std::vector<vtkIdType>>& landmarks)
+{
+  std::vector<vtkIdType> ids;
+  for (const auto& landmark : landmarks)
+  {
+    ids.push_back(landmark[0]);
+  }
+  return ids;
+}
+
+// For every vertex, the landmark (its vertex on input 0) nearest along the mesh's edges:
+// Dijkstra from all landmarks at once.
+std::vector<vtkIdType> NearestLandmark(
+  const Simplifier& s, const std::vector<std::vector<vtkIdType>>& landmarks)
+{
+  std::vector<double> distance(s.P.size(), std::numeric_limits<double>::infinity());
+  std::vector<vtkIdType> nearest(s.P.size(), -1);
+  Grow(s, FirstIds(landmarks), distance, nearest);
   return nearest;
+}
+
+// `count` more vertices of S^1, each in turn the one farthest along the edges from the
+// landmarks and the vertices taken before it (farthest-point sampling; ties to the smaller
+// id): evenly spread over the surface, whatever the landmarks left uncovered.
+std::vector<vtkIdType> FarthestPoints(
+  const Simplifier& s, const std::vector<std::vector<vtkIdType>>& landmarks, vtkIdType count)
+{
+  std::vector<double> distance(s.P.size(), std::numeric_limits<double>::infinity());
+  std::vector<vtkIdType> nearest(s.P.size(), -1);
+  Grow(s, FirstIds(landmarks), distance, nearest);
+  std::vector<vtkIdType> added;
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    vtkIdType far = -1;
+    for (vtkIdType v = 0; v < static_cast<vtkIdType>(s.P.size()); ++v)
+    {
+      if (!s.VF[v].empty() && std::isfinite(distance[v]) && distance[v] > 0.0 &&
+          (far < 0 || distance[v] > distance[far]))
+      {
+        far = v;
+      }
+    }
+    if (far < 0)
+    {
+      break; // every vertex is taken
+    }
+    added.push_back(far);
+    Grow(s, { far }, distance, nearest);
+  }
+  return added;
 }
 
 // The name an input goes by in messages and in the base file: its source file, or else one
@@ -567,6 +615,17 @@ std::vector<Vec> Normalised(vtkPolyData* mesh, const std::array<double, 3>& rota
   return out;
 }
 
+// An input's vertex positions.
+std::vector<Vec> Positions(vtkPolyData* mesh)
+{
+  std::vector<Vec> out(mesh->GetNumberOfPoints());
+  for (vtkIdType v = 0; v < static_cast<vtkIdType>(out.size()); ++v)
+  {
+    mesh->GetPoint(v, out[v].data());
+  }
+  return out;
+}
+
 // The preimages of an input's vertices (points of S^1, so S^1's own positions meet them).
 std::vector<Vec> Preimages(vtkDataArray* preimages)
 {
@@ -578,13 +637,17 @@ std::vector<Vec> Preimages(vtkDataArray* preimages)
   return out;
 }
 
-// Component k of `corresponding`: for each base vertex in turn, the vertex of `target`
-// nearest to its reference position that no earlier base vertex took.
+// Component k of `corresponding` from base vertex `first` on: for each base vertex in turn,
+// the vertex of `target` nearest to its reference position that no earlier base vertex took.
 void MatchNearest(const std::vector<Vec>& reference, const std::vector<vtkIdType>& kept,
-  const std::vector<Vec>& target, int k, vtkIdTypeArray* corresponding)
+  vtkIdType first, const std::vector<Vec>& target, int k, vtkIdTypeArray* corresponding)
 {
   std::vector<char> taken(target.size(), 0);
-  for (vtkIdType b = 0; b < static_cast<vtkIdType>(kept.size()); ++b)
+  for (vtkIdType b = 0; b < first; ++b)
+  {
+    taken[corresponding->GetTypedComponent(b, k)] = 1;
+  }
+  for (vtkIdType b = first; b < static_cast<vtkIdType>(kept.size()); ++b)
   {
     const Vec& p = reference[kept[b]];
     vtkIdType best = -1;
@@ -634,7 +697,7 @@ void AddNames(const std::vector<std::string>& landmarkNames, vtkIdType nb,
   vtkNew<vtkStringArray> names;
   names->SetName(vtkMIMeshArrayNames::VertexName());
   names->SetNumberOfValues(nb);
-  for (vtkIdType b = 0; b < nb && !landmarkNames.empty(); ++b)
+  for (vtkIdType b = 0; b < std::min(nb, static_cast<vtkIdType>(landmarkNames.size())); ++b)
   {
     names->SetValue(b, landmarkNames[b]);
   }
@@ -651,8 +714,10 @@ void AddNames(const std::vector<std::string>& landmarkNames, vtkIdType nb,
 
 vtkMIMeshProposeBaseMesh::vtkMIMeshProposeBaseMesh()
   : TargetVertices(40)
+  , LandmarksOnly(true)
   , LandmarkSource(nullptr)
   , PreimageArrayName(nullptr)
+  , ImageArrayName(nullptr)
 {
   this->SetNumberOfInputPorts(1);
 }
@@ -661,6 +726,7 @@ vtkMIMeshProposeBaseMesh::~vtkMIMeshProposeBaseMesh()
 {
   this->SetLandmarkSource(nullptr);
   this->SetPreimageArrayName(nullptr);
+  this->SetImageArrayName(nullptr);
 }
 
 int vtkMIMeshProposeBaseMesh::FillInputPortInformation(int, vtkInformation* info)
@@ -730,6 +796,18 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   }
   const int K = static_cast<int>(inputs.size());
   const bool byPreimage = this->PreimageArrayName && *this->PreimageArrayName;
+  vtkDataArray* images = nullptr;
+  if (this->ImageArrayName && *this->ImageArrayName)
+  {
+    images = inputs[0]->GetPointData()->GetArray(this->ImageArrayName);
+    if (!images || images->GetNumberOfComponents() != 3 * K ||
+        images->GetNumberOfTuples() != inputs[0]->GetNumberOfPoints())
+    {
+      return fail("input 0 (" + InputName(inputs[0], 0) + ") has no point-data array '" +
+                  this->ImageArrayName + "' of " + std::to_string(3 * K) +
+                  " components (ImageArrayName)");
+    }
+  }
   std::vector<vtkDataArray*> preimages(K, nullptr);
   if (byPreimage && !(error = GetPreimages(inputs, this->PreimageArrayName, preimages)).empty())
   {
@@ -749,21 +827,33 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return fail(error);
   }
-  const vtkIdType target = byLandmarks ? landmarks.Size() : this->TargetVertices;
+  // Without LandmarksOnly, the vertices added to the landmarks are spread evenly over S^1 and
+  // then kept as landmarks are: the base mesh is the dual of their geodesic Voronoi regions.
+  std::vector<std::vector<vtkIdType>> kept1 = this->Landmarks;
+  if (byLandmarks && !this->LandmarksOnly)
+  {
+    for (vtkIdType v : FarthestPoints(s, this->Landmarks, this->TargetVertices - landmarks.Size()))
+    {
+      kept1.push_back({ v });
+      s.Kept[v] = 1;
+    }
+  }
+  const LandmarkSet all{ kept1, this->LandmarkNames, landmarks.Source };
+  const vtkIdType target = byLandmarks ? all.Size() : this->TargetVertices;
   this->UpdateProgress(0.0);
-  const vtkIdType alive = Simplify(s, target, this->Landmarks,
-    [this](double done) { this->UpdateProgress(std::min(0.99, done)); });
+  const vtkIdType alive =
+    Simplify(s, target, kept1, [this](double done) { this->UpdateProgress(std::min(0.99, done)); });
   if (alive > target)
   {
-    return fail(SimplificationFailure(s, alive, landmarks, InputName(inputs[0], 0)));
+    return fail(SimplificationFailure(s, alive, all, InputName(inputs[0], 0)));
   }
   std::vector<vtkIdType> baseIndex;
-  const std::vector<vtkIdType> kept = BaseVertices(s, this->Landmarks, baseIndex);
+  const std::vector<vtkIdType> kept = BaseVertices(s, kept1, baseIndex);
   const vtkIdType nb = static_cast<vtkIdType>(kept.size());
 
-  // 2. Correspondence: the landmarks' own ids, or else, on each other input, the vertex nearest
-  // to the base vertex: whose preimage is nearest its point of S^1, or nearest in normalised
-  // space.
+  // 2. Correspondence: the landmarks' own ids; every other base vertex takes, on each other
+  // input, the vertex nearest to it: whose preimage is nearest its point of S^1, or nearest
+  // in normalised space.
   vtkNew<vtkIdTypeArray> corresponding;
   corresponding->SetName(vtkMIMeshArrayNames::CorrespondingVertex());
   corresponding->SetNumberOfComponents(K);
@@ -771,7 +861,7 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   for (vtkIdType b = 0; b < nb; ++b)
   {
     corresponding->SetTypedComponent(b, 0, kept[b]);
-    for (int k = 1; k < K && byLandmarks; ++k)
+    for (int k = 1; k < K && b < landmarks.Size(); ++k)
     {
       corresponding->SetTypedComponent(b, k, this->Landmarks[b][k]);
     }
@@ -781,12 +871,31 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
     return k < static_cast<int>(this->Rotations.size()) ? this->Rotations[k]
                                                         : std::array<double, 3>{ 0, 0, 0 };
   };
-  const std::vector<Vec> reference =
-    byLandmarks ? std::vector<Vec>() : (byPreimage ? s.P : Normalised(inputs[0], rotation(0)));
-  for (int k = 1; k < K && !byLandmarks; ++k)
+  if (nb > landmarks.Size())
   {
-    MatchNearest(reference, kept,
-      byPreimage ? Preimages(preimages[k]) : Normalised(inputs[k], rotation(k)), k, corresponding);
+    for (int k = 1; k < K; ++k)
+    {
+      std::vector<Vec> reference;
+      if (images)
+      {
+        reference.resize(s.P.size());
+        for (vtkIdType v = 0; v < static_cast<vtkIdType>(s.P.size()); ++v)
+        {
+          for (int j = 0; j < 3; ++j)
+          {
+            reference[v][j] = images->GetComponent(v, 3 * k + j);
+          }
+        }
+      }
+      else
+      {
+        reference = byPreimage ? s.P : Normalised(inputs[0], rotation(0));
+      }
+      MatchNearest(reference, kept, landmarks.Size(),
+        images ? Positions(inputs[k])
+               : (byPreimage ? Preimages(preimages[k]) : Normalised(inputs[k], rotation(k))),
+        k, corresponding);
+    }
   }
 
   BuildBaseMesh(s, kept, baseIndex, output);

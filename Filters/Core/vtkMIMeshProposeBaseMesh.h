@@ -67,9 +67,26 @@ public:
 
   ///@{
   /// Base vertices wanted (a count, clamped to [4, 100000]). Default 40. Ignored with
-  /// landmarks.
+  /// landmarks unless LandmarksOnly is off (then at least the landmarks' number).
   vtkSetClampMacro(TargetVertices, int, 4, 100000);
   vtkGetMacro(TargetVertices, int);
+  ///@}
+
+  ///@{
+  /**
+   * With landmarks: on (default), the base vertices are exactly the landmarks; off, there are
+   * TargetVertices of them (at least the landmarks): the landmarks, then vertices of S^1
+   * spread evenly by farthest-point sampling along its edges (each the vertex farthest from
+   * the landmarks and those taken before it). All are then kept as landmarks are in step 1
+   * (the base mesh is the dual of their geodesic Voronoi regions), and each added vertex is
+   * matched on the other inputs by step 2 (through ImageArrayName or PreimageArrayName when set),
+   * never taking a landmark's vertex. The added vertices come after the landmarks, in the order
+   * they were taken, unnamed. vtkMIMeshCompleteBaseMesh uses it to complete a base mesh on a few
+   * landmarks.
+   */
+  vtkSetMacro(LandmarksOnly, bool);
+  vtkGetMacro(LandmarksOnly, bool);
+  vtkBooleanMacro(LandmarksOnly, bool);
   ///@}
 
   /// Rotation of input k before normalisation, degrees about x, y, z (applied in that order).
@@ -97,6 +114,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The point-data array of input 0 (3 K components: for each vertex of S^1, its image on
+   * input 0, 1, ..., K - 1) through which the vertices added to landmarks are matched in
+   * step 2 (LandmarksOnly off): each takes the free vertex of S^k nearest its image there.
+   * Null (default): PreimageArrayName, or normalised positions. vtkMIMeshCompleteBaseMesh
+   * sets it.
+   */
+  vtkSetStringMacro(ImageArrayName);
+  vtkGetStringMacro(ImageArrayName);
+  ///@}
+
+  ///@{
   /// Where the landmarks came from (a file name); errors about a landmark begin with it.
   /// Default none.
   vtkSetStringMacro(LandmarkSource);
@@ -114,11 +143,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int TargetVertices;
+  bool LandmarksOnly;
   std::vector<std::array<double, 3>> Rotations;
   std::vector<std::vector<vtkIdType>> Landmarks; // [landmark][input]
   std::vector<std::string> LandmarkNames;
   char* LandmarkSource;
   char* PreimageArrayName;
+  char* ImageArrayName;
   std::string LastError;
 
 private:

@@ -1,5 +1,6 @@
 set(classes
   vtkMIMeshBlend
+  vtkMIMeshCompleteBaseMesh
   vtkMIMeshDetails
   vtkMIMeshExtractLevel
   vtkMIMeshFit

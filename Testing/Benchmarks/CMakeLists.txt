@@ -3,7 +3,7 @@
 # `build/bin/mimesh_benchmark_fit`, `build/bin/mimesh_benchmark_foldovers`,
 # `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`,
 # `build/bin/mimesh_benchmark_interpolate`, `build/bin/mimesh_benchmark_export`,
-# `build/bin/mimesh_benchmark_normal_maps`
+# `build/bin/mimesh_benchmark_normal_maps`, `build/bin/mimesh_benchmark_base`
 # (Testing/Benchmarks/README.md).
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
@@ -51,3 +51,10 @@ target_link_libraries(mimesh_benchmark_normal_maps PRIVATE MIMesh::RenderingOffs
   VTK::InteractionStyle mimesh_warnings)
 vtk_module_autoinit(TARGETS mimesh_benchmark_normal_maps MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 target_compile_definitions(mimesh_benchmark_normal_maps PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+
+add_executable(mimesh_benchmark_base BenchmarkBaseMesh.cxx)
+target_link_libraries(mimesh_benchmark_base PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersSynthetic
+  MIMesh::IOCore MIMesh::FiltersCore VTK::CommonCore VTK::CommonDataModel nlohmann_json::nlohmann_json
+  mimesh_warnings)
+target_compile_definitions(mimesh_benchmark_base PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+target_include_directories(mimesh_benchmark_base PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")

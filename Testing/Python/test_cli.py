@@ -246,6 +246,31 @@ def test_base_from_landmarks(mimesh, mesh_dir, scratch):
     assert not (scratch / "c.json").exists()
 
 
+def test_base_from_few_landmarks_completed(mimesh, mesh_dir, scratch):
+    # 16 tips and joints, completed to 24 base vertices (vtkMIMeshCompleteBaseMesh): the
+    # landmarks first, with their names and ids, the added vertices unnamed (a bare id list).
+    landmarks = mesh_dir.parent / "quadrupeds-tips.json"
+    meshes = [mesh_dir / f"{m}.off" for m in ("cow", "bull", "triceratops")]
+    base = scratch / "tips.json"
+    r = mimesh("base", *meshes, "--landmarks", landmarks, "--vertices", "24", "--keep-connectivity",
+               "-o", base)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.startswith(f"wrote {base} (24 base vertices, 44 triangles)\n")
+    assert r.stdout.count(" 44 patches, 66 curves, ") == 3
+    assert re.search(r"^base: propose [0-9.]+ s, check [0-9.]+ s, complete [0-9.]+ s, "
+                     r"check completed [0-9.]+ s, partition", r.stdout, re.M), r.stdout
+    vertices = json.loads(base.read_text())["vertices"]
+    given = json.loads(landmarks.read_text())["landmarks"]
+    assert [v["name"] for v in vertices[:16]] == [l["name"] for l in given]
+    assert [v["ids"] for v in vertices[:16]] == [l["ids"] for l in given]
+    assert all(isinstance(v, list) and len(v) == 3 for v in vertices[16:])
+    # Without --vertices, the landmarks alone.
+    r = mimesh("base", *meshes, "--landmarks", landmarks, "--keep-connectivity", "-o", base)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.startswith(f"wrote {base} (16 base vertices, 28 triangles)\n")
+    assert " complete " not in r.stdout
+
+
 def test_render_and_plot_run_in_mimesh_render(build_dir, mesh_dir, tmp_path):
     # mimesh itself does not load the offscreen rendering (OSMesa and its LLVM): `render` and
     # `plot` execute mimesh_render beside it, with the same arguments. Without it, one error.
