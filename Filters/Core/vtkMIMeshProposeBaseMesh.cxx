@@ -852,8 +852,8 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   const vtkIdType nb = static_cast<vtkIdType>(kept.size());
 
   // 2. Correspondence: the landmarks' own ids; every other base vertex takes, on each other
-  // input, the vertex nearest to it: whose preimage is nearest its point of S^1, or nearest
-  // in normalised space.
+  // input, the vertex nearest to it: nearest its image there, or whose preimage is nearest
+  // its point of S^1, or nearest in normalised space.
   vtkNew<vtkIdTypeArray> corresponding;
   corresponding->SetName(vtkMIMeshArrayNames::CorrespondingVertex());
   corresponding->SetNumberOfComponents(K);
@@ -873,25 +873,26 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   };
   if (nb > landmarks.Size())
   {
+    // What a base vertex's place on S^1 is compared with on input k: its image there
+    // (ImageArrayName; against that input's positions), or, for every input alike, S^1's
+    // position (against the preimages) or S^1's normalised position.
+    const std::vector<Vec> first =
+      images ? std::vector<Vec>() : (byPreimage ? s.P : Normalised(inputs[0], rotation(0)));
     for (int k = 1; k < K; ++k)
     {
-      std::vector<Vec> reference;
+      std::vector<Vec> image;
       if (images)
       {
-        reference.resize(s.P.size());
+        image.resize(s.P.size());
         for (vtkIdType v = 0; v < static_cast<vtkIdType>(s.P.size()); ++v)
         {
           for (int j = 0; j < 3; ++j)
           {
-            reference[v][j] = images->GetComponent(v, 3 * k + j);
+            image[v][j] = images->GetComponent(v, 3 * k + j);
           }
         }
       }
-      else
-      {
-        reference = byPreimage ? s.P : Normalised(inputs[0], rotation(0));
-      }
-      MatchNearest(reference, kept, landmarks.Size(),
+      MatchNearest(images ? image : first, kept, landmarks.Size(),
         images ? Positions(inputs[k])
                : (byPreimage ? Preimages(preimages[k]) : Normalised(inputs[k], rotation(k))),
         k, corresponding);

@@ -10,7 +10,11 @@
 #define vtkMIMeshRefusal_h
 
 #include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkDataObject.h"
+#include "vtkExecutive.h"
+#include "vtkNew.h"
 #include "vtkSetGet.h"
 
 #include <string>
@@ -32,6 +36,19 @@ inline int Refuse(
   const int result = Refuse(filter, lastError, message);
   output->Initialize();
   return result;
+}
+
+/// Keeps an internal stage's errors and warnings, and its executive's echo of them, off the
+/// output window: the algorithm that runs it makes the stage's message its own one message.
+inline void Quiet(vtkAlgorithm* stage)
+{
+  vtkNew<vtkCallbackCommand> quiet;
+  for (vtkObject* o :
+    { static_cast<vtkObject*>(stage), static_cast<vtkObject*>(stage->GetExecutive()) })
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, quiet);
+    o->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
 }
 }
 

@@ -1,9 +1,7 @@
 #include "vtkMIMeshUntangleBaseMesh.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -220,12 +218,7 @@ private:
     p->SetConstructValidity(construct);
     // Its messages become this filter's one message (or are expected: the curves traced
     // alone cross), so they are not printed.
-    vtkNew<vtkCallbackCommand> quiet;
-    for (vtkObject* o : { static_cast<vtkObject*>(p), static_cast<vtkObject*>(p->GetExecutive()) })
-    {
-      o->AddObserver(vtkCommand::ErrorEvent, quiet);
-      o->AddObserver(vtkCommand::WarningEvent, quiet);
-    }
+    vtkMIMeshRefusal::Quiet(p);
     p->GetExecutive()->Update();
     ++this->Partitions;
     std::vector<double> lengths;

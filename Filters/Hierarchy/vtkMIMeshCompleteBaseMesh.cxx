@@ -1,7 +1,5 @@
 #include "vtkMIMeshCompleteBaseMesh.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -24,7 +22,6 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
-#include <atomic>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIMeshCompleteBaseMesh);
@@ -43,18 +40,6 @@ std::string InputName(vtkPolyData* input, int k)
                                                    : "input " + std::to_string(k);
 }
 
-// Silences an internal stage: its one message becomes this filter's.
-void Quiet(vtkAlgorithm* algorithm)
-{
-  vtkNew<vtkCallbackCommand> quiet;
-  for (vtkObject* o :
-    { static_cast<vtkObject*>(algorithm), static_cast<vtkObject*>(algorithm->GetExecutive()) })
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, quiet);
-    o->AddObserver(vtkCommand::WarningEvent, quiet);
-  }
-}
-
 // Step 1 for input k: its cut mesh parameterized by `base`, or null with `error`.
 vtkSmartPointer<vtkPolyData> Parameterized(
   vtkPolyData* mesh, vtkPolyData* base, int k, std::string& error)
@@ -63,11 +48,11 @@ vtkSmartPointer<vtkPolyData> Parameterized(
   partition->SetInputData(0, mesh);
   partition->SetInputData(1, base);
   partition->SetInputIndex(k);
-  Quiet(partition);
+  vtkMIMeshRefusal::Quiet(partition);
   vtkNew<vtkMIMeshParameterize> parameterize;
   parameterize->SetInputConnection(0, partition->GetOutputPort(0));
   parameterize->SetInputData(1, base);
-  Quiet(parameterize);
+  vtkMIMeshRefusal::Quiet(parameterize);
   parameterize->GetExecutive()->Update();
   const std::string why =
     !partition->GetLastError().empty() ? partition->GetLastError() : parameterize->GetLastError();
@@ -170,7 +155,7 @@ int vtkMIMeshCompleteBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   }
 
   // 1. The map between the inputs: every input partitioned and parameterized by the landmarks'
-  // base mesh, and each vertex of S^k placed on S^1 through it.
+  // base mesh, and each vertex of S^1 placed on every input through it.
   this->UpdateProgress(0.0);
   std::vector<vtkSmartPointer<vtkPolyData>> cuts;
   std::vector<vtkPolyData*> cutMeshes;
@@ -211,7 +196,7 @@ int vtkMIMeshCompleteBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   {
     propose->AddInputData(0, input);
   }
-  Quiet(propose);
+  vtkMIMeshRefusal::Quiet(propose);
   propose->GetExecutive()->Update();
   if (!propose->GetLastError().empty())
   {

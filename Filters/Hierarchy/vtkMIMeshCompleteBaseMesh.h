@@ -11,21 +11,21 @@
  * 1. the base mesh on the landmarks (port 0; as vtkMIMeshProposeBaseMesh makes it from
  *    landmarks, and vtkMIMeshUntangleBaseMesh untangles it) partitions every input
  *    (vtkMIMeshPatchPartition) and each patch is parameterized onto its base triangle
- *    (vtkMIMeshParameterize, eq. (1)). That is a map between the inputs: a point of S^k at
- *    (u, v) in base face f is the point of S^1 at (u, v) in the patch of f (eq. (2)), the map
- *    the MIMesh of this base mesh converges to. Each vertex of S^k, k > 0, gets its preimage
- *    on S^1 through it;
- * 2. S^1 is simplified to TargetVertices vertices that include the landmarks
- *    (vtkMIMeshProposeBaseMesh with LandmarksOnly off: quadric order, so the added vertices
- *    go where the shape needs them), and each added vertex takes, on every other input, the
- *    free vertex whose preimage is nearest it. The landmarks keep their ids and names and
- *    come first; the connectivity is S^1's simplified mesh.
+ *    (vtkMIMeshParameterize, eq. (1)). That is a map between the inputs: a point of S^1 at
+ *    (u, v) in base face f is the point of S^k at (u, v) in the patch of f (eq. (2)), the map
+ *    the MIMesh of this base mesh converges to. Each vertex of S^1 gets its image on every
+ *    input through it;
+ * 2. vtkMIMeshProposeBaseMesh with LandmarksOnly off adds TargetVertices minus the landmarks'
+ *    number of vertices of S^1, spread evenly by farthest-point sampling along its edges,
+ *    and makes the base mesh the dual of the geodesic Voronoi regions of landmarks and added
+ *    vertices on S^1. Each added vertex takes, on every other input, the free vertex nearest
+ *    its image there (ImageArrayName). The landmarks keep their ids and names and come first.
  *
- * Rings round limbs, necks and tails come from the simplification, and they correspond because
- * the map does: it is continuous and one-to-one (Floater's maps of the patches are, and the
- * patches share their curves' points). Where the landmarks' patches are long, the map is as
- * distorted as they are; the added vertices are then where that map puts them, and the
- * correspondence stage can refine the result (vtkMIMeshOptimizeCorrespondence).
+ * The added vertices correspond because the map does: it is continuous and one-to-one
+ * (Floater's maps of the patches are, and the patches share their curves' points). Where the
+ * landmarks' patches are long, the map is as distorted as they are; the added vertices are then
+ * where that map puts them, and the correspondence stage can refine the result
+ * (vtkMIMeshOptimizeCorrespondence).
  *
  * Untangle the result (vtkMIMeshUntangleBaseMesh) before using it: the simplified mesh's
  * connectivity suits S^1, and its geodesics can cross on another input.

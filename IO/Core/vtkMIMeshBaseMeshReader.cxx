@@ -1,6 +1,5 @@
 #include "vtkMIMeshBaseMeshReader.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -65,14 +64,8 @@ vtkSmartPointer<vtkPolyData> ReadInput(const std::string& file, const std::strin
   vtkNew<vtkMIMeshCheck> check;
   check->RequireMorphableOff();
   check->SetInputConnection(reader->GetOutputPort());
-  vtkNew<vtkCallbackCommand> quiet;
-  for (vtkObject* o : { static_cast<vtkObject*>(reader), static_cast<vtkObject*>(check),
-         static_cast<vtkObject*>(reader->GetExecutive()),
-         static_cast<vtkObject*>(check->GetExecutive()) })
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, quiet);
-    o->AddObserver(vtkCommand::WarningEvent, quiet);
-  }
+  vtkMIMeshRefusal::Quiet(reader);
+  vtkMIMeshRefusal::Quiet(check);
   check->Update();
   if (!reader->GetLastError().empty())
   {
@@ -375,13 +368,7 @@ std::vector<std::string> CheckCorrespondence(vtkPolyData* base, const Inputs& in
   {
     check->AddInputData(1, mesh);
   }
-  vtkNew<vtkCallbackCommand> quiet;
-  for (vtkObject* o :
-    { static_cast<vtkObject*>(check), static_cast<vtkObject*>(check->GetExecutive()) })
-  {
-    o->AddObserver(vtkCommand::ErrorEvent, quiet);
-    o->AddObserver(vtkCommand::WarningEvent, quiet);
-  }
+  vtkMIMeshRefusal::Quiet(check);
   check->Update();
   if (!check->GetLastError().empty())
   {
