@@ -47,7 +47,7 @@ mimesh_add_gtest(TestBaseMesh SOURCES Cxx/TestBaseMesh.cxx
 mimesh_add_gtest(TestLandmarks SOURCES Cxx/TestLandmarks.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestCompleteBaseMesh SOURCES Cxx/TestCompleteBaseMesh.cxx
-  LIBRARIES MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
+  LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestCheckLandmarks SOURCES Cxx/TestCheckLandmarks.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
 # The octahedron fixtures of the parameterization's suites and benchmark.

@@ -5,11 +5,16 @@
 #include "TestSupport.h"
 
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshCompleteBaseMesh.h"
+#include "vtkMIMeshErrorTable.h"
+#include "vtkMIMeshExactGeodesic.h"
+#include "vtkMIMeshFit.h"
 #include "vtkMIMeshLandmarkReader.h"
 #include "vtkMIMeshParameterize.h"
 #include "vtkMIMeshPatchPartition.h"
+#include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshProposeBaseMesh.h"
 #include "vtkMIMeshReader.h"
 #include "vtkMIMeshUntangleBaseMesh.h"
@@ -21,9 +26,11 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 using namespace mimesh_test;
@@ -228,4 +235,69 @@ TEST(CompleteBaseMesh, EveryRefusalIsOneError)
     "input 0 (" + Mesh("cow") +
       ") has no point-data array 'images' of 9 components (ImageArrayName)");
   EXPECT_EQ(proposeMessages.Errors.size(), 1u);
+}
+
+namespace
+{
+// M4's RMS error (% of the diagonal) on each input, built from base-mesh file `file`.
+std::vector<double> RMSAtM4(const std::string& file, vtkMIMeshPipeline* pipeline)
+{
+  pipeline->SetBaseFileName(file);
+  pipeline->GetFit()->SetLevel(4);
+  EXPECT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
+  vtkNew<vtkMIMeshErrorTable> table;
+  table->SetMIMeshConnection(pipeline->GetHierarchyPort());
+  for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
+  {
+    table->AddMeshConnection(pipeline->GetInputReader(k)->GetOutputPort());
+  }
+  table->SetLevel(4);
+  table->CompareWithDecimationOff();
+  table->Update();
+  std::vector<double> rms;
+  for (vtkIdType row = 0; row < table->GetOutput()->GetNumberOfRows(); ++row)
+  {
+    rms.push_back(table->GetOutput()
+                    ->GetValueByName(row, vtkMIMeshErrorTable::RMSPercentColumnName())
+                    .ToDouble());
+  }
+  return rms;
+}
+}
+
+// Issue 18's target, not met yet (Testing/Benchmarks/README.md, "Base meshes from a few
+// landmarks"): 16 landmarks completed to 52 vertices and untangled build a MIMesh whose M4 RMS
+// is within 10% of the 52 hand-placed landmarks' (Data/quadrupeds.json) on every input, with
+// no curve over 1.01 times its exact geodesic.
+TEST(CompleteBaseMesh, DISABLED_SixteenLandmarksBuildAsWellAsFiftyTwoByHand)
+{
+  Chain chain(52);
+  vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
+  untangle->SetBaseConnection(chain.Complete->GetOutputPort());
+  for (const auto& reader : chain.Readers)
+  {
+    untangle->AddMeshConnection(reader->GetOutputPort());
+  }
+  const std::string file = ScratchDirectory() + "/tips52.json";
+  vtkNew<vtkMIMeshBaseMeshWriter> writer;
+  writer->SetInputConnection(untangle->GetOutputPort());
+  writer->SetFileName(file.c_str());
+  ASSERT_TRUE(writer->Write()) << untangle->GetLastError();
+
+  vtkNew<vtkMIMeshPipeline> completed, byHand;
+  const std::vector<double> rms = RMSAtM4(file, completed);
+  const std::vector<double> hand =
+    RMSAtM4(std::string(MIMESH_MESH_DIR) + "/../quadrupeds.json", byHand);
+  ASSERT_EQ(rms.size(), 3u);
+  ASSERT_EQ(hand.size(), 3u);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_LE(rms[k], 1.1 * hand[k]) << Quadrupeds[k];
+    vtkNew<vtkMIMeshExactGeodesic> exact;
+    exact->SetMesh(completed->GetInputReader(k)->GetOutput());
+    std::vector<double> r =
+      exact->CurveRatios(completed->GetBaseReader()->GetOutput(), k, completed->GetPartition(k));
+    ASSERT_EQ(r.size(), 150u);
+    EXPECT_LE(*std::max_element(r.begin(), r.end()), 1.01) << Quadrupeds[k];
+  }
 }
