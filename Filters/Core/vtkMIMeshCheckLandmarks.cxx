@@ -13,6 +13,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -128,52 +130,80 @@ struct Surface
     }
   }
 
-  // Surface distances (along the edges, divided by the diagonal) from vertex `source` to each
-  // of `targets`; infinity for a target in another component.
-  std::vector<double> Distances(vtkIdType source, const std::vector<vtkIdType>& targets) const
+  // One thread's buffers for Distances: kept between calls, so that a search costs what it
+  // visits, not the size of the mesh.
+  struct Search
   {
-    std::vector<double> distance(this->P.size(), std::numeric_limits<double>::infinity());
-    std::vector<char> wanted(this->P.size(), 0);
-    size_t left = 0;
-    for (vtkIdType t : targets)
+    std::vector<double> Distance; // infinity where not reached
+    std::vector<vtkIdType> Reached;
+    std::vector<vtkIdType> Wanted; // > 0 at a target not reached yet
+    std::vector<std::pair<double, vtkIdType>> Front;
+  };
+
+  // Surface distances (along the edges, divided by the diagonal) from vertex `source` to each
+  // of `targets` into `out`; infinity for a target in another component. Dijkstra's search,
+  // stopped as soon as every target is reached.
+  void Distances(
+    vtkIdType source, const vtkIdType* targets, size_t count, Search& search, double* out) const
+  {
+    const size_t n = this->P.size();
+    if (search.Distance.size() != n)
     {
-      left += wanted[t] ? 0 : 1;
-      wanted[t] = 1;
+      search.Distance.assign(n, std::numeric_limits<double>::infinity());
+      search.Wanted.assign(n, 0);
+    }
+    size_t left = 0;
+    for (size_t i = 0; i < count; ++i)
+    {
+      left += search.Wanted[targets[i]]++ ? 0 : 1;
     }
     using Item = std::pair<double, vtkIdType>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
-    distance[source] = 0.0;
-    front.push({ 0.0, source });
+    auto& front = search.Front;
+    const auto later = std::greater<Item>();
+    front.clear();
+    search.Distance[source] = 0.0;
+    search.Reached.push_back(source);
+    front.push_back({ 0.0, source });
     while (!front.empty() && left > 0)
     {
-      const auto [d, u] = front.top();
-      front.pop();
-      if (d > distance[u])
+      std::pop_heap(front.begin(), front.end(), later);
+      const auto [d, u] = front.back();
+      front.pop_back();
+      if (d > search.Distance[u])
       {
         continue;
       }
-      if (wanted[u])
+      if (search.Wanted[u] > 0)
       {
-        wanted[u] = 0;
+        search.Wanted[u] = 0;
         --left;
       }
       for (vtkIdType i = this->Start[u]; i < this->Start[u + 1]; ++i)
       {
         const vtkIdType w = this->Next[i];
         const double dw = d + this->Length[i];
-        if (dw < distance[w])
+        if (dw < search.Distance[w])
         {
-          distance[w] = dw;
-          front.push({ dw, w });
+          if (search.Distance[w] == std::numeric_limits<double>::infinity())
+          {
+            search.Reached.push_back(w);
+          }
+          search.Distance[w] = dw;
+          front.push_back({ dw, w });
+          std::push_heap(front.begin(), front.end(), later);
         }
       }
     }
-    std::vector<double> out;
-    for (vtkIdType t : targets)
+    for (size_t i = 0; i < count; ++i)
     {
-      out.push_back(distance[t] / this->Diagonal);
+      out[i] = search.Distance[targets[i]] / this->Diagonal;
+      search.Wanted[targets[i]] = 0;
     }
-    return out;
+    for (vtkIdType v : search.Reached)
+    {
+      search.Distance[v] = std::numeric_limits<double>::infinity();
+    }
+    search.Reached.clear();
   }
 };
 
@@ -545,26 +575,41 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   this->UpdateProgress(0.1);
 
   // 2. Swapped pairs, from every base vertex's surface distances to all others on every input.
+  // The distances are symmetric, so the search from base vertex v only looks for the ones
+  // after it; the searches run in parallel.
   Distances g(K);
+  const vtkIdType V = base.Size();
   for (int k = 0; k < K; ++k)
   {
-    std::vector<vtkIdType> targets(base.Size());
-    for (vtkIdType v = 0; v < base.Size(); ++v)
+    std::vector<vtkIdType> targets(V);
+    for (vtkIdType v = 0; v < V; ++v)
     {
       targets[v] = base.Ids[v][k];
     }
-    for (vtkIdType v = 0; v < base.Size(); ++v)
-    {
-      g[k].push_back(surfaces[k].Distances(targets[v], targets));
-      if (v % 16 == 0)
+    g[k].assign(V, std::vector<double>(V, 0.0));
+    vtkSMPThreadLocal<Surface::Search> searches;
+    vtkSMPTools::For(0, V, 1,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        this->UpdateProgress(0.1 + 0.8 * (k * base.Size() + v) / double(K * base.Size()));
-        if (this->GetAbortExecute())
+        Surface::Search& search = searches.Local();
+        for (vtkIdType v = begin; v < end; ++v)
         {
-          output->Initialize();
-          return 1;
+          surfaces[k].Distances(
+            targets[v], targets.data() + v + 1, V - v - 1, search, g[k][v].data() + v + 1);
         }
+      });
+    for (vtkIdType v = 0; v < V; ++v)
+    {
+      for (vtkIdType w = v + 1; w < V; ++w)
+      {
+        g[k][w][v] = g[k][v][w];
       }
+    }
+    this->UpdateProgress(0.1 + 0.8 * (k + 1) / K);
+    if (this->GetAbortExecute())
+    {
+      output->Initialize();
+      return 1;
     }
   }
   if (!(error = CheckSwaps(base, surfaces, g, this->SwapFactor, this->MinimumSwapCost,
