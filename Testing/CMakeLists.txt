@@ -86,6 +86,10 @@ mimesh_add_gtest(TestNormalMapRendering OFFSCREEN SOURCES Cxx/TestNormalMapRende
 # reads their headers from the module's source directory.
 mimesh_add_gtest(TestCurveTracer SOURCES Cxx/TestCurveTracer.cxx LIBRARIES MIMesh::FiltersCore)
 target_include_directories(TestCurveTracer PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
+# So does the parameterization's multigrid preconditioner.
+mimesh_add_gtest(TestMultigrid SOURCES Cxx/TestMultigrid.cxx
+  LIBRARIES MIMesh::FiltersCore Eigen3::Eigen)
+target_include_directories(TestMultigrid PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core")
 mimesh_add_gtest(TestLocalFit SOURCES Cxx/TestLocalFit.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 # The local fit's private helpers (vtkMIMeshLocalFit.h) are tested directly.

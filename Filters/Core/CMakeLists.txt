@@ -13,7 +13,7 @@ set(classes
   vtkMIMeshSurfaceDistance
   vtkMIMeshUntangleBaseMesh)
 # Private helpers (not wrapped, not installed; one topic a file pair): the parameterization's
-# ring weights and vector helpers, and the patch partition's parts (namespace
+# ring weights, vector helpers and multigrid preconditioner, and the patch partition's parts (namespace
 # mimesh::partition): the cut mesh, the curve tracer, the straightener, the construction of
 # all curves and the validator. The tracer and the straightener have unit tests of their own
 # (Testing/Cxx/TestCurveTracer.cxx, which includes these headers from the source directory).
@@ -22,6 +22,7 @@ set(private_classes
   vtkMIMeshCurveStraightener
   vtkMIMeshCurveTracer
   vtkMIMeshCutMesh
+  vtkMIMeshMultigrid
   vtkMIMeshPartitionValidator
   vtkMIMeshRingWeights)
 set(private_headers vtkMIMeshKeyIndex.h vtkMIMeshVectorMath.h)

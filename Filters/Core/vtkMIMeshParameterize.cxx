@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshMultigrid.h"
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshRingWeights.h"
@@ -56,6 +57,10 @@ constexpr double FlatShape = 1e-10;
 // Relative residual of the iterative solve: far below what the fitting can see, and
 // reached in doubles (about 1e-15 is the floor on these systems).
 constexpr double SolverTolerance = 1e-13;
+
+// Unknowns from which eq. (1) is solved with the multigrid preconditioner: where it overtakes
+// Jacobi's on the benchmark's jittered octahedra (about 2k unknowns on these machines).
+constexpr vtkIdType MultigridSize = 2048;
 
 // The inputs every patch reads, gathered once so that the threads touch no VTK object.
 struct CutMesh
@@ -131,20 +136,38 @@ bool SolveSystem(PatchData& p, const std::vector<double>& lambda, int solver, bo
     }
     ++row;
   }
-  // Jacobi-preconditioned BiCGSTAB needs about a hundred iterations on 2k unknowns and
-  // takes about half the time of SparseLU there; SparseLU takes over where it stalls.
+  // BiCGSTAB with a Jacobi preconditioner needs about a hundred iterations on 2k unknowns and
+  // takes about half the time of SparseLU there, but its iterations grow like the square root
+  // of the size; from MultigridSize unknowns on, an aggregation multigrid preconditioner keeps
+  // them nearly flat (mimesh_benchmark_parameterize measures both). SparseLU takes over where
+  // either stalls.
   Eigen::SparseMatrix<double, Eigen::RowMajor> matrix(n, n);
   matrix.setFromTriplets(entries.begin(), entries.end());
   Eigen::MatrixXd x;
   bool direct = solver == vtkMIMeshParameterize::SOLVER_DIRECT;
-  if (!direct)
+  auto iterate = [&](auto& iterative)
   {
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>> iterative;
     iterative.setTolerance(SolverTolerance);
     iterative.compute(matrix);
+    if (iterative.preconditioner().info() != Eigen::Success)
+    {
+      return false;
+    }
     x = warm ? Eigen::MatrixXd(iterative.solveWithGuess(rhs, guess))
              : Eigen::MatrixXd(iterative.solve(rhs));
-    direct = iterative.info() != Eigen::Success;
+    return iterative.info() == Eigen::Success;
+  };
+  if (!direct && n >= MultigridSize)
+  {
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>,
+      mimesh::solve::AggregationMultigrid>
+      iterative;
+    direct = !iterate(iterative);
+  }
+  else if (!direct)
+  {
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>> iterative;
+    direct = !iterate(iterative);
   }
   if (direct)
   {

@@ -25,8 +25,10 @@
  *    the convex combination of its one-ring of eq. (1), with Floater's shape-preserving
  *    weights (Floater 1997, geodesic polar map) by default, mean value weights (Floater
  *    2003) or uniform (Tutte) weights; solves the sparse, non-symmetric system with
- *    Eigen's BiCGSTAB (Jacobi preconditioner, relative residual 1e-13), or with SparseLU
- *    where the iteration does not converge or SOLVER_DIRECT asks for it;
+ *    Eigen's BiCGSTAB (relative residual 1e-13; a Jacobi preconditioner, or from 2048
+ *    unknowns on an aggregation multigrid one, whose iterations stay nearly flat as the
+ *    patch grows), or with SparseLU where the iteration does not converge or SOLVER_DIRECT
+ *    asks for it;
  *    then, beyond the paper, up to StretchIterations rounds that reweight and solve again
  *    to spread the samples of the fitting more evenly (SetStretchIterations);
  * 5. measures each patch: parameter triangles with signed area <= 0 (flipped; a flat one,

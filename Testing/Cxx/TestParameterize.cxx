@@ -78,6 +78,29 @@ TEST(Parameterize, IterativeAndDirectSolvesAgree)
   }
 }
 
+// Patches of 2,485 unknowns, past the size from which BiCGSTAB is preconditioned by the
+// multigrid (vtkMIMeshMultigrid.h), with the stretch rounds on.
+TEST(Parameterize, LargePatchesSolvedWithTheMultigridAgreeWithTheDirectSolve)
+{
+  const Octahedron o = MakeOctahedron(72, Shape::Stretched);
+  const Parameterized iterative = Parameterize(o.Cut, o.Base, vtkMIMeshParameterize::MEAN_VALUE);
+  const Parameterized direct = Parameterize(
+    o.Cut, o.Base, vtkMIMeshParameterize::MEAN_VALUE, false, vtkMIMeshParameterize::SOLVER_DIRECT);
+  ASSERT_TRUE(iterative.Succeeded && direct.Succeeded);
+  EXPECT_EQ(iterative.Filter->GetNumberOfDirectSolves(), 0);
+  EXPECT_EQ(iterative.Filter->GetNumberOfFlippedTriangles(), 0);
+  double worst = 0.0;
+  for (vtkIdType p = 0; p < o.Cut->GetNumberOfPoints(); ++p)
+  {
+    for (int c = 0; c < 2; ++c)
+    {
+      worst = std::max(worst, std::abs(iterative.Coordinates()->GetComponent(p, c) -
+                                       direct.Coordinates()->GetComponent(p, c)));
+    }
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
 TEST(Parameterize, OctahedralSphereCounts)
 {
   const int n = 16;
