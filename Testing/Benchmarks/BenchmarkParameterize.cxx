@@ -2,9 +2,16 @@
 // of the unit suite (TestParameterizeFixture.h: n = 66, jittered on the sphere, 8 n^2 =
 // 34,848 triangles): the median of RUNS executions of Update(), and of the weights and solves
 // within it (GetSolveTime), for each solver and weighting; each run is also checked for flips.
+// Then the solve of eq. (1) alone on grid systems of 1k to 65k unknowns (MultigridGridSystem.h,
+// as TestMultigrid), BiCGSTAB with Jacobi's preconditioner against the multigrid's
+// (vtkMIMeshMultigrid.h): iterations and median milliseconds, one thread.
 //
 //   build/bin/mimesh_benchmark_parameterize [N] [RUNS]
+#include "MultigridGridSystem.h"
 #include "TestParameterizeFixture.h"
+#include "vtkMIMeshMultigrid.h"
+
+#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <chrono>
@@ -55,6 +62,44 @@ int main(int argc, char* argv[])
         static_cast<long long>(filter->GetNumberOfInteriorPoints()), 1e3 * update[runs / 2],
         1e3 * solve[runs / 2], static_cast<long long>(filter->GetNumberOfFlippedTriangles()));
     }
+  }
+
+  std::printf("\nBiCGSTAB on grid systems (relative residual 1e-13), medians of %d runs\n", runs);
+  std::printf("%9s %18s %9s %18s %9s %9s\n", "unknowns", "Jacobi iterations", "ms",
+    "multigrid iter.", "ms", "setup ms");
+  for (int side : { 32, 64, 128, 256 })
+  {
+    const GridSystem system = MakeGridSystem(side, 1.0);
+    long jacobiIterations = 0, multigridIterations = 0;
+    std::vector<double> jacobi, multigrid, setup;
+    for (int run = 0; run < runs; ++run)
+    {
+      auto start = std::chrono::steady_clock::now();
+      Eigen::BiCGSTAB<RowMatrix> plain;
+      plain.setTolerance(1e-13);
+      plain.compute(system.A);
+      Eigen::MatrixXd x = plain.solve(system.B);
+      jacobi.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      jacobiIterations = static_cast<long>(plain.iterations());
+      start = std::chrono::steady_clock::now();
+      Eigen::BiCGSTAB<RowMatrix, mimesh::solve::AggregationMultigrid> aggregation;
+      aggregation.setTolerance(1e-13);
+      aggregation.compute(system.A);
+      setup.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      x = aggregation.solve(system.B);
+      multigrid.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      multigridIterations = static_cast<long>(aggregation.iterations());
+      status |= plain.info() == Eigen::Success && aggregation.info() == Eigen::Success ? 0 : 1;
+    }
+    std::sort(jacobi.begin(), jacobi.end());
+    std::sort(multigrid.begin(), multigrid.end());
+    std::sort(setup.begin(), setup.end());
+    std::printf("%9d %18ld %9.1f %18ld %9.1f %9.1f\n", side * side, jacobiIterations,
+      1e3 * jacobi[runs / 2], multigridIterations, 1e3 * multigrid[runs / 2],
+      1e3 * setup[runs / 2]);
   }
   return status;
 }

@@ -3,7 +3,8 @@
 # `build/bin/mimesh_benchmark_fit`, `build/bin/mimesh_benchmark_foldovers`,
 # `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`,
 # `build/bin/mimesh_benchmark_interpolate`, `build/bin/mimesh_benchmark_export`,
-# `build/bin/mimesh_benchmark_normal_maps`, `build/bin/mimesh_benchmark_base`
+# `build/bin/mimesh_benchmark_normal_maps`, `build/bin/mimesh_benchmark_base`,
+# `build/bin/mimesh_benchmark_scale`
 # (Testing/Benchmarks/README.md).
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
@@ -27,7 +28,11 @@ target_compile_definitions(mimesh_benchmark_foldovers PRIVATE MIMESH_MESH_DIR="$
 target_include_directories(mimesh_benchmark_foldovers PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 add_executable(mimesh_benchmark_parameterize BenchmarkParameterize.cxx)
-target_link_libraries(mimesh_benchmark_parameterize PRIVATE mimesh_parameterize_fixture mimesh_warnings)
+target_link_libraries(mimesh_benchmark_parameterize PRIVATE mimesh_parameterize_fixture
+  Eigen3::Eigen mimesh_warnings)
+# The multigrid preconditioner is private to MIMesh::FiltersCore: read from its source directory.
+target_include_directories(mimesh_benchmark_parameterize PRIVATE "${PROJECT_SOURCE_DIR}/Filters/Core"
+  "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 add_executable(mimesh_benchmark_local_fit BenchmarkLocalFit.cxx)
 target_link_libraries(mimesh_benchmark_local_fit PRIVATE MIMesh::FiltersHierarchy MIMesh::FiltersPipeline
@@ -58,3 +63,15 @@ target_link_libraries(mimesh_benchmark_base PRIVATE MIMesh::FiltersHierarchy MIM
   mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_base PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
 target_include_directories(mimesh_benchmark_base PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+
+add_executable(mimesh_benchmark_scale BenchmarkScale.cxx)
+mimesh_link_offscreen(mimesh_benchmark_scale)
+target_link_libraries(mimesh_benchmark_scale PRIVATE MIMesh::RenderingOffscreen MIMesh::IOCore
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersModeling VTK::RenderingOpenGL2
+  VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
+  nlohmann_json::nlohmann_json mimesh_warnings)
+vtk_module_autoinit(TARGETS mimesh_benchmark_scale MODULES VTK::RenderingOpenGL2
+  VTK::InteractionStyle VTK::RenderingContextOpenGL2 VTK::RenderingFreeType)
+target_compile_definitions(mimesh_benchmark_scale PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}"
+  MIMESH_DATA_DIR="${PROJECT_SOURCE_DIR}/Data" MIMESH_CLI="$<TARGET_FILE:mimesh>")
+add_dependencies(mimesh_benchmark_scale mimesh)
