@@ -20,11 +20,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <limits>
 #include <queue>
 #include <tuple>
+#include <unordered_set>
 #include <utility>
 
 vtkStandardNewMacro(vtkMIMeshCheckLandmarks);
@@ -48,6 +50,99 @@ std::string Number(double x, const char* format = "%.3f")
   return text;
 }
 
+// A graph in compressed rows: the neighbours of v are Next[Start[v] .. Start[v + 1]), at
+// distances Length.
+struct Graph
+{
+  std::vector<vtkIdType> Start;
+  std::vector<vtkIdType> Next;
+  std::vector<double> Length;
+
+  vtkIdType Size() const { return static_cast<vtkIdType>(this->Start.size()) - 1; }
+};
+
+// One thread's buffers for a search: kept between searches, so that a search costs what it
+// visits, not the size of the graph.
+struct Search
+{
+  std::vector<double> Distance; // infinity where not reached
+  std::vector<vtkIdType> Reached;
+  std::vector<vtkIdType> Wanted; // > 0 at a target not reached yet
+  std::vector<std::pair<double, vtkIdType>> Front;
+
+  // Dijkstra's search on g from `source`, stopped when every target is reached or the front
+  // is beyond `radius`; calls found(i, d) for each target i reached within the radius.
+  template <typename Found>
+  void Run(const Graph& g, vtkIdType source, const std::vector<vtkIdType>& targets, double radius,
+    Found&& found)
+  {
+    const size_t n = static_cast<size_t>(g.Size());
+    if (this->Distance.size() != n)
+    {
+      this->Distance.assign(n, std::numeric_limits<double>::infinity());
+      this->Wanted.assign(n, 0);
+    }
+    size_t left = 0;
+    for (vtkIdType t : targets)
+    {
+      left += this->Wanted[t]++ ? 0 : 1;
+    }
+    using Item = std::pair<double, vtkIdType>;
+    const auto later = std::greater<Item>();
+    this->Front.clear();
+    this->Distance[source] = 0.0;
+    this->Reached.push_back(source);
+    this->Front.push_back({ 0.0, source });
+    while (!this->Front.empty() && left > 0)
+    {
+      std::pop_heap(this->Front.begin(), this->Front.end(), later);
+      const auto [d, u] = this->Front.back();
+      this->Front.pop_back();
+      if (d > radius)
+      {
+        break;
+      }
+      if (d > this->Distance[u])
+      {
+        continue;
+      }
+      if (this->Wanted[u] > 0)
+      {
+        this->Wanted[u] = 0;
+        --left;
+      }
+      for (vtkIdType i = g.Start[u]; i < g.Start[u + 1]; ++i)
+      {
+        const vtkIdType w = g.Next[i];
+        const double dw = d + g.Length[i];
+        if (dw < this->Distance[w])
+        {
+          if (this->Distance[w] == std::numeric_limits<double>::infinity())
+          {
+            this->Reached.push_back(w);
+          }
+          this->Distance[w] = dw;
+          this->Front.push_back({ dw, w });
+          std::push_heap(this->Front.begin(), this->Front.end(), later);
+        }
+      }
+    }
+    for (size_t i = 0; i < targets.size(); ++i)
+    {
+      if (this->Distance[targets[i]] <= radius)
+      {
+        found(i, this->Distance[targets[i]]);
+      }
+      this->Wanted[targets[i]] = 0;
+    }
+    for (vtkIdType v : this->Reached)
+    {
+      this->Distance[v] = std::numeric_limits<double>::infinity();
+    }
+    this->Reached.clear();
+  }
+};
+
 // One input as the checks see it: positions, outward area-weighted vertex normals, the edge
 // graph (compressed rows, with lengths) and the bounding-box diagonal.
 struct Surface
@@ -55,10 +150,12 @@ struct Surface
   std::string Name; // "input k (FILE)"
   std::vector<Vec3> P;
   std::vector<Vec3> N;
-  std::vector<vtkIdType> Start; // neighbours of v: Next[Start[v] .. Start[v + 1])
-  std::vector<vtkIdType> Next;
-  std::vector<double> Length;
+  Graph Edges;                 // the mesh's edges
+  Graph Coarse;                // empty, or the coarse graph of an input of many vertices (Coarsen)
+  std::vector<vtkIdType> Node; // each vertex's node of Coarse
+  double Near = 0.0;           // within this distance, Edges is searched too (Coarsen)
   double Diagonal = 1.0;
+  double Area = 0.0;
 
   void Load(vtkPolyData* mesh, int k)
   {
@@ -74,7 +171,8 @@ struct Surface
     {
       mesh->GetPoint(v, this->P[v].data());
     }
-    std::vector<std::vector<vtkIdType>> adjacent(n);
+    // Each polygon edge in both directions, counted per vertex first (compressed rows).
+    std::vector<vtkIdType> count(n + 1, 0);
     double volume = 0.0;
     auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
@@ -84,14 +182,15 @@ struct Surface
       it->GetCurrentCell(npts, pts);
       for (vtkIdType i = 0; i < npts; ++i)
       {
-        adjacent[pts[i]].push_back(pts[(i + 1) % npts]);
-        adjacent[pts[(i + 1) % npts]].push_back(pts[i]);
+        ++count[pts[i] + 1];
+        ++count[pts[(i + 1) % npts] + 1];
       }
       for (vtkIdType i = 1; i + 1 < npts; ++i) // a fan: the area-weighted normal of a polygon
       {
         const Vec3& a = this->P[pts[0]];
         const Vec3 c = Cross(Sub(this->P[pts[i]], a), Sub(this->P[pts[i + 1]], a));
         volume += Dot(a, c);
+        this->Area += 0.5 * std::sqrt(Dot(c, c));
         for (vtkIdType j : { pts[0], pts[i], pts[i + 1] })
         {
           for (int d = 0; d < 3; ++d)
@@ -110,18 +209,40 @@ struct Surface
         x = length > 0.0 ? outward * x / length : 0.0;
       }
     }
-    this->Start.assign(1, 0);
     for (vtkIdType v = 0; v < n; ++v)
     {
-      std::sort(adjacent[v].begin(), adjacent[v].end());
-      adjacent[v].erase(std::unique(adjacent[v].begin(), adjacent[v].end()), adjacent[v].end());
-      for (vtkIdType w : adjacent[v])
+      count[v + 1] += count[v];
+    }
+    std::vector<vtkIdType> adjacent(count[n]);
+    {
+      std::vector<vtkIdType> at(count.begin(), count.end() - 1);
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
       {
-        this->Next.push_back(w);
-        this->Length.push_back(
-          std::sqrt(Dot(Sub(this->P[w], this->P[v]), Sub(this->P[w], this->P[v]))));
+        vtkIdType npts;
+        const vtkIdType* pts;
+        it->GetCurrentCell(npts, pts);
+        for (vtkIdType i = 0; i < npts; ++i)
+        {
+          adjacent[at[pts[i]]++] = pts[(i + 1) % npts];
+          adjacent[at[pts[(i + 1) % npts]]++] = pts[i];
+        }
       }
-      this->Start.push_back(static_cast<vtkIdType>(this->Next.size()));
+    }
+    this->Edges.Start.assign(1, 0);
+    this->Edges.Next.reserve(count[n] / 2 + n);
+    this->Edges.Length.reserve(count[n] / 2 + n);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      const auto first = adjacent.begin() + count[v], last = adjacent.begin() + count[v + 1];
+      std::sort(first, last);
+      const auto end = std::unique(first, last);
+      for (auto w = first; w != end; ++w)
+      {
+        this->Edges.Next.push_back(*w);
+        this->Edges.Length.push_back(
+          std::sqrt(Dot(Sub(this->P[*w], this->P[v]), Sub(this->P[*w], this->P[v]))));
+      }
+      this->Edges.Start.push_back(static_cast<vtkIdType>(this->Edges.Next.size()));
     }
     this->Diagonal = mesh->GetLength(); // the bounding box's diagonal
     if (!(this->Diagonal > 0.0))
@@ -130,80 +251,146 @@ struct Surface
     }
   }
 
-  // One thread's buffers for Distances: kept between calls, so that a search costs what it
-  // visits, not the size of the mesh.
-  struct Search
+  // Builds Coarse, a graph of about `nodes` nodes (see the class doc): the vertices `keep` and
+  // the first vertex of every cube of side h = sqrt(Area / nodes) are seeds; each vertex
+  // belongs to its nearest seed along the edges (one multi-source Dijkstra); two seeds whose
+  // regions touch are joined by the shortest path seed - edge - seed across their border. A
+  // path of this graph is a path of the mesh's, so its distances are never shorter; within
+  // Near = 10 h of a source the mesh's edges are searched as well, where the detours through
+  // the seeds would weigh most.
+  void Coarsen(vtkIdType nodes, const std::vector<vtkIdType>& keep)
   {
-    std::vector<double> Distance; // infinity where not reached
-    std::vector<vtkIdType> Reached;
-    std::vector<vtkIdType> Wanted; // > 0 at a target not reached yet
-    std::vector<std::pair<double, vtkIdType>> Front;
-  };
-
-  // Surface distances (along the edges, divided by the diagonal) from vertex `source` to each
-  // of `targets` into `out`; infinity for a target in another component. Dijkstra's search,
-  // stopped as soon as every target is reached.
-  void Distances(
-    vtkIdType source, const vtkIdType* targets, size_t count, Search& search, double* out) const
-  {
-    const size_t n = this->P.size();
-    if (search.Distance.size() != n)
+    const vtkIdType n = static_cast<vtkIdType>(this->P.size());
+    const double h = std::sqrt(this->Area / static_cast<double>(std::max<vtkIdType>(nodes, 1)));
+    if (!(h > 0.0) || n == 0)
     {
-      search.Distance.assign(n, std::numeric_limits<double>::infinity());
-      search.Wanted.assign(n, 0);
+      return;
     }
-    size_t left = 0;
-    for (size_t i = 0; i < count; ++i)
+    Vec3 low = this->P[0];
+    for (const Vec3& p : this->P)
     {
-      left += search.Wanted[targets[i]]++ ? 0 : 1;
+      for (int d = 0; d < 3; ++d)
+      {
+        low[d] = std::min(low[d], p[d]);
+      }
+    }
+    std::vector<vtkIdType> label(n, -1), seeds;
+    std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+    auto seed = [&](vtkIdType v)
+    {
+      if (label[v] < 0)
+      {
+        label[v] = static_cast<vtkIdType>(seeds.size());
+        distance[v] = 0.0;
+        seeds.push_back(v);
+      }
+    };
+    for (vtkIdType v : keep)
+    {
+      seed(v);
+    }
+    std::unordered_set<std::uint64_t> cubes;
+    cubes.reserve(2 * static_cast<size_t>(nodes));
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      std::uint64_t key = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        key = (key << 21) | (static_cast<std::uint64_t>((this->P[v][d] - low[d]) / h) & 0x1FFFFF);
+      }
+      if (cubes.insert(key).second)
+      {
+        seed(v);
+      }
     }
     using Item = std::pair<double, vtkIdType>;
-    auto& front = search.Front;
-    const auto later = std::greater<Item>();
-    front.clear();
-    search.Distance[source] = 0.0;
-    search.Reached.push_back(source);
-    front.push_back({ 0.0, source });
-    while (!front.empty() && left > 0)
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
+    for (vtkIdType v : seeds)
     {
-      std::pop_heap(front.begin(), front.end(), later);
-      const auto [d, u] = front.back();
-      front.pop_back();
-      if (d > search.Distance[u])
+      front.push({ 0.0, v });
+    }
+    while (!front.empty())
+    {
+      const auto [d, u] = front.top();
+      front.pop();
+      if (d > distance[u])
       {
         continue;
       }
-      if (search.Wanted[u] > 0)
+      for (vtkIdType i = this->Edges.Start[u]; i < this->Edges.Start[u + 1]; ++i)
       {
-        search.Wanted[u] = 0;
-        --left;
-      }
-      for (vtkIdType i = this->Start[u]; i < this->Start[u + 1]; ++i)
-      {
-        const vtkIdType w = this->Next[i];
-        const double dw = d + this->Length[i];
-        if (dw < search.Distance[w])
+        const vtkIdType w = this->Edges.Next[i];
+        if (d + this->Edges.Length[i] < distance[w])
         {
-          if (search.Distance[w] == std::numeric_limits<double>::infinity())
-          {
-            search.Reached.push_back(w);
-          }
-          search.Distance[w] = dw;
-          front.push_back({ dw, w });
-          std::push_heap(front.begin(), front.end(), later);
+          distance[w] = d + this->Edges.Length[i];
+          label[w] = label[u];
+          front.push({ distance[w], w });
         }
       }
     }
-    for (size_t i = 0; i < count; ++i)
+    struct Link
     {
-      out[i] = search.Distance[targets[i]] / this->Diagonal;
-      search.Wanted[targets[i]] = 0;
-    }
-    for (vtkIdType v : search.Reached)
+      vtkIdType A, B;
+      double Length;
+      bool operator<(const Link& o) const
+      {
+        return std::tie(this->A, this->B, this->Length) < std::tie(o.A, o.B, o.Length);
+      }
+    };
+    std::vector<Link> links;
+    for (vtkIdType u = 0; u < n; ++u)
     {
-      search.Distance[v] = std::numeric_limits<double>::infinity();
+      for (vtkIdType i = this->Edges.Start[u]; i < this->Edges.Start[u + 1]; ++i)
+      {
+        const vtkIdType w = this->Edges.Next[i];
+        if (label[u] >= 0 && label[w] >= 0 && label[u] != label[w])
+        {
+          links.push_back(
+            { label[u], label[w], distance[u] + this->Edges.Length[i] + distance[w] });
+        }
+      }
     }
-    search.Reached.clear();
+    std::sort(links.begin(), links.end());
+    Graph& g = this->Coarse;
+    g.Start.assign(seeds.size() + 1, 0);
+    for (size_t i = 0; i < links.size(); ++i)
+    {
+      if (i == 0 || links[i].A != links[i - 1].A || links[i].B != links[i - 1].B)
+      {
+        ++g.Start[links[i].A + 1];
+        g.Next.push_back(links[i].B);
+        g.Length.push_back(links[i].Length);
+      }
+    }
+    for (size_t a = 0; a < seeds.size(); ++a)
+    {
+      g.Start[a + 1] += g.Start[a];
+    }
+    this->Node.swap(label);
+    this->Near = 10.0 * h;
+  }
+
+  // Surface distances (along the edges, divided by the diagonal) from vertex `source` to each
+  // of `targets` into `out`; infinity for a target in another component. On a coarse graph,
+  // its distances, or the edges' within Near of the source.
+  void Distances(vtkIdType source, const vtkIdType* targets, size_t count, Search& fine,
+    Search& coarse, std::vector<vtkIdType>& nodes, double* out) const
+  {
+    const double infinity = std::numeric_limits<double>::infinity();
+    nodes.assign(targets, targets + count);
+    std::fill(out, out + count, infinity);
+    auto keep = [&](size_t i, double d) { out[i] = std::min(out[i], d / this->Diagonal); };
+    if (!this->Coarse.Start.empty())
+    {
+      fine.Run(this->Edges, source, nodes, this->Near, keep);
+      for (vtkIdType& t : nodes)
+      {
+        t = this->Node[t];
+      }
+      coarse.Run(this->Coarse, this->Node[source], nodes, infinity, keep);
+      return;
+    }
+    fine.Run(this->Edges, source, nodes, infinity, keep);
   }
 };
 
@@ -521,6 +708,17 @@ int vtkMIMeshCheckLandmarks::GetNumberOfAgreeingTriangles(int k) const
   return k >= 0 && k < static_cast<int>(this->Agreeing.size()) ? this->Agreeing[k] : 0;
 }
 
+double vtkMIMeshCheckLandmarks::GetSurfaceDistance(int k, vtkIdType a, vtkIdType b) const
+{
+  if (k < 0 || k >= static_cast<int>(this->Distance.size()) || a < 0 || b < 0 ||
+      a >= static_cast<vtkIdType>(this->Distance[k].size()) ||
+      b >= static_cast<vtkIdType>(this->Distance[k].size()))
+  {
+    return -1.0;
+  }
+  return this->Distance[k][a][b];
+}
+
 int vtkMIMeshCheckLandmarks::GetNumberOfFlippedTriangles(int k) const
 {
   return k >= 0 && k < static_cast<int>(this->Flipped.size()) ? this->Flipped[k] : 0;
@@ -534,6 +732,7 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   this->Warnings.clear();
   this->Agreeing.clear();
   this->Flipped.clear();
+  this->Distance.clear();
   this->LastError.clear();
   const std::string prefix = this->Source && *this->Source ? std::string(this->Source) + ": " : "";
   auto fail = [&](const std::string& m)
@@ -565,6 +764,15 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
                     surfaces[k].Name + " is out of range");
       }
     }
+    if (static_cast<vtkIdType>(surfaces[k].P.size()) > this->MaximumGraphVertices)
+    {
+      std::vector<vtkIdType> keep(base.Size());
+      for (vtkIdType v = 0; v < base.Size(); ++v)
+      {
+        keep[v] = base.Ids[v][k];
+      }
+      surfaces[k].Coarsen(this->MaximumGraphVertices, keep);
+    }
   }
 
   // 1. Orientation against input 0.
@@ -587,15 +795,20 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
       targets[v] = base.Ids[v][k];
     }
     g[k].assign(V, std::vector<double>(V, 0.0));
-    vtkSMPThreadLocal<Surface::Search> searches;
+    struct Buffers
+    {
+      Search Fine, Coarse;
+      std::vector<vtkIdType> Nodes;
+    };
+    vtkSMPThreadLocal<Buffers> buffers;
     vtkSMPTools::For(0, V, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
-        Surface::Search& search = searches.Local();
+        Buffers& b = buffers.Local();
         for (vtkIdType v = begin; v < end; ++v)
         {
-          surfaces[k].Distances(
-            targets[v], targets.data() + v + 1, V - v - 1, search, g[k][v].data() + v + 1);
+          surfaces[k].Distances(targets[v], targets.data() + v + 1, V - v - 1, b.Fine, b.Coarse,
+            b.Nodes, g[k][v].data() + v + 1);
         }
       });
     for (vtkIdType v = 0; v < V; ++v)
@@ -612,6 +825,7 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
       return 1;
     }
   }
+  this->Distance = g;
   if (!(error = CheckSwaps(base, surfaces, g, this->SwapFactor, this->MinimumSwapCost,
           this->PlacedVertices < 0 ? base.Size() : this->PlacedVertices))
          .empty())
@@ -652,6 +866,7 @@ void vtkMIMeshCheckLandmarks::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SwapFactor: " << this->SwapFactor << "\n";
   os << indent << "MinimumSwapCost: " << this->MinimumSwapCost << "\n";
   os << indent << "PlacedVertices: " << this->PlacedVertices << "\n";
+  os << indent << "MaximumGraphVertices: " << this->MaximumGraphVertices << "\n";
   os << indent << "MinimumBaseVertices: " << this->MinimumBaseVertices << "\n";
   os << indent << "Source: " << (this->Source ? this->Source : "(none)") << "\n";
 }

@@ -55,7 +55,16 @@
  * (CorrespondingVertex, VertexName). Input port 1 (repeatable): the K inputs in order. Output:
  * the base mesh, unchanged (a shallow copy), or empty after a refusal.
  *
- * Cost: one Dijkstra per base vertex and input, stopped when it has reached every base vertex.
+ * Cost: one Dijkstra per base vertex and input, stopped when it has reached every base vertex
+ * after it (the distances are symmetric), in parallel (vtkSMPTools). On an input of more than
+ * MaximumGraphVertices vertices (default 50,000; a scan, a subdivided mesh) the searches run
+ * on a coarse graph of about that many nodes instead of the mesh's edges: the base vertices
+ * and one vertex in every cube of side sqrt(area / MaximumGraphVertices) are its nodes, each
+ * mesh vertex belongs to its nearest node along the edges, and two nodes whose regions touch
+ * are joined by the shortest path node - edge - node across the border. Its distances are
+ * those of paths on the mesh, through the nodes: a few percent longer than the edge graph's
+ * (measured in Testing/Benchmarks/README.md, "Scanned-size inputs"), the same for every input,
+ * which the checks compare by ratios of 3 and more.
  *
  * @sa vtkMIMeshProposeBaseMesh vtkMIMeshBaseMeshReader (which runs this check on every base
  * file it reads) vtkMIMeshUntangleBaseMesh (the stage after, in `mimesh base`)
@@ -124,6 +133,12 @@ public:
   ///@}
 
   ///@{
+  /// Inputs with more vertices are searched on a coarse graph of about this many nodes (see
+  /// the class doc; clamped to [1000, VTK_ID_MAX]; default 50,000).
+  vtkSetClampMacro(MaximumGraphVertices, vtkIdType, 1000, VTK_ID_MAX);
+  vtkGetMacro(MaximumGraphVertices, vtkIdType);
+  ///@}
+  ///@{
   /// Base meshes with fewer vertices pass unchecked (a count, clamped to [4, VTK_INT_MAX];
   /// default 12).
   vtkSetClampMacro(MinimumBaseVertices, int, 4, VTK_INT_MAX);
@@ -143,6 +158,10 @@ public:
   /// k that turn the same way, and the other way (step 1); 0 for input 0 or after a refusal.
   int GetNumberOfAgreeingTriangles(int k) const;
   int GetNumberOfFlippedTriangles(int k) const;
+  /// Of the last execution that got to step 2: the surface distance between base vertices a
+  /// and b on input k, divided by its bounding-box diagonal, as the checks measured it (on the
+  /// coarse graph for a large input); -1 out of range or when step 2 did not run.
+  double GetSurfaceDistance(int k, vtkIdType a, vtkIdType b) const;
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -158,11 +177,13 @@ protected:
   double SwapFactor;
   double MinimumSwapCost;
   vtkIdType PlacedVertices = -1;
+  vtkIdType MaximumGraphVertices = 50000;
   int MinimumBaseVertices;
   char* Source;
   std::vector<std::string> Warnings;
   std::vector<int> Agreeing;
   std::vector<int> Flipped;
+  std::vector<std::vector<std::vector<double>>> Distance; // [input][a][b], step 2
   std::string LastError;
 
 private:

@@ -3,7 +3,8 @@
 // on one input), each built to M5 by `mimesh build` as a child process on two threads. Prints
 // per point the input faces, the build's wall time and peak memory (medians over the runs),
 // and the parameterization's seconds per input against its cut mesh's triangles with the
-// fitted exponent; draws both curves on log-log axes (scale_time.png, scale_memory.png).
+// fitted exponent; draws both curves on log-log axes (scale_time.png, scale_memory.png). From
+// s = 2 on it also compares the landmark check's coarse graph with the edge graph.
 //
 //   build/bin/mimesh_benchmark_scale [DIR] [RUNS] [LAST]
 //
@@ -14,7 +15,9 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkLoopSubdivisionFilter.h"
+#include "vtkMIMeshBaseMeshReader.h"
 #include "vtkMIMeshChartImage.h"
+#include "vtkMIMeshCheckLandmarks.h"
 #include "vtkMIMeshOFFReader.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshPolyDataWriter.h"
@@ -105,6 +108,57 @@ vtkSmartPointer<vtkPolyData> Subdivide(vtkPolyData* mesh, int times)
   loop->SetNumberOfSubdivisions(times);
   loop->Update();
   return loop->GetOutput();
+}
+
+// The landmark check's surface distances on the coarse graph it uses for inputs of more than
+// 50,000 vertices, against the edge graph's (MaximumGraphVertices past every input): the
+// ratios' median, 90th percentile and maximum over all pairs and inputs, and both checks'
+// times.
+void CompareCoarseGraph(const std::string& baseFile, const std::vector<vtkPolyData*>& inputs)
+{
+  vtkNew<vtkMIMeshBaseMeshReader> reader;
+  reader->SetFileName(baseFile.c_str());
+  reader->CheckLandmarksOff();
+  reader->Update();
+  vtkPolyData* base = reader->GetOutput();
+  vtkNew<vtkMIMeshCheckLandmarks> exact, coarse;
+  double seconds[2] = { 0.0, 0.0 };
+  int i = 0;
+  for (vtkMIMeshCheckLandmarks* check : { exact.Get(), coarse.Get() })
+  {
+    check->SetInputData(0, base);
+    for (vtkPolyData* mesh : inputs)
+    {
+      check->AddInputData(1, mesh);
+    }
+    check->SetMaximumGraphVertices(check == exact.Get() ? VTK_ID_MAX : 50000);
+    seconds[i++] = mimesh_benchmark::Seconds([&] { check->Update(); });
+  }
+  std::vector<double> ratios;
+  const vtkIdType V = base->GetNumberOfPoints();
+  for (int k = 0; k < static_cast<int>(inputs.size()); ++k)
+  {
+    for (vtkIdType a = 0; a < V; ++a)
+    {
+      for (vtkIdType b = a + 1; b < V; ++b)
+      {
+        const double e = exact->GetSurfaceDistance(k, a, b);
+        if (e > 0.0)
+        {
+          ratios.push_back(coarse->GetSurfaceDistance(k, a, b) / e);
+        }
+      }
+    }
+  }
+  if (ratios.empty())
+  {
+    return;
+  }
+  std::sort(ratios.begin(), ratios.end());
+  std::printf("    landmark check: coarse / exact distance median %.3f, 90th percentile %.3f, max "
+              "%.3f; %.2f s against %.2f s\n",
+    ratios[ratios.size() / 2], ratios[ratios.size() * 9 / 10], ratios.back(), seconds[1],
+    seconds[0]);
 }
 
 void Plot(const std::string& file, const char* title, const char* y,
@@ -230,6 +284,17 @@ int main(int argc, char* argv[])
     std::printf("%-18s %12.0f %10.2f %10.0f %16.2f\n", label, total, mimesh_benchmark::Median(s),
       mimesh_benchmark::Median(m), mimesh_benchmark::Median(p));
     std::fflush(stdout);
+    if (point >= 2)
+    {
+      std::vector<vtkSmartPointer<vtkPolyData>> subdivided;
+      std::vector<vtkPolyData*> raw;
+      for (int k = 0; k < 3; ++k)
+      {
+        subdivided.push_back(Subdivide(meshes[k], times[k]));
+        raw.push_back(subdivided.back());
+      }
+      CompareCoarseGraph(baseName, raw);
+    }
     faces.push_back(total);
     seconds.push_back(mimesh_benchmark::Median(s));
     peaks.push_back(mimesh_benchmark::Median(m));

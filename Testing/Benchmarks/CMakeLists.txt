@@ -67,7 +67,7 @@ target_include_directories(mimesh_benchmark_base PRIVATE "${PROJECT_SOURCE_DIR}/
 add_executable(mimesh_benchmark_scale BenchmarkScale.cxx)
 mimesh_link_offscreen(mimesh_benchmark_scale)
 target_link_libraries(mimesh_benchmark_scale PRIVATE MIMesh::RenderingOffscreen MIMesh::IOCore
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersModeling VTK::RenderingOpenGL2
+  MIMesh::FiltersCore VTK::CommonCore VTK::CommonDataModel VTK::FiltersModeling VTK::RenderingOpenGL2
   VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
   nlohmann_json::nlohmann_json mimesh_warnings)
 vtk_module_autoinit(TARGETS mimesh_benchmark_scale MODULES VTK::RenderingOpenGL2

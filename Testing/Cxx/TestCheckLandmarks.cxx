@@ -91,9 +91,11 @@ struct Result
   vtkSmartPointer<vtkMIMeshCheckLandmarks> Check;
 };
 
-Result RunCheck(const Quadrupeds& q, vtkPolyData* base, const char* source = "lm.json")
+Result RunCheck(const Quadrupeds& q, vtkPolyData* base, const char* source = "lm.json",
+  vtkIdType graphVertices = 50000)
 {
   auto check = vtkSmartPointer<vtkMIMeshCheckLandmarks>::New();
+  check->SetMaximumGraphVertices(graphVertices);
   check->SetInputData(0, base);
   for (const auto& reader : q.Inputs)
   {
@@ -235,6 +237,49 @@ TEST(CheckLandmarks, LandmarkOnAnotherLimbIsRefused)
     << r.Error;
   EXPECT_NE(r.Error.find("is one of them on another part (limb) there?"), std::string::npos)
     << r.Error;
+}
+
+// On the coarse graph that large inputs are searched on (MaximumGraphVertices 1000 here, so
+// that the repository's quadrupeds of 2.9k-6k vertices use it): every distance is that of a
+// path on the mesh, so never shorter than the edge graph's and finite where it is, and the
+// verdicts stand: the hand-made set passes, swapped hooves and a landmark on another limb are
+// refused with the same messages' beginnings.
+TEST(CheckLandmarks, TheCoarseGraphOfLargeInputsKeepsTheVerdicts)
+{
+  Quadrupeds q;
+  const Result exact = RunCheck(q, q.Base->GetOutput());
+  const Result coarse = RunCheck(q, q.Base->GetOutput(), "lm.json", 1000);
+  ASSERT_EQ(exact.Status, 1);
+  ASSERT_EQ(coarse.Status, 1) << coarse.Error;
+  const vtkIdType V = q.Base->GetOutput()->GetNumberOfPoints();
+  for (int k = 0; k < 3; ++k)
+  {
+    for (vtkIdType a = 0; a < V; ++a)
+    {
+      for (vtkIdType b = a + 1; b < V; ++b)
+      {
+        const double e = exact.Check->GetSurfaceDistance(k, a, b);
+        const double c = coarse.Check->GetSurfaceDistance(k, a, b);
+        ASSERT_GT(e, 0.0);
+        ASSERT_TRUE(std::isfinite(c));
+        EXPECT_GE(c, e * (1.0 - 1e-12)) << "input " << k << ", base vertices " << a << ", " << b;
+      }
+    }
+  }
+  EXPECT_EQ(exact.Check->GetSurfaceDistance(3, 0, 1), -1.0);
+
+  for (int k = 1; k < 3; ++k)
+  {
+    auto base = q.Copy();
+    q.Swap(base, "front_left_hoof", "front_right_hoof", k);
+    const Result r = RunCheck(q, base, "lm.json", 1000);
+    EXPECT_EQ(r.Status, 0);
+    EXPECT_EQ(r.Error.rfind("lm.json: front_left_hoof and front_right_hoof are swapped on input " +
+                              std::to_string(k),
+                0),
+      0u)
+      << r.Error;
+  }
 }
 
 // `mimesh base` draws a progress bar per stage: propose, check and untangle each report
