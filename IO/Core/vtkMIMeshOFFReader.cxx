@@ -14,16 +14,24 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIMeshOFFReader);
 
 namespace
 {
-// Splits the file into lines of tokens, comments removed, and remembers line numbers.
+// The characters std::isspace takes for white space in the "C" locale.
+inline bool IsSpace(char c)
+{
+  return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r';
+}
+
+// Splits the file into lines of tokens, comments removed, and remembers line numbers. A
+// token is a view into the text, which ends in a '\0' (so that strtod and strtoll can read a
+// token in place: they stop at the white space, '#' or '\0' that ends it).
 class OFFTokens
 {
 public:
@@ -33,30 +41,30 @@ public:
   }
 
   // Next non-empty line as tokens; false at end of file.
-  bool NextLine(std::vector<std::string>& tokens)
+  bool NextLine(std::vector<std::string_view>& tokens)
   {
     tokens.clear();
+    const char* text = this->Text.c_str();
     while (tokens.empty() && this->Pos < this->Text.size())
     {
       const size_t end = this->Text.find('\n', this->Pos);
       const size_t stop = end == std::string::npos ? this->Text.size() : end;
       ++this->Line;
       size_t i = this->Pos;
-      while (i < stop && this->Text[i] != '#')
+      while (i < stop && text[i] != '#')
       {
-        while (i < stop && std::isspace(static_cast<unsigned char>(this->Text[i])))
+        while (i < stop && IsSpace(text[i]))
         {
           ++i;
         }
         const size_t start = i;
-        while (i < stop && this->Text[i] != '#' &&
-               !std::isspace(static_cast<unsigned char>(this->Text[i])))
+        while (i < stop && text[i] != '#' && !IsSpace(text[i]))
         {
           ++i;
         }
         if (i > start)
         {
-          tokens.emplace_back(this->Text, start, i - start);
+          tokens.emplace_back(text + start, i - start);
         }
       }
       this->Pos = stop + 1;
@@ -78,20 +86,22 @@ struct OFFError : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
-bool ParseInt(const std::string& s, long long& value)
+// A token read in place (see OFFTokens): the whole token must be the number. A '\0' inside
+// the token stops the parse early and so refuses it.
+bool ParseInt(std::string_view s, long long& value)
 {
   errno = 0;
   char* end = nullptr;
-  value = std::strtoll(s.c_str(), &end, 10);
-  return errno == 0 && end && *end == '\0' && !s.empty();
+  value = std::strtoll(s.data(), &end, 10);
+  return errno == 0 && end == s.data() + s.size() && !s.empty();
 }
 
-bool ParseDouble(const std::string& s, double& value)
+bool ParseDouble(std::string_view s, double& value)
 {
   errno = 0;
   char* end = nullptr;
-  value = std::strtod(s.c_str(), &end);
-  return end && *end == '\0' && !s.empty() && errno != ERANGE;
+  value = std::strtod(s.data(), &end);
+  return end == s.data() + s.size() && !s.empty() && errno != ERANGE;
 }
 
 // A refusal that names the line it was found on.
@@ -113,14 +123,14 @@ struct OFFHeader
 
 OFFHeader ReadHeader(OFFTokens& tokens, const std::string& fileName)
 {
-  std::vector<std::string> t;
+  std::vector<std::string_view> t;
   if (!tokens.NextLine(t))
   {
     throw OFFError(fileName + ": empty file, expected an OFF header");
   }
   // Keyword: [ST][C][N][4][n]OFF; the counts may follow on the same line.
   OFFHeader header;
-  const std::string key = t[0];
+  const std::string key(t[0]);
   if (key.size() < 3 || key.compare(key.size() - 3, 3, "OFF") != 0)
   {
     FailAtLine(
@@ -176,7 +186,7 @@ OFFHeader ReadHeader(OFFTokens& tokens, const std::string& fileName)
 
 // Colours come as 3 or 4 integers 0..255 or floats 0..1, after the normal and before
 // the texture coordinates; a missing alpha is opaque.
-void ReadColor(const std::vector<std::string>& t, const OFFHeader& header, long long v,
+void ReadColor(const std::vector<std::string_view>& t, const OFFHeader& header, long long v,
   const OFFTokens& tokens, const std::string& fileName, unsigned char rgba[4])
 {
   const size_t first = 3 + (header.HasNormal ? 3 : 0);
@@ -221,7 +231,7 @@ void ReadVertices(OFFTokens& tokens, const OFFHeader& header, const std::string&
   {
     colors->SetNumberOfTuples(nv);
   }
-  std::vector<std::string> t;
+  std::vector<std::string_view> t;
   for (long long v = 0; v < nv; ++v)
   {
     if (!tokens.NextLine(t))
@@ -255,7 +265,7 @@ void ReadFaces(
   const long long nv = header.Vertices;
   const long long nf = header.Faces;
   polys->AllocateEstimate(nf, 3);
-  std::vector<std::string> t;
+  std::vector<std::string_view> t;
   std::vector<vtkIdType> ids;
   for (long long f = 0; f < nf; ++f)
   {
@@ -277,8 +287,8 @@ void ReadFaces(
       if (!ParseInt(t[1 + i], id))
       {
         FailAtLine(tokens, fileName,
-          "face " + std::to_string(f) + " has a vertex id that is not an integer: '" + t[1 + i] +
-            "'");
+          "face " + std::to_string(f) + " has a vertex id that is not an integer: '" +
+            std::string(t[1 + i]) + "'");
       }
       if (id < 0 || id >= nv)
       {
@@ -322,9 +332,17 @@ int vtkMIMeshOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< fileName << ": cannot open the file");
     return 0;
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  OFFTokens tokens(buffer.str());
+  // Read in blocks into one string (a stream's rdbuf copy goes through a stringbuf that
+  // grows by doubling, and str() copies it once more).
+  std::string text;
+  {
+    std::vector<char> block(1 << 20);
+    while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
+    {
+      text.append(block.data(), static_cast<size_t>(in.gcount()));
+    }
+  }
+  OFFTokens tokens(std::move(text));
 
   // Read in the file's order, so that the first defect in the file is the one reported.
   try
