@@ -9,6 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
@@ -18,6 +19,7 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkMIMeshCheck);
@@ -142,11 +144,13 @@ std::vector<EdgeUse> SortedEdgeUses(const std::vector<Face>& faces)
       uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
     }
   }
-  std::sort(uses.begin(), uses.end(),
+  // A total order (a degenerate face can use one edge twice), so that the parallel sort's
+  // result does not depend on the threads.
+  vtkSMPTools::Sort(uses.begin(), uses.end(),
     [](const EdgeUse& x, const EdgeUse& y)
     {
-      return x.Low != y.Low ? x.Low < y.Low
-                            : (x.High != y.High ? x.High < y.High : x.Face < y.Face);
+      return std::tie(x.Low, x.High, x.Face, x.Forward) <
+             std::tie(y.Low, y.High, y.Face, y.Forward);
     });
   return uses;
 }
@@ -317,8 +321,8 @@ void CountDuplicatePoints(vtkPoints* points, Result& r)
   {
     points->GetPoint(v, xyz[v].data());
   }
-  std::sort(
-    order.begin(), order.end(), [&xyz](vtkIdType a, vtkIdType b) { return xyz[a] < xyz[b]; });
+  vtkSMPTools::Sort(order.begin(), order.end(),
+    [&xyz](vtkIdType a, vtkIdType b) { return std::tie(xyz[a], a) < std::tie(xyz[b], b); });
   for (vtkIdType i = 1; i < r.Points; ++i)
   {
     if (xyz[order[i]] == xyz[order[i - 1]] && r.DuplicatePoints++ == 0)

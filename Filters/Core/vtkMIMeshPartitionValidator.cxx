@@ -17,6 +17,10 @@ namespace
 bool CurveSides(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, vtkIdType u, vtkIdType w,
   std::set<vtkIdType>* curves, std::set<vtkIdType>* sides)
 {
+  if (!mesh.OnCurve(u) || !mesh.OnCurve(w)) // both ends of a curve edge are on a curve
+  {
+    return false;
+  }
   const auto curve = mesh.CurveEdges.find(EdgeKey(u, w));
   if (curve == mesh.CurveEdges.end())
   {
