@@ -403,6 +403,7 @@ void SolvePatch(PatchData& p, const CutMesh& mesh, const vtkMIMeshBaseTopology& 
 struct SolvePatches
 {
   std::vector<PatchData>& Patches;
+  const std::vector<vtkIdType>& Order; // patches, largest first
   const CutMesh& Mesh;
   const vtkMIMeshBaseTopology& Base;
   const std::vector<double>& CurveT;
@@ -411,10 +412,10 @@ struct SolvePatches
   int StretchIterations;
   void operator()(vtkIdType begin, vtkIdType end) const
   {
-    for (vtkIdType f = begin; f < end; ++f)
+    for (vtkIdType i = begin; i < end; ++i)
     {
-      SolvePatch(this->Patches[f], this->Mesh, this->Base, this->CurveT, this->Weights,
-        this->Solver, this->StretchIterations);
+      SolvePatch(this->Patches[this->Order[i]], this->Mesh, this->Base, this->CurveT,
+        this->Weights, this->Solver, this->StretchIterations);
     }
   }
 };
@@ -604,26 +605,45 @@ std::string CurveFractions(const vtkMIMeshPatchLayout& layout, const vtkMIMeshBa
 }
 
 // Steps 4 and 5 for every patch, in batches between which progress is reported and abort
-// honoured; false when aborted. `seconds` is the wall-clock time of the solves.
+// honoured; false when aborted. `seconds` is the wall-clock time of the solves. The patches
+// are solved largest first, and a batch holds about a tenth of all the points, so that no
+// thread waits long for another's last large patch; each patch's result does not depend on
+// the order.
 bool SolveAll(vtkMIMeshParameterize* self, std::vector<PatchData>& patches,
   const vtkMIMeshBaseTopology& base, const CutMesh& mesh, const std::vector<double>& curveT,
   double& seconds)
 {
   const vtkIdType numFaces = static_cast<vtkIdType>(patches.size());
   const auto clockStart = std::chrono::steady_clock::now();
-  const vtkIdType batch =
-    std::max<vtkIdType>(2 * vtkSMPTools::GetEstimatedNumberOfThreads(), (numFaces + 9) / 10);
-  for (vtkIdType first = 0; first < numFaces; first += batch)
+  std::vector<vtkIdType> order(numFaces);
+  std::iota(order.begin(), order.end(), vtkIdType(0));
+  auto size = [&](vtkIdType f)
+  { return static_cast<double>(patches[f].Layout ? patches[f].Layout->Points.size() : 0); };
+  std::stable_sort(
+    order.begin(), order.end(), [&](vtkIdType a, vtkIdType b) { return size(a) > size(b); });
+  double total = 0.0;
+  for (vtkIdType f : order)
   {
-    const vtkIdType last = std::min(numFaces, first + batch);
+    total += size(f);
+  }
+  const vtkIdType threads = vtkSMPTools::GetEstimatedNumberOfThreads();
+  for (vtkIdType first = 0; first < numFaces;)
+  {
+    vtkIdType last = first;
+    for (double work = 0.0;
+         last < numFaces && (last - first < 2 * threads || work < 0.1 * total); ++last)
+    {
+      work += size(order[last]);
+    }
     vtkSMPTools::For(first, last, 1,
-      SolvePatches{ patches, mesh, base, curveT, self->GetWeights(), self->GetSolver(),
+      SolvePatches{ patches, order, mesh, base, curveT, self->GetWeights(), self->GetSolver(),
         self->GetStretchIterations() });
     self->UpdateProgress(0.15 + 0.8 * static_cast<double>(last) / static_cast<double>(numFaces));
     if (self->GetAbortExecute())
     {
       return false;
     }
+    first = last;
   }
   seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - clockStart).count();
   return true;
