@@ -17,15 +17,37 @@ void CutMesh::Assign(vtkPolyData* mesh)
 {
   *this = CutMesh();
   const vtkIdType n = mesh->GetNumberOfPoints();
+  const vtkIdType nf = mesh->GetPolys()->GetNumberOfCells();
+  // Room for the vertices and faces the cuts add (a few per curve crossing, a small share),
+  // and each vertex's face list sized once from its valence instead of grown by doubling.
+  this->P.reserve(n + n / 8);
+  this->VF.reserve(n + n / 8);
+  this->Corner.reserve(n + n / 8);
+  this->VertexCurves.reserve(n + n / 8);
+  this->T.reserve(nf + nf / 8);
+  this->Alive.reserve(nf + nf / 8);
   for (vtkIdType v = 0; v < n; ++v)
   {
     Point p;
     mesh->GetPoint(v, p.data());
     this->AddVertex(p);
   }
+  std::vector<vtkIdType> valence(n, 0);
   auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
   vtkIdType npts;
   const vtkIdType* pts;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(npts, pts);
+    for (int i = 0; i < 3; ++i)
+    {
+      ++valence[pts[i]];
+    }
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    this->VF[v].reserve(valence[v] + 2);
+  }
   for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
   {
     it->GetCurrentCell(npts, pts);

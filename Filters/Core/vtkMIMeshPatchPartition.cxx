@@ -261,16 +261,26 @@ void WriteCutMesh(
     curveIds->SetValue(
       v, mesh.Corner[v] < 0 && !mesh.VertexCurves[v].empty() ? mesh.VertexCurves[v][0] : -1);
   }
-  vtkNew<vtkCellArray> polys;
+  const vtkIdType nf = static_cast<vtkIdType>(patches.Faces.size());
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(nf + 1);
+  connectivity->SetNumberOfValues(3 * nf);
   vtkNew<vtkIdTypeArray> patchIds;
   patchIds->SetName(vtkMIMeshArrayNames::PatchId());
-  patchIds->SetNumberOfTuples(static_cast<vtkIdType>(patches.Faces.size()));
-  for (size_t c = 0; c < patches.Faces.size(); ++c)
+  patchIds->SetNumberOfTuples(nf);
+  for (vtkIdType c = 0; c < nf; ++c)
   {
     const auto& t = mesh.T[patches.Faces[c]];
-    polys->InsertNextCell({ t[0], t[1], t[2] });
-    patchIds->SetValue(static_cast<vtkIdType>(c), patches.Patch[patches.Region[c]]);
+    offsets->SetValue(c, 3 * c);
+    for (int i = 0; i < 3; ++i)
+    {
+      connectivity->SetValue(3 * c + i, t[i]);
+    }
+    patchIds->SetValue(c, patches.Patch[patches.Region[c]]);
   }
+  offsets->SetValue(nf, 3 * nf);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
   output->SetPoints(points);
   output->SetPolys(polys);
   output->GetCellData()->AddArray(patchIds);
