@@ -171,8 +171,6 @@ struct Surface
     {
       mesh->GetPoint(v, this->P[v].data());
     }
-    // Each polygon edge in both directions, counted per vertex first (compressed rows).
-    std::vector<vtkIdType> count(n + 1, 0);
     double volume = 0.0;
     auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
     for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
@@ -180,11 +178,6 @@ struct Surface
       vtkIdType npts;
       const vtkIdType* pts;
       it->GetCurrentCell(npts, pts);
-      for (vtkIdType i = 0; i < npts; ++i)
-      {
-        ++count[pts[i] + 1];
-        ++count[pts[(i + 1) % npts] + 1];
-      }
       for (vtkIdType i = 1; i + 1 < npts; ++i) // a fan: the area-weighted normal of a polygon
       {
         const Vec3& a = this->P[pts[0]];
@@ -207,6 +200,31 @@ struct Surface
       for (double& x : normal)
       {
         x = length > 0.0 ? outward * x / length : 0.0;
+      }
+    }
+    this->Diagonal = mesh->GetLength(); // the bounding box's diagonal
+    if (!(this->Diagonal > 0.0))
+    {
+      this->Diagonal = 1.0;
+    }
+  }
+
+  // Edges: each polygon edge once per direction, counted per vertex first (compressed rows).
+  // Built for one input at a time (step 2), and released after its searches.
+  void BuildEdges(vtkPolyData* mesh)
+  {
+    const vtkIdType n = static_cast<vtkIdType>(this->P.size());
+    std::vector<vtkIdType> count(n + 1, 0);
+    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType npts;
+      const vtkIdType* pts;
+      it->GetCurrentCell(npts, pts);
+      for (vtkIdType i = 0; i < npts; ++i)
+      {
+        ++count[pts[i] + 1];
+        ++count[pts[(i + 1) % npts] + 1];
       }
     }
     for (vtkIdType v = 0; v < n; ++v)
@@ -244,11 +262,13 @@ struct Surface
       }
       this->Edges.Start.push_back(static_cast<vtkIdType>(this->Edges.Next.size()));
     }
-    this->Diagonal = mesh->GetLength(); // the bounding box's diagonal
-    if (!(this->Diagonal > 0.0))
-    {
-      this->Diagonal = 1.0;
-    }
+  }
+
+  void ReleaseEdges()
+  {
+    this->Edges = Graph();
+    this->Coarse = Graph();
+    std::vector<vtkIdType>().swap(this->Node);
   }
 
   // Builds Coarse, a graph of about `nodes` nodes (see the class doc): the vertices `keep` and
@@ -764,15 +784,6 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
                     surfaces[k].Name + " is out of range");
       }
     }
-    if (static_cast<vtkIdType>(surfaces[k].P.size()) > this->MaximumGraphVertices)
-    {
-      std::vector<vtkIdType> keep(base.Size());
-      for (vtkIdType v = 0; v < base.Size(); ++v)
-      {
-        keep[v] = base.Ids[v][k];
-      }
-      surfaces[k].Coarsen(this->MaximumGraphVertices, keep);
-    }
   }
 
   // 1. Orientation against input 0.
@@ -795,6 +806,11 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
       targets[v] = base.Ids[v][k];
     }
     g[k].assign(V, std::vector<double>(V, 0.0));
+    surfaces[k].BuildEdges(vtkPolyData::GetData(inputVector[1], k));
+    if (static_cast<vtkIdType>(surfaces[k].P.size()) > this->MaximumGraphVertices)
+    {
+      surfaces[k].Coarsen(this->MaximumGraphVertices, targets);
+    }
     struct Buffers
     {
       Search Fine, Coarse;
@@ -818,6 +834,7 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
         g[k][w][v] = g[k][v][w];
       }
     }
+    surfaces[k].ReleaseEdges();
     this->UpdateProgress(0.1 + 0.8 * (k + 1) / K);
     if (this->GetAbortExecute())
     {
