@@ -40,6 +40,8 @@ std::string GatherPatchTriangles(const vtkMIMeshPatchLayout* layout,
   patches.assign(numFaces, {});
   for (vtkIdType f = 0; f < numFaces; ++f)
   {
+    patches[f].Triangles.reserve(layout->GetPatch(f).Cells.size()); // each grown once
+    patches[f].Uv.reserve(layout->GetPatch(f).Cells.size());
     for (vtkIdType c : layout->GetPatch(f).Cells)
     {
       const auto& pts = layout->GetTriangles()[c];
