@@ -131,13 +131,13 @@ double CornerWeight(
 }
 
 std::string Build(const std::vector<vtkPolyData*>& meshes, vtkMIMeshBaseTopology* topology,
-  std::vector<InputLocator>& inputs)
+  std::vector<InputLocator>& inputs, int firstIndex)
 {
   const int K = static_cast<int>(meshes.size());
   inputs.resize(K);
   for (int k = 0; k < K; ++k)
   {
-    const std::string error = GatherInput(meshes[k], k, topology, inputs[k]);
+    const std::string error = GatherInput(meshes[k], firstIndex + k, topology, inputs[k]);
     if (!error.empty())
     {
       return error;
@@ -158,8 +158,8 @@ std::string Build(const std::vector<vtkPolyData*>& meshes, vtkMIMeshBaseTopology
     {
       if (!inputs[k].Patches[f].Usable)
       {
-        return "input " + std::to_string(k) + ": every parameter triangle of patch " + Id(f) +
-               " is flat (a degenerate parameterization has no inverse for eq. (2))";
+        return "input " + std::to_string(firstIndex + k) + ": every parameter triangle of patch " +
+               Id(f) + " is flat (a degenerate parameterization has no inverse for eq. (2))";
       }
     }
   }

@@ -265,9 +265,10 @@ struct InputLocator
 };
 
 /// Each input's points, corners, curves and patch grids (the grids in parallel, vtkSMPTools),
-/// from the parameterized cut meshes in the order k. Returns the refusal, or empty.
+/// from the parameterized cut meshes in the order k; messages call meshes[i] "input
+/// firstIndex + i". Returns the refusal, or empty.
 std::string Build(const std::vector<vtkPolyData*>& meshes, vtkMIMeshBaseTopology* topology,
-  std::vector<InputLocator>& inputs);
+  std::vector<InputLocator>& inputs, int firstIndex = 0);
 } // namespace vtkMIMeshInputLocator
 
 #endif
