@@ -165,6 +165,16 @@ bool vtkMIMeshPipeline::Build()
   this->MakeBranches(this->Base->GetOutputPort(),
     vtkStringArray::SafeDownCast(this->Base->GetOutput()->GetFieldData()->GetAbstractArray(
       vtkMIMeshArrayNames::InputFiles())));
+  // The base reader has read every input to check it: each branch takes that mesh instead of
+  // reading the file again (as long as the file is unchanged).
+  for (int k = 0; k < this->GetNumberOfInputs(); ++k)
+  {
+    if (vtkPolyData* mesh = this->Base->GetInputMesh(k))
+    {
+      this->Readers[k]->SetPreloaded(
+        mesh, this->Base->GetInputFile(k), this->Base->GetInputStamp(k));
+    }
+  }
   return true;
 }
 

@@ -43,6 +43,9 @@ struct Inputs
   std::vector<std::string> Files; // resolved, for the InputFiles array
   std::vector<std::string> Names; // "input k (as given)", for messages
   std::vector<vtkSmartPointer<vtkPolyData>> Meshes;
+  // As vtkMIMeshReader made them, with their files' stamps before reading (GetInputMesh).
+  std::vector<vtkSmartPointer<vtkPolyData>> ReaderOutputs;
+  std::vector<std::string> Stamps;
 
   vtkIdType Count() const { return static_cast<vtkIdType>(this->Meshes.size()); }
 };
@@ -57,8 +60,9 @@ struct BaseVertices
 
 // Reads input k and checks it is morphable; its readers' and checker's own messages are
 // silenced because they become part of this reader's one message.
-vtkSmartPointer<vtkPolyData> ReadInput(const std::string& file, const std::string& name)
+void ReadInput(const std::string& file, const std::string& name, Inputs& inputs)
 {
+  inputs.Stamps.push_back(vtkMIMeshReader::Stamp(file));
   vtkNew<vtkMIMeshReader> reader;
   reader->SetFileName(file.c_str());
   vtkNew<vtkMIMeshCheck> check;
@@ -75,7 +79,8 @@ vtkSmartPointer<vtkPolyData> ReadInput(const std::string& file, const std::strin
   {
     throw BaseMeshError(name + ": " + check->GetReport());
   }
-  return check->GetOutput();
+  inputs.Meshes.push_back(check->GetOutput());
+  inputs.ReaderOutputs.push_back(reader->GetOutput());
 }
 
 // 'inputs': at least 2 file names, relative to the base file's directory.
@@ -98,7 +103,7 @@ Inputs ReadInputs(const json& doc, const std::string& fileName)
     const fs::path resolved = (given.is_absolute() ? given : directory / given).lexically_normal();
     result.Files.push_back(resolved.string());
     result.Names.push_back("input " + std::to_string(k) + " (" + given.string() + ")");
-    result.Meshes.push_back(ReadInput(resolved.string(), result.Names.back()));
+    ReadInput(resolved.string(), result.Names.back(), result);
   }
   return result;
 }
@@ -436,6 +441,7 @@ int vtkMIMeshBaseMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->LastError.clear();
+  this->InputsRead.clear();
   if (!this->FileName || !*this->FileName)
   {
     return vtkMIMeshRefusal::Refuse(this, this->LastError, output, "No file name given.");
@@ -478,12 +484,35 @@ int vtkMIMeshBaseMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
       }
     }
     output->ShallowCopy(base);
+    for (vtkIdType k = 0; k < inputs.Count(); ++k)
+    {
+      this->InputsRead.push_back({ inputs.ReaderOutputs[k], inputs.Files[k], inputs.Stamps[k] });
+    }
   }
   catch (const BaseMeshError& e)
   {
     return vtkMIMeshRefusal::Refuse(this, this->LastError, output, fileName + ": " + e.what());
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+vtkPolyData* vtkMIMeshBaseMeshReader::GetInputMesh(int k) const
+{
+  return k >= 0 && k < static_cast<int>(this->InputsRead.size()) ? this->InputsRead[k].Mesh.Get()
+                                                                 : nullptr;
+}
+
+std::string vtkMIMeshBaseMeshReader::GetInputFile(int k) const
+{
+  return k >= 0 && k < static_cast<int>(this->InputsRead.size()) ? this->InputsRead[k].File
+                                                                 : std::string();
+}
+
+std::string vtkMIMeshBaseMeshReader::GetInputStamp(int k) const
+{
+  return k >= 0 && k < static_cast<int>(this->InputsRead.size()) ? this->InputsRead[k].Stamp
+                                                                 : std::string();
 }
 
 //------------------------------------------------------------------------------

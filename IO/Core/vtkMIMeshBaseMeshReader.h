@@ -47,7 +47,10 @@
 #include "MIMeshIOCoreModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include "vtkSmartPointer.h" // for the inputs read
+
 #include <string> // for std::string
+#include <vector> // for std::vector
 
 class MIMESHIOCORE_EXPORT vtkMIMeshBaseMeshReader : public vtkPolyDataAlgorithm
 {
@@ -80,6 +83,14 @@ public:
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
+  /// Of the last execution that read the inputs: input k as vtkMIMeshReader read it, its file
+  /// and the file's vtkMIMeshReader::Stamp before it was read (for
+  /// vtkMIMeshReader::SetPreloaded, so that a pipeline reads each input once); nullptr and
+  /// empty strings for another k.
+  vtkPolyData* GetInputMesh(int k) const;
+  std::string GetInputFile(int k) const;
+  std::string GetInputStamp(int k) const;
+
 protected:
   vtkMIMeshBaseMeshReader();
   ~vtkMIMeshBaseMeshReader() override;
@@ -90,6 +101,12 @@ protected:
   int PositionInput;
   vtkTypeBool CheckLandmarks;
   std::string LastError;
+  struct ReadInput
+  {
+    vtkSmartPointer<vtkPolyData> Mesh;
+    std::string File, Stamp;
+  };
+  std::vector<ReadInput> InputsRead;
 
 private:
   vtkMIMeshBaseMeshReader(const vtkMIMeshBaseMeshReader&) = delete;

@@ -1,5 +1,7 @@
 #include "vtkMIMeshReader.h"
 
+#include <sys/stat.h>
+
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkFieldData.h"
@@ -230,6 +232,35 @@ bool vtkMIMeshReader::CanReadFile(const std::string& fileName)
 }
 
 //------------------------------------------------------------------------------
+void vtkMIMeshReader::SetPreloaded(
+  vtkPolyData* mesh, const std::string& fileName, const std::string& stamp)
+{
+  const std::string file = mesh ? fileName : std::string(), at = mesh ? stamp : std::string();
+  // The same unchanged file read again elsewhere gives the same mesh: no new execution.
+  const bool same = (mesh != nullptr) == (this->Preloaded != nullptr) &&
+                    file == this->PreloadedFile && at == this->PreloadedStamp;
+  this->Preloaded = mesh;
+  this->PreloadedFile = file;
+  this->PreloadedStamp = at;
+  if (!same)
+  {
+    this->Modified();
+  }
+}
+
+std::string vtkMIMeshReader::Stamp(const std::string& fileName)
+{
+  struct stat st;
+  if (stat(fileName.c_str(), &st) != 0)
+  {
+    return {};
+  }
+  return std::to_string(st.st_dev) + ":" + std::to_string(st.st_ino) + ":" +
+         std::to_string(st.st_size) + ":" + std::to_string(st.st_mtim.tv_sec) + "." +
+         std::to_string(st.st_mtim.tv_nsec);
+}
+
+//------------------------------------------------------------------------------
 int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
@@ -255,6 +286,12 @@ int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   if (!std::ifstream(fileName).good())
   {
     return fail(fileName + ": cannot open the file");
+  }
+  if (this->Preloaded && fileName == this->PreloadedFile && !this->PreloadedStamp.empty() &&
+      Stamp(fileName) == this->PreloadedStamp)
+  {
+    output->ShallowCopy(this->Preloaded);
+    return 1;
   }
   vtkSmartPointer<vtkPolyData> mesh;
   std::string defect;

@@ -27,6 +27,7 @@
 
 #include "MIMeshIOCoreModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // for the preloaded mesh
 
 #include <string> // for std::string
 
@@ -50,6 +51,20 @@ public:
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
+  /**
+   * A mesh this reader's FileName was already read into, by a vtkMIMeshReader (for instance
+   * inside vtkMIMeshBaseMeshReader, which reads every input of a base file to check it), with
+   * the file's Stamp at that time. The next execution passes it on (a shallow copy) instead
+   * of reading the file again, if FileName is `fileName` and the file's stamp is still
+   * `stamp`; otherwise it reads the file. nullptr: none (the default). Giving another mesh of
+   * the same file and stamp does not modify the reader (it is the same content).
+   */
+  void SetPreloaded(vtkPolyData* mesh, const std::string& fileName, const std::string& stamp);
+
+  /// The identity of a file's contents as the file system tells it (device, inode, size and
+  /// modification time), or empty when it cannot be read.
+  static std::string Stamp(const std::string& fileName);
+
 protected:
   vtkMIMeshReader();
   ~vtkMIMeshReader() override;
@@ -58,6 +73,8 @@ protected:
 
   char* FileName;
   std::string LastError;
+  vtkSmartPointer<vtkPolyData> Preloaded;
+  std::string PreloadedFile, PreloadedStamp;
 
 private:
   vtkMIMeshReader(const vtkMIMeshReader&) = delete;

@@ -313,3 +313,44 @@ TEST(MeshReaders, EveryFormatPassesOneGateWithOneClearRefusal)
   EXPECT_EQ(
     error, fifo + ": is not a regular file (a pipe, a socket or a device): give a mesh file");
 }
+
+// A mesh already read (vtkMIMeshReader::SetPreloaded, as vtkMIMeshPipeline gives its readers
+// the base reader's meshes) is passed on while the file is the same and unchanged; another
+// file, or the same file rewritten, is read.
+TEST(MeshReaders, APreloadedMeshIsPassedOnOnlyForItsUnchangedFile)
+{
+  const std::string dir = ScratchDirectory();
+  const std::string file = dir + "/tet.off";
+  WriteText(file, "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");
+  vtkNew<vtkMIMeshReader> first;
+  first->SetFileName(file.c_str());
+  first->Update();
+  vtkPolyData* mesh = first->GetOutput();
+  const std::string stamp = vtkMIMeshReader::Stamp(file);
+  ASSERT_FALSE(stamp.empty());
+  EXPECT_TRUE(vtkMIMeshReader::Stamp(dir + "/none.off").empty());
+
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->SetPreloaded(mesh, file, stamp);
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetPoints()->GetData(), mesh->GetPoints()->GetData())
+    << "passed on, not read";
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 4);
+
+  const vtkMTimeType before = reader->GetMTime();
+  reader->SetPreloaded(mesh, file, stamp);
+  EXPECT_EQ(reader->GetMTime(), before) << "the same preload does not modify the reader";
+
+  reader->SetPreloaded(mesh, file, stamp + "x"); // the file changed since it was read
+  reader->Update();
+  EXPECT_NE(reader->GetOutput()->GetPoints()->GetData(), mesh->GetPoints()->GetData());
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 4);
+
+  const std::string other = dir + "/other.off";
+  WriteText(other, "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n");
+  reader->SetFileName(other.c_str());
+  reader->SetPreloaded(mesh, file, stamp);
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPolys(), 1) << "another file is read";
+}

@@ -248,6 +248,23 @@ TEST(Pipeline, AChangedBaseFileReReadsOnlyTheChangedInputAndKeepsTheParameters)
   EXPECT_NE(after, before) << "input 1 was read from the moved file";
 }
 
+// Each input is read once: the base reader reads every input to check it, and each branch's
+// reader passes that mesh on (its arrays are the base reader's).
+TEST(Pipeline, EachInputIsReadOnce)
+{
+  auto p = TwoBlends(CactusPair(ScratchDirectory()));
+  ASSERT_TRUE(UpdateBlends(p)) << p->GetLastError();
+  for (int k = 0; k < 2; ++k)
+  {
+    vtkPolyData* read = p->GetBaseReader()->GetInputMesh(k);
+    ASSERT_NE(read, nullptr);
+    EXPECT_EQ(
+      p->GetInputReader(k)->GetOutput()->GetPoints()->GetData(), read->GetPoints()->GetData())
+      << "input " << k;
+  }
+  EXPECT_EQ(p->GetBaseReader()->GetInputMesh(2), nullptr);
+}
+
 TEST(Pipeline, ABaseFileWithAnotherKAddsOrRemovesBranches)
 {
   const std::string dir = ScratchDirectory();
