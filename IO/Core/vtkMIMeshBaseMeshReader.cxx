@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -58,11 +59,19 @@ struct BaseVertices
   std::vector<std::map<vtkIdType, vtkIdType>> Owner; // per input: input vertex -> base vertex
 };
 
+// Input k as read and checked (ReadInput), or why it was refused.
+struct ReadResult
+{
+  vtkSmartPointer<vtkPolyData> Checked, Read;
+  std::string Stamp, Error;
+};
+
 // Reads input k and checks it is morphable; its readers' and checker's own messages are
 // silenced because they become part of this reader's one message.
-void ReadInput(const std::string& file, const std::string& name, Inputs& inputs)
+ReadResult ReadInput(const std::string& file, const std::string& name)
 {
-  inputs.Stamps.push_back(vtkMIMeshReader::Stamp(file));
+  ReadResult result;
+  result.Stamp = vtkMIMeshReader::Stamp(file);
   vtkNew<vtkMIMeshReader> reader;
   reader->SetFileName(file.c_str());
   vtkNew<vtkMIMeshCheck> check;
@@ -73,17 +82,46 @@ void ReadInput(const std::string& file, const std::string& name, Inputs& inputs)
   check->Update();
   if (!reader->GetLastError().empty())
   {
-    throw BaseMeshError(name + ": " + reader->GetLastError());
+    result.Error = name + ": " + reader->GetLastError();
   }
-  if (!check->GetIsMorphable())
+  else if (!check->GetIsMorphable())
   {
-    throw BaseMeshError(name + ": " + check->GetReport());
+    result.Error = name + ": " + check->GetReport();
   }
-  inputs.Meshes.push_back(check->GetOutput());
-  inputs.ReaderOutputs.push_back(reader->GetOutput());
+  result.Checked = check->GetOutput();
+  result.Read = reader->GetOutput();
+  return result;
 }
 
-// 'inputs': at least 2 file names, relative to the base file's directory.
+// Reads the files in parallel (vtkSMPTools; each with readers of its own) and adds them to
+// `inputs` in order; the first refusal in the files' order is thrown.
+void ReadFiles(
+  const std::vector<std::string>& files, const std::vector<std::string>& names, Inputs& inputs)
+{
+  std::vector<ReadResult> results(files.size());
+  vtkSMPTools::For(0, static_cast<vtkIdType>(files.size()), 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        results[k] = ReadInput(files[k], names[k]);
+      }
+    });
+  for (const ReadResult& r : results)
+  {
+    if (!r.Error.empty())
+    {
+      throw BaseMeshError(r.Error);
+    }
+    inputs.Meshes.push_back(r.Checked);
+    inputs.ReaderOutputs.push_back(r.Read);
+    inputs.Stamps.push_back(r.Stamp);
+  }
+}
+
+// 'inputs': at least 2 file names, relative to the base file's directory. The names are
+// checked in order and the files read up to the first bad name, so that the first defect in
+// the file's order is the one reported.
 Inputs ReadInputs(const json& doc, const std::string& fileName)
 {
   const json& inputs = Member(doc, "inputs", "the file");
@@ -97,14 +135,15 @@ Inputs ReadInputs(const json& doc, const std::string& fileName)
   {
     if (!inputs[k].is_string() || inputs[k].get<std::string>().empty())
     {
+      ReadFiles(result.Files, result.Names, result);
       throw BaseMeshError("input " + std::to_string(k) + " must be a file name");
     }
     const fs::path given = inputs[k].get<std::string>();
     const fs::path resolved = (given.is_absolute() ? given : directory / given).lexically_normal();
     result.Files.push_back(resolved.string());
     result.Names.push_back("input " + std::to_string(k) + " (" + given.string() + ")");
-    ReadInput(resolved.string(), result.Names.back(), result);
   }
+  ReadFiles(result.Files, result.Names, result);
   return result;
 }
 
