@@ -108,7 +108,15 @@ void AggregationMultigrid::Setup(int n, const int* start, const int* column, con
     }
     if (count > 0.9 * m)
     {
+      // Coarsening stalls (few strong couplings): a small level is solved densely; a large
+      // one is refused rather than factored densely, and the caller solves another way.
       aggregate.clear();
+      if (m > 4 * CoarsestSize)
+      {
+        this->Levels.clear();
+        this->Info = Eigen::NumericalIssue;
+        return;
+      }
       break;
     }
 

@@ -11,7 +11,9 @@
 // - The coarse matrix is the Galerkin product P^T A P, with P the 0/1 matrix of the
 //   aggregates (a sum of entries, no sparse matrix product).
 // - Coarsening stops at CoarsestSize unknowns (a dense LU there) or where an aggregate step
-//   would keep more than 90% of the unknowns.
+//   would keep more than 90% of the unknowns; such a stalled level of more than 4 CoarsestSize
+//   unknowns is not factored densely: info() is NumericalIssue, and the caller solves without
+//   this preconditioner (the parameterization falls back to SparseLU).
 // - The cycle: a forward Gauss-Seidel sweep, the coarse correction scaled by
 //   CorrectionScale (plain aggregation's coarse correction is too small; a fixed scale is the
 //   usual remedy), a backward sweep. A V-cycle on the finest level, a W-cycle below it.

@@ -57,7 +57,7 @@ TEST(Multigrid, IterationsStayNearlyFlatAsTheGridGrows)
   }
 }
 
-TEST(Multigrid, HasSeveralLevelsAndRefusesAZeroDiagonal)
+TEST(Multigrid, HasSeveralLevelsAndRefusesAZeroDiagonalOrAStalledCoarsening)
 {
   mimesh::solve::AggregationMultigrid multigrid;
   multigrid.compute(MakeGridSystem(64, 1.0).A);
@@ -68,4 +68,15 @@ TEST(Multigrid, HasSeveralLevelsAndRefusesAZeroDiagonal)
   singular.coeffRef(17, 17) = 0.0;
   multigrid.compute(singular);
   EXPECT_EQ(multigrid.info(), Eigen::NumericalIssue);
+  // No couplings at all: nothing to aggregate, and 1,000 unknowns are not factored densely.
+  RowMatrix diagonal(1000, 1000);
+  diagonal.setIdentity();
+  multigrid.compute(diagonal);
+  EXPECT_EQ(multigrid.info(), Eigen::NumericalIssue);
+  // 400 of them are (a level of at most 4 x 150 unknowns).
+  RowMatrix small(400, 400);
+  small.setIdentity();
+  multigrid.compute(small);
+  EXPECT_EQ(multigrid.info(), Eigen::Success);
+  EXPECT_EQ(multigrid.GetNumberOfLevels(), 1);
 }
