@@ -796,7 +796,8 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   // 2. Swapped pairs, from every base vertex's surface distances to all others on every input.
   // The distances are symmetric, so the search from base vertex v only looks for the ones
   // after it; the searches run in parallel.
-  Distances g(K);
+  Distances& g = this->Distance; // kept for GetSurfaceDistance
+  g.assign(K, {});
   const vtkIdType V = base.Size();
   for (int k = 0; k < K; ++k)
   {
@@ -842,7 +843,6 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
       return 1;
     }
   }
-  this->Distance = g;
   if (!(error = CheckSwaps(base, surfaces, g, this->SwapFactor, this->MinimumSwapCost,
           this->PlacedVertices < 0 ? base.Size() : this->PlacedVertices))
          .empty())

@@ -265,12 +265,77 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
       base.GetNumberOfFaces() * (4 * s * s - 1) / 3);
   }
 
-  // 2 and 3 of the uniform fit: every level split first (the hierarchy's topology), then one
-  // input at a time its location structures and its positions, so that only one input's are
-  // held at once (they are the fit's largest memory). The local fit, which splits by the
-  // errors on all inputs, keeps every input's structures.
+  // 2. Every uniform level split (the hierarchy's topology; where a vertex sits does not
+  // depend on the others' positions).
+  std::vector<vtkIdType> levelVertices{ output->GetNumberOfVertices() }; // end of each level
+  vtkIdType levelFirst = 0, levelLast = output->GetNumberOfFaces();
+  for (int l = 1; l <= this->Level; ++l)
+  {
+    const auto levelStart = std::chrono::steady_clock::now();
+    for (vtkIdType f = levelFirst; f < levelLast; ++f)
+    {
+      output->Subdivide(f);
+    }
+    levelFirst = levelLast;
+    levelLast = output->GetNumberOfFaces();
+    levelVertices.push_back(output->GetNumberOfVertices());
+    this->LevelTimes[l] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
+  }
+
+  // 3. The location structures of the inputs `first` on, as many as `locators` holds, and
+  // every level's vertices placed on them (each level's time added to LevelTimes).
   std::atomic<vtkIdType> fallbacks(0), locates(0), tested(0);
   std::vector<InputLocator> inputs;
+  auto locateAndPlace = [&](int first, int count)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    inputs.clear();
+    error = vtkMIMeshInputLocator::Build(
+      std::vector<vtkPolyData*>(meshes.begin() + first, meshes.begin() + first + count), topology,
+      inputs, first);
+    this->LocatorTime +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!error.empty())
+    {
+      return false;
+    }
+    std::vector<double*> positions(count);
+    for (int k = 0; k < count; ++k)
+    {
+      positions[k] = output->GetPositions(first + k)->GetPointer(0);
+    }
+    for (int l = 0; l <= this->Level; ++l)
+    {
+      const auto levelStart = std::chrono::steady_clock::now();
+      vtkSMPTools::For(l == 0 ? 0 : levelVertices[l - 1], levelVertices[l],
+        PlaceVertices{ output, inputs, positions, fallbacks, locates, tested });
+      this->LevelTimes[l] +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
+    }
+    return true;
+  };
+  // The uniform fit takes one input at a time, so that only one input's structures (the fit's
+  // largest memory) are held at once; the local fit, which splits by the errors on all inputs,
+  // keeps every input's.
+  const int batch = this->LocalFitting ? K : 1;
+  for (int first = 0; first < K; first += batch)
+  {
+    if (!locateAndPlace(first, batch))
+    {
+      return refuse(error);
+    }
+    // With local fitting to come, the uniform levels take the progress to one half.
+    this->UpdateProgress(0.1 + (this->LocalFitting ? 0.4 : 0.9) * (first + batch) / K);
+    if (this->GetAbortExecute())
+    {
+      return abort();
+    }
+  }
+  if (!this->LocalFitting)
+  {
+    inputs.clear();
+  }
   auto place = [&](vtkIdType first, vtkIdType last)
   {
     std::vector<double*> positions(K);
@@ -281,98 +346,6 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     vtkSMPTools::For(
       first, last, PlaceVertices{ output, inputs, positions, fallbacks, locates, tested });
   };
-  if (!this->LocalFitting)
-  {
-    std::vector<vtkIdType> levelVertices{ output->GetNumberOfVertices() }; // end of each level
-    vtkIdType levelFirst = 0, levelLast = output->GetNumberOfFaces();
-    for (int l = 1; l <= this->Level; ++l)
-    {
-      const auto levelStart = std::chrono::steady_clock::now();
-      for (vtkIdType f = levelFirst; f < levelLast; ++f)
-      {
-        output->Subdivide(f);
-      }
-      levelFirst = levelLast;
-      levelLast = output->GetNumberOfFaces();
-      levelVertices.push_back(output->GetNumberOfVertices());
-      this->LevelTimes[l] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
-    }
-    for (int k = 0; k < K; ++k)
-    {
-      const auto start = std::chrono::steady_clock::now();
-      inputs.clear();
-      error = vtkMIMeshInputLocator::Build({ meshes[k] }, topology, inputs, k);
-      if (!error.empty())
-      {
-        return refuse(error);
-      }
-      this->LocatorTime +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::vector<double*> positions{ output->GetPositions(k)->GetPointer(0) };
-      for (int l = 0; l <= this->Level; ++l)
-      {
-        const auto levelStart = std::chrono::steady_clock::now();
-        vtkSMPTools::For(l == 0 ? 0 : levelVertices[l - 1], levelVertices[l],
-          PlaceVertices{ output, inputs, positions, fallbacks, locates, tested });
-        this->LevelTimes[l] +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
-      }
-      this->UpdateProgress(0.1 + 0.9 * (k + 1) / K);
-      if (this->GetAbortExecute())
-      {
-        return abort();
-      }
-    }
-    inputs.clear();
-  }
-  else
-  {
-    const auto start = std::chrono::steady_clock::now();
-    error = vtkMIMeshInputLocator::Build(meshes, topology, inputs);
-    if (!error.empty())
-    {
-      return refuse(error);
-    }
-    this->LocatorTime =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    this->UpdateProgress(0.1);
-    if (this->GetAbortExecute())
-    {
-      return abort();
-    }
-
-    // 3. Level 0, then each level: split every face of the level above, place the new
-    // vertices.
-    place(0, output->GetNumberOfVertices());
-    double work = 0.0, done = 0.0;
-    for (int l = 1; l <= this->Level; ++l)
-    {
-      work += std::pow(4.0, l);
-    }
-    vtkIdType levelFirst = 0, levelLast = output->GetNumberOfFaces();
-    for (int l = 1; l <= this->Level; ++l)
-    {
-      const auto levelStart = std::chrono::steady_clock::now();
-      const vtkIdType firstVertex = output->GetNumberOfVertices();
-      for (vtkIdType f = levelFirst; f < levelLast; ++f)
-      {
-        output->Subdivide(f);
-      }
-      levelFirst = levelLast;
-      levelLast = output->GetNumberOfFaces();
-      place(firstVertex, output->GetNumberOfVertices());
-      this->LevelTimes[l] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - levelStart).count();
-      done += std::pow(4.0, l);
-      // With local fitting to come, the uniform levels take the progress to one half.
-      this->UpdateProgress(0.1 + 0.4 * done / work);
-      if (this->GetAbortExecute())
-      {
-        return abort();
-      }
-    }
-  }
   // 4. Local fitting from there (section 3.3, steps 1-5).
   if (this->LocalFitting && !this->FitLocally(output, meshes, place))
   {
