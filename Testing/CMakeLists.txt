@@ -50,6 +50,9 @@ mimesh_add_gtest(TestCompleteBaseMesh SOURCES Cxx/TestCompleteBaseMesh.cxx
   LIBRARIES MIMesh::FiltersPipeline MIMesh::FiltersHierarchy MIMesh::IOCore MIMesh::FiltersCore)
 mimesh_add_gtest(TestCheckLandmarks SOURCES Cxx/TestCheckLandmarks.cxx
   LIBRARIES MIMesh::IOCore MIMesh::FiltersCore)
+mimesh_add_gtest(TestSuggestLandmarks SOURCES Cxx/TestSuggestLandmarks.cxx
+  LIBRARIES MIMesh::IOCore MIMesh::FiltersCore MIMesh::FiltersSynthetic VTK::FiltersCore
+  VTK::FiltersGeneral VTK::CommonTransforms nlohmann_json::nlohmann_json)
 # The octahedron fixtures of the parameterization's suites and benchmark.
 add_library(mimesh_parameterize_fixture STATIC Cxx/TestParameterizeFixture.cxx)
 target_link_libraries(mimesh_parameterize_fixture PUBLIC mimesh_test_support MIMesh::FiltersCore

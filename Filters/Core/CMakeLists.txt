@@ -10,6 +10,7 @@ set(classes
   vtkMIMeshPatchPartition
   vtkMIMeshProposeBaseMesh
   vtkMIMeshSelfIntersections
+  vtkMIMeshSuggestLandmarks
   vtkMIMeshSurfaceDistance
   vtkMIMeshUntangleBaseMesh)
 # Private helpers (not wrapped, not installed; one topic a file pair): the parameterization's
@@ -22,6 +23,7 @@ set(private_classes
   vtkMIMeshCurveStraightener
   vtkMIMeshCurveTracer
   vtkMIMeshCutMesh
+  vtkMIMeshEdgeGraph
   vtkMIMeshMultigrid
   vtkMIMeshPartitionValidator
   vtkMIMeshRingWeights)

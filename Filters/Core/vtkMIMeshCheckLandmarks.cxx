@@ -8,6 +8,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshEdgeGraph.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshVectorMath.h"
 #include "vtkObjectFactory.h"
@@ -37,6 +38,8 @@ using vtkMIMeshVectorMath::Dot;
 using vtkMIMeshVectorMath::Sub;
 using vtkMIMeshVectorMath::Vec3;
 using Triangle = std::array<vtkIdType, 3>;
+using mimesh::Graph;
+using mimesh::Search;
 
 Vec3 Cross(const Vec3& a, const Vec3& b)
 {
@@ -49,99 +52,6 @@ std::string Number(double x, const char* format = "%.3f")
   std::snprintf(text, sizeof(text), format, x);
   return text;
 }
-
-// A graph in compressed rows: the neighbours of v are Next[Start[v] .. Start[v + 1]), at
-// distances Length.
-struct Graph
-{
-  std::vector<vtkIdType> Start;
-  std::vector<vtkIdType> Next;
-  std::vector<double> Length;
-
-  vtkIdType Size() const { return static_cast<vtkIdType>(this->Start.size()) - 1; }
-};
-
-// One thread's buffers for a search: kept between searches, so that a search costs what it
-// visits, not the size of the graph.
-struct Search
-{
-  std::vector<double> Distance; // infinity where not reached
-  std::vector<vtkIdType> Reached;
-  std::vector<vtkIdType> Wanted; // > 0 at a target not reached yet
-  std::vector<std::pair<double, vtkIdType>> Front;
-
-  // Dijkstra's search on g from `source`, stopped when every target is reached or the front
-  // is beyond `radius`; calls found(i, d) for each target i reached within the radius.
-  template <typename Found>
-  void Run(const Graph& g, vtkIdType source, const std::vector<vtkIdType>& targets, double radius,
-    Found&& found)
-  {
-    const size_t n = static_cast<size_t>(g.Size());
-    if (this->Distance.size() != n)
-    {
-      this->Distance.assign(n, std::numeric_limits<double>::infinity());
-      this->Wanted.assign(n, 0);
-    }
-    size_t left = 0;
-    for (vtkIdType t : targets)
-    {
-      left += this->Wanted[t]++ ? 0 : 1;
-    }
-    using Item = std::pair<double, vtkIdType>;
-    const auto later = std::greater<Item>();
-    this->Front.clear();
-    this->Distance[source] = 0.0;
-    this->Reached.push_back(source);
-    this->Front.push_back({ 0.0, source });
-    while (!this->Front.empty() && left > 0)
-    {
-      std::pop_heap(this->Front.begin(), this->Front.end(), later);
-      const auto [d, u] = this->Front.back();
-      this->Front.pop_back();
-      if (d > radius)
-      {
-        break;
-      }
-      if (d > this->Distance[u])
-      {
-        continue;
-      }
-      if (this->Wanted[u] > 0)
-      {
-        this->Wanted[u] = 0;
-        --left;
-      }
-      for (vtkIdType i = g.Start[u]; i < g.Start[u + 1]; ++i)
-      {
-        const vtkIdType w = g.Next[i];
-        const double dw = d + g.Length[i];
-        if (dw < this->Distance[w])
-        {
-          if (this->Distance[w] == std::numeric_limits<double>::infinity())
-          {
-            this->Reached.push_back(w);
-          }
-          this->Distance[w] = dw;
-          this->Front.push_back({ dw, w });
-          std::push_heap(this->Front.begin(), this->Front.end(), later);
-        }
-      }
-    }
-    for (size_t i = 0; i < targets.size(); ++i)
-    {
-      if (this->Distance[targets[i]] <= radius)
-      {
-        found(i, this->Distance[targets[i]]);
-      }
-      this->Wanted[targets[i]] = 0;
-    }
-    for (vtkIdType v : this->Reached)
-    {
-      this->Distance[v] = std::numeric_limits<double>::infinity();
-    }
-    this->Reached.clear();
-  }
-};
 
 // One input as the checks see it: positions, outward area-weighted vertex normals, the edge
 // graph (compressed rows, with lengths) and the bounding-box diagonal.
@@ -209,60 +119,8 @@ struct Surface
     }
   }
 
-  // Edges: each polygon edge once per direction, counted per vertex first (compressed rows).
-  // Built for one input at a time (step 2), and released after its searches.
-  void BuildEdges(vtkPolyData* mesh)
-  {
-    const vtkIdType n = static_cast<vtkIdType>(this->P.size());
-    std::vector<vtkIdType> count(n + 1, 0);
-    auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType npts;
-      const vtkIdType* pts;
-      it->GetCurrentCell(npts, pts);
-      for (vtkIdType i = 0; i < npts; ++i)
-      {
-        ++count[pts[i] + 1];
-        ++count[pts[(i + 1) % npts] + 1];
-      }
-    }
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      count[v + 1] += count[v];
-    }
-    std::vector<vtkIdType> adjacent(count[n]);
-    {
-      std::vector<vtkIdType> at(count.begin(), count.end() - 1);
-      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-      {
-        vtkIdType npts;
-        const vtkIdType* pts;
-        it->GetCurrentCell(npts, pts);
-        for (vtkIdType i = 0; i < npts; ++i)
-        {
-          adjacent[at[pts[i]]++] = pts[(i + 1) % npts];
-          adjacent[at[pts[(i + 1) % npts]]++] = pts[i];
-        }
-      }
-    }
-    this->Edges.Start.assign(1, 0);
-    this->Edges.Next.reserve(count[n] / 2 + n);
-    this->Edges.Length.reserve(count[n] / 2 + n);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      const auto first = adjacent.begin() + count[v], last = adjacent.begin() + count[v + 1];
-      std::sort(first, last);
-      const auto end = std::unique(first, last);
-      for (auto w = first; w != end; ++w)
-      {
-        this->Edges.Next.push_back(*w);
-        this->Edges.Length.push_back(
-          std::sqrt(Dot(Sub(this->P[*w], this->P[v]), Sub(this->P[*w], this->P[v]))));
-      }
-      this->Edges.Start.push_back(static_cast<vtkIdType>(this->Edges.Next.size()));
-    }
-  }
+  // The edge graph, built for one input at a time (step 2) and released after its searches.
+  void BuildEdges(vtkPolyData* mesh) { this->Edges = mimesh::EdgeGraph(mesh, this->P); }
 
   void ReleaseEdges()
   {

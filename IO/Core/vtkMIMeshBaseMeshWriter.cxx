@@ -42,11 +42,52 @@ int vtkMIMeshBaseMeshWriter::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
+namespace
+{
+// The rest of a landmark file after its inputs: each point a landmark.
+std::string LandmarkList(vtkPolyData* base, vtkIdTypeArray* corresponding, vtkStringArray* names,
+  std::ostringstream& out, std::string* error)
+{
+  using nlohmann::json;
+  auto* how = vtkStringArray::SafeDownCast(base->GetPointData()->GetAbstractArray("How"));
+  out << "],\n  \"landmarks\": [\n";
+  const vtkIdType nv = base->GetNumberOfPoints();
+  for (vtkIdType v = 0; v < nv; ++v)
+  {
+    const std::string name =
+      names && v < names->GetNumberOfValues() ? names->GetValue(v) : std::string();
+    if (name.empty())
+    {
+      if (error)
+      {
+        *error = "landmark " + std::to_string(v) + " has no name (" +
+                 vtkMIMeshArrayNames::VertexName() + ")";
+      }
+      return std::string();
+    }
+    out << "    {\"name\": " << json(name).dump() << ", \"ids\": [";
+    for (int k = 0; k < corresponding->GetNumberOfComponents(); ++k)
+    {
+      out << (k ? ", " : "") << corresponding->GetTypedComponent(v, k);
+    }
+    out << "]";
+    if (how && v < how->GetNumberOfValues() && !how->GetValue(v).empty())
+    {
+      out << ", \"how\": " << json(std::string(how->GetValue(v))).dump();
+    }
+    out << "}" << (v + 1 < nv ? ",\n" : "\n");
+  }
+  out << "  ]\n}\n";
+  return out.str();
+}
+}
+
 //------------------------------------------------------------------------------
 std::string vtkMIMeshBaseMeshWriter::Format(
-  vtkPolyData* base, const std::string& directory, std::string* error)
+  vtkPolyData* base, const std::string& directory, std::string* error, bool landmarks)
 {
-  auto fail = [error](const std::string& message) {
+  auto fail = [error](const std::string& message)
+  {
     if (error)
     {
       *error = message;
@@ -64,17 +105,18 @@ std::string vtkMIMeshBaseMeshWriter::Format(
   if (!corresponding || !files)
   {
     return fail(std::string("the base mesh needs the point array ") +
-      vtkMIMeshArrayNames::CorrespondingVertex() + " and the field array " +
-      vtkMIMeshArrayNames::InputFiles() + " (as vtkMIMeshBaseMeshReader writes them)");
+                vtkMIMeshArrayNames::CorrespondingVertex() + " and the field array " +
+                vtkMIMeshArrayNames::InputFiles() + " (as vtkMIMeshBaseMeshReader writes them)");
   }
   const vtkIdType K = files->GetNumberOfValues();
   if (K < 2 || corresponding->GetNumberOfComponents() != K ||
-    corresponding->GetNumberOfTuples() != base->GetNumberOfPoints())
+      corresponding->GetNumberOfTuples() != base->GetNumberOfPoints())
   {
     return fail(std::string("the array ") + vtkMIMeshArrayNames::CorrespondingVertex() + " has " +
-      std::to_string(corresponding->GetNumberOfComponents()) + " components and " +
-      std::to_string(corresponding->GetNumberOfTuples()) + " tuples, expected " +
-      std::to_string(K) + " (one per input) and " + std::to_string(base->GetNumberOfPoints()));
+                std::to_string(corresponding->GetNumberOfComponents()) + " components and " +
+                std::to_string(corresponding->GetNumberOfTuples()) + " tuples, expected " +
+                std::to_string(K) + " (one per input) and " +
+                std::to_string(base->GetNumberOfPoints()));
   }
   auto* names = vtkStringArray::SafeDownCast(
     base->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::VertexName()));
@@ -83,13 +125,15 @@ std::string vtkMIMeshBaseMeshWriter::Format(
   if (midpoints && midpoints->GetNumberOfComponents() != 4)
   {
     return fail(std::string("the array ") + vtkMIMeshArrayNames::EdgeMidPoints() +
-      " must have 4 components (a, b, input, vertex)");
+                " must have 4 components (a, b, input, vertex)");
   }
 
   using nlohmann::json;
   std::ostringstream out;
-  out << "{\n  \"format\": \"mimesh-base\",\n  \"version\": 1,\n  \"inputs\": [";
-  const fs::path dir = fs::absolute(fs::path(directory.empty() ? "." : directory)).lexically_normal();
+  out << "{\n  \"format\": \"" << (landmarks ? "mimesh-landmarks" : "mimesh-base")
+      << "\",\n  \"version\": 1,\n  \"inputs\": [";
+  const fs::path dir =
+    fs::absolute(fs::path(directory.empty() ? "." : directory)).lexically_normal();
   for (vtkIdType k = 0; k < K; ++k)
   {
     // Relative names (as a reader was given them) are relative to the working directory.
@@ -101,8 +145,12 @@ std::string vtkMIMeshBaseMeshWriter::Format(
     }
     out << (k ? ", " : "") << json(rel.string()).dump();
   }
-  out << "],\n  \"vertices\": [\n";
   const vtkIdType nv = base->GetNumberOfPoints();
+  if (landmarks)
+  {
+    return LandmarkList(base, corresponding, names, out, error);
+  }
+  out << "],\n  \"vertices\": [\n";
   for (vtkIdType v = 0; v < nv; ++v)
   {
     std::ostringstream ids;
@@ -193,7 +241,7 @@ void vtkMIMeshBaseMeshWriter::WriteData()
   const std::string path = this->FileName;
   std::string error;
   const std::string text = Format(vtkPolyData::SafeDownCast(this->GetInput()),
-    fs::absolute(fs::path(path)).parent_path().string(), &error);
+    fs::absolute(fs::path(path)).parent_path().string(), &error, this->Landmarks);
   if (text.empty())
   {
     this->LastError = path + ": " + error;
@@ -212,4 +260,5 @@ void vtkMIMeshBaseMeshWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "Landmarks: " << this->Landmarks << "\n";
 }

@@ -9,6 +9,11 @@
  * back the same base mesh (a round trip loses nothing). The file appears only when it is
  * complete (vtkMIMeshAtomicFile); a malformed input fails with an error naming the array.
  *
+ * With Landmarks on, it writes a landmark file instead (the format of vtkMIMeshLandmarkReader,
+ * "mimesh-landmarks"): one landmark per point, its VertexName as the name (required), its
+ * CorrespondingVertex ids and, where the point array "How" has one, its "how"; no triangles.
+ * That is what vtkMIMeshSuggestLandmarks makes.
+ *
  * @sa vtkMIMeshBaseMeshReader vtkMIMeshProposeBaseMesh vtkMIMeshUntangleBaseMesh
  */
 #ifndef vtkMIMeshBaseMeshWriter_h
@@ -35,6 +40,13 @@ public:
   vtkGetStringMacro(FileName);
   ///@}
 
+  ///@{
+  /// Write a landmark file instead of a base mesh (see the class doc). Default off.
+  vtkSetMacro(Landmarks, bool);
+  vtkGetMacro(Landmarks, bool);
+  vtkBooleanMacro(Landmarks, bool);
+  ///@}
+
   /// Writes the file; returns 1 on success, 0 on failure (see GetLastError).
   int Write() override;
 
@@ -43,7 +55,9 @@ public:
 
   /// The file's text for `base`, with input paths relative to `directory`; empty and
   /// `error` set when `base` lacks what a base mesh needs.
-  static std::string Format(vtkPolyData* base, const std::string& directory, std::string* error);
+  /// `landmarks`: the landmark file's text instead.
+  static std::string Format(
+    vtkPolyData* base, const std::string& directory, std::string* error, bool landmarks = false);
 
 protected:
   vtkMIMeshBaseMeshWriter();
@@ -53,6 +67,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   char* FileName;
+  bool Landmarks = false;
   std::string LastError;
 
 private:
