@@ -73,8 +73,8 @@ int main(int argc, char** argv)
   app.set_version_flag("--version", "mimesh 0.1.0");
   using namespace mimesh_cli;
   const Subcommand subcommands[] = { AddCheck(app), AddRender(app), AddBuild(app), AddInfo(app),
-    AddExtract(app), AddError(app), AddBase(app), AddPartition(app), AddPlot(app), AddPaths(app),
-    AddMorph(app), AddInspect(app), AddBake(app), AddExport(app) };
+    AddExtract(app), AddError(app), AddLandmarks(app), AddBase(app), AddPartition(app),
+    AddPlot(app), AddPaths(app), AddMorph(app), AddInspect(app), AddBake(app), AddExport(app) };
   CLI11_PARSE(app, argc, argv);
   for (const Subcommand& subcommand : subcommands)
   {

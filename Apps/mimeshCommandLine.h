@@ -4,12 +4,12 @@
 // Filters/, IO/ and Rendering/.
 //
 // The files: mimesh.cxx (main: the subcommands in the order of the help, and the dispatch),
-// mimeshMeshCommands.cxx (check, render), mimeshBuildCommands.cxx (base, partition, build),
-// mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file), mimeshMorphCommands.cxx
-// (paths, morph, inspect), mimeshBakeCommands.cxx (bake: the normal maps),
+// mimeshMeshCommands.cxx (check, render, landmarks), mimeshBuildCommands.cxx (base, partition,
+// build), mimeshFileCommands.cxx (info, extract, error, plot on a .mimesh file),
+// mimeshMorphCommands.cxx (paths, morph, inspect), mimeshBakeCommands.cxx (bake: the normal maps),
 // mimeshExportCommands.cxx (export: glTF 2.0 with morph targets). All are compiled
 // twice: with MIMESH_CLI_RENDERING=1 into mimesh_render, with 0 into mimesh, which runs
-// `render` and `plot` by executing mimesh_render.
+// `render`, `plot`, `landmarks` and the others that draw by executing mimesh_render.
 #ifndef mimeshCommandLine_h
 #define mimeshCommandLine_h
 
@@ -45,6 +45,7 @@ struct Subcommand
 /// Each adds one subcommand (its options) to `app`; main() adds them in the order of the help.
 Subcommand AddCheck(CLI::App& app);
 Subcommand AddRender(CLI::App& app);
+Subcommand AddLandmarks(CLI::App& app);
 Subcommand AddBuild(CLI::App& app);
 Subcommand AddInfo(CLI::App& app);
 Subcommand AddExtract(CLI::App& app);

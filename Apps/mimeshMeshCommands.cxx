@@ -3,22 +3,32 @@
 #include "mimeshCommandLine.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkMIMeshBaseMeshWriter.h"
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshSuggestLandmarks.h"
 #include "vtkNew.h"
 
 #if MIMESH_CLI_RENDERING
+#include "vtkCellArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageAppend.h"
 #include "vtkImageConstantPad.h"
 #include "vtkImageData.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshImageReader.h"
+#include "vtkMIMeshImageWriter.h"
 #include "vtkMIMeshNormalMapBlend.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkMIMeshRenderImage.h"
 #include "vtkMIMeshSurfaceDistance.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
 #endif
 
 #include <nlohmann/json.hpp>
@@ -415,6 +425,159 @@ int RunRender(const RenderOptions& options)
 #endif
 }
 
+struct LandmarksOptions
+{
+  std::vector<std::string> meshes;
+  std::string output;
+  std::string render;
+  double minProtrusion = 0.05;
+  int maxTips = 12;
+  double tolerance = 0.3;
+  bool json = false;
+};
+
+#if MIMESH_CLI_RENDERING
+// Input k with a marker at each of its tips: the landmarks green, labelled by their number,
+// the unmatched tips orange, labelled by their vertex id; two views, DIR/STEM_front.png and
+// DIR/STEM_back.png (through OpenImageIO). The files written, or empty after an error.
+std::vector<std::string> RenderTips(const std::string& dir, const std::string& file,
+  vtkMIMeshReader* reader, vtkMIMeshSuggestLandmarks* suggest, int k)
+{
+  vtkNew<vtkPolyData> markers;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  vtkNew<vtkStringArray> labels;
+  labels->SetName("Labels");
+  const auto& tips = suggest->GetTips(k);
+  for (size_t i = 0; i < tips.size(); ++i)
+  {
+    const int landmark = suggest->GetLandmarkOfTips(k)[i];
+    const vtkIdType id = points->InsertNextPoint(reader->GetOutput()->GetPoint(tips[i]));
+    verts->InsertNextCell(1, &id);
+    const unsigned char matched[3] = { 30, 160, 60 }, unmatched[3] = { 240, 140, 20 };
+    colors->InsertNextTypedTuple(landmark >= 0 ? matched : unmatched);
+    labels->InsertNextValue(
+      landmark >= 0 ? std::to_string(landmark + 1) : "v" + std::to_string(tips[i]));
+  }
+  markers->SetPoints(points);
+  markers->SetVerts(verts);
+  markers->GetPointData()->AddArray(colors);
+  markers->GetPointData()->AddArray(labels);
+  std::vector<std::string> written;
+  const std::string stem = std::filesystem::path(file).stem().string();
+  for (const auto& [view, azimuth] : { std::pair<const char*, double>{ "front", 30.0 },
+         std::pair<const char*, double>{ "back", 210.0 } })
+  {
+    vtkNew<vtkMIMeshRenderImage> image;
+    image->AddInputConnection(0, reader->GetOutputPort());
+    image->AddInputData(0, markers);
+    image->SetColorByPatch(false);
+    image->SetAzimuth(azimuth);
+    vtkNew<vtkMIMeshImageWriter> writer;
+    writer->SetInputConnection(image->GetOutputPort());
+    const std::string name = (std::filesystem::path(dir) / (stem + "_" + view + ".png")).string();
+    writer->SetFileName(name.c_str());
+    if (!writer->Write())
+    {
+      return {};
+    }
+    written.push_back(name);
+  }
+  return written;
+}
+
+int RunLandmarks(const LandmarksOptions& options)
+{
+  if (OutputIsAnInput(options.output, options.meshes) ||
+      (!options.render.empty() && !MakeDirectory(options.render)))
+  {
+    return 1;
+  }
+  vtkNew<vtkMIMeshSuggestLandmarks> suggest;
+  suggest->SetMinimumProtrusion(options.minProtrusion);
+  suggest->SetMaximumNumberOfTips(options.maxTips);
+  suggest->SetTolerance(options.tolerance);
+  const auto readers = ConnectReaders(suggest, options.meshes);
+  {
+    ProgressBar bar("landmarks", !options.json);
+    bar.Watch(suggest);
+    if (!suggest->GetExecutive()->Update())
+    {
+      return 1; // a reader or the suggestion has printed its one error
+    }
+  }
+  vtkNew<vtkMIMeshBaseMeshWriter> writer;
+  writer->LandmarksOn();
+  writer->SetInputConnection(suggest->GetOutputPort());
+  writer->SetFileName(options.output.c_str());
+  if (!writer->Write())
+  {
+    return 1;
+  }
+  vtkPolyData* found = suggest->GetOutput();
+  nlohmann::json out = { { "file", options.output }, { "landmarks", found->GetNumberOfPoints() },
+    { "inputs", nlohmann::json::array() } };
+  for (size_t k = 0; k < options.meshes.size(); ++k)
+  {
+    nlohmann::json entry = { { "file", options.meshes[k] }, { "tips", nlohmann::json::array() } };
+    const auto& tips = suggest->GetTips(static_cast<int>(k));
+    for (size_t i = 0; i < tips.size(); ++i)
+    {
+      const int landmark = suggest->GetLandmarkOfTips(static_cast<int>(k))[i];
+      entry["tips"].push_back(
+        { { "vertex", tips[i] }, { "protrusion", suggest->GetProtrusions(static_cast<int>(k))[i] },
+          { "landmark", landmark >= 0 ? nlohmann::json("tip_" + std::to_string(landmark + 1))
+                                      : nlohmann::json(nullptr) } });
+    }
+    if (!options.render.empty())
+    {
+      entry["pictures"] =
+        RenderTips(options.render, options.meshes[k], readers[k], suggest, static_cast<int>(k));
+      if (entry["pictures"].empty())
+      {
+        return 1;
+      }
+    }
+    out["inputs"].push_back(entry);
+  }
+  if (options.json)
+  {
+    std::cout << JsonText(out) << "\n";
+    return 0;
+  }
+  std::cout << "wrote " << options.output << " (" << found->GetNumberOfPoints()
+            << " landmarks: the tips matched on every input)\n";
+  for (const auto& entry : out["inputs"])
+  {
+    std::ostringstream line;
+    line << entry["file"].get<std::string>() << ": " << entry["tips"].size() << " tips;";
+    int unmatched = 0;
+    for (const auto& tip : entry["tips"])
+    {
+      if (tip["landmark"].is_null())
+      {
+        line << (unmatched++ ? ", " : " not matched: vertex ") << tip["vertex"].get<vtkIdType>();
+      }
+    }
+    std::cout << line.str() << (unmatched ? "" : " all matched") << "\n";
+    for (const auto& picture : entry.value("pictures", nlohmann::json::array()))
+    {
+      std::cout << "  wrote " << picture.get<std::string>() << "\n";
+    }
+  }
+  if (found->GetNumberOfPoints() < 4)
+  {
+    std::cerr << "mimesh: warning: " << found->GetNumberOfPoints()
+              << " landmarks; a landmark file needs at least 4: add landmarks by hand (the "
+                 "unmatched tips above are candidates)\n";
+  }
+  return 0;
+}
+#endif
+
 Subcommand AddCheck(CLI::App& app)
 {
   return Declare<CheckOptions>(
@@ -491,6 +654,46 @@ Subcommand AddRender(CLI::App& app)
         ->add_option(
           "--align", options.align, "With --weights: none, rigid or similarity (onto --target)")
         ->check(CLI::IsMember({ "none", "rigid", "similarity" }))
+        ->capture_default_str();
+      AddJsonFlag(command, options.json);
+    },
+    run);
+}
+Subcommand AddLandmarks(CLI::App& app)
+{
+#if MIMESH_CLI_RENDERING
+  int (*run)(const LandmarksOptions&) = RunLandmarks;
+#else
+  int (*run)(const LandmarksOptions&) = nullptr;
+#endif
+  return Declare<LandmarksOptions>(
+    app, "landmarks",
+    "Suggest landmarks for K >= 2 meshes: the tips of each (limbs, tail, ears, horns: maxima of "
+    "the average geodesic distance), matched across the meshes, written as a landmark file for "
+    "`mimesh base --landmarks` (vtkMIMeshSuggestLandmarks)",
+    [](CLI::App* command, LandmarksOptions& options)
+    {
+      command->add_option("meshes", options.meshes, "K >= 2 mesh files, in the order of the inputs")
+        ->required()
+        ->expected(2, 1000);
+      command->add_option("-o,--output", options.output, "Landmark file to write (.json)")
+        ->required();
+      command->add_option("--render", options.render,
+        "Directory for pictures of each input with its tips numbered (landmarks green, by "
+        "number; tips not matched orange, by vertex id): NAME_front.png and NAME_back.png");
+      command
+        ->add_option("--min-protrusion", options.minProtrusion,
+          "A tip protrudes at least this times the square root of its mesh's area (the "
+          "persistence of its maximum of the average geodesic distance)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+      command->add_option("--max-tips", options.maxTips, "At most this many tips per mesh (1-24)")
+        ->check(CLI::Range(1, 24))
+        ->capture_default_str();
+      command
+        ->add_option("--tolerance", options.tolerance,
+          "Matched tips' geodesic distances may differ by this fraction of the larger")
+        ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
       AddJsonFlag(command, options.json);
     },

@@ -2,6 +2,8 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
@@ -10,22 +12,31 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProperty.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTextActor.h"
+#include "vtkTextProperty.h"
 #include "vtkTexture.h"
 #include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 vtkStandardNewMacro(vtkMIMeshRenderImage);
 
@@ -163,6 +174,193 @@ int vtkMIMeshRenderImage::RequestUpdateExtent(vtkInformation* vtkNotUsed(request
   return 1;
 }
 
+namespace
+{
+using Point3 = std::array<double, 3>;
+
+// A marker input: points (vertices) only, no faces or lines.
+bool IsMarkers(vtkPolyData* p)
+{
+  return p->GetNumberOfVerts() > 0 && p->GetNumberOfPolys() + p->GetNumberOfStrips() == 0 &&
+         p->GetNumberOfLines() == 0;
+}
+
+// A sphere of `radius` round every point of `markers`, coloured by its point array "Colors"
+// (RGB) where it has one, else red.
+vtkSmartPointer<vtkPolyData> MarkerSpheres(vtkPolyData* markers, double radius)
+{
+  const int rings = 10, segments = 16;
+  auto* colors = vtkUnsignedCharArray::SafeDownCast(markers->GetPointData()->GetArray("Colors"));
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetName("Colors");
+  rgb->SetNumberOfComponents(3);
+  const double pi = std::acos(-1.0);
+  for (vtkIdType m = 0; m < markers->GetNumberOfPoints(); ++m)
+  {
+    double c[3];
+    markers->GetPoint(m, c);
+    unsigned char colour[3] = { 220, 30, 30 };
+    if (colors && colors->GetNumberOfComponents() >= 3)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        colour[d] = colors->GetValue(m * colors->GetNumberOfComponents() + d);
+      }
+    }
+    const vtkIdType first = points->GetNumberOfPoints();
+    for (int i = 0; i <= rings; ++i)
+    {
+      const double theta = pi * i / rings;
+      for (int j = 0; j < segments; ++j)
+      {
+        const double phi = 2.0 * pi * j / segments;
+        points->InsertNextPoint(c[0] + radius * std::sin(theta) * std::cos(phi),
+          c[1] + radius * std::sin(theta) * std::sin(phi), c[2] + radius * std::cos(theta));
+        rgb->InsertNextTypedTuple(colour);
+      }
+    }
+    for (int i = 0; i < rings; ++i)
+    {
+      for (int j = 0; j < segments; ++j)
+      {
+        const vtkIdType a = first + i * segments + j, b = first + i * segments + (j + 1) % segments;
+        polys->InsertNextCell({ a, a + segments, b + segments });
+        polys->InsertNextCell({ a, b + segments, b });
+      }
+    }
+  }
+  auto spheres = vtkSmartPointer<vtkPolyData>::New();
+  spheres->SetPoints(points);
+  spheres->SetPolys(polys);
+  spheres->GetPointData()->AddArray(rgb);
+  return spheres;
+}
+
+// True when the segment from a to b crosses a triangle of `surfaces` (Moller and Trumbore),
+// short of b.
+bool Blocked(const std::vector<vtkPolyData*>& surfaces, const Point3& a, const Point3& b)
+{
+  const Point3 d = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  for (vtkPolyData* s : surfaces)
+  {
+    auto it = vtk::TakeSmartPointer(s->GetPolys()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType n;
+      const vtkIdType* pts;
+      it->GetCurrentCell(n, pts);
+      for (vtkIdType f = 1; f + 1 < n; ++f)
+      {
+        Point3 p0, p1, p2;
+        s->GetPoint(pts[0], p0.data());
+        s->GetPoint(pts[f], p1.data());
+        s->GetPoint(pts[f + 1], p2.data());
+        const Point3 e1 = { p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2] };
+        const Point3 e2 = { p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2] };
+        const Point3 h = { d[1] * e2[2] - d[2] * e2[1], d[2] * e2[0] - d[0] * e2[2],
+          d[0] * e2[1] - d[1] * e2[0] };
+        const double det = e1[0] * h[0] + e1[1] * h[1] + e1[2] * h[2];
+        if (std::abs(det) < 1e-300)
+        {
+          continue;
+        }
+        const Point3 q0 = { a[0] - p0[0], a[1] - p0[1], a[2] - p0[2] };
+        const double u = (q0[0] * h[0] + q0[1] * h[1] + q0[2] * h[2]) / det;
+        if (u < 0.0 || u > 1.0)
+        {
+          continue;
+        }
+        const Point3 q = { q0[1] * e1[2] - q0[2] * e1[1], q0[2] * e1[0] - q0[0] * e1[2],
+          q0[0] * e1[1] - q0[1] * e1[0] };
+        const double v = (d[0] * q[0] + d[1] * q[1] + d[2] * q[2]) / det;
+        const double t = (e2[0] * q[0] + e2[1] * q[1] + e2[2] * q[2]) / det;
+        if (v >= 0.0 && u + v <= 1.0 && t > 0.0 && t < 1.0)
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
+// The labels (point array "Labels") of `markers` whose spheres are seen from the camera, as
+// text beside them: projected with the camera for an image of aspect `aspect`.
+void AddLabels(vtkRenderer* renderer, vtkPolyData* markers, double radius,
+  const std::vector<vtkPolyData*>& surfaces, int width, int height)
+{
+  auto* labels = vtkStringArray::SafeDownCast(markers->GetPointData()->GetAbstractArray("Labels"));
+  if (!labels)
+  {
+    return;
+  }
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkMatrix4x4* m =
+    camera->GetCompositeProjectionTransformMatrix(double(width) / double(height), -1.0, 1.0);
+  Point3 eye;
+  camera->GetPosition(eye.data());
+  for (vtkIdType i = 0; i < markers->GetNumberOfPoints() && i < labels->GetNumberOfValues(); ++i)
+  {
+    Point3 c;
+    markers->GetPoint(i, c.data());
+    Point3 toEye = { eye[0] - c[0], eye[1] - c[1], eye[2] - c[2] };
+    const double length =
+      std::sqrt(toEye[0] * toEye[0] + toEye[1] * toEye[1] + toEye[2] * toEye[2]);
+    if (!(length > radius))
+    {
+      continue;
+    }
+    // Seen when the sphere's point nearest the camera, or one of four points round its
+    // outline (half-way out, towards the camera), has no surface in front of it.
+    const Point3 w = { toEye[0] / length, toEye[1] / length, toEye[2] / length };
+    const Point3 a = std::abs(w[0]) < 0.9 ? Point3{ 1.0, 0.0, 0.0 } : Point3{ 0.0, 1.0, 0.0 };
+    Point3 u = { w[1] * a[2] - w[2] * a[1], w[2] * a[0] - w[0] * a[2], w[0] * a[1] - w[1] * a[0] };
+    const double ul = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    u = { u[0] / ul, u[1] / ul, u[2] / ul };
+    const Point3 v = { w[1] * u[2] - w[2] * u[1], w[2] * u[0] - w[0] * u[2],
+      w[0] * u[1] - w[1] * u[0] };
+    bool seen = false;
+    const double side[5][2] = { { 0, 0 }, { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 } };
+    for (int s = 0; s < 5 && !seen; ++s)
+    {
+      const double out = s == 0 ? 1.0 : 0.85; // along w; 0.5 across
+      Point3 q;
+      for (int d = 0; d < 3; ++d)
+      {
+        q[d] = c[d] + radius * (out * w[d] + 0.5 * (side[s][0] * u[d] + side[s][1] * v[d]));
+      }
+      seen = !Blocked(surfaces, eye, q);
+    }
+    if (!seen)
+    {
+      continue;
+    }
+    double clip[4] = { c[0], c[1], c[2], 1.0 };
+    m->MultiplyPoint(clip, clip);
+    if (!(clip[3] > 0.0))
+    {
+      continue;
+    }
+    vtkNew<vtkTextActor> text;
+    text->SetInput(labels->GetValue(i).c_str());
+    vtkTextProperty* p = text->GetTextProperty();
+    p->SetFontSize(std::max(12, height / 40));
+    p->BoldOn();
+    p->SetColor(0.0, 0.0, 0.0);
+    p->SetBackgroundColor(1.0, 1.0, 1.0);
+    p->SetBackgroundOpacity(0.75);
+    p->SetVerticalJustificationToCentered();
+    const double x = 0.5 * (clip[0] / clip[3] + 1.0) * width;
+    const double y = 0.5 * (clip[1] / clip[3] + 1.0) * height;
+    text->SetDisplayPosition(static_cast<int>(x) + std::max(6, height / 60), static_cast<int>(y));
+    renderer->AddActor2D(text);
+  }
+}
+}
+
+//------------------------------------------------------------------------------
 int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -176,6 +374,36 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
 
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(this->Background);
+  // Markers are spheres of a size relative to what is framed; labels are placed once the
+  // camera is set.
+  double frame[6];
+  std::copy(this->FrameBounds, this->FrameBounds + 6, frame);
+  std::vector<vtkPolyData*> surfaces, markers;
+  for (int i = 0; i < n; ++i)
+  {
+    vtkPolyData* input = vtkPolyData::GetData(inputVector[0], i);
+    if (input && input->GetNumberOfPoints() > 0)
+    {
+      (IsMarkers(input) ? markers : surfaces).push_back(input);
+    }
+  }
+  if (!(frame[0] <= frame[1]))
+  {
+    frame[0] = frame[2] = frame[4] = VTK_DOUBLE_MAX;
+    frame[1] = frame[3] = frame[5] = VTK_DOUBLE_MIN;
+    for (vtkPolyData* s : surfaces.empty() ? markers : surfaces)
+    {
+      const double* b = s->GetBounds();
+      for (int d = 0; d < 3; ++d)
+      {
+        frame[2 * d] = std::min(frame[2 * d], b[2 * d]);
+        frame[2 * d + 1] = std::max(frame[2 * d + 1], b[2 * d + 1]);
+      }
+    }
+  }
+  const double radius = this->MarkerRadius * std::sqrt(std::pow(frame[1] - frame[0], 2) +
+                                                       std::pow(frame[3] - frame[2], 2) +
+                                                       std::pow(frame[5] - frame[4], 2));
   for (int i = 0; i < n; ++i)
   {
     vtkPolyData* input = vtkPolyData::GetData(inputVector[0], i);
@@ -184,7 +412,7 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
       continue;
     }
     vtkNew<vtkPolyData> copy; // the mapper must not hold on to the pipeline's data
-    copy->ShallowCopy(input);
+    copy->ShallowCopy(IsMarkers(input) ? MarkerSpheres(input, radius).Get() : input);
     if (copy->GetNumberOfPolys() > 0 && !copy->GetPointData()->GetNormals())
     {
       // Smooth shading; no splitting, so points stay as they are.
@@ -336,6 +564,11 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   camera->Zoom(1.3); // ResetCamera frames the bounding sphere, which leaves wide margins
   renderer->ResetCameraClippingRange();
 
+  for (vtkPolyData* m : markers)
+  {
+    AddLabels(renderer, m, radius, surfaces, this->Width, this->Height);
+  }
+
   vtkMIMeshOffscreenRenderWindow* window = this->GetRenderWindow();
   if (!window->RenderImage(renderer, this->Width, this->Height, output))
   {
@@ -353,6 +586,7 @@ void vtkMIMeshRenderImage::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ViewUp: " << this->ViewUp[0] << ", " << this->ViewUp[1] << ", "
      << this->ViewUp[2] << "\n";
   os << indent << "EdgeVisibility: " << this->EdgeVisibility << "\n";
+  os << indent << "MarkerRadius: " << this->MarkerRadius << "\n";
   os << indent << "ColorByPatch, ColorByFolds: " << this->ColorByPatch << ", " << this->ColorByFolds
      << "\n";
 }

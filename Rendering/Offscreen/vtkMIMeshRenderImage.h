@@ -13,7 +13,11 @@
  * takes each fragment's normal from the map (bilinear lookup, into view coordinates by the
  * mapper's normal matrix) instead of the interpolated vertex normal (paper section 4.1,
  * Fig. 9);
- * an input of lines only is drawn as dark lines LineWidth pixels wide. The camera looks at
+ * an input of lines only is drawn as dark lines LineWidth pixels wide; an input of vertices
+ * only (markers, such as vtkMIMeshSuggestLandmarks' landmarks) as spheres of MarkerRadius
+ * times the framed box's diagonal, coloured by its RGB point array "Colors" (else red),
+ * each with the text of its string point array "Labels" (if it has one) beside it where
+ * the sphere is seen (not behind a surface). The camera looks at
  * the bounds of all inputs from the direction given by Azimuth and Elevation (degrees, from
  * VTK's default view down -z with y up). The output is a Width x Height RGB vtkImageData,
  * rendered through vtkMIMeshOffscreenRenderWindow (OSMesa, no X display needed); the window
@@ -88,6 +92,13 @@ public:
   ///@}
 
   ///@{
+  /// Radius of the markers (inputs of vertices only), as a fraction of the framed box's
+  /// diagonal, clamped to [0.001, 0.2]. Default 0.012.
+  vtkSetClampMacro(MarkerRadius, double, 0.001, 0.2);
+  vtkGetMacro(MarkerRadius, double);
+  ///@}
+
+  ///@{
   /// Draw the surfaces' edges (dark, one pixel): the faces of a MIMesh level, where the local
   /// fitting refined. Default off.
   vtkSetMacro(EdgeVisibility, vtkTypeBool);
@@ -155,6 +166,7 @@ protected:
   double Color[3];
   double Background[3];
   double LineWidth;
+  double MarkerRadius = 0.012;
   double FrameBounds[6];
   double ViewUp[3] = { 0.0, 1.0, 0.0 };
   std::string LastError;
