@@ -15,6 +15,7 @@
 #include "vtkMIMeshPipeline.h"
 #include "vtkMIMeshPolyDataWriter.h"
 #include "vtkMIMeshProposeBaseMesh.h"
+#include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshUntangleBaseMesh.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -267,6 +268,10 @@ int RunBase(const BaseOptions& options)
   vtkNew<vtkMIMeshCheckLandmarks> check;
   check->SetBaseConnection(propose->GetOutputPort());
   check->SetSource(options.landmarks.empty() ? nullptr : options.landmarks.c_str());
+  // The automatic proposal measures its own correspondence: matched by position, unlike
+  // shapes get base vertices that do not correspond, which it refuses (vtkMIMeshCheckLandmarks,
+  // step 4); hand-placed landmarks are only warned about.
+  check->SetRefuseDistortion(options.landmarks.empty());
   vtkNew<vtkMIMeshUntangleBaseMesh> untangle;
   untangle->SetBaseConnection(check->GetOutputPort());
   untangle->SetMaximumFlips(options.maxFlips);
@@ -282,6 +287,11 @@ int RunBase(const BaseOptions& options)
   vtkNew<vtkMIMeshUntangleBaseMesh> untangleCompleted;
   untangleCompleted->SetBaseConnection(checkCompleted->GetOutputPort());
   untangleCompleted->SetMaximumFlips(options.maxFlips);
+  // The flips change the base vertices' stars, which the swap test reads: what is written is
+  // checked once more, so that it is a file the base-mesh reader takes.
+  vtkNew<vtkMIMeshCheckLandmarks> checkUntangled;
+  checkUntangled->SetSource(options.landmarks.empty() ? nullptr : options.landmarks.c_str());
+  checkUntangled->SetPlacedVertices(complete ? checkCompleted->GetPlacedVertices() : -1);
   for (const auto& reader : readers)
   {
     check->AddMeshConnection(reader->GetOutputPort());
@@ -289,6 +299,7 @@ int RunBase(const BaseOptions& options)
     completion->AddMeshConnection(reader->GetOutputPort());
     checkCompleted->AddMeshConnection(reader->GetOutputPort());
     untangleCompleted->AddMeshConnection(reader->GetOutputPort());
+    checkUntangled->AddMeshConnection(reader->GetOutputPort());
   }
   // Each stage runs under its own progress bar (on a terminal), and is timed.
   const auto start = std::chrono::steady_clock::now();
@@ -320,6 +331,37 @@ int RunBase(const BaseOptions& options)
     complete
       ? (options.keepConnectivity ? static_cast<vtkAlgorithm*>(checkCompleted) : untangleCompleted)
       : checked;
+  std::vector<std::string> warnings = check->GetWarnings();
+  if (complete)
+  {
+    warnings.insert(
+      warnings.end(), checkCompleted->GetWarnings().begin(), checkCompleted->GetWarnings().end());
+  }
+  if (!options.keepConnectivity)
+  {
+    // Its messages are printed here, without the ones the checks before it printed already.
+    vtkMIMeshRefusal::Quiet(checkUntangled);
+    checkUntangled->SetBaseConnection(last->GetOutputPort());
+    if (!run("check untangled", checkUntangled))
+    {
+      std::cerr << "mimesh: error: after untangling, " << checkUntangled->GetLastError()
+                << (options.landmarks.empty()
+                       ? " (the automatic proposal matched them by position: give landmarks "
+                         "instead, mimesh landmarks suggests the tips)"
+                       : "")
+                << "\n";
+      return 1;
+    }
+    for (const auto& warning : checkUntangled->GetWarnings())
+    {
+      if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end())
+      {
+        std::cerr << "mimesh: warning: " << warning << "\n";
+        warnings.push_back(warning);
+      }
+    }
+    last = checkUntangled;
+  }
   vtkNew<vtkMIMeshBaseMeshWriter> writer;
   writer->SetInputConnection(last->GetOutputPort());
   writer->SetFileName(options.output.c_str());
@@ -354,14 +396,7 @@ int RunBase(const BaseOptions& options)
     }
     std::cout << "checking its partition of each input:\n";
   }
-  out["warnings"] = check->GetWarnings();
-  if (complete)
-  {
-    for (const auto& warning : checkCompleted->GetWarnings())
-    {
-      out["warnings"].push_back(warning);
-    }
-  }
+  out["warnings"] = warnings;
   vtkNew<vtkMIMeshPipeline> pipeline;
   pipeline->SetBaseFileName(options.output);
   pipeline->GetBaseReader()->CheckLandmarksOff(); // checked above, before it was written

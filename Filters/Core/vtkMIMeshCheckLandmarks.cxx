@@ -515,6 +515,50 @@ std::vector<Stretch> StretchedEdges(const Base& base, const Distances& g, double
 }
 
 // The base mesh's ids, names, triangles and edges: "" or what is missing.
+// Step 4 for input k: the 90th percentile, over the pairs of base vertices, of max(r, 1/r),
+// r the ratio of their distances on inputs k and 0, each divided by its input's mean; and the
+// share of the pairs over `limit`.
+std::pair<double, double> PairDistortion(const Distances& g, int k, double limit)
+{
+  const size_t V = g[0].size();
+  double mean0 = 0.0, meank = 0.0;
+  size_t n = 0;
+  for (size_t a = 0; a < V; ++a)
+  {
+    for (size_t b = a + 1; b < V; ++b)
+    {
+      if (g[0][a][b] > 0.0 && g[k][a][b] > 0.0)
+      {
+        mean0 += g[0][a][b];
+        meank += g[k][a][b];
+        ++n;
+      }
+    }
+  }
+  std::vector<double> ratios;
+  ratios.reserve(n);
+  size_t over = 0;
+  for (size_t a = 0; a < V; ++a)
+  {
+    for (size_t b = a + 1; b < V && n > 0; ++b)
+    {
+      if (g[0][a][b] > 0.0 && g[k][a][b] > 0.0)
+      {
+        const double r = (g[k][a][b] / meank) / (g[0][a][b] / mean0);
+        ratios.push_back(std::max(r, 1.0 / r));
+        over += ratios.back() > limit ? 1 : 0;
+      }
+    }
+  }
+  if (ratios.empty())
+  {
+    return { 1.0, 0.0 };
+  }
+  const size_t at = std::min(ratios.size() - 1, static_cast<size_t>(0.9 * ratios.size()));
+  std::nth_element(ratios.begin(), ratios.begin() + at, ratios.end());
+  return { ratios[at], double(over) / double(ratios.size()) };
+}
+
 std::string ReadBase(vtkPolyData* mesh, int K, Base& base)
 {
   auto* ids = mesh->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex());
@@ -602,6 +646,11 @@ int vtkMIMeshCheckLandmarks::GetNumberOfFlippedTriangles(int k) const
   return k >= 0 && k < static_cast<int>(this->Flipped.size()) ? this->Flipped[k] : 0;
 }
 
+double vtkMIMeshCheckLandmarks::GetDistortion(int k) const
+{
+  return k >= 0 && k < static_cast<int>(this->Distortion.size()) ? this->Distortion[k] : 0.0;
+}
+
 int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -611,6 +660,7 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   this->Agreeing.clear();
   this->Flipped.clear();
   this->Distance.clear();
+  this->Distortion.clear();
   this->LastError.clear();
   const std::string prefix = this->Source && *this->Source ? std::string(this->Source) + ": " : "";
   auto fail = [&](const std::string& m)
@@ -724,6 +774,28 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
     }
     this->Warnings.push_back(prefix + text);
   }
+
+  // 4. The distances between all base vertices, input k against input 0.
+  this->Distortion.assign(K, 0.0);
+  for (int k = 1; k < K; ++k)
+  {
+    const auto [ratio, over] = PairDistortion(g, k, this->MaximumDistortion);
+    this->Distortion[k] = ratio;
+    if (ratio > this->MaximumDistortion)
+    {
+      const std::string text =
+        "the base vertices' surface distances on " + surfaces[k].Name + " differ from those on " +
+        surfaces[0].Name + " by more than " + Number(this->MaximumDistortion, "%.1f") +
+        " times for " + Number(100.0 * over, "%.0f") +
+        "% of the pairs (each divided by its input's mean; " + "90th percentile " +
+        Number(ratio, "%.2f") + " times): they do not correspond as a whole";
+      if (this->RefuseDistortion)
+      {
+        return fail(text + "; give landmarks instead (mimesh landmarks suggests the tips)");
+      }
+      this->Warnings.push_back(prefix + text);
+    }
+  }
   for (const std::string& warning : this->Warnings)
   {
     vtkWarningMacro(<< warning);
@@ -743,5 +815,7 @@ void vtkMIMeshCheckLandmarks::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PlacedVertices: " << this->PlacedVertices << "\n";
   os << indent << "MaximumGraphVertices: " << this->MaximumGraphVertices << "\n";
   os << indent << "MinimumBaseVertices: " << this->MinimumBaseVertices << "\n";
+  os << indent << "MaximumDistortion: " << this->MaximumDistortion << "\n";
+  os << indent << "RefuseDistortion: " << this->RefuseDistortion << "\n";
   os << indent << "Source: " << (this->Source ? this->Source : "(none)") << "\n";
 }

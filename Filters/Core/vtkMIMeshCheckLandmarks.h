@@ -6,7 +6,7 @@
  * A base mesh (from a landmark file or a base-mesh file) names one vertex per input for every
  * base vertex. Nothing in the partition notices when those vertices are in the wrong places on
  * one input: it traces curves between them and builds a shredded morph. This filter compares
- * every input k >= 1 with input 0, in three steps, and refuses (one error naming the source
+ * every input k >= 1 with input 0, in four steps, and refuses (one error naming the source
  * file, the input and the landmarks) or warns:
  *
  * 1. Orientation (a mirrored input): for each base triangle (a, b, c) and input k, the sign of
@@ -45,6 +45,17 @@
  *    (vtkWarningMacro). An edge stretched twice as much (10 times, over 0.4 of the diagonal:
  *    a short edge on one input that runs across half the shape on another) is clearly
  *    implausible, a landmark on the wrong limb: refused, naming the edge and both inputs.
+ *
+ * 4. Distortion (beyond the three faults of a hand, a correspondence that does not hold as a
+ *    whole, such as an automatic proposal for unlike shapes): the surface distances between
+ *    all pairs of base vertices on input k, each divided by their mean on that input, against
+ *    input 0's. Bending keeps geodesic distances, and alike shapes of other proportions (a cow
+ *    and a triceratops) change them by part; when a tenth of all pairs or more are more than
+ *    MaximumDistortion times farther apart on one input than on the other (the 90th
+ *    percentile of max(r, 1/r) over the pairs is over it), the base vertices do not
+ *    correspond as a whole: warned about, or refused with RefuseDistortion on (what `mimesh
+ *    base` does for its automatic proposal). The measured values are in
+ *    Testing/Benchmarks/README.md ("Landmark suggestions and the proposal's self-check").
  *
  * Base meshes with fewer than MinimumBaseVertices (default 12) vertices pass unchecked: a
  * coarse layout (a tetrahedron or an octahedron over the whole shape) has triangles and edges
@@ -133,6 +144,20 @@ public:
   ///@}
 
   ///@{
+  /// Step 4: the limit on the 90th percentile of the pairs' distance ratios (clamped to
+  /// [1, 1000]; default 2) ...
+  vtkSetClampMacro(MaximumDistortion, double, 1.0, 1000.0);
+  vtkGetMacro(MaximumDistortion, double);
+  ///@}
+
+  ///@{
+  /// ... and whether going over it is refused (on) or warned about (off, the default).
+  vtkSetMacro(RefuseDistortion, bool);
+  vtkGetMacro(RefuseDistortion, bool);
+  vtkBooleanMacro(RefuseDistortion, bool);
+  ///@}
+
+  ///@{
   /// Inputs with more vertices are searched on a coarse graph of about this many nodes (see
   /// the class doc; clamped to [1000, VTK_ID_MAX]; default 50,000).
   vtkSetClampMacro(MaximumGraphVertices, vtkIdType, 1000, VTK_ID_MAX);
@@ -152,7 +177,7 @@ public:
   vtkGetStringMacro(Source);
   ///@}
 
-  /// The warnings of the last execution (step 3), one line each.
+  /// The warnings of the last execution (steps 3 and 4), one line each.
   const std::vector<std::string>& GetWarnings() const { return this->Warnings; }
   /// Of the last execution, for input k >= 1: base triangles of reliable sign on inputs 0 and
   /// k that turn the same way, and the other way (step 1); 0 for input 0 or after a refusal.
@@ -162,6 +187,9 @@ public:
   /// and b on input k, divided by its bounding-box diagonal, as the checks measured it (on the
   /// coarse graph for a large input); -1 out of range or when step 2 did not run.
   double GetSurfaceDistance(int k, vtkIdType a, vtkIdType b) const;
+  /// Of the last execution that got to step 4, for input k >= 1: the 90th percentile of the
+  /// base-vertex pairs' distance ratios against input 0 (>= 1; see step 4); 0 otherwise.
+  double GetDistortion(int k) const;
   /// The message of the last failed execution, or empty.
   std::string GetLastError() const { return this->LastError; }
 
@@ -172,6 +200,9 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  double MaximumDistortion = 2.0;
+  bool RefuseDistortion = false;
+  std::vector<double> Distortion;
   double StretchFactor;
   double FarDistance;
   double SwapFactor;

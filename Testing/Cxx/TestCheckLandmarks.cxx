@@ -343,3 +343,52 @@ TEST(CheckLandmarks, EveryStageOfBaseReportsProgress)
   EXPECT_EQ(seen[untangle].Text,
     "0 flips, " + std::to_string(untangle->GetNumberOfDetoursBefore()) + " curves detour");
 }
+
+// Step 4: the automatic proposal for a fist and a man (matched by position) gives base
+// vertices whose surface distances differ more than twice for over a tenth of the pairs: one
+// warning, or with RefuseDistortion one refusal naming both inputs. The base meshes above,
+// alike shapes and known maps, stay under the limit (they pass without a warning).
+TEST(CheckLandmarks, AProposalForUnlikeShapesIsWarnedOrRefused)
+{
+  std::vector<vtkSmartPointer<vtkMIMeshReader>> inputs;
+  vtkNew<vtkMIMeshProposeBaseMesh> propose;
+  propose->SetTargetVertices(40);
+  for (const char* name : { "hand", "homer" })
+  {
+    auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+    reader->SetFileName(Mesh(name).c_str());
+    propose->AddInputConnection(reader->GetOutputPort());
+    inputs.push_back(reader);
+  }
+  for (bool refuse : { false, true })
+  {
+    vtkNew<vtkMIMeshCheckLandmarks> check;
+    check->SetBaseConnection(propose->GetOutputPort());
+    check->SetRefuseDistortion(refuse);
+    for (const auto& reader : inputs)
+    {
+      check->AddMeshConnection(reader->GetOutputPort());
+    }
+    MessageCollector messages(check);
+    EXPECT_EQ(check->GetExecutive()->Update(), refuse ? 0 : 1) << check->GetLastError();
+    const std::string text = "the base vertices' surface distances on input 1 (" + Mesh("homer") +
+                             ") differ from those on input 0 (" + Mesh("hand") +
+                             ") by more than 2.0 times for ";
+    if (refuse)
+    {
+      ASSERT_EQ(messages.Errors.size(), 1u);
+      EXPECT_EQ(check->GetLastError().rfind(text, 0), 0u) << check->GetLastError();
+      EXPECT_NE(
+        check->GetLastError().find("they do not correspond as a whole; give landmarks instead"),
+        std::string::npos);
+      EXPECT_EQ(check->GetOutput()->GetNumberOfPoints(), 0);
+    }
+    else
+    {
+      ASSERT_EQ(check->GetWarnings().size(), 1u);
+      EXPECT_EQ(check->GetWarnings()[0].rfind(text, 0), 0u) << check->GetWarnings()[0];
+      EXPECT_GT(check->GetDistortion(1), check->GetMaximumDistortion());
+      EXPECT_EQ(check->GetOutput()->GetNumberOfPoints(), 40);
+    }
+  }
+}

@@ -126,6 +126,27 @@ def test_base_help_and_max_flips(mimesh, mesh_dir, scratch):
     assert report["untangle"]["flips"] == []
     assert report["untangle"]["detours_before"] == len(report["untangle"]["detours_after"]) > 0
     assert report["warnings"] == []
-    assert set(report["seconds"]) == {"propose", "check", "untangle", "partition", "total"}
+    assert set(report["seconds"]) == {"propose", "check", "untangle", "check untangled", "partition", "total"}
     r = mimesh("base", *_meshes(mesh_dir), "-o", base, "--max-flips", "-1")
     assert r.returncode != 0 and "--max-flips" in r.stderr
+
+
+def test_the_automatic_proposal_refuses_unlike_shapes(mimesh, mesh_dir, scratch):
+    """Matched by position, a fist and a man (and a cow and a cactus) get base vertices that do
+    not correspond: their surface distances differ more than twice for over a tenth of the pairs
+    (vtkMIMeshCheckLandmarks, step 4). The proposal refuses before untangling, with or without
+    it, and writes nothing (a base-mesh file read back is only warned about: TestCheckLandmarks)."""
+    for a, b in (("hand", "homer"), ("cow", "cactus")):
+        out = scratch / f"{a}_{b}.json"
+        r = mimesh("base", mesh_dir / f"{a}.off", mesh_dir / f"{b}.off", "--vertices", "40", "-o", out)
+        assert r.returncode == 1, r.stdout + r.stderr
+        assert re.fullmatch(
+            rf"mimesh: error: the base vertices' surface distances on input 1 \({re.escape(str(mesh_dir / b))}\.off\) "
+            rf"differ from those on input 0 \({re.escape(str(mesh_dir / a))}\.off\) by more than 2\.0 times for "
+            r"[0-9]+% of the pairs \(each divided by its input's mean; 90th percentile [0-9.]+ times\): they do not "
+            r"correspond as a whole; give landmarks instead \(mimesh landmarks suggests the tips\)\n", r.stderr), r.stderr
+        assert not out.exists()
+    kept = scratch / "kept.json"
+    r = mimesh("base", mesh_dir / "hand.off", mesh_dir / "homer.off", "--vertices", "40", "-o", kept,
+               "--keep-connectivity")
+    assert r.returncode == 1 and not kept.exists()
