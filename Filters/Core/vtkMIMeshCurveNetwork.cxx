@@ -153,7 +153,7 @@ void SectorFaces(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, const C
 //------------------------------------------------------------------------------
 TraceOutcome TraceCurves(CutMesh& mesh, const vtkMIMeshBaseTopology* base, const CurveEnds& ends,
   const std::vector<vtkIdType>& order, const TraceSettings& settings,
-  const std::function<bool(double)>& progress)
+  const std::function<bool(double, vtkIdType)>& progress)
 {
   TraceOutcome outcome;
   const vtkIdType ne = base->GetNumberOfEdges();
@@ -200,7 +200,7 @@ TraceOutcome TraceCurves(CutMesh& mesh, const vtkMIMeshBaseTopology* base, const
     }
     mesh.Curves[e] = curve;
     traced[e] = 1;
-    if (progress(0.9 * double(std::count(traced.begin(), traced.end(), 1)) / double(ne)))
+    if (progress(0.9 * double(std::count(traced.begin(), traced.end(), 1)) / double(ne), e))
     {
       outcome.Aborted = true;
       return outcome;
@@ -211,16 +211,23 @@ TraceOutcome TraceCurves(CutMesh& mesh, const vtkMIMeshBaseTopology* base, const
 }
 
 //------------------------------------------------------------------------------
+double CurveLength(const CutMesh& mesh, vtkIdType e)
+{
+  double length = 0.0;
+  const auto& seq = mesh.Curves[e];
+  for (size_t i = 1; i < seq.size(); ++i)
+  {
+    length += Distance(mesh.P[seq[i - 1]], mesh.P[seq[i]]);
+  }
+  return length;
+}
+
 std::vector<double> CurveLengths(const CutMesh& mesh)
 {
   std::vector<double> lengths(mesh.Curves.size(), 0.0);
   for (size_t e = 0; e < mesh.Curves.size(); ++e)
   {
-    const auto& seq = mesh.Curves[e];
-    for (size_t i = 1; i < seq.size(); ++i)
-    {
-      lengths[e] += Distance(mesh.P[seq[i - 1]], mesh.P[seq[i]]);
-    }
+    lengths[e] = CurveLength(mesh, static_cast<vtkIdType>(e));
   }
   return lengths;
 }

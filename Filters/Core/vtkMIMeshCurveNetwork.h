@@ -70,7 +70,11 @@ struct TraceOutcome
 /// (0 to 0.9); it returns true to abort.
 MIMESHFILTERSCORE_EXPORT TraceOutcome TraceCurves(CutMesh& mesh, const vtkMIMeshBaseTopology* base,
   const CurveEnds& ends, const std::vector<vtkIdType>& order, const TraceSettings& settings,
-  const std::function<bool(double)>& progress);
+  const std::function<bool(double, vtkIdType)>& progress);
+
+/// The length of curve e of `mesh` (the polyline through its vertices); final once traced,
+/// since later curves cannot cross it.
+MIMESHFILTERSCORE_EXPORT double CurveLength(const CutMesh& mesh, vtkIdType e);
 
 /// The length of each curve of `mesh` (the polyline through its vertices).
 MIMESHFILTERSCORE_EXPORT std::vector<double> CurveLengths(const CutMesh& mesh);

@@ -408,16 +408,18 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
   // Steps 1-4: order the base edges, then trace, cut and repair each curve in turn.
   const std::vector<vtkIdType> order = OrderEdges(mesh, base, ends, this->ConstructValidity != 0);
   const TraceOutcome traced = TraceCurves(mesh, base, ends, order, SettingsOf(this, mesh),
-    [this](double done)
+    [this, &mesh](double done, vtkIdType e)
     {
       this->UpdateProgress(done);
-      return this->GetAbortExecute() != 0;
+      return this->GetAbortExecute() != 0 ||
+             (this->CurveObserver &&
+               this->CurveObserver(e, mimesh::partition::CurveLength(mesh, e)));
     });
   this->Repairs = RepairReport(base, traced, onInput);
   this->CutFailures = traced.CutFailures;
   if (traced.Aborted)
   {
-    return fail("aborted");
+    return fail(this->GetAbortExecute() ? "aborted" : "stopped by its curve observer");
   }
   this->TraceTime = traced.TraceSeconds;
   const std::string refusal = TraceRefusal(base, ends, traced, name + onInput);

@@ -74,9 +74,10 @@
 #include "MIMeshFiltersCoreModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include <string>  // for std::string
-#include <utility> // for std::pair
-#include <vector>  // for std::vector
+#include <functional> // for std::function
+#include <string>     // for std::string
+#include <utility>    // for std::pair
+#include <vector>     // for std::vector
 
 class MIMESHFILTERSCORE_EXPORT vtkMIMeshPatchPartition : public vtkPolyDataAlgorithm
 {
@@ -173,6 +174,19 @@ public:
   double GetCutTime() const { return this->CutTime; }
   ///@}
 
+#if !defined(__VTK_WRAP__)
+  /**
+   * Called after each curve is traced, with its base edge and its length (final: later
+   * curves cannot cross it); returning true stops the execution, which fails ("stopped by
+   * its curve observer"). vtkMIMeshUntangleBaseMesh stops a candidate's partition as soon as
+   * its detours show it cannot beat the current one. Not wrapped. Default none.
+   */
+  void SetCurveObserver(std::function<bool(vtkIdType, double)> observer)
+  {
+    this->CurveObserver = std::move(observer);
+  }
+#endif
+
 protected:
   vtkMIMeshPatchPartition();
   ~vtkMIMeshPatchPartition() override;
@@ -197,6 +211,7 @@ protected:
   double TraceTime = 0.0;
   double CutTime = 0.0;
   int CutFailures = 0; // segments that did not become edges (never, if all is well)
+  std::function<bool(vtkIdType, double)> CurveObserver;
 
 private:
   void ClearResults();

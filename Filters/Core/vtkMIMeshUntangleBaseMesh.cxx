@@ -16,12 +16,14 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <set>
 #include <utility>
@@ -134,26 +136,62 @@ vtkSmartPointer<vtkPolyData> WithTriangles(vtkPolyData* base, const std::vector<
   return mesh;
 }
 
+// What one scoring learnt of curves traced alone (see Scorer): per input where it traced them,
+// the pairs of the connectivity's edges that conflict and the lengths it took from that
+// tracing (of the edges not kept before).
+struct Learnt
+{
+  struct Run
+  {
+    int K = 0;
+    std::vector<std::pair<VertexPair, double>> Own;
+    std::vector<std::pair<VertexPair, VertexPair>> Conflicts;
+  };
+  std::vector<Run> Runs;
+  int Partitions = 0;
+};
+
 // Scores connectivities of one base mesh by partitioning every input with them. Each edge's
-// curve traced alone on each input, and which of those cross, touch or overlap, depend on
-// nothing else in the connectivity, so both are kept as found, for every later candidate.
+// curve traced alone on each input, and which of those cross, touch or overlap, depend (up to
+// the last digits) on nothing else in the connectivity, so both are kept as first found, for
+// every later candidate: a candidate's curves traced alone are traced only when one of its
+// edges is new, and only the new ones take the lengths found then.
+// Candidates are scored in parallel (each thread slot partitions its own copies of the
+// inputs), and what each learnt is merged in the order they were tried, as if one at a time:
+// a scoring that traced what the ones before it had kept already adds nothing, and one that
+// used a length they kept otherwise is scored again (Merge), so the flips made do not depend
+// on the threads.
 class Scorer
 {
 public:
-  Scorer(
-    vtkPolyData* base, const std::vector<vtkSmartPointer<vtkPolyData>>& inputs, double tolerance)
+  Scorer(vtkPolyData* base, const std::vector<vtkSmartPointer<vtkPolyData>>& inputs,
+    double tolerance, int slots)
     : Base(base)
-    , Inputs(inputs)
     , Tolerance(tolerance)
     , Conflicts(inputs.size())
   {
+    this->Inputs.resize(std::max(1, slots));
+    this->Inputs[0] = inputs;
+    for (size_t slot = 1; slot < this->Inputs.size(); ++slot)
+    {
+      for (const auto& input : inputs)
+      {
+        auto copy = vtkSmartPointer<vtkPolyData>::New();
+        copy->DeepCopy(input);
+        this->Inputs[slot].push_back(copy);
+      }
+    }
   }
 
-  // The score of connectivity `t`; with a `bound`, it stops (invalid) as soon as it cannot be
-  // better than that, measuring input `first` first.
-  Score Evaluate(const std::vector<Triangle>& t, const Score* bound, int first)
+  int GetNumberOfSlots() const { return static_cast<int>(this->Inputs.size()); }
+
+  // The score of connectivity `t`, partitioning the inputs of thread slot `slot`; with a
+  // `bound`, it stops (invalid) as soon as it cannot be better than that, measuring input
+  // `first` first. What it learnt goes to `learnt`, for Merge.
+  Score Evaluate(
+    const std::vector<Triangle>& t, const Score* bound, int first, int slot, Learnt& learnt) const
   {
-    const int K = static_cast<int>(this->Inputs.size());
+    const int K = static_cast<int>(this->Conflicts.size());
     Score s;
     vtkSmartPointer<vtkPolyData> candidate = WithTriangles(this->Base, t);
     vtkNew<vtkMIMeshBaseTopology> topology;
@@ -165,16 +203,42 @@ public:
     for (int i = 0; i < K; ++i)
     {
       const int k = (first + i) % K;
-      const auto [error, lengths] = this->Partition(candidate, k, true, topology);
+      // The curves traced alone first, so that each curve of the partition is judged as soon
+      // as it is traced: with a bound, the partition stops where the detours so far (which
+      // only grow) show the candidate cannot be better.
+      const std::vector<double> alone = this->TraceAlone(candidate, k, topology, slot, learnt);
+      size_t count = s.Detours.size();
+      double excess = s.Excess;
+      auto worse = [&]()
+      {
+        return bound && (count > bound->Detours.size() ||
+                          (count == bound->Detours.size() && excess >= bound->Excess - 1e-9));
+      };
+      const auto [error, lengths] =
+        this->Partition(candidate, k, true, topology, slot, learnt, nullptr,
+          [&](vtkIdType e, double length)
+          {
+            const double ratio = alone[e] > 0.0 ? length / alone[e] : 1.0;
+            if (ratio > 1.0 + this->Tolerance)
+            {
+              ++count;
+              excess += ratio - 1.0 - this->Tolerance;
+            }
+            return worse();
+          });
+      if (worse())
+      {
+        s.Error = "not better";
+        return s;
+      }
       if (!error.empty() || lengths.size() != static_cast<size_t>(topology->GetNumberOfEdges()))
       {
         s.Error = error;
         return s;
       }
-      this->TraceAlone(candidate, k, topology);
       for (vtkIdType e = 0; e < topology->GetNumberOfEdges(); ++e)
       {
-        const double reference = this->Alone[{ k, topology->Edge(e) }];
+        const double reference = alone[e];
         const double ratio = reference > 0.0 ? lengths[e] / reference : 1.0;
         if (ratio > 1.0 + this->Tolerance)
         {
@@ -182,18 +246,44 @@ public:
           s.Excess += ratio - 1.0 - this->Tolerance;
         }
       }
-      if (bound && i + 1 < K &&
-          (s.Detours.size() > bound->Detours.size() ||
-            (s.Detours.size() == bound->Detours.size() && s.Excess >= bound->Excess - 1e-9)))
-      {
-        s.Error = "not better";
-        return s;
-      }
     }
     std::sort(s.Detours.begin(), s.Detours.end(),
       [](const Detour& a, const Detour& b) { return a.Ratio > b.Ratio; });
     s.Valid = true;
     return s;
+  }
+
+  // Keeps what a scoring learnt that the scorings merged before it had not; false (nothing
+  // kept) when it took a length of its own for an edge they kept with another length: scored
+  // after them, it would have used theirs.
+  bool Merge(const Learnt& learnt)
+  {
+    for (const Learnt::Run& run : learnt.Runs)
+    {
+      for (const auto& [edge, length] : run.Own)
+      {
+        const auto kept = this->Alone.find({ run.K, edge });
+        if (kept != this->Alone.end() && kept->second != length)
+        {
+          return false;
+        }
+      }
+    }
+    this->Partitions += learnt.Partitions;
+    for (const Learnt::Run& run : learnt.Runs)
+    {
+      bool traced = false; // one at a time, would it have traced them?
+      for (const auto& own : run.Own)
+      {
+        traced = this->Alone.emplace(std::make_pair(run.K, own.first), own.second).second || traced;
+      }
+      for (const auto& [a, b] : traced ? run.Conflicts : decltype(run.Conflicts)())
+      {
+        this->Conflicts[run.K].insert({ a, b });
+        this->Conflicts[run.K].insert({ b, a });
+      }
+    }
+    return true;
   }
 
   // The pairs of edges whose curves traced alone on input k cross, touch or overlap (both
@@ -207,12 +297,14 @@ public:
 private:
   // Input k partitioned by `candidate`: the partition's message ("" when it succeeded) and its
   // curves' lengths. Without `construct`, the curves are traced alone, each as if no other
-  // existed, and their conflicts are recorded.
-  std::pair<std::string, std::vector<double>> Partition(
-    vtkPolyData* candidate, int k, bool construct, vtkMIMeshBaseTopology* topology)
+  // existed, and their conflicts are recorded in `run`.
+  std::pair<std::string, std::vector<double>> Partition(vtkPolyData* candidate, int k,
+    bool construct, vtkMIMeshBaseTopology* topology, int slot, Learnt& learnt, Learnt::Run* run,
+    std::function<bool(vtkIdType, double)> observer = nullptr) const
   {
     vtkNew<vtkMIMeshPatchPartition> p;
-    p->SetInputData(0, this->Inputs[k]);
+    p->SetCurveObserver(std::move(observer));
+    p->SetInputData(0, this->Inputs[slot][k]);
     p->SetInputData(1, candidate);
     p->SetInputIndex(k);
     p->SetConstructValidity(construct);
@@ -220,44 +312,60 @@ private:
     // alone cross), so they are not printed.
     vtkMIMeshRefusal::Quiet(p);
     p->GetExecutive()->Update();
-    ++this->Partitions;
+    ++learnt.Partitions;
     std::vector<double> lengths;
     for (vtkIdType e = 0; e < p->GetNumberOfCurves(); ++e)
     {
       lengths.push_back(p->GetCurveLength(e));
     }
-    if (!construct)
+    if (run)
     {
       for (const auto& [e1, e2] : p->GetConflicts())
       {
-        const VertexPair a = topology->Edge(e1), b = topology->Edge(e2);
-        this->Conflicts[k].insert({ a, b });
-        this->Conflicts[k].insert({ b, a });
+        run->Conflicts.push_back({ topology->Edge(e1), topology->Edge(e2) });
       }
     }
     return std::make_pair(p->GetLastError(), lengths);
   }
 
-  // The curves of the candidate's edges traced alone on input k, unless all are known.
-  void TraceAlone(vtkPolyData* candidate, int k, vtkMIMeshBaseTopology* topology)
+  // The lengths of the candidate's curves traced alone on input k: the kept ones, and when an
+  // edge is new, all traced (and learnt) for the new ones.
+  std::vector<double> TraceAlone(
+    vtkPolyData* candidate, int k, vtkMIMeshBaseTopology* topology, int slot, Learnt& learnt) const
   {
+    const vtkIdType n = topology->GetNumberOfEdges();
+    std::vector<double> lengths(n, -1.0);
     bool known = true;
-    for (vtkIdType e = 0; e < topology->GetNumberOfEdges() && known; ++e)
+    for (vtkIdType e = 0; e < n; ++e)
     {
-      known = this->Alone.count({ k, topology->Edge(e) }) > 0;
-    }
-    if (!known)
-    {
-      const auto free = this->Partition(candidate, k, false, topology);
-      for (vtkIdType e = 0; e < static_cast<vtkIdType>(free.second.size()); ++e)
+      const auto kept = this->Alone.find({ k, topology->Edge(e) });
+      if (kept != this->Alone.end())
       {
-        this->Alone[{ k, topology->Edge(e) }] = free.second[e];
+        lengths[e] = kept->second;
+      }
+      known = known && kept != this->Alone.end();
+    }
+    if (known)
+    {
+      return lengths;
+    }
+    Learnt::Run run;
+    run.K = k;
+    const auto free = this->Partition(candidate, k, false, topology, slot, learnt, &run);
+    for (vtkIdType e = 0; e < n; ++e)
+    {
+      if (lengths[e] < 0.0)
+      {
+        lengths[e] = e < static_cast<vtkIdType>(free.second.size()) ? free.second[e] : 0.0;
+        run.Own.push_back({ topology->Edge(e), lengths[e] });
       }
     }
+    learnt.Runs.push_back(std::move(run));
+    return lengths;
   }
 
   vtkPolyData* Base;
-  const std::vector<vtkSmartPointer<vtkPolyData>>& Inputs;
+  std::vector<std::vector<vtkSmartPointer<vtkPolyData>>> Inputs; // per thread slot
   double Tolerance;
   std::map<std::pair<int, VertexPair>, double> Alone; // (input, edge) -> length traced alone
   std::vector<std::set<std::pair<VertexPair, VertexPair>>> Conflicts;
@@ -327,7 +435,9 @@ struct FlipSearch
   }
 
   // Makes the first flip that scores better than the current connectivity, trying the
-  // detours worst first; appends its description to `flips`. False when no flip helps.
+  // detours worst first; appends its description to `flips`. False when no flip helps. The
+  // candidates of a detour are scored a few at a time in parallel, and taken in their order:
+  // the first better one is the flip, as if they were scored one at a time.
   bool FlipOnce(
     Scorer& scorer, const std::vector<std::string>& names, std::vector<std::string>& flips)
   {
@@ -337,32 +447,68 @@ struct FlipSearch
       {
         continue;
       }
+      struct Try
+      {
+        VertexPair Edge, Made;
+        std::vector<Triangle> Tris;
+        Score Result;
+        Learnt What;
+      };
+      std::vector<Try> tries;
+      std::set<std::vector<Triangle>> listed;
       for (const VertexPair& edge : this->Candidates(d, scorer))
       {
         if (this->Fixed.count(edge))
         {
           continue;
         }
-        std::vector<Triangle> next = this->Tris;
-        const VertexPair made = Flip(next, edge);
-        if (made.first < 0 || !this->Seen.insert(next).second)
+        Try t;
+        t.Edge = edge;
+        t.Tris = this->Tris;
+        t.Made = Flip(t.Tris, edge);
+        if (t.Made.first >= 0 && !this->Seen.count(t.Tris) && listed.insert(t.Tris).second)
         {
-          continue;
+          tries.push_back(std::move(t));
         }
-        const Score s = scorer.Evaluate(next, &this->Current, d.K);
-        if (!s.Better(this->Current))
+      }
+      const size_t slots = static_cast<size_t>(scorer.GetNumberOfSlots());
+      for (size_t first = 0; first < tries.size(); first += slots)
+      {
+        const size_t last = std::min(tries.size(), first + slots);
+        vtkSMPTools::For(static_cast<vtkIdType>(first), static_cast<vtkIdType>(last), 1,
+          [&](vtkIdType begin, vtkIdType end)
+          {
+            for (vtkIdType i = begin; i < end; ++i)
+            {
+              Try& t = tries[i];
+              t.Result = scorer.Evaluate(t.Tris, &this->Current, d.K,
+                static_cast<int>(static_cast<size_t>(i) - first), t.What);
+            }
+          });
+        for (size_t i = first; i < last; ++i)
         {
-          continue;
+          Try& t = tries[i];
+          this->Seen.insert(t.Tris);
+          if (!scorer.Merge(t.What))
+          {
+            t.What = Learnt(); // scored against what the candidates before it kept
+            t.Result = scorer.Evaluate(t.Tris, &this->Current, d.K, 0, t.What);
+            scorer.Merge(t.What);
+          }
+          if (!t.Result.Better(this->Current))
+          {
+            continue;
+          }
+          flips.push_back("base edge " + PairName(t.Edge) + " flipped to " + PairName(t.Made) +
+                          ": on " + names[d.K] + " the curve of " + PairName(d.Edge) + " was " +
+                          Ratio(d.Ratio) + " times its length traced alone; curves detouring " +
+                          std::to_string(this->Current.Detours.size()) + " -> " +
+                          std::to_string(t.Result.Detours.size()));
+          this->FlipCorners.push_back({ t.Edge.first, t.Edge.second, t.Made.first, t.Made.second });
+          this->Tris.swap(t.Tris);
+          this->Current = t.Result;
+          return true;
         }
-        flips.push_back("base edge " + PairName(edge) + " flipped to " + PairName(made) + ": on " +
-                        names[d.K] + " the curve of " + PairName(d.Edge) + " was " +
-                        Ratio(d.Ratio) + " times its length traced alone; curves detouring " +
-                        std::to_string(this->Current.Detours.size()) + " -> " +
-                        std::to_string(s.Detours.size()));
-        this->FlipCorners.push_back({ edge.first, edge.second, made.first, made.second });
-        this->Tris.swap(next);
-        this->Current = s;
-        return true;
       }
       this->StuckAt[d.Edge] = this->FlipCorners.size();
     }
@@ -463,8 +609,10 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
     return fail(error);
   }
 
-  Scorer scorer(base, inputs, this->Tolerance);
-  search.Current = scorer.Evaluate(search.Tris, nullptr, 0);
+  Scorer scorer(base, inputs, this->Tolerance, vtkSMPTools::GetEstimatedNumberOfThreads());
+  Learnt first;
+  search.Current = scorer.Evaluate(search.Tris, nullptr, 0, 0, first);
+  scorer.Merge(first);
   if (!search.Current.Valid)
   {
     return fail("the base mesh does not partition every input: " + search.Current.Error);

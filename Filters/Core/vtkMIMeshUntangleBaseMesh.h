@@ -22,6 +22,13 @@
  * three neighbours or makes an edge twice. A flip of edge (a, b) between the triangles
  * (a, b, c) and (b, a, d) gives (a, d, c) and (d, b, c): the orientation is kept.
  *
+ * Cost: each candidate is scored by partitioning the inputs (the curves alone first, where an
+ * edge is new; an edge's length alone is kept as first found), input by input, and a
+ * partition stops as soon as its detours so far show that the candidate cannot be better
+ * (vtkMIMeshPatchPartition::SetCurveObserver). A detour's candidates are scored a few at a
+ * time in parallel (vtkSMPTools, one copy of the inputs per thread), and taken in their order
+ * as if scored one at a time: the flips made do not depend on the number of threads.
+ *
  * Progress: after the first scoring, the flips made (of MaximumFlips) or the detours removed,
  * whichever is further; the progress text says how many flips were made and how many curves
  * still detour.
