@@ -4,7 +4,7 @@
 # `build/bin/mimesh_benchmark_parameterize`, `build/bin/mimesh_benchmark_local_fit`,
 # `build/bin/mimesh_benchmark_interpolate`, `build/bin/mimesh_benchmark_export`,
 # `build/bin/mimesh_benchmark_normal_maps`, `build/bin/mimesh_benchmark_base`,
-# `build/bin/mimesh_benchmark_scale`
+# `build/bin/mimesh_benchmark_landmarks`, `build/bin/mimesh_benchmark_scale`
 # (Testing/Benchmarks/README.md).
 add_executable(mimesh_benchmark_partition BenchmarkPartition.cxx)
 target_link_libraries(mimesh_benchmark_partition PRIVATE MIMesh::FiltersPipeline MIMesh::IOCore MIMesh::FiltersCore
@@ -63,6 +63,13 @@ target_link_libraries(mimesh_benchmark_base PRIVATE MIMesh::FiltersHierarchy MIM
   mimesh_warnings)
 target_compile_definitions(mimesh_benchmark_base PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
 target_include_directories(mimesh_benchmark_base PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+
+add_executable(mimesh_benchmark_landmarks BenchmarkLandmarks.cxx)
+target_link_libraries(mimesh_benchmark_landmarks PRIVATE MIMesh::FiltersSynthetic MIMesh::IOCore
+  MIMesh::FiltersCore VTK::CommonCore VTK::CommonDataModel nlohmann_json::nlohmann_json
+  mimesh_warnings)
+target_compile_definitions(mimesh_benchmark_landmarks PRIVATE MIMESH_MESH_DIR="${MIMESH_MESH_DIR}")
+target_include_directories(mimesh_benchmark_landmarks PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 add_executable(mimesh_benchmark_scale BenchmarkScale.cxx)
 mimesh_link_offscreen(mimesh_benchmark_scale)
