@@ -491,6 +491,12 @@ std::vector<std::string> RenderTips(const std::string& dir, const std::string& f
 
 int RunLandmarks(const LandmarksOptions& options)
 {
+  if (options.meshes.size() > 1000)
+  {
+    std::cerr << "mimesh: error: landmarks takes at most 1000 mesh files, got "
+              << options.meshes.size() << "\n";
+    return 2;
+  }
   if (OutputIsAnInput(options.output, options.meshes) ||
       (!options.render.empty() && !MakeDirectory(options.render)))
   {
@@ -673,9 +679,11 @@ Subcommand AddLandmarks(CLI::App& app)
     "`mimesh base --landmarks` (vtkMIMeshSuggestLandmarks)",
     [](CLI::App* command, LandmarksOptions& options)
     {
-      command->add_option("meshes", options.meshes, "K >= 2 mesh files, in the order of the inputs")
+      command
+        ->add_option(
+          "meshes", options.meshes, "K >= 2 mesh files (at most 1000), in the order of the inputs")
         ->required()
-        ->expected(2, 1000);
+        ->expected(2, CLI::detail::expected_max_vector_size);
       command->add_option("-o,--output", options.output, "Landmark file to write (.json)")
         ->required();
       command->add_option("--render", options.render,

@@ -60,6 +60,8 @@ def test_landmarks_prints_what_it_found(mimesh, mesh_dir, scratch):
 
 
 def test_landmarks_refuses_one_mesh_and_an_output_that_is_an_input(mimesh, mesh_dir, scratch):
+    r = mimesh("landmarks", "--help")
+    assert r.returncode == 0 and "landmarks [OPTIONS] meshes..." in r.stdout, r.stdout
     r = mimesh("landmarks", mesh_dir / "cow.off", "-o", scratch / "one.json")
     assert r.returncode != 0
     assert r.stderr.startswith("meshes: At least 2 required but received 1\n"), r.stderr
