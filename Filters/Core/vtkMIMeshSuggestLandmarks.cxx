@@ -361,6 +361,12 @@ public:
     return this->Best.Of;
   }
 
+  // Whether the search stopped at its budget (the best found until then is kept).
+  bool Stopped() const { return this->Steps > Budget; }
+
+  // Search steps at most: a few seconds; the same steps on every machine.
+  static constexpr long long Budget = 2000000;
+
 private:
   struct Candidate
   {
@@ -389,6 +395,10 @@ private:
 
   void Search(size_t i, const Candidate& c)
   {
+    if (++this->Steps > Budget)
+    {
+      return;
+    }
     const size_t n = this->A.Size();
     // c's counts only grow: no completion beats the best if even matching every tip left
     // would not.
@@ -469,6 +479,7 @@ private:
   std::vector<int> Current;
   std::vector<char> Used;
   Candidate Best;
+  long long Steps = 0;
 };
 
 std::string InputName(vtkPolyData* mesh, int k)
@@ -530,7 +541,15 @@ int vtkMIMeshSuggestLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   std::vector<std::vector<int>> of(K);
   for (int k = 1; k < K; ++k)
   {
-    of[k] = Matching(tips[0], tips[k], this->Tolerance).Run();
+    Matching matching(tips[0], tips[k], this->Tolerance);
+    of[k] = matching.Run();
+    if (matching.Stopped())
+    {
+      vtkWarningMacro(<< tips[k].Name << ": the matching of its tips to " << tips[0].Name
+                      << "'s stopped after " << Matching::Budget
+                      << " steps, keeping the best found; fewer tips (MaximumNumberOfTips) make "
+                         "it exhaustive");
+    }
   }
   this->Tips.resize(K);
   this->Protrusions.resize(K);

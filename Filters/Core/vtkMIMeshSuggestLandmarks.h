@@ -21,7 +21,9 @@
  *    below); at most MaximumNumberOfTips per input, the most protruding first. The global
  *    maximum's protrusion is the whole range of AGD.
  * 2. Matching input k to input 0: each tip of input 0 goes to one tip of input k or to none,
- *    no tip twice (an exhaustive branch-and-bound search). Lengths are divided by each
+ *    no tip twice (a branch-and-bound search, exhaustive within 2,000,000 steps, which the
+ *    default 12 tips a side stay well within; past them the best found is kept, with a
+ *    warning). Lengths are divided by each
  *    input's mean AGD, so that the inputs' sizes do not matter. Two matched tips must have
  *    their AGD, and every two matched tips their geodesic distance, within Tolerance (a
  *    fraction of the larger) of each other on both inputs. Among such matchings the one with
@@ -77,7 +79,7 @@ public:
 
   ///@{
   /// At most this many tips per input, the most protruding; clamped to [1, 24] (the matching
-  /// is exhaustive). Default 12.
+  /// is exhaustive within its budget, see the class doc). Default 12.
   vtkSetClampMacro(MaximumNumberOfTips, int, 1, 24);
   vtkGetMacro(MaximumNumberOfTips, int);
   ///@}

@@ -325,3 +325,25 @@ TEST(SuggestLandmarks, EveryRefusalIsOneError)
   points->SetPoints(cow->GetPoints());
   EXPECT_EQ(refused({ cow, points }), "input 1: it has no faces");
 }
+
+// The matching's work is bounded: 24 tips a side (every maximum, MinimumProtrusion 0) on the
+// cow and the bull stops at the search's budget with one warning naming both inputs, and keeps
+// the best matching found by then.
+TEST(SuggestLandmarks, ManyTipsStopAtTheSearchBudgetWithAWarning)
+{
+  Quadrupeds q;
+  vtkNew<vtkMIMeshSuggestLandmarks> suggest;
+  suggest->SetMaximumNumberOfTips(24);
+  suggest->SetMinimumProtrusion(0.0);
+  MessageCollector messages(suggest);
+  const auto landmarks = Suggest({ q.Meshes[0], q.Meshes[1] }, suggest);
+  EXPECT_EQ(suggest->GetTips(0).size(), 24u);
+  ASSERT_EQ(messages.Warnings.size(), 1u);
+  EXPECT_EQ(messages.Warnings[0].rfind("input 1 (" + Mesh("bull") +
+                                         "): the matching of its tips to input 0 (" + Mesh("cow") +
+                                         ")'s stopped after 2000000 steps, keeping the best found",
+              0),
+    0u)
+    << messages.Warnings[0];
+  EXPECT_GE(landmarks.size(), 4u);
+}
