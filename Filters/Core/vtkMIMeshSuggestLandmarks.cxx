@@ -173,26 +173,32 @@ std::string AverageGeodesicDistance(
     weight[label[v] >= 0 ? label[v] : 0] += vertexArea[v];
   }
   const double total = std::accumulate(weight.begin(), weight.end(), 0.0);
-  vtkSMPThreadLocal<std::vector<double>> sums;
+  // The weighted sum in a fixed order of blocks of sources (in parallel), so that AGD does not
+  // depend on the threads.
+  const vtkIdType blocks = std::min<vtkIdType>(8, static_cast<vtkIdType>(sources.size()));
+  std::vector<std::vector<double>> sums(blocks);
   vtkSMPThreadLocal<Search> searches;
-  vtkSMPTools::For(0, static_cast<vtkIdType>(sources.size()),
+  vtkSMPTools::For(0, blocks, 1,
     [&](vtkIdType begin, vtkIdType end)
     {
-      std::vector<double>& sum = sums.Local();
-      sum.resize(n, 0.0);
-      for (vtkIdType s = begin; s < end; ++s)
+      for (vtkIdType b = begin; b < end; ++b)
       {
-        const std::vector<double> d = searches.Local().All(g, { sources[s] });
-        for (vtkIdType v = 0; v < n; ++v)
+        std::vector<double>& sum = sums[b];
+        sum.assign(n, 0.0);
+        for (size_t s = b; s < sources.size(); s += blocks)
         {
-          sum[v] += weight[s] * (std::isfinite(d[v]) ? d[v] : 0.0);
+          const std::vector<double> d = searches.Local().All(g, { sources[s] });
+          for (vtkIdType v = 0; v < n; ++v)
+          {
+            sum[v] += weight[s] * (std::isfinite(d[v]) ? d[v] : 0.0);
+          }
         }
       }
     });
   agd.assign(n, 0.0);
   for (const std::vector<double>& sum : sums)
   {
-    for (vtkIdType v = 0; v < static_cast<vtkIdType>(sum.size()); ++v)
+    for (vtkIdType v = 0; v < n; ++v)
     {
       agd[v] += sum[v] / total;
     }

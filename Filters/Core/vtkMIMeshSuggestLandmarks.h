@@ -22,7 +22,7 @@
  *    maximum's protrusion is the whole range of AGD.
  * 2. Matching input k to input 0: each tip of input 0 goes to one tip of input k or to none,
  *    no tip twice (a branch-and-bound search, exhaustive within 2,000,000 steps, which the
- *    default 12 tips a side stay well within; past them the best found is kept, with a
+ *    default 12 tips a side stay within on the repository's meshes; past them the best found is kept, with a
  *    warning). Lengths are divided by each
  *    input's mean AGD, so that the inputs' sizes do not matter. Two matched tips must have
  *    their AGD, and every two matched tips their geodesic distance, within Tolerance (a
