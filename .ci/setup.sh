@@ -86,6 +86,10 @@ env -u DISPLAY "$mimesh" render "$out/quadrupeds.mimesh" --level 3 --color plain
   --normal-maps "$out/normal_maps" --weights "1,0,0;0.5,0.5,0;0,1,0;0,0.5,0.5;0,0,1" \
   -o "$out/morph_M3_normal_maps.png"
 
+echo "== main job: landmarks suggested for the quadrupeds (their tips, matched; pictures with the tips numbered)"
+env -u DISPLAY "$mimesh" landmarks "$meshes/cow.off" "$meshes/bull.off" "$meshes/triceratops.off" \
+  -o "$out/suggested_landmarks.json" --render "$out/suggested_landmarks"
+
 echo "== main job: glTF 2.0 export at M4 (cow as the mesh, bull and triceratops as morph targets; animated cow -> bull -> triceratops)"
 "$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.glb" --animate 0,1,2,0 --seconds 6
 "$mimesh" export "$out/quadrupeds.mimesh" --level 4 -o "$out/quadrupeds_M4.gltf" --normal-map 512
@@ -114,6 +118,7 @@ echo "   sweep/                           the local fits of the plot (epsilon 0.
 echo "   closeup_tail_M4.png, closeup_horn_M4.png   close-ups (render --frame) of the tail and left horn along the morph"
 echo "   normal_maps/{cow,bull,triceratops}.tga   the inputs' normal maps (512 x 512, RLE)"
 echo "   morph_M3.png, morph_M4.png, morph_M3_normal_maps.png   cow -> bull -> triceratops at M3, M4, M3 with blended maps"
+echo "   suggested_landmarks.json, suggested_landmarks/   the tips matched on every input (mimesh base --landmarks takes it) and each input with its tips numbered"
 echo "   quadrupeds_M4.glb, quadrupeds_M4.gltf (+ .bin)   M4 as glTF with 2 morph targets (Blender shape keys, three.js)"
 echo "   Command line: $build_dir/bin/mimesh --help"
 echo "   Python: PYTHONPATH=$(cd "$build_dir" && pwd)/lib/python3/dist-packages /usr/bin/python3 -c 'import mimesh'"
