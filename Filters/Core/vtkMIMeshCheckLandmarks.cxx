@@ -34,17 +34,13 @@ vtkStandardNewMacro(vtkMIMeshCheckLandmarks);
 
 namespace
 {
+using vtkMIMeshVectorMath::Cross;
 using vtkMIMeshVectorMath::Dot;
 using vtkMIMeshVectorMath::Sub;
 using vtkMIMeshVectorMath::Vec3;
 using Triangle = std::array<vtkIdType, 3>;
 using mimesh::Graph;
 using mimesh::Search;
-
-Vec3 Cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
 
 std::string Number(double x, const char* format = "%.3f")
 {

@@ -10,6 +10,7 @@
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshVectorMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -30,19 +31,10 @@ vtkStandardNewMacro(vtkMIMeshProposeBaseMesh);
 
 namespace
 {
-using Vec = std::array<double, 3>;
-Vec Sub(const Vec& a, const Vec& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec Cross(const Vec& a, const Vec& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Dot(const Vec& a, const Vec& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
+using Vec = vtkMIMeshVectorMath::Vec3;
+using vtkMIMeshVectorMath::Cross;
+using vtkMIMeshVectorMath::Dot;
+using vtkMIMeshVectorMath::Sub;
 
 // Symmetric 4x4 quadric, upper triangle (Garland-Heckbert).
 struct Quadric

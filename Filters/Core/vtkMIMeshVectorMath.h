@@ -1,6 +1,7 @@
 /**
- * Small fixed-size vector helpers on std::array, shared by the parameterization's files
- * (private to MIMesh::FiltersCore; inline, so that the solvers' loops keep them inlined).
+ * Small fixed-size vector helpers on std::array, shared by the parameterization's files, the
+ * base-mesh proposal and the landmark filters (private to MIMesh::FiltersCore; inline, so
+ * that the solvers' loops keep them inlined).
  */
 #ifndef vtkMIMeshVectorMath_h
 #define vtkMIMeshVectorMath_h
@@ -28,12 +29,16 @@ inline double Norm(const Vec3& a)
   return std::sqrt(Dot(a, a));
 }
 
+/// a x b
+inline Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
 /// |a x b|
 inline double CrossNorm(const Vec3& a, const Vec3& b)
 {
-  const Vec3 c = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-    a[0] * b[1] - a[1] * b[0] };
-  return Norm(c);
+  return Norm(Cross(a, b));
 }
 
 inline double Cross2(const Vec2& a, const Vec2& b)
