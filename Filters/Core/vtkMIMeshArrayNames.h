@@ -32,6 +32,9 @@ public:
   /// Point data of a base mesh, vtkStringArray: an optional label per base vertex ("nose"), may
   /// be empty; a MIMesh keeps it in its field data (one value per base vertex).
   static const char* VertexName() { return "mimesh.VertexName"; }
+  /// Point data of landmarks (vtkMIMeshSuggestLandmarks), vtkStringArray: how each was found,
+  /// the landmark file's "how" (vtkMIMeshBaseMeshWriter::Landmarks).
+  static const char* LandmarkHow() { return "mimesh.LandmarkHow"; }
   /// Field data, vtkStringArray with K values: absolute paths of the input meshes.
   static const char* InputFiles() { return "mimesh.InputFiles"; }
   /// Field data, vtkIdTypeArray with 4 components (base vertex a, base vertex b, input k,

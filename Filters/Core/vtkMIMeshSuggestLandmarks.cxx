@@ -34,6 +34,8 @@ namespace
 {
 using mimesh::Graph;
 using mimesh::Search;
+using vtkMIMeshVectorMath::Cross;
+using vtkMIMeshVectorMath::CrossNorm;
 using vtkMIMeshVectorMath::Dot;
 using vtkMIMeshVectorMath::Norm;
 using vtkMIMeshVectorMath::Sub;
@@ -96,10 +98,7 @@ void ReadGeometry(vtkPolyData* mesh, Tips& t, std::vector<double>& vertexArea)
     for (vtkIdType i = 1; i + 1 < npts; ++i) // a fan
     {
       const Vec3 &a = t.P[pts[0]], &b = t.P[pts[i]], &c = t.P[pts[i + 1]];
-      const Vec3 u = Sub(b, a), w = Sub(c, a);
-      const Vec3 x = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
-        u[0] * w[1] - u[1] * w[0] };
-      const double area = 0.5 * Norm(x);
+      const double area = 0.5 * CrossNorm(Sub(b, a), Sub(c, a));
       t.Area += area;
       for (int d = 0; d < 3; ++d)
       {
@@ -233,12 +232,13 @@ std::vector<std::pair<vtkIdType, double>> Maxima(
     return v;
   };
   std::vector<std::pair<vtkIdType, double>> maxima;
+  std::vector<vtkIdType> roots; // of the regions v's processed neighbours are in
   for (vtkIdType v : order)
   {
     parent[v] = v;
     top[v] = v;
     vtkIdType elder = -1;
-    std::vector<vtkIdType> roots;
+    roots.clear();
     for (vtkIdType i = g.Start[v]; i < g.Start[v + 1]; ++i)
     {
       const vtkIdType w = g.Next[i];
@@ -333,8 +333,7 @@ std::string FindTips(
       {
         const Vec3 x = Sub(t.P[t.Ids[a]], t.Centroid), y = Sub(t.P[t.Ids[b]], t.Centroid),
                    z = Sub(t.P[t.Ids[c]], t.Centroid);
-        const double det = x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) +
-                           x[2] * (y[0] * z[1] - y[1] * z[0]);
+        const double det = Dot(x, Cross(y, z));
         if (std::abs(det) >= 0.25 * Norm(x) * Norm(y) * Norm(z) && det != 0.0)
         {
           t.Turn[(a * n + b) * n + c] = det > 0.0 ? 1 : -1;
@@ -345,8 +344,8 @@ std::string FindTips(
   return "";
 }
 
-// Step 2: for each tip of `a`, its tip on `b` or -1 (an exhaustive branch-and-bound search
-// under the ordering of the class doc).
+// Step 2: for each tip of `a`, its tip on `b` or -1 (a branch-and-bound search under the
+// ordering of the class doc, exhaustive within Budget steps).
 class Matching
 {
 public:
@@ -488,12 +487,12 @@ private:
   long long Steps = 0;
 };
 
-std::string InputName(vtkPolyData* mesh, int k)
+// The file a reader read `mesh` from (its SourceFile field), or "".
+std::string SourceFile(vtkPolyData* mesh)
 {
   auto* source = vtkStringArray::SafeDownCast(
     mesh->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
-  return "input " + std::to_string(k) +
-         (source && source->GetNumberOfValues() > 0 ? " (" + source->GetValue(0) + ")" : "");
+  return source && source->GetNumberOfValues() > 0 ? source->GetValue(0) : std::string();
 }
 }
 
@@ -530,7 +529,8 @@ int vtkMIMeshSuggestLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   for (int k = 0; k < K; ++k)
   {
     vtkPolyData* mesh = vtkPolyData::GetData(inputVector[0], k);
-    tips[k].Name = InputName(mesh, k);
+    const std::string file = mesh ? SourceFile(mesh) : std::string();
+    tips[k].Name = "input " + std::to_string(k) + (file.empty() ? "" : " (" + file + ")");
     if (!mesh || mesh->GetNumberOfPolys() == 0)
     {
       return fail(tips[k].Name + ": it has no faces");
@@ -586,7 +586,7 @@ int vtkMIMeshSuggestLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   ids->SetNumberOfComponents(K);
   vtkNew<vtkStringArray> names, how;
   names->SetName(vtkMIMeshArrayNames::VertexName());
-  how->SetName("How");
+  how->SetName(vtkMIMeshArrayNames::LandmarkHow());
   for (size_t l = 0; l < kept.size(); ++l)
   {
     const size_t i = kept[l];
@@ -620,12 +620,8 @@ int vtkMIMeshSuggestLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   files->SetName(vtkMIMeshArrayNames::InputFiles());
   for (int k = 0; k < K; ++k)
   {
-    auto* source =
-      vtkStringArray::SafeDownCast(vtkPolyData::GetData(inputVector[0], k)
-                                     ->GetFieldData()
-                                     ->GetAbstractArray(vtkMIMeshArrayNames::SourceFile()));
-    files->InsertNextValue(source && source->GetNumberOfValues() > 0 ? source->GetValue(0)
-                                                                     : "input" + std::to_string(k));
+    const std::string file = SourceFile(vtkPolyData::GetData(inputVector[0], k));
+    files->InsertNextValue(file.empty() ? "input" + std::to_string(k) : file);
   }
   output->GetFieldData()->AddArray(files);
   output->SetPoints(points);

@@ -40,7 +40,7 @@
  * Input port 0 (repeatable): the K >= 2 inputs, closed or not, each one connected surface
  * with triangles or polygons. Output: one vertex per landmark at its place on input 0, with
  * point data CorrespondingVertex (K components: its vertex on each input) and the string
- * arrays VertexName (vtkMIMeshArrayNames) and "How" (how it was found, for the landmark
+ * arrays VertexName and LandmarkHow (vtkMIMeshArrayNames: how it was found, for the landmark
  * file's "how"). A refusal (fewer than two inputs, an input without faces or in several
  * pieces) is one error and an empty output.
  *

@@ -44,18 +44,37 @@ int vtkMIMeshBaseMeshWriter::FillInputPortInformation(int, vtkInformation* info)
 
 namespace
 {
+// Base vertex v's ids on the inputs, "[a, b, ...]".
+std::string IdList(vtkIdTypeArray* corresponding, vtkIdType v)
+{
+  std::ostringstream ids;
+  ids << "[";
+  for (int k = 0; k < corresponding->GetNumberOfComponents(); ++k)
+  {
+    ids << (k ? ", " : "") << corresponding->GetTypedComponent(v, k);
+  }
+  ids << "]";
+  return ids.str();
+}
+
+// Base vertex v's name, or "".
+std::string NameOf(vtkStringArray* names, vtkIdType v)
+{
+  return names && v < names->GetNumberOfValues() ? names->GetValue(v) : std::string();
+}
+
 // The rest of a landmark file after its inputs: each point a landmark.
 std::string LandmarkList(vtkPolyData* base, vtkIdTypeArray* corresponding, vtkStringArray* names,
   std::ostringstream& out, std::string* error)
 {
   using nlohmann::json;
-  auto* how = vtkStringArray::SafeDownCast(base->GetPointData()->GetAbstractArray("How"));
+  auto* how = vtkStringArray::SafeDownCast(
+    base->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::LandmarkHow()));
   out << "],\n  \"landmarks\": [\n";
   const vtkIdType nv = base->GetNumberOfPoints();
   for (vtkIdType v = 0; v < nv; ++v)
   {
-    const std::string name =
-      names && v < names->GetNumberOfValues() ? names->GetValue(v) : std::string();
+    const std::string name = NameOf(names, v);
     if (name.empty())
     {
       if (error)
@@ -65,12 +84,7 @@ std::string LandmarkList(vtkPolyData* base, vtkIdTypeArray* corresponding, vtkSt
       }
       return std::string();
     }
-    out << "    {\"name\": " << json(name).dump() << ", \"ids\": [";
-    for (int k = 0; k < corresponding->GetNumberOfComponents(); ++k)
-    {
-      out << (k ? ", " : "") << corresponding->GetTypedComponent(v, k);
-    }
-    out << "]";
+    out << "    {\"name\": " << json(name).dump() << ", \"ids\": " << IdList(corresponding, v);
     if (how && v < how->GetNumberOfValues() && !how->GetValue(v).empty())
     {
       out << ", \"how\": " << json(std::string(how->GetValue(v))).dump();
@@ -153,23 +167,15 @@ std::string vtkMIMeshBaseMeshWriter::Format(
   out << "],\n  \"vertices\": [\n";
   for (vtkIdType v = 0; v < nv; ++v)
   {
-    std::ostringstream ids;
-    ids << "[";
-    for (vtkIdType k = 0; k < K; ++k)
-    {
-      ids << (k ? ", " : "") << corresponding->GetTypedComponent(v, static_cast<int>(k));
-    }
-    ids << "]";
-    const std::string name =
-      names && v < names->GetNumberOfValues() ? names->GetValue(v) : std::string();
+    const std::string ids = IdList(corresponding, v), name = NameOf(names, v);
     out << "    ";
     if (name.empty())
     {
-      out << ids.str();
+      out << ids;
     }
     else
     {
-      out << "{\"name\": " << json(name).dump() << ", \"ids\": " << ids.str() << "}";
+      out << "{\"name\": " << json(name).dump() << ", \"ids\": " << ids << "}";
     }
     out << (v + 1 < nv ? ",\n" : "\n");
   }

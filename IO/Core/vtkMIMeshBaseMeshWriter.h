@@ -11,8 +11,8 @@
  *
  * With Landmarks on, it writes a landmark file instead (the format of vtkMIMeshLandmarkReader,
  * "mimesh-landmarks"): one landmark per point, its VertexName as the name (required), its
- * CorrespondingVertex ids and, where the point array "How" has one, its "how"; no triangles.
- * That is what vtkMIMeshSuggestLandmarks makes.
+ * CorrespondingVertex ids and, where the point array LandmarkHow has one, its "how"; no
+ * triangles. That is what vtkMIMeshSuggestLandmarks makes.
  *
  * @sa vtkMIMeshBaseMeshReader vtkMIMeshProposeBaseMesh vtkMIMeshUntangleBaseMesh
  */
