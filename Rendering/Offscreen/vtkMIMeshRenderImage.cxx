@@ -1,6 +1,7 @@
 #include "vtkMIMeshRenderImage.h"
 
 #include "vtkActor.h"
+#include "vtkBoundingBox.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -376,8 +377,6 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   renderer->SetBackground(this->Background);
   // Markers are spheres of a size relative to what is framed; labels are placed once the
   // camera is set.
-  double frame[6];
-  std::copy(this->FrameBounds, this->FrameBounds + 6, frame);
   std::vector<vtkPolyData*> surfaces, markers;
   for (int i = 0; i < n; ++i)
   {
@@ -387,23 +386,19 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
       (IsMarkers(input) ? markers : surfaces).push_back(input);
     }
   }
-  if (!(frame[0] <= frame[1]))
+  vtkBoundingBox box;
+  if (this->FrameBounds[0] <= this->FrameBounds[1])
   {
-    frame[0] = frame[2] = frame[4] = VTK_DOUBLE_MAX;
-    frame[1] = frame[3] = frame[5] = VTK_DOUBLE_MIN;
+    box.SetBounds(this->FrameBounds);
+  }
+  else
+  {
     for (vtkPolyData* s : surfaces.empty() ? markers : surfaces)
     {
-      const double* b = s->GetBounds();
-      for (int d = 0; d < 3; ++d)
-      {
-        frame[2 * d] = std::min(frame[2 * d], b[2 * d]);
-        frame[2 * d + 1] = std::max(frame[2 * d + 1], b[2 * d + 1]);
-      }
+      box.AddBounds(s->GetBounds());
     }
   }
-  const double radius = this->MarkerRadius * std::sqrt(std::pow(frame[1] - frame[0], 2) +
-                                                       std::pow(frame[3] - frame[2], 2) +
-                                                       std::pow(frame[5] - frame[4], 2));
+  const double radius = this->MarkerRadius * box.GetDiagonalLength();
   for (int i = 0; i < n; ++i)
   {
     vtkPolyData* input = vtkPolyData::GetData(inputVector[0], i);
