@@ -28,6 +28,9 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <regex>
 #include <sstream>
 
@@ -113,11 +116,21 @@ int ReportPartitions(vtkMIMeshPipeline* pipeline, bool json, nlohmann::json& out
 {
   int status = 0;
   out["inputs"] = nlohmann::json::array();
+  // Every input's branch, at once; then each one's report.
+  const auto start = std::chrono::steady_clock::now();
+  pipeline->Update();
+  out["seconds_inputs"] = SecondsSince(start);
+#ifdef __GLIBC__
+  // What the branches freed on their worker threads stays in those threads' malloc arenas,
+  // where the fit (on other threads) does not reuse it: return it to the system first (about
+  // 45 MB less at the peak of a 1.5M-face build).
+  malloc_trim(0);
+#endif
   for (int k = 0; k < pipeline->GetNumberOfInputs(); ++k)
   {
-    const auto start = std::chrono::steady_clock::now();
-    const bool ok = pipeline->UpdateInput(k);
-    const double seconds = SecondsSince(start);
+    const std::string error = pipeline->GetInputError(k);
+    const bool ok = error.empty();
+    const double seconds = pipeline->GetInputUpdateTime(k);
     vtkMIMeshPatchPartition* p = pipeline->GetPartition(k);
     vtkMIMeshParameterize* param = pipeline->GetParameterization(k);
     const std::string file = pipeline->GetInputReader(k)->GetFileName();
@@ -125,7 +138,7 @@ int ReportPartitions(vtkMIMeshPipeline* pipeline, bool json, nlohmann::json& out
     if (!ok)
     {
       status = 1;
-      entry["error"] = pipeline->GetLastError();
+      entry["error"] = error;
     }
     else
     {

@@ -1,10 +1,19 @@
 #include "vtkMIMeshPipeline.h"
 
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshBaseTopology.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkMIMeshPipeline);
 
@@ -92,6 +101,10 @@ void vtkMIMeshPipeline::ClearBranches()
   this->Readers.clear();
   this->Partitions.clear();
   this->Parameterizations.clear();
+  this->BaseCopies.clear();
+  this->CopiedFrom.clear();
+  this->SharedBase = nullptr;
+  this->InputTimes.clear();
   this->Bakes.clear();
   this->Fit->RemoveAllInputConnections(1);
   this->Correspondence->RemoveAllInputConnections(1);
@@ -162,7 +175,7 @@ bool vtkMIMeshPipeline::Build()
   {
     return false;
   }
-  this->MakeBranches(this->Base->GetOutputPort(),
+  this->MakeBranches(this->Base->GetOutput(),
     vtkStringArray::SafeDownCast(this->Base->GetOutput()->GetFieldData()->GetAbstractArray(
       vtkMIMeshArrayNames::InputFiles())));
   // The base reader has read every input to check it: each branch takes that mesh instead of
@@ -178,7 +191,7 @@ bool vtkMIMeshPipeline::Build()
   return true;
 }
 
-void vtkMIMeshPipeline::MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* files)
+void vtkMIMeshPipeline::MakeBranches(vtkPolyData* base, vtkStringArray* files)
 {
   const int K = files ? static_cast<int>(files->GetNumberOfValues()) : 0;
   if (K != this->GetNumberOfInputs())
@@ -186,23 +199,28 @@ void vtkMIMeshPipeline::MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* f
     this->Readers.resize(std::min(K, this->GetNumberOfInputs()));
     this->Partitions.resize(this->Readers.size());
     this->Parameterizations.resize(this->Readers.size());
+    this->BaseCopies.resize(this->Readers.size());
+    this->CopiedFrom.resize(this->Readers.size());
     this->Bakes.resize(this->Readers.size());
     for (int k = this->GetNumberOfInputs(); k < K; ++k)
     {
       auto reader = vtkSmartPointer<vtkMIMeshReader>::New();
+      auto baseCopy = vtkSmartPointer<vtkTrivialProducer>::New();
       auto partition = vtkSmartPointer<vtkMIMeshPatchPartition>::New();
       partition->SetInputConnection(0, reader->GetOutputPort());
-      partition->SetBaseConnection(base);
+      partition->SetBaseConnection(baseCopy->GetOutputPort());
       partition->SetInputIndex(k);
       auto parameterize = vtkSmartPointer<vtkMIMeshParameterize>::New();
       parameterize->SetInputConnection(0, partition->GetOutputPort(0));
-      parameterize->SetBaseConnection(base);
+      parameterize->SetBaseConnection(baseCopy->GetOutputPort());
       auto bake = vtkSmartPointer<vtkMIMeshNormalMapBake>::New();
       bake->SetMIMeshConnection(this->GetHierarchyPort());
       bake->SetParameterizationConnection(parameterize->GetOutputPort(0));
       bake->SetInputMeshConnection(reader->GetOutputPort());
       bake->SetInput(k);
       this->Readers.push_back(reader);
+      this->BaseCopies.push_back(baseCopy);
+      this->CopiedFrom.emplace_back(nullptr, 0);
       this->Partitions.push_back(partition);
       this->Parameterizations.push_back(parameterize);
       this->Bakes.push_back(bake);
@@ -220,6 +238,62 @@ void vtkMIMeshPipeline::MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* f
   {
     this->Readers[k]->SetFileName(files->GetValue(k).c_str());
   }
+  this->ShareBase(base);
+}
+
+void vtkMIMeshPipeline::ShareBase(vtkPolyData* base)
+{
+  // A branch whose copy is of this output at its present state keeps it, so that it does not
+  // execute again.
+  const std::pair<vtkPolyData*, vtkMTimeType> now(base, base ? base->GetMTime() : 0);
+  // The copies share the base output's topology (the data they are copies of): what each
+  // branch derives from it (its patch layout) is then what the fit, which reads the base
+  // output, looks up, not derived again.
+  std::string error;
+  vtkMIMeshBaseTopology* topology = base ? vtkMIMeshBaseTopology::Get(base, error) : nullptr;
+  for (size_t k = 0; k < this->BaseCopies.size(); ++k)
+  {
+    if (this->CopiedFrom[k] == now)
+    {
+      continue;
+    }
+    vtkNew<vtkPolyData> copy;
+    if (base)
+    {
+      copy->ShallowCopy(base);
+    }
+    if (topology)
+    {
+      copy->GetInformation()->Set(vtkMIMeshBaseTopology::TOPOLOGY(), topology);
+    }
+    this->BaseCopies[k]->SetOutput(copy);
+    this->CopiedFrom[k] = now;
+  }
+  this->SharedBase = base;
+}
+
+bool vtkMIMeshPipeline::BranchesObserved()
+{
+  static const unsigned long events[] = { vtkCommand::StartEvent, vtkCommand::EndEvent,
+    vtkCommand::ProgressEvent, vtkCommand::ErrorEvent, vtkCommand::WarningEvent,
+    vtkCommand::ModifiedEvent };
+  for (int k = 0; k < this->GetNumberOfInputs(); ++k)
+  {
+    for (vtkAlgorithm* stage : { static_cast<vtkAlgorithm*>(this->Readers[k]),
+           static_cast<vtkAlgorithm*>(this->Partitions[k]),
+           static_cast<vtkAlgorithm*>(this->Parameterizations[k]),
+           static_cast<vtkAlgorithm*>(this->BaseCopies[k]) })
+    {
+      for (unsigned long event : events)
+      {
+        if (stage->HasObserver(event) || stage->GetExecutive()->HasObserver(event))
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
 }
 
 bool vtkMIMeshPipeline::CheckMIMeshInputs()
@@ -251,7 +325,7 @@ bool vtkMIMeshPipeline::BuildInputsFromMIMesh()
   {
     return false;
   }
-  this->MakeBranches(this->MIMeshBase->GetOutputPort(),
+  this->MakeBranches(this->MIMeshBase->GetOutput(),
     vtkStringArray::SafeDownCast(this->MIMeshBase->GetOutput()->GetFieldData()->GetAbstractArray(
       vtkMIMeshArrayNames::InputFiles())));
   this->BranchesFromMIMesh = true;
@@ -295,18 +369,69 @@ bool vtkMIMeshPipeline::UpdateInput(int k)
 
 bool vtkMIMeshPipeline::Update()
 {
-  if (!this->Build())
+  if (!(this->BranchesFromMIMesh ? this->BuildInputsFromMIMesh() : this->Build()))
   {
     return false;
   }
-  for (int k = 0; k < this->GetNumberOfInputs(); ++k)
+  const int K = this->GetNumberOfInputs();
+  this->InputTimes.resize(K, 0.0);
+  auto updateBranch = [this](vtkIdType first, vtkIdType last)
   {
-    if (!this->UpdateInput(k))
+    for (vtkIdType k = first; k < last; ++k)
+    {
+      vtkDataObject* out = this->Parameterizations[k]->GetOutputDataObject(0);
+      const vtkMTimeType before = out ? out->GetMTime() : 0;
+      const auto start = std::chrono::steady_clock::now();
+      this->Parameterizations[k]->Update();
+      out = this->Parameterizations[k]->GetOutputDataObject(0);
+      if (!out || out->GetMTime() != before)
+      {
+        this->InputTimes[k] =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      }
+    }
+  };
+  this->BranchesRanAtOnce = K > 1 && !this->BranchesObserved();
+  if (this->BranchesRanAtOnce)
+  {
+    vtkSMPTools::For(0, K, 1, updateBranch); // the branches share no stage
+  }
+  else
+  {
+    updateBranch(0, K);
+  }
+  for (int k = 0; k < K; ++k)
+  {
+    if (!this->Succeeded({ this->GetInputError(k) }))
     {
       return false;
     }
   }
   return true;
+}
+
+std::string vtkMIMeshPipeline::GetInputError(int k) const
+{
+  if (k < 0 || k >= this->GetNumberOfInputs())
+  {
+    return "";
+  }
+  for (const std::string& error : { this->Readers[k]->GetLastError(),
+         this->Partitions[k]->GetLastError(), this->Parameterizations[k]->GetLastError() })
+  {
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  return "";
+}
+
+double vtkMIMeshPipeline::GetInputUpdateTime(int k) const
+{
+  return k >= 0 && k < static_cast<int>(this->InputTimes.size())
+           ? this->InputTimes[k]
+           : std::numeric_limits<double>::quiet_NaN();
 }
 
 bool vtkMIMeshPipeline::UpdateFit()

@@ -30,6 +30,12 @@
  * input's partition and parameterization and what follows (fit, extract, blends), nothing
  * else; changing a blend's weights re-executes that blend only.
  *
+ * Each branch reads the base mesh through a producer of its own (a shallow copy of the base
+ * reader's output, renewed when that output changes), so that the K branches share no stage:
+ * Update() runs them at once, one branch per vtkSMPTools task (the stages' own parallel loops
+ * nest inside), unless an observer watches one of their stages (an observer's callback, a
+ * Python one too, would then run on a worker thread): then they run one after the other.
+ *
  * The branches are made when the base mesh is first read (Build()) and kept after that:
  * parameters set on a stage survive a change of base file. When the base file names other
  * inputs, only the readers whose file changed read again; when K changes, branches are added
@@ -73,6 +79,10 @@
 #include "vtkMIMeshParameterize.h"           // for the stages
 #include "vtkMIMeshPatchPartition.h"         // for the stages
 #include "vtkMIMeshReader.h"                 // for the stages
+#include "vtkPolyData.h"                     // for members
+#include "vtkTrivialProducer.h"              // for members
+
+#include <utility> // for std::pair
 
 class vtkAlgorithmOutput;
 class vtkStringArray;
@@ -115,8 +125,19 @@ public:
    * BuildInputsFromMIMesh checks this first; a caller reading the inputs itself calls it.
    */
   bool CheckMIMeshInputs();
-  /// Build(), then updates every input's branch (reader, partition, parameterization).
+  /// Build(), then updates every input's branch (reader, partition, parameterization), at
+  /// once unless a stage of a branch is observed (see the class doc). On a failure,
+  /// GetLastError() is the first failing branch's (in input order).
   bool Update();
+  /// The wall time of branch k's last execution in Update() (0 before the first; NaN for an
+  /// input that does not exist).
+  double GetInputUpdateTime(int k) const;
+  /// The error of branch k's first failing stage in its last update, or empty (also for an
+  /// input that does not exist).
+  std::string GetInputError(int k) const;
+  /// Whether the last Update() ran the branches at once (false when an observer made them run
+  /// one after the other, or with one branch).
+  bool GetBranchesRanAtOnce() const { return this->BranchesRanAtOnce; }
   /// Build(), then updates only the branch of input k.
   bool UpdateInput(int k);
   /// Update(), then the fit; for a .mimesh source, reads the file.
@@ -189,7 +210,11 @@ protected:
   /// as the source asks.
   void ConnectHierarchy();
   /// K branches over base mesh `base` for the input files `files`, made or kept (Build()).
-  void MakeBranches(vtkAlgorithmOutput* base, vtkStringArray* files);
+  void MakeBranches(vtkPolyData* base, vtkStringArray* files);
+  /// Gives every branch whose copy is older than `base` a new shallow copy of it.
+  void ShareBase(vtkPolyData* base);
+  /// Whether an observer watches a stage of a branch (or its executive).
+  bool BranchesObserved();
   /// Drops the branches and their parameters.
   void ClearBranches();
   /// False with LastError set when a stage has an error.
@@ -202,6 +227,13 @@ protected:
   std::vector<vtkSmartPointer<vtkMIMeshReader>> Readers;
   std::vector<vtkSmartPointer<vtkMIMeshPatchPartition>> Partitions;
   std::vector<vtkSmartPointer<vtkMIMeshParameterize>> Parameterizations;
+  // Each branch's producer of the base mesh, and what its copy was made from (the base
+  // output and its modification time).
+  std::vector<vtkSmartPointer<vtkTrivialProducer>> BaseCopies;
+  std::vector<std::pair<vtkPolyData*, vtkMTimeType>> CopiedFrom;
+  vtkSmartPointer<vtkPolyData> SharedBase; // keeps the base output CopiedFrom names alive
+  std::vector<double> InputTimes;
+  bool BranchesRanAtOnce = false;
   vtkSmartPointer<vtkMIMeshFit> Fit;
   vtkSmartPointer<vtkMIMeshOptimizeCorrespondence> Correspondence;
   bool OptimizeCorrespondence = false;

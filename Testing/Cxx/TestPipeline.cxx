@@ -8,9 +8,11 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshReader.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -18,10 +20,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 using namespace mimesh_test;
 
@@ -296,4 +300,60 @@ TEST(Pipeline, ABaseFileWithAnotherKAddsOrRemovesBranches)
   EXPECT_EQ(p->GetFit()->GetNumberOfInputConnections(1), 2);
   EXPECT_EQ(p->GetFit()->GetOutput()->GetNumberOfInputs(), 2);
   EXPECT_EQ(p->GetPartition(1), kept);
+}
+
+// The branches share no stage, so Update() runs them at once; they give the MIMesh they give
+// one after the other, which an observer on a stage of a branch asks for (its callback then
+// runs on the thread that called Update()).
+TEST(Pipeline, TheBranchesRunAtOnceAndGiveWhatTheyGiveOneAfterTheOther)
+{
+  const std::string base = MainQuadrupedBaseFile();
+  vtkNew<vtkMIMeshPipeline> atOnce;
+  atOnce->SetBaseFileName(base);
+  atOnce->GetFit()->SetLevel(Level);
+  atOnce->GetExtract()->SetLevel(Level);
+  ASSERT_TRUE(atOnce->UpdateFit()) << atOnce->GetLastError();
+  ASSERT_EQ(atOnce->GetNumberOfInputs(), 3);
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() > 1)
+  {
+    EXPECT_TRUE(atOnce->GetBranchesRanAtOnce());
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_GT(atOnce->GetInputUpdateTime(k), 0.0) << "input " << k;
+    EXPECT_EQ(atOnce->GetInputError(k), "") << "input " << k;
+  }
+  EXPECT_TRUE(std::isnan(atOnce->GetInputUpdateTime(3)));
+
+  vtkNew<vtkMIMeshPipeline> inTurn;
+  inTurn->SetBaseFileName(base);
+  inTurn->GetFit()->SetLevel(Level);
+  inTurn->GetExtract()->SetLevel(Level);
+  ASSERT_TRUE(inTurn->Build()) << inTurn->GetLastError();
+  const std::thread::id caller = std::this_thread::get_id();
+  int calls = 0, elsewhere = 0;
+  vtkNew<vtkCallbackCommand> watch;
+  struct Seen
+  {
+    std::thread::id Caller;
+    int* Calls;
+    int* Elsewhere;
+  } seen{ caller, &calls, &elsewhere };
+  watch->SetClientData(&seen);
+  watch->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*)
+    {
+      auto* s = static_cast<Seen*>(data);
+      ++*s->Calls;
+      *s->Elsewhere += std::this_thread::get_id() != s->Caller ? 1 : 0;
+    });
+  inTurn->GetPartition(2)->AddObserver(vtkCommand::ProgressEvent, watch);
+  ASSERT_TRUE(inTurn->UpdateFit()) << inTurn->GetLastError();
+  EXPECT_FALSE(inTurn->GetBranchesRanAtOnce());
+  EXPECT_GT(calls, 0);
+  EXPECT_EQ(elsewhere, 0) << "an observer's callback runs on the caller's thread";
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(Positions(atOnce, k), Positions(inTurn, k)) << "input " << k;
+  }
 }
