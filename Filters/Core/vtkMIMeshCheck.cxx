@@ -2,8 +2,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseKey.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkObjectFactory.h"
@@ -17,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <mutex>
 #include <numeric>
 #include <sstream>
 #include <tuple>
@@ -347,7 +350,73 @@ vtkMIMeshCheck::~vtkMIMeshCheck()
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+// Analyze's result for one mesh, and what it was of: the polys and the points' data array (at
+// their modification times), and whether the geometry was checked.
+class AnalysisRecord : public vtkObject
+{
+public:
+  static AnalysisRecord* New();
+  vtkTypeMacro(AnalysisRecord, vtkObject);
+  vtkMIMeshCheck::Result R;
+  vtkCellArray* Polys = nullptr;
+  vtkMTimeType PolysTime = 0, PointsTime = 0;
+  vtkIdType NumberOfPoints = 0;
+  bool Geometry = false;
+
+  bool Describes(vtkPolyData* mesh, bool geometry) const
+  {
+    vtkPoints* points = mesh->GetPoints();
+    return this->Geometry == geometry && this->Polys == mesh->GetPolys() &&
+           this->PolysTime == mesh->GetPolys()->GetMTime() &&
+           this->PointsTime == std::max(points->GetMTime(), points->GetData()->GetMTime()) &&
+           this->NumberOfPoints == mesh->GetNumberOfPoints();
+  }
+
+protected:
+  AnalysisRecord() = default;
+  ~AnalysisRecord() override = default;
+};
+vtkStandardNewMacro(AnalysisRecord);
+
+// Serializes the records' lookups and stores (two branches may share one input's arrays).
+std::mutex RecordsMutex;
+} // namespace
+
+vtkInformationKeyMacro(vtkMIMeshCheck, ANALYSIS, ObjectBase);
+
 vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeometry)
+{
+  vtkPoints* points = mesh->GetPoints();
+  vtkInformation* info =
+    points && points->GetData() && mesh->GetPolys() ? points->GetData()->GetInformation() : nullptr;
+  if (info)
+  {
+    const std::lock_guard<std::mutex> lock(RecordsMutex);
+    auto* kept = AnalysisRecord::SafeDownCast(info->Get(ANALYSIS()));
+    if (kept && kept->Describes(mesh, checkGeometry))
+    {
+      return kept->R;
+    }
+  }
+  const Result r = Compute(mesh, checkGeometry);
+  if (info)
+  {
+    vtkNew<AnalysisRecord> record;
+    record->R = r;
+    record->Polys = mesh->GetPolys();
+    record->PolysTime = mesh->GetPolys()->GetMTime();
+    record->PointsTime = std::max(points->GetMTime(), points->GetData()->GetMTime());
+    record->NumberOfPoints = mesh->GetNumberOfPoints();
+    record->Geometry = checkGeometry;
+    const std::lock_guard<std::mutex> lock(RecordsMutex);
+    info->Set(ANALYSIS(), record);
+  }
+  return r;
+}
+
+vtkMIMeshCheck::Result vtkMIMeshCheck::Compute(vtkPolyData* mesh, bool checkGeometry)
 {
   Result r;
   r.Points = mesh->GetNumberOfPoints();

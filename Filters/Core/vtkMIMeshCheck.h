@@ -35,6 +35,8 @@
 #include "MIMeshFiltersCoreModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+class vtkInformationObjectBaseKey;
+
 #include <string> // for std::string
 
 class vtkPolyData;
@@ -97,8 +99,15 @@ public:
    * Checks a triangle surface given as polys. With checkGeometry off, degenerate faces
    * and duplicate points are not looked for (topology only, as for a base mesh).
    * Non-triangle polys are counted, not triangulated: triangulate first.
+   *
+   * The result is kept with the mesh's arrays (in the information of its points' data array,
+   * with its polys and both their modification times), so that another mesh sharing them
+   * (a shallow copy: the base-mesh reader's checked input, then a pipeline branch's) is not
+   * checked again until one of them is modified.
    */
   static Result Analyze(vtkPolyData* mesh, bool checkGeometry = true);
+  /// The key under which Analyze keeps its result in a points array's information.
+  static vtkInformationObjectBaseKey* ANALYSIS();
 
   ///@{
   /// The results of the last execution.
@@ -107,10 +116,7 @@ public:
   vtkIdType GetNumberOfBoundaryEdges() const { return this->LastResult.BoundaryEdges; }
   vtkIdType GetNumberOfBoundaryLoops() const { return this->LastResult.BoundaryLoops; }
   vtkIdType GetNumberOfNonManifoldEdges() const { return this->LastResult.NonManifoldEdges; }
-  vtkIdType GetNumberOfNonManifoldVertices() const
-  {
-    return this->LastResult.NonManifoldVertices;
-  }
+  vtkIdType GetNumberOfNonManifoldVertices() const { return this->LastResult.NonManifoldVertices; }
   vtkIdType GetNumberOfComponents() const { return this->LastResult.Components; }
   vtkIdType GetGenus() const { return this->LastResult.Genus; }
   vtkIdType GetEulerCharacteristic() const { return this->LastResult.EulerCharacteristic; }
@@ -133,6 +139,9 @@ protected:
   std::string LastReport;
 
 private:
+  // Analyze without its record.
+  static Result Compute(vtkPolyData* mesh, bool checkGeometry);
+
   vtkMIMeshCheck(const vtkMIMeshCheck&) = delete;
   void operator=(const vtkMIMeshCheck&) = delete;
 };

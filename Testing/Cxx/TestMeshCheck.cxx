@@ -5,8 +5,12 @@
 #include "vtkMIMeshCheck.h"
 #include "vtkMIMeshReader.h"
 
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkExecutive.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 
 #include <gtest/gtest.h>
@@ -182,4 +186,45 @@ TEST(MeshCheck, MeshNameOverridesTheFileName)
   MessageCollector messages(check);
   check->Update();
   EXPECT_EQ(check->GetReport(), "my torus: genus 1, the method needs genus 0");
+}
+
+// Analyze keeps its result with the mesh's arrays: a shallow copy is not checked again, and
+// a change to the points or the polys (with Modified, as VTK asks) is checked again.
+TEST(MeshCheck, AnalyzeKeepsItsResultOnlyWhileTheArraysAreUnchanged)
+{
+  vtkNew<vtkMIMeshReader> reader;
+  reader->SetFileName(Mesh("cow").c_str());
+  reader->Update();
+  vtkPolyData* mesh = reader->GetOutput();
+  const vtkMIMeshCheck::Result first = vtkMIMeshCheck::Analyze(mesh);
+  ASSERT_TRUE(first.IsMorphable());
+  EXPECT_TRUE(mesh->GetPoints()->GetData()->GetInformation()->Has(vtkMIMeshCheck::ANALYSIS()));
+
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(mesh);
+  const vtkMIMeshCheck::Result again = vtkMIMeshCheck::Analyze(copy);
+  EXPECT_EQ(again.Summary(), first.Summary());
+  EXPECT_EQ(again.DuplicatePoints, first.DuplicatePoints);
+  // Topology only is a check of its own.
+  EXPECT_EQ(vtkMIMeshCheck::Analyze(copy, false).DuplicatePoints, 0);
+
+  // Point 1 moved onto point 0: one more pair of duplicate points.
+  double p[3];
+  copy->GetPoint(0, p);
+  copy->GetPoints()->SetPoint(1, p);
+  copy->GetPoints()->Modified();
+  EXPECT_EQ(vtkMIMeshCheck::Analyze(copy).DuplicatePoints, first.DuplicatePoints + 1);
+  EXPECT_EQ(vtkMIMeshCheck::Analyze(mesh).DuplicatePoints, first.DuplicatePoints + 1)
+    << "the original shares the moved point";
+
+  // One face turned over: no longer a consistently oriented surface.
+  vtkNew<vtkPolyData> turned;
+  turned->DeepCopy(mesh);
+  vtkIdType npts;
+  const vtkIdType* pts;
+  turned->GetPolys()->GetCellAtId(0, npts, pts);
+  const vtkIdType flipped[3] = { pts[0], pts[2], pts[1] };
+  turned->GetPolys()->ReplaceCellAtId(0, 3, flipped);
+  turned->GetPolys()->Modified();
+  EXPECT_FALSE(vtkMIMeshCheck::Analyze(turned).IsMorphable());
 }
