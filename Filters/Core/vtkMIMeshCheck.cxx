@@ -389,29 +389,29 @@ vtkInformationKeyMacro(vtkMIMeshCheck, ANALYSIS, ObjectBase);
 vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeometry)
 {
   vtkPoints* points = mesh->GetPoints();
-  vtkInformation* info =
-    points && points->GetData() && mesh->GetPolys() ? points->GetData()->GetInformation() : nullptr;
-  if (info)
+  // The array's information is made on first use: it is asked for under the lock too.
+  vtkDataArray* data = points && mesh->GetPolys() ? points->GetData() : nullptr;
+  if (data)
   {
     const std::lock_guard<std::mutex> lock(RecordsMutex);
-    auto* kept = AnalysisRecord::SafeDownCast(info->Get(ANALYSIS()));
+    auto* kept = AnalysisRecord::SafeDownCast(data->GetInformation()->Get(ANALYSIS()));
     if (kept && kept->Describes(mesh, checkGeometry))
     {
       return kept->R;
     }
   }
   const Result r = Compute(mesh, checkGeometry);
-  if (info)
+  if (data)
   {
     vtkNew<AnalysisRecord> record;
     record->R = r;
     record->Polys = mesh->GetPolys();
     record->PolysTime = mesh->GetPolys()->GetMTime();
-    record->PointsTime = std::max(points->GetMTime(), points->GetData()->GetMTime());
+    record->PointsTime = std::max(points->GetMTime(), data->GetMTime());
     record->NumberOfPoints = mesh->GetNumberOfPoints();
     record->Geometry = checkGeometry;
     const std::lock_guard<std::mutex> lock(RecordsMutex);
-    info->Set(ANALYSIS(), record);
+    data->GetInformation()->Set(ANALYSIS(), record);
   }
   return r;
 }
