@@ -357,3 +357,27 @@ TEST(Pipeline, TheBranchesRunAtOnceAndGiveWhatTheyGiveOneAfterTheOther)
     EXPECT_EQ(Positions(atOnce, k), Positions(inTurn, k)) << "input " << k;
   }
 }
+
+// Branches at once, one of them refused: Update() fails with that branch's error, which
+// GetInputError names for that input alone, and the others still give their outputs.
+TEST(Pipeline, ARefusedBranchAmongBranchesAtOnceIsReportedByItsInput)
+{
+  vtkNew<vtkMIMeshPipeline> p;
+  p->SetBaseFileName(MainQuadrupedBaseFile());
+  ASSERT_TRUE(p->Build()) << p->GetLastError();
+  ASSERT_EQ(p->GetNumberOfInputs(), 3);
+  p->GetPartition(1)->SetCurveObserver([](vtkIdType, double) { return true; });
+  EXPECT_FALSE(p->Update());
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() > 1)
+  {
+    EXPECT_TRUE(p->GetBranchesRanAtOnce()) << "a curve observer is no event observer";
+  }
+  EXPECT_NE(p->GetLastError().find("stopped by its curve observer"), std::string::npos)
+    << p->GetLastError();
+  EXPECT_EQ(p->GetInputError(1), p->GetLastError());
+  EXPECT_EQ(p->GetInputError(0), "");
+  EXPECT_EQ(p->GetInputError(2), "");
+  EXPECT_GT(p->GetParameterization(0)->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_GT(p->GetParameterization(2)->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(p->GetInputError(3), "");
+}
