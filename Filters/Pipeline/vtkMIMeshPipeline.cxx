@@ -7,6 +7,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkStringArray.h"
@@ -394,6 +395,9 @@ bool vtkMIMeshPipeline::Update()
   this->BranchesRanAtOnce = K > 1 && !this->BranchesObserved();
   if (this->BranchesRanAtOnce)
   {
+    // A stage's error or warning goes to the output window, which is made on first use: made
+    // here, before two branches could both make it.
+    vtkOutputWindow::GetInstance();
     vtkSMPTools::For(0, K, 1, updateBranch); // the branches share no stage
   }
   else
