@@ -102,23 +102,18 @@ TEST(GroundTruth, SecondShapeAgainstTheKnownMapOfTheFirst)
   // changes the RMS by less than 10%: both shapes converge to one map, the MIMesh's, which
   // differs from D. The patch boundaries are geodesics on each input, which a bend, a twist or
   // an anisotropic scale does not map onto each other, and Floater's map inside a patch is not
-  // D either (Data/Synthetic.md, "Why 44 base vertices"). M4's max and RMS are held to today's
-  // values with a margin of 10% (a regression check; the target is
-  // DISABLED_EveryVertexWithinHalfAPercentOfTheKnownMap): measured max 5.99, 1.74, 3.61% and
-  // RMS 1.006, 0.346, 0.345% (hand_bent, cactus_scaled, homer_twisted).
-  const double maxBound[] = { 6.6, 1.92, 3.97 };
-  const double rmsBound[] = { 1.11, 0.38, 0.38 };
-  for (int i = 0; i < 3; ++i)
+  // D either (Data/Synthetic.md, "Why 44 base vertices"). How far the MIMesh's map is from D
+  // is measured by mimesh_benchmark_foldovers (Testing/Benchmarks/README.md); the target is
+  // DISABLED_EveryVertexWithinHalfAPercentOfTheKnownMap.
+  for (const char* name : Pairs)
   {
-    const auto errors = Measure(Pairs[i], { 2, 4 });
-    ASSERT_EQ(errors.size(), 2u) << Pairs[i];
+    const auto errors = Measure(name, { 2, 4 });
+    ASSERT_EQ(errors.size(), 2u) << name;
     for (const GroundTruthError& e : errors)
     {
-      EXPECT_LE(e.CornerMax, 1e-7) << Pairs[i];
+      EXPECT_LE(e.CornerMax, 1e-7) << name;
     }
-    EXPECT_NEAR(errors[1].RMS, errors[0].RMS, 0.1 * errors[0].RMS) << Pairs[i];
-    EXPECT_LE(errors[1].Max, maxBound[i]) << Pairs[i] << " at M4";
-    EXPECT_LE(errors[1].RMS, rmsBound[i]) << Pairs[i] << " at M4";
+    EXPECT_NEAR(errors[1].RMS, errors[0].RMS, 0.1 * errors[0].RMS) << name;
   }
 }
 
