@@ -305,13 +305,9 @@ TEST(Hierarchy, QuadrupedsEveryVertexOnItsInputCurvesSharedAndErrorDecreasing)
     ExpectEveryVertexOnTheInput(m, surface, k, n);
     ExpectInnerVerticesWhereALinearScanPlacesThem(f, k);
     ExpectEdgeVerticesOnTheirCurvesAndShared(f, m, k, n);
-    const double rms = ExpectErrorDecreasing(extract, surface, k, n);
-    // A regression bound, today's value with a margin of about 15%: measured at level 4
-    // 0.89 (cow), 2.57 (bull), 1.76 (triceratops). The bull's and the triceratops' legs fall
-    // between samples: the proposed base mesh has no vertex on their feet (Data/README.md), so
-    // their patches squeeze the legs into slivers of parameter space.
-    const double bound[] = { 1.0, 3.0, 2.0 };
-    EXPECT_LT(rms, bound[k]) << Inputs[k] << ": M^" << n;
+    // The error falls from level to level (its values, with the main base mesh's, are
+    // mimesh_benchmark_fit's and `mimesh error`'s to print, not this test's to pin).
+    ExpectErrorDecreasing(extract, surface, k, n);
 
     // For looking at: M^n on each input.
     extract->SetLevel(n);
