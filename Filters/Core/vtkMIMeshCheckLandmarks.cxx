@@ -2,6 +2,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -699,11 +700,13 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
 
   // 2. Swapped pairs, from every base vertex's surface distances to all others on every input.
   // The distances are symmetric, so the search from base vertex v only looks for the ones
-  // after it; the searches run in parallel.
+  // after it; the searches run in parallel, and so do the inputs (each builds its graphs, then
+  // frees them) unless an observer watches this filter's progress (its callback then runs on
+  // this thread, input by input).
   Distances& g = this->Distance; // kept for GetSurfaceDistance
   g.assign(K, {});
   const vtkIdType V = base.Size();
-  for (int k = 0; k < K; ++k)
+  auto distancesOn = [&](int k)
   {
     std::vector<vtkIdType> targets(V);
     for (vtkIdType v = 0; v < V; ++v)
@@ -740,12 +743,36 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
       }
     }
     surfaces[k].ReleaseEdges();
-    this->UpdateProgress(0.1 + 0.8 * (k + 1) / K);
-    if (this->GetAbortExecute())
+  };
+  if (K > 1 && !this->HasObserver(vtkCommand::ProgressEvent))
+  {
+    vtkSMPTools::For(0, K, 1,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType k = begin; k < end; ++k)
+        {
+          distancesOn(static_cast<int>(k));
+        }
+      });
+    this->UpdateProgress(0.9);
+  }
+  else
+  {
+    for (int k = 0; k < K; ++k)
     {
-      output->Initialize();
-      return 1;
+      distancesOn(k);
+      this->UpdateProgress(0.1 + 0.8 * (k + 1) / K);
+      if (this->GetAbortExecute())
+      {
+        output->Initialize();
+        return 1;
+      }
     }
+  }
+  if (this->GetAbortExecute())
+  {
+    output->Initialize();
+    return 1;
   }
   if (!(error = CheckSwaps(base, surfaces, g, this->SwapFactor, this->MinimumSwapCost,
           this->PlacedVertices < 0 ? base.Size() : this->PlacedVertices))
