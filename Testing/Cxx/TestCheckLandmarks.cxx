@@ -282,6 +282,42 @@ TEST(CheckLandmarks, TheCoarseGraphOfLargeInputsKeepsTheVerdicts)
   }
 }
 
+// The inputs' distances are computed at once, or input by input when a progress observer
+// watches the check: the same distances either way, on the coarse graph too.
+TEST(CheckLandmarks, TheInputsAtOnceGiveTheDistancesOfOneAfterTheOther)
+{
+  Quadrupeds q;
+  const Result atOnce = RunCheck(q, q.Base->GetOutput(), "lm.json", 1000);
+  ASSERT_EQ(atOnce.Status, 1) << atOnce.Error;
+  auto check = vtkSmartPointer<vtkMIMeshCheckLandmarks>::New();
+  check->SetMaximumGraphVertices(1000);
+  check->SetInputData(0, q.Base->GetOutput());
+  for (const auto& reader : q.Inputs)
+  {
+    check->AddInputConnection(1, reader->GetOutputPort());
+  }
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> watch;
+  watch->SetClientData(&progress);
+  watch->SetCallback([](vtkObject*, unsigned long, void* data, void* call)
+    { static_cast<std::vector<double>*>(data)->push_back(*static_cast<double*>(call)); });
+  check->AddObserver(vtkCommand::ProgressEvent, watch);
+  ASSERT_EQ(check->GetExecutive()->Update(), 1) << check->GetLastError();
+  EXPECT_GE(progress.size(), 4u) << "progress after each input";
+  const vtkIdType V = q.Base->GetOutput()->GetNumberOfPoints();
+  for (int k = 0; k < 3; ++k)
+  {
+    for (vtkIdType a = 0; a < V; ++a)
+    {
+      for (vtkIdType b = a + 1; b < V; ++b)
+      {
+        ASSERT_EQ(atOnce.Check->GetSurfaceDistance(k, a, b), check->GetSurfaceDistance(k, a, b))
+          << "input " << k << ", base vertices " << a << ", " << b;
+      }
+    }
+  }
+}
+
 // `mimesh base` draws a progress bar per stage: propose, check and untangle each report
 // progress, ending at 1; the untangling says what it has done in its progress text, and with
 // MaximumFlips 0 it measures the detours but flips nothing.
