@@ -9,6 +9,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -133,6 +134,47 @@ std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
   return triangles;
 }
 
+// The triangle of `input` closest to `p`, and the barycentric weights `w` of the closest point
+// on it. Among triangles as close (a point on an edge or at a vertex of S^k is on all the
+// triangles there) the smallest id, so the answer does not depend on the order in which the
+// locator's threaded build left the triangles in its bins. The locator's `scratch` cell is
+// not the triangle it returns: the triangle is fetched by its id.
+vtkIdType ClosestTriangle(vtkPolyData* input, vtkStaticCellLocator* locator, const double p[3],
+  vtkGenericCell* scratch, vtkIdList* candidates, double w[3])
+{
+  double closest[3], d2, pc[3];
+  vtkIdType id;
+  int sub;
+  locator->FindClosestPoint(p, closest, scratch, id, sub, d2);
+  if (id < 0)
+  {
+    return id;
+  }
+  const double tolerance = 1e-12 * input->GetLength();
+  const double r = std::sqrt(d2) + tolerance;
+  double box[6] = { p[0] - r, p[0] + r, p[1] - r, p[1] + r, p[2] - r, p[2] + r };
+  locator->FindCellsWithinBounds(box, candidates);
+  const double tie = d2 + tolerance * tolerance;
+  for (vtkIdType c = 0; c < candidates->GetNumberOfIds(); ++c)
+  {
+    const vtkIdType other = candidates->GetId(c);
+    if (other >= id)
+    {
+      continue;
+    }
+    double x[3], e2, weights[3];
+    input->GetCell(other, scratch);
+    if (scratch->EvaluatePosition(p, x, sub, pc, e2, weights) >= 0 && e2 <= tie)
+    {
+      id = other;
+    }
+  }
+  input->GetCell(id, scratch);
+  scratch->EvaluatePosition(p, closest, sub, pc, d2, w);
+  scratch->EvaluatePosition(closest, nullptr, sub, pc, d2, w);
+  return id;
+}
+
 // Step 2 with the input mesh S^k (`input`): its own angle-weighted vertex normals at its
 // vertices (the cut mesh's first points), and at every point the cut made, on an edge or in
 // a face of S^k, those normals interpolated over the closest triangle of S^k.
@@ -145,13 +187,14 @@ std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutP
   locator->SetDataSet(input);
   locator->BuildLocator();
   vtkNew<vtkGenericCell> cell;
+  vtkNew<vtkIdList> candidates;
   for (size_t i = own.size(); i < cutPoints.size(); ++i)
   {
-    double closest[3], d2, pc[3], w[3];
-    vtkIdType id;
-    int sub;
-    locator->FindClosestPoint(cutPoints[i].data(), closest, cell, id, sub, d2);
-    cell->EvaluatePosition(closest, nullptr, sub, pc, d2, w);
+    double w[3];
+    if (ClosestTriangle(input, locator, cutPoints[i].data(), cell, candidates, w) < 0)
+    {
+      continue;
+    }
     Vec3 n{ 0.0, 0.0, 0.0 };
     for (int j = 0; j < 3; ++j)
     {

@@ -24,6 +24,7 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -148,6 +149,8 @@ struct SurfaceNormals
     int sub;
     vtkNew<vtkGenericCell> generic;
     this->Locator->FindClosestPoint(p, closest, generic, cell, sub, d2);
+    // The locator leaves in `generic` the last cell it looked at, not always `cell`.
+    this->Mesh->GetCell(cell, generic);
     generic->EvaluatePosition(closest, nullptr, sub, pc, d2, w);
     std::array<double, 3> n{ 0.0, 0.0, 0.0 };
     for (int i = 0; i < 3; ++i)
@@ -597,6 +600,43 @@ TEST(NormalMap, AMIMeshFileBakesTheSameMapsAsTheBuildThroughThePipeline)
   ASSERT_EQ(b->GetNumberOfValues(), a->GetNumberOfValues());
   EXPECT_TRUE(
     std::equal(a->GetPointer(0), a->GetPointer(0) + a->GetNumberOfValues(), b->GetPointer(0)));
+}
+
+// The bake gives the same map on one thread as on many: where a point the cut made is on an
+// edge or at a vertex of S^k, as close to several of its triangles, the normal there does not
+// depend on the order the threads leave things in.
+TEST(NormalMap, TheBakeGivesTheSameMapOnOneThreadAsOnMany)
+{
+  Fitted& f = Quadrupeds();
+  const int k = 2;
+  auto bake = [&]()
+  {
+    vtkNew<vtkMIMeshNormalMapBake> b;
+    b->SetMIMeshConnection(f.Pipeline->GetHierarchyPort());
+    b->SetParameterizationConnection(f.Pipeline->GetOutputPort(k));
+    b->SetInputMeshConnection(f.Pipeline->GetInputReader(k)->GetOutputPort());
+    b->SetInput(k);
+    b->SetSize(256);
+    b->Update();
+    EXPECT_EQ(b->GetLastError(), "");
+    vtkSmartPointer<vtkDataArray> rgb = b->GetOutput()->GetPointData()->GetScalars();
+    return rgb;
+  };
+  const vtkSmartPointer<vtkDataArray> many = bake();
+  vtkSmartPointer<vtkDataArray> one;
+  vtkSMPTools::LocalScope(
+    vtkSMPTools::Config{ std::string("Sequential") }, [&]() { one = bake(); });
+  auto* a = vtkUnsignedCharArray::SafeDownCast(many);
+  auto* b = vtkUnsignedCharArray::SafeDownCast(one);
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(a->GetNumberOfValues(), 3 * 256 * 256);
+  ASSERT_EQ(b->GetNumberOfValues(), a->GetNumberOfValues());
+  vtkIdType differ = 0;
+  for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+  {
+    differ += a->GetValue(i) != b->GetValue(i) ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0);
 }
 
 // Beyond the paper: a tangent-space map relative to level L (Space TANGENT), decoded with that
