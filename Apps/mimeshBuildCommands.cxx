@@ -415,11 +415,11 @@ int RunBase(const BaseOptions& options)
   pipeline->GetBaseReader()->CheckLandmarksOff(); // checked above, before it was written
   int status = 0;
   const auto partitionStart = std::chrono::steady_clock::now();
-  if (!pipeline->Update() && pipeline->GetNumberOfInputs() == 0)
+  if (!pipeline->Build())
   {
     return 1; // the base reader has printed its one error
   }
-  status = ReportPartitions(pipeline, options.json, out);
+  status = ReportPartitions(pipeline, options.json, out); // updates every branch
   seconds["partition"] = SecondsSince(partitionStart);
   seconds["total"] = SecondsSince(start);
   out["seconds"] = seconds;

@@ -352,27 +352,40 @@ vtkMIMeshCheck::~vtkMIMeshCheck()
 //------------------------------------------------------------------------------
 namespace
 {
-// Analyze's result for one mesh, and what it was of: the polys and the points' data array (at
-// their modification times), and whether the geometry was checked.
+// What Analyze's result is of: the polys and the points' data array at their modification
+// times, and whether the geometry was checked.
+struct AnalysisStamp
+{
+  vtkCellArray* Polys = nullptr;
+  vtkMTimeType PolysTime = 0, PointsTime = 0;
+  vtkIdType NumberOfPoints = 0;
+  bool Geometry = false;
+
+  AnalysisStamp() = default;
+  AnalysisStamp(vtkPolyData* mesh, bool geometry)
+    : Polys(mesh->GetPolys())
+    , PolysTime(mesh->GetPolys()->GetMTime())
+    , PointsTime(std::max(mesh->GetPoints()->GetMTime(), mesh->GetPoints()->GetData()->GetMTime()))
+    , NumberOfPoints(mesh->GetNumberOfPoints())
+    , Geometry(geometry)
+  {
+  }
+  bool operator==(const AnalysisStamp& o) const
+  {
+    return std::tie(this->Polys, this->PolysTime, this->PointsTime, this->NumberOfPoints,
+             this->Geometry) ==
+           std::tie(o.Polys, o.PolysTime, o.PointsTime, o.NumberOfPoints, o.Geometry);
+  }
+};
+
+// Analyze's result for one mesh, and what it was of.
 class AnalysisRecord : public vtkObject
 {
 public:
   static AnalysisRecord* New();
   vtkTypeMacro(AnalysisRecord, vtkObject);
   vtkMIMeshCheck::Result R;
-  vtkCellArray* Polys = nullptr;
-  vtkMTimeType PolysTime = 0, PointsTime = 0;
-  vtkIdType NumberOfPoints = 0;
-  bool Geometry = false;
-
-  bool Describes(vtkPolyData* mesh, bool geometry) const
-  {
-    vtkPoints* points = mesh->GetPoints();
-    return this->Geometry == geometry && this->Polys == mesh->GetPolys() &&
-           this->PolysTime == mesh->GetPolys()->GetMTime() &&
-           this->PointsTime == std::max(points->GetMTime(), points->GetData()->GetMTime()) &&
-           this->NumberOfPoints == mesh->GetNumberOfPoints();
-  }
+  AnalysisStamp Of;
 
 protected:
   AnalysisRecord() = default;
@@ -391,29 +404,25 @@ vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeom
   vtkPoints* points = mesh->GetPoints();
   // The array's information is made on first use: it is asked for under the lock too.
   vtkDataArray* data = points && mesh->GetPolys() ? points->GetData() : nullptr;
-  if (data)
+  if (!data)
+  {
+    return Compute(mesh, checkGeometry);
+  }
+  const AnalysisStamp stamp(mesh, checkGeometry);
   {
     const std::lock_guard<std::mutex> lock(RecordsMutex);
     auto* kept = AnalysisRecord::SafeDownCast(data->GetInformation()->Get(ANALYSIS()));
-    if (kept && kept->Describes(mesh, checkGeometry))
+    if (kept && kept->Of == stamp)
     {
       return kept->R;
     }
   }
-  const Result r = Compute(mesh, checkGeometry);
-  if (data)
-  {
-    vtkNew<AnalysisRecord> record;
-    record->R = r;
-    record->Polys = mesh->GetPolys();
-    record->PolysTime = mesh->GetPolys()->GetMTime();
-    record->PointsTime = std::max(points->GetMTime(), data->GetMTime());
-    record->NumberOfPoints = mesh->GetNumberOfPoints();
-    record->Geometry = checkGeometry;
-    const std::lock_guard<std::mutex> lock(RecordsMutex);
-    data->GetInformation()->Set(ANALYSIS(), record);
-  }
-  return r;
+  vtkNew<AnalysisRecord> record;
+  record->R = Compute(mesh, checkGeometry);
+  record->Of = stamp;
+  const std::lock_guard<std::mutex> lock(RecordsMutex);
+  data->GetInformation()->Set(ANALYSIS(), record);
+  return record->R;
 }
 
 vtkMIMeshCheck::Result vtkMIMeshCheck::Compute(vtkPolyData* mesh, bool checkGeometry)

@@ -758,15 +758,10 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   }
   else
   {
-    for (int k = 0; k < K; ++k)
+    for (int k = 0; k < K && !this->GetAbortExecute(); ++k)
     {
       distancesOn(k);
       this->UpdateProgress(0.1 + 0.8 * (k + 1) / K);
-      if (this->GetAbortExecute())
-      {
-        output->Initialize();
-        return 1;
-      }
     }
   }
   if (this->GetAbortExecute())

@@ -207,6 +207,9 @@ public:
       // as it is traced: with a bound, the partition stops where the detours so far (which
       // only grow) show the candidate cannot be better.
       const std::vector<double> alone = this->TraceAlone(candidate, k, topology, slot, learnt);
+      // Edge e's curve against its curve traced alone (1 where that has no length).
+      auto ratioOf = [&alone](vtkIdType e, double length)
+      { return alone[e] > 0.0 ? length / alone[e] : 1.0; };
       size_t count = s.Detours.size();
       double excess = s.Excess;
       auto worse = [&]()
@@ -218,7 +221,7 @@ public:
         this->Partition(candidate, k, true, topology, slot, learnt, nullptr,
           [&](vtkIdType e, double length)
           {
-            const double ratio = alone[e] > 0.0 ? length / alone[e] : 1.0;
+            const double ratio = ratioOf(e, length);
             if (ratio > 1.0 + this->Tolerance)
             {
               ++count;
@@ -238,8 +241,7 @@ public:
       }
       for (vtkIdType e = 0; e < topology->GetNumberOfEdges(); ++e)
       {
-        const double reference = alone[e];
-        const double ratio = reference > 0.0 ? lengths[e] / reference : 1.0;
+        const double ratio = ratioOf(e, lengths[e]);
         if (ratio > 1.0 + this->Tolerance)
         {
           s.Detours.push_back({ k, topology->Edge(e), ratio });

@@ -364,8 +364,7 @@ bool vtkMIMeshPipeline::UpdateInput(int k)
     return false;
   }
   this->Parameterizations[k]->Update();
-  return this->Succeeded({ this->Readers[k]->GetLastError(), this->Partitions[k]->GetLastError(),
-    this->Parameterizations[k]->GetLastError() });
+  return this->Succeeded({ this->GetInputError(k) });
 }
 
 bool vtkMIMeshPipeline::Update()
