@@ -6,10 +6,8 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
-#include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
@@ -75,19 +73,14 @@ TEST(Hierarchy, ChangingWeightsReExecutesOnlyTheBlend)
   EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 0, 3, 6 }));
   EXPECT_EQ(blend->GetOutput()->GetNumberOfPolys(), 4 * 4);
   // The fit reports its progress: after the locators, then after each level.
-  std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> onProgress;
-  onProgress->SetClientData(&progress);
-  onProgress->SetCallback([](vtkObject*, unsigned long, void* list, void* amount)
-    { static_cast<std::vector<double>*>(list)->push_back(*static_cast<double*>(amount)); });
-  f.Fit->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  ProgressRecorder progress(f.Fit);
   f.Fit->SetLevel(3);
   blend->Update();
   EXPECT_EQ(counts(), (std::array<int, 4>{ 0, 1, 4, 7 }));
   EXPECT_EQ(f.Fit->GetOutput()->GetCompleteLevel(), 3);
-  ASSERT_GE(progress.size(), 4u);
-  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
-  EXPECT_EQ(progress.back(), 1.0);
+  ASSERT_GE(progress.Values.size(), 4u);
+  EXPECT_TRUE(std::is_sorted(progress.Values.begin(), progress.Values.end()));
+  EXPECT_EQ(progress.Values.back(), 1.0);
 }
 
 TEST(Hierarchy, BlendRefusesWeightsThatAreNotConvex)

@@ -296,14 +296,9 @@ TEST(CheckLandmarks, TheInputsAtOnceGiveTheDistancesOfOneAfterTheOther)
   {
     check->AddInputConnection(1, reader->GetOutputPort());
   }
-  std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> watch;
-  watch->SetClientData(&progress);
-  watch->SetCallback([](vtkObject*, unsigned long, void* data, void* call)
-    { static_cast<std::vector<double>*>(data)->push_back(*static_cast<double*>(call)); });
-  check->AddObserver(vtkCommand::ProgressEvent, watch);
+  ProgressRecorder progress(check);
   ASSERT_EQ(check->GetExecutive()->Update(), 1) << check->GetLastError();
-  EXPECT_GE(progress.size(), 4u) << "progress after each input";
+  EXPECT_GE(progress.Values.size(), 4u) << "progress after each input";
   const vtkIdType V = q.Base->GetOutput()->GetNumberOfPoints();
   for (int k = 0; k < 3; ++k)
   {

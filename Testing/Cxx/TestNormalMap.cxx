@@ -10,9 +10,7 @@
 #include "vtkMIMeshNormalMapBake.h"
 #include "vtkMIMeshTextureAtlas.h"
 
-#include "vtkCallbackCommand.h"
 #include "vtkCellData.h"
-#include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -245,16 +243,11 @@ TEST(NormalMap, QuadrupedMapsAreUnitNormalsOfTheInputsCoveringTheirTrianglesWith
     bake->SetParameterizationConnection(f.Pipeline->GetOutputPort(k));
     bake->SetInputMeshConnection(f.Pipeline->GetInputReader(k)->GetOutputPort());
     bake->SetInput(k);
-    std::vector<double> progress;
-    vtkNew<vtkCallbackCommand> onProgress;
-    onProgress->SetClientData(&progress);
-    onProgress->SetCallback([](vtkObject*, unsigned long, void* data, void* call)
-      { static_cast<std::vector<double>*>(data)->push_back(*static_cast<double*>(call)); });
-    bake->AddObserver(vtkCommand::ProgressEvent, onProgress);
+    ProgressRecorder progress(bake);
     bake->Update();
     ASSERT_EQ(bake->GetLastError(), "");
-    EXPECT_GE(progress.size(), 8u);
-    EXPECT_EQ(progress.back(), 1.0);
+    EXPECT_GE(progress.Values.size(), 8u);
+    EXPECT_EQ(progress.Values.back(), 1.0);
     vtkImageData* map = bake->GetOutput();
     ASSERT_EQ(map->GetDimensions()[0], 512);
     ASSERT_EQ(map->GetDimensions()[1], 512);

@@ -174,4 +174,19 @@ MessageCollector::~MessageCollector()
     delete l;
   }
 }
+
+ProgressRecorder::ProgressRecorder(vtkObject* object)
+  : Object(object)
+  , Command(vtkSmartPointer<vtkCallbackCommand>::New())
+{
+  this->Command->SetClientData(this);
+  this->Command->SetCallback([](vtkObject*, unsigned long, void* self, void* amount)
+    { static_cast<ProgressRecorder*>(self)->Values.push_back(*static_cast<double*>(amount)); });
+  this->Tag = object->AddObserver(vtkCommand::ProgressEvent, this->Command);
+}
+
+ProgressRecorder::~ProgressRecorder()
+{
+  this->Object->RemoveObserver(this->Tag);
+}
 }

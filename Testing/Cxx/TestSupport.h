@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+class vtkCallbackCommand;
 class vtkObject;
 class vtkPolyData;
 
@@ -50,6 +51,22 @@ public:
 private:
   struct Listener;
   std::vector<Listener*> Listeners;
+};
+
+/// Records the progress an object reports (its ProgressEvent amounts, in order) while it lives.
+class ProgressRecorder
+{
+public:
+  explicit ProgressRecorder(vtkObject* object);
+  ~ProgressRecorder();
+  ProgressRecorder(const ProgressRecorder&) = delete;
+  ProgressRecorder& operator=(const ProgressRecorder&) = delete;
+  std::vector<double> Values;
+
+private:
+  vtkSmartPointer<vtkObject> Object;
+  vtkSmartPointer<vtkCallbackCommand> Command;
+  unsigned long Tag = 0;
 };
 
 /// Expects `writer`'s Write() to refuse with `expected` (a MIMesh writer's rule: 0, one error
