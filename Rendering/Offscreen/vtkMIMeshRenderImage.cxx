@@ -6,13 +6,17 @@
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshTextureAtlas.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -86,12 +90,76 @@ vtkSmartPointer<vtkUnsignedCharArray> FoldColors(vtkDataArray* folded, const dou
   return colors;
 }
 
+// The names of the point arrays that carry each point's chart (UseNormalMap): the corners of
+// its base face's triangle in the atlas, as texture coordinates.
+const char* const ChartAB = "mimesh.ChartAB";
+const char* const ChartC = "mimesh.ChartC";
+
+// Adds to `mesh` (an extracted level with atlas coordinates: its points' base faces and the
+// atlas layout, vtkMIMeshExtractLevel's) each point's chart: corners c0 and c1 (ChartAB, four
+// components) and c2 (ChartC, two) of its base face's atlas triangle. A point on a base edge
+// has a copy per face, so all three corners of a triangle carry the same chart. False, and
+// nothing added, for a mesh without them.
+bool AddCharts(vtkPolyData* mesh)
+{
+  auto* face = vtkIdTypeArray::SafeDownCast(
+    mesh->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::BaseFace()));
+  auto* layout = vtkIntArray::SafeDownCast(
+    mesh->GetFieldData()->GetAbstractArray(vtkMIMeshArrayNames::AtlasLayout()));
+  if (!face || !layout || layout->GetNumberOfValues() < 3 ||
+      face->GetNumberOfValues() != mesh->GetNumberOfPoints())
+  {
+    return false;
+  }
+  vtkNew<vtkMIMeshTextureAtlas> atlas;
+  atlas->SetNumberOfFaces(layout->GetValue(0));
+  atlas->SetSize(layout->GetValue(1));
+  atlas->SetPadding(layout->GetValue(2));
+  if (!atlas->Check().empty())
+  {
+    return false;
+  }
+  vtkNew<vtkFloatArray> ab, c;
+  ab->SetName(ChartAB);
+  ab->SetNumberOfComponents(4);
+  ab->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  c->SetName(ChartC);
+  c->SetNumberOfComponents(2);
+  c->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  const double size = atlas->GetSize();
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    const vtkIdType f = face->GetValue(i);
+    double t[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
+    if (f >= 0 && f < layout->GetValue(0))
+    {
+      atlas->GetFaceTriangle(f, t);
+    }
+    for (int j = 0; j < 4; ++j)
+    {
+      ab->SetTypedComponent(i, j, static_cast<float>(t[j] / size));
+    }
+    c->SetTypedComponent(i, 0, static_cast<float>(t[4] / size));
+    c->SetTypedComponent(i, 1, static_cast<float>(t[5] / size));
+  }
+  mesh->GetPointData()->AddArray(ab);
+  mesh->GetPointData()->AddArray(c);
+  return true;
+}
+
 // Draws `actor` with the object-space normal map `map` (vtkMIMeshNormalMapBake's encoding),
 // looked up at the points' texture coordinates: each fragment's normal is the map's, taken
 // into view coordinates by the mapper's own normal matrix (normalMatrix, which the fragment
 // shader of a mapper with normals declares), instead of the interpolated vertex
 // normal; the map does not tint the colour.
-void UseNormalMap(vtkActor* actor, vtkImageData* map)
+//
+// With `charts` (AddCharts' arrays on the mapper's mesh) the lookup stays in the fragment's
+// own chart: its texture coordinate is moved to the closest point, by barycentric
+// coordinates, of its triangle's chart. Across a triangle much thinner on the screen than in
+// the atlas (a patch squeezed on its input), the interpolated coordinate can land texels away
+// from the triangle, in the gutter or another face's chart, and the pixel takes a normal
+// from elsewhere on the surface: a dark dot.
+void UseNormalMap(vtkActor* actor, vtkPolyDataMapper* mapper, vtkImageData* map, bool charts)
 {
   vtkNew<vtkTexture> texture;
   texture->SetInputData(map);
@@ -100,11 +168,52 @@ void UseNormalMap(vtkActor* actor, vtkImageData* map)
   texture->RepeatOff();
   actor->GetProperty()->SetTexture("mimeshNormalMap", texture);
   vtkShaderProperty* shaders = actor->GetShaderProperty();
+  std::string lookup = "tcoordVCVSOutput";
+  if (charts)
+  {
+    mapper->MapDataArrayToVertexAttribute(
+      "mimeshChartAB", ChartAB, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    mapper->MapDataArrayToVertexAttribute(
+      "mimeshChartC", ChartC, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    shaders->AddVertexShaderReplacement("//VTK::TCoord::Dec", true,
+      "//VTK::TCoord::Dec\n"
+      "in vec4 mimeshChartAB;\n"
+      "in vec2 mimeshChartC;\n"
+      "out vec4 mimeshChartABVSOutput;\n"
+      "out vec2 mimeshChartCVSOutput;\n",
+      false);
+    shaders->AddVertexShaderReplacement("//VTK::TCoord::Impl", true,
+      "//VTK::TCoord::Impl\n"
+      "  mimeshChartABVSOutput = mimeshChartAB;\n"
+      "  mimeshChartCVSOutput = mimeshChartC;\n",
+      false);
+    shaders->AddFragmentShaderReplacement("//VTK::TCoord::Dec", true,
+      "//VTK::TCoord::Dec\n"
+      "in vec4 mimeshChartABVSOutput;\n"
+      "in vec2 mimeshChartCVSOutput;\n"
+      "vec2 mimeshInChart(vec2 st)\n"
+      "{\n"
+      "  vec2 a = mimeshChartABVSOutput.xy, b = mimeshChartABVSOutput.zw;\n"
+      "  vec2 c = mimeshChartCVSOutput;\n"
+      "  vec2 e1 = b - a, e2 = c - a, d = st - a;\n"
+      "  float area = e1.x * e2.y - e2.x * e1.y;\n"
+      "  if (area == 0.0) { return st; }\n"
+      "  float u = (d.x * e2.y - e2.x * d.y) / area;\n"
+      "  float v = (e1.x * d.y - d.x * e1.y) / area;\n"
+      "  vec3 w = max(vec3(1.0 - u - v, u, v), vec3(0.0));\n"
+      "  w /= w.x + w.y + w.z;\n"
+      "  return w.x * a + w.y * b + w.z * c;\n"
+      "}\n",
+      false);
+    lookup = "mimeshInChart(tcoordVCVSOutput)";
+  }
   shaders->AddFragmentShaderReplacement("//VTK::Normal::Impl", false,
     "//VTK::Normal::Impl\n"
     "  normalVCVSOutput = normalize(normalMatrix *\n"
-    "    (texture(mimeshNormalMap, tcoordVCVSOutput).rgb * 2.0 - 1.0));\n"
-    "  if (gl_FrontFacing == false) { normalVCVSOutput = -normalVCVSOutput; }\n",
+    "    (texture(mimeshNormalMap, " +
+      lookup +
+      ").rgb * 2.0 - 1.0));\n"
+      "  if (gl_FrontFacing == false) { normalVCVSOutput = -normalVCVSOutput; }\n",
     false);
   shaders->AddFragmentShaderReplacement("//VTK::TCoord::Impl", true, "", false);
 }
@@ -478,7 +587,7 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
                        std::string(tcoords->GetName()) == vtkMIMeshArrayNames::AtlasCoordinates();
     if (map && !linesOnly)
     {
-      UseNormalMap(actor, map);
+      UseNormalMap(actor, mapper, map, atlas && AddCharts(copy));
     }
     else if (tcoords && !atlas && !linesOnly)
     {

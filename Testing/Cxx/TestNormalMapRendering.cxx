@@ -1,8 +1,8 @@
 // Fig. 9 of the paper as a test: from one camera, the input, M3 and M4 geometry alone and with
 // the normal map (vtkMIMeshNormalMapBake, vtkMIMeshExtractLevel's atlas coordinates,
 // vtkMIMeshRenderImage's normal-mapped shading); over the input's silhouette, each level with
-// its map is closer to the input than without (the paper's M3 + map against M4 alone is a known
-// gap, DISABLED_), on each quadruped; close-ups across the atlas seams show no dark line (the
+// its map is closer to the input than without, and M3 with its map closer than M4 alone (the
+// paper's claim), on each quadruped; close-ups across the atlas seams show no dark line (the
 // gutters); and the blend of the maps (vtkMIMeshNormalMapBlend).
 #include "TestFitSupport.h"
 #include "TestSupport.h"
@@ -252,15 +252,14 @@ TEST(NormalMapRendering, EachLevelWithItsMapIsCloserToTheInputThanWithout)
   }
 }
 
-// The paper's Fig. 9: M3 with its map looks more like the input than M4 alone. A known gap,
-// measured by SSIM over the input's silhouette (SilhouetteSSIM): it holds on the cow (0.904
-// against 0.886) and the bull (0.815 against 0.757), not on the triceratops (0.881 against
-// 0.885); by RMSE it holds on none (17.0 against 14.1, 21.5 against 19.5, 17.8 against 14.2).
-// The map's shading is right (each level with its map beats the level alone by both measures,
-// above, and M4 with it is the closest of all): what is left is M3's geometry, whose outline
-// and features lie a few pixels off the input's (the legs, the horns, the frill), which the
-// map cannot move.
-TEST(NormalMapRendering, DISABLED_Figure9M3WithItsMapIsCloserToTheInputThanM4Alone)
+// The paper's Fig. 9: M3 with its map looks more like the input than M4 alone, measured by
+// SSIM over the input's silhouette (SilhouetteSSIM). The map cannot move M3's outline, which
+// lies a few pixels off the input's (the legs, the horns, the frill), so by RMSE, which weighs
+// those pixels most, it need not hold. On the triceratops it needs the lookups kept in their
+// own charts (vtkMIMeshRenderImage): where a patch is squeezed on its input, its M3 faces are
+// thin on the screen, and their interpolated atlas coordinates land in other faces' charts
+// (a dotted dark line along the shoulder).
+TEST(NormalMapRendering, Figure9M3WithItsMapIsCloserToTheInputThanM4Alone)
 {
   for (int k = 0; k < 3; ++k)
   {
