@@ -9,7 +9,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkGenericCell.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -23,6 +22,7 @@
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshPatchTriangles.h"
 #include "vtkMIMeshRefusal.h"
+#include "vtkMIMeshSurfaceWalk.h"
 #include "vtkMIMeshTextureAtlas.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -134,79 +134,105 @@ std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
   return triangles;
 }
 
-// The triangle of `input` closest to `p`, and the barycentric weights `w` of the closest point
-// on it. Among triangles as close (a point on an edge or at a vertex of S^k is on all the
-// triangles there) the smallest id, so the answer does not depend on the order in which the
-// locator's threaded build left the triangles in its bins. The locator's `scratch` cell is
-// not the triangle it returns: the triangle is fetched by its id.
-vtkIdType ClosestTriangle(vtkPolyData* input, vtkStaticCellLocator* locator, const double p[3],
-  vtkGenericCell* scratch, vtkIdList* candidates, double w[3])
-{
-  double closest[3], d2, pc[3];
-  vtkIdType id;
-  int sub;
-  locator->FindClosestPoint(p, closest, scratch, id, sub, d2);
-  if (id < 0)
-  {
-    return id;
-  }
-  const double tolerance = 1e-12 * input->GetLength();
-  const double r = std::sqrt(d2) + tolerance;
-  double box[6] = { p[0] - r, p[0] + r, p[1] - r, p[1] + r, p[2] - r, p[2] + r };
-  locator->FindCellsWithinBounds(box, candidates);
-  const double tie = d2 + tolerance * tolerance;
-  for (vtkIdType c = 0; c < candidates->GetNumberOfIds(); ++c)
-  {
-    const vtkIdType other = candidates->GetId(c);
-    if (other >= id)
-    {
-      continue;
-    }
-    double x[3], e2, weights[3];
-    input->GetCell(other, scratch);
-    if (scratch->EvaluatePosition(p, x, sub, pc, e2, weights) >= 0 && e2 <= tie)
-    {
-      id = other;
-    }
-  }
-  input->GetCell(id, scratch);
-  scratch->EvaluatePosition(p, closest, sub, pc, d2, w);
-  scratch->EvaluatePosition(closest, nullptr, sub, pc, d2, w);
-  return id;
-}
-
 // Step 2 with the input mesh S^k (`input`): its own angle-weighted vertex normals at its
 // vertices (the cut mesh's first points), and at every point the cut made, on an edge or in
-// a face of S^k, those normals interpolated over the closest triangle of S^k.
+// a face of S^k, those normals interpolated over the closest triangle of S^k: the locator's
+// closest cell, fetched by its id (the locator leaves in its scratch cell the last cell it
+// looked at, not always that one). A point on an edge or at a vertex of S^k is as close to
+// every triangle there, and which of them the locator returns depends on the order its
+// threaded build left them in: among the triangles around the closest one's corners that are
+// as close, the first of S^k's (so the map is the same on any number of threads).
 std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutPoints)
 {
-  const std::vector<Vec3> own = AngleWeightedNormals(Points(input), Triangles(input));
+  const std::vector<Vec3> points = Points(input);
+  const std::vector<std::array<vtkIdType, 3>> triangles = Triangles(input);
+  const std::vector<Vec3> own = AngleWeightedNormals(points, triangles);
   std::vector<Vec3> normals(cutPoints.size());
   std::copy(own.begin(), own.end(), normals.begin());
+  if (cutPoints.size() == own.size())
+  {
+    return normals;
+  }
+  // The triangles around each point, as CSR.
+  std::vector<vtkIdType> start(points.size() + 1, 0), around(3 * triangles.size());
+  for (const auto& t : triangles)
+  {
+    for (vtkIdType v : t)
+    {
+      ++start[v + 1];
+    }
+  }
+  for (size_t v = 0; v < points.size(); ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
+  for (vtkIdType t = 0; t < static_cast<vtkIdType>(triangles.size()); ++t)
+  {
+    for (vtkIdType v : triangles[t])
+    {
+      around[fill[v]++] = t;
+    }
+  }
   vtkNew<vtkStaticCellLocator> locator;
   locator->SetDataSet(input);
   locator->BuildLocator();
-  vtkNew<vtkGenericCell> cell;
-  vtkNew<vtkIdList> candidates;
+  vtkNew<vtkGenericCell> scratch;
+  const double tolerance = 1e-12 * input->GetLength();
   for (size_t i = own.size(); i < cutPoints.size(); ++i)
   {
-    double w[3];
-    if (ClosestTriangle(input, locator, cutPoints[i].data(), cell, candidates, w) < 0)
+    const Vec3& p = cutPoints[i];
+    double closest[3], d2;
+    vtkIdType id;
+    int sub;
+    locator->FindClosestPoint(p.data(), closest, scratch, id, sub, d2);
+    if (id < 0 || input->GetCellType(id) != VTK_TRIANGLE)
     {
       continue;
     }
-    Vec3 n{ 0.0, 0.0, 0.0 };
+    const vtkIdType* corners;
+    vtkIdType n;
+    input->GetCellPoints(id, n, corners);
+    vtkIdType best = -1;
+    double bestD2 = VTK_DOUBLE_MAX;
+    auto distance2 = [&](vtkIdType t)
+    {
+      const auto& c = triangles[t];
+      return vtkMIMeshSurfaceWalk::SquaredDistance(p, points[c[0]], points[c[1]], points[c[2]]);
+    };
     for (int j = 0; j < 3; ++j)
     {
-      for (int c = 0; c < 3; ++c)
+      for (vtkIdType a = start[corners[j]]; a < start[corners[j] + 1]; ++a)
       {
-        n[c] += w[j] * own[cell->GetPointId(j)][c];
+        bestD2 = std::min(bestD2, distance2(around[a]));
       }
     }
-    const double length = Norm(n);
-    for (int c = 0; c < 3; ++c)
+    for (int j = 0; j < 3; ++j)
     {
-      normals[i][c] = length > 0.0 ? n[c] / length : 0.0;
+      for (vtkIdType a = start[corners[j]]; a < start[corners[j] + 1]; ++a)
+      {
+        const vtkIdType t = around[a];
+        if ((best < 0 || t < best) && distance2(t) <= bestD2 + tolerance * tolerance)
+        {
+          best = t;
+        }
+      }
+    }
+    const auto& c = triangles[best];
+    double w[3];
+    vtkMIMeshSurfaceWalk::ClosestWeights(points[c[0]], points[c[1]], points[c[2]], p, w);
+    Vec3 normal{ 0.0, 0.0, 0.0 };
+    for (int j = 0; j < 3; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        normal[k] += w[j] * own[c[j]][k];
+      }
+    }
+    const double length = Norm(normal);
+    for (int k = 0; k < 3; ++k)
+    {
+      normals[i][k] = length > 0.0 ? normal[k] / length : 0.0;
     }
   }
   return normals;
