@@ -3,10 +3,13 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 
 vtkMIMeshFileWriter::vtkMIMeshFileWriter(const char* dataType, const char* noun)
   : FileName(nullptr)
@@ -98,6 +101,24 @@ bool vtkMIMeshFileWriter::CommitFile(bool written, const std::string& temporary)
 int vtkMIMeshFileWriter::Refuse(const std::string& message)
 {
   return vtkMIMeshRefusal::Refuse(this, this->LastError, message);
+}
+
+vtkUnsignedCharArray* vtkMIMeshFileWriter::GetPixelsToWrite(
+  vtkImageData* image, int fewest, int most, const std::string& what)
+{
+  auto* pixels = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  const int channels = pixels ? pixels->GetNumberOfComponents() : 0;
+  if (pixels && channels >= fewest && channels <= most && image->GetDimensions()[2] == 1)
+  {
+    return pixels;
+  }
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  this->Refuse(std::string(this->FileName) + ": the image is not 8-bit " + what + " (" +
+               (scalars ? std::to_string(scalars->GetNumberOfComponents()) + " components of " +
+                            scalars->GetDataTypeAsString()
+                        : std::string("no scalars")) +
+               ")");
+  return nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -27,6 +27,8 @@
 
 class vtkDataObject;
 class vtkDataSet;
+class vtkImageData;
+class vtkUnsignedCharArray;
 
 class MIMESHIOCORE_EXPORT vtkMIMeshFileWriter : public vtkWriter
 {
@@ -69,6 +71,11 @@ protected:
   bool CommitFile(bool written, const std::string& temporary);
   /// Raises and keeps `message` (vtkMIMeshRefusal::Refuse); returns 0.
   int Refuse(const std::string& message);
+  /// For WriteData of an image writer: `image`'s 8-bit pixels when they have between
+  /// `fewest` and `most` channels and the image is one slice; else null, after refusing
+  /// with "FILE: the image is not 8-bit `what` (its scalars)".
+  vtkUnsignedCharArray* GetPixelsToWrite(
+    vtkImageData* image, int fewest, int most, const std::string& what);
 
   char* FileName;
   std::string LastError;

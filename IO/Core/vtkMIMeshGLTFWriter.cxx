@@ -12,6 +12,7 @@
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshGLTFModel.h"
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshImageFiles.h"
 #include "vtkMIMeshInterpolate.h"
 #include "vtkMIMeshPathSet.h"
 #include "vtkNew.h"
@@ -21,9 +22,6 @@
 #include "vtkStringArray.h"
 #include "vtkTrivialProducer.h"
 #include "vtkUnsignedCharArray.h"
-
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -199,26 +197,13 @@ std::string EncodePNG(vtkImageData* map, std::string& error)
   int dims[3];
   map->GetDimensions(dims);
   auto* pixels = vtkUnsignedCharArray::SafeDownCast(map->GetPointData()->GetScalars());
-  std::vector<unsigned char> bytes;
-  OIIO::Filesystem::IOVecOutput memory(bytes);
-  auto out = OIIO::ImageOutput::create("png");
-  if (!out)
+  std::string bytes, why;
+  if (!vtkMIMeshImageFiles::EncodePNG(pixels->GetPointer(0), dims[0], dims[1], bytes, why))
   {
-    error = "OpenImageIO cannot write PNG (" + OIIO::geterror() + ")";
+    error = "cannot encode the normal map as PNG (" + why + ")";
     return "";
   }
-  OIIO::ImageSpec spec(dims[0], dims[1], 3, OIIO::TypeDesc::UINT8);
-  void* proxy = &memory;
-  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-  const OIIO::stride_t row = 3 * static_cast<OIIO::stride_t>(dims[0]);
-  const unsigned char* last = pixels->GetPointer(0) + row * (dims[1] - 1);
-  if (!(out->open("normal_map.png", spec) &&
-        out->write_image(OIIO::TypeDesc::UINT8, last, OIIO::AutoStride, -row) && out->close()))
-  {
-    error = "cannot encode the normal map as PNG (" + out->geterror() + ")";
-    return "";
-  }
-  return std::string(bytes.begin(), bytes.end());
+  return bytes;
 }
 
 // Writes the .bin (for a .gltf) and then the main file, each atomically; "" or the error (which

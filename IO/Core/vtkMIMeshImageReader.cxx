@@ -4,6 +4,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshImageFiles.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -11,7 +12,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnsignedCharArray.h"
 
-#include <OpenImageIO/imageio.h>
+#include <algorithm>
+#include <vector>
 
 #include <sys/stat.h>
 
@@ -19,34 +21,24 @@ vtkStandardNewMacro(vtkMIMeshImageReader);
 
 namespace
 {
-// The file's image, opened, or null with `error` set.
-std::unique_ptr<OIIO::ImageInput> Open(const char* fileName, std::string& error)
+// Empty if the file exists, else why not.
+std::string CheckExists(const char* fileName)
 {
   if (!fileName || !*fileName)
   {
-    error = "No file name given.";
-    return nullptr;
+    return "No file name given.";
   }
   struct stat st;
-  if (stat(fileName, &st) != 0)
-  {
-    error = std::string(fileName) + ": no such file";
-    return nullptr;
-  }
-  auto in = OIIO::ImageInput::open(fileName);
-  if (!in)
-  {
-    error = std::string(fileName) + ": cannot read the image (" + OIIO::geterror() + ")";
-    return nullptr;
-  }
-  const int channels = in->spec().nchannels;
-  if (channels != 3)
-  {
-    error = std::string(fileName) + ": the image has " + std::to_string(channels) +
-            (channels == 1 ? " channel" : " channels") + ", a normal map has 3 (RGB)";
-    return nullptr;
-  }
-  return in;
+  return stat(fileName, &st) == 0 ? "" : std::string(fileName) + ": no such file";
+}
+
+// The refusal of an image with `channels` channels, or empty for 3.
+std::string CheckChannels(const char* fileName, int channels)
+{
+  return channels == 3
+           ? ""
+           : std::string(fileName) + ": the image has " + std::to_string(channels) +
+               (channels == 1 ? " channel" : " channels") + ", a normal map has 3 (RGB)";
 }
 }
 
@@ -63,9 +55,14 @@ vtkMIMeshImageReader::~vtkMIMeshImageReader()
 int vtkMIMeshImageReader::RequestInformation(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
-  std::string error;
-  auto in = Open(this->FileName, error);
-  const int width = in ? in->spec().width : 1, height = in ? in->spec().height : 1;
+  int width = 1, height = 1, channels = 0;
+  std::string why;
+  if (!CheckExists(this->FileName).empty() ||
+      !vtkMIMeshImageFiles::Inspect(this->FileName, width, height, channels, why) ||
+      !CheckChannels(this->FileName, channels).empty())
+  {
+    width = height = 1; // RequestData refuses
+  }
   const int extent[6] = { 0, width - 1, 0, height - 1, 0, 0 };
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
@@ -80,29 +77,33 @@ int vtkMIMeshImageReader::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   this->Format.clear();
   this->Compression.clear();
-  std::string error;
-  auto in = Open(this->FileName, error);
-  if (!in)
+  std::string error = CheckExists(this->FileName);
+  if (!error.empty())
   {
     return vtkMIMeshRefusal::Refuse(this, this->LastError, output, error);
   }
-  const OIIO::ImageSpec& spec = in->spec();
+  int width = 0, height = 0, channels = 0;
+  std::vector<unsigned char> rgb;
+  std::string why;
+  if (!vtkMIMeshImageFiles::Read(
+        this->FileName, width, height, channels, rgb, this->Format, this->Compression, why))
+  {
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output,
+      std::string(this->FileName) + ": cannot read the image (" + why + ")");
+  }
+  error = CheckChannels(this->FileName, channels);
+  if (!error.empty())
+  {
+    this->Format.clear();
+    this->Compression.clear();
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, error);
+  }
   vtkNew<vtkUnsignedCharArray> pixels;
   pixels->SetName(vtkMIMeshArrayNames::NormalMap());
   pixels->SetNumberOfComponents(3);
-  pixels->SetNumberOfTuples(static_cast<vtkIdType>(spec.width) * spec.height);
-  // The file's top row is VTK's last: read into the rows last to first.
-  const OIIO::stride_t row = 3 * static_cast<OIIO::stride_t>(spec.width);
-  unsigned char* last = pixels->GetPointer(0) + row * (spec.height - 1);
-  if (!in->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, last, OIIO::AutoStride, -row))
-  {
-    return vtkMIMeshRefusal::Refuse(this, this->LastError, output,
-      std::string(this->FileName) + ": cannot read the image (" + in->geterror() + ")");
-  }
-  this->Format = in->format_name();
-  this->Compression = spec.get_string_attribute("compression");
-  in->close();
-  output->SetExtent(0, spec.width - 1, 0, spec.height - 1, 0, 0);
+  pixels->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+  std::copy(rgb.begin(), rgb.end(), pixels->GetPointer(0));
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   output->GetPointData()->SetScalars(pixels);
   return 1;
 }

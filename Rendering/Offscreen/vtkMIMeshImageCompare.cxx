@@ -1,15 +1,12 @@
 #include "vtkMIMeshImageCompare.h"
 
 #include "vtkImageData.h"
+#include "vtkMIMeshImageFiles.h"
 #include "vtkMIMeshPNGWriter.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -27,28 +24,6 @@ bool WritePNG(vtkImageData* image, const std::string& path)
   writer->SetInputData(image);
   writer->SetFileName(path.c_str());
   return writer->Write() == 1;
-}
-// The first three channels of the image file `path` in VTK's row order (the file's top row
-// last), with its size; false if it cannot be read or has fewer than 3 channels.
-bool ReadRGB(const std::string& path, std::vector<unsigned char>& rgb, int& width, int& height)
-{
-  auto in = OIIO::ImageInput::open(path);
-  if (!in || in->spec().nchannels < 3)
-  {
-    return false;
-  }
-  width = in->spec().width;
-  height = in->spec().height;
-  rgb.resize(3 * size_t(width) * height);
-  const OIIO::stride_t row = 3 * static_cast<OIIO::stride_t>(width);
-  return in->read_image(
-    0, 0, 0, 3, OIIO::TypeDesc::UINT8, rgb.data() + row * (height - 1), OIIO::AutoStride, -row);
-}
-
-// `pixels` (`channels` a pixel, width x height) as an OIIO image, without a copy.
-OIIO::ImageBuf Wrap(unsigned char* pixels, int width, int height, int channels)
-{
-  return OIIO::ImageBuf(OIIO::ImageSpec(width, height, channels, OIIO::TypeDesc::UINT8), pixels);
 }
 } // namespace
 
@@ -105,10 +80,12 @@ int vtkMIMeshImageCompare::Compare(vtkImageData* image, const char* name)
     return 0;
   }
   std::vector<unsigned char> basePixels;
-  int dims[3], baseWidth = 0, baseHeight = 0;
+  int dims[3], baseWidth = 0, baseHeight = 0, baseChannels = 0;
   image->GetDimensions(dims);
-  if (!ReadRGB(baseline, basePixels, baseWidth, baseHeight) || dims[0] != baseWidth ||
-      dims[1] != baseHeight)
+  std::string format, compression, why;
+  if (!vtkMIMeshImageFiles::Read(
+        baseline, baseWidth, baseHeight, baseChannels, basePixels, format, compression, why) ||
+      baseChannels < 3 || dims[0] != baseWidth || dims[1] != baseHeight)
   {
     WritePNG(image, rendered);
     std::ostringstream s;
@@ -122,21 +99,21 @@ int vtkMIMeshImageCompare::Compare(vtkImageData* image, const char* name)
   // than PixelTolerance levels of 255 (the threshold half a level above it: the channels are
   // integers), and the difference image is |a - b| times 4.
   const vtkIdType n = pixels->GetNumberOfTuples();
-  const OIIO::ImageBuf a =
-    Wrap(pixels->GetPointer(0), dims[0], dims[1], pixels->GetNumberOfComponents());
-  const OIIO::ImageBuf b = Wrap(basePixels.data(), dims[0], dims[1], 3);
-  const OIIO::ROI rgb(0, dims[0], 0, dims[1], 0, 1, 0, 3);
   const float tolerance = (this->PixelTolerance + 0.5f) / 255.0f;
-  const auto result = OIIO::ImageBufAlgo::compare(a, b, tolerance, tolerance, rgb);
   vtkNew<vtkImageData> diff;
   diff->SetDimensions(dims[0], dims[1], 1);
   diff->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  OIIO::ImageBuf d =
-    Wrap(static_cast<unsigned char*>(diff->GetScalarPointer()), dims[0], dims[1], 3);
-  OIIO::ImageBufAlgo::absdiff(d, a, b, rgb);
-  OIIO::ImageBufAlgo::mul(d, d, 4.0f);
-  const vtkIdType differing = static_cast<vtkIdType>(result.nfail);
-  const int maximum = static_cast<int>(std::lround(255.0 * result.maxerror));
+  long long failing = 0;
+  double largest = 1.0;
+  if (!vtkMIMeshImageFiles::Compare(pixels->GetPointer(0), pixels->GetNumberOfComponents(),
+        basePixels.data(), dims[0], dims[1], tolerance,
+        static_cast<unsigned char*>(diff->GetScalarPointer()), failing, largest, why))
+  {
+    this->Message = std::string(name) + ": " + why;
+    return 0;
+  }
+  const vtkIdType differing = static_cast<vtkIdType>(failing);
+  const int maximum = static_cast<int>(std::lround(255.0 * largest));
   this->DifferingFraction = n ? double(differing) / double(n) : 0.0;
   this->MaximumDifference = maximum;
   std::ostringstream s;

@@ -31,6 +31,11 @@ def quiet(*objects):
     return messages
 
 
+def run_python(code):
+    """Runs `code` in a Python process of its own; its CompletedProcess (text output)."""
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+
+
 def test_no_display():
     assert "DISPLAY" not in os.environ
 
@@ -119,12 +124,7 @@ print("ERROR", ri.GetLastError())
 
 def test_importing_vtk_rendering_first_gives_a_clear_error(mesh_dir, scratch):
     png = scratch / "never.png"
-    result = subprocess.run(
-        [sys.executable, "-c", WRONG_ORDER % (str(mesh_dir / "cow.off"), str(png))],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    result = run_python(WRONG_ORDER % (str(mesh_dir / "cow.off"), str(png)))
     assert result.returncode == 0, result.stderr  # no crash
     assert "WARNED" in result.stdout
     assert "WRITE 0" in result.stdout
@@ -148,3 +148,41 @@ def test_partition_and_parameterize_from_python(hand_pair_base):
     assert param.GetIsBijective()
     out = param.GetOutput()
     assert out.GetPointData().GetArray(vtkMIMeshArrayNames.BaseCoordinates()).GetNumberOfComponents() == 2
+
+
+LAZY_IMAGES = """
+import mimesh
+from mimesh import vtkMIMeshImageWriter, vtkMIMeshReader
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+def loaded():
+    with open("/proc/self/maps") as maps:
+        return any("libOpenImageIO" in line for line in maps)
+
+reader = vtkMIMeshReader()
+reader.SetFileName(%r)
+reader.Update()
+print("MESH", reader.GetOutput().GetNumberOfPolys(), loaded())
+image = vtkImageData()
+image.SetDimensions(8, 8, 1)
+pixels = vtkUnsignedCharArray()
+pixels.SetNumberOfComponents(3)
+pixels.SetNumberOfTuples(64)
+pixels.Fill(128)
+image.GetPointData().SetScalars(pixels)
+writer = vtkMIMeshImageWriter()
+writer.SetInputData(image)
+writer.SetFileName(%r)
+print("IMAGE", writer.Write(), loaded())
+"""
+
+
+def test_openimageio_is_loaded_only_when_an_image_file_is_used(mesh_dir, scratch):
+    """Its 260 libraries take 0.4 s to load: a program without images must not pay for them."""
+    png = scratch / "grey.png"
+    result = run_python(LAZY_IMAGES % (str(mesh_dir / "cow.off"), str(png)))
+    assert result.returncode == 0, result.stderr
+    assert "MESH 5804 False" in result.stdout, result.stdout
+    assert "IMAGE 1 True" in result.stdout, result.stdout
+    assert png.stat().st_size > 0
