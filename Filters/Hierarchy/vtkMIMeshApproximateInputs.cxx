@@ -3,6 +3,7 @@
 #include "vtkMIMeshAgreeMaps.h"
 
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkGenericCell.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshLevelCut.h"
@@ -110,6 +111,8 @@ Assignment Assign(const Samples& s, vtkPolyData* cut, const vtkMIMeshLevelCut& m
   const vtkIdType n = static_cast<vtkIdType>(s.P.size());
   std::vector<vtkIdType> of(n);
   std::vector<double> d2(n);
+  const double* xyz = vtkDoubleArray::SafeDownCast(cut->GetPoints()->GetData())->GetPointer(0);
+  const double tolerance = 1e-12 * cut->GetLength();
   // One locator per chunk: VTK does not promise that one locator answers threads at once.
   const vtkIdType chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   vtkSMPTools::For(0, chunks, 1,
@@ -126,6 +129,9 @@ Assignment Assign(const Samples& s, vtkPolyData* cut, const vtkMIMeshLevelCut& m
           double closest[3];
           int sub;
           locator->FindClosestPoint(s.P[i].data(), closest, cell, of[i], sub, d2[i]);
+          // The same triangle and distance on any number of threads.
+          of[i] = vtkMIMeshSurfaceWalk::FirstOfTheClosest(
+            xyz, m.Triangles, m.Start, m.Incident, of[i], s.P[i], tolerance, d2[i]);
         }
       }
     });

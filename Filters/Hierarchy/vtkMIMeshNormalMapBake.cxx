@@ -137,11 +137,9 @@ std::vector<std::array<vtkIdType, 3>> Triangles(vtkPolyData* mesh)
 // Step 2 with the input mesh S^k (`input`): its own angle-weighted vertex normals at its
 // vertices (the cut mesh's first points), and at every point the cut made, on an edge or in
 // a face of S^k, those normals interpolated over the closest triangle of S^k: the locator's
-// closest cell, fetched by its id (the locator leaves in its scratch cell the last cell it
-// looked at, not always that one). A point on an edge or at a vertex of S^k is as close to
-// every triangle there, and which of them the locator returns depends on the order its
-// threaded build left them in: among the triangles around the closest one's corners that are
-// as close, the first of S^k's (so the map is the same on any number of threads).
+// closest cell by its id (the locator leaves in its scratch cell the last cell it looked at,
+// not always that one), or the first of the triangles as close around it
+// (vtkMIMeshSurfaceWalk::FirstOfTheClosest: the map is the same on any number of threads).
 std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutPoints)
 {
   const std::vector<Vec3> points = Points(input);
@@ -174,8 +172,17 @@ std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutP
       around[fill[v]++] = t;
     }
   }
+  // The locator over the triangles alone, so that its cell ids index `triangles`.
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : triangles)
+  {
+    polys->InsertNextCell({ t[0], t[1], t[2] });
+  }
+  surface->SetPolys(polys);
   vtkNew<vtkStaticCellLocator> locator;
-  locator->SetDataSet(input);
+  locator->SetDataSet(surface);
   locator->BuildLocator();
   vtkNew<vtkGenericCell> scratch;
   const double tolerance = 1e-12 * input->GetLength();
@@ -186,38 +193,13 @@ std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutP
     vtkIdType id;
     int sub;
     locator->FindClosestPoint(p.data(), closest, scratch, id, sub, d2);
-    if (id < 0 || input->GetCellType(id) != VTK_TRIANGLE)
+    if (id < 0)
     {
       continue;
     }
-    const vtkIdType* corners;
-    vtkIdType n;
-    input->GetCellPoints(id, n, corners);
-    vtkIdType best = -1;
-    double bestD2 = VTK_DOUBLE_MAX;
-    auto distance2 = [&](vtkIdType t)
-    {
-      const auto& c = triangles[t];
-      return vtkMIMeshSurfaceWalk::SquaredDistance(p, points[c[0]], points[c[1]], points[c[2]]);
-    };
-    for (int j = 0; j < 3; ++j)
-    {
-      for (vtkIdType a = start[corners[j]]; a < start[corners[j] + 1]; ++a)
-      {
-        bestD2 = std::min(bestD2, distance2(around[a]));
-      }
-    }
-    for (int j = 0; j < 3; ++j)
-    {
-      for (vtkIdType a = start[corners[j]]; a < start[corners[j] + 1]; ++a)
-      {
-        const vtkIdType t = around[a];
-        if ((best < 0 || t < best) && distance2(t) <= bestD2 + tolerance * tolerance)
-        {
-          best = t;
-        }
-      }
-    }
+    double d2best;
+    const vtkIdType best = vtkMIMeshSurfaceWalk::FirstOfTheClosest(
+      points.data()->data(), triangles, start, around, id, p, tolerance, d2best);
     const auto& c = triangles[best];
     double w[3];
     vtkMIMeshSurfaceWalk::ClosestWeights(points[c[0]], points[c[1]], points[c[2]], p, w);

@@ -78,6 +78,49 @@ double SquaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
   return Dot(d, d);
 }
 
+vtkIdType FirstOfTheClosest(const double* xyz,
+  const std::vector<std::array<vtkIdType, 3>>& triangles, const std::vector<vtkIdType>& start,
+  const std::vector<vtkIdType>& incident, vtkIdType t, const Vec3& p, double tolerance, double& d2)
+{
+  auto distance2 = [&](vtkIdType u)
+  {
+    Vec3 c[3];
+    for (int j = 0; j < 3; ++j)
+    {
+      const double* x = xyz + 3 * triangles[u][j];
+      c[j] = { x[0], x[1], x[2] };
+    }
+    return SquaredDistance(p, c[0], c[1], c[2]);
+  };
+  // Over the triangles around t's corners (t among them): the least distance, then the first
+  // triangle that close.
+  auto around = [&](const auto& visit)
+  {
+    for (vtkIdType corner : triangles[t])
+    {
+      for (vtkIdType i = start[corner]; i < start[corner + 1]; ++i)
+      {
+        visit(incident[i]);
+      }
+    }
+  };
+  double least = std::numeric_limits<double>::infinity();
+  around([&](vtkIdType u) { least = std::min(least, distance2(u)); });
+  vtkIdType first = t;
+  d2 = distance2(t);
+  around(
+    [&](vtkIdType u)
+    {
+      const double e2 = distance2(u);
+      if (e2 <= least + tolerance * tolerance && (u < first || d2 > least + tolerance * tolerance))
+      {
+        first = u;
+        d2 = e2;
+      }
+    });
+  return first;
+}
+
 void MeanValueWeights(
   const double* positions, vtkIdType v, const std::vector<vtkIdType>& ring, std::vector<double>& w)
 {

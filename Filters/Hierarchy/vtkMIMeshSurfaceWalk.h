@@ -50,6 +50,16 @@ void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, 
 /// The squared distance from p to triangle (a, b, c): to its closest point (ClosestWeights).
 double SquaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
+/// The first (smallest index) of the triangles around the corners of triangle t that are as
+/// close to p as the closest of them (within `tolerance`, a distance), and its squared distance
+/// `d2`. `xyz` holds 3 coordinates a point, `start` and `incident` the triangles around each
+/// point (CSR). A point whose closest point is on an edge or at a corner is as close to every
+/// triangle there, and which one a locator returns (t) depends on the order its threaded build
+/// left them in: this answer does not.
+vtkIdType FirstOfTheClosest(const double* xyz,
+  const std::vector<std::array<vtkIdType, 3>>& triangles, const std::vector<vtkIdType>& start,
+  const std::vector<vtkIdType>& incident, vtkIdType t, const Vec3& p, double tolerance, double& d2);
+
 /// Whether the triangle (p0, p1, p2) folds over against the surface normals n0, n1, n2 under
 /// its corners: its normal at 90 degrees or more from one of them, or the triangle flat (doubled
 /// area at most 1e-10 times its longest edge squared, as vtkMIMeshParameterize judges flat

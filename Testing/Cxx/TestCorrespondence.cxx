@@ -17,12 +17,14 @@
 
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkStaticCellLocator.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace mimesh_test;
 
@@ -342,4 +344,42 @@ TEST(MapDistortion, TheSameInputTwiceHasNone)
   EXPECT_GE(bent[1], bent[0]);
   EXPECT_GE(bent[0], 1.0);
   EXPECT_TRUE(std::isnan(vtkMIMeshMapDistortion::Quantiles(h, 3, 0, 1)[0]));
+}
+
+// APPROXIMATE moves the vertices to the same places on one thread as on many (its greedy
+// descent turns any difference in a sample's closest triangle into other moves): every
+// position of the quadrupeds at M2, bit for bit.
+TEST(Correspondence, ApproximateGivesTheSameMIMeshOnOneThreadAsOnMany)
+{
+  auto positions = []()
+  {
+    Fitted f = Fit(MainQuadrupedBaseFile(), 2);
+    f.Pipeline->SetOptimizeCorrespondence(true);
+    f.Pipeline->GetCorrespondence()->SetObjective(vtkMIMeshOptimizeCorrespondence::APPROXIMATE);
+    EXPECT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();
+    vtkMIMeshHierarchy* moved = f.Pipeline->GetCorrespondence()->GetOutput();
+    std::vector<double> all;
+    for (int k = 0; k < moved->GetNumberOfInputs(); ++k)
+    {
+      for (vtkIdType v = 0; v < moved->GetNumberOfVertices(); ++v)
+      {
+        double p[3];
+        moved->GetPosition(k, v, p);
+        all.insert(all.end(), p, p + 3);
+      }
+    }
+    return all;
+  };
+  const std::vector<double> many = positions();
+  std::vector<double> one;
+  vtkSMPTools::LocalScope(
+    vtkSMPTools::Config{ std::string("Sequential") }, [&]() { one = positions(); });
+  ASSERT_EQ(one.size(), many.size());
+  ASSERT_GT(many.size(), 0u);
+  size_t differ = 0;
+  for (size_t i = 0; i < many.size(); ++i)
+  {
+    differ += one[i] != many[i] ? 1 : 0;
+  }
+  EXPECT_EQ(differ, 0u);
 }
