@@ -42,7 +42,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-# The normal maps' files (IOCore). Through pkg-config: Debian's OpenImageIOConfig.cmake names
+# Every image file (IOCore's libMIMeshOpenImageIO, loaded on first use). Through pkg-config:
+# Debian's OpenImageIOConfig.cmake names
 # the command-line tools (/usr/bin/iconvert...), which libopenimageio-dev does not ship.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 # glTF 2.0 files (IOCore's vtkMIMeshGLTFWriter): Debian's libtinygltf-dev.

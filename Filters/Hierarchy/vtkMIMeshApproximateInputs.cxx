@@ -130,8 +130,11 @@ Assignment Assign(const Samples& s, vtkPolyData* cut, const vtkMIMeshLevelCut& m
           int sub;
           locator->FindClosestPoint(s.P[i].data(), closest, cell, of[i], sub, d2[i]);
           // The same triangle and distance on any number of threads.
-          of[i] = vtkMIMeshSurfaceWalk::FirstOfTheClosest(
-            xyz, m.Triangles, m.Start, m.Incident, of[i], s.P[i], tolerance, d2[i]);
+          if (of[i] >= 0)
+          {
+            of[i] = vtkMIMeshSurfaceWalk::FirstOfTheClosest(
+              xyz, m.Triangles, m.Start, m.Incident, of[i], s.P[i], tolerance, d2[i]);
+          }
         }
       }
     });
@@ -139,17 +142,20 @@ Assignment Assign(const Samples& s, vtkPolyData* cut, const vtkMIMeshLevelCut& m
   a.Start.assign(m.Triangles.size() + 1, 0);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    ++a.Start[of[i] + 1];
+    a.Start[of[i] + 1] += of[i] >= 0 ? 1 : 0; // (none: an empty cut)
   }
   for (size_t t = 0; t < m.Triangles.size(); ++t)
   {
     a.Start[t + 1] += a.Start[t];
   }
-  a.Samples.resize(n);
+  a.Samples.resize(a.Start.back());
   std::vector<vtkIdType> fill(a.Start.begin(), a.Start.end() - 1);
   for (vtkIdType i = 0; i < n; ++i)
   {
-    a.Samples[fill[of[i]]++] = i;
+    if (of[i] >= 0)
+    {
+      a.Samples[fill[of[i]]++] = i;
+    }
   }
   return a;
 }

@@ -1,6 +1,7 @@
 #include "vtkMIMeshLevelCut.h"
 
 #include "vtkMIMeshHierarchy.h"
+#include "vtkMIMeshSurfaceWalk.h"
 
 #include <algorithm>
 #include <utility>
@@ -15,27 +16,7 @@ void vtkMIMeshLevelCut::Build(vtkMIMeshHierarchy* h, int level, bool coarser)
     this->BaseFace[t] = h->GetFaceBaseFace(faceOf[t]);
   }
   const vtkIdType V = h->GetNumberOfVertices();
-  this->Start.assign(V + 1, 0);
-  for (const auto& t : this->Triangles)
-  {
-    for (vtkIdType v : t)
-    {
-      ++this->Start[v + 1];
-    }
-  }
-  for (vtkIdType v = 0; v < V; ++v)
-  {
-    this->Start[v + 1] += this->Start[v];
-  }
-  this->Incident.resize(this->Start[V]);
-  std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
-  for (size_t t = 0; t < this->Triangles.size(); ++t)
-  {
-    for (vtkIdType v : this->Triangles[t])
-    {
-      this->Incident[fill[v]++] = static_cast<vtkIdType>(t);
-    }
-  }
+  vtkMIMeshSurfaceWalk::PointTriangles(this->Triangles, V, this->Start, this->Incident);
   this->Movable.clear();
   this->Rings.clear();
   for (vtkIdType v = 0; v < V; ++v)

@@ -151,27 +151,9 @@ std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutP
   {
     return normals;
   }
-  // The triangles around each point, as CSR.
-  std::vector<vtkIdType> start(points.size() + 1, 0), around(3 * triangles.size());
-  for (const auto& t : triangles)
-  {
-    for (vtkIdType v : t)
-    {
-      ++start[v + 1];
-    }
-  }
-  for (size_t v = 0; v < points.size(); ++v)
-  {
-    start[v + 1] += start[v];
-  }
-  std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
-  for (vtkIdType t = 0; t < static_cast<vtkIdType>(triangles.size()); ++t)
-  {
-    for (vtkIdType v : triangles[t])
-    {
-      around[fill[v]++] = t;
-    }
-  }
+  std::vector<vtkIdType> start, around;
+  vtkMIMeshSurfaceWalk::PointTriangles(
+    triangles, static_cast<vtkIdType>(points.size()), start, around);
   // The locator over the triangles alone, so that its cell ids index `triangles`.
   vtkNew<vtkPolyData> surface;
   surface->SetPoints(input->GetPoints());
@@ -200,6 +182,10 @@ std::vector<Vec3> InputNormals(vtkPolyData* input, const std::vector<Vec3>& cutP
     double d2best;
     const vtkIdType best = vtkMIMeshSurfaceWalk::FirstOfTheClosest(
       points.data()->data(), triangles, start, around, id, p, tolerance, d2best);
+    if (best < 0)
+    {
+      continue;
+    }
     const auto& c = triangles[best];
     double w[3];
     vtkMIMeshSurfaceWalk::ClosestWeights(points[c[0]], points[c[1]], points[c[2]], p, w);

@@ -78,46 +78,69 @@ double SquaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
   return Dot(d, d);
 }
 
+void PointTriangles(const std::vector<std::array<vtkIdType, 3>>& triangles,
+  vtkIdType numberOfPoints, std::vector<vtkIdType>& start, std::vector<vtkIdType>& incident)
+{
+  start.assign(numberOfPoints + 1, 0);
+  for (const auto& t : triangles)
+  {
+    for (vtkIdType v : t)
+    {
+      ++start[v + 1];
+    }
+  }
+  for (vtkIdType v = 0; v < numberOfPoints; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  incident.resize(start[numberOfPoints]);
+  std::vector<vtkIdType> fill(start.begin(), start.end() - 1);
+  for (size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (vtkIdType v : triangles[t])
+    {
+      incident[fill[v]++] = static_cast<vtkIdType>(t);
+    }
+  }
+}
+
 vtkIdType FirstOfTheClosest(const double* xyz,
   const std::vector<std::array<vtkIdType, 3>>& triangles, const std::vector<vtkIdType>& start,
   const std::vector<vtkIdType>& incident, vtkIdType t, const Vec3& p, double tolerance, double& d2)
 {
-  auto distance2 = [&](vtkIdType u)
-  {
-    Vec3 c[3];
-    for (int j = 0; j < 3; ++j)
-    {
-      const double* x = xyz + 3 * triangles[u][j];
-      c[j] = { x[0], x[1], x[2] };
-    }
-    return SquaredDistance(p, c[0], c[1], c[2]);
-  };
-  // Over the triangles around t's corners (t among them): the least distance, then the first
-  // triangle that close.
-  auto around = [&](const auto& visit)
-  {
-    for (vtkIdType corner : triangles[t])
-    {
-      for (vtkIdType i = start[corner]; i < start[corner + 1]; ++i)
-      {
-        visit(incident[i]);
-      }
-    }
-  };
+  // The triangles around t's corners (t among them, up to three times) with their squared
+  // distances: a few fans, kept on the stack (beyond Most, the rest are not looked at).
+  constexpr size_t Most = 96;
+  std::array<std::pair<vtkIdType, double>, Most> around;
+  size_t n = 0;
   double least = std::numeric_limits<double>::infinity();
-  around([&](vtkIdType u) { least = std::min(least, distance2(u)); });
-  vtkIdType first = t;
-  d2 = distance2(t);
-  around(
-    [&](vtkIdType u)
+  for (vtkIdType corner : triangles[t])
+  {
+    for (vtkIdType i = start[corner]; i < start[corner + 1] && n < Most; ++i)
     {
-      const double e2 = distance2(u);
-      if (e2 <= least + tolerance * tolerance && (u < first || d2 > least + tolerance * tolerance))
+      Vec3 c[3];
+      for (int j = 0; j < 3; ++j)
       {
-        first = u;
-        d2 = e2;
+        const double* x = xyz + 3 * triangles[incident[i]][j];
+        c[j] = { x[0], x[1], x[2] };
       }
-    });
+      around[n] = { incident[i], SquaredDistance(p, c[0], c[1], c[2]) };
+      least = std::min(least, around[n++].second);
+    }
+  }
+  // Not (sqrt(least) + tolerance)^2: off the surface, two triangles that are not neighbours
+  // (the two sides of a thin part) can be that close to equidistant, and only one of them is
+  // around each locator answer.
+  const double reach2 = least + tolerance * tolerance;
+  vtkIdType first = -1;
+  for (size_t i = 0; i < n; ++i)
+  {
+    if (around[i].second <= reach2 && (first < 0 || around[i].first < first))
+    {
+      first = around[i].first;
+      d2 = around[i].second;
+    }
+  }
   return first;
 }
 
@@ -191,21 +214,8 @@ std::string Surface::Build(const vtkMIMeshInputLocator::InputLocator& in, const 
     this->Triangles.insert(this->Triangles.end(), patch.Triangles.begin(), patch.Triangles.end());
     this->PatchStart.push_back(static_cast<vtkIdType>(this->Triangles.size()));
   }
-  const vtkIdType P = static_cast<vtkIdType>(in.Points.size());
-  this->PointStart.assign(P + 1, 0);
-  for (const auto& t : this->Triangles)
-  {
-    for (vtkIdType p : t)
-    {
-      ++this->PointStart[p + 1];
-    }
-  }
-  for (vtkIdType p = 0; p < P; ++p)
-  {
-    this->PointStart[p + 1] += this->PointStart[p];
-  }
-  this->PointTriangles.resize(this->PointStart[P]);
-  std::vector<vtkIdType> fill(this->PointStart.begin(), this->PointStart.end() - 1);
+  vtkMIMeshSurfaceWalk::PointTriangles(this->Triangles, static_cast<vtkIdType>(in.Points.size()),
+    this->PointStart, this->PointTriangles);
   this->TriangleNormals.resize(this->Triangles.size());
   this->PointNormals = vtkMIMeshSurfaceWalk::PointNormals(in);
   this->Area = 0.0;
@@ -219,7 +229,6 @@ std::string Surface::Build(const vtkMIMeshInputLocator::InputLocator& in, const 
     this->Area += 0.5 * std::sqrt(Dot(n, n));
     for (int i = 0; i < 3; ++i)
     {
-      this->PointTriangles[fill[tri[i]]++] = static_cast<vtkIdType>(t);
       const auto a = static_cast<std::uint64_t>(std::min(tri[i], tri[(i + 1) % 3]));
       const auto b = static_cast<std::uint64_t>(std::max(tri[i], tri[(i + 1) % 3]));
       ++edges[(b << 32) | a];

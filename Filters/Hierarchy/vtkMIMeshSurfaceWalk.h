@@ -50,12 +50,19 @@ void ClosestWeights(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& p, 
 /// The squared distance from p to triangle (a, b, c): to its closest point (ClosestWeights).
 double SquaredDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
 
-/// The first (smallest index) of the triangles around the corners of triangle t that are as
-/// close to p as the closest of them (within `tolerance`, a distance), and its squared distance
-/// `d2`. `xyz` holds 3 coordinates a point, `start` and `incident` the triangles around each
-/// point (CSR). A point whose closest point is on an edge or at a corner is as close to every
-/// triangle there, and which one a locator returns (t) depends on the order its threaded build
-/// left them in: this answer does not.
+/// The triangles around each of `numberOfPoints` points, as CSR: point p's are
+/// incident[start[p]] .. incident[start[p + 1] - 1], in the order of `triangles`.
+void PointTriangles(const std::vector<std::array<vtkIdType, 3>>& triangles,
+  vtkIdType numberOfPoints, std::vector<vtkIdType>& start, std::vector<vtkIdType>& incident);
+
+/// Among triangle t and the triangles around its corners (`start`, `incident`:
+/// PointTriangles), the first (smallest index) of those whose squared distance to p is at most
+/// the least of theirs plus `tolerance` squared, with that squared distance `d2`: a point on
+/// the surface (within `tolerance`) ties with every triangle it is on; one off the surface only
+/// with triangles at exactly its least distance. `xyz` holds 3 coordinates a point. A point
+/// whose closest point is on an edge or at a corner of t is as close to the triangles there,
+/// all around t's corners; which of them a locator returns (t) depends on the order its
+/// threaded build left them in, this answer does not.
 vtkIdType FirstOfTheClosest(const double* xyz,
   const std::vector<std::array<vtkIdType, 3>>& triangles, const std::vector<vtkIdType>& start,
   const std::vector<vtkIdType>& incident, vtkIdType t, const Vec3& p, double tolerance, double& d2);

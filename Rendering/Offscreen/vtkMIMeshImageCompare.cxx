@@ -91,6 +91,10 @@ int vtkMIMeshImageCompare::Compare(vtkImageData* image, const char* name)
     std::ostringstream s;
     s << name << ": the rendering is " << dims[0] << "x" << dims[1] << ", the baseline " << baseline
       << " is " << baseWidth << "x" << baseHeight << "; the rendering is " << rendered;
+    if (!why.empty())
+    {
+      s << " (the baseline cannot be read: " << why << ")";
+    }
     this->Message = s.str();
     return 0;
   }

@@ -154,11 +154,11 @@ bool AddCharts(vtkPolyData* mesh)
 // normal; the map does not tint the colour.
 //
 // With `charts` (AddCharts' arrays on the mapper's mesh) the lookup stays in the fragment's
-// own chart: its texture coordinate is moved to the closest point, by barycentric
-// coordinates, of its triangle's chart. Across a triangle much thinner on the screen than in
-// the atlas (a patch squeezed on its input), the interpolated coordinate can land texels away
-// from the triangle, in the gutter or another face's chart, and the pixel takes a normal
-// from elsewhere on the surface: a dark dot.
+// own chart: its texture coordinate's barycentric coordinates in its triangle's chart are
+// clamped to 0 and made to sum to 1 again (a point of the chart, near the one outside). Across a
+// triangle much thinner on the screen than in the atlas (a patch squeezed on its input), the
+// interpolated coordinate can land texels away from the triangle, in the gutter or another face's
+// chart, and the pixel takes a normal from elsewhere on the surface: a dark dot.
 void UseNormalMap(vtkActor* actor, vtkPolyDataMapper* mapper, vtkImageData* map, bool charts)
 {
   vtkNew<vtkTexture> texture;

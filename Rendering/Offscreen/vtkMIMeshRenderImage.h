@@ -14,7 +14,7 @@
  * mapper's normal matrix) instead of the interpolated vertex normal (paper section 4.1,
  * Fig. 9). Where the surface carries its points' base faces and the atlas layout (as
  * vtkMIMeshExtractLevel's atlas output does), each lookup is kept in its own face's atlas
- * triangle (the closest point of it, by barycentric coordinates): a face much thinner on the
+ * triangle (its negative barycentric coordinates there clamped to 0): a face much thinner on the
  * screen than in the atlas would otherwise sample other faces' texels at some pixels;
  * an input of lines only is drawn as dark lines LineWidth pixels wide; an input of vertices
  * only (markers, such as vtkMIMeshSuggestLandmarks' landmarks) as spheres of MarkerRadius

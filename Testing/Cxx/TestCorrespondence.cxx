@@ -348,12 +348,16 @@ TEST(MapDistortion, TheSameInputTwiceHasNone)
 
 // APPROXIMATE moves the vertices to the same places on one thread as on many (its greedy
 // descent turns any difference in a sample's closest triangle into other moves): every
-// position of the quadrupeds at M2, bit for bit.
+// position of the quadrupeds at M3, bit for bit.
 TEST(Correspondence, ApproximateGivesTheSameMIMeshOnOneThreadAsOnMany)
 {
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() < 2)
+  {
+    GTEST_SKIP() << "one thread only: nothing to compare one thread with";
+  }
   auto positions = []()
   {
-    Fitted f = Fit(MainQuadrupedBaseFile(), 2);
+    Fitted f = Fit(MainQuadrupedBaseFile(), 3);
     f.Pipeline->SetOptimizeCorrespondence(true);
     f.Pipeline->GetCorrespondence()->SetObjective(vtkMIMeshOptimizeCorrespondence::APPROXIMATE);
     EXPECT_TRUE(f.Pipeline->UpdateFit()) << f.Pipeline->GetLastError();

@@ -600,6 +600,10 @@ TEST(NormalMap, AMIMeshFileBakesTheSameMapsAsTheBuildThroughThePipeline)
 // depend on the order the threads leave things in.
 TEST(NormalMap, TheBakeGivesTheSameMapOnOneThreadAsOnMany)
 {
+  if (vtkSMPTools::GetEstimatedNumberOfThreads() < 2)
+  {
+    GTEST_SKIP() << "one thread only: nothing to compare one thread with";
+  }
   Fitted& f = Quadrupeds();
   const int k = 2;
   auto bake = [&]()
