@@ -15,6 +15,9 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 #include <unistd.h>
 
 namespace
@@ -64,6 +67,15 @@ int RunInRenderingBinary(char** argv)
 
 int main(int argc, char** argv)
 {
+#ifdef __GLIBC__
+  // A large input's stages allocate and free arrays of tens of megabytes over and over. By
+  // default glibc maps each from the kernel and gives it back when freed, so every new one
+  // page-faults in zeroed memory again; kept in the heap, they are reused. On the 1.5M-face
+  // build: 9% less time, the same peak (Testing/Benchmarks/README.md, "Start-up"). The build's
+  // explicit malloc_trim still returns what the inputs' branches freed.
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
   vtkNew<CommandLineOutputWindow> output;
   vtkOutputWindow::SetInstance(output);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF); // messages come through `output`
