@@ -109,14 +109,13 @@ vtkIdType FirstOfTheClosest(const double* xyz,
   const std::vector<vtkIdType>& incident, vtkIdType t, const Vec3& p, double tolerance, double& d2)
 {
   // The triangles around t's corners (t among them, up to three times) with their squared
-  // distances: a few fans, kept on the stack (beyond Most, the rest are not looked at).
-  constexpr size_t Most = 96;
-  std::array<std::pair<vtkIdType, double>, Most> around;
-  size_t n = 0;
+  // distances, in a buffer each thread reuses.
+  thread_local std::vector<std::pair<vtkIdType, double>> around;
+  around.clear();
   double least = std::numeric_limits<double>::infinity();
   for (vtkIdType corner : triangles[t])
   {
-    for (vtkIdType i = start[corner]; i < start[corner + 1] && n < Most; ++i)
+    for (vtkIdType i = start[corner]; i < start[corner + 1]; ++i)
     {
       Vec3 c[3];
       for (int j = 0; j < 3; ++j)
@@ -124,8 +123,8 @@ vtkIdType FirstOfTheClosest(const double* xyz,
         const double* x = xyz + 3 * triangles[incident[i]][j];
         c[j] = { x[0], x[1], x[2] };
       }
-      around[n] = { incident[i], SquaredDistance(p, c[0], c[1], c[2]) };
-      least = std::min(least, around[n++].second);
+      around.emplace_back(incident[i], SquaredDistance(p, c[0], c[1], c[2]));
+      least = std::min(least, around.back().second);
     }
   }
   // Not (sqrt(least) + tolerance)^2: off the surface, two triangles that are not neighbours
@@ -133,12 +132,12 @@ vtkIdType FirstOfTheClosest(const double* xyz,
   // around each locator answer.
   const double reach2 = least + tolerance * tolerance;
   vtkIdType first = -1;
-  for (size_t i = 0; i < n; ++i)
+  for (const auto& [u, e2] : around)
   {
-    if (around[i].second <= reach2 && (first < 0 || around[i].first < first))
+    if (e2 <= reach2 && (first < 0 || u < first))
     {
-      first = around[i].first;
-      d2 = around[i].second;
+      first = u;
+      d2 = e2;
     }
   }
   return first;

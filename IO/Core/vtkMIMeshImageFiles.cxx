@@ -10,9 +10,8 @@
 namespace
 {
 std::once_flag LoadOnce;
-const vtkMIMeshImageFilesTable* Table = nullptr;
+std::atomic<const vtkMIMeshImageFilesTable*> Table{ nullptr }; // set once, by Load
 std::string LoadError;
-std::atomic<bool> Loaded{ false };
 
 // The directory of the library this function is in (libMIMeshIOCore), with its slash; "" if
 // unknown.
@@ -49,18 +48,18 @@ void Load()
     return; // the library stays loaded: unloading C++ libraries is not safe
   }
   Table = table;
-  Loaded = true;
 }
 
 // The table, or null with `error` set.
 const vtkMIMeshImageFilesTable* Get(std::string& error)
 {
   std::call_once(LoadOnce, Load);
-  if (!Table)
+  const vtkMIMeshImageFilesTable* table = Table;
+  if (!table)
   {
     error = LoadError;
   }
-  return Table;
+  return table;
 }
 } // namespace
 
@@ -105,6 +104,6 @@ bool Compare(const unsigned char* a, int channelsOfA, const unsigned char* b, in
 
 bool IsLoaded()
 {
-  return Loaded;
+  return Table != nullptr;
 }
 } // namespace vtkMIMeshImageFiles

@@ -126,21 +126,21 @@ bool AddCharts(vtkPolyData* mesh)
   c->SetName(ChartC);
   c->SetNumberOfComponents(2);
   c->SetNumberOfTuples(mesh->GetNumberOfPoints());
-  const double size = atlas->GetSize();
+  const double corners[3][2] = { { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 } }; // c0, c1, c2
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
     const vtkIdType f = face->GetValue(i);
-    double t[6] = { 0.0, 0.0, 0.0, 0.0, 0.0, 0.0 };
-    if (f >= 0 && f < layout->GetValue(0))
+    double st[3][2] = {};
+    for (int j = 0; j < 3 && f >= 0 && f < layout->GetValue(0); ++j)
     {
-      atlas->GetFaceTriangle(f, t);
+      atlas->MapToTextureCoordinate(f, corners[j], st[j]);
     }
     for (int j = 0; j < 4; ++j)
     {
-      ab->SetTypedComponent(i, j, static_cast<float>(t[j] / size));
+      ab->SetTypedComponent(i, j, static_cast<float>(st[j / 2][j % 2]));
     }
-    c->SetTypedComponent(i, 0, static_cast<float>(t[4] / size));
-    c->SetTypedComponent(i, 1, static_cast<float>(t[5] / size));
+    c->SetTypedComponent(i, 0, static_cast<float>(st[2][0]));
+    c->SetTypedComponent(i, 1, static_cast<float>(st[2][1]));
   }
   mesh->GetPointData()->AddArray(ab);
   mesh->GetPointData()->AddArray(c);
