@@ -396,18 +396,18 @@ bool vtkMIMeshFit::FitLocally(vtkMIMeshHierarchy* output, const std::vector<vtkP
   this->AngleSplits = result.AngleSplits;
   this->SoleAskers = result.SoleAsker;
   this->SoleAskers.resize(meshes.size(), 0);
-  this->LeafInputErrors.assign(meshes.size(), {});
+  // The per-input report: the leaves' E^k, in face order (the quantiles select from them).
+  const size_t K = meshes.size();
+  this->LeafInputErrors.assign(K, {});
   for (vtkIdType f = 0; f < output->GetNumberOfFaces(); ++f)
   {
-    for (int k = 0; k < static_cast<int>(meshes.size()) && output->GetFaceNumberOfChildren(f) == 0;
-         ++k)
+    if (output->GetFaceNumberOfChildren(f) == 0)
     {
-      this->LeafInputErrors[k].push_back(this->GetFaceInputError(f, k));
+      for (size_t k = 0; k < K; ++k)
+      {
+        this->LeafInputErrors[k].push_back(this->FaceInputErrors[f * K + k]);
+      }
     }
-  }
-  for (auto& errors : this->LeafInputErrors)
-  {
-    std::sort(errors.begin(), errors.end());
   }
   vtkNew<vtkDoubleArray> record;
   record->SetName(vtkMIMeshArrayNames::LocalFit());
@@ -440,8 +440,12 @@ double vtkMIMeshFit::GetLeafInputErrorQuantile(int k, double q) const
   {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const std::vector<double>& e = this->LeafInputErrors[k];
-  return e[static_cast<size_t>(std::lround(q * static_cast<double>(e.size() - 1)))];
+  // The element a sort would put there, by selection (linear time; the fit keeps them unsorted
+  // so that it does not sort what nobody asks for).
+  std::vector<double> e = this->LeafInputErrors[k];
+  const auto at = e.begin() + std::lround(q * static_cast<double>(e.size() - 1));
+  std::nth_element(e.begin(), at, e.end());
+  return *at;
 }
 
 double vtkMIMeshFit::GetFaceInputError(vtkIdType face, int k) const

@@ -161,7 +161,9 @@ public:
   /// Local fitting: seconds of step 4 (errors, splits, closure and placing).
   double GetLocalTime() const { return this->LocalTime; }
   /// Local fitting: E(f) of eq. (4) of hierarchy face f, and input k's term E^k(f) / B(S^k)
-  /// (NaN for faces it did not measure, and without local fitting).
+  /// (NaN for faces it did not measure, and without local fitting). Exact for the leaves; for a
+  /// face split because it was over Epsilon (without a face budget), a value over Epsilon for
+  /// each input over it there (the measure stops at the first sample over), not always E(f).
   double GetFaceError(vtkIdType face) const;
   double GetFaceInputError(vtkIdType face, int k) const;
   /// Local fitting, per input: the faces split because input k alone was over Epsilon (the
@@ -198,7 +200,7 @@ protected:
   std::vector<double> FaceErrors;
   std::vector<double> FaceInputErrors;
   std::vector<vtkIdType> SoleAskers;
-  std::vector<std::vector<double>> LeafInputErrors; // per input, sorted
+  std::vector<std::vector<double>> LeafInputErrors; // per input, the leaves' in face order
   vtkIdType LocateFallbacks = 0;
   vtkIdType Locates = 0;
   vtkIdType TrianglesTested = 0;

@@ -53,6 +53,8 @@ struct Assignment
 {
   std::vector<std::vector<vtkIdType>> Order;
   std::vector<std::vector<vtkIdType>> Begin, End;
+  std::vector<vtkIdType> Kept; // Distribute's scratch, kept between splits
+  std::vector<char> Child;
 
   const vtkIdType* begin(size_t k, vtkIdType f) const
   {
@@ -67,7 +69,7 @@ struct Assignment
 // The parameter triangle of face `face` on its base face, for ChildHolding.
 struct ParameterTriangle
 {
-  double C[2], E1[2], E2[2], Area;
+  double C[2], E1[2], E2[2], Area, InverseArea;
   ParameterTriangle(const vtkMIMeshHierarchy* h, vtkIdType face)
   {
     vtkIdType v[3];
@@ -85,15 +87,18 @@ struct ParameterTriangle
     this->E2[0] = c[2][0] - c[0][0];
     this->E2[1] = c[2][1] - c[0][1];
     this->Area = this->E1[0] * this->E2[1] - this->E1[1] * this->E2[0];
+    this->InverseArea = 1.0 / this->Area;
   }
 
   // The child of the split face holding parameter `uv` (of its base face): child i where its
-  // corner's weight is at least 1/2, else the middle one (Fig. 4).
+  // corner's weight is at least 1/2, else the middle one (Fig. 4). (The weights use the area's
+  // reciprocal: a sample within rounding of a boundary between children, which both hold, may
+  // go to either.)
   int ChildHolding(const std::array<double, 2>& uv) const
   {
     const double d[2] = { uv[0] - this->C[0], uv[1] - this->C[1] };
-    const double w1 = (d[0] * this->E2[1] - d[1] * this->E2[0]) / this->Area;
-    const double w2 = (this->E1[0] * d[1] - this->E1[1] * d[0]) / this->Area;
+    const double w1 = (d[0] * this->E2[1] - d[1] * this->E2[0]) * this->InverseArea;
+    const double w2 = (this->E1[0] * d[1] - this->E1[1] * d[0]) * this->InverseArea;
     const double w[3] = { 1.0 - w1 - w2, w1, w2 };
     for (int i = 0; i < 3; ++i)
     {
@@ -112,8 +117,8 @@ void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit
 {
   const vtkIdType first = h->GetFaceChild(f, 0);
   const ParameterTriangle triangle(h, f);
-  std::vector<vtkIdType> kept;
-  std::vector<char> child;
+  std::vector<vtkIdType>& kept = assigned.Kept;
+  std::vector<char>& child = assigned.Child;
   for (size_t k = 0; k < inputs.size(); ++k)
   {
     auto& begin = assigned.Begin[k];
@@ -149,14 +154,24 @@ void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit
   }
 }
 
-// eq. (3) and (4) for the faces `faces`, in parallel.
+// eq. (3) and (4) for the faces `faces`, in parallel. With `splitAbove` finite, a face below
+// `maximumLevel` is only measured until it is known to be over it: input k's scan stops at the
+// first sample farther than splitAbove * B(S^k) (E^k(f) over splitAbove for k, exactly when the
+// full scan finds it so), and such a face keeps that sample's distance, a lower bound of E^k(f)
+// that is still over splitAbove. Leaves that stay leaves are measured in full.
 void ComputeErrors(const vtkMIMeshHierarchy* h,
   const std::vector<vtkMIMeshLocalFit::Samples>& inputs, const Assignment& assigned,
-  const std::vector<vtkIdType>& faces, std::vector<double>& errors, std::vector<double>& perInput)
+  const std::vector<vtkIdType>& faces, std::vector<double>& errors, std::vector<double>& perInput,
+  double splitAbove = std::numeric_limits<double>::infinity(), int maximumLevel = 0)
 {
   const size_t K = inputs.size();
   errors.resize(h->GetNumberOfFaces(), std::numeric_limits<double>::quiet_NaN());
   perInput.resize(h->GetNumberOfFaces() * K, std::numeric_limits<double>::quiet_NaN());
+  std::vector<const double*> positions(K);
+  for (size_t k = 0; k < K; ++k)
+  {
+    positions[k] = h->GetPositions(static_cast<int>(k))->GetPointer(0);
+  }
   vtkSMPTools::For(0, static_cast<vtkIdType>(faces.size()),
     [&](vtkIdType begin, vtkIdType end)
     {
@@ -165,23 +180,28 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
         const vtkIdType f = faces[i];
         vtkIdType v[3];
         h->GetFaceVertices(f, v);
+        const bool mayStop = h->GetFaceLevel(f) < maximumLevel;
         double e = 0.0;
         for (size_t k = 0; k < K; ++k)
         {
-          double corner[3][3];
-          for (int j = 0; j < 3; ++j)
+          const double* at = positions[k];
+          const Vec3 a{ at[3 * v[0]], at[3 * v[0] + 1], at[3 * v[0] + 2] };
+          const Vec3 b{ at[3 * v[1]], at[3 * v[1] + 1], at[3 * v[1] + 2] };
+          const Vec3 c{ at[3 * v[2]], at[3 * v[2] + 1], at[3 * v[2] + 2] };
+          // eq. (3), in squared distances (the root of the largest is the largest root).
+          double ek2 = 0.0;
+          const double stop =
+            mayStop ? splitAbove * inputs[k].Diagonal : std::numeric_limits<double>::infinity();
+          const double stop2 = stop * stop;
+          for (const vtkIdType* q = assigned.begin(k, f); q != assigned.end(k, f) && !(ek2 > stop2);
+               ++q)
           {
-            h->GetPosition(static_cast<int>(k), v[j], corner[j]);
+            ek2 =
+              std::max(ek2, vtkMIMeshSurfaceWalk::SquaredDistance(inputs[k].Points[*q], a, b, c));
           }
-          double ek = 0.0; // eq. (3)
-          for (const vtkIdType* q = assigned.begin(k, f); q != assigned.end(k, f); ++q)
-          {
-            const vtkIdType s = *q;
-            ek = std::max(ek, vtkMIMeshLocalFit::PointTriangleDistance(
-                                inputs[k].Points[s].data(), corner[0], corner[1], corner[2]));
-          }
-          perInput[f * K + k] = ek / inputs[k].Diagonal;
-          e = std::max(e, ek / inputs[k].Diagonal); // eq. (4)
+          const double ek = std::sqrt(ek2) / inputs[k].Diagonal;
+          perInput[f * K + k] = ek;
+          e = std::max(e, ek); // eq. (4)
         }
         errors[f] = e;
       }
@@ -248,14 +268,101 @@ void CountSoleAsker(
   }
 }
 
+// Each vertex a's directed leaf edges a -> b, with the leaf that runs each: up to Inline of them
+// in a flat array (no allocation per vertex), the rest of a vertex of higher valence (a base
+// vertex) in a list of its own.
+class HalfEdges
+{
+public:
+  void Add(vtkIdType a, vtkIdType b, vtkIdType leaf)
+  {
+    if (this->Of.size() <= static_cast<size_t>(a))
+    {
+      this->Of.resize(std::max<size_t>(a + 1, 2 * this->Of.size()));
+    }
+    Slots& s = this->Of[a];
+    if (s.Spill < 0 && s.Count < Inline)
+    {
+      s.Edges[s.Count++] = { b, leaf };
+      return;
+    }
+    if (s.Spill < 0)
+    {
+      s.Spill = static_cast<int>(this->Spilled.size());
+      this->Spilled.emplace_back(s.Edges, s.Edges + s.Count);
+    }
+    this->Spilled[s.Spill].push_back({ b, leaf });
+  }
+
+  // The leaf running a -> b, or -1.
+  vtkIdType Find(vtkIdType a, vtkIdType b) const
+  {
+    if (a < 0 || static_cast<size_t>(a) >= this->Of.size())
+    {
+      return -1;
+    }
+    const Slots& s = this->Of[a];
+    const HalfEdge* first = s.Spill < 0 ? s.Edges : this->Spilled[s.Spill].data();
+    const HalfEdge* last = first + (s.Spill < 0 ? s.Count : this->Spilled[s.Spill].size());
+    for (const HalfEdge* e = first; e != last; ++e)
+    {
+      if (e->first == b)
+      {
+        return e->second;
+      }
+    }
+    return -1;
+  }
+
+  void Remove(vtkIdType a, vtkIdType b)
+  {
+    Slots& s = this->Of[a];
+    if (s.Spill >= 0)
+    {
+      auto& list = this->Spilled[s.Spill];
+      const auto at =
+        std::find_if(list.begin(), list.end(), [b](const HalfEdge& e) { return e.first == b; });
+      if (at != list.end())
+      {
+        *at = list.back();
+        list.pop_back();
+      }
+      return;
+    }
+    for (int i = 0; i < s.Count; ++i)
+    {
+      if (s.Edges[i].first == b)
+      {
+        s.Edges[i] = s.Edges[--s.Count];
+        return;
+      }
+    }
+  }
+
+private:
+  using HalfEdge = std::pair<vtkIdType, vtkIdType>; // (b, the leaf running edge a -> b)
+  static constexpr int Inline = 6;                  // about six edges leave a vertex
+  struct Slots
+  {
+    HalfEdge Edges[Inline];
+    int Count = 0;
+    int Spill = -1; // index into Spilled, once more than Inline
+  };
+  std::vector<Slots> Of;
+  std::vector<std::vector<HalfEdge>> Spilled;
+};
+
 // The leaves of a hierarchy with their edges, for a closure that looks only at the
 // neighbours of what was split (the face budget splits one face at a time), and the exact
 // number of conforming faces: the leaves, plus one for each leaf with one T-vertex (bisected).
 class LocalClosure
 {
 public:
-  explicit LocalClosure(vtkMIMeshHierarchy* h)
+  /// `count`: keep the number of conforming faces (GetNumberOfFaces), which the face budget
+  /// needs; it costs a look at the T-vertices of every face a split touches.
+  LocalClosure(vtkMIMeshHierarchy* h, bool count)
     : H(h)
+    , Count(count)
   {
     for (vtkIdType f : h->GetLevelFaces(h->GetMaxLevel()))
     {
@@ -263,6 +370,7 @@ public:
     }
   }
 
+  /// The conforming faces (with count on).
   vtkIdType GetNumberOfFaces() const { return this->Leaves + this->Bisected; }
 
   // Splits the leaves among `forced` 4-to-1, then every leaf the closure needs around them (two
@@ -273,7 +381,8 @@ public:
     std::vector<vtkIdType> split, queue, touched;
     const auto splitOne = [&](vtkIdType g)
     {
-      const std::vector<vtkIdType> around = this->Neighbours(g);
+      std::vector<vtkIdType>& around = this->Around;
+      this->Neighbours(g, around);
       this->RemoveLeaf(g);
       const vtkIdType first = this->H->Subdivide(g);
       for (int i = 0; i < 4; ++i)
@@ -302,7 +411,7 @@ public:
         splitOne(g);
       }
     }
-    for (vtkIdType g : touched)
+    for (vtkIdType g : this->Count ? touched : std::vector<vtkIdType>())
     {
       this->Recount(g);
     }
@@ -320,26 +429,16 @@ private:
   {
     vtkIdType v[3];
     this->H->GetFaceVertices(f, v);
-    const size_t needed = static_cast<size_t>(std::max({ v[0], v[1], v[2] })) + 1;
-    if (this->Owner.size() < needed)
-    {
-      this->Owner.resize(std::max(needed, 2 * this->Owner.size()));
-    }
     for (int i = 0; i < 3; ++i)
     {
-      auto& out = this->Owner[v[i]];
-      if (out.capacity() == 0)
-      {
-        out.reserve(8); // about six edges leave a vertex
-      }
-      out.push_back({ v[(i + 1) % 3], f });
+      this->Owner.Add(v[i], v[(i + 1) % 3], f);
     }
     ++this->Leaves;
     if (this->OneT.size() <= static_cast<size_t>(f))
     {
       this->OneT.resize(std::max<size_t>(f + 1, 2 * this->OneT.size()), 0);
     }
-    if (count)
+    if (count && this->Count)
     {
       this->Recount(f);
     }
@@ -351,15 +450,7 @@ private:
     this->H->GetFaceVertices(f, v);
     for (int i = 0; i < 3; ++i)
     {
-      auto& out = this->Owner[v[i]];
-      const vtkIdType b = v[(i + 1) % 3];
-      const auto at =
-        std::find_if(out.begin(), out.end(), [b](const HalfEdge& e) { return e.first == b; });
-      if (at != out.end())
-      {
-        *at = out.back();
-        out.pop_back();
-      }
+      this->Owner.Remove(v[i], v[(i + 1) % 3]);
     }
     --this->Leaves;
     this->Bisected -= this->OneT[f];
@@ -381,9 +472,9 @@ private:
 
   // The leaves across f's edges at its level or one coarser (the finer ones are not changed
   // by splitting f: their side already has f's midpoints).
-  std::vector<vtkIdType> Neighbours(vtkIdType f) const
+  void Neighbours(vtkIdType f, std::vector<vtkIdType>& out) const
   {
-    std::vector<vtkIdType> out;
+    out.clear();
     vtkIdType v[3];
     this->H->GetFaceVertices(f, v);
     for (int i = 0; i < 3; ++i)
@@ -406,30 +497,24 @@ private:
         this->Find(b, pa[0] == b ? pa[1] : pa[0], out);
       }
     }
-    return out;
   }
 
   bool Find(vtkIdType a, vtkIdType b, std::vector<vtkIdType>& out) const
   {
-    if (a < 0 || static_cast<size_t>(a) >= this->Owner.size())
+    const vtkIdType leaf = this->Owner.Find(a, b);
+    if (leaf < 0)
     {
       return false;
     }
-    for (const HalfEdge& e : this->Owner[a])
-    {
-      if (e.first == b)
-      {
-        out.push_back(e.second);
-        return true;
-      }
-    }
-    return false;
+    out.push_back(leaf);
+    return true;
   }
 
   vtkMIMeshHierarchy* H;
-  using HalfEdge = std::pair<vtkIdType, vtkIdType>; // (b, the leaf running edge a -> b)
-  std::vector<std::vector<HalfEdge>> Owner;         // per vertex a: its directed edges a -> b
-  std::vector<char> OneT;                           // per face: a leaf with one T-vertex
+  bool Count;
+  HalfEdges Owner;
+  std::vector<vtkIdType> Around; // Split's scratch: a split face's neighbours
+  std::vector<char> OneT;        // per face: a leaf with one T-vertex
   std::vector<vtkIdType> Touched;
   vtkIdType Leaves = 0;
   vtkIdType Bisected = 0;
@@ -442,13 +527,13 @@ class Splitter
 {
 public:
   Splitter(vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit::Samples>& inputs,
-    Assignment& assigned, double minimumAngle, vtkMIMeshLocalFit::Result& result)
+    Assignment& assigned, double minimumAngle, vtkMIMeshLocalFit::Result& result, bool count)
     : H(h)
     , Inputs(inputs)
     , Assigned(assigned)
     , MinimumAngle(minimumAngle)
     , Out(result)
-    , Closure(h)
+    , Closure(h, count)
   {
   }
 
@@ -601,12 +686,13 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const S
   result.SoleAsker.assign(inputs.size(), 0);
   // Step 1: every sample in its leaf.
   Assignment assigned = AssignAll(h, inputs);
-  Splitter splitter(h, inputs, assigned, settings.MinimumClosureAngle, result);
+  Splitter splitter(h, inputs, assigned, settings.MinimumClosureAngle, result, false);
   std::vector<vtkIdType> active = h->GetLevelFaces(h->GetMaxLevel());
   while (!active.empty())
   {
     // Step 2: E(f) of the new leaves; those over epsilon stay in the list.
-    ComputeErrors(h, inputs, assigned, active, errors, perInput);
+    ComputeErrors(
+      h, inputs, assigned, active, errors, perInput, settings.Epsilon, settings.MaximumLevel);
     std::vector<vtkIdType> split;
     for (vtkIdType f : active)
     {
@@ -670,7 +756,7 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
   {
     worst.push({ errors[f], f });
   }
-  Splitter splitter(h, inputs, assigned, settings.MinimumClosureAngle, result);
+  Splitter splitter(h, inputs, assigned, settings.MinimumClosureAngle, result, true);
   while (!worst.empty() && splitter.GetNumberOfFaces() < settings.MaximumNumberOfFaces)
   {
     const auto [e, f] = worst.top();

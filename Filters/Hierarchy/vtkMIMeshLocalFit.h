@@ -93,8 +93,10 @@ struct Result
  * MaximumLevel has E(f) > Epsilon. After each round's placing, leaves whose bisection would
  * make a sliver (Settings::MinimumClosureAngle) are split, closed and placed, until none is
  * left. `place(first, last)` places vertices first..last-1; `progress(round)`, called after
- * each round, returns false to abort. `errors` gets E(f) per face (NaN where not computed:
- * split faces keep theirs), `perInput` E^k(f) / B(S^k) per face and input.
+ * each round, returns false to abort. `errors` gets E(f) per face (NaN where not computed),
+ * `perInput` E^k(f) / B(S^k) per face and input: exact for the leaves; a face split for its
+ * error keeps a value over Epsilon for the inputs that asked for the split (the scan of its
+ * samples stops at the first one over Epsilon), and its exact E^k(f) for the others.
  */
 Result Refine(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>& inputs,
   const Settings& settings, const std::function<void(vtkIdType, vtkIdType)>& place,

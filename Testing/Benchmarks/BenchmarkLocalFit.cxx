@@ -3,8 +3,12 @@
 // faces, RMS and max distance to the input (Metro-style, % of the input's bounding-box
 // diagonal), folded faces; next to it the peers measured in the same run: the uniform level
 // with the nearest face count, and quadric decimation of the input to the same face count
-// (all through vtkMIMeshErrorTable, as `mimesh error` measures them). Times: the median of RUNS
-// fits (partition and parameterization run once), the local one and the uniform peer's, one thread.
+// (all through vtkMIMeshErrorTable, as `mimesh error` measures them). Times, one thread
+// (partition and parameterization run once): RUNS rounds, each fitting locally, then uniformly to
+// the two levels whose face counts bracket the adaptive mesh's (the nearest level's time is the
+// "uniform fit s" column); "ratio" is the median over the rounds of the local fit's time over the
+// uniform time interpolated linearly in faces between those two levels (issue 12's speed target:
+// at most 2 at epsilon 0.001), so that the machine's drift touches both sides of each ratio.
 //
 //   build/bin/mimesh_benchmark_local_fit [BASE.json] [RUNS] [EPSILON...]   ("" for the default)
 //
@@ -62,21 +66,60 @@ double Number(vtkTable* table, vtkIdType row, const char* column)
   return table->GetValueByName(row, column).ToDouble();
 }
 
-double Fit(vtkMIMeshPipeline* pipeline, int runs)
+// One fit, as set: seconds.
+double Fit(vtkMIMeshPipeline* pipeline)
 {
-  std::vector<double> seconds;
+  pipeline->GetFit()->Modified();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!pipeline->UpdateFit())
+  {
+    std::fprintf(stderr, "mimesh_benchmark_local_fit: %s\n", pipeline->GetLastError().c_str());
+    std::exit(1);
+  }
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void SetLocal(vtkMIMeshFit* fit, double epsilon, vtkIdType budget)
+{
+  fit->SetLevel(0);
+  fit->LocalFittingOn();
+  fit->SetEpsilon(epsilon);
+  fit->SetMaximumLevel(8);
+  fit->SetMaximumNumberOfFaces(budget);
+}
+
+void SetUniform(vtkMIMeshFit* fit, int level)
+{
+  fit->LocalFittingOff();
+  fit->SetMaximumNumberOfFaces(0);
+  fit->SetLevel(level);
+}
+
+struct Times
+{
+  double Local, Uniform, Ratio; // medians: local fit, the nearest level, local / interpolated
+};
+
+// Rounds of (local fit, uniform fit to `below`, uniform fit to `below` + 1); see the file doc.
+Times Time(vtkMIMeshPipeline* pipeline, double epsilon, vtkIdType budget, vtkIdType faces,
+  vtkIdType baseFaces, int below, int nearest, int runs)
+{
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  std::vector<double> local, uniform, ratio;
+  const double lowFaces = static_cast<double>(baseFaces << (2 * below));
+  const double t = (static_cast<double>(faces) - lowFaces) / (3.0 * lowFaces);
   for (int r = 0; r < runs; ++r)
   {
-    pipeline->GetFit()->Modified();
-    const auto t0 = std::chrono::steady_clock::now();
-    if (!pipeline->UpdateFit())
-    {
-      std::fprintf(stderr, "mimesh_benchmark_local_fit: %s\n", pipeline->GetLastError().c_str());
-      std::exit(1);
-    }
-    seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    SetLocal(fit, epsilon, budget);
+    local.push_back(Fit(pipeline));
+    SetUniform(fit, below);
+    const double low = Fit(pipeline);
+    SetUniform(fit, below + 1);
+    const double high = Fit(pipeline);
+    uniform.push_back(nearest == below ? low : high);
+    ratio.push_back(local.back() / (low + t * (high - low)));
   }
-  return Median(seconds);
+  return { Median(local), Median(uniform), Median(ratio) };
 }
 }
 
@@ -113,8 +156,8 @@ int main(int argc, char** argv)
   std::printf(
     "| epsilon | input | faces | closure faces | RMS %% | max %% | folded | uniform M^L: L, "
     "faces | RMS %% | max %% | folded | decimation: RMS %% | max %% | local fit s | "
-    "uniform fit s |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    "uniform fit s | ratio |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   // The epsilons, then the face budgets of the issue's comparison with decimation (1,600 and
   // 6,400 faces, epsilon 1e-12: refined until the budget), as rows "budget N".
   std::vector<std::pair<double, vtkIdType>> runsOf;
@@ -126,14 +169,10 @@ int main(int argc, char** argv)
   runsOf.emplace_back(1e-12, 6400);
   for (const auto& [epsilon, budget] : runsOf)
   {
-    fit->SetLevel(0);
-    fit->LocalFittingOn();
-    fit->SetEpsilon(epsilon);
-    fit->SetMaximumLevel(8);
-    fit->SetMaximumNumberOfFaces(budget);
+    SetLocal(fit, epsilon, budget);
     const std::string row =
       budget > 0 ? "budget " + std::to_string(budget) : std::to_string(epsilon).substr(0, 6);
-    const double local = Fit(pipeline, runs);
+    Fit(pipeline);
     // The leaves' faces and closure (one extract), and their error on every input.
     extract->LeavesOn();
     pipeline->UpdateExtract();
@@ -149,10 +188,14 @@ int main(int argc, char** argv)
       const double b = std::abs(std::log(static_cast<double>(baseFaces << (2 * level)) / faces));
       level = a < b ? l : level;
     }
-    fit->LocalFittingOff();
-    fit->SetMaximumNumberOfFaces(0);
-    fit->SetLevel(level);
-    const double uniform = Fit(pipeline, runs);
+    int below = 0;
+    while (below < 7 && (baseFaces << (2 * (below + 1))) <= faces)
+    {
+      ++below;
+    }
+    const Times times = Time(pipeline, epsilon, budget, faces, baseFaces, below, level, runs);
+    SetUniform(fit, level);
+    Fit(pipeline);
     const vtkSmartPointer<vtkTable> peer = Errors(pipeline, false, level);
     using T = vtkMIMeshErrorTable;
     for (int k = 0; k < K; ++k)
@@ -166,14 +209,14 @@ int main(int argc, char** argv)
           Number(adaptive, k, T::DecimatedMaxPercentColumnName()));
       }
       std::printf("| %s | %d | %lld | %lld | %.4f | %.4f | %.0f | %d, %.0f | %.4f | %.4f | %.0f | "
-                  "%s | %.3f | %.3f |\n",
+                  "%s | %.3f | %.3f | %.2f |\n",
         row.c_str(), k, static_cast<long long>(faces), static_cast<long long>(closure),
         Number(adaptive, k, T::RMSPercentColumnName()),
         Number(adaptive, k, T::MaxPercentColumnName()),
         Number(adaptive, k, T::FoldedFacesColumnName()), level,
         Number(peer, k, T::FacesColumnName()), Number(peer, k, T::RMSPercentColumnName()),
         Number(peer, k, T::MaxPercentColumnName()), Number(peer, k, T::FoldedFacesColumnName()),
-        decimated, local, uniform);
+        decimated, times.Local, times.Uniform, times.Ratio);
     }
   }
   return 0;
