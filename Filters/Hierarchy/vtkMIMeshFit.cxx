@@ -50,6 +50,7 @@ struct PlaceVertices
   std::atomic<vtkIdType>& Fallbacks;
   std::atomic<vtkIdType>& Locates;
   std::atomic<vtkIdType>& Tested;
+  int Only = -1; // >= 0: that input alone
 
   void operator()(vtkIdType first, vtkIdType last) const
   {
@@ -65,7 +66,9 @@ struct PlaceVertices
         kind == vtkMIMeshHierarchy::ON_BASE_EDGE
           ? CornerWeight(base, this->Hierarchy->GetVertexBaseFace(v), uv, base.Edge(element).second)
           : 0.0;
-      for (size_t k = 0; k < this->Inputs.size(); ++k)
+      const size_t from = this->Only >= 0 ? static_cast<size_t>(this->Only) : 0;
+      const size_t to = this->Only >= 0 ? from + 1 : this->Inputs.size();
+      for (size_t k = from; k < to; ++k)
       {
         const InputLocator& in = this->Inputs[k];
         double* p = this->Positions[k] + 3 * v;
@@ -343,8 +346,12 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
     {
       positions[k] = output->GetPositions(k)->GetPointer(0);
     }
-    vtkSMPTools::For(
-      first, last, PlaceVertices{ output, inputs, positions, fallbacks, locates, tested });
+    // One input after another: each input's location structures stay in the caches.
+    for (int k = 0; k < K; ++k)
+    {
+      vtkSMPTools::For(
+        first, last, PlaceVertices{ output, inputs, positions, fallbacks, locates, tested, k });
+    }
   };
   // 4. Local fitting from there (section 3.3, steps 1-5).
   if (this->LocalFitting && !this->FitLocally(output, meshes, place))

@@ -184,6 +184,11 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
         double e = 0.0;
         for (size_t k = 0; k < K; ++k)
         {
+          if (assigned.begin(k, f) == assigned.end(k, f))
+          {
+            perInput[f * K + k] = 0.0; // no sample: E^k(f) = 0
+            continue;
+          }
           const double* at = positions[k];
           const Vec3 a{ at[3 * v[0]], at[3 * v[0] + 1], at[3 * v[0] + 2] };
           const Vec3 b{ at[3 * v[1]], at[3 * v[1] + 1], at[3 * v[1] + 2] };
