@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <utility>
 
@@ -116,22 +117,35 @@ void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit
   vtkIdType f, Assignment& assigned)
 {
   const vtkIdType first = h->GetFaceChild(f, 0);
-  const ParameterTriangle triangle(h, f);
+  const vtkIdType faces = h->GetNumberOfFaces();
   std::vector<vtkIdType>& kept = assigned.Kept;
   std::vector<char>& child = assigned.Child;
+  std::optional<ParameterTriangle> triangle; // made for the first input with samples in f
   for (size_t k = 0; k < inputs.size(); ++k)
   {
     auto& begin = assigned.Begin[k];
     auto& end = assigned.End[k];
-    begin.resize(h->GetNumberOfFaces(), 0);
-    end.resize(h->GetNumberOfFaces(), 0);
-    vtkIdType* order = assigned.Order[k].data();
+    begin.resize(faces, 0);
+    end.resize(faces, 0);
     const vtkIdType b = begin[f], e = end[f];
+    if (b == e)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        begin[first + c] = end[first + c] = b;
+      }
+      continue;
+    }
+    if (!triangle)
+    {
+      triangle.emplace(h, f);
+    }
+    vtkIdType* order = assigned.Order[k].data();
     vtkIdType count[4] = { 0, 0, 0, 0 };
     child.resize(e - b);
     for (vtkIdType i = b; i < e; ++i)
     {
-      child[i - b] = static_cast<char>(triangle.ChildHolding(inputs[k].Uv[order[i]]));
+      child[i - b] = static_cast<char>(triangle->ChildHolding(inputs[k].Uv[order[i]]));
       ++count[static_cast<int>(child[i - b])];
     }
     kept.assign(order + b, order + e);
