@@ -425,7 +425,7 @@ public:
     {
       const vtkIdType g = queue.back();
       queue.pop_back();
-      if (this->H->GetFaceNumberOfChildren(g) == 0 && this->H->NeedsClosureSplit(g))
+      if (this->H->GetFaceNumberOfChildren(g) == 0 && this->NeedsSplit(g))
       {
         splitOne(g);
       }
@@ -487,6 +487,36 @@ private:
     const char one = this->H->GetFaceTVertices(f, std::numeric_limits<int>::max(), m) == 1 ? 1 : 0;
     this->Bisected += one - this->OneT[f];
     this->OneT[f] = one;
+  }
+
+  // vtkMIMeshHierarchy::NeedsClosureSplit(f) for leaf f (two T-vertices, or a neighbour two
+  // levels finer), from the leaves' edges first: an edge that a leaf runs the other way has no
+  // midpoint (only the two faces of an edge split it), so the hierarchy's midpoints are only
+  // looked up for the others.
+  bool NeedsSplit(vtkIdType f) const
+  {
+    vtkIdType v[3];
+    this->H->GetFaceVertices(f, v);
+    int count = 0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const vtkIdType a = v[i], b = v[(i + 1) % 3];
+      if (this->Owner.Find(b, a) >= 0)
+      {
+        continue;
+      }
+      const vtkIdType m = this->H->FindMidpoint(a, b);
+      if (m < 0)
+      {
+        continue; // a coarser leaf across
+      }
+      if (this->H->FindMidpoint(a, m) >= 0 || this->H->FindMidpoint(m, b) >= 0)
+      {
+        return true; // a neighbour two levels finer
+      }
+      ++count;
+    }
+    return count >= 2;
   }
 
   // The leaves across f's edges at its level or one coarser (the finer ones are not changed
