@@ -37,6 +37,10 @@ for epsilon in 0.01 0.001; do
   "$mimesh" error "$out/quadrupeds_eps$epsilon.mimesh" --level leaves
 done
 
+echo "== main job: local fitting with the two-sided error (beyond the paper: faces that bridge a gap of the surface split too), epsilon 0.002"
+"$mimesh" build "$build_dir/Data/quadrupeds.json" --epsilon 0.002 --two-sided -o "$out/quadrupeds_eps0.002_two_sided.mimesh"
+"$mimesh" error "$out/quadrupeds_eps0.002_two_sided.mimesh" --level leaves
+
 env -u DISPLAY "$mimesh" render "$out/quadrupeds_eps0.01.mimesh" --level leaves --edges --size 700x500 \
   --weights "1,0,0;0,1,0;0,0,1" -o "$out/adaptive_edges.png"
 
@@ -108,6 +112,7 @@ echo "   {cow,bull,triceratops}.png       the inputs"
 echo "   quadrupeds.mimesh                the MIMesh (mimesh info / extract / error / render read it)"
 echo "   quadrupeds_correspondence.mimesh the MIMesh with the correspondence stage (--correspondence)"
 echo "   quadrupeds_eps0.01.mimesh, quadrupeds_eps0.001.mimesh   local fits (extract, error, render: --level leaves)"
+echo "   quadrupeds_eps0.002_two_sided.mimesh   a local fit with the two-sided error (--two-sided)"
 echo "   adaptive_edges.png               the epsilon 0.01 fit's faces on cow, bull, triceratops"
 echo "   morph_strip.png                  cow, bull, triceratops, the centroid (1/3, 1/3, 1/3), and half-way pairs"
 echo "   centroid_M4.obj                  the centroid blend at M4"

@@ -487,6 +487,7 @@ struct BuildOptions
   int maxLevel = 8;
   long long maxFaces = 0;           // > 0: the local fitting's face budget
   double closureAngle = 0.0;        // vtkMIMeshFit::MinimumClosureAngle
+  bool twoSided = false;            // vtkMIMeshFit::TwoSidedError
   bool correspondence = false;      // vtkMIMeshOptimizeCorrespondence after the fit
   std::string objective = "unfold"; // its objective
   bool text = false;
@@ -522,7 +523,8 @@ void PrintLocalFit(vtkMIMeshFit* fit, vtkMIMeshHierarchy* h)
             << (fit->GetMaximumNumberOfFaces() > 0
                    ? ", budget " + std::to_string(fit->GetMaximumNumberOfFaces()) + " faces"
                    : "")
-            << ") " << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
+            << (fit->GetTwoSidedError() ? ", two-sided error" : "") << ") "
+            << 1000.0 * fit->GetLocalTime() << " ms: " << fit->GetNumberOfErrorSplits()
             << " faces over epsilon split, " << fit->GetNumberOfClosureSplits() << " by the closure"
             << (fit->GetMinimumClosureAngle() > 0
                    ? " (" + std::to_string(fit->GetNumberOfAngleSplits()) +
@@ -549,6 +551,12 @@ void PrintLocalFitInputs(vtkMIMeshFit* fit, const nlohmann::json& local)
 
 int RunBuild(const BuildOptions& options)
 {
+  if (options.twoSided && !options.local)
+  {
+    std::cerr << "mimesh: error: --two-sided is a setting of the local fitting: give --epsilon "
+                 "or --max-faces too\n";
+    return 1;
+  }
   if (options.threads > 0)
   {
     vtkSMPTools::Initialize(options.threads);
@@ -566,6 +574,7 @@ int RunBuild(const BuildOptions& options)
   pipeline->GetFit()->SetMaximumLevel(options.maxLevel);
   pipeline->GetFit()->SetMaximumNumberOfFaces(options.maxFaces);
   pipeline->GetFit()->SetMinimumClosureAngle(options.closureAngle);
+  pipeline->GetFit()->SetTwoSidedError(options.twoSided);
   pipeline->SetOptimizeCorrespondence(options.correspondence);
   pipeline->GetCorrespondence()->SetObjective(
     options.objective == "unfold"
@@ -578,6 +587,7 @@ int RunBuild(const BuildOptions& options)
     out["epsilon"] = pipeline->GetFit()->GetEpsilon();
     out["max_level"] = options.maxLevel;
     out["closure_angle"] = options.closureAngle;
+    out["two_sided"] = options.twoSided;
     if (options.maxFaces > 0)
     {
       out["max_faces"] = options.maxFaces;
@@ -759,6 +769,11 @@ Subcommand AddBuild(CLI::App& app)
           "bisect, the paper's closure)")
         ->check(CLI::Range(0.0, 30.0))
         ->capture_default_str();
+      command->add_flag("--two-sided", options.twoSided,
+        "Local fitting (beyond the paper): a face's error is also the distance from its edge "
+        "midpoints and centroid to the input, so that faces bridging a gap of the surface "
+        "(between a horn and an ear) are split too (default: eq. (3) alone, from the input's "
+        "points to the face)");
       command
         ->add_option("--max-level", options.maxLevel,
           "With --epsilon: the deepest level the local fitting may split to (0-16, >= --level)")

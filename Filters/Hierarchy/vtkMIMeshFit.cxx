@@ -377,7 +377,7 @@ bool vtkMIMeshFit::FitLocally(vtkMIMeshHierarchy* output, const std::vector<vtkP
   std::vector<vtkMIMeshLocalFit::Samples> samples;
   for (vtkPolyData* mesh : meshes)
   {
-    samples.push_back(vtkMIMeshLocalFit::Gather(mesh));
+    samples.push_back(vtkMIMeshLocalFit::Gather(mesh, this->TwoSidedError != 0));
   }
   const auto progress = [this](int round)
   {
@@ -389,6 +389,7 @@ bool vtkMIMeshFit::FitLocally(vtkMIMeshHierarchy* output, const std::vector<vtkP
   settings.MaximumLevel = this->MaximumLevel;
   settings.MaximumNumberOfFaces = this->MaximumNumberOfFaces;
   settings.MinimumClosureAngle = this->MinimumClosureAngle;
+  settings.TwoSided = this->TwoSidedError != 0;
   const auto result = this->MaximumNumberOfFaces > 0
                         ? vtkMIMeshLocalFit::RefineToBudget(output, samples, settings, place,
                             progress, this->FaceErrors, this->FaceInputErrors)
@@ -418,9 +419,10 @@ bool vtkMIMeshFit::FitLocally(vtkMIMeshHierarchy* output, const std::vector<vtkP
   }
   vtkNew<vtkDoubleArray> record;
   record->SetName(vtkMIMeshArrayNames::LocalFit());
-  record->SetNumberOfComponents(4);
-  const double values[4] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
-    static_cast<double>(this->MaximumNumberOfFaces), this->MinimumClosureAngle };
+  record->SetNumberOfComponents(5);
+  const double values[5] = { this->Epsilon, static_cast<double>(this->MaximumLevel),
+    static_cast<double>(this->MaximumNumberOfFaces), this->MinimumClosureAngle,
+    this->TwoSidedError ? 1.0 : 0.0 };
   record->InsertNextTuple(values);
   output->GetFieldData()->AddArray(record);
   this->LocalTime =
@@ -475,6 +477,7 @@ void vtkMIMeshFit::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumLevel: " << this->MaximumLevel << "\n";
   os << indent << "MaximumNumberOfFaces: " << this->MaximumNumberOfFaces << "\n";
   os << indent << "MinimumClosureAngle: " << this->MinimumClosureAngle << "\n";
+  os << indent << "TwoSidedError: " << this->TwoSidedError << "\n";
   os << indent << "LocateFallbacks: " << this->LocateFallbacks << "\n";
   os << indent << "MeanTrianglesTested: " << this->GetMeanTrianglesTested() << "\n";
   os << indent << "LocatorTime: " << this->LocatorTime << " s\n";

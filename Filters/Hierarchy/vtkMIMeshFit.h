@@ -121,6 +121,18 @@ public:
   ///@}
 
   ///@{
+  /// The local fitting's error two-sided (beyond the paper): E^k(f) of eq. (3) is also at least
+  /// the distance from the face's edge midpoints and centroid on S^k to S^k, so that a face
+  /// whose triangle bridges a gap of the surface (between a horn and an ear, where a patch
+  /// squeezes the surface between them), far from S^k while the samples in it are near it, is
+  /// split too (vtkMIMeshLocalFit.h). Default off: eq. (3) as the paper has it. Testing/
+  /// Benchmarks/README.md compares both.
+  vtkSetMacro(TwoSidedError, vtkTypeBool);
+  vtkGetMacro(TwoSidedError, vtkTypeBool);
+  vtkBooleanMacro(TwoSidedError, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// The deepest level the local fitting may split to. Default 8; 0..16, and at least Level
   /// (the execution refuses less).
   vtkSetClampMacro(MaximumLevel, int, 0, 16);
@@ -196,6 +208,7 @@ protected:
   vtkIdType ClosureSplits = 0;
   vtkIdType AngleSplits = 0;
   double MinimumClosureAngle = 0.0;
+  vtkTypeBool TwoSidedError = 0;
   double LocalTime = 0.0;
   std::vector<double> FaceErrors;
   std::vector<double> FaceInputErrors;

@@ -2,17 +2,21 @@
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshSurfaceWalk.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticCellLocator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <utility>
@@ -168,15 +172,60 @@ void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit
   }
 }
 
+// The two-sided error's distances to the inputs' surfaces: each thread's own locators (VTK does
+// not promise that one locator answers threads at once), built when the thread first asks.
+class SurfaceDistance
+{
+public:
+  explicit SurfaceDistance(const std::vector<vtkMIMeshLocalFit::Samples>& inputs)
+    : Inputs(inputs)
+  {
+  }
+
+  // The squared distance from p to input k's surface.
+  double Squared(size_t k, const double p[3])
+  {
+    std::shared_ptr<Local>& local = this->Threads.Local();
+    if (!local)
+    {
+      local = std::make_shared<Local>();
+      local->Locators.resize(this->Inputs.size());
+    }
+    vtkSmartPointer<vtkStaticCellLocator>& locator = local->Locators[k];
+    if (!locator)
+    {
+      locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+      locator->SetDataSet(this->Inputs[k].Surface);
+      locator->BuildLocator();
+    }
+    double closest[3], d2 = 0.0;
+    vtkIdType cell = -1;
+    int sub = 0;
+    locator->FindClosestPoint(p, closest, local->Cell, cell, sub, d2);
+    return d2;
+  }
+
+private:
+  struct Local
+  {
+    std::vector<vtkSmartPointer<vtkStaticCellLocator>> Locators;
+    vtkNew<vtkGenericCell> Cell;
+  };
+  const std::vector<vtkMIMeshLocalFit::Samples>& Inputs;
+  vtkSMPThreadLocal<std::shared_ptr<Local>> Threads; // copyable, as vtkSMPThreadLocal asks
+};
+
 // eq. (3) and (4) for the faces `faces`, in parallel. With `splitAbove` finite, a face below
 // `maximumLevel` is only measured until it is known to be over it: input k's scan stops at the
 // first sample farther than splitAbove * B(S^k) (E^k(f) over splitAbove for k, exactly when the
 // full scan finds it so), and such a face keeps that sample's distance, a lower bound of E^k(f)
-// that is still over splitAbove. Leaves that stay leaves are measured in full.
+// that is still over splitAbove. Leaves that stay leaves are measured in full. With `surface`,
+// the two-sided error (vtkMIMeshLocalFit.h).
 void ComputeErrors(const vtkMIMeshHierarchy* h,
   const std::vector<vtkMIMeshLocalFit::Samples>& inputs, const Assignment& assigned,
   const std::vector<vtkIdType>& faces, std::vector<double>& errors, std::vector<double>& perInput,
-  double splitAbove = std::numeric_limits<double>::infinity(), int maximumLevel = 0)
+  SurfaceDistance* surface, double splitAbove = std::numeric_limits<double>::infinity(),
+  int maximumLevel = 0)
 {
   const size_t K = inputs.size();
   errors.resize(h->GetNumberOfFaces(), std::numeric_limits<double>::quiet_NaN());
@@ -198,7 +247,7 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
         double e = 0.0;
         for (size_t k = 0; k < K; ++k)
         {
-          if (assigned.begin(k, f) == assigned.end(k, f))
+          if (!surface && assigned.begin(k, f) == assigned.end(k, f))
           {
             perInput[f * K + k] = 0.0; // no sample: E^k(f) = 0
             continue;
@@ -217,6 +266,29 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
           {
             ek2 =
               std::max(ek2, vtkMIMeshSurfaceWalk::SquaredDistance(inputs[k].Points[*q], a, b, c));
+          }
+          // The two-sided term: the edge midpoints' and the centroid's distances to S^k.
+          // The corners are on S^k: a point no farther from one of them than the largest
+          // distance so far cannot raise it, and is not looked up.
+          const Vec3* corners[3] = { &a, &b, &c };
+          for (int j = 0; surface && j < 4 && !(ek2 > stop2); ++j)
+          {
+            Vec3 p;
+            for (int d = 0; d < 3; ++d)
+            {
+              p[d] = j < 3 ? 0.5 * ((*corners[j])[d] + (*corners[(j + 1) % 3])[d])
+                           : (a[d] + b[d] + c[d]) / 3.0;
+            }
+            double bound = std::numeric_limits<double>::infinity();
+            for (const Vec3* corner : corners)
+            {
+              const Vec3 e = { p[0] - (*corner)[0], p[1] - (*corner)[1], p[2] - (*corner)[2] };
+              bound = std::min(bound, Dot(e, e));
+            }
+            if (bound > ek2)
+            {
+              ek2 = std::max(ek2, surface->Squared(k, p.data()));
+            }
           }
           const double ek = std::sqrt(ek2) / inputs[k].Diagonal;
           perInput[f * K + k] = ek;
@@ -658,6 +730,27 @@ private:
 };
 } // namespace
 
+namespace
+{
+// The two-sided error's distances, when asked for (null otherwise).
+std::unique_ptr<SurfaceDistance> TwoSidedSurface(
+  const std::vector<vtkMIMeshLocalFit::Samples>& inputs, const vtkMIMeshLocalFit::Settings& s)
+{
+  if (!s.TwoSided)
+  {
+    return nullptr;
+  }
+  for (const auto& input : inputs)
+  {
+    if (!input.Surface)
+    {
+      return nullptr;
+    }
+  }
+  return std::unique_ptr<SurfaceDistance>(new SurfaceDistance(inputs));
+}
+} // namespace
+
 namespace vtkMIMeshLocalFit
 {
 double PointTriangleDistance(
@@ -667,7 +760,7 @@ double PointTriangleDistance(
   return std::sqrt(vtkMIMeshSurfaceWalk::SquaredDistance(vec(p), vec(a), vec(b), vec(c)));
 }
 
-Samples Gather(vtkPolyData* mesh)
+Samples Gather(vtkPolyData* mesh, bool surface)
 {
   Samples s;
   auto* faces = vtkIdTypeArray::SafeDownCast(
@@ -682,6 +775,13 @@ Samples Gather(vtkPolyData* mesh)
   if (!(s.Diagonal > 0.0))
   {
     s.Diagonal = 1.0;
+  }
+  if (surface)
+  {
+    s.Surface = vtkSmartPointer<vtkPolyData>::New();
+    s.Surface->SetPoints(mesh->GetPoints());
+    s.Surface->SetPolys(mesh->GetPolys());
+    s.Surface->BuildCells(); // before the threads' locators ask for cells
   }
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
@@ -731,6 +831,7 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const S
   const std::function<void(vtkIdType, vtkIdType)>& place, const std::function<bool(int)>& progress,
   std::vector<double>& errors, std::vector<double>& perInput)
 {
+  const auto surface = TwoSidedSurface(inputs, settings);
   Result result;
   result.SoleAsker.assign(inputs.size(), 0);
   // Step 1: every sample in its leaf.
@@ -740,8 +841,8 @@ Result Refine(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs, const S
   while (!active.empty())
   {
     // Step 2: E(f) of the new leaves; those over epsilon stay in the list.
-    ComputeErrors(
-      h, inputs, assigned, active, errors, perInput, settings.Epsilon, settings.MaximumLevel);
+    ComputeErrors(h, inputs, assigned, active, errors, perInput, surface.get(), settings.Epsilon,
+      settings.MaximumLevel);
     std::vector<vtkIdType> split;
     for (vtkIdType f : active)
     {
@@ -790,12 +891,13 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
   const std::function<bool(int)>& progress, std::vector<double>& errors,
   std::vector<double>& perInput)
 {
+  const auto surface = TwoSidedSurface(inputs, settings);
   const double epsilon = settings.Epsilon;
   Result result;
   result.SoleAsker.assign(inputs.size(), 0);
   Assignment assigned = AssignAll(h, inputs);
   std::vector<vtkIdType> leaves = h->GetLevelFaces(h->GetMaxLevel());
-  ComputeErrors(h, inputs, assigned, leaves, errors, perInput);
+  ComputeErrors(h, inputs, assigned, leaves, errors, perInput, surface.get());
   // The worst leaf first (ties: the older face, so that the order does not depend on threads).
   using Entry = std::pair<double, vtkIdType>;
   auto later = [](const Entry& x, const Entry& y)
@@ -829,7 +931,7 @@ Result RefineToBudget(vtkMIMeshHierarchy* h, const std::vector<Samples>& inputs,
     {
       children.push_back(g);
     }
-    ComputeErrors(h, inputs, assigned, children, errors, perInput);
+    ComputeErrors(h, inputs, assigned, children, errors, perInput, surface.get());
     for (vtkIdType g : children)
     {
       worst.push({ errors[g], g });

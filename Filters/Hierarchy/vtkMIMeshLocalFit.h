@@ -16,6 +16,14 @@
  * max_k E^k(f) / B(S^k), B the diagonal of S^k's bounding box. A face without samples has
  * E = 0.
  *
+ * Two-sided error (beyond the paper, Settings::TwoSided). Eq. (3) measures from S^k to the
+ * face only, so a triangle may bridge a gap of S^k (between a horn and an ear, where the
+ * parameterization squeezes the surface between them) while every sample that falls in it
+ * lies near it. With TwoSided, E^k(f) is also at least the distance from each of the three
+ * edge midpoints and the centroid of f's triangle on S^k to S^k (the closest point of the cut
+ * mesh's triangles: a vtkStaticCellLocator per input and thread): the points where the
+ * face's split would put its new vertices, and its middle.
+ *
  * Refinement. Steps 2-5: every leaf with E(f) > epsilon below the maximum level is split
  * 4-to-1, its samples handed to its children; then the leaves around them that the red-green
  * closure needs split are (step 4: a leaf with two T-vertices or a neighbour two levels finer,
@@ -38,6 +46,8 @@
 #define vtkMIMeshLocalFit_h
 
 #include "MIMeshFiltersHierarchyModule.h" // for export macro
+#include "vtkPolyData.h"                  // for vtkSmartPointer<vtkPolyData>
+#include "vtkSmartPointer.h"              // for Samples::Surface
 #include "vtkType.h"
 
 #include <array>
@@ -45,7 +55,6 @@
 #include <vector>
 
 class vtkMIMeshHierarchy;
-class vtkPolyData;
 
 namespace vtkMIMeshLocalFit
 {
@@ -56,10 +65,13 @@ struct Samples
   std::vector<vtkIdType> Face;           // base face of the parameter
   std::vector<std::array<double, 2>> Uv; // (u, v) on it
   double Diagonal = 1.0;                 // B(S^k)
+  /// The cut mesh's triangles, for the two-sided error (Settings::TwoSided); else null.
+  vtkSmartPointer<vtkPolyData> Surface;
 };
 
 /// The samples of a parameterized cut mesh (points with BaseFace >= 0); its arrays checked.
-Samples Gather(vtkPolyData* parameterized);
+/// `surface`: keep its triangles too (the two-sided error).
+Samples Gather(vtkPolyData* parameterized, bool surface = false);
 
 /// What a refinement is asked for (vtkMIMeshFit's settings of the same names).
 struct Settings
@@ -71,6 +83,9 @@ struct Settings
   /// angle on some input, where the leaf itself has none, is split 4-to-1 instead (with the
   /// closure that split needs). 0: the paper's closure, bisect every such leaf.
   double MinimumClosureAngle = 0.0;
+  /// E^k(f) also at least the distance from f's edge midpoints and centroid on S^k to S^k (see
+  /// the file doc); needs every input's Samples::Surface.
+  bool TwoSided = false;
 };
 
 /// What a refinement did.

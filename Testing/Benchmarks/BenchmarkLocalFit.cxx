@@ -15,7 +15,8 @@
 // Default: the committed quadruped base mesh (cow, bull, triceratops), 3 runs, epsilon 0.01,
 // 0.003, 0.002 and 0.001 (the paper's 0.01 and 0.001 and two between), then face budgets of
 // 1,600 and 6,400 (vtkMIMeshFit::MaximumNumberOfFaces). MIMESH_BENCH_CLOSURE_ANGLE=DEGREES
-// sets vtkMIMeshFit::MinimumClosureAngle (default 0, the paper's closure).
+// sets vtkMIMeshFit::MinimumClosureAngle (default 0, the paper's closure); MIMESH_BENCH_TWO_SIDED=1
+// turns vtkMIMeshFit::TwoSidedError on (default off: eq. (3) as in the paper).
 #include "vtkMIMeshErrorTable.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshFit.h"
@@ -150,9 +151,12 @@ int main(int argc, char** argv)
   vtkMIMeshFit* fit = pipeline->GetFit();
   vtkMIMeshExtractLevel* extract = pipeline->GetExtract();
   fit->SetMinimumClosureAngle(angle ? std::atof(angle) : 0.0);
+  const char* twoSided = std::getenv("MIMESH_BENCH_TWO_SIDED");
+  fit->SetTwoSidedError(twoSided && std::atoi(twoSided) != 0);
   std::printf("local fitting of %s, one thread, median of %d runs, minimum closure angle %g "
-              "degrees; distances in %% of each input's bounding-box diagonal\n",
-    base.c_str(), runs, fit->GetMinimumClosureAngle());
+              "degrees, %s error; distances in %% of each input's bounding-box diagonal\n",
+    base.c_str(), runs, fit->GetMinimumClosureAngle(),
+    fit->GetTwoSidedError() ? "two-sided" : "eq. (3)'s one-sided");
   std::printf(
     "| epsilon | input | faces | closure faces | RMS %% | max %% | folded | uniform M^L: L, "
     "faces | RMS %% | max %% | folded | decimation: RMS %% | max %% | local fit s | "

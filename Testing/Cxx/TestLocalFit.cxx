@@ -4,6 +4,7 @@
 #include "TestSupport.h"
 
 #include "vtkCellArray.h"
+#include "vtkGenericCell.h"
 #include "vtkIdList.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshHierarchy.h"
@@ -14,6 +15,8 @@
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +24,9 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 using mimesh_test::MessageCollector;
 using mimesh_test::OctahedronMesh;
@@ -197,23 +202,40 @@ TEST(LocalFit, PointTriangleDistanceInEveryVoronoiRegion)
   EXPECT_DOUBLE_EQ(d(2, 2, 0), std::sqrt(2.0));        // edge bc
 }
 
+namespace
+{
+// The base meshes of every real input set in the repository.
+std::vector<std::string> RealInputSets()
+{
+  const std::string data = std::string(MIMESH_MESH_DIR) + "/../";
+  return { data + "quadrupeds.json", data + "cactus_scaled.base.json", data + "hand_bent.base.json",
+    data + "homer_twisted.base.json" };
+}
+
+// A pipeline of `file` set to fit locally from M^0 at epsilon 0.01, to level 5 at most.
+vtkSmartPointer<vtkMIMeshPipeline> LocalFitAtOnePercent(const std::string& file)
+{
+  auto pipeline = vtkSmartPointer<vtkMIMeshPipeline>::New();
+  pipeline->SetBaseFileName(file);
+  vtkMIMeshFit* fit = pipeline->GetFit();
+  fit->SetLevel(0);
+  fit->LocalFittingOn();
+  fit->SetEpsilon(0.01);
+  fit->SetMaximumLevel(5);
+  return pipeline;
+}
+} // namespace
+
 // The local fit on every real input set: the leaves' extraction is conforming, every leaf
 // below the maximum level has E(f) <= epsilon, and the refined mesh has fewer faces than the
 // uniform level as deep as its deepest leaf.
 TEST(LocalFit, EveryLeafWithinEpsilonAndTheOutputConformingOnTheRealMeshes)
 {
-  const std::string data = std::string(MIMESH_MESH_DIR) + "/../";
-  for (const std::string& file : { data + "quadrupeds.json", data + "cactus_scaled.base.json",
-         data + "hand_bent.base.json", data + "homer_twisted.base.json" })
+  for (const std::string& file : RealInputSets())
   {
     SCOPED_TRACE(file);
-    vtkNew<vtkMIMeshPipeline> pipeline;
-    pipeline->SetBaseFileName(file);
+    const vtkSmartPointer<vtkMIMeshPipeline> pipeline = LocalFitAtOnePercent(file);
     vtkMIMeshFit* fit = pipeline->GetFit();
-    fit->SetLevel(0);
-    fit->LocalFittingOn();
-    fit->SetEpsilon(0.01);
-    fit->SetMaximumLevel(5);
     pipeline->GetExtract()->LeavesOn();
     ASSERT_TRUE(pipeline->UpdateExtract()) << pipeline->GetLastError();
     vtkMIMeshHierarchy* h = fit->GetOutput();
@@ -251,6 +273,63 @@ TEST(LocalFit, EveryLeafWithinEpsilonAndTheOutputConformingOnTheRealMeshes)
     EXPECT_LT(leaves->GetNumberOfCells(), uniform);
     // Every cut is conforming too.
     ExpectEveryLevelConforming(pipeline, h->GetMaxLevel());
+  }
+}
+
+// The two-sided error (vtkMIMeshFit::TwoSidedError) on every real input set: every leaf below
+// the maximum level has its edge midpoints and centroid on every input within epsilon of that
+// input (measured here with a locator of the input as read), and it splits at least the faces
+// eq. (3) alone splits (its error is at least eq. (3)'s on every face).
+TEST(LocalFit, TwoSidedErrorKeepsEveryLeafsMidpointsWithinEpsilonOfEveryInput)
+{
+  for (const std::string& file : RealInputSets())
+  {
+    SCOPED_TRACE(file);
+    const vtkSmartPointer<vtkMIMeshPipeline> pipeline = LocalFitAtOnePercent(file);
+    vtkMIMeshFit* fit = pipeline->GetFit();
+    ASSERT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
+    const vtkIdType oneSided = fit->GetNumberOfErrorSplits();
+    fit->TwoSidedErrorOn();
+    ASSERT_TRUE(pipeline->UpdateFit()) << pipeline->GetLastError();
+    EXPECT_GE(fit->GetNumberOfErrorSplits(), oneSided);
+    vtkMIMeshHierarchy* h = fit->GetOutput();
+    for (int k = 0; k < h->GetNumberOfInputs(); ++k)
+    {
+      vtkPolyData* input = pipeline->GetInputReader(k)->GetOutput();
+      vtkNew<vtkStaticCellLocator> locator;
+      locator->SetDataSet(input);
+      locator->BuildLocator();
+      vtkNew<vtkGenericCell> cell;
+      const double bound = fit->GetEpsilon() * input->GetLength() * (1.0 + 1e-9);
+      vtkIdType over = 0;
+      for (vtkIdType f = 0; f < h->GetNumberOfFaces(); ++f)
+      {
+        if (h->GetFaceNumberOfChildren(f) != 0 || h->GetFaceLevel(f) >= fit->GetMaximumLevel())
+        {
+          continue;
+        }
+        vtkIdType v[3];
+        h->GetFaceVertices(f, v);
+        double p[3][3];
+        for (int i = 0; i < 3; ++i)
+        {
+          h->GetPosition(k, v[i], p[i]);
+        }
+        for (int j = 0; j < 4; ++j)
+        {
+          double q[3], closest[3], d2;
+          for (int d = 0; d < 3; ++d)
+          {
+            q[d] = j < 3 ? 0.5 * (p[j][d] + p[(j + 1) % 3][d]) : (p[0][d] + p[1][d] + p[2][d]) / 3;
+          }
+          vtkIdType id;
+          int sub;
+          locator->FindClosestPoint(q, closest, cell, id, sub, d2);
+          over += std::sqrt(d2) > bound ? 1 : 0;
+        }
+      }
+      EXPECT_EQ(over, 0) << "input " << k << ": points farther than epsilon";
+    }
   }
 }
 

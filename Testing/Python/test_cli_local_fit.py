@@ -107,6 +107,27 @@ def test_build_to_a_face_budget(mimesh, build_dir, tmp_path):
     assert all(i["faces"] >= 1000 for i in json.loads(r.stdout)["inputs"])
 
 
+def test_build_with_the_two_sided_error_splits_at_least_the_faces_of_eq_3(mimesh, build_dir,
+                                                                         adaptive, tmp_path):
+    out = tmp_path / "two_sided.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--level", 1,
+               "--epsilon", 0.005, "--two-sided", "-o", out, "--json")
+    assert r.returncode == 0, r.stderr
+    report = json.loads(r.stdout)
+    assert report["two_sided"] is True and adaptive[1]["two_sided"] is False
+    # Its error is at least eq. (3)'s on every face, so it splits every face eq. (3) splits.
+    assert report["fit"]["local"]["error_splits"] >= adaptive[1]["fit"]["local"]["error_splits"]
+
+
+def test_build_refuses_the_two_sided_error_without_local_fitting(mimesh, build_dir, tmp_path):
+    out = tmp_path / "never.mimesh"
+    r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--two-sided", "-o", out)
+    assert r.returncode == 1
+    assert ("--two-sided is a setting of the local fitting: give --epsilon or --max-faces too"
+            in r.stderr), r.stderr
+    assert not out.exists()
+
+
 def test_build_refuses_a_face_budget_under_the_base_mesh(mimesh, build_dir, tmp_path):
     out = tmp_path / "never.mimesh"
     r = mimesh("build", build_dir / "Data" / "cactus_scaled.base.json", "--max-faces", 10, "-o", out)
