@@ -1,17 +1,16 @@
 #include "vtkMIMeshLocalFit.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
-#include "vtkGenericCell.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshSurfaceWalk.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
-#include "vtkStaticCellLocator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -172,47 +171,226 @@ void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit
   }
 }
 
-// The two-sided error's distances to the inputs' surfaces: each thread's own locators (VTK does
-// not promise that one locator answers threads at once), built when the thread first asks.
+// Closest points on one input's surface, for the two-sided error: a uniform grid of cubes of
+// about a triangle's size (at most four cubes per triangle), each triangle listed in the cubes
+// its bounding box overlaps. A query looks at shells of cubes around its point, nearest first,
+// skipping cubes no nearer than the best so far, until no cube left can hold a nearer point.
+// Read-only once built: threads share it.
+class TriangleGrid
+{
+public:
+  explicit TriangleGrid(vtkPolyData* mesh)
+  {
+    vtkPoints* points = mesh->GetPoints();
+    this->P.resize(points ? points->GetNumberOfPoints() : 0);
+    for (vtkIdType i = 0; i < static_cast<vtkIdType>(this->P.size()); ++i)
+    {
+      points->GetPoint(i, this->P[i].data());
+    }
+    vtkCellArray* polys = mesh->GetPolys();
+    const vtkIdType n = polys ? polys->GetNumberOfCells() : 0;
+    this->T.reserve(n);
+    double area = 0.0;
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      polys->GetCellAtId(c, size, ids);
+      if (size == 3)
+      {
+        this->T.push_back({ ids[0], ids[1], ids[2] });
+        const Vec3 u = Sub(this->P[ids[1]].data(), this->P[ids[0]].data());
+        const Vec3 v = Sub(this->P[ids[2]].data(), this->P[ids[0]].data());
+        const Vec3 x = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+          u[0] * v[1] - u[1] * v[0] };
+        area += 0.5 * std::sqrt(Dot(x, x));
+      }
+    }
+    if (this->T.empty())
+    {
+      return;
+    }
+    double high[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      this->Low[d] = std::numeric_limits<double>::infinity();
+      high[d] = -std::numeric_limits<double>::infinity();
+    }
+    for (const auto& t : this->T)
+    {
+      for (vtkIdType v : t)
+      {
+        for (int d = 0; d < 3; ++d)
+        {
+          this->Low[d] = std::min(this->Low[d], this->P[v][d]);
+          high[d] = std::max(high[d], this->P[v][d]);
+        }
+      }
+    }
+    const double triangles = static_cast<double>(this->T.size());
+    double extent[3], volume = 1.0;
+    for (int d = 0; d < 3; ++d)
+    {
+      extent[d] = std::max(high[d] - this->Low[d], 1e-12);
+      volume *= extent[d];
+    }
+    this->H = std::max(std::sqrt(area / triangles), std::cbrt(volume / (4.0 * triangles)));
+    for (int d = 0; d < 3; ++d)
+    {
+      this->N[d] = std::max(1, static_cast<int>(std::ceil(extent[d] / this->H)));
+    }
+    const size_t cells = static_cast<size_t>(this->N[0]) * this->N[1] * this->N[2];
+    this->Start.assign(cells + 1, 0);
+    auto forCells = [this](const std::array<vtkIdType, 3>& t, auto&& f)
+    {
+      int lo[3], hi[3];
+      for (int d = 0; d < 3; ++d)
+      {
+        const double a = std::min({ this->P[t[0]][d], this->P[t[1]][d], this->P[t[2]][d] });
+        const double b = std::max({ this->P[t[0]][d], this->P[t[1]][d], this->P[t[2]][d] });
+        lo[d] = this->Cell(a, d);
+        hi[d] = this->Cell(b, d);
+      }
+      for (int z = lo[2]; z <= hi[2]; ++z)
+        for (int y = lo[1]; y <= hi[1]; ++y)
+          for (int x = lo[0]; x <= hi[0]; ++x)
+            f(this->Index(x, y, z));
+    };
+    for (const auto& t : this->T)
+    {
+      forCells(t, [this](size_t c) { ++this->Start[c + 1]; });
+    }
+    for (size_t c = 0; c < cells; ++c)
+    {
+      this->Start[c + 1] += this->Start[c];
+    }
+    this->Items.resize(this->Start[cells]);
+    std::vector<vtkIdType> fill(this->Start.begin(), this->Start.end() - 1);
+    for (size_t i = 0; i < this->T.size(); ++i)
+    {
+      forCells(this->T[i], [&](size_t c) { this->Items[fill[c]++] = static_cast<vtkIdType>(i); });
+    }
+  }
+
+  // The squared distance from p to the surface (infinity without triangles).
+  double Squared(const Vec3& p) const
+  {
+    double best = std::numeric_limits<double>::infinity();
+    if (this->T.empty())
+    {
+      return best;
+    }
+    int c[3];
+    for (int d = 0; d < 3; ++d)
+    {
+      c[d] = this->Cell(p[d], d);
+    }
+    const int last = std::max({ this->N[0], this->N[1], this->N[2] });
+    for (int r = 0; r <= last; ++r)
+    {
+      // The cubes of shells 0..r-1 fill a box around p; every cube of shell r and beyond is
+      // outside it, at least p's distance to the box's nearest side away.
+      if (r > 0)
+      {
+        double inside = std::numeric_limits<double>::infinity();
+        for (int d = 0; d < 3; ++d)
+        {
+          const double lo = this->Low[d] + (c[d] - r + 1) * this->H;
+          const double hi = this->Low[d] + (c[d] + r) * this->H;
+          inside = std::min({ inside, p[d] - lo, hi - p[d] });
+        }
+        inside = std::max(inside, 0.0);
+        if (best <= inside * inside)
+        {
+          break;
+        }
+      }
+      for (int z = c[2] - r; z <= c[2] + r; ++z)
+      {
+        if (z < 0 || z >= this->N[2])
+        {
+          continue;
+        }
+        for (int y = c[1] - r; y <= c[1] + r; ++y)
+        {
+          if (y < 0 || y >= this->N[1])
+          {
+            continue;
+          }
+          const bool side = std::abs(z - c[2]) == r || std::abs(y - c[1]) == r;
+          for (int x = c[0] - r; x <= c[0] + r; x += (side || r == 0) ? 1 : 2 * r)
+          {
+            if (x >= 0 && x < this->N[0] && this->BoxSquared(p, x, y, z) < best)
+            {
+              const size_t cell = this->Index(x, y, z);
+              for (vtkIdType i = this->Start[cell]; i < this->Start[cell + 1]; ++i)
+              {
+                const auto& t = this->T[this->Items[i]];
+                best = std::min(best, vtkMIMeshSurfaceWalk::SquaredDistance(
+                                        p, this->P[t[0]], this->P[t[1]], this->P[t[2]]));
+              }
+            }
+          }
+        }
+      }
+    }
+    return best;
+  }
+
+private:
+  int Cell(double x, int d) const
+  {
+    const double i = std::floor((x - this->Low[d]) / this->H);
+    return static_cast<int>(std::clamp(i, 0.0, static_cast<double>(this->N[d] - 1)));
+  }
+  // The squared distance from p to cube (x, y, z).
+  double BoxSquared(const Vec3& p, int x, int y, int z) const
+  {
+    const int i[3] = { x, y, z };
+    double d2 = 0.0;
+    for (int d = 0; d < 3; ++d)
+    {
+      const double lo = this->Low[d] + i[d] * this->H;
+      const double g = std::max({ lo - p[d], p[d] - (lo + this->H), 0.0 });
+      d2 += g * g;
+    }
+    return d2;
+  }
+  size_t Index(int x, int y, int z) const
+  {
+    return (static_cast<size_t>(z) * this->N[1] + y) * this->N[0] + x;
+  }
+
+  std::vector<Vec3> P;
+  std::vector<std::array<vtkIdType, 3>> T;
+  double Low[3] = { 0.0, 0.0, 0.0 };
+  double H = 1.0;
+  int N[3] = { 1, 1, 1 };
+  std::vector<vtkIdType> Start, Items; // cube -> its triangles
+};
+
+// The two-sided error's distances to the inputs' surfaces (one grid per input).
 class SurfaceDistance
 {
 public:
   explicit SurfaceDistance(const std::vector<vtkMIMeshLocalFit::Samples>& inputs)
-    : Inputs(inputs)
   {
+    this->Grids.resize(inputs.size());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(inputs.size()),
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType k = first; k < last; ++k)
+        {
+          this->Grids[k].reset(new TriangleGrid(inputs[k].Surface));
+        }
+      });
   }
 
   // The squared distance from p to input k's surface.
-  double Squared(size_t k, const double p[3])
-  {
-    std::shared_ptr<Local>& local = this->Threads.Local();
-    if (!local)
-    {
-      local = std::make_shared<Local>();
-      local->Locators.resize(this->Inputs.size());
-    }
-    vtkSmartPointer<vtkStaticCellLocator>& locator = local->Locators[k];
-    if (!locator)
-    {
-      locator = vtkSmartPointer<vtkStaticCellLocator>::New();
-      locator->SetDataSet(this->Inputs[k].Surface);
-      locator->BuildLocator();
-    }
-    double closest[3], d2 = 0.0;
-    vtkIdType cell = -1;
-    int sub = 0;
-    locator->FindClosestPoint(p, closest, local->Cell, cell, sub, d2);
-    return d2;
-  }
+  double Squared(size_t k, const Vec3& p) const { return this->Grids[k]->Squared(p); }
 
 private:
-  struct Local
-  {
-    std::vector<vtkSmartPointer<vtkStaticCellLocator>> Locators;
-    vtkNew<vtkGenericCell> Cell;
-  };
-  const std::vector<vtkMIMeshLocalFit::Samples>& Inputs;
-  vtkSMPThreadLocal<std::shared_ptr<Local>> Threads; // copyable, as vtkSMPThreadLocal asks
+  std::vector<std::unique_ptr<TriangleGrid>> Grids;
 };
 
 // eq. (3) and (4) for the faces `faces`, in parallel. With `splitAbove` finite, a face below
@@ -287,7 +465,7 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
             }
             if (bound > ek2)
             {
-              ek2 = std::max(ek2, surface->Squared(k, p.data()));
+              ek2 = std::max(ek2, surface->Squared(k, p));
             }
           }
           const double ek = std::sqrt(ek2) / inputs[k].Diagonal;
@@ -781,7 +959,6 @@ Samples Gather(vtkPolyData* mesh, bool surface)
     s.Surface = vtkSmartPointer<vtkPolyData>::New();
     s.Surface->SetPoints(mesh->GetPoints());
     s.Surface->SetPolys(mesh->GetPolys());
-    s.Surface->BuildCells(); // before the threads' locators ask for cells
   }
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {

@@ -21,8 +21,10 @@
  * parameterization squeezes the surface between them) while every sample that falls in it
  * lies near it. With TwoSided, E^k(f) is also at least the distance from each of the three
  * edge midpoints and the centroid of f's triangle on S^k to S^k (the closest point of the cut
- * mesh's triangles: a vtkStaticCellLocator per input and thread): the points where the
- * face's split would put its new vertices, and its middle.
+ * mesh's triangles, found in a uniform grid of the triangles, one per input, that the threads
+ * share): the points where the face's split would put its new vertices, and its middle. A
+ * point nearer to a corner of the face than the face's largest distance so far cannot raise
+ * it and is not looked up.
  *
  * Refinement. Steps 2-5: every leaf with E(f) > epsilon below the maximum level is split
  * 4-to-1, its samples handed to its children; then the leaves around them that the red-green
