@@ -98,9 +98,9 @@ public:
   /// Field data, vtkDoubleArray with K values: the weights t_1..t_K of a blend (eq. (6)).
   static const char* BlendWeights() { return "mimesh.BlendWeights"; }
   /// Field data of a MIMesh hierarchy made by local fitting (vtkMIMeshFit's LocalFitting),
-  /// vtkDoubleArray, 1 tuple of 4 components: the fit's Epsilon, MaximumLevel,
-  /// MaximumNumberOfFaces (0: no face budget) and MinimumClosureAngle. Absent for a uniform
-  /// fit; kept in the file.
+  /// vtkDoubleArray, 1 tuple of 5 components: the fit's Epsilon, MaximumLevel,
+  /// MaximumNumberOfFaces (0: no face budget), MinimumClosureAngle and TwoSidedError (1 or 0;
+  /// files written before it have the first 4). Absent for a uniform fit; kept in the file.
   static const char* LocalFit() { return "mimesh.LocalFit"; }
   ///@}
 

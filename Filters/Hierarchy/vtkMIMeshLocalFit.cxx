@@ -3,6 +3,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshHierarchy.h"
@@ -172,9 +173,9 @@ void Distribute(const vtkMIMeshHierarchy* h, const std::vector<vtkMIMeshLocalFit
 }
 
 // Closest points on one input's surface, for the two-sided error: a uniform grid of cubes of
-// about a triangle's size (at most four cubes per triangle), each triangle listed in the cubes
-// its bounding box overlaps. A query looks at shells of cubes around its point, nearest first,
-// skipping cubes no nearer than the best so far, until no cube left can hold a nearer point.
+// about a triangle's size (about four cubes per triangle at most), each triangle listed in the
+// cubes its bounding box overlaps. A query looks at shells of cubes around its point, nearest
+// first, skipping cubes no nearer than the best so far, until no cube left can hold a nearer point.
 // Read-only once built: threads share it.
 class TriangleGrid
 {
@@ -190,13 +191,13 @@ public:
     vtkCellArray* polys = mesh->GetPolys();
     const vtkIdType n = polys ? polys->GetNumberOfCells() : 0;
     this->T.reserve(n);
+    vtkNew<vtkIdList> cell;
     double area = 0.0;
     for (vtkIdType c = 0; c < n; ++c)
     {
-      vtkIdType size;
-      const vtkIdType* ids;
-      polys->GetCellAtId(c, size, ids);
-      if (size == 3)
+      polys->GetCellAtId(c, cell); // the vtkIdList form: safe while other grids are built
+      const vtkIdType* ids = cell->GetPointer(0);
+      if (cell->GetNumberOfIds() == 3)
       {
         this->T.push_back({ ids[0], ids[1], ids[2] });
         const Vec3 u = Sub(this->P[ids[1]].data(), this->P[ids[0]].data());
@@ -227,17 +228,25 @@ public:
         }
       }
     }
+    // Cubes of about a triangle's size, at most about four per triangle (flat or degenerate
+    // surfaces too: the cube grows until the count is bounded).
     const double triangles = static_cast<double>(this->T.size());
-    double extent[3], volume = 1.0;
+    double extent[3], largest = 0.0;
     for (int d = 0; d < 3; ++d)
     {
-      extent[d] = std::max(high[d] - this->Low[d], 1e-12);
-      volume *= extent[d];
+      extent[d] = high[d] - this->Low[d];
+      largest = std::max(largest, extent[d]);
     }
-    this->H = std::max(std::sqrt(area / triangles), std::cbrt(volume / (4.0 * triangles)));
+    this->H =
+      std::max({ std::sqrt(area / triangles), 1e-9 * largest, std::numeric_limits<double>::min() });
+    auto count = [&](int d) { return std::max(1.0, std::ceil(extent[d] / this->H)); };
+    while (count(0) * count(1) * count(2) > 4.0 * triangles + 64.0)
+    {
+      this->H *= 1.25;
+    }
     for (int d = 0; d < 3; ++d)
     {
-      this->N[d] = std::max(1, static_cast<int>(std::ceil(extent[d] / this->H)));
+      this->N[d] = static_cast<int>(count(d));
     }
     const size_t cells = static_cast<size_t>(this->N[0]) * this->N[1] * this->N[2];
     this->Start.assign(cells + 1, 0);
@@ -395,8 +404,8 @@ private:
 
 // eq. (3) and (4) for the faces `faces`, in parallel. With `splitAbove` finite, a face below
 // `maximumLevel` is only measured until it is known to be over it: input k's scan stops at the
-// first sample farther than splitAbove * B(S^k) (E^k(f) over splitAbove for k, exactly when the
-// full scan finds it so), and such a face keeps that sample's distance, a lower bound of E^k(f)
+// first sample that takes E^k(f) over splitAbove (by the same test as the split's, so exactly
+// when the full scan finds it over), and such a face keeps that value, a lower bound of E^k(f)
 // that is still over splitAbove. Leaves that stay leaves are measured in full. With `surface`,
 // the two-sided error (vtkMIMeshLocalFit.h).
 void ComputeErrors(const vtkMIMeshHierarchy* h,
@@ -434,22 +443,30 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
           const Vec3 a{ at[3 * v[0]], at[3 * v[0] + 1], at[3 * v[0] + 2] };
           const Vec3 b{ at[3 * v[1]], at[3 * v[1] + 1], at[3 * v[1] + 2] };
           const Vec3 c{ at[3 * v[2]], at[3 * v[2] + 1], at[3 * v[2] + 2] };
-          // eq. (3), in squared distances (the root of the largest is the largest root).
+          // eq. (3), in squared distances (the root of the largest is the largest root). The
+          // scan stops on the split's own test, E^k(f) over splitAbove, checked when the
+          // largest distance grows.
+          const double diagonal = inputs[k].Diagonal;
           double ek2 = 0.0;
-          const double stop =
-            mayStop ? splitAbove * inputs[k].Diagonal : std::numeric_limits<double>::infinity();
-          const double stop2 = stop * stop;
-          for (const vtkIdType* q = assigned.begin(k, f); q != assigned.end(k, f) && !(ek2 > stop2);
-               ++q)
+          bool over = false;
+          auto raise = [&](double d2)
           {
-            ek2 =
-              std::max(ek2, vtkMIMeshSurfaceWalk::SquaredDistance(inputs[k].Points[*q], a, b, c));
+            if (d2 > ek2)
+            {
+              ek2 = d2;
+              over = mayStop && std::sqrt(ek2) / diagonal > splitAbove;
+            }
+          };
+          for (const vtkIdType* q = assigned.begin(k, f); q != assigned.end(k, f) && !over; ++q)
+          {
+            raise(vtkMIMeshSurfaceWalk::SquaredDistance(inputs[k].Points[*q], a, b, c));
           }
-          // The two-sided term: the edge midpoints' and the centroid's distances to S^k.
-          // The corners are on S^k: a point no farther from one of them than the largest
-          // distance so far cannot raise it, and is not looked up.
+          // The two-sided term: the edge midpoints' and the centroid's distances to S^k. The
+          // corners are on S^k (every placed vertex is a point of the input's surface): a point
+          // no farther from one of them than the largest distance so far cannot raise it, and
+          // is not looked up.
           const Vec3* corners[3] = { &a, &b, &c };
-          for (int j = 0; surface && j < 4 && !(ek2 > stop2); ++j)
+          for (int j = 0; surface && j < 4 && !over; ++j)
           {
             Vec3 p;
             for (int d = 0; d < 3; ++d)
@@ -457,18 +474,18 @@ void ComputeErrors(const vtkMIMeshHierarchy* h,
               p[d] = j < 3 ? 0.5 * ((*corners[j])[d] + (*corners[(j + 1) % 3])[d])
                            : (a[d] + b[d] + c[d]) / 3.0;
             }
-            double bound = std::numeric_limits<double>::infinity();
+            double nearest = std::numeric_limits<double>::infinity();
             for (const Vec3* corner : corners)
             {
-              const Vec3 e = { p[0] - (*corner)[0], p[1] - (*corner)[1], p[2] - (*corner)[2] };
-              bound = std::min(bound, Dot(e, e));
+              const Vec3 g = { p[0] - (*corner)[0], p[1] - (*corner)[1], p[2] - (*corner)[2] };
+              nearest = std::min(nearest, Dot(g, g));
             }
-            if (bound > ek2)
+            if (nearest > ek2)
             {
-              ek2 = std::max(ek2, surface->Squared(k, p));
+              raise(surface->Squared(k, p));
             }
           }
-          const double ek = std::sqrt(ek2) / inputs[k].Diagonal;
+          const double ek = std::sqrt(ek2) / diagonal;
           perInput[f * K + k] = ek;
           e = std::max(e, ek); // eq. (4)
         }
@@ -680,9 +697,12 @@ public:
         splitOne(g);
       }
     }
-    for (vtkIdType g : this->Count ? touched : std::vector<vtkIdType>())
+    if (this->Count)
     {
-      this->Recount(g);
+      for (vtkIdType g : touched)
+      {
+        this->Recount(g);
+      }
     }
     this->Touched = std::move(touched);
     return split;
@@ -936,6 +956,18 @@ double PointTriangleDistance(
 {
   const auto vec = [](const double* x) { return Vec3{ x[0], x[1], x[2] }; };
   return std::sqrt(vtkMIMeshSurfaceWalk::SquaredDistance(vec(p), vec(a), vec(b), vec(c)));
+}
+
+std::vector<double> SquaredDistancesToSurface(
+  vtkPolyData* surface, const std::vector<std::array<double, 3>>& points)
+{
+  const TriangleGrid grid(surface);
+  std::vector<double> out(points.size());
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    out[i] = grid.Squared(points[i]);
+  }
+  return out;
 }
 
 Samples Gather(vtkPolyData* mesh, bool surface)

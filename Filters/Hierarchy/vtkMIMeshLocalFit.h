@@ -14,7 +14,7 @@
  * of the triangle (Ericson 2005, "Real-Time Collision Detection" 5.1.5: the Voronoi region of
  * the point decides between a corner, an edge and the inside). E(f), eq. (4), is
  * max_k E^k(f) / B(S^k), B the diagonal of S^k's bounding box. A face without samples has
- * E = 0.
+ * E = 0 (without the two-sided error, below).
  *
  * Two-sided error (beyond the paper, Settings::TwoSided). Eq. (3) measures from S^k to the
  * face only, so a triangle may bridge a gap of S^k (between a horn and an ear, where the
@@ -22,7 +22,7 @@
  * lies near it. With TwoSided, E^k(f) is also at least the distance from each of the three
  * edge midpoints and the centroid of f's triangle on S^k to S^k (the closest point of the cut
  * mesh's triangles, found in a uniform grid of the triangles, one per input, that the threads
- * share): the points where the face's split would put its new vertices, and its middle. A
+ * share): near where the face's split puts its new vertices, and its middle. A
  * point nearer to a corner of the face than the face's largest distance so far cannot raise
  * it and is not looked up.
  *
@@ -139,6 +139,11 @@ Result RefineToBudget(vtkMIMeshHierarchy* hierarchy, const std::vector<Samples>&
 /// leaf without exactly one T-vertex). Its corners and T-vertex must be placed.
 MIMESHFILTERSHIERARCHY_EXPORT bool BisectionMakesSliver(
   const vtkMIMeshHierarchy* hierarchy, vtkIdType face, double degrees);
+
+/// The two-sided error's closest points (its grid of `surface`'s triangles, built once): the
+/// squared distance from each of `points` to the triangles of `surface`.
+MIMESHFILTERSHIERARCHY_EXPORT std::vector<double> SquaredDistancesToSurface(
+  vtkPolyData* surface, const std::vector<std::array<double, 3>>& points);
 
 /// The distance from `p` to the triangle (a, b, c): to its closest point (see the file doc;
 /// vtkMIMeshSurfaceWalk::ClosestWeights, shared with the correspondence stage).

@@ -11,7 +11,9 @@
 #include "vtkMIMeshHierarchyWriter.h"
 #include "vtkMIMeshLocalFit.h"
 #include "vtkMIMeshPipeline.h"
+#include "vtkMIMeshReader.h"
 #include "vtkMIMeshSurfaceDistance.h"
+#include "vtkMIMeshSurfaceWalk.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
@@ -22,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
@@ -330,6 +333,90 @@ TEST(LocalFit, TwoSidedErrorKeepsEveryLeafsMidpointsWithinEpsilonOfEveryInput)
       }
       EXPECT_EQ(over, 0) << "input " << k << ": points farther than epsilon";
     }
+  }
+}
+
+// The two-sided error's closest points (a grid of the triangles) against every triangle, on a
+// real input, a flat square (one cube thick), one triangle and a degenerate one, at points
+// inside, on and around each: the same distances.
+TEST(LocalFit, TheTwoSidedErrorsGridFindsTheClosestTriangle)
+{
+  std::vector<vtkSmartPointer<vtkPolyData>> surfaces;
+  vtkNew<vtkMIMeshReader> cow;
+  cow->SetFileName((std::string(MIMESH_MESH_DIR) + "/cow.off").c_str());
+  cow->Update();
+  ASSERT_GT(cow->GetOutput()->GetNumberOfCells(), 1000);
+  surfaces.push_back(cow->GetOutput());
+  auto make =
+    [](const std::vector<std::array<double, 3>>& p, const std::vector<std::array<vtkIdType, 3>>& t)
+  {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    for (const auto& x : p)
+    {
+      points->InsertNextPoint(x.data());
+    }
+    vtkNew<vtkCellArray> polys;
+    for (const auto& c : t)
+    {
+      polys->InsertNextCell({ c[0], c[1], c[2] });
+    }
+    mesh->SetPoints(points);
+    mesh->SetPolys(polys);
+    return mesh;
+  };
+  surfaces.push_back(
+    make({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } }, { { 0, 1, 2 }, { 0, 2, 3 } }));
+  surfaces.push_back(make({ { 0, 0, 0 }, { 2, 0, 1 }, { 0, 3, 0 } }, { { 0, 1, 2 } }));
+  surfaces.push_back(make({ { 0, 0, 0 }, { 1, 1, 1 }, { 2, 2, 2 } }, { { 0, 1, 2 } }));
+  for (const auto& surface : surfaces)
+  {
+    double b[6];
+    surface->GetBounds(b);
+    std::vector<std::array<double, 3>> points;
+    unsigned state = 12345u;
+    auto uniform = [&state]()
+    {
+      state = state * 1664525u + 1013904223u;
+      return static_cast<double>(state >> 8) / static_cast<double>(1u << 24);
+    };
+    for (int i = 0; i < 2000; ++i)
+    {
+      std::array<double, 3> p;
+      for (int d = 0; d < 3; ++d)
+      {
+        const double margin = 0.2 * (b[2 * d + 1] - b[2 * d]) + 0.1;
+        p[d] = b[2 * d] - margin + (b[2 * d + 1] - b[2 * d] + 2 * margin) * uniform();
+      }
+      points.push_back(p);
+    }
+    for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+    {
+      std::array<double, 3> p;
+      surface->GetPoint(v, p.data());
+      points.push_back(p);
+    }
+    const std::vector<double> found = vtkMIMeshLocalFit::SquaredDistancesToSurface(surface, points);
+    ASSERT_EQ(found.size(), points.size());
+    vtkIdType wrong = 0;
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      double best = std::numeric_limits<double>::infinity();
+      for (vtkIdType c = 0; c < surface->GetNumberOfCells(); ++c)
+      {
+        vtkIdType n;
+        const vtkIdType* ids;
+        surface->GetPolys()->GetCellAtId(c, n, ids);
+        std::array<double, 3> q[3];
+        for (int j = 0; j < 3; ++j)
+        {
+          surface->GetPoint(ids[j], q[j].data());
+        }
+        best = std::min(best, vtkMIMeshSurfaceWalk::SquaredDistance(points[i], q[0], q[1], q[2]));
+      }
+      wrong += found[i] == best ? 0 : 1;
+    }
+    EXPECT_EQ(wrong, 0) << surface->GetNumberOfCells() << " triangles";
   }
 }
 
