@@ -6,6 +6,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshImageFiles.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -126,4 +127,14 @@ void vtkMIMeshFileWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+}
+
+bool vtkMIMeshFileWriter::WriteImageToTemporary(vtkImageData* image, vtkUnsignedCharArray* pixels,
+  const std::string& format, int bits, std::string& temporary, std::string& why)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  temporary = vtkMIMeshAtomicFile::TemporaryName(this->FileName);
+  return vtkMIMeshImageFiles::Write(format, temporary, pixels->GetPointer(0), dims[0], dims[1],
+    pixels->GetNumberOfComponents(), bits, why);
 }

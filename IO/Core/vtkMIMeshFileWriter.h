@@ -76,6 +76,11 @@ protected:
   /// with "FILE: the image is not 8-bit `what` (its scalars)".
   vtkUnsignedCharArray* GetPixelsToWrite(
     vtkImageData* image, int fewest, int most, const std::string& what);
+  /// For WriteData of an image writer: writes `pixels` (GetPixelsToWrite's, of `image`) as
+  /// `format` with `bits` per channel (vtkMIMeshImageFiles::Write) to a temporary file beside
+  /// FileName, named in `temporary` for CommitFile. Returns whether it did; `why` says why not.
+  bool WriteImageToTemporary(vtkImageData* image, vtkUnsignedCharArray* pixels,
+    const std::string& format, int bits, std::string& temporary, std::string& why);
 
   char* FileName;
   std::string LastError;

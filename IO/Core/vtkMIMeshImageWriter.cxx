@@ -2,9 +2,7 @@
 
 #include "vtkImageData.h"
 #include "vtkMIMeshAtomicFile.h"
-#include "vtkMIMeshImageFiles.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -55,12 +53,8 @@ void vtkMIMeshImageWriter::WriteData()
   {
     return;
   }
-  int dims[3];
-  image->GetDimensions(dims);
-  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path);
-  std::string why;
-  if (!vtkMIMeshImageFiles::Write(
-        format, temporary, pixels->GetPointer(0), dims[0], dims[1], 3, this->BitsPerChannel, why))
+  std::string temporary, why;
+  if (!this->WriteImageToTemporary(image, pixels, format, this->BitsPerChannel, temporary, why))
   {
     vtkMIMeshAtomicFile::Discard(temporary);
     this->Refuse(path + ": " + why);

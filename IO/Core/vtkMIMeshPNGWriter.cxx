@@ -1,11 +1,8 @@
 #include "vtkMIMeshPNGWriter.h"
 
 #include "vtkImageData.h"
-#include "vtkMIMeshAtomicFile.h"
 #include "vtkMIMeshImageFiles.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
 vtkStandardNewMacro(vtkMIMeshPNGWriter);
@@ -28,12 +25,8 @@ void vtkMIMeshPNGWriter::WriteData()
   {
     return;
   }
-  int dims[3];
-  image->GetDimensions(dims);
-  const std::string temporary = vtkMIMeshAtomicFile::TemporaryName(path);
-  std::string why;
-  const bool written = vtkMIMeshImageFiles::Write("png", temporary, pixels->GetPointer(0), dims[0],
-    dims[1], pixels->GetNumberOfComponents(), 8, why);
+  std::string temporary, why;
+  const bool written = this->WriteImageToTemporary(image, pixels, "png", 8, temporary, why);
   if (!written && !vtkMIMeshImageFiles::IsLoaded())
   {
     this->Refuse(path + ": " + why); // OpenImageIO could not be loaded: say why
