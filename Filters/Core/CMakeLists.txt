@@ -14,11 +14,12 @@ set(classes
   vtkMIMeshSurfaceDistance
   vtkMIMeshUntangleBaseMesh)
 # Private helpers (not wrapped, not installed; one topic a file pair): the parameterization's
-# ring weights, vector helpers and multigrid preconditioner, and the patch partition's parts (namespace
-# mimesh::partition): the cut mesh, the curve tracer, the straightener, the construction of
+# ring weights, vector helpers, BiCGSTAB on two right sides and multigrid preconditioner, and
+# the patch partition's parts (namespace mimesh::partition): the cut mesh, the curve tracer, the straightener, the construction of
 # all curves and the validator. The tracer and the straightener have unit tests of their own
 # (Testing/Cxx/TestCurveTracer.cxx, which includes these headers from the source directory).
 set(private_classes
+  vtkMIMeshBiCGSTAB
   vtkMIMeshCurveNetwork
   vtkMIMeshCurveStraightener
   vtkMIMeshCurveTracer

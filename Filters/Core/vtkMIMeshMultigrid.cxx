@@ -38,9 +38,8 @@ void AggregationMultigrid::Setup(int n, const int* start, const int* column, con
       }
       fine.InverseDiagonal[i] = 1.0 / fine.InverseDiagonal[i];
     }
-    fine.B.assign(m, 0.0);
-    fine.X.assign(m, 0.0);
-    fine.R.assign(m, 0.0);
+    fine.B.assign(2 * static_cast<size_t>(m), 0.0);
+    fine.X.assign(2 * static_cast<size_t>(m), 0.0);
     if (m <= CoarsestSize)
     {
       break;
@@ -180,51 +179,128 @@ void AggregationMultigrid::Setup(int n, const int* start, const int* column, con
   this->Coarsest.compute(dense);
 }
 
+template <int N>
 void AggregationMultigrid::Sweep(const Level& level, const double* b, double* x, bool forward) const
 {
   const int n = level.Size;
   for (int s = 0; s < n; ++s)
   {
     const int i = forward ? s : n - 1 - s;
-    double r = b[i];
+    double r[N];
+    for (int c = 0; c < N; ++c)
+    {
+      r[c] = b[i * N + c];
+    }
     for (int k = level.Start[i]; k < level.Start[i + 1]; ++k)
     {
-      r -= level.Value[k] * x[level.Column[k]];
+      const double a = level.Value[k];
+      const int j = level.Column[k] * N;
+      for (int c = 0; c < N; ++c)
+      {
+        r[c] -= a * x[j + c];
+      }
     }
-    x[i] += r * level.InverseDiagonal[i];
+    for (int c = 0; c < N; ++c)
+    {
+      x[i * N + c] += r[c] * level.InverseDiagonal[i];
+    }
   }
 }
 
+template <int N>
 void AggregationMultigrid::Cycle(size_t l, const double* b, double* x) const
 {
   const Level& level = this->Levels[l];
   if (level.Aggregate.empty())
   {
-    Eigen::Map<Eigen::VectorXd>(x, level.Size) =
-      this->Coarsest.solve(Eigen::Map<const Eigen::VectorXd>(b, level.Size));
+    if (N == 1)
+    {
+      Eigen::Map<Eigen::VectorXd>(x, level.Size) =
+        this->Coarsest.solve(Eigen::Map<const Eigen::VectorXd>(b, level.Size));
+      return;
+    }
+    Eigen::VectorXd side(level.Size), solution;
+    for (int c = 0; c < N; ++c)
+    {
+      for (int i = 0; i < level.Size; ++i)
+      {
+        side[i] = b[i * N + c];
+      }
+      solution = this->Coarsest.solve(side);
+      for (int i = 0; i < level.Size; ++i)
+      {
+        x[i * N + c] = solution[i];
+      }
+    }
     return;
   }
   const Level& coarse = this->Levels[l + 1];
+  const size_t coarseSize = static_cast<size_t>(coarse.Size) * N;
   for (int repeat = 0; repeat < (l == 0 ? 1 : 2); ++repeat)
   {
-    this->Sweep(level, b, x, true);
-    std::fill(coarse.B.begin(), coarse.B.end(), 0.0);
+    this->Sweep<N>(level, b, x, true);
+    std::fill(coarse.B.begin(), coarse.B.begin() + coarseSize, 0.0);
     for (int i = 0; i < level.Size; ++i)
     {
-      double r = b[i];
+      double r[N];
+      for (int c = 0; c < N; ++c)
+      {
+        r[c] = b[i * N + c];
+      }
       for (int k = level.Start[i]; k < level.Start[i + 1]; ++k)
       {
-        r -= level.Value[k] * x[level.Column[k]];
+        const double a = level.Value[k];
+        const int j = level.Column[k] * N;
+        for (int c = 0; c < N; ++c)
+        {
+          r[c] -= a * x[j + c];
+        }
       }
-      coarse.B[level.Aggregate[i]] += r;
+      for (int c = 0; c < N; ++c)
+      {
+        coarse.B[level.Aggregate[i] * N + c] += r[c];
+      }
     }
-    std::fill(coarse.X.begin(), coarse.X.end(), 0.0);
-    this->Cycle(l + 1, coarse.B.data(), coarse.X.data());
+    std::fill(coarse.X.begin(), coarse.X.begin() + coarseSize, 0.0);
+    this->Cycle<N>(l + 1, coarse.B.data(), coarse.X.data());
     for (int i = 0; i < level.Size; ++i)
     {
-      x[i] += CorrectionScale * coarse.X[level.Aggregate[i]];
+      for (int c = 0; c < N; ++c)
+      {
+        x[i * N + c] += CorrectionScale * coarse.X[level.Aggregate[i] * N + c];
+      }
     }
-    this->Sweep(level, b, x, false);
+    this->Sweep<N>(level, b, x, false);
+  }
+}
+
+void AggregationMultigrid::Apply(int count, const double* const* b, double* const* x) const
+{
+  const int n = this->Levels.empty() ? 0 : this->Levels.front().Size;
+  if (count == 1)
+  {
+    std::fill(x[0], x[0] + n, 0.0);
+    if (n > 0)
+    {
+      this->Cycle<1>(0, b[0], x[0]);
+    }
+    return;
+  }
+  this->FineB.resize(2 * static_cast<size_t>(n));
+  this->FineX.assign(2 * static_cast<size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i)
+  {
+    this->FineB[2 * i] = b[0][i];
+    this->FineB[2 * i + 1] = b[1][i];
+  }
+  if (n > 0)
+  {
+    this->Cycle<2>(0, this->FineB.data(), this->FineX.data());
+  }
+  for (int i = 0; i < n; ++i)
+  {
+    x[0][i] = this->FineX[2 * i];
+    x[1][i] = this->FineX[2 * i + 1];
   }
 }
 }

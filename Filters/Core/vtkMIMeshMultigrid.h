@@ -24,6 +24,8 @@
 #ifndef vtkMIMeshMultigrid_h
 #define vtkMIMeshMultigrid_h
 
+#include "vtkMIMeshBiCGSTAB.h" // for Preconditioner
+
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 
@@ -33,7 +35,7 @@ namespace mimesh
 {
 namespace solve
 {
-class AggregationMultigrid
+class AggregationMultigrid : public Preconditioner
 {
 public:
   using StorageIndex = int;
@@ -73,12 +75,15 @@ public:
   {
     const Eigen::VectorXd rhs = b;
     Eigen::VectorXd x = Eigen::VectorXd::Zero(rhs.size());
-    if (!this->Levels.empty())
-    {
-      this->Cycle(0, rhs.data(), x.data());
-    }
+    const double* in[1] = { rhs.data() };
+    double* out[1] = { x.data() };
+    this->Apply(1, in, out);
     return x;
   }
+
+  /// One cycle applied to each of `count` (1 or 2) right sides b[c] from a zero start, into
+  /// x[c], in one pass over each level (vtkMIMeshBiCGSTAB.h); each the same as solve(b[c]).
+  void Apply(int count, const double* const* b, double* const* x) const override;
 
   /// Levels of the hierarchy, the coarsest (dense) one included.
   int GetNumberOfLevels() const { return static_cast<int>(this->Levels.size()); }
@@ -92,16 +97,22 @@ private:
     std::vector<double> Value;
     std::vector<double> InverseDiagonal;
     std::vector<int> Aggregate; // each point's coarse unknown; empty on the coarsest level
-    // Work vectors of a cycle on this level (its right side, solution, residual).
-    mutable std::vector<double> B, X, R;
+    // Work vectors of a cycle on this level, room for two right sides interleaved (entry
+    // i * N + c of side c of N): its right side and solution.
+    mutable std::vector<double> B, X;
   };
 
   void Setup(int n, const int* start, const int* column, const double* value);
+  // A cycle and a Gauss-Seidel sweep on N right sides interleaved.
+  template <int N>
   void Cycle(size_t level, const double* b, double* x) const;
+  template <int N>
   void Sweep(const Level& level, const double* b, double* x, bool forward) const;
 
   std::vector<Level> Levels;
   Eigen::PartialPivLU<Eigen::MatrixXd> Coarsest;
+  // The finest level's right sides and solutions, interleaved, for two sides at once.
+  mutable std::vector<double> FineB, FineX;
   Eigen::ComputationInfo Info = Eigen::Success;
 };
 }

@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshBiCGSTAB.h"
 #include "vtkMIMeshMultigrid.h"
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
@@ -23,7 +24,6 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
-#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 
@@ -140,34 +140,29 @@ bool SolveSystem(PatchData& p, const std::vector<double>& lambda, int solver, bo
   // takes about half the time of SparseLU there, but its iterations grow like the square root
   // of the size; from MultigridSize unknowns on, an aggregation multigrid preconditioner keeps
   // them nearly flat (mimesh_benchmark_parameterize measures both). SparseLU takes over where
-  // either stalls.
+  // either stalls. Both columns (u and v) are solved at once, as Eigen's BiCGSTAB would solve
+  // each (vtkMIMeshBiCGSTAB.h).
   Eigen::SparseMatrix<double, Eigen::RowMajor> matrix(n, n);
   matrix.setFromTriplets(entries.begin(), entries.end());
   Eigen::MatrixXd x;
   bool direct = solver == vtkMIMeshParameterize::SOLVER_DIRECT;
-  auto iterate = [&](auto& iterative)
+  auto iterate = [&](const mimesh::solve::Preconditioner& preconditioner)
   {
-    iterative.setTolerance(SolverTolerance);
-    iterative.compute(matrix);
-    if (iterative.preconditioner().info() != Eigen::Success)
-    {
-      return false;
-    }
-    x = warm ? Eigen::MatrixXd(iterative.solveWithGuess(rhs, guess))
-             : Eigen::MatrixXd(iterative.solve(rhs));
-    return iterative.info() == Eigen::Success;
+    x = warm ? guess : Eigen::MatrixXd::Zero(n, 2);
+    return mimesh::solve::BiCGSTAB(matrix, preconditioner, rhs, x, SolverTolerance) ==
+           Eigen::Success;
   };
   if (!direct && n >= MultigridSize)
   {
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>,
-      mimesh::solve::AggregationMultigrid>
-      iterative;
-    direct = !iterate(iterative);
+    mimesh::solve::AggregationMultigrid multigrid;
+    multigrid.compute(matrix);
+    direct = multigrid.info() != Eigen::Success || !iterate(multigrid);
   }
   else if (!direct)
   {
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double, Eigen::RowMajor>> iterative;
-    direct = !iterate(iterative);
+    mimesh::solve::JacobiPreconditioner jacobi;
+    jacobi.Compute(matrix);
+    direct = !iterate(jacobi);
   }
   if (direct)
   {
@@ -414,8 +409,8 @@ struct SolvePatches
   {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      SolvePatch(this->Patches[this->Order[i]], this->Mesh, this->Base, this->CurveT,
-        this->Weights, this->Solver, this->StretchIterations);
+      SolvePatch(this->Patches[this->Order[i]], this->Mesh, this->Base, this->CurveT, this->Weights,
+        this->Solver, this->StretchIterations);
     }
   }
 };
@@ -630,8 +625,8 @@ bool SolveAll(vtkMIMeshParameterize* self, std::vector<PatchData>& patches,
   for (vtkIdType first = 0; first < numFaces;)
   {
     vtkIdType last = first;
-    for (double work = 0.0;
-         last < numFaces && (last - first < 2 * threads || work < 0.1 * total); ++last)
+    for (double work = 0.0; last < numFaces && (last - first < 2 * threads || work < 0.1 * total);
+         ++last)
     {
       work += size(order[last]);
     }

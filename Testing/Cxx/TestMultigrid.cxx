@@ -3,6 +3,7 @@
 // the solve agrees with SparseLU, and the iterations stay nearly flat as the grid grows (that is
 // what makes the solve near-linear; Jacobi's grow like n).
 #include "MultigridGridSystem.h"
+#include "vtkMIMeshBiCGSTAB.h"
 #include "vtkMIMeshMultigrid.h"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -79,4 +80,63 @@ TEST(Multigrid, HasSeveralLevelsAndRefusesAZeroDiagonalOrAStalledCoarsening)
   multigrid.compute(small);
   EXPECT_EQ(multigrid.info(), Eigen::Success);
   EXPECT_EQ(multigrid.GetNumberOfLevels(), 1);
+}
+
+// vtkMIMeshBiCGSTAB.h solves both columns at once: each must be what Eigen's BiCGSTAB gives,
+// to the last bit (same steps on the same values), with either preconditioner, from zero and
+// from a guess, and also where one column is zero or converges long before the other.
+TEST(Multigrid, BothColumnsAtOnceAreEigensBiCGSTABToTheLastBit)
+{
+  for (const int size : { 12, 45, 64 })
+  {
+    GridSystem s = MakeGridSystem(size, size == 45 ? 30.0 : 1.0, 7);
+    if (size == 12)
+    {
+      s.B.col(1).setZero();
+    }
+    if (size == 64)
+    {
+      s.B.col(1) = s.A * Eigen::VectorXd::Constant(s.A.rows(), 0.5); // converges at once
+    }
+    const Eigen::MatrixXd guess = Eigen::MatrixXd::Constant(s.A.rows(), 2, 0.25) + 1e-3 * s.B;
+    for (const bool warm : { false, true })
+    {
+      Eigen::BiCGSTAB<RowMatrix, mimesh::solve::AggregationMultigrid> eigenMultigrid;
+      eigenMultigrid.setTolerance(1e-13);
+      eigenMultigrid.compute(s.A);
+      const Eigen::MatrixXd expectMultigrid =
+        warm ? Eigen::MatrixXd(eigenMultigrid.solveWithGuess(s.B, guess))
+             : Eigen::MatrixXd(eigenMultigrid.solve(s.B));
+      Eigen::BiCGSTAB<RowMatrix> eigenJacobi;
+      eigenJacobi.setTolerance(1e-13);
+      eigenJacobi.compute(s.A);
+      const Eigen::MatrixXd expectJacobi =
+        warm ? Eigen::MatrixXd(eigenJacobi.solveWithGuess(s.B, guess))
+             : Eigen::MatrixXd(eigenJacobi.solve(s.B));
+
+      mimesh::solve::AggregationMultigrid multigrid;
+      multigrid.compute(s.A);
+      ASSERT_EQ(multigrid.info(), Eigen::Success);
+      Eigen::MatrixXd x = warm ? guess : Eigen::MatrixXd::Zero(s.A.rows(), 2);
+      EXPECT_EQ(mimesh::solve::BiCGSTAB(s.A, multigrid, s.B, x, 1e-13), eigenMultigrid.info());
+      EXPECT_EQ(x, expectMultigrid) << size << " unknowns per side, warm " << warm;
+
+      mimesh::solve::JacobiPreconditioner jacobi;
+      jacobi.Compute(s.A);
+      x = warm ? guess : Eigen::MatrixXd::Zero(s.A.rows(), 2);
+      EXPECT_EQ(mimesh::solve::BiCGSTAB(s.A, jacobi, s.B, x, 1e-13), eigenJacobi.info());
+      EXPECT_EQ(x, expectJacobi) << size << " unknowns per side, warm " << warm;
+    }
+  }
+  // An iteration cap that stops the solve early is reported as Eigen reports it.
+  const GridSystem s = MakeGridSystem(40, 1.0);
+  mimesh::solve::JacobiPreconditioner jacobi;
+  jacobi.Compute(s.A);
+  Eigen::MatrixXd x = Eigen::MatrixXd::Zero(s.A.rows(), 2);
+  EXPECT_EQ(mimesh::solve::BiCGSTAB(s.A, jacobi, s.B, x, 1e-13, 3), Eigen::NoConvergence);
+  Eigen::BiCGSTAB<RowMatrix> capped;
+  capped.setTolerance(1e-13);
+  capped.setMaxIterations(3);
+  capped.compute(s.A);
+  EXPECT_EQ(x, Eigen::MatrixXd(capped.solve(s.B)));
 }
