@@ -26,7 +26,6 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <tuple>
 #include <unordered_set>
 #include <utility>
@@ -178,20 +177,15 @@ struct Surface
         seed(v);
       }
     }
-    using Item = std::pair<double, vtkIdType>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> front;
+    mimesh::VertexHeap front;
+    front.Resize(n);
     for (vtkIdType v : seeds)
     {
-      front.push({ 0.0, v });
+      front.Lower(v, 0.0);
     }
-    while (!front.empty())
+    while (!front.Empty())
     {
-      const auto [d, u] = front.top();
-      front.pop();
-      if (d > distance[u])
-      {
-        continue;
-      }
+      const auto [d, u] = front.Pop();
       for (vtkIdType i = this->Edges.Start[u]; i < this->Edges.Start[u + 1]; ++i)
       {
         const vtkIdType w = this->Edges.Next[i];
@@ -199,7 +193,7 @@ struct Surface
         {
           distance[w] = d + this->Edges.Length[i];
           label[w] = label[u];
-          front.push({ distance[w], w });
+          front.Lower(w, distance[w]);
         }
       }
     }

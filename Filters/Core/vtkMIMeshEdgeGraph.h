@@ -38,6 +38,106 @@ struct Graph
 /// per direction, a vertex's neighbours in increasing order, lengths Euclidean.
 Graph EdgeGraph(vtkPolyData* mesh, const std::vector<std::array<double, 3>>& P);
 
+/// A 4-ary min-heap of vertices keyed by (distance, id), each vertex's place kept so that a
+/// shorter distance moves it up in place instead of adding a stale entry. The keys compare as
+/// pairs (distance, id) do, so a search pops its vertices in the order a heap of such pairs
+/// with stale entries skipped would: the same distances, and the same ties.
+class VertexHeap
+{
+public:
+  /// Room for vertices 0 .. n - 1 (the heap empty).
+  void Resize(size_t n)
+  {
+    this->Heap.clear();
+    this->Place.assign(n, -1);
+  }
+  size_t Capacity() const { return this->Place.size(); }
+  bool Empty() const { return this->Heap.empty(); }
+  /// Inserts v with `key`, or moves it up to its new, smaller key.
+  void Lower(vtkIdType v, double key)
+  {
+    vtkIdType i = this->Place[v];
+    if (i < 0)
+    {
+      i = static_cast<vtkIdType>(this->Heap.size());
+      this->Heap.push_back({ key, v });
+    }
+    const Entry e{ key, v };
+    while (i > 0)
+    {
+      const vtkIdType up = (i - 1) / Arity;
+      if (!Less(e, this->Heap[up]))
+      {
+        break;
+      }
+      this->Heap[i] = this->Heap[up];
+      this->Place[this->Heap[i].Id] = i;
+      i = up;
+    }
+    this->Heap[i] = e;
+    this->Place[v] = i;
+  }
+  /// Removes the vertex of the smallest key: (key, vertex).
+  std::pair<double, vtkIdType> Pop()
+  {
+    const Entry top = this->Heap.front();
+    this->Place[top.Id] = -1;
+    const Entry last = this->Heap.back();
+    this->Heap.pop_back();
+    const vtkIdType n = static_cast<vtkIdType>(this->Heap.size());
+    if (n > 0)
+    {
+      vtkIdType i = 0;
+      for (;;)
+      {
+        const vtkIdType first = Arity * i + 1;
+        if (first >= n)
+        {
+          break;
+        }
+        vtkIdType child = first;
+        for (vtkIdType c = first + 1; c < std::min(n, first + Arity); ++c)
+        {
+          child = Less(this->Heap[c], this->Heap[child]) ? c : child;
+        }
+        if (!Less(this->Heap[child], last))
+        {
+          break;
+        }
+        this->Heap[i] = this->Heap[child];
+        this->Place[this->Heap[i].Id] = i;
+        i = child;
+      }
+      this->Heap[i] = last;
+      this->Place[last.Id] = i;
+    }
+    return { top.Key, top.Id };
+  }
+  /// Empties the heap (in the time of what it holds).
+  void Clear()
+  {
+    for (const Entry& e : this->Heap)
+    {
+      this->Place[e.Id] = -1;
+    }
+    this->Heap.clear();
+  }
+
+private:
+  struct Entry
+  {
+    double Key;
+    vtkIdType Id;
+  };
+  static constexpr vtkIdType Arity = 4; // children per node: fewer levels to sift through
+  static bool Less(const Entry& a, const Entry& b)
+  {
+    return a.Key < b.Key || (!(b.Key < a.Key) && a.Id < b.Id);
+  }
+  std::vector<Entry> Heap;
+  std::vector<vtkIdType> Place; // -1: not in the heap
+};
+
 /// One thread's buffers for searches: kept between searches, so that a search costs what it
 /// visits, not the size of the graph.
 struct Search
@@ -45,7 +145,7 @@ struct Search
   std::vector<double> Distance; // infinity where not reached
   std::vector<vtkIdType> Reached;
   std::vector<vtkIdType> Wanted; // > 0 at a target not reached yet
-  std::vector<std::pair<double, vtkIdType>> Front;
+  VertexHeap Front;
 
   /// Dijkstra's search on g from `source`, stopped when every target is reached or the front
   /// is beyond `radius`; calls found(i, d) for each target i reached within the radius.
@@ -90,6 +190,7 @@ private:
     {
       this->Distance.assign(n, std::numeric_limits<double>::infinity());
       this->Wanted.assign(n, 0);
+      this->Front.Resize(n);
     }
   }
 
@@ -98,31 +199,21 @@ private:
   void Grow(const Graph& g, const std::vector<vtkIdType>& sources, double radius, bool untilReached,
     size_t left)
   {
-    using Item = std::pair<double, vtkIdType>;
-    const auto later = std::greater<Item>();
-    this->Front.clear();
     for (vtkIdType source : sources)
     {
       if (this->Distance[source] > 0.0)
       {
         this->Distance[source] = 0.0;
         this->Reached.push_back(source);
-        this->Front.push_back({ 0.0, source });
+        this->Front.Lower(source, 0.0);
       }
     }
-    std::make_heap(this->Front.begin(), this->Front.end(), later);
-    while (!this->Front.empty() && (!untilReached || left > 0))
+    while (!this->Front.Empty() && (!untilReached || left > 0))
     {
-      std::pop_heap(this->Front.begin(), this->Front.end(), later);
-      const auto [d, u] = this->Front.back();
-      this->Front.pop_back();
+      const auto [d, u] = this->Front.Pop();
       if (d > radius)
       {
         break;
-      }
-      if (d > this->Distance[u])
-      {
-        continue;
       }
       if (this->Wanted[u] > 0)
       {
@@ -140,11 +231,11 @@ private:
             this->Reached.push_back(w);
           }
           this->Distance[w] = dw;
-          this->Front.push_back({ dw, w });
-          std::push_heap(this->Front.begin(), this->Front.end(), later);
+          this->Front.Lower(w, dw);
         }
       }
     }
+    this->Front.Clear();
   }
 
   void Reset()
