@@ -14,10 +14,14 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #ifdef __GLIBC__
 #include <malloc.h>
+#include <sys/auxv.h>
 #endif
+#include <cstdlib>
+#include <string>
 #include <unistd.h>
 
 namespace
@@ -63,11 +67,47 @@ int RunInRenderingBinary(char** argv)
             << ", which could not be started (" << std::strerror(errno) << ")\n";
   return 1;
 }
+
+#ifdef __GLIBC__
+// The stages of a large input touch hundreds of megabytes, much of it in new arrays: in 4 KiB
+// pages that is one page fault per page, and one TLB entry. glibc's tunable
+// glibc.malloc.hugetlb=1 makes malloc ask for transparent huge pages (madvise) for its heap,
+// which the kernel then maps 2 MiB at a time where it allows them (THP "always" or
+// "madvise"). Tunables are read only when a process starts, so the program starts itself
+// again, once, with it set (about 0.02 s): on the 1.5M-face build to M5, 3 times fewer page
+// faults and 11% less time; 5% less on the quadrupeds (Testing/Benchmarks/README.md,
+// "Start-up"). Nothing is done where the kernel gives no huge pages ("never"), for a setuid
+// start (glibc ignores tunables there), or when GLIBC_TUNABLES names the tunable already (a
+// user turns it off with glibc.malloc.hugetlb=0; the restarted process sees it too).
+void RestartWithHugePages(char** argv)
+{
+  const char* given = std::getenv("GLIBC_TUNABLES");
+  const std::string tunables = given ? given : "";
+  if (getauxval(AT_SECURE) != 0 || tunables.find("glibc.malloc.hugetlb") != std::string::npos)
+  {
+    return;
+  }
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  if (!std::getline(mode, modes) ||
+      (modes.find("[always]") == std::string::npos && modes.find("[madvise]") == std::string::npos))
+  {
+    return;
+  }
+  const std::string value =
+    (tunables.empty() ? "" : tunables + ":") + std::string("glibc.malloc.hugetlb=1");
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) == 0)
+  {
+    execv("/proc/self/exe", argv); // returns only when it failed: go on without
+  }
+}
+#endif
 }
 
 int main(int argc, char** argv)
 {
 #ifdef __GLIBC__
+  RestartWithHugePages(argv);
   // A large input's stages allocate and free arrays of tens of megabytes over and over. By
   // default glibc maps each from the kernel and gives it back when freed, so every new one
   // page-faults in zeroed memory again; kept in the heap, they are reused. On the 1.5M-face
