@@ -11,6 +11,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -87,21 +88,37 @@ struct OFFError : std::runtime_error
 };
 
 // A token read in place (see OFFTokens): the whole token must be the number. A '\0' inside
-// the token stops the parse early and so refuses it.
+// the token stops the parse early and so refuses it. std::from_chars reads the common tokens
+// (an integer; a normal, finite decimal) several times faster than strtoll and strtod and to
+// the same value (both round correctly); whatever it does not take, or takes differently (a
+// leading '+', hexadecimal, inf and nan, zero and subnormal values, where strtod's range error
+// decides), goes to strtoll or strtod as before.
 bool ParseInt(std::string_view s, long long& value)
 {
+  const char* last = s.data() + s.size();
+  const auto [end, error] = std::from_chars(s.data(), last, value);
+  if (error == std::errc() && end == last && !s.empty())
+  {
+    return true;
+  }
   errno = 0;
-  char* end = nullptr;
-  value = std::strtoll(s.data(), &end, 10);
-  return errno == 0 && end == s.data() + s.size() && !s.empty();
+  char* stop = nullptr;
+  value = std::strtoll(s.data(), &stop, 10);
+  return errno == 0 && stop == last && !s.empty();
 }
 
 bool ParseDouble(std::string_view s, double& value)
 {
+  const char* last = s.data() + s.size();
+  const auto [end, error] = std::from_chars(s.data(), last, value);
+  if (error == std::errc() && end == last && !s.empty() && std::isnormal(value))
+  {
+    return true;
+  }
   errno = 0;
-  char* end = nullptr;
-  value = std::strtod(s.data(), &end);
-  return end == s.data() + s.size() && !s.empty() && errno != ERANGE;
+  char* stop = nullptr;
+  value = std::strtod(s.data(), &stop);
+  return stop == last && !s.empty() && errno != ERANGE;
 }
 
 // A refusal that names the line it was found on.

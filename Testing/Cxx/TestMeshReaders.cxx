@@ -21,7 +21,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <sys/stat.h>
 #include <vector>
@@ -227,6 +230,50 @@ TEST(MeshReaders, OFFAcceptsCommentsCountsOnHeaderLineAndPolygons)
   EXPECT_EQ(mesh->GetNumberOfPoints(), 4);
   ASSERT_EQ(mesh->GetNumberOfPolys(), 1);
   EXPECT_EQ(mesh->GetPolys()->GetCellSize(0), 4);
+}
+
+// The OFF reader reads most numbers with std::from_chars and hands the rest to strtod and
+// strtoll: every coordinate must be what strtod makes of it, and a range error (overflow or
+// underflow) must stay a refusal, whichever path read it.
+TEST(MeshReaders, OFFNumbersAreStrtodsOnEitherPath)
+{
+  const std::string dir = ScratchDirectory();
+  const char* numbers[] = { "0", "-0", "0.0", "1", "-2.5", "+1.5", ".5", "1.", "3e2", "1E-3",
+    "0x1p3", "0.1", "2.2250738585072014e-308", "1.7976931348623157e308", "123456789.123456789",
+    "-7.000000000000001", "1e-300" };
+  std::string text = "OFF\n" + std::to_string(std::size(numbers)) + " 1 0\n";
+  for (const char* x : numbers)
+  {
+    text += std::string(x) + " " + x + " " + x + "\n";
+  }
+  text += "+3 0 +1 2\n";
+  const std::string file = dir + "/numbers.off";
+  WriteText(file, text);
+  std::string error;
+  auto mesh = Read(file, &error);
+  ASSERT_EQ(error, "");
+  ASSERT_EQ(mesh->GetNumberOfPoints(), static_cast<vtkIdType>(std::size(numbers)));
+  for (vtkIdType v = 0; v < mesh->GetNumberOfPoints(); ++v)
+  {
+    const double expected = std::strtod(numbers[v], nullptr);
+    EXPECT_EQ(mesh->GetPoint(v)[0], expected) << numbers[v];
+    EXPECT_EQ(std::signbit(mesh->GetPoint(v)[2]), std::signbit(expected)) << numbers[v];
+  }
+  vtkIdType npts = 0;
+  const vtkIdType* ids = nullptr;
+  mesh->GetPolys()->GetCellAtId(0, npts, ids);
+  ASSERT_EQ(npts, 3);
+  EXPECT_EQ(ids[1], 1);
+  for (const char* bad : { "1e400", "-1e400", "1e-400", "inf", "1e5x", "1e" })
+  {
+    WriteText(file, std::string("OFF\n3 1 0\n0 0 0\n1 ") + bad + " 0\n0 1 0\n3 0 1 2\n");
+    Read(file, &error);
+    EXPECT_EQ(error, file + ": line 4: vertex 1 needs three finite coordinates") << bad;
+  }
+  WriteText(file, "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 99999999999999999999\n");
+  Read(file, &error);
+  EXPECT_EQ(error,
+    file + ": line 6: face 0 has a vertex id that is not an integer: '99999999999999999999'");
 }
 
 TEST(MeshWriters, PolyDataWriterWritesEveryFormatWholeOrRefusesWithOneMessage)
