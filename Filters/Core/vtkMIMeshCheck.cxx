@@ -130,31 +130,66 @@ bool IsDegenerate(const Face& t, vtkPoints* points)
   return std::sqrt(cx * cx + cy * cy + cz * cz) <= 1e-10 * lmax2;
 }
 
-// The 3F edge uses, sorted so that the uses of one undirected edge are adjacent.
-std::vector<EdgeUse> SortedEdgeUses(const std::vector<Face>& faces)
+// The 3F edge uses, sorted so that the uses of one undirected edge are adjacent: in the total
+// order (Low, High, Face, Forward) (a degenerate face can use one edge twice), so that the
+// result depends on nothing but the faces. A counting sort by Low (the ids are those of
+// `numPoints` points; any id beyond is sorted by comparison), then each vertex's few uses by
+// the rest.
+std::vector<EdgeUse> SortedEdgeUses(const std::vector<Face>& faces, vtkIdType numPoints)
 {
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * faces.size());
-  for (vtkIdType f = 0; f < static_cast<vtkIdType>(faces.size()); ++f)
+  // Each use of each face, in order: f(a, b, face, forward) for its edges of two ends.
+  auto eachUse = [&faces](auto&& f)
   {
-    for (int i = 0; i < 3; ++i)
+    for (vtkIdType face = 0; face < static_cast<vtkIdType>(faces.size()); ++face)
     {
-      const vtkIdType a = faces[f][i], b = faces[f][(i + 1) % 3];
-      if (a == b)
+      for (int i = 0; i < 3; ++i)
       {
-        continue;
+        const vtkIdType a = faces[face][i], b = faces[face][(i + 1) % 3];
+        if (a != b)
+        {
+          f(std::min(a, b), std::max(a, b), face, a < b);
+        }
       }
-      uses.push_back({ std::min(a, b), std::max(a, b), f, a < b });
     }
-  }
-  // A total order (a degenerate face can use one edge twice), so that the parallel sort's
-  // result does not depend on the threads.
-  vtkSMPTools::Sort(uses.begin(), uses.end(),
-    [](const EdgeUse& x, const EdgeUse& y)
+  };
+  auto before = [](const EdgeUse& x, const EdgeUse& y) {
+    return std::tie(x.Low, x.High, x.Face, x.Forward) < std::tie(y.Low, y.High, y.Face, y.Forward);
+  };
+  std::vector<vtkIdType> start(numPoints + 1, 0);
+  bool inRange = true;
+  eachUse(
+    [&](vtkIdType low, vtkIdType, vtkIdType, bool)
     {
-      return std::tie(x.Low, x.High, x.Face, x.Forward) <
-             std::tie(y.Low, y.High, y.Face, y.Forward);
+      inRange = inRange && low >= 0 && low < numPoints;
+      start[inRange ? low + 1 : 0] += inRange ? 1 : 0;
     });
+  std::vector<EdgeUse> uses;
+  if (!inRange)
+  {
+    uses.reserve(3 * faces.size());
+    eachUse(
+      [&](vtkIdType low, vtkIdType high, vtkIdType face, bool forward) {
+        uses.push_back({ low, high, face, forward });
+      });
+    std::sort(uses.begin(), uses.end(), before);
+    return uses;
+  }
+  for (vtkIdType v = 0; v < numPoints; ++v)
+  {
+    start[v + 1] += start[v];
+  }
+  uses.resize(start[numPoints]);
+  {
+    std::vector<vtkIdType> at(start.begin(), start.end() - 1);
+    eachUse(
+      [&](vtkIdType low, vtkIdType high, vtkIdType face, bool forward) {
+        uses[at[low]++] = { low, high, face, forward };
+      });
+  }
+  for (vtkIdType v = 0; v < numPoints; ++v)
+  {
+    std::sort(uses.begin() + start[v], uses.begin() + start[v + 1], before);
+  }
   return uses;
 }
 
@@ -440,7 +475,7 @@ vtkMIMeshCheck::Result vtkMIMeshCheck::Compute(vtkPolyData* mesh, bool checkGeom
     }
   }
   Joins joins(r.Faces, r.Points);
-  ScanEdges(faces, SortedEdgeUses(faces), r, joins);
+  ScanEdges(faces, SortedEdgeUses(faces, r.Points), r, joins);
   const std::vector<vtkIdType> firstFan = CountFans(faces, joins, r);
   CountTopology(firstFan, joins, r.Faces, r);
   if (checkGeometry && points && r.Points > 1)
