@@ -29,7 +29,7 @@ vtkIdTypeArray* IdArray(vtkFieldData* data, const char* name)
   return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
 }
 
-// Gathers input k's points, corners, curves and patch triangles (serial), from its patch
+// Gathers input k's points, corners, curves and patch triangles, from its patch
 // layout (vtkMIMeshPatchLayout, which checked the patches) and its parameters; the grids are
 // built afterwards, in parallel. Returns an error message, or empty.
 std::string GatherInput(vtkPolyData* mesh, int k, vtkMIMeshBaseTopology* base, InputLocator& in)
@@ -135,9 +135,18 @@ std::string Build(const std::vector<vtkPolyData*>& meshes, vtkMIMeshBaseTopology
 {
   const int K = static_cast<int>(meshes.size());
   inputs.resize(K);
-  for (int k = 0; k < K; ++k)
+  // The inputs at once (each reads its own mesh); the first error in the inputs' order.
+  std::vector<std::string> errors(K);
+  vtkSMPTools::For(0, K, 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        errors[k] = GatherInput(meshes[k], firstIndex + static_cast<int>(k), topology, inputs[k]);
+      }
+    });
+  for (const std::string& error : errors)
   {
-    const std::string error = GatherInput(meshes[k], firstIndex + k, topology, inputs[k]);
     if (!error.empty())
     {
       return error;

@@ -9,6 +9,7 @@
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshHierarchyFormat.h"
 #include "vtkObjectFactory.h"
+#include "vtkSMPTools.h"
 #include "vtkStringArray.h"
 
 #include <nlohmann/json.hpp>
@@ -221,16 +222,31 @@ void RecordProvenance(vtkFieldData* field, Content& c)
     {}, {}, {} };
   Content::Attribute hashes{ format::InputHashes, format::StringArray, 1,
     files->GetNumberOfValues(), {}, {}, {} };
-  for (vtkIdType k = 0; k < files->GetNumberOfValues(); ++k)
+  // The files at once (each hash is a serial pass over its bytes).
+  const vtkIdType K = files->GetNumberOfValues();
+  std::vector<std::string> names(K), hashOf(K);
+  std::vector<std::uint64_t> sizeOf(K, 0);
+  std::vector<char> read(K, 0);
+  for (vtkIdType k = 0; k < K; ++k)
   {
-    std::uint64_t size = 0;
-    std::string hash;
-    if (!format::Fingerprint(files->GetValue(k), size, hash))
+    names[k] = files->GetValue(k);
+  }
+  vtkSMPTools::For(0, K, 1,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType k = first; k < last; ++k)
+      {
+        read[k] = format::Fingerprint(names[k], sizeOf[k], hashOf[k]) ? 1 : 0;
+      }
+    });
+  for (vtkIdType k = 0; k < K; ++k)
+  {
+    if (!read[k])
     {
       return;
     }
-    sizes.Integers.push_back(static_cast<std::int64_t>(size));
-    hashes.Strings.push_back(hash);
+    sizes.Integers.push_back(static_cast<std::int64_t>(sizeOf[k]));
+    hashes.Strings.push_back(hashOf[k]);
   }
   c.Attributes.push_back(std::move(sizes));
   c.Attributes.push_back(std::move(hashes));

@@ -3,12 +3,15 @@
 // 34,848 triangles): the median of RUNS executions of Update(), and of the weights and solves
 // within it (GetSolveTime), for each solver and weighting; each run is also checked for flips.
 // Then the solve of eq. (1) alone on grid systems of 1k to 65k unknowns (MultigridGridSystem.h,
-// as TestMultigrid), BiCGSTAB with Jacobi's preconditioner against the multigrid's
-// (vtkMIMeshMultigrid.h): iterations and median milliseconds, one thread.
+// as TestMultigrid), BiCGSTAB on both right sides at once with Jacobi's preconditioner against
+// the multigrid's (vtkMIMeshBiCGSTAB.h, vtkMIMeshMultigrid.h), and Eigen's BiCGSTAB column by
+// column with the multigrid: iterations (of the last column) and median milliseconds, one
+// thread.
 //
 //   build/bin/mimesh_benchmark_parameterize [N] [RUNS]
 #include "MultigridGridSystem.h"
 #include "TestParameterizeFixture.h"
+#include "vtkMIMeshBiCGSTAB.h"
 #include "vtkMIMeshMultigrid.h"
 
 #include <Eigen/IterativeLinearSolvers>
@@ -64,42 +67,73 @@ int main(int argc, char* argv[])
     }
   }
 
-  std::printf("\nBiCGSTAB on grid systems (relative residual 1e-13), medians of %d runs\n", runs);
-  std::printf("%9s %18s %9s %18s %9s %9s\n", "unknowns", "Jacobi iterations", "ms",
-    "multigrid iter.", "ms", "setup ms");
-  for (int side : { 32, 64, 128, 256 })
+  // The solve of eq. (1) as the parameterization runs it: both right sides at once
+  // (vtkMIMeshBiCGSTAB.h), with Jacobi's preconditioner or the multigrid; and Eigen's BiCGSTAB
+  // with the multigrid, column by column (the same solution to the last bit), for the ratio.
+  std::printf("\nBiCGSTAB on grid systems of two right sides (relative residual 1e-13), medians "
+              "of %d runs, one thread\n",
+    runs);
+  std::printf("%9s %12s %9s %12s %9s %9s %14s\n", "unknowns", "Jacobi iter.", "ms", "multigrid it.",
+    "ms", "setup ms", "Eigen's MG ms");
+  auto seconds = [](auto&& f)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  auto median = [](std::vector<double> v)
+  {
+    std::sort(v.begin(), v.end());
+    return 1e3 * v[v.size() / 2];
+  };
+  for (int side : { 16, 23, 32, 45, 64, 128, 256 })
   {
     const GridSystem system = MakeGridSystem(side, 1.0);
     long jacobiIterations = 0, multigridIterations = 0;
-    std::vector<double> jacobi, multigrid, setup;
+    std::vector<double> jacobi, multigrid, setup, eigen;
     for (int run = 0; run < runs; ++run)
     {
-      auto start = std::chrono::steady_clock::now();
+      Eigen::MatrixXd x;
+      jacobi.push_back(seconds(
+        [&]
+        {
+          mimesh::solve::JacobiPreconditioner preconditioner;
+          preconditioner.Compute(system.A);
+          x = Eigen::MatrixXd::Zero(system.A.rows(), 2);
+          status |=
+            mimesh::solve::BiCGSTAB(system.A, preconditioner, system.B, x, 1e-13) == Eigen::Success
+              ? 0
+              : 1;
+        }));
+      mimesh::solve::AggregationMultigrid preconditioner;
+      setup.push_back(seconds([&] { preconditioner.compute(system.A); }));
+      multigrid.push_back(setup.back() + seconds(
+                                           [&]
+                                           {
+                                             x = Eigen::MatrixXd::Zero(system.A.rows(), 2);
+                                             status |=
+                                               mimesh::solve::BiCGSTAB(system.A, preconditioner,
+                                                 system.B, x, 1e-13) == Eigen::Success
+                                                 ? 0
+                                                 : 1;
+                                           }));
+      eigen.push_back(seconds(
+        [&]
+        {
+          Eigen::BiCGSTAB<RowMatrix, mimesh::solve::AggregationMultigrid> aggregation;
+          aggregation.setTolerance(1e-13);
+          aggregation.compute(system.A);
+          x = aggregation.solve(system.B);
+          multigridIterations = static_cast<long>(aggregation.iterations());
+        }));
       Eigen::BiCGSTAB<RowMatrix> plain;
       plain.setTolerance(1e-13);
       plain.compute(system.A);
-      Eigen::MatrixXd x = plain.solve(system.B);
-      jacobi.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      plain.solve(system.B);
       jacobiIterations = static_cast<long>(plain.iterations());
-      start = std::chrono::steady_clock::now();
-      Eigen::BiCGSTAB<RowMatrix, mimesh::solve::AggregationMultigrid> aggregation;
-      aggregation.setTolerance(1e-13);
-      aggregation.compute(system.A);
-      setup.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      x = aggregation.solve(system.B);
-      multigrid.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      multigridIterations = static_cast<long>(aggregation.iterations());
-      status |= plain.info() == Eigen::Success && aggregation.info() == Eigen::Success ? 0 : 1;
     }
-    std::sort(jacobi.begin(), jacobi.end());
-    std::sort(multigrid.begin(), multigrid.end());
-    std::sort(setup.begin(), setup.end());
-    std::printf("%9d %18ld %9.1f %18ld %9.1f %9.1f\n", side * side, jacobiIterations,
-      1e3 * jacobi[runs / 2], multigridIterations, 1e3 * multigrid[runs / 2],
-      1e3 * setup[runs / 2]);
+    std::printf("%9d %12ld %9.2f %12ld %9.2f %9.2f %14.2f\n", side * side, jacobiIterations,
+      median(jacobi), multigridIterations, median(multigrid), median(setup), median(eigen));
   }
   return status;
 }
