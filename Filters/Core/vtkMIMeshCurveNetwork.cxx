@@ -43,10 +43,10 @@ vtkIdType FirstStep(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, cons
 // sectors when it starts or ends at one.
 bool TraceEdgeSegment(CurveTracer& tracer, const CutMesh& mesh, const vtkMIMeshBaseTopology* base,
   const CurveEnds& ends, const std::vector<char>& traced, const TraceSettings& settings,
-  vtkIdType e, size_t i, std::vector<PathPoint>& path, bool& repaired)
+  vtkIdType e, size_t i, Marks& sourceFaces, Marks& targetFaces, std::vector<PathPoint>& path,
+  bool& repaired)
 {
   const auto& w = ends.Waypoints[e];
-  std::vector<char> sourceFaces, targetFaces;
   SearchRequest r;
   r.Source = w[i];
   r.Target = w[i + 1];
@@ -56,12 +56,12 @@ bool TraceEdgeSegment(CurveTracer& tracer, const CutMesh& mesh, const vtkMIMeshB
   if (settings.Construct && i == 0)
   {
     SectorFaces(mesh, base, ends, traced, e, base->Edge(e).first, sourceFaces);
-    r.SourceFaces = &sourceFaces;
+    r.SourceFaces = &sourceFaces.Values();
   }
   if (settings.Construct && i + 2 == w.size())
   {
     SectorFaces(mesh, base, ends, traced, e, base->Edge(e).second, targetFaces);
-    r.TargetFaces = &targetFaces;
+    r.TargetFaces = &targetFaces.Values();
   }
   return TraceSegment(tracer, r, settings.Refine, path, repaired);
 }
@@ -115,9 +115,9 @@ std::vector<vtkIdType> OrderEdges(const CutMesh& mesh, const vtkMIMeshBaseTopolo
 
 //------------------------------------------------------------------------------
 void SectorFaces(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, const CurveEnds& ends,
-  const std::vector<char>& traced, vtkIdType e, vtkIdType a, std::vector<char>& allowed)
+  const std::vector<char>& traced, vtkIdType e, vtkIdType a, Marks& allowed)
 {
-  allowed.assign(mesh.T.size(), 0);
+  allowed.Reset(mesh.T.size());
   const auto& ring = base->Ring(a);
   const vtkIdType other = base->Edge(e).first == a ? base->Edge(e).second : base->Edge(e).first;
   const auto j = std::find(ring.begin(), ring.end(), other) - ring.begin();
@@ -142,7 +142,7 @@ void SectorFaces(const CutMesh& mesh, const vtkMIMeshBaseTopology* base, const C
   const auto faces = mesh.Ring(ends.CornerOf[a], tracedCount >= 2 ? prev : -1);
   for (const auto& f : faces)
   {
-    allowed[f[0]] = 1;
+    allowed.Mark(f[0]);
     if (tracedCount >= 2 && f[2] == next)
     {
       break;
@@ -161,6 +161,7 @@ TraceOutcome TraceCurves(CutMesh& mesh, const vtkMIMeshBaseTopology* base, const
   std::vector<char> traced(ne, 0);
   // Steiner points are spread by length: an edge longer than the mean gets more of them.
   CurveTracer tracer(mesh, settings.Refine.MeanEdge);
+  Marks sourceFaces, targetFaces; // the corners' sectors, kept from one curve to the next
   const auto traceStart = Clock::now();
   for (vtkIdType e : order)
   {
@@ -171,7 +172,8 @@ TraceOutcome TraceCurves(CutMesh& mesh, const vtkMIMeshBaseTopology* base, const
     {
       std::vector<PathPoint> path;
       bool repaired = false;
-      ok = TraceEdgeSegment(tracer, mesh, base, ends, traced, settings, e, i, path, repaired);
+      ok = TraceEdgeSegment(
+        tracer, mesh, base, ends, traced, settings, e, i, sourceFaces, targetFaces, path, repaired);
       if (!ok)
       {
         break;

@@ -34,12 +34,12 @@ struct CurveEnds
 MIMESHFILTERSCORE_EXPORT std::vector<vtkIdType> OrderEdges(const CutMesh& mesh,
   const vtkMIMeshBaseTopology* base, const CurveEnds& ends, bool spanningTreeFirst);
 
-/// Marks in `allowed` (one entry per mesh face) the faces around corner a in which the curve
-/// of base edge e may leave it: the sector between the traced curves that neighbour e in the
-/// base mesh's counter-clockwise order at a. With fewer than two of them traced, all faces.
+/// Marks in `allowed` (reset first: one mark per mesh face) the faces around corner a in which
+/// the curve of base edge e may leave it: the sector between the traced curves that neighbour
+/// e in the base mesh's counter-clockwise order at a. With fewer than two of them traced, all
+/// faces around a.
 MIMESHFILTERSCORE_EXPORT void SectorFaces(const CutMesh& mesh, const vtkMIMeshBaseTopology* base,
-  const CurveEnds& ends, const std::vector<char>& traced, vtkIdType e, vtkIdType a,
-  std::vector<char>& allowed);
+  const CurveEnds& ends, const std::vector<char>& traced, vtkIdType e, vtkIdType a, Marks& allowed);
 
 /// How TraceCurves traces (vtkMIMeshPatchPartition's parameters).
 struct TraceSettings

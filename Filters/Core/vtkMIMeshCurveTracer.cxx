@@ -393,8 +393,8 @@ void Corridor::Grow(const CutMesh& mesh, const std::vector<PathPoint>& path, int
 {
   // A face is marked when a ring grows through it, which sets Near for all its corners: met
   // again, it has nothing more to give.
-  this->Near.assign(mesh.P.size(), 0);
-  this->FaceMarks.assign(mesh.T.size(), 0);
+  this->Near.Reset(mesh.P.size());
+  this->FaceMarks.Reset(mesh.T.size());
   this->Frontier.clear();
   for (const PathPoint& n : path)
   {
@@ -402,7 +402,7 @@ void Corridor::Grow(const CutMesh& mesh, const std::vector<PathPoint>& path, int
     {
       if (v >= 0 && !this->Near[v])
       {
-        this->Near[v] = 1;
+        this->Near.Mark(v, 1);
         this->Frontier.push_back(v);
       }
     }
@@ -418,12 +418,12 @@ void Corridor::Grow(const CutMesh& mesh, const std::vector<PathPoint>& path, int
         {
           continue;
         }
-        this->FaceMarks[f] = 1;
+        this->FaceMarks.Mark(f);
         for (vtkIdType w : mesh.T[f])
         {
           if (!this->Near[w])
           {
-            this->Near[w] = static_cast<char>(ring + 1);
+            this->Near.Mark(w, static_cast<char>(ring + 1));
             this->Grown.push_back(w);
           }
         }
@@ -436,7 +436,7 @@ void Corridor::Grow(const CutMesh& mesh, const std::vector<PathPoint>& path, int
   {
     for (vtkIdType f : mesh.VF[v])
     {
-      this->FaceMarks[f] = 1;
+      this->FaceMarks.Mark(f);
     }
   }
 }
@@ -533,7 +533,7 @@ bool TraceSegment(CurveTracer& tracer, const SearchRequest& coarse, const Refine
     return false;
   }
   CurveStraightener straightener(tracer.GetMesh(), r, settings.MeanEdge);
-  Corridor corridor;
+  Corridor& corridor = tracer.GetCorridor();
   result = Finish(path, straightener, settings.Straighten);
   // Again around the new path while the last one ran near the corridor's rim (the coarse
   // path can lie several rings off the valley the refined graph finds), at most 4 times.

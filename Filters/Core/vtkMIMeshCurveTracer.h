@@ -63,6 +63,58 @@ struct SearchRequest
   }
 };
 
+/// Marks on a mesh's elements (faces or vertices) kept from one use to the next: Reset clears
+/// only what was marked since the last one, so that a use costs what it marks, not the
+/// mesh's size (the cut mesh grows as curves are cut in: Reset grows the marks with it).
+class Marks
+{
+public:
+  void Reset(size_t size)
+  {
+    for (vtkIdType i : this->Marked)
+    {
+      this->Value[i] = 0;
+    }
+    this->Marked.clear();
+    if (this->Value.size() < size)
+    {
+      this->Value.resize(size, 0);
+    }
+  }
+  void Mark(vtkIdType i, char value = 1)
+  {
+    if (!this->Value[i])
+    {
+      this->Marked.push_back(i);
+    }
+    this->Value[i] = value;
+  }
+  char operator[](vtkIdType i) const { return this->Value[i]; }
+  const std::vector<char>& Values() const { return this->Value; }
+
+private:
+  std::vector<char> Value;
+  std::vector<vtkIdType> Marked;
+};
+
+/// The faces of every vertex within `rings` - 1 rings of a path's vertices (and the faces of
+/// the outermost ring's vertices): where the refined search may go. Each vertex in it knows
+/// its ring (1 on the path).
+class MIMESHFILTERSCORE_EXPORT Corridor
+{
+public:
+  void Grow(const CutMesh& mesh, const std::vector<PathPoint>& path, int rings);
+  /// Per mesh face: 1 inside the corridor.
+  const std::vector<char>& Faces() const { return this->FaceMarks.Values(); }
+  /// The outermost ring that a path's nodes reach (0 when none lies in the corridor).
+  int Reach(const std::vector<Node>& path) const;
+
+private:
+  Marks FaceMarks;
+  Marks Near; // ring + 1 of each vertex in the corridor, 0 outside
+  std::vector<vtkIdType> Frontier, Grown;
+};
+
 class MIMESHFILTERSCORE_EXPORT CurveTracer
 {
 public:
@@ -96,6 +148,9 @@ public:
   static double Fraction(const Node& n) { return n.B < 0 ? 0.0 : double(n.I) / double(n.N + 1); }
 
   const CutMesh& GetMesh() const { return this->Mesh; }
+
+  /// The corridor TraceSegment's refined searches grow, kept between them.
+  Corridor& GetCorridor() { return this->Scratch; }
 
   Point Position(const Node& n) const
   {
@@ -178,25 +233,8 @@ private:
   std::vector<unsigned> VertexStamp;
   std::vector<int> VertexNode;
   std::vector<FaceCache> FaceNodes;
+  Corridor Scratch;
 };
-/// The faces of every vertex within `rings` - 1 rings of a path's vertices (and the faces of
-/// the outermost ring's vertices): where the refined search may go. Each vertex in it knows
-/// its ring (1 on the path).
-class MIMESHFILTERSCORE_EXPORT Corridor
-{
-public:
-  void Grow(const CutMesh& mesh, const std::vector<PathPoint>& path, int rings);
-  /// Per mesh face: 1 inside the corridor.
-  const std::vector<char>& Faces() const { return this->FaceMarks; }
-  /// The outermost ring that a path's nodes reach (0 when none lies in the corridor).
-  int Reach(const std::vector<Node>& path) const;
-
-private:
-  std::vector<char> FaceMarks;
-  std::vector<char> Near; // ring + 1 of each vertex in the corridor, 0 outside
-  std::vector<vtkIdType> Frontier, Grown;
-};
-
 /// How TraceSegment refines and shortens (vtkMIMeshPatchPartition's parameters).
 struct RefineSettings
 {
