@@ -197,43 +197,49 @@ struct Surface
         }
       }
     }
-    struct Link
+    // The links between touching regions, as (B, Length) per region A: counted, placed (a
+    // counting sort by A), then each region's few sorted by (B, Length); of each (A, B) the
+    // shortest is kept.
+    const vtkIdType S = static_cast<vtkIdType>(seeds.size());
+    auto eachLink = [&](auto&& f)
     {
-      vtkIdType A, B;
-      double Length;
-      bool operator<(const Link& o) const
+      for (vtkIdType u = 0; u < n; ++u)
       {
-        return std::tie(this->A, this->B, this->Length) < std::tie(o.A, o.B, o.Length);
-      }
-    };
-    std::vector<Link> links;
-    for (vtkIdType u = 0; u < n; ++u)
-    {
-      for (vtkIdType i = this->Edges.Start[u]; i < this->Edges.Start[u + 1]; ++i)
-      {
-        const vtkIdType w = this->Edges.Next[i];
-        if (label[u] >= 0 && label[w] >= 0 && label[u] != label[w])
+        for (vtkIdType i = this->Edges.Start[u]; i < this->Edges.Start[u + 1]; ++i)
         {
-          links.push_back(
-            { label[u], label[w], distance[u] + this->Edges.Length[i] + distance[w] });
+          const vtkIdType w = this->Edges.Next[i];
+          if (label[u] >= 0 && label[w] >= 0 && label[u] != label[w])
+          {
+            f(label[u], label[w], distance[u] + this->Edges.Length[i] + distance[w]);
+          }
         }
       }
+    };
+    std::vector<vtkIdType> first(S + 1, 0);
+    eachLink([&](vtkIdType a, vtkIdType, double) { ++first[a + 1]; });
+    for (vtkIdType a = 0; a < S; ++a)
+    {
+      first[a + 1] += first[a];
     }
-    std::sort(links.begin(), links.end());
+    std::vector<std::pair<vtkIdType, double>> links(first[S]);
+    {
+      std::vector<vtkIdType> at(first.begin(), first.end() - 1);
+      eachLink([&](vtkIdType a, vtkIdType b, double length) { links[at[a]++] = { b, length }; });
+    }
     Graph& g = this->Coarse;
-    g.Start.assign(seeds.size() + 1, 0);
-    for (size_t i = 0; i < links.size(); ++i)
+    g.Start.assign(S + 1, 0);
+    for (vtkIdType a = 0; a < S; ++a)
     {
-      if (i == 0 || links[i].A != links[i - 1].A || links[i].B != links[i - 1].B)
+      std::sort(links.begin() + first[a], links.begin() + first[a + 1]);
+      for (vtkIdType i = first[a]; i < first[a + 1]; ++i)
       {
-        ++g.Start[links[i].A + 1];
-        g.Next.push_back(links[i].B);
-        g.Length.push_back(links[i].Length);
+        if (i == first[a] || links[i].first != links[i - 1].first)
+        {
+          g.Next.push_back(links[i].first);
+          g.Length.push_back(links[i].second);
+        }
       }
-    }
-    for (size_t a = 0; a < seeds.size(); ++a)
-    {
-      g.Start[a + 1] += g.Start[a];
+      g.Start[a + 1] = static_cast<vtkIdType>(g.Next.size());
     }
     this->Node.swap(label);
     this->Near = 10.0 * h;
