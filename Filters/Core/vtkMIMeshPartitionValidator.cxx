@@ -226,6 +226,7 @@ PatchRegions GatherPatches(const CutMesh& mesh, const vtkMIMeshBaseTopology* bas
     }
   }
   patches.Region.assign(patches.Faces.size(), -1);
+  std::vector<vtkIdType> stack, across; // kept from one face to the next
   for (size_t start = 0; start < patches.Faces.size(); ++start)
   {
     if (patches.Region[start] >= 0)
@@ -233,7 +234,7 @@ PatchRegions GatherPatches(const CutMesh& mesh, const vtkMIMeshBaseTopology* bas
       continue;
     }
     const vtkIdType id = static_cast<vtkIdType>(patches.Patch.size());
-    std::vector<vtkIdType> stack{ static_cast<vtkIdType>(start) };
+    stack.assign(1, static_cast<vtkIdType>(start));
     patches.Region[start] = id;
     std::set<vtkIdType> sides;
     while (!stack.empty())
@@ -248,7 +249,9 @@ PatchRegions GatherPatches(const CutMesh& mesh, const vtkMIMeshBaseTopology* bas
         {
           continue;
         }
-        for (vtkIdType g : mesh.FacesOfEdge(u, w))
+        across.clear();
+        mesh.AppendFacesOfEdge(u, w, across);
+        for (vtkIdType g : across)
         {
           const vtkIdType cg = compact[g];
           if (cg >= 0 && patches.Region[cg] < 0)
