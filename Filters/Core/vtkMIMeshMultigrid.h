@@ -20,7 +20,9 @@
 // The cycle is a fixed linear operator, which BiCGSTAB requires of a preconditioner.
 //
 // Eigen's preconditioner interface: compute (or analyzePattern + factorize), info, solve.
-// compute takes a square row-major sparse matrix with a non-zero diagonal.
+// compute takes a square row-major sparse matrix with a non-zero diagonal. It is also a
+// mimesh::solve::Preconditioner (vtkMIMeshBiCGSTAB.h): Apply cycles two right sides at once,
+// interleaved on every level, each as solve would.
 #ifndef vtkMIMeshMultigrid_h
 #define vtkMIMeshMultigrid_h
 

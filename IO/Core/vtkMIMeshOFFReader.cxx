@@ -14,6 +14,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -350,9 +351,16 @@ int vtkMIMeshOFFReader::RequestData(vtkInformation* vtkNotUsed(request),
     return 0;
   }
   // Read in blocks into one string (a stream's rdbuf copy goes through a stringbuf that
-  // grows by doubling, and str() copies it once more).
+  // grows by doubling, and str() copies it once more), room for a regular file's size made
+  // first, so that the string does not grow by doubling either.
   std::string text;
   {
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(fileName, ec);
+    if (!ec && std::filesystem::is_regular_file(fileName, ec) && !ec && size < (size_t(1) << 40))
+    {
+      text.reserve(static_cast<size_t>(size));
+    }
     std::vector<char> block(1 << 20);
     while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
     {
