@@ -115,6 +115,11 @@ int main(int argc, char** argv)
   // explicit malloc_trim still returns what the inputs' branches freed.
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // The heap grows by at least 64 MiB at a time (M_TOP_PAD; glibc's default is 128 KiB), so
+  // that each growth holds whole 2 MiB huge pages for the kernel to map (above): on the
+  // 1.5M-face build 7 times fewer page faults again and 8% less time; the quadrupeds' peak
+  // grows by 1.6 MiB (memory is resident only where touched).
+  mallopt(M_TOP_PAD, 64 << 20);
 #endif
   vtkNew<CommandLineOutputWindow> output;
   vtkOutputWindow::SetInstance(output);
