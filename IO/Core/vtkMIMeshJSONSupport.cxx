@@ -1,5 +1,8 @@
 #include "vtkMIMeshJSONSupport.h"
 
+#include <algorithm>
+#include <cstdint>
+
 #include <fstream>
 #include <sstream>
 
@@ -65,15 +68,23 @@ void CheckFormat(
   {
     throw Error("not " + what + ": 'format' must be \"" + format + "\"");
   }
+  // Read as the JSON number it is (a signed or unsigned 64-bit integer), never narrowed: a
+  // version of 2^32 + 1 is not version 1.
   const auto version = doc.find("version");
-  if (version == doc.end() || !version->is_number_integer() || version->get<int>() < 1)
+  const bool integer = version != doc.end() && version->is_number_integer();
+  const std::uint64_t value =
+    !integer ? 0
+    : version->is_number_unsigned()
+      ? version->get<std::uint64_t>()
+      : static_cast<std::uint64_t>(std::max<std::int64_t>(0, version->get<std::int64_t>()));
+  if (value < 1)
   {
     throw Error("'version' must be a positive integer");
   }
-  if (version->get<int>() > 1)
+  if (value > 1)
   {
-    throw Error("version " + std::to_string(version->get<int>()) +
-                " is newer than this reader, which reads version 1");
+    throw Error(
+      "version " + std::to_string(value) + " is newer than this reader, which reads version 1");
   }
 }
 

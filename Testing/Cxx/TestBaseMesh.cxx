@@ -242,6 +242,17 @@ TEST(BaseMesh, FileLevelErrors)
     "not a base interpolation mesh: 'format' must be \"mimesh-base\"");
   EXPECT_EQ(ErrorFor("{\"format\": \"mimesh-base\", \"version\": 2}"),
     "version 2 is newer than this reader, which reads version 1");
+  // A version beyond 32 bits is not narrowed to one this reader reads (2^32 + 1 is not 1).
+  EXPECT_EQ(ErrorFor("{\"format\": \"mimesh-base\", \"version\": 4294967297}"),
+    "version 4294967297 is newer than this reader, which reads version 1");
+  EXPECT_EQ(ErrorFor("{\"format\": \"mimesh-base\", \"version\": 18446744073709551615}"),
+    "version 18446744073709551615 is newer than this reader, which reads version 1");
+  for (const char* bad : { "0", "-1", "-4294967295", "1.0", "\"1\"" })
+  {
+    EXPECT_EQ(ErrorFor(std::string("{\"format\": \"mimesh-base\", \"version\": ") + bad + "}"),
+      "'version' must be a positive integer")
+      << bad;
+  }
   EXPECT_EQ(ErrorFor("{\"format\": \"mimesh-base\", \"version\": 1}"), "the file has no 'inputs'");
   EXPECT_EQ(ErrorFor(BaseText(OctahedronVertices, OctahedronTriangles, "", Inputs({ "cow" }))),
     "'inputs' must list at least 2 mesh files (the method morphs K >= 2)");
