@@ -65,6 +65,24 @@ struct Surface
   std::vector<double> CumulativeArea;          ///< per triangle: area of triangles 0..t
   double EdgeLength = 0.0;                     ///< of all edges
   double Diagonal = 0.0;                       ///< of the bounding box of the used points
+  Vec3 Low{}, High{};                          ///< that bounding box
+
+  /// The distance from p to the bounding box when it is so much larger than the box that
+  /// every point of the surface is at that distance to the last bit (over 2^53 diagonals
+  /// away), or -1. There the tree cannot tell its boxes apart (their distances round alike)
+  /// and would visit every one of them for each query: a far outlier (a vertex at 3e38)
+  /// would make a measurement run for minutes.
+  double FarDistance(const Vec3& p) const
+  {
+    double d2 = 0.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      const double out = std::max({ this->Low[j] - p[j], 0.0, p[j] - this->High[j] });
+      d2 += out * out;
+    }
+    const double d = std::sqrt(d2);
+    return d > 0x1p53 * this->Diagonal ? d : -1.0;
+  }
   // The trees point into these two: never resized once the trees are built. A triangle
   // whose supporting plane CGAL finds degenerate goes in as its longest edge instead: CGAL
   // 5.5 projects onto such a triangle's edge with the largest signed coordinate difference,
@@ -79,9 +97,9 @@ struct Surface
   Vec3 NormalNear(const Vec3& p) const
   {
     const Point3 q(p[0], p[1], p[2]);
-    if (this->Triangles3.empty())
+    if (this->Triangles3.empty() || this->FarDistance(p) >= 0.0)
     {
-      return { 0.0, 0.0, 0.0 };
+      return { 0.0, 0.0, 0.0 }; // none, or every triangle as near as the others
     }
     const auto hit = this->TriangleSearch.closest_point_and_primitive(q);
     if (!this->Slivers.empty() &&
@@ -95,6 +113,11 @@ struct Surface
   }
   double Distance(const Vec3& p) const
   {
+    const double far = this->FarDistance(p);
+    if (far >= 0.0)
+    {
+      return far;
+    }
     const Point3 q(p[0], p[1], p[2]);
     double d2 = std::numeric_limits<double>::infinity();
     if (!this->Triangles3.empty())
@@ -232,6 +255,8 @@ std::unique_ptr<Surface> LoadSurface(vtkPolyData* data, const std::string& what,
     }
   }
   s->Diagonal = Length(lo, hi);
+  s->Low = lo;
+  s->High = hi;
 
   BuildTree(s->Triangles3, s->TriangleSearch);
   BuildTree(s->Slivers, s->SliverSearch);

@@ -260,6 +260,25 @@ TEST(SurfaceDistance, PlaneOffsetAlongItsNormalIsAtThatOffsetEverywhere)
   EXPECT_NEAR(filter->GetRMSPercent(), 5.0 / std::sqrt(2.0), 1e-9);
 }
 
+// A square lifted 1e30 above another (over 2^53 of its diagonals, where every point of the
+// reference is as far as the others to the last bit): every distance is the lift, and the
+// fold test finds no nearest triangle to compare with (the far-field answer of
+// Surface::FarDistance, which the tree could only give by visiting every box).
+TEST(SurfaceDistance, AFarAwaySurfaceIsAtItsDistanceToTheLastBit)
+{
+  auto s = Square();
+  vtkNew<vtkTransform> lift;
+  lift->Translate(0, 0, 1e30);
+  auto a = Moved(s, lift);
+  vtkNew<vtkMIMeshSurfaceDistance> filter;
+  ASSERT_TRUE(Execute(filter, a, s).Succeeded);
+  EXPECT_EQ(filter->GetForwardMax(), 1e30);
+  EXPECT_NEAR(filter->GetForwardRMS(), 1e30, 1e18); // a mean of many squares, rounded
+  const double* range = Distances(filter->GetOutput(0))->GetRange();
+  EXPECT_EQ(range[0], 1e30);
+  EXPECT_EQ(range[1], 1e30);
+}
+
 TEST(SurfaceDistance, PlaneShiftedSidewaysHasTheAnalyticRMSAndMax)
 {
   // A = S moved by t along x and h along z. Over 1 - t of either square the distance is h;
