@@ -208,7 +208,7 @@ void DeclareBake(CLI::App* command, BakeOptions& options)
     ->check(CLI::IsMember({ "object", "tangent" }))
     ->capture_default_str();
   command->add_option("--level", options.level, "For --space tangent: the level L (M^L)")
-    ->check(CLI::NonNegativeNumber);
+    ->check(CountFromZero("a level (0 for the base mesh, 1, 2, ...)"));
   command->add_flag("--storage", options.storage,
     "Then print the bytes stored, the MIMesh file and the maps, against the inputs written as "
     "OBJ (paper Table 2)");

@@ -267,6 +267,18 @@ CLI::Validator FiniteNumber()
     "NUMBER");
 }
 
+CLI::Validator CountFromZero(const std::string& what)
+{
+  return CLI::Validator(
+    [what](std::string& text)
+    {
+      const bool digits = !text.empty() && text.size() <= 9 &&
+                          text.find_first_not_of("0123456789") == std::string::npos;
+      return digits ? std::string() : "'" + text + "' is not " + what;
+    },
+    "INT >= 0");
+}
+
 bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& inputs)
 {
   for (const std::string& input : inputs)

@@ -112,9 +112,12 @@ bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& 
 
 ///@{
 /// Option checks CLI11 lacks: a value that is not empty, a number that is finite (CLI::Range
-/// lets NaN through, since every comparison with it is false).
+/// lets NaN through, since every comparison with it is false), a count from 0 (an input's
+/// index, a level: CLI::NonNegativeNumber's refusal names a range up to the largest double),
+/// `what` naming it in the refusal ("an input's index (0 for the first input, 1, 2, ...)").
 CLI::Validator NonEmpty();
 CLI::Validator FiniteNumber();
+CLI::Validator CountFromZero(const std::string& what);
 ///@}
 
 /// `value` as JSON text (indented by 2) for --json: always valid UTF-8, since every byte of its
