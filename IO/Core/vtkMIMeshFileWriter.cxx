@@ -12,6 +12,11 @@
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <unistd.h>
+
 vtkMIMeshFileWriter::vtkMIMeshFileWriter(const char* dataType, const char* noun)
   : FileName(nullptr)
   , DataType(dataType)
@@ -81,13 +86,41 @@ void vtkMIMeshFileWriter::Silence(vtkObject* formatWriter)
   formatWriter->AddObserver(vtkCommand::ErrorEvent, quiet);
 }
 
-bool vtkMIMeshFileWriter::CommitFile(bool written, const std::string& temporary)
+namespace
+{
+// Why a file cannot be made at `path` as far as its directory tells: missing, not a directory,
+// not writable; empty when the directory is fine.
+std::string DirectoryProblem(const std::string& path)
+{
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  const std::filesystem::path directory = parent.empty() ? "." : parent;
+  std::error_code ec;
+  if (!std::filesystem::exists(directory, ec))
+  {
+    return "the directory " + directory.string() + " does not exist";
+  }
+  if (!std::filesystem::is_directory(directory, ec))
+  {
+    return directory.string() + " is not a directory";
+  }
+  if (::access(directory.c_str(), W_OK) != 0)
+  {
+    return "the directory " + directory.string() + ": " + std::strerror(errno);
+  }
+  return "";
+}
+}
+
+bool vtkMIMeshFileWriter::CommitFile(
+  bool written, const std::string& temporary, const std::string& why)
 {
   const std::string path = this->FileName;
   if (!written)
   {
     vtkMIMeshAtomicFile::Discard(temporary);
-    this->Refuse(path + ": cannot write the file");
+    const std::string directory = DirectoryProblem(path);
+    const std::string reason = !directory.empty() ? directory : why;
+    this->Refuse(path + ": cannot write the file" + (reason.empty() ? "" : " (" + reason + ")"));
     return false;
   }
   std::string error;

@@ -67,8 +67,10 @@ protected:
   /// one message).
   static void Silence(vtkObject* formatWriter);
   /// For WriteData: renames `temporary` to FileName when `written`; otherwise, or when the
-  /// rename fails, removes it and refuses. Returns whether the file is in place.
-  bool CommitFile(bool written, const std::string& temporary);
+  /// rename fails, removes it and refuses, with the reason: the directory's (missing, not a
+  /// directory, not writable) or else `why` (the format writer's, when it gives one). Returns
+  /// whether the file is in place.
+  bool CommitFile(bool written, const std::string& temporary, const std::string& why = "");
   /// Raises and keeps `message` (vtkMIMeshRefusal::Refuse); returns 0.
   int Refuse(const std::string& message);
   /// For WriteData of an image writer: `image`'s 8-bit pixels when they have between

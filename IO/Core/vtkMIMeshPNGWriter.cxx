@@ -32,5 +32,5 @@ void vtkMIMeshPNGWriter::WriteData()
     this->Refuse(path + ": " + why); // OpenImageIO could not be loaded: say why
     return;
   }
-  this->CommitFile(written, temporary); // "FILE: cannot write the file" when not written
+  this->CommitFile(written, temporary, why); // "FILE: cannot write the file (WHY)" when not
 }

@@ -304,7 +304,8 @@ TEST(MeshWriters, PolyDataWriterWritesEveryFormatWholeOrRefusesWithOneMessage)
   expectRefusal(
     dir + "/cow.xyz: unknown mesh format 'xyz', expected .vtp, .obj, .ply, .stl or .off");
   writer->SetFileName((dir + "/no/such/dir/cow.vtp").c_str());
-  expectRefusal(dir + "/no/such/dir/cow.vtp: cannot write the file");
+  expectRefusal(dir + "/no/such/dir/cow.vtp: cannot write the file (the directory " + dir +
+                "/no/such/dir does not exist)");
   writer->SetFileName(nullptr);
   expectRefusal("No file name given.");
   writer->SetFileName((dir + "/empty.vtp").c_str());

@@ -185,7 +185,8 @@ TEST(Rendering, PNGWriterWritesWholeFilesOrNothing)
   auto expectRefusal = [&](const std::string& expected)
   { ExpectWriteRefused(writer.Get(), expected, dir, { "cow.png" }); };
   writer->SetFileName((dir + "/no/such/dir/cow.png").c_str());
-  expectRefusal(dir + "/no/such/dir/cow.png: cannot write the file");
+  expectRefusal(dir + "/no/such/dir/cow.png: cannot write the file (the directory " + dir +
+                "/no/such/dir does not exist)");
   writer->SetFileName(nullptr);
   expectRefusal("No file name given.");
   writer->SetFileName((dir + "/empty.png").c_str());
