@@ -434,6 +434,57 @@ std::mutex RecordsMutex;
 
 vtkInformationKeyMacro(vtkMIMeshCheck, ANALYSIS, ObjectBase);
 
+std::string vtkMIMeshCheck::CheckPointIds(vtkPolyData* mesh, const std::string& what)
+{
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  vtkIdType n;
+  const vtkIdType* ids;
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    it->GetCurrentCell(n, ids);
+    for (vtkIdType j = 0; j < n; ++j)
+    {
+      if (ids[j] < 0 || ids[j] >= numPoints)
+      {
+        return "cell " + std::to_string(it->GetCurrentCellId()) + " of " + what + " uses point " +
+               std::to_string(ids[j]) + ", but there are " + std::to_string(numPoints) + " points";
+      }
+    }
+  }
+  return std::string();
+}
+
+std::string vtkMIMeshCheck::CheckInputPointIds(
+  vtkAlgorithm* algorithm, vtkInformationVector** inputVector)
+{
+  const int ports = algorithm->GetNumberOfInputPorts();
+  for (int port = 0; port < ports; ++port)
+  {
+    const bool repeatable =
+      algorithm->GetInputPortInformation(port)->Get(vtkAlgorithm::INPUT_IS_REPEATABLE()) != 0;
+    const int connections = inputVector[port]->GetNumberOfInformationObjects();
+    for (int c = 0; c < connections; ++c)
+    {
+      vtkPolyData* mesh = vtkPolyData::GetData(inputVector[port], c);
+      if (!mesh)
+      {
+        continue;
+      }
+      const std::string onPort = ports > 1 ? " on port " + std::to_string(port) : std::string();
+      const std::string what = repeatable  ? "input " + std::to_string(c) + onPort
+                               : ports > 1 ? "the mesh" + onPort
+                                           : std::string("the input");
+      std::string error = CheckPointIds(mesh, what);
+      if (!error.empty())
+      {
+        return error;
+      }
+    }
+  }
+  return std::string();
+}
+
 vtkMIMeshCheck::Result vtkMIMeshCheck::Analyze(vtkPolyData* mesh, bool checkGeometry)
 {
   vtkPoints* points = mesh->GetPoints();
@@ -595,6 +646,12 @@ int vtkMIMeshCheck::RequestData(vtkInformation* vtkNotUsed(request),
   if (!input)
   {
     vtkErrorMacro("No input mesh.");
+    return 0;
+  }
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    vtkErrorMacro(<< badIds);
     return 0;
   }
 

@@ -36,6 +36,7 @@
 #include "vtkPolyDataAlgorithm.h"
 
 class vtkInformationObjectBaseKey;
+class vtkInformationVector;
 
 #include <string> // for std::string
 
@@ -108,6 +109,23 @@ public:
   static Result Analyze(vtkPolyData* mesh, bool checkGeometry = true);
   /// The key under which Analyze keeps its result in a points array's information.
   static vtkInformationObjectBaseKey* ANALYSIS();
+
+  /**
+   * The first poly of `mesh` that uses a point the mesh does not have (an id < 0 or >= its
+   * number of points), as the refusal "cell C of WHAT uses point P, but there are N points";
+   * empty when every id is one of its points. Every stage checks its inputs with it (through
+   * CheckInputPointIds) before anything indexes with their ids.
+   */
+  static std::string CheckPointIds(vtkPolyData* mesh, const std::string& what);
+
+  /**
+   * CheckPointIds on every vtkPolyData input of `algorithm` (others are skipped), in port and
+   * connection order: the first refusal, or empty. An input is named "input C" on a filter of
+   * one repeatable port, "the input" on one of one plain port, "input C on port P" on a
+   * repeatable port of several and "the mesh on port P" on a plain one of several.
+   */
+  static std::string CheckInputPointIds(
+    vtkAlgorithm* algorithm, vtkInformationVector** inputVector);
 
   ///@{
   /// The results of the last execution.

@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshEdgeGraph.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshVectorMath.h"
@@ -662,6 +663,11 @@ int vtkMIMeshCheckLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   const std::string prefix = this->Source && *this->Source ? std::string(this->Source) + ": " : "";
   auto fail = [&](const std::string& m)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, prefix + m); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return fail(badIds);
+  }
   const int K = inputVector[1]->GetNumberOfInformationObjects();
   Base base;
   std::string error = mesh ? ReadBase(mesh, K, base) : "no base mesh";

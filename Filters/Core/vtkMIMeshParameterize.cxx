@@ -10,6 +10,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshBiCGSTAB.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshMultigrid.h"
 #include "vtkMIMeshPatchLayout.h"
 #include "vtkMIMeshRefusal.h"
@@ -707,6 +708,11 @@ int vtkMIMeshParameterize::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   this->Last = std::make_unique<Results>();
   this->LastError.clear();
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return this->Refuse(output, badIds);
+  }
   if (!input || !baseMesh)
   {
     return this->Refuse(

@@ -393,6 +393,11 @@ int vtkMIMeshPatchPartition::RequestData(vtkInformation* vtkNotUsed(request),
     curvesOut->Initialize();
     return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message);
   };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return fail(badIds);
+  }
 
   // Inputs: S^k as the mesh to cut, the corners on it and each base edge's waypoints.
   vtkMIMeshBaseTopology* base = nullptr;

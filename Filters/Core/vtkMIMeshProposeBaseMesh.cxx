@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshVectorMath.h"
 #include "vtkNew.h"
@@ -778,6 +779,11 @@ int vtkMIMeshProposeBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   auto fail = [&](const std::string& m)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return fail(badIds);
+  }
 
   // Everything is checked before anything is computed.
   std::vector<vtkPolyData*> inputs;

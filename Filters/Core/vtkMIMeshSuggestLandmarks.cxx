@@ -7,6 +7,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshEdgeGraph.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshVectorMath.h"
@@ -520,6 +521,11 @@ int vtkMIMeshSuggestLandmarks::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   auto fail = [&](const std::string& m)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return fail(badIds);
+  }
   const int K = inputVector[0]->GetNumberOfInformationObjects();
   if (K < 2)
   {

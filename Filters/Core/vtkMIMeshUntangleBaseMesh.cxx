@@ -10,6 +10,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshPatchPartition.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
@@ -577,6 +578,11 @@ int vtkMIMeshUntangleBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   this->SetProgressText(nullptr); // the last execution's
   auto fail = [&](const std::string& m)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return fail(badIds);
+  }
   const int K = inputVector[1]->GetNumberOfInformationObjects();
   auto* corresponding =
     base ? base->GetPointData()->GetArray(vtkMIMeshArrayNames::CorrespondingVertex()) : nullptr;

@@ -1,5 +1,6 @@
 #include "vtkMIMeshBlend.h"
 
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshHierarchy.h"
 
 #include "vtkCellArray.h"
@@ -516,6 +517,11 @@ int vtkMIMeshBlend::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return refuse(badIds);
+  }
   if (!input)
   {
     return refuse("no input");

@@ -9,6 +9,7 @@
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshInputLocator.h"
 #include "vtkMIMeshParameterize.h"
 #include "vtkMIMeshPatchPartition.h"
@@ -131,6 +132,11 @@ int vtkMIMeshCompleteBaseMesh::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   auto fail = [&](const std::string& m)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, m); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return fail(badIds);
+  }
   const int K = inputVector[1]->GetNumberOfInformationObjects();
   auto* corresponding = base ? vtkIdTypeArray::SafeDownCast(base->GetPointData()->GetArray(
                                  vtkMIMeshArrayNames::CorrespondingVertex()))

@@ -12,6 +12,7 @@
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshInputLocator.h"
 #include "vtkMIMeshLocalFit.h"
@@ -218,6 +219,11 @@ int vtkMIMeshFit::RequestData(vtkInformation* vtkNotUsed(request),
   this->LeafInputErrors.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return refuse(badIds);
+  }
   auto abort = [this, output]()
   {
     output->Initialize();

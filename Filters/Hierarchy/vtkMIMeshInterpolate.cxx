@@ -9,6 +9,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPathSet.h"
 #include "vtkMIMeshRefusal.h"
@@ -229,6 +230,11 @@ int vtkMIMeshInterpolate::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return refuse(badIds);
+  }
   if (!input || !hierarchy || hierarchy->GetNumberOfFaces() == 0)
   {
     return refuse("no MIMesh: connect the hierarchy (SetHierarchyConnection) and a level of it");

@@ -17,6 +17,7 @@
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
 #include "vtkMIMeshBlend.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshPatchLayout.h"
@@ -722,6 +723,11 @@ int vtkMIMeshNormalMapBake::RequestData(vtkInformation* vtkNotUsed(request),
   this->InterpolatedFraction = this->GutterFraction = 0.0;
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return refuse(badIds);
+  }
 
   // Step 1: the inputs.
   if (!hierarchy || hierarchy->GetNumberOfFaces() == 0)

@@ -8,6 +8,7 @@
 #include "vtkMIMeshApproximateInputs.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshInputLocator.h"
 #include "vtkMIMeshLevelCut.h"
@@ -582,6 +583,11 @@ int vtkMIMeshOptimizeCorrespondence::RequestData(vtkInformation* vtkNotUsed(requ
   this->K = 0;
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return refuse(badIds);
+  }
   if (!input || input->GetNumberOfInputs() < 1 || !input->GetBaseTopology())
   {
     return refuse("no MIMesh on input port 0");

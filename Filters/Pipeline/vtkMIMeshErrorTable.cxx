@@ -7,6 +7,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshExtractLevel.h"
 #include "vtkMIMeshHierarchy.h"
 #include "vtkMIMeshRefusal.h"
@@ -111,6 +112,11 @@ int vtkMIMeshErrorTable::RequestData(vtkInformation* vtkNotUsed(request),
   this->LastError.clear();
   auto refuse = [this, output](const std::string& message)
   { return vtkMIMeshRefusal::Refuse(this, this->LastError, output, message); };
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return refuse(badIds);
+  }
   const int K = inputVector[1]->GetNumberOfInformationObjects();
   if (!input)
   {

@@ -274,6 +274,12 @@ int vtkMIMeshSyntheticPair::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro("No input mesh.");
     return 0;
   }
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    vtkErrorMacro(<< badIds);
+    return 0;
+  }
   const std::string name = MeshName(input);
 
   // Validate: parameters, triangles only, a closed genus-0 surface.

@@ -7,6 +7,7 @@
 #include "vtkInformation.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -111,6 +112,11 @@ std::string vtkMIMeshBaseMeshWriter::Format(
   if (!base)
   {
     return fail("no base mesh to write");
+  }
+  const std::string badIds = vtkMIMeshCheck::CheckPointIds(base, "the base mesh");
+  if (!badIds.empty())
+  {
+    return fail(badIds);
   }
   auto* corresponding = vtkIdTypeArray::SafeDownCast(
     base->GetPointData()->GetAbstractArray(vtkMIMeshArrayNames::CorrespondingVertex()));

@@ -6,10 +6,12 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkMIMeshAtomicFile.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshImageFiles.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cerrno>
@@ -69,6 +71,13 @@ vtkDataSet* vtkMIMeshFileWriter::GetInputToWrite()
   if (!input || input->GetNumberOfPoints() == 0)
   {
     this->RefuseMissingInput();
+    return nullptr;
+  }
+  auto* mesh = vtkPolyData::SafeDownCast(input);
+  const std::string badIds = mesh ? vtkMIMeshCheck::CheckPointIds(mesh, "the mesh") : std::string();
+  if (!badIds.empty())
+  {
+    this->Refuse(std::string(this->FileName) + ": " + badIds);
     return nullptr;
   }
   return input;

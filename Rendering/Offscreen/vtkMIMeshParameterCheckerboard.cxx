@@ -2,13 +2,14 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkFloatArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMIMeshArrayNames.h"
 #include "vtkMIMeshBaseTopology.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -44,9 +45,18 @@ int vtkMIMeshParameterCheckerboard::RequestData(vtkInformation* vtkNotUsed(reque
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* baseMesh = vtkPolyData::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  auto* patches = vtkIdTypeArray::SafeDownCast(input->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
-  auto* faces = vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(vtkMIMeshArrayNames::BaseFace()));
-  auto* uv = vtkDoubleArray::SafeDownCast(input->GetPointData()->GetArray(vtkMIMeshArrayNames::BaseCoordinates()));
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    vtkErrorMacro(<< badIds);
+    return 0;
+  }
+  auto* patches =
+    vtkIdTypeArray::SafeDownCast(input->GetCellData()->GetArray(vtkMIMeshArrayNames::PatchId()));
+  auto* faces =
+    vtkIdTypeArray::SafeDownCast(input->GetPointData()->GetArray(vtkMIMeshArrayNames::BaseFace()));
+  auto* uv = vtkDoubleArray::SafeDownCast(
+    input->GetPointData()->GetArray(vtkMIMeshArrayNames::BaseCoordinates()));
   vtkNew<vtkMIMeshBaseTopology> base;
   if (!patches || !faces || !uv || !baseMesh || !base->Build(baseMesh))
   {
@@ -56,12 +66,14 @@ int vtkMIMeshParameterCheckerboard::RequestData(vtkInformation* vtkNotUsed(reque
   }
   if (this->Patch >= base->GetNumberOfFaces())
   {
-    vtkErrorMacro("Patch " << this->Patch << " does not exist (" << base->GetNumberOfFaces() << " base faces).");
+    vtkErrorMacro("Patch " << this->Patch << " does not exist (" << base->GetNumberOfFaces()
+                           << " base faces).");
     return 0;
   }
   const auto& corners = base->Face(this->Patch);
   // A point's weight on a base vertex, from whichever base face its coordinates are on.
-  auto weightOn = [&](vtkIdType point, vtkIdType baseVertex) {
+  auto weightOn = [&](vtkIdType point, vtkIdType baseVertex)
+  {
     const auto& f = base->Face(faces->GetValue(point));
     const double u = uv->GetComponent(point, 0), v = uv->GetComponent(point, 1);
     const double w[3] = { 1.0 - u - v, u, v };

@@ -14,6 +14,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMIMeshArrayNames.h"
+#include "vtkMIMeshCheck.h"
 #include "vtkMIMeshOffscreenRenderWindow.h"
 #include "vtkMIMeshRefusal.h"
 #include "vtkMIMeshTextureAtlas.h"
@@ -480,6 +481,11 @@ int vtkMIMeshRenderImage::RequestData(vtkInformation* vtkNotUsed(request),
   if (n == 0)
   {
     return vtkMIMeshRefusal::Refuse(this, this->LastError, output, "No input to render.");
+  }
+  const std::string badIds = vtkMIMeshCheck::CheckInputPointIds(this, inputVector);
+  if (!badIds.empty())
+  {
+    return vtkMIMeshRefusal::Refuse(this, this->LastError, output, badIds);
   }
 
   vtkNew<vtkRenderer> renderer;
