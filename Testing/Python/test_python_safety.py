@@ -136,3 +136,164 @@ def test_pipeline_accessors_refuse_indices_that_do_not_exist(hand_pair_base):
     assert errors.one().endswith("blend -3 does not exist: the pipeline has 1 (SetNumberOfBlends sets how many)")
     assert pipeline.GetBlend(0) is not None
     assert errors.messages == []
+
+
+# --- Bad connectivity: a polygon using a point the mesh does not have -------------------------
+#
+# Every wrapped algorithm of the `mimesh` module that takes vtkPolyData, each of its mesh ports fed
+# a triangulated octahedron whose face 3 uses point 50000000 (and, in a second case, point -1),
+# its other ports a valid input: the interpreter survives (each class runs in a subprocess, so a
+# crash fails that class's case only), Update() or Write() reports one error naming the cell and
+# the point, and the outputs are empty (a writer leaves no file).
+#
+# Covered: the classes of BAD_CONNECTIVITY_INPUTS below (class: what each port takes; the "mesh"
+# ports get the bad mesh in turn, a repeatable port two connections, each in turn), which the
+# first test checks are all the algorithms of the module with a vtkPolyData port. Excluded: the
+# readers (vtkMIMeshReader, vtkMIMeshOFFReader, vtkMIMeshBaseMeshReader, vtkMIMeshHierarchyReader,
+# vtkMIMeshImageReader: no input port); the algorithms whose inputs are no vtkPolyData
+# (vtkMIMeshExtractLevel, vtkMIMeshHierarchyBaseMesh, vtkMIMeshHierarchyWriter and
+# vtkMIMeshGLTFWriter take a MIMesh, vtkMIMeshNormalMapBlend, vtkMIMeshImageWriter and
+# vtkMIMeshPNGWriter images, vtkMIMeshChartImage tables); and the classes that are no algorithm:
+# data objects and helpers (vtkMIMeshHierarchy, vtkMIMeshPipeline, which reads files,
+# vtkMIMeshSelfIntersections, vtkMIMeshExactGeodesic, vtkMIMeshMapDistortion, ...), the landmark
+# and path readers and writers, the render window.
+MESH, REPEATED, MIMESH = "mesh", "meshes", "MIMesh"
+BAD_CONNECTIVITY_INPUTS = {
+    "vtkMIMeshBlend": [MESH],
+    "vtkMIMeshCheck": [MESH],
+    "vtkMIMeshCheckLandmarks": [MESH, REPEATED],
+    "vtkMIMeshCompleteBaseMesh": [MESH, REPEATED],
+    "vtkMIMeshErrorTable": [MIMESH, REPEATED],
+    "vtkMIMeshFit": [MESH, REPEATED],
+    "vtkMIMeshInterpolate": [MESH, MIMESH],
+    "vtkMIMeshNormalMapBake": [MIMESH, MESH, MESH],
+    "vtkMIMeshOptimizeCorrespondence": [MIMESH, REPEATED],
+    "vtkMIMeshParameterCheckerboard": [MESH, MESH],
+    "vtkMIMeshParameterize": [MESH, MESH],
+    "vtkMIMeshPatchPartition": [MESH, MESH],
+    "vtkMIMeshProposeBaseMesh": [REPEATED],
+    "vtkMIMeshRenderImage": [REPEATED],
+    "vtkMIMeshSuggestLandmarks": [REPEATED],
+    "vtkMIMeshSurfaceDistance": [MESH, MESH],
+    "vtkMIMeshSyntheticPair": [MESH],
+    "vtkMIMeshUntangleBaseMesh": [MESH, REPEATED],
+    "vtkMIMeshBaseMeshWriter": [MESH],
+    "vtkMIMeshPolyDataWriter": [MESH],
+}
+BAD_FACE, BAD_POINTS = 3, (50000000, -1)
+
+
+def _octahedron(bad_point=None):
+    solid = vtkPlatonicSolidSource()
+    solid.SetSolidTypeToOctahedron()
+    solid.Update()
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(solid.GetOutput())
+    triangles.Update()
+    mesh = vtkPolyData()
+    mesh.DeepCopy(triangles.GetOutput())
+    if bad_point is not None:
+        from vtkmodules.vtkCommonCore import vtkIdList
+        polys, cell = vtkCellArray(), vtkIdList()
+        for c in range(mesh.GetNumberOfPolys()):
+            mesh.GetPolys().GetCellAtId(c, cell)
+            ids = [cell.GetId(j) for j in range(cell.GetNumberOfIds())]
+            if c == BAD_FACE:
+                ids[2] = bad_point
+            polys.InsertNextCell(3, ids)
+        mesh.SetPolys(polys)
+    return mesh
+
+
+def _is_empty(data):
+    if data is None:
+        return True
+    if data.IsA("vtkDataSet"):
+        return data.GetNumberOfPoints() == 0 and data.GetNumberOfCells() == 0
+    if data.IsA("vtkTable"):
+        return data.GetNumberOfRows() == 0 and data.GetNumberOfColumns() == 0
+    if data.IsA("vtkMIMeshHierarchy"):
+        return data.GetNumberOfVertices() == 0 and data.GetNumberOfFaces() == 0
+    return False
+
+
+def _bad_connectivity_child(name, scratch):
+    """Runs in a subprocess: one JSON line per case (port, connection, point) on stdout, and the
+    case about to run on stderr (what a crash leaves)."""
+    import json
+    import os
+    import sys
+    ports = BAD_CONNECTIVITY_INPUTS[name]
+    hierarchy = vtkMIMeshHierarchy()
+    assert hierarchy.InitializeBase(_octahedron(), 2), hierarchy.GetLastError()
+    for port, kind in enumerate(ports):
+        if kind == MIMESH:
+            continue
+        for connection in range(2 if kind == REPEATED else 1):
+            for point in BAD_POINTS:
+                case = {"port": port, "connection": connection, "point": point}
+                print("running", json.dumps(case), file=sys.stderr, flush=True)
+                algorithm = getattr(mimesh, name)()
+                errors = Errors(algorithm)
+                for p, k in enumerate(ports):
+                    if k == MIMESH:
+                        algorithm.SetInputDataObject(p, hierarchy)
+                        continue
+                    for c in range(2 if k == REPEATED else 1):
+                        mesh = _octahedron(point if (p, c) == (port, connection) else None)
+                        if k == REPEATED:
+                            algorithm.AddInputDataObject(p, mesh)
+                        else:
+                            algorithm.SetInputDataObject(p, mesh)
+                if algorithm.IsA("vtkWriter"):
+                    path = os.path.join(scratch, f"{name}.{port}.{connection}.{point}.out")
+                    algorithm.SetFileName(path)
+                    algorithm.Write()
+                    case["empty"] = not os.path.exists(path)
+                else:
+                    algorithm.Update()
+                    case["empty"] = all(_is_empty(algorithm.GetOutputDataObject(o))
+                                        for o in range(algorithm.GetNumberOfOutputPorts()))
+                case["errors"] = errors.messages
+                print(json.dumps(case), flush=True)
+
+
+def test_bad_connectivity_classes_are_all_the_polydata_algorithms():
+    from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+    algorithms = set()
+    for n in dir(mimesh):
+        cls = getattr(mimesh, n)
+        if n.startswith("vtkMIMesh") and isinstance(cls, type) and issubclass(cls, vtkAlgorithm):
+            try:
+                a = cls()
+            except TypeError:  # abstract (vtkMIMeshFileWriter)
+                continue
+            if any(a.GetInputPortInformation(p).Get(vtkAlgorithm.INPUT_REQUIRED_DATA_TYPE()) == "vtkPolyData"
+                   for p in range(a.GetNumberOfInputPorts())):
+                algorithms.add(n)
+    assert algorithms == set(BAD_CONNECTIVITY_INPUTS)
+
+
+@pytest.mark.parametrize("name", sorted(BAD_CONNECTIVITY_INPUTS))
+def test_bad_connectivity_is_refused(name, scratch):
+    import json
+    import pathlib
+    import subprocess
+    import sys
+    here = pathlib.Path(__file__).parent
+    code = (f"import sys; sys.path.insert(0, {str(here)!r}); import test_python_safety as t; "
+            f"t._bad_connectivity_child({name!r}, {str(scratch)!r})")
+    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, (f"{name} died ({run.returncode}) on "
+                                 f"{run.stderr.strip().splitlines()[-1:] if run.stderr else '?'}: "
+                                 f"{run.stderr[-2000:]}")
+    cases = [json.loads(line) for line in run.stdout.splitlines() if line.startswith("{")]
+    assert cases, run.stderr
+    for case in cases:
+        assert len(case["errors"]) == 1, case
+        message = case["errors"][0].strip()
+        assert f"cell {BAD_FACE} of " in message and message.endswith(
+            f" uses point {case['point']}, but there are 6 points"), case
+        assert case["empty"], case
