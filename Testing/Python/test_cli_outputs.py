@@ -78,7 +78,7 @@ def test_option_values_that_were_clamped_are_refused(mimesh, mesh_dir, build_dir
         assert not never.exists()
     out = tmp_path / "cactus.mimesh"
     assert mimesh("build", base, "--level", 1, "-o", out).returncode == 0
-    for args, message in [(("--target", -1), "--target: Value -1 not in range"),
+    for args, message in [(("--target", -1), "--target: '-1' is not an input's index"),
                           (("--weights", ""), "--weights: the value is empty")]:
         r = mimesh("extract", out, "--level", 1, *args, "-o", never)
         assert r.returncode == 105, r.stderr
