@@ -43,6 +43,16 @@ bool vtkMIMeshBaseTopology::Build(vtkPolyData* base)
         "base face " + std::to_string(it->GetCurrentCellId()) + " is not a triangle";
       return false;
     }
+    for (int i = 0; i < 3; ++i)
+    {
+      if (p[i] < 0 || p[i] >= this->NumberOfVertices)
+      {
+        this->LastError = "base face " + std::to_string(it->GetCurrentCellId()) + " uses point " +
+                          std::to_string(p[i]) + ", but there are " +
+                          std::to_string(this->NumberOfVertices) + " points";
+        return false;
+      }
+    }
     this->Faces.push_back({ p[0], p[1], p[2] });
   }
   // Directed edge (a, b) -> face that runs it.

@@ -297,3 +297,13 @@ def test_bad_connectivity_is_refused(name, scratch):
         assert f"cell {BAD_FACE} of " in message and message.endswith(
             f" uses point {case['point']}, but there are 6 points"), case
         assert case["empty"], case
+
+
+@pytest.mark.parametrize("point", BAD_POINTS)
+def test_a_base_mesh_with_bad_connectivity_is_refused_by_the_hierarchy(point):
+    # Not an algorithm, so not in the list above: its base topology checks the ids itself.
+    h = vtkMIMeshHierarchy()
+    assert h.InitializeBase(_octahedron(point), 2) is False
+    assert h.GetLastError() == (f"the base mesh: base face {BAD_FACE} uses point {point}, "
+                                "but there are 6 points")
+    assert (h.GetNumberOfVertices(), h.GetNumberOfFaces()) == (0, 0)
