@@ -8,7 +8,7 @@ function(mimesh_add_fuzzer name source)
 endfunction()
 
 mimesh_add_fuzzer(off FuzzOFFReader.cxx)
-foreach(extension obj ply vtp)
+foreach(extension obj ply stl vtp)
   mimesh_add_fuzzer(${extension} FuzzMeshReader.cxx)
   target_compile_definitions(fuzz_${extension} PRIVATE MIMESH_FUZZ_EXTENSION="${extension}")
 endforeach()

@@ -1,7 +1,7 @@
 // libFuzzer target: the bytes as an input mesh with the extension MIMESH_FUZZ_EXTENSION (obj,
-// ply or vtp: one target each), read through the mesh gate, vtkMIMeshReader (IO/Core): OBJ and
-// PLY by our own parsers, VTP by VTK's reader (not instrumented) after our pre-check
-// (vtkMIMeshVTPCheck); then the gate checks what they return.
+// ply, stl or vtp: one target each), read through the mesh gate, vtkMIMeshReader (IO/Core): OBJ
+// and PLY by our own parsers, STL by VTK's reader, VTP by VTK's reader after our pre-check
+// (vtkMIMeshVTPCheck), VTK's readers not instrumented; then the gate checks what they return.
 #include "vtkMIMeshFuzzSupport.h"
 #include "vtkMIMeshReader.h"
 

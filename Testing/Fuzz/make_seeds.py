@@ -1,12 +1,12 @@
-"""Writes the seed meshes of the OBJ, PLY and VTP fuzz targets (run_fuzzers.sh): each OFF file
-given, through VTK's writers, as OBJ, PLY (ASCII and binary) and VTP (ASCII, binary and
-appended). Usage: make_seeds.py CORPUS_DIR MESH.off..."""
+"""Writes the seed meshes of the OBJ, PLY, STL and VTP fuzz targets (run_fuzzers.sh): each OFF
+file given, through VTK's writers, as OBJ, PLY (ASCII and binary), STL (ASCII and binary) and
+VTP (ASCII, binary and appended). Usage: make_seeds.py CORPUS_DIR MESH.off..."""
 import os
 import sys
 
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from vtkmodules.vtkIOGeometry import vtkOBJWriter
+from vtkmodules.vtkIOGeometry import vtkOBJWriter, vtkSTLWriter
 from vtkmodules.vtkIOPLY import vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
@@ -54,6 +54,16 @@ def main():
                 ply.SetFileTypeToBinary()
             ply.SetFileName(os.path.join(corpus, "ply", f"{stem}-{kind}.ply"))
             ply.Write()
+        os.makedirs(os.path.join(corpus, "stl"), exist_ok=True)
+        for kind, ascii in (("ascii", True), ("binary", False)):
+            stl = vtkSTLWriter()
+            stl.SetInputData(mesh)
+            if ascii:
+                stl.SetFileTypeToASCII()
+            else:
+                stl.SetFileTypeToBinary()
+            stl.SetFileName(os.path.join(corpus, "stl", f"{stem}-{kind}.stl"))
+            stl.Write()
         os.makedirs(os.path.join(corpus, "vtp"), exist_ok=True)
         for kind in ("ascii", "binary", "appended"):
             vtp = vtkXMLPolyDataWriter()

@@ -14,9 +14,9 @@ fuzz=${MIMESH_FUZZ_DIR:-build-fuzz}
 normal=${MIMESH_BUILD_DIR:-build}
 seeds=Testing/Fuzz/seeds
 # MIMESH_FUZZ_TARGETS picks some of them (e.g. "obj ply vtp", the mesh gate's).
-read -r -a targets <<< "${MIMESH_FUZZ_TARGETS:-off obj ply vtp base landmarks mimesh}"
+read -r -a targets <<< "${MIMESH_FUZZ_TARGETS:-off obj ply stl vtp base landmarks mimesh}"
 # -max_len per format: meshes up to 80 kB (the seeds' size), JSON and .mimesh files smaller.
-declare -A max_len=([off]=80000 [obj]=32768 [ply]=32768 [vtp]=32768 [base]=4096
+declare -A max_len=([off]=80000 [obj]=32768 [ply]=32768 [stl]=32768 [vtp]=32768 [base]=4096
   [landmarks]=4096 [mimesh]=8192)
 
 if [ ! -f "$fuzz/build.ninja" ]; then
@@ -34,7 +34,7 @@ echo "   built in $(($(date +%s) - start)) s"
 echo "== seeding $fuzz/corpus"
 corpus="$fuzz/corpus"
 mkdir -p "$fuzz/crashes" "$fuzz/logs"
-for t in off obj ply vtp base landmarks mimesh; do mkdir -p "$corpus/$t" "$fuzz/crashes/$t"; done
+for t in off obj ply stl vtp base landmarks mimesh; do mkdir -p "$corpus/$t" "$fuzz/crashes/$t"; done
 small_meshes=(Testing/Data/Meshes/*.off "$seeds"/off/*.off)
 for m in pig cactus hand; do
   [ -f "$normal/Data/meshes/$m.off" ] && small_meshes+=("$normal/Data/meshes/$m.off")
