@@ -22,6 +22,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkXMLPolyDataReader.h"
+#include <vtksys/SystemTools.hxx>
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -159,6 +160,37 @@ std::string CheckMesh(vtkPolyData* mesh)
         }
       }
     }
+  }
+  return {};
+}
+
+// VTK 9.1's STL reader takes a binary file's triangle count from its header and allocates for
+// it before reading (a header of a few bytes claiming 400 million triangles took gigabytes):
+// the count is bounded by the file's size first, 50 bytes a triangle after the 84-byte header.
+// Binary as the reader decides (vtkSTLReader::GetSTLFileType: DetectFileType, anything but
+// text). Empty, or the defect.
+std::string CheckBinarySTL(const std::string& fileName)
+{
+  if (vtksys::SystemTools::DetectFileType(fileName.c_str()) == vtksys::SystemTools::FileTypeText)
+  {
+    return {};
+  }
+  std::ifstream in(fileName, std::ios::binary);
+  unsigned char header[84];
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(fileName, ec);
+  if (ec || !in.read(reinterpret_cast<char*>(header), sizeof(header)))
+  {
+    return {}; // shorter than a header: the reader's own refusal
+  }
+  const std::uint32_t count =
+    static_cast<std::uint32_t>(header[80]) | static_cast<std::uint32_t>(header[81]) << 8 |
+    static_cast<std::uint32_t>(header[82]) << 16 |
+    static_cast<std::uint32_t>(header[83]) << 24; // little-endian, as the format stores it
+  if (count > (size - 84) / 50)
+  {
+    return "the binary STL header's " + std::to_string(count) +
+           " triangles are impossible for a file of " + std::to_string(size) + " bytes";
   }
   return {};
 }
@@ -307,6 +339,10 @@ int vtkMIMeshReader::RequestData(vtkInformation* vtkNotUsed(request),
   {
     // What vtkXMLPolyDataReader will allocate, bounded by the file's size first.
     defect = OnFileBytes(fileName, vtkMIMeshVTPCheck::Check);
+  }
+  else if (ext == "stl")
+  {
+    defect = CheckBinarySTL(fileName);
   }
   if (defect.empty())
   {

@@ -82,6 +82,15 @@ MESH_CASES = {
 }
 
 
+def test_a_binary_stl_header_beyond_the_file_is_refused_before_allocating(build_dir, tmp_path):
+    # VTK's reader allocated for the header's count first (the STL fuzz target's first find).
+    stl = tmp_path / "huge.stl"
+    stl.write_bytes(b"\x80" * 80 + (4000000000).to_bytes(4, "little") + b"\x00" * 50)
+    line = _one_refusal(_run(build_dir, "check", stl))
+    assert line == (f"mimesh: error: {stl}: the binary STL header's 4000000000 triangles are "
+                    "impossible for a file of 134 bytes"), line
+
+
 @pytest.mark.parametrize("case", sorted(MESH_CASES))
 def test_a_bad_mesh_file_is_one_refusal(build_dir, tmp_path, case):
     name, text, message = MESH_CASES[case]
