@@ -279,6 +279,11 @@ CLI::Validator CountFromZero(const std::string& what)
     "INT >= 0");
 }
 
+CLI::Validator InputIndex()
+{
+  return CountFromZero("an input's index (0 for the first input, 1, 2, ...)");
+}
+
 bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& inputs)
 {
   for (const std::string& input : inputs)

@@ -118,6 +118,8 @@ bool OutputIsAnInput(const std::string& output, const std::vector<std::string>& 
 CLI::Validator NonEmpty();
 CLI::Validator FiniteNumber();
 CLI::Validator CountFromZero(const std::string& what);
+/// CountFromZero for an input's index (--target).
+CLI::Validator InputIndex();
 ///@}
 
 /// `value` as JSON text (indented by 2) for --json: always valid UTF-8, since every byte of its

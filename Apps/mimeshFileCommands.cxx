@@ -558,7 +558,7 @@ void AddExtractOptions(CLI::App* command, FileOptions& options)
 {
   AddLevelOption(command, options);
   auto* target = command->add_option("--target", options.target, "Input whose shape is written")
-                   ->check(CountFromZero("an input's index (0 for the first input, 1, 2, ...)"));
+                   ->check(InputIndex());
   command->add_option("--weights", options.weights, "Blend weights w1,...,wK (>= 0, sum 1)")
     ->check(NonEmpty())
     ->excludes(target);

@@ -649,7 +649,7 @@ Subcommand AddRender(CLI::App& app)
       command
         ->add_option(
           "--target", options.target, "For a .mimesh file: the input whose shape is drawn")
-        ->check(CountFromZero("an input's index (0 for the first input, 1, 2, ...)"))
+        ->check(InputIndex())
         ->capture_default_str();
       command
         ->add_option("--weights", options.weights,

@@ -161,7 +161,10 @@ std::vector<EdgeUse> SortedEdgeUses(const std::vector<Face>& faces, vtkIdType nu
     [&](vtkIdType low, vtkIdType, vtkIdType, bool)
     {
       inRange = inRange && low >= 0 && low < numPoints;
-      start[inRange ? low + 1 : 0] += inRange ? 1 : 0;
+      if (inRange)
+      {
+        ++start[low + 1];
+      }
     });
   std::vector<EdgeUse> uses;
   if (!inRange)

@@ -34,6 +34,21 @@ def read_off(path):
     return mesh
 
 
+def write_ascii_and_binary(writer_class, mesh, directory, stem, extension):
+    """`mesh` as DIRECTORY/STEM-ascii.EXT and STEM-binary.EXT, by a VTK writer with file types
+    (vtkPLYWriter, vtkSTLWriter)."""
+    os.makedirs(directory, exist_ok=True)
+    for kind, ascii in (("ascii", True), ("binary", False)):
+        writer = writer_class()
+        writer.SetInputData(mesh)
+        if ascii:
+            writer.SetFileTypeToASCII()
+        else:
+            writer.SetFileTypeToBinary()
+        writer.SetFileName(os.path.join(directory, f"{stem}-{kind}.{extension}"))
+        writer.Write()
+
+
 def main():
     corpus = sys.argv[1]
     for path in sys.argv[2:]:
@@ -44,26 +59,8 @@ def main():
         obj.SetInputData(mesh)
         obj.SetFileName(os.path.join(corpus, "obj", stem + ".obj"))
         obj.Write()
-        os.makedirs(os.path.join(corpus, "ply"), exist_ok=True)
-        for kind, ascii in (("ascii", True), ("binary", False)):
-            ply = vtkPLYWriter()
-            ply.SetInputData(mesh)
-            if ascii:
-                ply.SetFileTypeToASCII()
-            else:
-                ply.SetFileTypeToBinary()
-            ply.SetFileName(os.path.join(corpus, "ply", f"{stem}-{kind}.ply"))
-            ply.Write()
-        os.makedirs(os.path.join(corpus, "stl"), exist_ok=True)
-        for kind, ascii in (("ascii", True), ("binary", False)):
-            stl = vtkSTLWriter()
-            stl.SetInputData(mesh)
-            if ascii:
-                stl.SetFileTypeToASCII()
-            else:
-                stl.SetFileTypeToBinary()
-            stl.SetFileName(os.path.join(corpus, "stl", f"{stem}-{kind}.stl"))
-            stl.Write()
+        for writer, extension in ((vtkPLYWriter, "ply"), (vtkSTLWriter, "stl")):
+            write_ascii_and_binary(writer, mesh, os.path.join(corpus, extension), stem, extension)
         os.makedirs(os.path.join(corpus, "vtp"), exist_ok=True)
         for kind in ("ascii", "binary", "appended"):
             vtp = vtkXMLPolyDataWriter()

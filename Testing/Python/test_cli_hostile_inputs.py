@@ -56,7 +56,7 @@ def _run(build_dir, *args, cpu_seconds=30):
 def _one_refusal(r):
     """The refusal's one line: mimesh's own ("mimesh: error: ...") or the option parser's (its
     line, then CLI11's hint to run --help)."""
-    assert r.returncode not in (0, -9, -24) and r.returncode > 0, (r.returncode, r.stderr)
+    assert r.returncode > 0, (r.returncode, r.stderr)  # neither success nor killed by a signal
     lines = [l for l in r.stderr.splitlines() if l and l != "Run with --help for more information."]
     assert len(lines) == 1, r.stderr
     return lines[0]
