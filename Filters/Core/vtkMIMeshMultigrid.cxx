@@ -179,6 +179,30 @@ void AggregationMultigrid::Setup(int n, const int* start, const int* column, con
   this->Coarsest.compute(dense);
 }
 
+namespace
+{
+// Row i's residual b - A x for N right sides interleaved (entry i * N + c of side c), into r:
+// the Gauss-Seidel sweep's and the restriction's, summed in the row's order.
+template <int N>
+inline void RowResidual(const std::vector<int>& start, const std::vector<int>& column,
+  const std::vector<double>& value, int i, const double* b, const double* x, double r[N])
+{
+  for (int c = 0; c < N; ++c)
+  {
+    r[c] = b[i * N + c];
+  }
+  for (int k = start[i]; k < start[i + 1]; ++k)
+  {
+    const double a = value[k];
+    const int j = column[k] * N;
+    for (int c = 0; c < N; ++c)
+    {
+      r[c] -= a * x[j + c];
+    }
+  }
+}
+}
+
 template <int N>
 void AggregationMultigrid::Sweep(const Level& level, const double* b, double* x, bool forward) const
 {
@@ -187,19 +211,7 @@ void AggregationMultigrid::Sweep(const Level& level, const double* b, double* x,
   {
     const int i = forward ? s : n - 1 - s;
     double r[N];
-    for (int c = 0; c < N; ++c)
-    {
-      r[c] = b[i * N + c];
-    }
-    for (int k = level.Start[i]; k < level.Start[i + 1]; ++k)
-    {
-      const double a = level.Value[k];
-      const int j = level.Column[k] * N;
-      for (int c = 0; c < N; ++c)
-      {
-        r[c] -= a * x[j + c];
-      }
-    }
+    RowResidual<N>(level.Start, level.Column, level.Value, i, b, x, r);
     for (int c = 0; c < N; ++c)
     {
       x[i * N + c] += r[c] * level.InverseDiagonal[i];
@@ -243,19 +255,7 @@ void AggregationMultigrid::Cycle(size_t l, const double* b, double* x) const
     for (int i = 0; i < level.Size; ++i)
     {
       double r[N];
-      for (int c = 0; c < N; ++c)
-      {
-        r[c] = b[i * N + c];
-      }
-      for (int k = level.Start[i]; k < level.Start[i + 1]; ++k)
-      {
-        const double a = level.Value[k];
-        const int j = level.Column[k] * N;
-        for (int c = 0; c < N; ++c)
-        {
-          r[c] -= a * x[j + c];
-        }
-      }
+      RowResidual<N>(level.Start, level.Column, level.Value, i, b, x, r);
       for (int c = 0; c < N; ++c)
       {
         coarse.B[level.Aggregate[i] * N + c] += r[c];
@@ -286,21 +286,24 @@ void AggregationMultigrid::Apply(int count, const double* const* b, double* cons
     }
     return;
   }
-  this->FineB.resize(2 * static_cast<size_t>(n));
-  this->FineX.assign(2 * static_cast<size_t>(n), 0.0);
+  if (this->Levels.empty())
+  {
+    return;
+  }
+  // The finest level's work vectors hold the two sides interleaved: a cycle uses a level's
+  // vectors only as the coarse side of the level above, so the finest level's are free.
+  const Level& fine = this->Levels.front();
+  std::fill(fine.X.begin(), fine.X.end(), 0.0);
   for (int i = 0; i < n; ++i)
   {
-    this->FineB[2 * i] = b[0][i];
-    this->FineB[2 * i + 1] = b[1][i];
+    fine.B[2 * i] = b[0][i];
+    fine.B[2 * i + 1] = b[1][i];
   }
-  if (n > 0)
-  {
-    this->Cycle<2>(0, this->FineB.data(), this->FineX.data());
-  }
+  this->Cycle<2>(0, fine.B.data(), fine.X.data());
   for (int i = 0; i < n; ++i)
   {
-    x[0][i] = this->FineX[2 * i];
-    x[1][i] = this->FineX[2 * i + 1];
+    x[0][i] = fine.X[2 * i];
+    x[1][i] = fine.X[2 * i + 1];
   }
 }
 }

@@ -100,7 +100,8 @@ private:
     std::vector<double> InverseDiagonal;
     std::vector<int> Aggregate; // each point's coarse unknown; empty on the coarsest level
     // Work vectors of a cycle on this level, room for two right sides interleaved (entry
-    // i * N + c of side c of N): its right side and solution.
+    // i * N + c of side c of N): its right side and solution (the finest level's: Apply's
+    // input and output for two sides).
     mutable std::vector<double> B, X;
   };
 
@@ -113,8 +114,6 @@ private:
 
   std::vector<Level> Levels;
   Eigen::PartialPivLU<Eigen::MatrixXd> Coarsest;
-  // The finest level's right sides and solutions, interleaved, for two sides at once.
-  mutable std::vector<double> FineB, FineX;
   Eigen::ComputationInfo Info = Eigen::Success;
 };
 }
