@@ -9,41 +9,42 @@ namespace solve
 {
 namespace
 {
-// out[c] = matrix * in[c] for `count` (1 or 2) vectors in one pass over the matrix, each
-// entry as Eigen's row-major product sums it (from 0, in the row's order, then added to a
-// zeroed result).
-void Multiply(const RowMatrix& matrix, int count, const double* const* in, double* const* out)
+// out[c] = matrix * in[c] for N (1 or 2) vectors in one pass over the matrix, each entry as
+// Eigen's row-major product sums it (from 0, in the row's order, then added to a zeroed
+// result).
+template <int N>
+void MultiplyEach(const RowMatrix& matrix, const double* const* in, double* const* out)
 {
   const int n = static_cast<int>(matrix.rows());
   const int* start = matrix.outerIndexPtr();
   const int* column = matrix.innerIndexPtr();
   const double* value = matrix.valuePtr();
-  if (count == 2)
-  {
-    const double* a = in[0];
-    const double* b = in[1];
-    for (int i = 0; i < n; ++i)
-    {
-      double sa = 0.0, sb = 0.0;
-      for (int k = start[i]; k < start[i + 1]; ++k)
-      {
-        sa += value[k] * a[column[k]];
-        sb += value[k] * b[column[k]];
-      }
-      out[0][i] = 0.0 + sa;
-      out[1][i] = 0.0 + sb;
-    }
-    return;
-  }
-  const double* a = in[0];
   for (int i = 0; i < n; ++i)
   {
-    double sa = 0.0;
+    double sum[N] = {};
     for (int k = start[i]; k < start[i + 1]; ++k)
     {
-      sa += value[k] * a[column[k]];
+      for (int c = 0; c < N; ++c)
+      {
+        sum[c] += value[k] * in[c][column[k]];
+      }
     }
-    out[0][i] = 0.0 + sa;
+    for (int c = 0; c < N; ++c)
+    {
+      out[c][i] = 0.0 + sum[c];
+    }
+  }
+}
+
+void Multiply(const RowMatrix& matrix, int count, const double* const* in, double* const* out)
+{
+  if (count == 2)
+  {
+    MultiplyEach<2>(matrix, in, out);
+  }
+  else
+  {
+    MultiplyEach<1>(matrix, in, out);
   }
 }
 
