@@ -75,8 +75,8 @@ int RunInRenderingBinary(char** argv)
 // which the kernel then maps 2 MiB at a time where it allows them (THP "always" or
 // "madvise"). Tunables are read only when a process starts, so the program starts itself
 // again, once, with it set (about 0.02 s): on the 1.5M-face build to M5, 3 times fewer page
-// faults and 11% less time; 5% less on the quadrupeds (Testing/Benchmarks/README.md,
-// "Start-up"). Nothing is done where the kernel gives no huge pages ("never"), for a setuid
+// faults and 10% less time; on the quadrupeds the restart costs about what they gain
+// (Testing/Benchmarks/README.md, "Start-up"). Nothing is done where the kernel gives no huge pages ("never"), for a setuid
 // start (glibc ignores tunables there), or when GLIBC_TUNABLES names the tunable already (a
 // user turns it off with glibc.malloc.hugetlb=0; the restarted process sees it too).
 void RestartWithHugePages(char** argv)
